@@ -1,0 +1,406 @@
+//! The input model: uncoupled component data in the paper's terms and units, its TOML form, and
+//! the validation that turns it into a [`Helicopter`] ready to solve.
+//!
+//! Units throughout are the paper's: inches, lb, seconds, masses in lb-sec²/in, frequencies in
+//! rad/s. See `docs/MODEL_FORMAT.md` for the file format.
+
+use std::fmt;
+
+use serde::{Deserialize, Serialize};
+
+use crate::solver::components::{FuselageProperties, RotorProperties};
+use crate::solver::{MassMatrix, assemble_mass_matrix};
+
+/// A whole helicopter as read from a model file: two rotors, the fuselage and the engine.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ModelFile {
+    /// Free text shown by the app and the CLI.
+    #[serde(default)]
+    pub title: String,
+    pub rotor: Rotors,
+    pub fuselage: Fuselage,
+    pub engine: Engine,
+}
+
+/// The front rotor (hub at s = 0) and the rear rotor (hub at s = l).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Rotors {
+    pub front: Rotor,
+    pub rear: Rotor,
+}
+
+/// One rotor: its blades are alike and hinged on the shaft axis (zero offset).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Rotor {
+    /// Number of blades, p (front) or q (rear).
+    pub blades: u32,
+    /// Blade radius R_F or R_R, in.
+    pub radius: f64,
+    /// Mass of one blade M_F or M_R, lb-sec²/in (used for the hub-mass terms).
+    pub blade_mass: f64,
+    /// Non-rotating first flapwise bending frequency ω_F,1 or ω_R,1, rad/s.
+    pub bending_frequency: f64,
+    /// Southwell coefficient K_F,1 or K_R,1 of the first bending mode (dimensionless).
+    pub southwell: f64,
+    /// Radial stations, element mid-points from the hinge outward.
+    pub stations: Vec<BladeStation>,
+}
+
+/// One blade element.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct BladeStation {
+    /// Radial location r from the hinge, in.
+    pub r: f64,
+    /// Mass per unit length m_F or m_R, lb-sec²/in².
+    pub mass: f64,
+    /// First flapwise bending mode ordinate x_1 or z_1, in.
+    pub mode: f64,
+}
+
+/// The fuselage: a free beam from the front hub (s/l = 0) to the rear hub (s/l = 1).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Fuselage {
+    /// First free-free bending frequency ω_f,1, rad/s.
+    pub bending_frequency: f64,
+    /// Hub-to-hub distance l, in. Only dimensional output uses it. Default: the sum of the
+    /// element lengths less half of each end element (each end element straddles its hub).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub hub_distance: Option<f64>,
+    /// Override of the fuselage mass M_f, lb-sec²/in. Default: the sum of the lumped masses.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub mass: Option<f64>,
+    /// Override of l_cg/l, the centre of gravity aft of the front hub. Default: from the stations.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub cg_over_l: Option<f64>,
+    /// Override of k/l, the radius of gyration about the front hub. Default: from the stations.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub gyration_over_l: Option<f64>,
+    /// Lumped stations from front to rear.
+    pub stations: Vec<FuselageStation>,
+}
+
+/// One fuselage element, lumped at its station.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FuselageStation {
+    /// Location s/l aft of the front hub.
+    pub s_over_l: f64,
+    /// Element length Δs, in (documentation and plotting; the lumped model does not use it).
+    pub length: f64,
+    /// Lumped mass m_f Δs, lb-sec²/in.
+    pub mass: f64,
+    /// First bending mode ordinate y_1, in.
+    pub mode: f64,
+}
+
+/// The engine: a point mass on a spring, mounted on the fuselage.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Engine {
+    /// Engine mass M_e, lb-sec²/in.
+    pub mass: f64,
+    /// Natural frequency ω_e of the engine on its mount (fuselage held fixed), rad/s.
+    pub mount_frequency: f64,
+    /// Mount location l_e/l aft of the front hub.
+    pub position_over_l: f64,
+}
+
+/// One invalid value, named by its path in the model file.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct FieldError {
+    /// Path of the offending value, e.g. `rotor.front.stations[3].mass`.
+    pub field: String,
+    /// What is wrong, with the value, e.g. `must be > 0, got -0.5`.
+    pub message: String,
+}
+
+impl fmt::Display for FieldError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}: {}", self.field, self.message)
+    }
+}
+
+/// Why a model could not be used.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum ModelError {
+    /// The text is not valid TOML or does not have the model's shape.
+    Parse(String),
+    /// The model parsed but some values are unusable; all of them are listed.
+    Invalid(Vec<FieldError>),
+}
+
+impl fmt::Display for ModelError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::Parse(message) => write!(f, "{message}"),
+            Self::Invalid(errors) => {
+                for (i, error) in errors.iter().enumerate() {
+                    if i > 0 {
+                        writeln!(f)?;
+                    }
+                    write!(f, "{error}")?;
+                }
+                Ok(())
+            }
+        }
+    }
+}
+
+impl std::error::Error for ModelError {}
+
+impl ModelFile {
+    /// Parses a model from TOML text. Only the shape is checked here; see [`Self::validate`].
+    pub fn from_toml(text: &str) -> Result<Self, ModelError> {
+        toml::from_str(text).map_err(|e| ModelError::Parse(e.to_string().trim_end().to_owned()))
+    }
+
+    /// The model as TOML text in the presets' format.
+    pub fn to_toml(&self) -> Result<String, ModelError> {
+        toml::to_string(self).map_err(|e| ModelError::Parse(e.to_string()))
+    }
+
+    /// Checks every value and derives the component integrals and the mass matrix.
+    pub fn validate(&self) -> Result<Helicopter, ModelError> {
+        let mut errors = Vec::new();
+        check_rotor(&self.rotor.front, "rotor.front", &mut errors);
+        check_rotor(&self.rotor.rear, "rotor.rear", &mut errors);
+        check_fuselage(&self.fuselage, &mut errors);
+        check_engine(&self.engine, &mut errors);
+        if !errors.is_empty() {
+            return Err(ModelError::Invalid(errors));
+        }
+        let front = RotorProperties::from_rotor(&self.rotor.front);
+        let rear = RotorProperties::from_rotor(&self.rotor.rear);
+        let engine = self.engine;
+        let fuselage = FuselageProperties::from_fuselage(&self.fuselage, engine.position_over_l);
+        if fuselage.hub_distance <= 0.0 {
+            return Err(ModelError::Invalid(vec![FieldError {
+                field: "fuselage.hub_distance".into(),
+                message: format!(
+                    "derived from the element lengths as {}; give a value > 0",
+                    fuselage.hub_distance
+                ),
+            }]));
+        }
+        let mass = assemble_mass_matrix(&front, &rear, &fuselage, &engine);
+        let mass = MassMatrix::new(mass).ok_or_else(|| {
+            ModelError::Invalid(vec![FieldError {
+                field: "model".into(),
+                message: "the mass matrix M is not positive definite (Cholesky failed); \
+                          check fuselage.cg_over_l against fuselage.gyration_over_l and the masses"
+                    .into(),
+            }])
+        })?;
+        Ok(Helicopter {
+            model: self.clone(),
+            front,
+            rear,
+            fuselage,
+            engine,
+            mass,
+        })
+    }
+}
+
+/// A validated helicopter: the model it came from, its component integrals and its mass matrix
+/// (which no slider changes, so it is factored once).
+#[derive(Debug, Clone)]
+pub struct Helicopter {
+    /// The model as given.
+    pub model: ModelFile,
+    /// Front-rotor integrals A0, C0, A1, C1 and scalars.
+    pub front: RotorProperties,
+    /// Rear-rotor integrals B0, D0, B1, D1 and scalars.
+    pub rear: RotorProperties,
+    /// Fuselage integrals and mode ordinates at the hubs and the engine.
+    pub fuselage: FuselageProperties,
+    /// The engine as given.
+    pub engine: Engine,
+    /// M, its Cholesky factor and the inverse factor.
+    pub mass: MassMatrix,
+}
+
+impl Helicopter {
+    /// Parses and validates TOML text in one step.
+    pub fn from_toml(text: &str) -> Result<Self, ModelError> {
+        ModelFile::from_toml(text)?.validate()
+    }
+}
+
+fn push(errors: &mut Vec<FieldError>, field: impl Into<String>, message: String) {
+    errors.push(FieldError {
+        field: field.into(),
+        message,
+    });
+}
+
+/// Records an error unless `value` is finite and passes `ok`; `rule` reads like "> 0".
+fn check(errors: &mut Vec<FieldError>, field: &str, value: f64, ok: bool, rule: &str) -> bool {
+    if !value.is_finite() {
+        push(
+            errors,
+            field,
+            format!("must be a finite number, got {value}"),
+        );
+        false
+    } else if !ok {
+        push(errors, field, format!("must be {rule}, got {value}"));
+        false
+    } else {
+        true
+    }
+}
+
+fn check_positive(errors: &mut Vec<FieldError>, field: &str, value: f64) -> bool {
+    check(errors, field, value, value > 0.0, "> 0")
+}
+
+fn check_mode_not_zero(errors: &mut Vec<FieldError>, field: String, modes: &[f64]) {
+    if !modes.is_empty() && modes.iter().all(|m| *m == 0.0) {
+        push(
+            errors,
+            field,
+            "the bending mode is zero at every station; give its ordinates".into(),
+        );
+    }
+}
+
+/// Checks one station coordinate: finite, within `[low, high]`, after the previous one.
+fn check_station_position(
+    errors: &mut Vec<FieldError>,
+    field: &str,
+    value: f64,
+    (low, high): (f64, f64),
+    previous: Option<f64>,
+) {
+    let inside = (low..=high).contains(&value);
+    if check(
+        errors,
+        field,
+        value,
+        inside,
+        &format!("within [{low}, {high}]"),
+    ) && let Some(previous) = previous.filter(|p| p.is_finite())
+    {
+        check(
+            errors,
+            field,
+            value,
+            value > previous,
+            &format!("> the previous station ({previous}); stations must strictly increase"),
+        );
+    }
+}
+
+fn check_rotor(rotor: &Rotor, path: &str, errors: &mut Vec<FieldError>) {
+    if rotor.blades < 1 {
+        push(
+            errors,
+            format!("{path}.blades"),
+            format!("must be >= 1, got {}", rotor.blades),
+        );
+    }
+    let radius_ok = check_positive(errors, &format!("{path}.radius"), rotor.radius);
+    check_positive(errors, &format!("{path}.blade_mass"), rotor.blade_mass);
+    check_positive(
+        errors,
+        &format!("{path}.bending_frequency"),
+        rotor.bending_frequency,
+    );
+    check(
+        errors,
+        &format!("{path}.southwell"),
+        rotor.southwell,
+        rotor.southwell >= 0.0,
+        ">= 0",
+    );
+    if rotor.stations.is_empty() {
+        push(
+            errors,
+            format!("{path}.stations"),
+            "needs at least 1 station".into(),
+        );
+    }
+    let range = (
+        0.0,
+        if radius_ok {
+            rotor.radius
+        } else {
+            f64::INFINITY
+        },
+    );
+    let mut previous = None;
+    for (i, station) in rotor.stations.iter().enumerate() {
+        let at = format!("{path}.stations[{i}]");
+        check_station_position(errors, &format!("{at}.r"), station.r, range, previous);
+        previous = Some(station.r);
+        check_positive(errors, &format!("{at}.mass"), station.mass);
+        check(errors, &format!("{at}.mode"), station.mode, true, "");
+    }
+    let modes: Vec<f64> = rotor.stations.iter().map(|s| s.mode).collect();
+    check_mode_not_zero(errors, format!("{path}.stations[].mode"), &modes);
+}
+
+fn check_fuselage(fuselage: &Fuselage, errors: &mut Vec<FieldError>) {
+    check_positive(
+        errors,
+        "fuselage.bending_frequency",
+        fuselage.bending_frequency,
+    );
+    if let Some(l) = fuselage.hub_distance {
+        check_positive(errors, "fuselage.hub_distance", l);
+    }
+    if let Some(m) = fuselage.mass {
+        check_positive(errors, "fuselage.mass", m);
+    }
+    if let Some(cg) = fuselage.cg_over_l {
+        check(errors, "fuselage.cg_over_l", cg, true, "");
+    }
+    if let Some(k) = fuselage.gyration_over_l {
+        check_positive(errors, "fuselage.gyration_over_l", k);
+    }
+    if fuselage.stations.len() < 2 {
+        push(
+            errors,
+            "fuselage.stations",
+            format!(
+                "needs at least 2 stations (the mode is read at both hubs), got {}",
+                fuselage.stations.len()
+            ),
+        );
+    }
+    let mut previous = None;
+    for (i, station) in fuselage.stations.iter().enumerate() {
+        let at = format!("fuselage.stations[{i}]");
+        check_station_position(
+            errors,
+            &format!("{at}.s_over_l"),
+            station.s_over_l,
+            (0.0, 1.0),
+            previous,
+        );
+        previous = Some(station.s_over_l);
+        check_positive(errors, &format!("{at}.length"), station.length);
+        check_positive(errors, &format!("{at}.mass"), station.mass);
+        check(errors, &format!("{at}.mode"), station.mode, true, "");
+    }
+    let modes: Vec<f64> = fuselage.stations.iter().map(|s| s.mode).collect();
+    check_mode_not_zero(errors, "fuselage.stations[].mode".into(), &modes);
+}
+
+fn check_engine(engine: &Engine, errors: &mut Vec<FieldError>) {
+    check_positive(errors, "engine.mass", engine.mass);
+    check_positive(errors, "engine.mount_frequency", engine.mount_frequency);
+    check(
+        errors,
+        "engine.position_over_l",
+        engine.position_over_l,
+        (0.0..=1.0).contains(&engine.position_over_l),
+        "within [0, 1] (the engine is mounted on the fuselage between the hubs)",
+    );
+}

@@ -1,0 +1,310 @@
+//! The coupled system (physics.md §§5–10): M and K(Ω) in the generalized coordinates, the
+//! natural modes, the paper's reduced matrix (A13) and the three-mode variant.
+//!
+//! Everything here is a pure function of a validated [`Helicopter`] and the slider
+//! [`Parameters`]; the mass matrix does not depend on the sliders and is factored once.
+
+pub mod components;
+pub mod eigen;
+mod modes;
+mod reduced;
+
+use std::fmt;
+
+use nalgebra::{SMatrix, U8};
+use serde::{Deserialize, Serialize};
+
+pub use self::components::{FuselageProperties, RotorProperties};
+pub use self::eigen::{Eigen, Factored, generalized_eigen};
+pub use self::modes::{
+    Coefficients, ElasticMode, Modes, Symmetry, ThreeModeResult, solve, solve_three_mode,
+};
+pub use self::reduced::{ReducedMatrix, reduced_matrix};
+use crate::model::{Engine, FieldError, Helicopter};
+
+/// Number of generalized coordinates.
+pub const DOF: usize = 8;
+
+/// An 8×8 matrix in the coordinate order of [`Coordinate::ALL`].
+pub type Matrix8 = SMatrix<f64, DOF, DOF>;
+
+/// The mass matrix, factored once per model.
+pub type MassMatrix = Factored<U8>;
+
+/// The generalized coordinates q (physics.md §2), all deflections in inches.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Coordinate {
+    /// b0: fuselage rigid translation (deflection at the front hub).
+    B0,
+    /// b̄0: fuselage rigid pitch, as the extra deflection of the rear hub.
+    B0bar,
+    /// a0: front-rotor flapping (rigid blade tip deflection).
+    A0,
+    /// c0: rear-rotor flapping.
+    C0,
+    /// b1: amplitude of the fuselage bending mode y1.
+    B1,
+    /// a1: amplitude of the front-blade bending mode x1.
+    A1,
+    /// c1: amplitude of the rear-blade bending mode z1.
+    C1,
+    /// w_f: engine deflection relative to its mount point.
+    Wf,
+}
+
+impl Coordinate {
+    /// All coordinates in the matrix order b0, b̄0, a0, c0, b1, a1, c1, w_f.
+    pub const ALL: [Self; DOF] = [
+        Self::B0,
+        Self::B0bar,
+        Self::A0,
+        Self::C0,
+        Self::B1,
+        Self::A1,
+        Self::C1,
+        Self::Wf,
+    ];
+
+    /// Row/column of this coordinate in M and K.
+    pub const fn index(self) -> usize {
+        self as usize
+    }
+
+    /// The name used in files, JSON and tables.
+    pub const fn name(self) -> &'static str {
+        match self {
+            Self::B0 => "b0",
+            Self::B0bar => "b0bar",
+            Self::A0 => "a0",
+            Self::C0 => "c0",
+            Self::B1 => "b1",
+            Self::A1 => "a1",
+            Self::C1 => "c1",
+            Self::Wf => "wf",
+        }
+    }
+}
+
+impl fmt::Display for Coordinate {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+/// The quantities the app's sliders change. They override a validated model cheaply: only
+/// K(Ω) depends on them.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Parameters {
+    /// Rotor speed Ω, rad/s.
+    pub rotor_speed: f64,
+    /// Fuselage first bending frequency ω_f,1, rad/s.
+    pub fuselage_bending_frequency: f64,
+    /// Southwell coefficient K_F,1 of the front blades.
+    pub southwell_front: f64,
+    /// Southwell coefficient K_R,1 of the rear blades.
+    pub southwell_rear: f64,
+    /// Structural damping coefficient g_h (forced response only).
+    pub structural_damping: f64,
+}
+
+/// The paper's operating rotor speed, rad/s.
+pub const OPERATING_ROTOR_SPEED: f64 = 30.0;
+/// The paper's structural damping for the response curves.
+pub const PAPER_STRUCTURAL_DAMPING: f64 = 0.1;
+
+impl Parameters {
+    /// The model's own values at the paper's operating point Ω = 30 rad/s, g_h = 0.1.
+    pub fn of(helicopter: &Helicopter) -> Self {
+        Self {
+            rotor_speed: OPERATING_ROTOR_SPEED,
+            fuselage_bending_frequency: helicopter.fuselage.bending_frequency,
+            southwell_front: helicopter.front.southwell,
+            southwell_rear: helicopter.rear.southwell,
+            structural_damping: PAPER_STRUCTURAL_DAMPING,
+        }
+    }
+
+    /// Sets the rotor speed Ω.
+    pub fn with_rotor_speed(self, rotor_speed: f64) -> Self {
+        Self {
+            rotor_speed,
+            ..self
+        }
+    }
+
+    /// Sets one Southwell coefficient for both rotors.
+    pub fn with_southwell(self, southwell: f64) -> Self {
+        Self {
+            southwell_front: southwell,
+            southwell_rear: southwell,
+            ..self
+        }
+    }
+
+    /// Sets the fuselage bending frequency ω_f,1.
+    pub fn with_fuselage_bending_frequency(self, frequency: f64) -> Self {
+        Self {
+            fuselage_bending_frequency: frequency,
+            ..self
+        }
+    }
+
+    /// Checks each value; errors name the parameter.
+    pub fn validate(&self) -> Result<(), FieldError> {
+        let checks = [
+            (
+                "rotor_speed",
+                self.rotor_speed,
+                self.rotor_speed >= 0.0,
+                ">= 0",
+            ),
+            (
+                "fuselage_bending_frequency",
+                self.fuselage_bending_frequency,
+                self.fuselage_bending_frequency > 0.0,
+                "> 0",
+            ),
+            (
+                "southwell_front",
+                self.southwell_front,
+                self.southwell_front >= 0.0,
+                ">= 0",
+            ),
+            (
+                "southwell_rear",
+                self.southwell_rear,
+                self.southwell_rear >= 0.0,
+                ">= 0",
+            ),
+            (
+                "structural_damping",
+                self.structural_damping,
+                self.structural_damping >= 0.0,
+                ">= 0",
+            ),
+        ];
+        for (field, value, ok, rule) in checks {
+            if !value.is_finite() {
+                return Err(FieldError {
+                    field: field.into(),
+                    message: format!("must be a finite number, got {value}"),
+                });
+            }
+            if !ok {
+                return Err(FieldError {
+                    field: field.into(),
+                    message: format!("must be {rule}, got {value}"),
+                });
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Why a solve failed.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum SolveError {
+    /// A parameter is out of range or not finite.
+    Parameter(FieldError),
+    /// A matrix held NaN or infinity.
+    NonFinite(&'static str),
+    /// A matrix that must be positive definite is not.
+    NotPositiveDefinite(&'static str),
+    /// The symmetric QR did not converge within its iteration cap.
+    NoConvergence,
+}
+
+impl fmt::Display for SolveError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::Parameter(e) => write!(f, "{e}"),
+            Self::NonFinite(what) => write!(f, "{what} has a non-finite entry"),
+            Self::NotPositiveDefinite(what) => write!(f, "{what} is not positive definite"),
+            Self::NoConvergence => f.write_str("the eigenvalue iteration did not converge"),
+        }
+    }
+}
+
+impl std::error::Error for SolveError {}
+
+/// Assembles M (physics.md §6) under the paper's orthogonality assumptions (§8).
+pub fn assemble_mass_matrix(
+    front: &RotorProperties,
+    rear: &RotorProperties,
+    fuselage: &FuselageProperties,
+    engine: &Engine,
+) -> Matrix8 {
+    use Coordinate::*;
+    let (mf, me, e) = (fuselage.mass, engine.mass, engine.position_over_l);
+    let (y0, yl, ye) = (
+        fuselage.mode_front,
+        fuselage.mode_rear,
+        fuselage.mode_engine,
+    );
+    let (front_hub, rear_hub) = (front.hub_mass(), rear.hub_mass());
+    let upper = [
+        (B0, B0, mf + me + front_hub + rear_hub),
+        (B0, B0bar, mf * fuselage.cg_over_l + me * e + rear_hub),
+        (
+            B0bar,
+            B0bar,
+            mf * fuselage.gyration_sq + me * e * e + rear_hub,
+        ),
+        (B0, A0, front.flapping_moment),
+        (B0, C0, rear.flapping_moment),
+        (B0bar, C0, rear.flapping_moment),
+        (B0, B1, me * ye + front_hub * y0 + rear_hub * yl),
+        (B0bar, B1, me * e * ye + rear_hub * yl),
+        (B0, A1, front.bending_moment),
+        (B0, C1, rear.bending_moment),
+        (B0bar, C1, rear.bending_moment),
+        (B0, Wf, me),
+        (B0bar, Wf, me * e),
+        (A0, A0, front.flapping_mass),
+        (A0, B1, y0 * front.flapping_moment),
+        (C0, C0, rear.flapping_mass),
+        (C0, B1, yl * rear.flapping_moment),
+        (
+            B1,
+            B1,
+            fuselage.bending_mass + me * ye * ye + front_hub * y0 * y0 + rear_hub * yl * yl,
+        ),
+        (B1, A1, y0 * front.bending_moment),
+        (B1, C1, yl * rear.bending_moment),
+        (B1, Wf, me * ye),
+        (A1, A1, front.bending_mass),
+        (C1, C1, rear.bending_mass),
+        (Wf, Wf, me),
+    ];
+    let mut m = Matrix8::zeros();
+    for (row, col, value) in upper {
+        m[(row.index(), col.index())] = value;
+        m[(col.index(), row.index())] = value;
+    }
+    m
+}
+
+/// The diagonal of K(Ω) (physics.md §7); b0 and b̄0 have no stiffness, nor do a0 and c0 at Ω = 0.
+pub fn stiffness_diagonal(helicopter: &Helicopter, parameters: &Parameters) -> [f64; DOF] {
+    let (front, rear) = (&helicopter.front, &helicopter.rear);
+    let omega_sq = parameters.rotor_speed * parameters.rotor_speed;
+    let rotating = |rotor: &RotorProperties, southwell: f64| {
+        rotor.bending_mass * (rotor.bending_frequency.powi(2) + southwell * omega_sq)
+    };
+    [
+        0.0,
+        0.0,
+        front.flapping_mass * omega_sq,
+        rear.flapping_mass * omega_sq,
+        parameters.fuselage_bending_frequency.powi(2) * helicopter.fuselage.bending_mass,
+        rotating(front, parameters.southwell_front),
+        rotating(rear, parameters.southwell_rear),
+        helicopter.engine.mass * helicopter.engine.mount_frequency.powi(2),
+    ]
+}
+
+/// K(Ω) as a full matrix.
+pub fn stiffness_matrix(helicopter: &Helicopter, parameters: &Parameters) -> Matrix8 {
+    Matrix8::from_diagonal(&stiffness_diagonal(helicopter, parameters).into())
+}

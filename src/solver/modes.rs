@@ -1,0 +1,229 @@
+//! Natural modes of the coupled system (physics.md §9) and the three-mode variant (§13).
+
+use nalgebra::{Matrix3, SVector};
+use serde::ser::SerializeMap;
+use serde::{Serialize, Serializer};
+
+use super::eigen::{Factored, generalized_eigen};
+use super::{Coordinate, DOF, Matrix8, Parameters, SolveError, stiffness_diagonal};
+use crate::model::Helicopter;
+
+/// Below this fraction of the largest coefficient, b1 is too small to normalize by
+/// (e.g. it is exactly zero in the antisymmetric modes of a fore-aft symmetric helicopter).
+const NEGLIGIBLE_FRACTION: f64 = 1e-8;
+
+/// Modal coefficients in the order of [`Coordinate::ALL`]; serialized as a map by name.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Coefficients(pub [f64; DOF]);
+
+impl Coefficients {
+    /// The coefficient of one coordinate.
+    pub fn get(&self, coordinate: Coordinate) -> f64 {
+        self.0[coordinate.index()]
+    }
+
+    /// Deflection of the front hub, b0 + y1(0) b1.
+    pub fn front_hub(&self, helicopter: &Helicopter) -> f64 {
+        self.get(Coordinate::B0) + helicopter.fuselage.mode_front * self.get(Coordinate::B1)
+    }
+
+    /// Deflection of the rear hub, b0 + b̄0 + y1(l) b1.
+    pub fn rear_hub(&self, helicopter: &Helicopter) -> f64 {
+        self.get(Coordinate::B0)
+            + self.get(Coordinate::B0bar)
+            + helicopter.fuselage.mode_rear * self.get(Coordinate::B1)
+    }
+
+    fn vector(&self) -> SVector<f64, DOF> {
+        SVector::from(self.0)
+    }
+}
+
+impl Serialize for Coefficients {
+    fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        let mut map = serializer.serialize_map(Some(DOF))?;
+        for c in Coordinate::ALL {
+            map.serialize_entry(c.name(), &self.get(c))?;
+        }
+        map.end()
+    }
+}
+
+/// The paper's label: symmetrical if both hubs move in the same sense.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+pub enum Symmetry {
+    /// Symmetrical: (front hub)(rear hub) > 0.
+    S,
+    /// Antisymmetrical.
+    A,
+}
+
+/// One elastic (non-zero frequency) mode.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ElasticMode {
+    /// The paper's mode number: 1–6 at Ω > 0; 3–6 at Ω = 0, where modes 1–2 (flapping) have
+    /// zero frequency.
+    pub number: usize,
+    /// Natural frequency ω_r, rad/s.
+    pub frequency: f64,
+    /// S or A.
+    pub symmetry: Symmetry,
+    /// M_r = qᵀ M q in this normalization.
+    pub generalized_mass: f64,
+    /// The coordinate set to 1: b1 as in Table II, or the largest coefficient when b1 is
+    /// negligible.
+    pub normalized_by: Coordinate,
+    /// The modal vector q.
+    pub coefficients: Coefficients,
+}
+
+/// All natural modes at one set of parameters.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Modes {
+    /// The parameters solved for.
+    pub parameters: Parameters,
+    /// Zero-frequency modes (rigid body, and unstiffened flapping at Ω = 0), normalized to unit
+    /// generalized mass: an M-orthonormal basis built from the unstiffened coordinates in order.
+    pub rigid_body: Vec<Coefficients>,
+    /// Elastic modes in ascending frequency.
+    pub elastic: Vec<ElasticMode>,
+}
+
+/// Solves the coupled 8-mode system.
+pub fn solve(helicopter: &Helicopter, parameters: &Parameters) -> Result<Modes, SolveError> {
+    parameters.validate().map_err(SolveError::Parameter)?;
+    let stiffness = stiffness_diagonal(helicopter, parameters);
+    let k = Matrix8::from_diagonal(&stiffness.into());
+    let eigen = generalized_eigen(&k, &helicopter.mass)?;
+    let m = &helicopter.mass.matrix;
+
+    let unstiffened: Vec<usize> = (0..DOF).filter(|&i| stiffness[i] == 0.0).collect();
+    let rigid_body = rigid_basis(m, &unstiffened);
+    let rigid_count = unstiffened.len();
+    // Mode numbers skip the zero-frequency flapping modes, as the paper's Ω = 0 table does.
+    let first_number = 1 + rigid_count.saturating_sub(2);
+
+    let elastic = (rigid_count..DOF)
+        .map(|j| {
+            let column = eigen.vectors.column(j);
+            let (normalized_by, scale) = normalization(column.as_slice(), Coordinate::B1.index());
+            let q = column / scale;
+            let coefficients = Coefficients(q.into());
+            let front = coefficients.front_hub(helicopter);
+            let rear = coefficients.rear_hub(helicopter);
+            ElasticMode {
+                number: first_number + (j - rigid_count),
+                frequency: eigen.values[j].max(0.0).sqrt(),
+                symmetry: if front * rear > 0.0 {
+                    Symmetry::S
+                } else {
+                    Symmetry::A
+                },
+                generalized_mass: (q.transpose() * m * q)[(0, 0)],
+                normalized_by: Coordinate::ALL[normalized_by],
+                coefficients,
+            }
+        })
+        .collect();
+    Ok(Modes {
+        parameters: *parameters,
+        rigid_body,
+        elastic,
+    })
+}
+
+/// The divisor that makes `preferred` equal 1, or the largest coefficient when `preferred` is
+/// negligible; returns the index set to 1 and the divisor.
+fn normalization(q: &[f64], preferred: usize) -> (usize, f64) {
+    let (largest, largest_abs) =
+        q.iter()
+            .enumerate()
+            .fold((preferred, 0.0), |(best, best_abs), (i, x)| {
+                if x.abs() > best_abs {
+                    (i, x.abs())
+                } else {
+                    (best, best_abs)
+                }
+            });
+    let chosen = if q[preferred].abs() > NEGLIGIBLE_FRACTION * largest_abs {
+        preferred
+    } else {
+        largest
+    };
+    (chosen, q[chosen])
+}
+
+/// Gram–Schmidt in the M inner product over the unit vectors of the unstiffened coordinates.
+/// Deterministic (no arbitrary rotation or sign from the eigen solver) and exact: these
+/// directions span the null space of the diagonal K.
+fn rigid_basis(m: &Matrix8, unstiffened: &[usize]) -> Vec<Coefficients> {
+    let mut basis: Vec<SVector<f64, DOF>> = Vec::with_capacity(unstiffened.len());
+    for &i in unstiffened {
+        let mut v = SVector::<f64, DOF>::zeros();
+        v[i] = 1.0;
+        for b in &basis {
+            let projection = (b.transpose() * m * v)[(0, 0)];
+            v -= b * projection;
+        }
+        let norm = (v.transpose() * m * v)[(0, 0)].sqrt();
+        basis.push(v / norm);
+    }
+    basis.iter().map(|v| Coefficients((*v).into())).collect()
+}
+
+/// The three-mode analysis (b1, a1, c1 only), ascending.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ThreeModeResult {
+    /// Natural frequencies, rad/s.
+    pub frequencies: [f64; 3],
+    /// Modal vectors [b1, a1, c1], normalized like the 8-mode ones.
+    pub coefficients: [[f64; 3]; 3],
+}
+
+/// Solves the 3×3 problem of the b1, a1, c1 rows and columns (physics.md §13).
+pub fn solve_three_mode(
+    helicopter: &Helicopter,
+    parameters: &Parameters,
+) -> Result<ThreeModeResult, SolveError> {
+    parameters.validate().map_err(SolveError::Parameter)?;
+    let kept = [Coordinate::B1, Coordinate::A1, Coordinate::C1].map(Coordinate::index);
+    let m = &helicopter.mass.matrix;
+    let stiffness = stiffness_diagonal(helicopter, parameters);
+    let m3 = Matrix3::from_fn(|i, j| m[(kept[i], kept[j])]);
+    let k3 = Matrix3::from_fn(|i, j| if i == j { stiffness[kept[i]] } else { 0.0 });
+    let m3 = Factored::new(m3).ok_or(SolveError::NotPositiveDefinite("three-mode mass matrix"))?;
+    let eigen = generalized_eigen(&k3, &m3)?;
+    let mut frequencies = [0.0; 3];
+    let mut coefficients = [[0.0; 3]; 3];
+    for j in 0..3 {
+        frequencies[j] = eigen.values[j].max(0.0).sqrt();
+        let column = eigen.vectors.column(j);
+        let (_, scale) = normalization(column.as_slice(), 0);
+        for i in 0..3 {
+            coefficients[j][i] = column[i] / scale;
+        }
+    }
+    Ok(ThreeModeResult {
+        frequencies,
+        coefficients,
+    })
+}
+
+impl Modes {
+    /// Elastic natural frequencies in ascending order, rad/s.
+    pub fn frequencies(&self) -> Vec<f64> {
+        self.elastic.iter().map(|m| m.frequency).collect()
+    }
+
+    /// Number of zero-frequency modes.
+    pub fn rigid_body_count(&self) -> usize {
+        self.rigid_body.len()
+    }
+}
+
+impl ElasticMode {
+    /// The modal vector as an nalgebra vector.
+    pub fn vector(&self) -> SVector<f64, DOF> {
+        self.coefficients.vector()
+    }
+}
