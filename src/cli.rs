@@ -21,8 +21,10 @@ struct Cli {
 enum Command {
     /// Elastic natural frequencies (rad/s, Hz, per-rev), modal coefficients, generalized masses
     /// and S/A labels.
+    #[command(allow_negative_numbers = true)]
     Modes(Common),
     /// The paper's reduced matrix A13 (printed as A16 at Omega = 30, A17 at Omega = 0).
+    #[command(allow_negative_numbers = true)]
     Matrix(Common),
 }
 

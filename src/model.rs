@@ -178,15 +178,6 @@ impl ModelFile {
         let rear = RotorProperties::from_rotor(&self.rotor.rear);
         let engine = self.engine;
         let fuselage = FuselageProperties::from_fuselage(&self.fuselage, engine.position_over_l);
-        if fuselage.hub_distance <= 0.0 {
-            return Err(ModelError::Invalid(vec![FieldError {
-                field: "fuselage.hub_distance".into(),
-                message: format!(
-                    "derived from the element lengths as {}; give a value > 0",
-                    fuselage.hub_distance
-                ),
-            }]));
-        }
         let mass = assemble_mass_matrix(&front, &rear, &fuselage, &engine);
         let mass = MassMatrix::new(mass).ok_or_else(|| {
             ModelError::Invalid(vec![FieldError {

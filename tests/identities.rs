@@ -1,0 +1,402 @@
+//! Identities the solver must satisfy whatever the data: eigen residual, M-orthogonality, a
+//! hand-solved 2×2 problem, the kinetic energy behind M, mirror symmetry with different front
+//! and rear rotors, exact fore-aft symmetry, and slider overrides equal to edited models.
+
+use nalgebra::{Matrix2, SVector, U2};
+use tandem::model::{BladeStation, FuselageStation, ModelFile};
+use tandem::solver::{self, Coordinate, DOF, Factored, Modes, Parameters, Symmetry};
+use tandem::{Helicopter, presets};
+
+fn preset_model() -> ModelFile {
+    ModelFile::from_toml(presets::TN3849.toml).expect("preset parses")
+}
+
+fn helicopter(model: &ModelFile) -> Helicopter {
+    model
+        .validate()
+        .unwrap_or_else(|e| panic!("model must validate: {e}"))
+}
+
+fn solve(h: &Helicopter, parameters: &Parameters) -> Modes {
+    solver::solve(h, parameters).unwrap_or_else(|e| panic!("solve: {e}"))
+}
+
+/// A model whose rear rotor differs from the front in every respect (p ≠ q).
+fn unequal_rotors() -> ModelFile {
+    let mut model = preset_model();
+    let rear = &mut model.rotor.rear;
+    rear.blades = 4;
+    rear.radius = 180.0;
+    rear.blade_mass = 0.15;
+    rear.bending_frequency = 31.0;
+    rear.southwell = 4.5;
+    rear.stations = (0..8)
+        .map(|i| {
+            let r = 11.25 + 22.5 * f64::from(i);
+            BladeStation {
+                r,
+                mass: 1.6e-3 - 1.2e-4 * f64::from(i),
+                mode: -0.4 * (std::f64::consts::PI * r / 180.0).sin() + 0.9 * (r / 180.0).powi(2),
+            }
+        })
+        .collect();
+    model
+}
+
+/// The same helicopter seen from behind: rotors swapped, fuselage stations reversed.
+fn mirrored(model: &ModelFile) -> ModelFile {
+    let mut m = model.clone();
+    std::mem::swap(&mut m.rotor.front, &mut m.rotor.rear);
+    m.fuselage.stations = model
+        .fuselage
+        .stations
+        .iter()
+        .rev()
+        .map(|s| FuselageStation {
+            s_over_l: 1.0 - s.s_over_l,
+            ..*s
+        })
+        .collect();
+    m.engine.position_over_l = 1.0 - model.engine.position_over_l;
+    m
+}
+
+fn all_vectors(modes: &Modes) -> Vec<SVector<f64, DOF>> {
+    modes
+        .rigid_body
+        .iter()
+        .map(|c| SVector::from(c.0))
+        .chain(modes.elastic.iter().map(|m| m.vector()))
+        .collect()
+}
+
+#[test]
+fn eigen_residual_and_m_orthogonality() {
+    for model in [
+        preset_model(),
+        ModelFile::from_toml(presets::TN3849_AUTHORS.toml).expect("preset"),
+        unequal_rotors(),
+    ] {
+        let h = helicopter(&model);
+        let m = &h.mass.matrix;
+        for rotor_speed in [0.0, 0.5, 13.0, 30.0, 40.0] {
+            let parameters = Parameters::of(&h).with_rotor_speed(rotor_speed);
+            let modes = solve(&h, &parameters);
+            let k = solver::stiffness_matrix(&h, &parameters);
+            assert_eq!(modes.rigid_body.len() + modes.elastic.len(), DOF);
+            for mode in &modes.elastic {
+                let q = mode.vector();
+                let w2 = mode.frequency.powi(2);
+                let residual = (k * q - m * q * w2).norm() / (w2 * m.norm() * q.norm());
+                assert!(residual < 1e-10, "Ω = {rotor_speed}: residual {residual:e}");
+                let mass = (q.transpose() * m * q)[(0, 0)];
+                assert!((mass - mode.generalized_mass).abs() <= 1e-12 * mass);
+            }
+            for rigid in &modes.rigid_body {
+                let q = SVector::from(rigid.0);
+                assert_eq!(
+                    (k * q).norm(),
+                    0.0,
+                    "a rigid mode must have no strain energy"
+                );
+            }
+            let vectors = all_vectors(&modes);
+            for (i, a) in vectors.iter().enumerate() {
+                for b in &vectors[..i] {
+                    let cross = (a.transpose() * m * b)[(0, 0)];
+                    let scale =
+                        ((a.transpose() * m * a)[(0, 0)] * (b.transpose() * m * b)[(0, 0)]).sqrt();
+                    assert!(
+                        cross.abs() <= 1e-10 * scale,
+                        "Ω = {rotor_speed}: modes not M-orthogonal: {:e}",
+                        cross / scale
+                    );
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn two_by_two_with_coupled_mass_matches_hand_solution() {
+    // K = diag(4, 6), M = [[2, 1], [1, 3]]: det(K − λM) = 5λ² − 24λ + 24 = 0.
+    let k = Matrix2::new(4.0, 0.0, 0.0, 6.0);
+    let m = Factored::<U2>::new(Matrix2::new(2.0, 1.0, 1.0, 3.0)).expect("positive definite");
+    let eigen = solver::generalized_eigen(&k, &m).expect("solves");
+    let root = 96.0_f64.sqrt();
+    let hand = [(24.0 - root) / 10.0, (24.0 + root) / 10.0];
+    for (j, lambda) in hand.iter().enumerate() {
+        assert!(
+            (eigen.values[j] - lambda).abs() < 1e-14,
+            "{} vs {lambda}",
+            eigen.values[j]
+        );
+        // (4 − 2λ) q1 = λ q2
+        let q = eigen.vectors.column(j);
+        assert!(((4.0 - 2.0 * lambda) * q[0] - lambda * q[1]).abs() < 1e-14);
+        let generalized_mass = (q.transpose() * m.matrix * q)[(0, 0)];
+        assert!((generalized_mass - 1.0).abs() < 1e-14);
+    }
+}
+
+#[test]
+fn not_positive_definite_or_non_finite_matrices_are_refused() {
+    assert!(Factored::<U2>::new(Matrix2::new(1.0, 2.0, 2.0, 1.0)).is_none());
+    assert!(Factored::<U2>::new(Matrix2::new(f64::NAN, 0.0, 0.0, 1.0)).is_none());
+    let m = Factored::<U2>::new(Matrix2::identity()).expect("identity");
+    let k = Matrix2::new(f64::NAN, 0.0, 0.0, 1.0);
+    assert!(solver::generalized_eigen(&k, &m).is_err());
+}
+
+/// ½ q̇ᵀ M q̇ must equal the kinetic energy of the displacement fields (physics.md §2, §5)
+/// evaluated station by station, less the inertia couplings the paper drops (§8), with the
+/// blade mass not in the distribution placed at the hinge (§3).
+#[test]
+fn mass_matrix_is_the_kinetic_energy_of_the_displacement_fields() {
+    let model = unequal_rotors();
+    let h = helicopter(&model);
+    let f = &h.fuselage;
+    let y = |s: f64| f.mode_at(s);
+    let velocities = [0.3, -1.1, 0.7, 0.45, -0.8, 1.3, -0.6, 0.9];
+    let [b0, b0bar, a0, c0, b1, a1, c1, wf] = velocities;
+
+    let mut energy = 0.0;
+    let mut dropped = 0.0;
+    for s in &model.fuselage.stations {
+        let v = b0 + b0bar * s.s_over_l + b1 * s.mode;
+        energy += s.mass * v * v;
+        dropped += 2.0 * s.mass * s.mode * b1 * (b0 + b0bar * s.s_over_l);
+    }
+    let e = model.engine.position_over_l;
+    let engine_velocity = b0 + b0bar * e + b1 * y(e) + wf;
+    energy += model.engine.mass * engine_velocity.powi(2);
+    let rotors = [
+        (&model.rotor.front, b0 + b1 * y(0.0), a0, a1),
+        (&model.rotor.rear, b0 + b0bar + b1 * y(1.0), c0, c1),
+    ];
+    for (rotor, hub, flap, bend) in rotors {
+        let blades = f64::from(rotor.blades);
+        let lengths = solver::components::blade_element_lengths(rotor);
+        let distributed: f64 = rotor
+            .stations
+            .iter()
+            .zip(&lengths)
+            .map(|(s, dr)| s.mass * dr)
+            .sum();
+        energy += blades * (rotor.blade_mass - distributed) * hub * hub;
+        for (s, dr) in rotor.stations.iter().zip(&lengths) {
+            let v = hub + flap * s.r / rotor.radius + bend * s.mode;
+            energy += blades * s.mass * dr * v * v;
+            dropped += 2.0 * blades * s.mass * dr * flap * s.r / rotor.radius * bend * s.mode;
+        }
+    }
+    let q = SVector::<f64, DOF>::from(velocities);
+    let from_matrix = (q.transpose() * h.mass.matrix * q)[(0, 0)];
+    let expected = energy - dropped;
+    assert!(
+        (from_matrix - expected).abs() <= 1e-12 * expected.abs(),
+        "{from_matrix} vs {expected}"
+    );
+}
+
+#[test]
+fn mirrored_helicopter_with_unequal_rotors_has_the_same_modes() {
+    let model = unequal_rotors();
+    let (h, hm) = (helicopter(&model), helicopter(&mirrored(&model)));
+    for rotor_speed in [0.0, 20.0, 30.0] {
+        let modes = solve(&h, &Parameters::of(&h).with_rotor_speed(rotor_speed));
+        let mirror = solve(&hm, &Parameters::of(&hm).with_rotor_speed(rotor_speed));
+        assert_eq!(modes.elastic.len(), mirror.elastic.len());
+        for (a, b) in modes.elastic.iter().zip(&mirror.elastic) {
+            assert!((a.frequency - b.frequency).abs() < 1e-9 * a.frequency);
+            assert_eq!(a.symmetry, b.symmetry);
+            let (qa, qb) = (&a.coefficients, &b.coefficients);
+            let close = |x: f64, y: f64| (x - y).abs() < 1e-7 * (1.0 + x.abs());
+            use Coordinate::*;
+            // Front and rear swap; the rear hub becomes the front: b0' = b0 + b̄0, b̄0' = −b̄0.
+            assert!(close(qb.get(B0), qa.get(B0) + qa.get(B0bar)));
+            assert!(close(qb.get(B0bar), -qa.get(B0bar)));
+            assert!(close(qb.get(A0), qa.get(C0)) && close(qb.get(C0), qa.get(A0)));
+            assert!(close(qb.get(A1), qa.get(C1)) && close(qb.get(C1), qa.get(A1)));
+            assert!(close(qb.get(Wf), qa.get(Wf)) && qb.get(B1) == 1.0);
+        }
+        // Unequal rotors really change the answer.
+        let equal = solve(
+            &helicopter(&preset_model()),
+            &Parameters::of(&h).with_rotor_speed(rotor_speed),
+        );
+        assert!((equal.frequencies()[0] - modes.frequencies()[0]).abs() > 0.1);
+    }
+}
+
+/// Identical rotors, a fuselage symmetric about s/l = 0.5 and the engine at mid-length.
+fn fore_aft_symmetric() -> ModelFile {
+    let mut model = preset_model();
+    let stations = [
+        (0.0, 1.5, 1.0),
+        (0.25, 1.0, -0.2),
+        (0.5, 2.0, -0.6),
+        (0.75, 1.0, -0.2),
+        (1.0, 1.5, 1.0),
+    ];
+    model.fuselage.stations = stations
+        .iter()
+        .map(|&(s_over_l, mass, mode)| FuselageStation {
+            s_over_l,
+            length: 40.0,
+            mass,
+            mode,
+        })
+        .collect();
+    model.engine.position_over_l = 0.5;
+    model
+}
+
+#[test]
+fn symmetric_helicopter_antisymmetric_modes_fall_back_to_the_largest_coefficient() {
+    let h = helicopter(&fore_aft_symmetric());
+    let modes = solve(&h, &Parameters::of(&h));
+    let mut antisymmetric = 0;
+    for mode in &modes.elastic {
+        let c = &mode.coefficients;
+        let largest = c.0.iter().fold(0.0_f64, |a, x| a.max(x.abs()));
+        match mode.symmetry {
+            Symmetry::A => {
+                antisymmetric += 1;
+                assert_ne!(mode.normalized_by, Coordinate::B1, "b1 is zero by symmetry");
+                assert!(c.get(Coordinate::B1).abs() < 1e-8);
+                assert_eq!(c.get(mode.normalized_by), 1.0);
+                assert!(
+                    (largest - 1.0).abs() < 1e-15,
+                    "the largest coefficient is +1"
+                );
+                // The hubs move exactly opposite.
+                assert!((c.front_hub(&h) + c.rear_hub(&h)).abs() < 1e-8 * largest);
+            }
+            Symmetry::S => {
+                assert_eq!(mode.normalized_by, Coordinate::B1);
+                assert!((c.front_hub(&h) - c.rear_hub(&h)).abs() < 1e-8 * largest);
+            }
+        }
+    }
+    assert_eq!(antisymmetric, 2, "flapping and bending antisymmetric pairs");
+}
+
+#[test]
+fn rotor_speed_zero_has_four_zero_frequency_modes() {
+    let h = helicopter(&preset_model());
+    let modes = solve(&h, &Parameters::of(&h).with_rotor_speed(0.0));
+    assert_eq!(modes.rigid_body_count(), 4);
+    assert_eq!(modes.elastic.len(), 4);
+    for rigid in &modes.rigid_body {
+        for c in [
+            Coordinate::B1,
+            Coordinate::A1,
+            Coordinate::C1,
+            Coordinate::Wf,
+        ] {
+            assert_eq!(
+                rigid.get(c),
+                0.0,
+                "zero-frequency modes use only b0, b0bar, a0, c0"
+            );
+        }
+    }
+    let spinning = solve(&h, &Parameters::of(&h).with_rotor_speed(1e-3));
+    assert_eq!(spinning.rigid_body_count(), 2);
+    // At a crawl the flapping modes sit at about Ω itself.
+    assert!((spinning.frequencies()[0] / 1e-3 - 1.0).abs() < 0.05);
+}
+
+#[test]
+fn slider_overrides_equal_an_edited_model() {
+    let model = preset_model();
+    let h = helicopter(&model);
+    let mut edited = model.clone();
+    edited.fuselage.bending_frequency = 120.0;
+    edited.rotor.front.southwell = 8.0;
+    edited.rotor.rear.southwell = 8.0;
+    let he = helicopter(&edited);
+    let overridden = Parameters::of(&h)
+        .with_fuselage_bending_frequency(120.0)
+        .with_southwell(8.0)
+        .with_rotor_speed(25.0);
+    let a = solve(&h, &overridden);
+    let b = solve(&he, &Parameters::of(&he).with_rotor_speed(25.0));
+    assert_eq!(a, b);
+    assert_ne!(
+        a.frequencies(),
+        solve(&h, &Parameters::of(&h).with_rotor_speed(25.0)).frequencies()
+    );
+}
+
+#[test]
+fn bad_parameters_name_the_parameter() {
+    let h = helicopter(&preset_model());
+    let base = Parameters::of(&h);
+    let cases = [
+        (base.with_rotor_speed(f64::NAN), "rotor_speed"),
+        (base.with_rotor_speed(-1.0), "rotor_speed"),
+        (
+            base.with_fuselage_bending_frequency(0.0),
+            "fuselage_bending_frequency",
+        ),
+        (
+            base.with_fuselage_bending_frequency(f64::INFINITY),
+            "fuselage_bending_frequency",
+        ),
+        (base.with_southwell(-0.1), "southwell_front"),
+        (
+            Parameters {
+                structural_damping: -1.0,
+                ..base
+            },
+            "structural_damping",
+        ),
+    ];
+    for (parameters, field) in cases {
+        match solver::solve(&h, &parameters) {
+            Err(solver::SolveError::Parameter(e)) => assert_eq!(e.field, field),
+            other => panic!("{field}: expected a parameter error, got {other:?}"),
+        }
+        assert!(solver::reduced_matrix(&h, &parameters).is_err());
+        assert!(solver::solve_three_mode(&h, &parameters).is_err());
+    }
+}
+
+#[test]
+fn fuselage_mode_interpolates_and_extrapolates_linearly() {
+    let h = helicopter(&preset_model());
+    let f = &h.fuselage;
+    assert_eq!(
+        (f.mode_front, f.mode_rear, f.mode_engine),
+        (0.76, 1.0, -0.27)
+    );
+    assert!((f.mode_at(0.0625) - 0.56).abs() < 1e-12);
+    assert!((f.mode_at(-0.125) - 1.16).abs() < 1e-12);
+    assert!((f.mode_at(1.125) - 1.74).abs() < 1e-12);
+    assert!((f.hub_distance - 259.52).abs() < 1e-9);
+}
+
+#[test]
+fn three_mode_analysis_is_lower_than_the_eight_mode_one() {
+    // physics.md §17 at Ω = 30: −2.6, −2.0 and −5.0 % against 8-mode modes 3, 4, 5.
+    let h = helicopter(&preset_model());
+    let parameters = Parameters::of(&h);
+    let three = solver::solve_three_mode(&h, &parameters).expect("three-mode");
+    let eight = solve(&h, &parameters).frequencies();
+    for (i, expected) in [-2.6, -2.0, -5.0].iter().enumerate() {
+        let change = 100.0 * (three.frequencies[i] / eight[i + 2] - 1.0);
+        assert!(
+            (change - expected).abs() < 0.06,
+            "mode {}: {change:.2} %",
+            i + 3
+        );
+        // b1 = 1, or (the antisymmetric blade mode, where b1 vanishes) the largest one = 1.
+        assert!(
+            three.coefficients[i].contains(&1.0),
+            "{:?}",
+            three.coefficients[i]
+        );
+    }
+}
