@@ -15,4 +15,8 @@ cargo clippy --locked --lib --target wasm32-unknown-unknown -- -D warnings
 step "build (wasm32 library)"
 cargo build --locked --lib --target wasm32-unknown-unknown
 step "tests"
-cargo test --locked
+log=$(mktemp)
+cargo test --locked 2>&1 | tee "$log"
+# One closing line over every test binary (cargo prints one per binary).
+awk '/^test result:/ { p += $4; f += $6 } END { printf "\ntests: %d passed, %d failed\n", p, f }' "$log"
+rm -f "$log"
