@@ -80,26 +80,21 @@ fn modes_at_rest_have_four_elastic_and_four_zero_frequency_modes() {
 
 #[test]
 fn overrides_and_formats_agree() {
-    let doc = json(&[
-        "modes",
-        "--fuselage-frequency",
-        "120",
-        "--southwell",
-        "7",
-        "--format",
-        "json",
-    ]);
+    let args = |format| {
+        [
+            "modes",
+            "--fuselage-frequency",
+            "120",
+            "--southwell",
+            "7",
+            "--format",
+            format,
+        ]
+    };
+    let doc = json(&args("json"));
     assert_eq!(doc["fuselage_bending_frequency"], 120.0);
     assert_eq!(doc["southwell_rear"], 7.0);
-    let csv = tandem(&[
-        "modes",
-        "--fuselage-frequency",
-        "120",
-        "--southwell",
-        "7",
-        "--format",
-        "csv",
-    ]);
+    let csv = tandem(&args("csv"));
     let mut lines = csv.lines();
     assert!(
         lines

@@ -108,20 +108,9 @@ fn compare_matrix(
     assert_eq!(checked, printed.len() * (printed.len() + 1) / 2);
 }
 
-const A16_ORDER: [Coordinate; 6] = [
-    Coordinate::B1,
-    Coordinate::Wf,
-    Coordinate::A0,
-    Coordinate::A1,
-    Coordinate::C0,
-    Coordinate::C1,
-];
-const A17_ORDER: [Coordinate; 4] = [
-    Coordinate::B1,
-    Coordinate::A1,
-    Coordinate::C1,
-    Coordinate::Wf,
-];
+use Coordinate::{A0, A1, B1, C0, C1, Wf};
+const A16_ORDER: [Coordinate; 6] = [B1, Wf, A0, A1, C0, C1];
+const A17_ORDER: [Coordinate; 4] = [B1, A1, C1, Wf];
 
 #[test]
 fn a16_literal_preset() {
