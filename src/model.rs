@@ -9,7 +9,7 @@ use std::fmt;
 use serde::{Deserialize, Serialize};
 
 use crate::solver::components::{FuselageProperties, RotorProperties};
-use crate::solver::{MassMatrix, assemble_mass_matrix};
+use crate::solver::{Condensations, Factored, Matrix8, THREE_MODE, assemble_mass_matrix};
 
 /// A whole helicopter as read from a model file: two rotors, the fuselage and the engine.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -179,14 +179,19 @@ impl ModelFile {
         let engine = self.engine;
         let fuselage = FuselageProperties::from_fuselage(&self.fuselage, engine.position_over_l);
         let mass = assemble_mass_matrix(&front, &rear, &fuselage, &engine);
-        let mass = MassMatrix::new(mass).ok_or_else(|| {
+        let not_positive_definite = || {
             ModelError::Invalid(vec![FieldError {
                 field: "model".into(),
                 message: "the mass matrix M is not positive definite (Cholesky failed); \
                           check fuselage.cg_over_l against fuselage.gyration_over_l and the masses"
                     .into(),
             }])
-        })?;
+        };
+        let condensed = Condensations::new(&mass).ok_or_else(not_positive_definite)?;
+        let kept = THREE_MODE.map(|c| c.index());
+        let three_mode_mass =
+            Factored::new(nalgebra::Matrix3::from_fn(|i, j| mass[(kept[i], kept[j])]))
+                .ok_or_else(not_positive_definite)?;
         Ok(Helicopter {
             model: self.clone(),
             front,
@@ -194,6 +199,8 @@ impl ModelFile {
             fuselage,
             engine,
             mass,
+            condensed,
+            three_mode_mass,
         })
     }
 }
@@ -212,8 +219,12 @@ pub struct Helicopter {
     pub fuselage: FuselageProperties,
     /// The engine as given.
     pub engine: Engine,
-    /// M, its Cholesky factor and the inverse factor.
-    pub mass: MassMatrix,
+    /// The mass matrix M (physics.md §6).
+    pub mass: Matrix8,
+    /// The unstiffened coordinates eliminated from M, for Ω > 0 and Ω = 0.
+    pub condensed: Condensations,
+    /// M restricted to b1, a1, c1 (the three-mode analysis), factored.
+    pub three_mode_mass: Factored<3>,
 }
 
 impl Helicopter {

@@ -2,7 +2,7 @@
 //! hand-solved 2×2 problem, the kinetic energy behind M, mirror symmetry with different front
 //! and rear rotors, exact fore-aft symmetry, and slider overrides equal to edited models.
 
-use nalgebra::{Matrix2, SVector, U2};
+use nalgebra::{Matrix2, SMatrix, SVector};
 use tandem::model::{BladeStation, FuselageStation, ModelFile};
 use tandem::solver::{self, Coordinate, DOF, Factored, Modes, Parameters, Symmetry};
 use tandem::{Helicopter, presets};
@@ -78,7 +78,7 @@ fn eigen_residual_and_m_orthogonality() {
         unequal_rotors(),
     ] {
         let h = helicopter(&model);
-        let m = &h.mass.matrix;
+        let m = &h.mass;
         for rotor_speed in [0.0, 0.5, 13.0, 30.0, 40.0] {
             let parameters = Parameters::of(&h).with_rotor_speed(rotor_speed);
             let modes = solve(&h, &parameters);
@@ -121,7 +121,7 @@ fn eigen_residual_and_m_orthogonality() {
 fn two_by_two_with_coupled_mass_matches_hand_solution() {
     // K = diag(4, 6), M = [[2, 1], [1, 3]]: det(K − λM) = 5λ² − 24λ + 24 = 0.
     let k = Matrix2::new(4.0, 0.0, 0.0, 6.0);
-    let m = Factored::<U2>::new(Matrix2::new(2.0, 1.0, 1.0, 3.0)).expect("positive definite");
+    let m = Factored::<2>::new(Matrix2::new(2.0, 1.0, 1.0, 3.0)).expect("positive definite");
     let eigen = solver::generalized_eigen(&k, &m).expect("solves");
     let root = 96.0_f64.sqrt();
     let hand = [(24.0 - root) / 10.0, (24.0 + root) / 10.0];
@@ -141,9 +141,9 @@ fn two_by_two_with_coupled_mass_matches_hand_solution() {
 
 #[test]
 fn not_positive_definite_or_non_finite_matrices_are_refused() {
-    assert!(Factored::<U2>::new(Matrix2::new(1.0, 2.0, 2.0, 1.0)).is_none());
-    assert!(Factored::<U2>::new(Matrix2::new(f64::NAN, 0.0, 0.0, 1.0)).is_none());
-    let m = Factored::<U2>::new(Matrix2::identity()).expect("identity");
+    assert!(Factored::<2>::new(Matrix2::new(1.0, 2.0, 2.0, 1.0)).is_none());
+    assert!(Factored::<2>::new(Matrix2::new(f64::NAN, 0.0, 0.0, 1.0)).is_none());
+    let m = Factored::<2>::new(Matrix2::identity()).expect("identity");
     let k = Matrix2::new(f64::NAN, 0.0, 0.0, 1.0);
     assert!(solver::generalized_eigen(&k, &m).is_err());
 }
@@ -191,7 +191,7 @@ fn mass_matrix_is_the_kinetic_energy_of_the_displacement_fields() {
         }
     }
     let q = SVector::<f64, DOF>::from(velocities);
-    let from_matrix = (q.transpose() * h.mass.matrix * q)[(0, 0)];
+    let from_matrix = (q.transpose() * h.mass * q)[(0, 0)];
     let expected = energy - dropped;
     assert!(
         (from_matrix - expected).abs() <= 1e-12 * expected.abs(),
@@ -398,5 +398,79 @@ fn three_mode_analysis_is_lower_than_the_eight_mode_one() {
             "{:?}",
             three.coefficients[i]
         );
+    }
+}
+
+/// Deterministic pseudo-random numbers in [-1, 1) (a linear congruential generator).
+fn pseudo_random(seed: &mut u64) -> f64 {
+    *seed = seed
+        .wrapping_mul(6364136223846793005)
+        .wrapping_add(1442695040888963407);
+    (*seed >> 11) as f64 / (1u64 << 52) as f64 - 1.0
+}
+
+fn check_against_nalgebra<const N: usize>(a: SMatrix<f64, N, N>) {
+    let ours = solver::symmetric_eigen(&a).expect("converges");
+    let dynamic = nalgebra::DMatrix::from_fn(N, N, |i, j| a[(i, j)]);
+    let mut reference: Vec<f64> = dynamic.symmetric_eigenvalues().iter().copied().collect();
+    reference.sort_by(f64::total_cmp);
+    let scale = a.norm().max(1e-300);
+    for (x, y) in ours.values.iter().zip(&reference) {
+        assert!((x - y).abs() <= 1e-13 * scale, "{x} vs {y}");
+    }
+    let v = ours.vectors;
+    let orthogonality = (v.transpose() * v - SMatrix::<f64, N, N>::identity()).norm();
+    assert!(orthogonality < 1e-13, "{orthogonality:e}");
+    let residual = (a * v - v * SMatrix::<f64, N, N>::from_diagonal(&ours.values)).norm();
+    assert!(residual <= 1e-13 * scale, "{residual:e}");
+}
+
+#[test]
+fn symmetric_eigen_agrees_with_nalgebra() {
+    let mut seed = 7;
+    for _ in 0..200 {
+        let b = SMatrix::<f64, 8, 8>::from_fn(|_, _| pseudo_random(&mut seed));
+        check_against_nalgebra(b + b.transpose());
+        let c = SMatrix::<f64, 6, 6>::from_fn(|_, _| pseudo_random(&mut seed));
+        check_against_nalgebra(c * c.transpose() * 1e-4);
+    }
+    // Degenerate, diagonal, zero, graded and 1×1 cases.
+    check_against_nalgebra(SMatrix::<f64, 8, 8>::identity() * 3.0);
+    check_against_nalgebra(SMatrix::<f64, 8, 8>::zeros());
+    check_against_nalgebra(SMatrix::<f64, 4, 4>::from_diagonal(
+        &[4.0, -1.0, 4.0, 0.0].into(),
+    ));
+    check_against_nalgebra(SMatrix::<f64, 5, 5>::from_fn(|i, j| {
+        10f64.powi(-(i as i32 + j as i32)) * if i == j { 2.0 } else { 0.5 }
+    }));
+    check_against_nalgebra(SMatrix::<f64, 1, 1>::new(-2.5));
+    assert!(solver::symmetric_eigen(&SMatrix::<f64, 3, 3>::from_element(f64::NAN)).is_err());
+}
+
+#[test]
+fn condensed_solve_equals_the_plain_eight_by_eight_problem() {
+    for model in [preset_model(), unequal_rotors()] {
+        let h = helicopter(&model);
+        let mass = Factored::new(h.mass).expect("M positive definite");
+        for rotor_speed in [0.0, 5.0, 30.0] {
+            let parameters = Parameters::of(&h).with_rotor_speed(rotor_speed);
+            let k = solver::stiffness_matrix(&h, &parameters);
+            let plain = solver::generalized_eigen(&k, &mass).expect("8×8");
+            let modes = solve(&h, &parameters);
+            let zeros = modes.rigid_body_count();
+            assert_eq!(zeros, if rotor_speed == 0.0 { 4 } else { 2 });
+            let largest = plain.values[DOF - 1];
+            for j in 0..zeros {
+                assert!(plain.values[j].abs() < 1e-12 * largest);
+            }
+            for (mode, lambda) in modes.elastic.iter().zip(plain.values.iter().skip(zeros)) {
+                let w = lambda.sqrt();
+                assert!(
+                    (mode.frequency - w).abs() < 1e-9 * w,
+                    "{} vs {w}",
+                    mode.frequency
+                );
+            }
+        }
     }
 }

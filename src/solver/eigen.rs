@@ -1,42 +1,271 @@
-//! The generalized symmetric eigenproblem K q = ω² M q, for any small fixed size.
+//! Small dense symmetric eigenproblems, standard and generalized, for a fixed size N.
 //!
-//! M = L Lᵀ (Cholesky); the standard problem (L⁻¹ K L⁻ᵀ) v = λ v is solved by nalgebra's
-//! symmetric QR with an iteration cap, and q = L⁻ᵀ v. The q are M-orthonormal.
+//! The standard solver is Householder tridiagonalization followed by the implicit QL method
+//! with shifts (EISPACK tred2/tql2, after the public-domain JAMA version), on plain arrays.
+//! nalgebra's `SymmetricEigen` gives the same results but costs 1.9 µs for the 8×8 problem
+//! and 1.6 µs for 6×6 on this project's machine — most of the per-frame budget once a
+//! Campbell sweep needs hundreds of solves; this one is several times faster (see
+//! docs/PERFORMANCE.md). The tests compare the two.
 
-use nalgebra::allocator::Allocator;
-use nalgebra::{DefaultAllocator, Dim, DimDiff, DimSub, OMatrix, OVector, SymmetricEigen, U1};
+// The index loops follow the published algorithm line by line, which keeps it checkable.
+#![allow(clippy::needless_range_loop)]
+
+use nalgebra::{Const, SMatrix, SVector};
 
 use super::SolveError;
 
-/// Most QR sweeps allowed; an 8×8 problem needs a few dozen.
-const MAX_ITERATIONS: usize = 1000;
+/// QL iterations allowed per eigenvalue before giving up (EISPACK uses 30; two or three are
+/// typical).
+const MAX_ITERATIONS_PER_VALUE: usize = 60;
 
-/// A symmetric positive-definite matrix with its Cholesky factor inverted once, so that each
-/// eigen solve costs two small matrix products and the symmetric QR.
-#[derive(Debug, Clone)]
-pub struct Factored<D: Dim>
-where
-    DefaultAllocator: Allocator<D, D>,
-{
-    /// The matrix itself.
-    pub matrix: OMatrix<f64, D, D>,
-    /// L⁻¹, where matrix = L Lᵀ.
-    pub inverse_factor: OMatrix<f64, D, D>,
+/// Eigenvalues in ascending order, with orthonormal eigenvectors as the columns of `vectors`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Eigen<const N: usize> {
+    pub values: SVector<f64, N>,
+    pub vectors: SMatrix<f64, N, N>,
 }
 
-impl<D: Dim> Factored<D>
-where
-    DefaultAllocator: Allocator<D, D>,
-{
+/// Solves A v = λ v for a symmetric A (only its lower triangle is read).
+pub fn symmetric_eigen<const N: usize>(a: &SMatrix<f64, N, N>) -> Result<Eigen<N>, SolveError> {
+    // NaN would keep the QL iteration from converging: refuse it before starting.
+    if a.iter().any(|x| !x.is_finite()) {
+        return Err(SolveError::NonFinite("matrix of the eigenproblem"));
+    }
+    // Scaled to a largest entry of 1 so that the plain √(x² + y²) below (much faster than
+    // `hypot`) can neither overflow nor underflow.
+    let largest = a.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+    let scale = if largest > 0.0 { largest } else { 1.0 };
+    // v[row][col], initialised to the lower triangle of A.
+    let mut v = [[0.0; N]; N];
+    for (i, row) in v.iter_mut().enumerate() {
+        for (j, x) in row.iter_mut().enumerate() {
+            *x = if i >= j { a[(i, j)] } else { a[(j, i)] } / scale;
+        }
+    }
+    let mut d = [0.0; N];
+    let mut e = [0.0; N];
+    if N == 0 {
+        return Ok(Eigen {
+            values: SVector::zeros(),
+            vectors: SMatrix::zeros(),
+        });
+    }
+    tridiagonalize(&mut v, &mut d, &mut e);
+    let mut vt = [[0.0; N]; N];
+    for (i, row) in v.iter().enumerate() {
+        for (j, x) in row.iter().enumerate() {
+            vt[j][i] = *x;
+        }
+    }
+    diagonalize(&mut vt, &mut d, &mut e)?;
+
+    // Ascending order, eigenvectors permuted with their values (insertion sort: N ≤ 8).
+    let mut order: [usize; N] = std::array::from_fn(|i| i);
+    order.sort_unstable_by(|&x, &y| d[x].total_cmp(&d[y]));
+    let values = SVector::<f64, N>::from_fn(|i, _| d[order[i]] * scale);
+    let vectors = SMatrix::<f64, N, N>::from_fn(|row, col| vt[order[col]][row]);
+    Ok(Eigen { values, vectors })
+}
+
+/// Householder reduction to tridiagonal form: on return `d` is the diagonal, `e[1..]` the
+/// subdiagonal and `v` the accumulated orthogonal transformation.
+fn tridiagonalize<const N: usize>(v: &mut [[f64; N]; N], d: &mut [f64; N], e: &mut [f64; N]) {
+    let n = N;
+    d.copy_from_slice(&v[n - 1]);
+    for i in (1..n).rev() {
+        let scale: f64 = d[..i].iter().map(|x| x.abs()).sum();
+        let mut h = 0.0;
+        if scale == 0.0 {
+            e[i] = d[i - 1];
+            for j in 0..i {
+                d[j] = v[i - 1][j];
+                v[i][j] = 0.0;
+                v[j][i] = 0.0;
+            }
+        } else {
+            let inverse_scale = 1.0 / scale;
+            for x in &mut d[..i] {
+                *x *= inverse_scale;
+                h += *x * *x;
+            }
+            let f = d[i - 1];
+            let g = if f > 0.0 { -h.sqrt() } else { h.sqrt() };
+            e[i] = scale * g;
+            h -= f * g;
+            d[i - 1] = f - g;
+            e[..i].fill(0.0);
+            for j in 0..i {
+                let f = d[j];
+                v[j][i] = f;
+                let mut g = e[j] + v[j][j] * f;
+                for k in j + 1..i {
+                    g += v[k][j] * d[k];
+                    e[k] += v[k][j] * f;
+                }
+                e[j] = g;
+            }
+            let mut f = 0.0;
+            let inverse_h = 1.0 / h;
+            for j in 0..i {
+                e[j] *= inverse_h;
+                f += e[j] * d[j];
+            }
+            let hh = f / (h + h);
+            for j in 0..i {
+                e[j] -= hh * d[j];
+            }
+            for j in 0..i {
+                let (f, g) = (d[j], e[j]);
+                for k in j..i {
+                    v[k][j] -= f * e[k] + g * d[k];
+                }
+                d[j] = v[i - 1][j];
+                v[i][j] = 0.0;
+            }
+        }
+        d[i] = h;
+    }
+    // Accumulate the transformations.
+    for i in 0..n - 1 {
+        v[n - 1][i] = v[i][i];
+        v[i][i] = 1.0;
+        let h = d[i + 1];
+        if h != 0.0 {
+            let inverse_h = 1.0 / h;
+            for k in 0..=i {
+                d[k] = v[k][i + 1] * inverse_h;
+            }
+            for j in 0..=i {
+                let mut g = 0.0;
+                for k in 0..=i {
+                    g += v[k][i + 1] * v[k][j];
+                }
+                for k in 0..=i {
+                    v[k][j] -= g * d[k];
+                }
+            }
+        }
+        for row in v.iter_mut().take(i + 1) {
+            row[i + 1] = 0.0;
+        }
+    }
+    for j in 0..n {
+        d[j] = v[n - 1][j];
+        v[n - 1][j] = 0.0;
+    }
+    v[n - 1][n - 1] = 1.0;
+    e[0] = 0.0;
+}
+
+/// Implicit QL with shifts on the tridiagonal (d, e); eigenvectors accumulate into the rows
+/// of `vt` (eigenvector j is `vt[j]`).
+fn diagonalize<const N: usize>(
+    vt: &mut [[f64; N]; N],
+    d: &mut [f64; N],
+    e: &mut [f64; N],
+) -> Result<(), SolveError> {
+    let n = N;
+    for i in 1..n {
+        e[i - 1] = e[i];
+    }
+    e[n - 1] = 0.0;
+    let mut f = 0.0;
+    let mut tst1 = 0.0_f64;
+    for l in 0..n {
+        tst1 = tst1.max(d[l].abs() + e[l].abs());
+        // e[n-1] = 0 stops the search at the end.
+        let mut m = l;
+        while m < n - 1 && e[m].abs() > f64::EPSILON * tst1 {
+            m += 1;
+        }
+        if m > l {
+            let mut iterations = 0;
+            loop {
+                iterations += 1;
+                if iterations > MAX_ITERATIONS_PER_VALUE {
+                    return Err(SolveError::NoConvergence);
+                }
+                // Shift from the leading 2×2.
+                let g = d[l];
+                let mut p = (d[l + 1] - g) / (2.0 * e[l]);
+                // |p| is huge only for a vanishing e[l]: avoid p² overflowing there.
+                let mut r = if p.abs() < 1e100 {
+                    (p * p + 1.0).sqrt()
+                } else {
+                    p.abs()
+                };
+                if p < 0.0 {
+                    r = -r;
+                }
+                d[l] = e[l] / (p + r);
+                d[l + 1] = e[l] * (p + r);
+                let dl1 = d[l + 1];
+                let mut h = g - d[l];
+                for x in &mut d[l + 2..n] {
+                    *x -= h;
+                }
+                f += h;
+                // Implicit QL transformation.
+                p = d[m];
+                let (mut c, mut c2, mut c3) = (1.0, 1.0, 1.0);
+                let el1 = e[l + 1];
+                let (mut s, mut s2) = (0.0, 0.0);
+                for i in (l..m).rev() {
+                    c3 = c2;
+                    c2 = c;
+                    s2 = s;
+                    let g = c * e[i];
+                    h = c * p;
+                    r = (p * p + e[i] * e[i]).sqrt();
+                    e[i + 1] = s * r;
+                    let inverse = 1.0 / r;
+                    s = e[i] * inverse;
+                    c = p * inverse;
+                    p = c * d[i] - s * g;
+                    d[i + 1] = h + s * (c * g + s * d[i]);
+                    // Rows of the transposed vectors: contiguous, so this vectorizes.
+                    let (upper, lower) = vt.split_at_mut(i + 1);
+                    let (vi, vi1) = (&mut upper[i], &mut lower[0]);
+                    for (x, y) in vi.iter_mut().zip(vi1.iter_mut()) {
+                        let h = *y;
+                        *y = s * *x + c * h;
+                        *x = c * *x - s * h;
+                    }
+                }
+                p = -s * s2 * c3 * el1 * e[l] / dl1;
+                e[l] = s * p;
+                d[l] = c * p;
+                if e[l].abs() <= f64::EPSILON * tst1 {
+                    break;
+                }
+            }
+        }
+        d[l] += f;
+        e[l] = 0.0;
+    }
+    Ok(())
+}
+
+/// A symmetric positive-definite matrix with its Cholesky factor inverted once, so that each
+/// generalized solve costs one small product and the standard eigen solve.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Factored<const N: usize> {
+    /// The matrix itself.
+    pub matrix: SMatrix<f64, N, N>,
+    /// L⁻¹, where matrix = L Lᵀ.
+    pub inverse_factor: SMatrix<f64, N, N>,
+}
+
+impl<const N: usize> Factored<N> {
     /// `None` unless the matrix is finite and positive definite.
-    pub fn new(matrix: OMatrix<f64, D, D>) -> Option<Self> {
+    pub fn new(matrix: SMatrix<f64, N, N>) -> Option<Self> {
         if matrix.iter().any(|x| !x.is_finite()) {
             return None;
         }
-        let cholesky = matrix.clone().cholesky()?;
-        let (rows, cols) = matrix.shape_generic();
-        let identity = OMatrix::<f64, D, D>::identity_generic(rows, cols);
-        let inverse_factor = cholesky.l().solve_lower_triangular(&identity)?;
+        let cholesky = nalgebra::linalg::Cholesky::<f64, Const<N>>::new(matrix)?;
+        let inverse_factor = cholesky
+            .l()
+            .solve_lower_triangular(&SMatrix::<f64, N, N>::identity())?;
         Some(Self {
             matrix,
             inverse_factor,
@@ -44,45 +273,37 @@ where
     }
 }
 
-/// Eigenvalues ω² in ascending order with their M-orthonormal eigenvectors as columns.
-#[derive(Debug, Clone)]
-pub struct Eigen<D: Dim>
-where
-    DefaultAllocator: Allocator<D, D> + Allocator<D>,
-{
-    pub values: OVector<f64, D>,
-    pub vectors: OMatrix<f64, D, D>,
+/// Solves K q = λ M q for a symmetric K: (L⁻¹ K L⁻ᵀ) v = λ v, q = L⁻ᵀ v. The q are
+/// M-orthonormal, the λ ascending.
+pub fn generalized_eigen<const N: usize>(
+    stiffness: &SMatrix<f64, N, N>,
+    mass: &Factored<N>,
+) -> Result<Eigen<N>, SolveError> {
+    let l_inv = &mass.inverse_factor;
+    let standard = l_inv * stiffness * l_inv.transpose();
+    Ok(back_transform(symmetric_eigen(&standard)?, l_inv))
 }
 
-/// Solves K q = λ M q for a symmetric K and a factored M.
-pub fn generalized_eigen<D>(
-    stiffness: &OMatrix<f64, D, D>,
-    mass: &Factored<D>,
-) -> Result<Eigen<D>, SolveError>
-where
-    D: DimSub<U1>,
-    DefaultAllocator: Allocator<D, D> + Allocator<D> + Allocator<DimDiff<D, U1>>,
-{
-    // NaN can make the QR loop without converging: refuse it before starting.
-    if stiffness.iter().any(|x| !x.is_finite()) {
+/// The same for a diagonal K ≥ 0 given by its diagonal: L⁻¹ K L⁻ᵀ = B Bᵀ with
+/// B = L⁻¹ diag(√k), one product instead of two.
+pub fn generalized_eigen_diagonal<const N: usize>(
+    stiffness: &[f64; N],
+    mass: &Factored<N>,
+) -> Result<Eigen<N>, SolveError> {
+    if stiffness.iter().any(|k| !k.is_finite() || *k < 0.0) {
         return Err(SolveError::NonFinite("stiffness matrix K"));
     }
     let l_inv = &mass.inverse_factor;
-    let standard = l_inv * stiffness * l_inv.transpose();
-    let standard = (&standard + standard.transpose()) * 0.5;
-    let eigen = SymmetricEigen::try_new(standard, f64::EPSILON, MAX_ITERATIONS)
-        .ok_or(SolveError::NoConvergence)?;
+    let b = SMatrix::<f64, N, N>::from_fn(|i, j| l_inv[(i, j)] * stiffness[j].sqrt());
+    Ok(back_transform(
+        symmetric_eigen(&(b * b.transpose()))?,
+        l_inv,
+    ))
+}
 
-    let n = eigen.eigenvalues.len();
-    let mut order: Vec<usize> = (0..n).collect();
-    order.sort_by(|&a, &b| eigen.eigenvalues[a].total_cmp(&eigen.eigenvalues[b]));
-
-    let mut values = eigen.eigenvalues.clone();
-    let mut standard_vectors = eigen.eigenvectors.clone();
-    for (target, &source) in order.iter().enumerate() {
-        values[target] = eigen.eigenvalues[source];
-        standard_vectors.set_column(target, &eigen.eigenvectors.column(source));
+fn back_transform<const N: usize>(eigen: Eigen<N>, l_inv: &SMatrix<f64, N, N>) -> Eigen<N> {
+    Eigen {
+        values: eigen.values,
+        vectors: l_inv.tr_mul(&eigen.vectors),
     }
-    let vectors = l_inv.tr_mul(&standard_vectors);
-    Ok(Eigen { values, vectors })
 }

@@ -2,22 +2,28 @@
 //! natural modes, the paper's reduced matrix (A13) and the three-mode variant.
 //!
 //! Everything here is a pure function of a validated [`Helicopter`] and the slider
-//! [`Parameters`]; the mass matrix does not depend on the sliders and is factored once.
+//! [`Parameters`]; the mass matrix does not depend on the sliders and is condensed and factored
+//! once per model.
 
 pub mod components;
+pub mod condensed;
 pub mod eigen;
 mod modes;
 mod reduced;
 
 use std::fmt;
 
-use nalgebra::{SMatrix, U8};
+use nalgebra::SMatrix;
 use serde::{Deserialize, Serialize};
 
 pub use self::components::{FuselageProperties, RotorProperties};
-pub use self::eigen::{Eigen, Factored, generalized_eigen};
+pub use self::condensed::{Condensations, Condensed};
+pub use self::eigen::{
+    Eigen, Factored, generalized_eigen, generalized_eigen_diagonal, symmetric_eigen,
+};
 pub use self::modes::{
-    Coefficients, ElasticMode, Modes, Symmetry, ThreeModeResult, solve, solve_three_mode,
+    Coefficients, ElasticMode, Modes, Symmetry, THREE_MODE, ThreeModeResult, solve,
+    solve_three_mode,
 };
 pub use self::reduced::{ReducedMatrix, reduced_matrix};
 use crate::model::{Engine, FieldError, Helicopter};
@@ -27,9 +33,6 @@ pub const DOF: usize = 8;
 
 /// An 8×8 matrix in the coordinate order of [`Coordinate::ALL`].
 pub type Matrix8 = SMatrix<f64, DOF, DOF>;
-
-/// The mass matrix, factored once per model.
-pub type MassMatrix = Factored<U8>;
 
 /// The generalized coordinates q (physics.md §2), all deflections in inches.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
@@ -114,6 +117,10 @@ pub const OPERATING_ROTOR_SPEED: f64 = 30.0;
 pub const PAPER_STRUCTURAL_DAMPING: f64 = 0.1;
 
 impl Parameters {
+    /// Smallest non-zero rotor speed accepted, rad/s (0.01 rpm). Below it the flapping modes,
+    /// whose stiffness is C0 Ω², would lose their accuracy against the stiff modes.
+    pub const MIN_ROTOR_SPEED: f64 = 1e-3;
+
     /// The model's own values at the paper's operating point Ω = 30 rad/s, g_h = 0.1.
     pub fn of(helicopter: &Helicopter) -> Self {
         Self {

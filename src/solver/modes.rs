@@ -1,11 +1,12 @@
 //! Natural modes of the coupled system (physics.md §9) and the three-mode variant (§13).
 
-use nalgebra::{Matrix3, SVector};
+use nalgebra::SVector;
 use serde::ser::SerializeMap;
 use serde::{Serialize, Serializer};
 
-use super::eigen::{Factored, generalized_eigen};
-use super::{Coordinate, DOF, Matrix8, Parameters, SolveError, stiffness_diagonal};
+use super::condensed::Condensed;
+use super::eigen::generalized_eigen_diagonal;
+use super::{Coordinate, DOF, Parameters, SolveError, stiffness_diagonal};
 use crate::model::Helicopter;
 
 /// Below this fraction of the largest coefficient, b1 is too small to normalize by
@@ -89,37 +90,47 @@ pub struct Modes {
     pub elastic: Vec<ElasticMode>,
 }
 
-/// Solves the coupled 8-mode system.
+/// Solves the coupled 8-mode system: the unstiffened coordinates are eliminated exactly
+/// ([`Condensed`]) and the elastic rest is a small generalized eigenproblem.
 pub fn solve(helicopter: &Helicopter, parameters: &Parameters) -> Result<Modes, SolveError> {
     parameters.validate().map_err(SolveError::Parameter)?;
     let stiffness = stiffness_diagonal(helicopter, parameters);
-    let k = Matrix8::from_diagonal(&stiffness.into());
-    let eigen = generalized_eigen(&k, &helicopter.mass)?;
-    let m = &helicopter.mass.matrix;
+    let condensed = &helicopter.condensed;
+    if parameters.rotor_speed > 0.0 {
+        modes_of(helicopter, parameters, &condensed.rotating, &stiffness)
+    } else {
+        modes_of(helicopter, parameters, &condensed.at_rest, &stiffness)
+    }
+}
 
-    let unstiffened: Vec<usize> = (0..DOF).filter(|&i| stiffness[i] == 0.0).collect();
-    let rigid_body = rigid_basis(m, &unstiffened);
-    let rigid_count = unstiffened.len();
+fn modes_of<const E: usize>(
+    helicopter: &Helicopter,
+    parameters: &Parameters,
+    condensed: &Condensed<E>,
+    stiffness: &[f64; DOF],
+) -> Result<Modes, SolveError> {
+    let eigen = generalized_eigen_diagonal(&condensed.stiffness(stiffness), &condensed.mass)?;
+    let rigid_count = DOF - E;
     // Mode numbers skip the zero-frequency flapping modes, as the paper's Ω = 0 table does.
     let first_number = 1 + rigid_count.saturating_sub(2);
-
-    let elastic = (rigid_count..DOF)
+    let elastic = (0..E)
         .map(|j| {
-            let column = eigen.vectors.column(j);
-            let (normalized_by, scale) = normalization(column.as_slice(), Coordinate::B1.index());
-            let q = column / scale;
-            let coefficients = Coefficients(q.into());
+            // M-orthonormal, so the generalized mass after scaling by `scale` is 1/scale².
+            let orthonormal = condensed.recovery * eigen.vectors.column(j);
+            let (normalized_by, scale) =
+                normalization(orthonormal.as_slice(), Coordinate::B1.index());
+            let coefficients = Coefficients((orthonormal / scale).into());
             let front = coefficients.front_hub(helicopter);
             let rear = coefficients.rear_hub(helicopter);
             ElasticMode {
-                number: first_number + (j - rigid_count),
+                number: first_number + j,
                 frequency: eigen.values[j].max(0.0).sqrt(),
                 symmetry: if front * rear > 0.0 {
                     Symmetry::S
                 } else {
                     Symmetry::A
                 },
-                generalized_mass: (q.transpose() * m * q)[(0, 0)],
+                generalized_mass: 1.0 / (scale * scale),
                 normalized_by: Coordinate::ALL[normalized_by],
                 coefficients,
             }
@@ -127,7 +138,7 @@ pub fn solve(helicopter: &Helicopter, parameters: &Parameters) -> Result<Modes, 
         .collect();
     Ok(Modes {
         parameters: *parameters,
-        rigid_body,
+        rigid_body: condensed.rigid_body.clone(),
         elastic,
     })
 }
@@ -153,24 +164,6 @@ fn normalization(q: &[f64], preferred: usize) -> (usize, f64) {
     (chosen, q[chosen])
 }
 
-/// Gram–Schmidt in the M inner product over the unit vectors of the unstiffened coordinates.
-/// Deterministic (no arbitrary rotation or sign from the eigen solver) and exact: these
-/// directions span the null space of the diagonal K.
-fn rigid_basis(m: &Matrix8, unstiffened: &[usize]) -> Vec<Coefficients> {
-    let mut basis: Vec<SVector<f64, DOF>> = Vec::with_capacity(unstiffened.len());
-    for &i in unstiffened {
-        let mut v = SVector::<f64, DOF>::zeros();
-        v[i] = 1.0;
-        for b in &basis {
-            let projection = (b.transpose() * m * v)[(0, 0)];
-            v -= b * projection;
-        }
-        let norm = (v.transpose() * m * v)[(0, 0)].sqrt();
-        basis.push(v / norm);
-    }
-    basis.iter().map(|v| Coefficients((*v).into())).collect()
-}
-
 /// The three-mode analysis (b1, a1, c1 only), ascending.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct ThreeModeResult {
@@ -180,19 +173,18 @@ pub struct ThreeModeResult {
     pub coefficients: [[f64; 3]; 3],
 }
 
+/// The coordinates of the three-mode analysis.
+pub const THREE_MODE: [Coordinate; 3] = [Coordinate::B1, Coordinate::A1, Coordinate::C1];
+
 /// Solves the 3×3 problem of the b1, a1, c1 rows and columns (physics.md §13).
 pub fn solve_three_mode(
     helicopter: &Helicopter,
     parameters: &Parameters,
 ) -> Result<ThreeModeResult, SolveError> {
     parameters.validate().map_err(SolveError::Parameter)?;
-    let kept = [Coordinate::B1, Coordinate::A1, Coordinate::C1].map(Coordinate::index);
-    let m = &helicopter.mass.matrix;
     let stiffness = stiffness_diagonal(helicopter, parameters);
-    let m3 = Matrix3::from_fn(|i, j| m[(kept[i], kept[j])]);
-    let k3 = Matrix3::from_fn(|i, j| if i == j { stiffness[kept[i]] } else { 0.0 });
-    let m3 = Factored::new(m3).ok_or(SolveError::NotPositiveDefinite("three-mode mass matrix"))?;
-    let eigen = generalized_eigen(&k3, &m3)?;
+    let k3 = THREE_MODE.map(|c| stiffness[c.index()]);
+    let eigen = generalized_eigen_diagonal(&k3, &helicopter.three_mode_mass)?;
     let mut frequencies = [0.0; 3];
     let mut coefficients = [[0.0; 3]; 3];
     for j in 0..3 {

@@ -1,9 +1,10 @@
-//! The paper's reduced matrix (A1–A15, physics.md §10): the rigid set eliminated through its
-//! stiffness-free inertia equation, symmetrized by √ε.
+//! The paper's reduced matrix (A13, physics.md §10): the rigid set eliminated through its
+//! stiffness-free inertia equation ([`super::Condensed`]), symmetrized by √ε.
 
 use nalgebra::DMatrix;
 use serde::Serialize;
 
+use super::condensed::Condensed;
 use super::{Coordinate, Parameters, SolveError, stiffness_diagonal};
 use crate::model::Helicopter;
 
@@ -25,7 +26,7 @@ impl ReducedMatrix {
 }
 
 /// The printed orders: A16 `[b1, wf, a0, a1, c0, c1]`; A17 `[b1, a1, c1, wf]`.
-const WITH_FLAPPING: [Coordinate; 6] = [
+const A16_ORDER: [Coordinate; 6] = [
     Coordinate::B1,
     Coordinate::Wf,
     Coordinate::A0,
@@ -33,7 +34,7 @@ const WITH_FLAPPING: [Coordinate; 6] = [
     Coordinate::C0,
     Coordinate::C1,
 ];
-const WITHOUT_FLAPPING: [Coordinate; 4] = [
+const A17_ORDER: [Coordinate; 4] = [
     Coordinate::B1,
     Coordinate::A1,
     Coordinate::C1,
@@ -47,39 +48,34 @@ pub fn reduced_matrix(
 ) -> Result<ReducedMatrix, SolveError> {
     parameters.validate().map_err(SolveError::Parameter)?;
     let stiffness = stiffness_diagonal(helicopter, parameters);
-    let m = &helicopter.mass.matrix;
-    let rigid: Vec<usize> = Coordinate::ALL
-        .iter()
-        .map(|c| c.index())
-        .filter(|&i| stiffness[i] == 0.0)
-        .collect();
-    let flapping_stiff = stiffness[Coordinate::A0.index()] > 0.0;
-    let order: Vec<Coordinate> = if flapping_stiff {
-        WITH_FLAPPING.to_vec()
+    let condensed = &helicopter.condensed;
+    Ok(if parameters.rotor_speed > 0.0 {
+        scaled(&condensed.rotating, &stiffness, &A16_ORDER)
     } else {
-        WITHOUT_FLAPPING.to_vec()
-    };
-    let elastic: Vec<usize> = order.iter().map(|c| c.index()).collect();
+        scaled(&condensed.at_rest, &stiffness, &A17_ORDER)
+    })
+}
 
-    let alpha = DMatrix::from_fn(rigid.len(), rigid.len(), |i, j| m[(rigid[i], rigid[j])]);
-    let beta = DMatrix::from_fn(rigid.len(), elastic.len(), |i, j| m[(rigid[i], elastic[j])]);
-    let delta = DMatrix::from_fn(elastic.len(), elastic.len(), |i, j| {
-        m[(elastic[i], elastic[j])]
-    });
-    let alpha = alpha
-        .cholesky()
-        .ok_or(SolveError::NotPositiveDefinite("rigid-body mass block α"))?;
-    let condensed = &delta - beta.transpose() * alpha.solve(&beta);
-    let scale: Vec<f64> = elastic
-        .iter()
-        .map(|&i| stiffness[i].sqrt().recip())
-        .collect();
-    let rows = (0..elastic.len())
+fn scaled<const E: usize>(
+    condensed: &Condensed<E>,
+    stiffness: &[f64; super::DOF],
+    order: &[Coordinate; E],
+) -> ReducedMatrix {
+    // Position of each printed coordinate in the condensed (matrix-order) set.
+    let at = order.map(|c| condensed.elastic.iter().position(|e| *e == c).unwrap_or(0));
+    let m = &condensed.mass.matrix;
+    let rows = (0..E)
         .map(|i| {
-            (0..elastic.len())
-                .map(|j| scale[i] * condensed[(i, j)] * scale[j])
+            (0..E)
+                .map(|j| {
+                    let (ci, cj) = (order[i].index(), order[j].index());
+                    m[(at[i], at[j])] / (stiffness[ci] * stiffness[cj]).sqrt()
+                })
                 .collect()
         })
         .collect();
-    Ok(ReducedMatrix { order, rows })
+    ReducedMatrix {
+        order: order.to_vec(),
+        rows,
+    }
 }
