@@ -10,6 +10,7 @@ pub mod condensed;
 pub mod eigen;
 mod modes;
 mod reduced;
+pub mod response;
 
 use std::fmt;
 
@@ -220,6 +221,8 @@ pub enum SolveError {
     NotPositiveDefinite(&'static str),
     /// The symmetric QR did not converge within its iteration cap.
     NoConvergence,
+    /// A matrix that must be inverted is singular.
+    Singular(&'static str),
 }
 
 impl fmt::Display for SolveError {
@@ -229,6 +232,7 @@ impl fmt::Display for SolveError {
             Self::NonFinite(what) => write!(f, "{what} has a non-finite entry"),
             Self::NotPositiveDefinite(what) => write!(f, "{what} is not positive definite"),
             Self::NoConvergence => f.write_str("the eigenvalue iteration did not converge"),
+            Self::Singular(what) => write!(f, "{what} is singular"),
         }
     }
 }
@@ -314,4 +318,24 @@ pub fn stiffness_diagonal(helicopter: &Helicopter, parameters: &Parameters) -> [
 /// K(Ω) as a full matrix.
 pub fn stiffness_matrix(helicopter: &Helicopter, parameters: &Parameters) -> Matrix8 {
     Matrix8::from_diagonal(&stiffness_diagonal(helicopter, parameters).into())
+}
+
+/// `count` equally spaced values from `from` to `to` inclusive (one value: `from`).
+pub fn linspace(from: f64, to: f64, count: usize) -> Vec<f64> {
+    match count {
+        0 => Vec::new(),
+        1 => vec![from],
+        _ => {
+            let step = (to - from) / (count - 1) as f64;
+            (0..count)
+                .map(|i| {
+                    if i + 1 == count {
+                        to
+                    } else {
+                        from + step * i as f64
+                    }
+                })
+                .collect()
+        }
+    }
 }

@@ -1,0 +1,255 @@
+//! Forced response (physics.md §12, §17): modal sum = direct solve, the load-case identities,
+//! the paper's peaks, the undamped limit and station interpolation.
+
+use tandem::solver::response::{
+    self, LoadCase, Method, ResponseSettings, direct_response, peaks, response_at, response_curve,
+};
+use tandem::solver::{self, Modes, Parameters, linspace};
+use tandem::{Helicopter, presets};
+
+fn preset() -> Helicopter {
+    Helicopter::from_toml(presets::TN3849.toml).expect("preset")
+}
+
+fn modes(h: &Helicopter, parameters: &Parameters) -> Modes {
+    solver::solve(h, parameters).expect("solves")
+}
+
+fn settings(case: LoadCase, station: f64, method: Method) -> ResponseSettings {
+    ResponseSettings {
+        case,
+        station,
+        method,
+    }
+}
+
+#[test]
+fn full_modal_sum_equals_the_direct_solve() {
+    let h = preset();
+    for (rotor_speed, damping) in [(30.0, 0.1), (0.0, 0.05), (17.0, 0.0), (40.0, 0.5)] {
+        let parameters = Parameters {
+            structural_damping: damping,
+            ..Parameters::of(&h).with_rotor_speed(rotor_speed)
+        };
+        let m = modes(&h, &parameters);
+        for case in LoadCase::ALL {
+            for station in [0.0, 0.4, 1.0, -0.0625] {
+                for w in [3.0, 29.0, 71.3, 90.0, 150.0, 400.0] {
+                    let s = settings(case, station, Method::Full);
+                    let modal = response_at(&h, &m, &s, w).expect("modal");
+                    let direct =
+                        direct_response(&h, &parameters, case, station, w).expect("direct");
+                    let scale = direct.amplitude.max(1e-300);
+                    assert!(
+                        (modal.in_phase - direct.in_phase).abs() <= 1e-10 * scale
+                            && (modal.out_of_phase - direct.out_of_phase).abs() <= 1e-10 * scale,
+                        "Ω = {rotor_speed}, g = {damping}, case {}, s = {station}, ω = {w}: \
+                         {modal:?} vs {direct:?}",
+                        case.name()
+                    );
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn cases_three_and_four_are_half_sum_and_half_difference() {
+    let h = preset();
+    let m = modes(&h, &Parameters::of(&h));
+    let frequencies = linspace(1.0, 180.0, 97);
+    for method in [Method::Paper, Method::Full] {
+        let curve = |case| {
+            response_curve(&h, &m, &settings(case, 0.3, method), &frequencies).expect("curve")
+        };
+        let (one, two, three, four) = (
+            curve(LoadCase::I),
+            curve(LoadCase::II),
+            curve(LoadCase::III),
+            curve(LoadCase::IV),
+        );
+        for i in 0..frequencies.len() {
+            let (a, b) = (one.points[i], two.points[i]);
+            let scale = a.amplitude + b.amplitude;
+            let close = |x: f64, y: f64| (x - y).abs() <= 1e-12 * scale;
+            assert!(close(
+                three.points[i].in_phase,
+                (a.in_phase + b.in_phase) / 2.0
+            ));
+            assert!(close(
+                three.points[i].out_of_phase,
+                (a.out_of_phase + b.out_of_phase) / 2.0
+            ));
+            assert!(close(
+                four.points[i].in_phase,
+                (a.in_phase - b.in_phase) / 2.0
+            ));
+            assert!(close(
+                four.points[i].out_of_phase,
+                (a.out_of_phase - b.out_of_phase) / 2.0
+            ));
+        }
+    }
+}
+
+#[test]
+fn modal_terms_sum_to_the_response() {
+    let h = preset();
+    let m = modes(&h, &Parameters::of(&h));
+    let curve =
+        response_curve(&h, &m, &ResponseSettings::PAPER, &linspace(0.0, 200.0, 41)).expect("curve");
+    assert_eq!(curve.mode_numbers, [1, 2, 3, 4, 5, 6]);
+    for (i, point) in curve.points.iter().enumerate() {
+        let terms = curve.terms_at(i);
+        let x: f64 = terms.iter().map(|t| t.in_phase).sum();
+        let y: f64 = terms.iter().map(|t| t.out_of_phase).sum();
+        assert!((x - point.in_phase).abs() <= 1e-15 * point.amplitude.max(1e-12));
+        assert!((y - point.out_of_phase).abs() <= 1e-15 * point.amplitude.max(1e-12));
+        assert!((point.amplitude - x.hypot(y)).abs() <= 1e-15 * point.amplitude);
+    }
+    // At ω = 0 the paper's sum is the static flexibility of the elastic modes: no phase lag
+    // beyond the damping's, Q/P = g for every mode.
+    for t in curve.terms_at(0) {
+        assert!((t.q - 0.1 * t.p).abs() <= 1e-15 * t.p.abs());
+    }
+}
+
+/// physics.md §17: g = 0.1, Ω = 30, cockpit at s = 0, elastic modes only.
+const PAPER_PEAKS: [(LoadCase, [f64; 3]); 4] = [
+    (LoadCase::I, [31.3, 71.6, 92.4]),
+    (LoadCase::II, [31.9, 71.4, 92.2]),
+    (LoadCase::III, [30.0, 71.5, 92.2]),
+    (LoadCase::IV, [31.6, 71.0, 91.7]),
+];
+
+#[test]
+fn paper_peaks_and_their_dominant_modes() {
+    let h = preset();
+    let m = modes(&h, &Parameters::of(&h));
+    let frequencies = linspace(0.0, 150.0, 1501);
+    for (case, expected) in PAPER_PEAKS {
+        let curve = response_curve(&h, &m, &settings(case, 0.0, Method::Paper), &frequencies)
+            .expect("curve");
+        let found = peaks(&curve);
+        assert_eq!(found.len(), 3, "case {}: {found:?}", case.name());
+        for (peak, w) in found.iter().zip(expected) {
+            assert!(
+                (peak.frequency - w).abs() <= 1.0,
+                "case {}: peak at {} vs {w}",
+                case.name(),
+                peak.frequency
+            );
+        }
+        let dominant: Vec<usize> = found.iter().map(|p| p.dominant_mode).collect();
+        assert_eq!(dominant, [2, 3, 5], "case {}", case.name());
+    }
+}
+
+#[test]
+fn case_four_is_small_above_sixty_rad_per_second() {
+    // physics.md §17: max above 60 rad/s is 0.035e-3 (IV) vs 0.166e-3 (III); at 90, III ≈ 4.5 IV.
+    let h = preset();
+    let m = modes(&h, &Parameters::of(&h));
+    let frequencies = linspace(60.0, 150.0, 901);
+    let max = |case| {
+        let curve = response_curve(&h, &m, &settings(case, 0.0, Method::Paper), &frequencies)
+            .expect("curve");
+        curve.points.iter().map(|p| p.amplitude).fold(0.0, f64::max)
+    };
+    let (three, four) = (max(LoadCase::III), max(LoadCase::IV));
+    assert!((three / 0.166e-3 - 1.0).abs() < 0.03, "III max {three:e}");
+    assert!((four / 0.035e-3 - 1.0).abs() < 0.03, "IV max {four:e}");
+    let at_90 = |case| {
+        response_at(&h, &m, &settings(case, 0.0, Method::Paper), 90.0)
+            .expect("point")
+            .amplitude
+    };
+    let ratio = at_90(LoadCase::III) / at_90(LoadCase::IV);
+    assert!((ratio - 4.5).abs() < 0.1, "III/IV at 90 rad/s = {ratio}");
+}
+
+#[test]
+fn undamped_peaks_tend_to_the_natural_frequencies() {
+    let h = preset();
+    let mut previous = f64::INFINITY;
+    for damping in [0.1, 0.01, 0.001] {
+        let parameters = Parameters {
+            structural_damping: damping,
+            ..Parameters::of(&h)
+        };
+        let m = modes(&h, &parameters);
+        let natural = m.frequencies();
+        let frequencies = linspace(50.0, 100.0, 50_001);
+        let curve = response_curve(
+            &h,
+            &m,
+            &settings(LoadCase::I, 0.0, Method::Paper),
+            &frequencies,
+        )
+        .expect("curve");
+        // The peaks near modes 3 and 5 (72.4 and 91.8 rad/s).
+        let found = peaks(&curve);
+        let error = [natural[2], natural[4]]
+            .iter()
+            .map(|w| {
+                found
+                    .iter()
+                    .map(|p| (p.frequency - w).abs())
+                    .fold(f64::INFINITY, f64::min)
+            })
+            .fold(0.0, f64::max);
+        assert!(error < previous, "g = {damping}: peak offset {error}");
+        previous = error;
+    }
+    assert!(
+        previous < 0.01,
+        "at g = 0.001 the peaks sit within 0.01 rad/s: {previous}"
+    );
+}
+
+#[test]
+fn station_between_stations_interpolates_linearly() {
+    let h = preset();
+    let m = modes(&h, &Parameters::of(&h));
+    // Stations 2 and 3 are at s/l = 0.125 and 0.25; the response row is affine in s between.
+    let (a, b, t) = (0.125, 0.25, 0.3);
+    for method in [Method::Paper, Method::Full] {
+        for w in [20.0, 72.0, 130.0] {
+            let at = |s| response_at(&h, &m, &settings(LoadCase::II, s, method), w).expect("point");
+            let (ra, rb, rt) = (at(a), at(b), at(a + t * (b - a)));
+            let scale = ra.amplitude + rb.amplitude;
+            assert!(
+                (rt.in_phase - ((1.0 - t) * ra.in_phase + t * rb.in_phase)).abs() < 1e-12 * scale
+            );
+            assert!(
+                (rt.out_of_phase - ((1.0 - t) * ra.out_of_phase + t * rb.out_of_phase)).abs()
+                    < 1e-12 * scale
+            );
+        }
+    }
+    let row = response::station_row(&h, 0.1875);
+    assert!(
+        (row[4] - (0.36 + 0.03) / 2.0).abs() < 1e-12,
+        "y1 midway between stations 2 and 3"
+    );
+}
+
+#[test]
+fn bad_response_inputs_are_refused() {
+    let h = preset();
+    let m = modes(&h, &Parameters::of(&h));
+    let paper = settings(LoadCase::I, 0.0, Method::Paper);
+    assert!(response_at(&h, &m, &paper, f64::NAN).is_err());
+    assert!(response_at(&h, &m, &paper, -1.0).is_err());
+    assert!(response_at(&h, &m, &settings(LoadCase::I, f64::NAN, Method::Paper), 5.0).is_err());
+    assert!(response_at(&h, &m, &settings(LoadCase::I, 0.0, Method::Full), 0.0).is_err());
+    assert!(response_at(&h, &m, &paper, 0.0).is_ok());
+    // Undamped, exactly at resonance: unbounded but no NaN.
+    let undamped = Parameters {
+        structural_damping: 0.0,
+        ..Parameters::of(&h)
+    };
+    let mu = modes(&h, &undamped);
+    let at = response_at(&h, &mu, &paper, mu.elastic[2].frequency).expect("point");
+    assert!(!at.in_phase.is_nan() && !at.amplitude.is_nan());
+}
