@@ -5,12 +5,15 @@
 //! [`Parameters`]; the mass matrix does not depend on the sliders and is condensed and factored
 //! once per model.
 
+pub mod campbell;
 pub mod components;
 pub mod condensed;
 pub mod eigen;
 mod modes;
 mod reduced;
 pub mod response;
+pub mod sweep;
+pub mod trends;
 
 use std::fmt;
 

@@ -1,0 +1,249 @@
+//! The Campbell (fan) diagram of fig. 2 — coupled and uncoupled frequencies against rotor
+//! speed with the per-rev lines — and the resonance margins of the paper's design rule: keep
+//! the natural frequencies away from integral multiples of the rotor speed.
+
+use serde::Serialize;
+
+use super::sweep::{Crossing, TrackedCurve, TrackedSweep, Veering, rotor_speed_sweep};
+use super::{Parameters, SolveError, linspace};
+use crate::model::{FieldError, Helicopter};
+
+/// The uncoupled component frequencies of fig. 2, rad/s, at each rotor speed.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct UncoupledCurves {
+    /// Rigid flapping of a blade hinged on the shaft axis: exactly Ω.
+    pub flapping: Vec<f64>,
+    /// Front blade bending √(ω_F1² + K_F Ω²).
+    pub front_bending: Vec<f64>,
+    /// Rear blade bending √(ω_R1² + K_R Ω²).
+    pub rear_bending: Vec<f64>,
+    /// Fuselage bending ω_f1 (independent of Ω).
+    pub fuselage_bending: f64,
+    /// Engine on its mount ω_e (independent of Ω).
+    pub engine: f64,
+}
+
+/// An n-per-rev line ω = nΩ.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+pub struct PerRevLine {
+    /// The harmonic n.
+    pub harmonic: u32,
+    /// n equals a rotor's blade count: the blade-passage frequency (3P for the paper's blades).
+    pub blade_passage: bool,
+}
+
+/// Where a tracked curve meets an nP line.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Intersection {
+    /// The tracked curve.
+    pub curve: usize,
+    /// The harmonic n.
+    pub harmonic: u32,
+    /// Rotor speed of the resonance (linear interpolation between sweep points), rad/s.
+    pub rotor_speed: f64,
+    /// Frequency there, nΩ, rad/s.
+    pub frequency: f64,
+}
+
+/// Fig. 2 with everything a designer reads off it.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Campbell {
+    /// Rotor speeds Ω, rad/s.
+    pub rotor_speeds: Vec<f64>,
+    /// One curve per physical mode.
+    pub curves: Vec<TrackedCurve>,
+    /// `sorted[i][k]`: the i-th lowest frequency at speed k.
+    pub sorted: Vec<Vec<f64>>,
+    /// Curves passing through each other.
+    pub crossings: Vec<Crossing>,
+    /// Curves veering away from each other.
+    pub veerings: Vec<Veering>,
+    /// The uncoupled components.
+    pub uncoupled: UncoupledCurves,
+    /// n = 1 … 2b, b the larger blade count.
+    pub per_rev: Vec<PerRevLine>,
+    /// Every crossing of a tracked curve with an nP line (Ω > 0).
+    pub intersections: Vec<Intersection>,
+}
+
+/// The nP lines n = 1 … 2·max(p, q), blade-passage harmonics marked.
+pub fn per_rev_lines(helicopter: &Helicopter) -> Vec<PerRevLine> {
+    let (p, q) = (
+        helicopter.model.rotor.front.blades,
+        helicopter.model.rotor.rear.blades,
+    );
+    (1..=2 * p.max(q))
+        .map(|harmonic| PerRevLine {
+            harmonic,
+            blade_passage: harmonic == p || harmonic == q,
+        })
+        .collect()
+}
+
+/// The Campbell diagram over `rotor_speeds` (ascending) at the other parameters' values.
+pub fn campbell(
+    helicopter: &Helicopter,
+    parameters: &Parameters,
+    rotor_speeds: &[f64],
+) -> Result<Campbell, SolveError> {
+    let sweep = rotor_speed_sweep(helicopter, parameters, rotor_speeds)?;
+    let per_rev = per_rev_lines(helicopter);
+    let intersections = intersections(&sweep, &per_rev);
+    let bending = |rotor: &super::RotorProperties, southwell: f64| {
+        rotor_speeds
+            .iter()
+            .map(|&w| rotor.rotating_bending_frequency(w, southwell))
+            .collect()
+    };
+    let uncoupled = UncoupledCurves {
+        flapping: rotor_speeds.to_vec(),
+        front_bending: bending(&helicopter.front, parameters.southwell_front),
+        rear_bending: bending(&helicopter.rear, parameters.southwell_rear),
+        fuselage_bending: parameters.fuselage_bending_frequency,
+        engine: helicopter.engine.mount_frequency,
+    };
+    let TrackedSweep {
+        values,
+        curves,
+        sorted,
+        crossings,
+        veerings,
+    } = sweep;
+    Ok(Campbell {
+        rotor_speeds: values,
+        curves,
+        sorted,
+        crossings,
+        veerings,
+        uncoupled,
+        per_rev,
+        intersections,
+    })
+}
+
+fn intersections(sweep: &TrackedSweep, lines: &[PerRevLine]) -> Vec<Intersection> {
+    let speeds = &sweep.values;
+    let mut found = Vec::new();
+    for (c, curve) in sweep.curves.iter().enumerate() {
+        for line in lines {
+            let n = f64::from(line.harmonic);
+            let excess = |k: usize| curve.frequencies[k] - n * speeds[k];
+            for k in 1..speeds.len() {
+                let (d0, d1) = (excess(k - 1), excess(k));
+                // A sign change, or landing exactly on the line away from Ω = 0.
+                if d0 * d1 < 0.0 || (d1 == 0.0 && d0 != 0.0 && speeds[k] > 0.0) {
+                    let t = d0 / (d0 - d1);
+                    let rotor_speed = speeds[k - 1] + t * (speeds[k] - speeds[k - 1]);
+                    found.push(Intersection {
+                        curve: c,
+                        harmonic: line.harmonic,
+                        rotor_speed,
+                        frequency: n * rotor_speed,
+                    });
+                }
+            }
+        }
+    }
+    found.sort_by(|a, b| a.rotor_speed.total_cmp(&b.rotor_speed));
+    found
+}
+
+/// One mode's distance from every nP line over the operating band.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ModeMargins {
+    /// The paper's mode number at the operating rotor speed.
+    pub number: usize,
+    /// Natural frequency at the operating rotor speed, rad/s.
+    pub frequency: f64,
+    /// `margins[n - 1]`: smallest |ω − nΩ| / (nΩ) over the band, %, for n = 1 … 2b (0 where
+    /// the mode crosses that line inside the band).
+    pub margins: Vec<f64>,
+    /// The harmonic with the smallest margin.
+    pub closest_harmonic: u32,
+    /// That margin, %.
+    pub smallest_margin: f64,
+}
+
+/// Resonance margins of every elastic mode in a rotor-speed band around the operating point.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Margins {
+    /// Operating rotor speed Ω, rad/s.
+    pub rotor_speed: f64,
+    /// The band [low, high], rad/s.
+    pub band: (f64, f64),
+    /// The nP lines considered.
+    pub per_rev: Vec<PerRevLine>,
+    /// One row per mode, in ascending frequency at the operating speed.
+    pub modes: Vec<ModeMargins>,
+}
+
+/// Margins over `band` sampled at `points` speeds (the operating speed among them).
+pub fn margins(
+    helicopter: &Helicopter,
+    parameters: &Parameters,
+    band: (f64, f64),
+    points: usize,
+) -> Result<Margins, SolveError> {
+    let omega = parameters.rotor_speed;
+    let (low, high) = band;
+    if !(low.is_finite() && high.is_finite() && low > 0.0 && low <= omega && omega <= high) {
+        return Err(SolveError::Parameter(FieldError {
+            field: "band".into(),
+            message: format!(
+                "must satisfy 0 < low <= rotor speed <= high, got [{low}, {high}] around {omega}"
+            ),
+        }));
+    }
+    // The operating point joins the grid so that the modes can be named there.
+    let mut speeds = linspace(low, high, points.max(2));
+    speeds.push(omega);
+    speeds.sort_by(f64::total_cmp);
+    speeds.dedup();
+    let at = speeds.iter().position(|&w| w == omega).unwrap_or(0);
+    let sweep = rotor_speed_sweep(helicopter, parameters, &speeds)?;
+    let per_rev = per_rev_lines(helicopter);
+    let mut modes: Vec<ModeMargins> = sweep
+        .curves
+        .iter()
+        .filter(|c| c.frequencies[at] > 0.0)
+        .map(|curve| {
+            let margins: Vec<f64> = per_rev
+                .iter()
+                .map(|line| band_margin(curve, &speeds, f64::from(line.harmonic)))
+                .collect();
+            let closest = (0..margins.len())
+                .min_by(|&a, &b| margins[a].total_cmp(&margins[b]))
+                .unwrap_or(0);
+            ModeMargins {
+                number: curve.sorted_index[at] + 1,
+                frequency: curve.frequencies[at],
+                closest_harmonic: per_rev.get(closest).map_or(1, |l| l.harmonic),
+                smallest_margin: margins.get(closest).copied().unwrap_or(f64::INFINITY),
+                margins,
+            }
+        })
+        .collect();
+    modes.sort_by_key(|m| m.number);
+    Ok(Margins {
+        rotor_speed: omega,
+        band,
+        per_rev,
+        modes,
+    })
+}
+
+fn band_margin(curve: &TrackedCurve, speeds: &[f64], n: f64) -> f64 {
+    let excess: Vec<f64> = speeds
+        .iter()
+        .zip(&curve.frequencies)
+        .map(|(w, f)| f - n * w)
+        .collect();
+    if excess.windows(2).any(|d| d[0] * d[1] <= 0.0) {
+        return 0.0;
+    }
+    speeds
+        .iter()
+        .zip(&excess)
+        .map(|(w, d)| 100.0 * d.abs() / (n * w))
+        .fold(f64::INFINITY, f64::min)
+}

@@ -1,0 +1,410 @@
+//! Parameter sweeps with mode tracking (physics.md §13, fig. 2, 4, 5).
+//!
+//! A tracked curve is one physical mode: modes of neighbouring sweep points are matched by
+//! the mass-weighted modal assurance criterion MAC = (φᵢᵀ M φⱼ)² (M-normalized φ) with a small
+//! frequency-distance penalty, as a global one-to-one assignment (Hungarian method). Where two
+//! curves pass through each other that is a **crossing** (the modes do not couple); where two
+//! neighbouring curves approach and exchange their shapes without crossing, a **veering**.
+
+use nalgebra::SVector;
+use pathfinding::kuhn_munkres::kuhn_munkres_min;
+use pathfinding::matrix::Matrix;
+use serde::Serialize;
+
+use super::eigen::symmetric_eigen;
+use super::modes::{Coefficients, Modes, Symmetry};
+use super::{Coordinate, DOF, Parameters, SolveError, solve};
+use crate::model::Helicopter;
+
+/// Number of tracked curves: the elastic modes at Ω > 0 (at rest the two flapping curves have
+/// frequency 0).
+pub const CURVES: usize = DOF - 2;
+
+/// Weight of the relative frequency distance against 1 − MAC in the matching cost.
+const FREQUENCY_WEIGHT: f64 = 0.2;
+
+/// A veering needs the shapes to have exchanged at least this much (mean cross-MAC).
+const VEERING_EXCHANGE: f64 = 0.5;
+
+/// How far either side of a gap minimum the shapes are compared, in multiples of the minimum.
+const VEERING_WINDOW: f64 = 2.0;
+
+/// The modes of one sweep point, as the tracker sees them.
+#[derive(Debug, Clone)]
+struct PointModes {
+    frequencies: [f64; CURVES],
+    /// M-normalized shapes.
+    shapes: [SVector<f64, DOF>; CURVES],
+    symmetry: [Symmetry; CURVES],
+}
+
+/// One tracked mode across a sweep.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct TrackedCurve {
+    /// Natural frequency at each point, rad/s (0 where the mode has none: flapping at rest).
+    pub frequencies: Vec<f64>,
+    /// S/A label at each point.
+    pub symmetry: Vec<Symmetry>,
+    /// The coordinate with the largest share qᵢ² Mᵢᵢ of the mode at each point.
+    pub dominant: Vec<Coordinate>,
+    /// MAC of the match that led into each point (1 at the first point).
+    pub confidence: Vec<f64>,
+    /// Position of this curve in ascending frequency at each point (0-based).
+    pub sorted_index: Vec<usize>,
+}
+
+/// Where two tracked curves pass through each other.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Crossing {
+    /// The two curves (indices into `curves`).
+    pub curves: (usize, usize),
+    /// Swept value at the crossing (linear interpolation), e.g. rotor speed.
+    pub at: f64,
+    /// Frequency there, rad/s.
+    pub frequency: f64,
+}
+
+/// Where two neighbouring curves approach and exchange their shapes.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Veering {
+    /// The two curves, lower first at the closest approach.
+    pub curves: (usize, usize),
+    /// Swept value at the closest approach (a sweep point).
+    pub at: f64,
+    /// Mean frequency of the two there, rad/s.
+    pub frequency: f64,
+    /// Smallest relative gap |f_a − f_b| / mean.
+    pub gap: f64,
+    /// Mean MAC between each curve's shape before and the other's after (1: fully swapped).
+    pub exchange: f64,
+}
+
+/// A swept parameter with its tracked curves, the frequency-sorted view and the events.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct TrackedSweep {
+    /// The swept values (rotor speed, fuselage frequency or Southwell coefficient).
+    pub values: Vec<f64>,
+    /// One curve per physical mode, numbered by ascending frequency at the first point.
+    pub curves: Vec<TrackedCurve>,
+    /// `sorted[i][k]`: the i-th lowest frequency at point k (the paper's mode numbering).
+    pub sorted: Vec<Vec<f64>>,
+    /// Curves passing through each other.
+    pub crossings: Vec<Crossing>,
+    /// Curves veering away from each other.
+    pub veerings: Vec<Veering>,
+}
+
+/// Solves at each of `parameters` and tracks the modes; `values` are what the plots show on
+/// their horizontal axis.
+pub fn track(
+    helicopter: &Helicopter,
+    parameters: &[Parameters],
+    values: Vec<f64>,
+) -> Result<TrackedSweep, SolveError> {
+    let flapping = flapping_limit(helicopter)?;
+    let points = parameters
+        .iter()
+        .map(|p| Ok(point_modes(&solve(helicopter, p)?, &flapping)))
+        .collect::<Result<Vec<_>, SolveError>>()?;
+    Ok(track_points(helicopter, &points, values))
+}
+
+fn track_points(helicopter: &Helicopter, points: &[PointModes], values: Vec<f64>) -> TrackedSweep {
+    let n = points.len();
+    let m = &helicopter.mass;
+    // position[k][c]: sorted index of curve c at point k.
+    let mut position: Vec<[usize; CURVES]> = Vec::with_capacity(n);
+    let mut confidence: Vec<[f64; CURVES]> = Vec::with_capacity(n);
+    if n > 0 {
+        position.push(std::array::from_fn(|c| c));
+        confidence.push([1.0; CURVES]);
+    }
+    let mut weighted: [SVector<f64, DOF>; CURVES] = match points.first() {
+        Some(p) => p.shapes.map(|s| m * s),
+        None => [SVector::zeros(); CURVES],
+    };
+    for k in 1..n {
+        let (previous, next) = (&points[k - 1], &points[k]);
+        let mac = std::array::from_fn::<[f64; CURVES], CURVES, _>(|i| {
+            std::array::from_fn(|j| weighted[i].dot(&next.shapes[j]).powi(2))
+        });
+        let assignment = assign(&mac, &previous.frequencies, &next.frequencies);
+        let before = position[k - 1];
+        position.push(before.map(|i| assignment[i]));
+        confidence.push(before.map(|i| mac[i][assignment[i]]));
+        weighted = next.shapes.map(|s| m * s);
+    }
+    let curves: Vec<TrackedCurve> = (0..CURVES)
+        .map(|c| TrackedCurve {
+            frequencies: (0..n)
+                .map(|k| points[k].frequencies[position[k][c]])
+                .collect(),
+            symmetry: (0..n).map(|k| points[k].symmetry[position[k][c]]).collect(),
+            dominant: (0..n)
+                .map(|k| dominant(helicopter, &points[k].shapes[position[k][c]]))
+                .collect(),
+            confidence: (0..n).map(|k| confidence[k][c]).collect(),
+            sorted_index: (0..n).map(|k| position[k][c]).collect(),
+        })
+        .collect();
+    let sorted = (0..CURVES)
+        .map(|i| points.iter().map(|p| p.frequencies[i]).collect())
+        .collect();
+    let crossings = crossings(&curves, &values);
+    let veerings = veerings(helicopter, &curves, points, &position, &values);
+    TrackedSweep {
+        values,
+        curves,
+        sorted,
+        crossings,
+        veerings,
+    }
+}
+
+/// The one-to-one matching of sorted modes at one point to the next with the least total cost
+/// (1 − MAC + a relative frequency distance). When every row's cheapest column is different
+/// that is already optimal (the sum of row minima bounds every assignment from below), which
+/// spares the Hungarian method in smooth stretches.
+fn assign(
+    mac: &[[f64; CURVES]; CURVES],
+    before: &[f64; CURVES],
+    after: &[f64; CURVES],
+) -> [usize; CURVES] {
+    let cost: [[f64; CURVES]; CURVES] = std::array::from_fn(|i| {
+        std::array::from_fn(|j| {
+            let scale = before[i].max(after[j]);
+            let distance = if scale > 0.0 {
+                (before[i] - after[j]).abs() / scale
+            } else {
+                0.0
+            };
+            1.0 - mac[i][j] + FREQUENCY_WEIGHT * distance
+        })
+    });
+    let cheapest = cost.map(|row| {
+        (0..CURVES)
+            .min_by(|&a, &b| row[a].total_cmp(&row[b]))
+            .unwrap_or(0)
+    });
+    let mut used = [false; CURVES];
+    if cheapest
+        .iter()
+        .all(|&j| !std::mem::replace(&mut used[j], true))
+    {
+        return cheapest;
+    }
+    // Integer weights for the Hungarian method (costs are within [0, 1.2]).
+    let weights = Matrix::square_from_vec(
+        cost.iter()
+            .flatten()
+            .map(|c| (c * 1e12).round() as i64)
+            .collect(),
+    );
+    match weights {
+        Ok(w) => {
+            let (_, columns) = kuhn_munkres_min(&w);
+            std::array::from_fn(|i| columns.get(i).copied().unwrap_or(i))
+        }
+        Err(_) => std::array::from_fn(|i| i),
+    }
+}
+
+fn point_modes(modes: &Modes, flapping: &FlappingLimit) -> PointModes {
+    let mut frequencies = [0.0; CURVES];
+    let mut shapes = [SVector::zeros(); CURVES];
+    let mut symmetry = [Symmetry::S; CURVES];
+    // At rest the two flapping modes have no frequency: their limiting shapes stand in.
+    let missing = CURVES.saturating_sub(modes.elastic.len());
+    for (i, (shape, label)) in flapping.shapes.iter().take(missing).enumerate() {
+        shapes[i] = *shape;
+        symmetry[i] = *label;
+    }
+    for (i, mode) in modes.elastic.iter().enumerate().take(CURVES - missing) {
+        frequencies[missing + i] = mode.frequency;
+        shapes[missing + i] = mode.vector() / mode.generalized_mass.sqrt();
+        symmetry[missing + i] = mode.symmetry;
+    }
+    PointModes {
+        frequencies,
+        shapes,
+        symmetry,
+    }
+}
+
+fn dominant(helicopter: &Helicopter, shape: &SVector<f64, DOF>) -> Coordinate {
+    let m = &helicopter.mass;
+    (0..DOF)
+        .max_by(|&a, &b| (shape[a].powi(2) * m[(a, a)]).total_cmp(&(shape[b].powi(2) * m[(b, b)])))
+        .map_or(Coordinate::B1, |i| Coordinate::ALL[i])
+}
+
+/// The shapes the two flapping modes tend to as Ω → 0, in ascending frequency. At rest they
+/// lie in the null space of K orthogonal (in M) to the rigid-body modes — the at-rest rigid
+/// basis vectors 3 and 4 — and the flapping stiffness Ω² diag(C0, D0) picks the combination
+/// (first-order degenerate perturbation).
+struct FlappingLimit {
+    shapes: [(SVector<f64, DOF>, Symmetry); 2],
+}
+
+fn flapping_limit(helicopter: &Helicopter) -> Result<FlappingLimit, SolveError> {
+    let basis: Vec<SVector<f64, DOF>> = helicopter
+        .condensed
+        .at_rest
+        .rigid_body
+        .iter()
+        .skip(2)
+        .map(|c| SVector::from(c.0))
+        .collect();
+    let (a0, c0) = (Coordinate::A0.index(), Coordinate::C0.index());
+    let stiffness = |u: &SVector<f64, DOF>, v: &SVector<f64, DOF>| {
+        helicopter.front.flapping_mass * u[a0] * v[a0]
+            + helicopter.rear.flapping_mass * u[c0] * v[c0]
+    };
+    let (g3, g4) = match basis.as_slice() {
+        [g3, g4] => (*g3, *g4),
+        _ => return Err(SolveError::NotPositiveDefinite("at-rest rigid-body basis")),
+    };
+    let k = nalgebra::Matrix2::new(
+        stiffness(&g3, &g3),
+        stiffness(&g3, &g4),
+        stiffness(&g4, &g3),
+        stiffness(&g4, &g4),
+    );
+    let eigen = symmetric_eigen(&k)?;
+    let shape = |j: usize| {
+        let v = g3 * eigen.vectors[(0, j)] + g4 * eigen.vectors[(1, j)];
+        let c = Coefficients(v.into());
+        let label = if c.front_hub(helicopter) * c.rear_hub(helicopter) > 0.0 {
+            Symmetry::S
+        } else {
+            Symmetry::A
+        };
+        (v, label)
+    };
+    Ok(FlappingLimit {
+        shapes: [shape(0), shape(1)],
+    })
+}
+
+fn crossings(curves: &[TrackedCurve], values: &[f64]) -> Vec<Crossing> {
+    let mut found = Vec::new();
+    for a in 0..curves.len() {
+        for b in a + 1..curves.len() {
+            let (fa, fb) = (&curves[a].frequencies, &curves[b].frequencies);
+            for k in 1..values.len() {
+                let (d0, d1) = (fa[k - 1] - fb[k - 1], fa[k] - fb[k]);
+                if d0 * d1 < 0.0 {
+                    let t = d0 / (d0 - d1);
+                    found.push(Crossing {
+                        curves: (a, b),
+                        at: values[k - 1] + t * (values[k] - values[k - 1]),
+                        frequency: fa[k - 1] + t * (fa[k] - fa[k - 1]),
+                    });
+                }
+            }
+        }
+    }
+    found.sort_by(|x, y| x.at.total_cmp(&y.at));
+    found
+}
+
+fn veerings(
+    helicopter: &Helicopter,
+    curves: &[TrackedCurve],
+    points: &[PointModes],
+    position: &[[usize; CURVES]],
+    values: &[f64],
+) -> Vec<Veering> {
+    let m = &helicopter.mass;
+    let n = values.len();
+    let mut found = Vec::new();
+    for k in 1..n.saturating_sub(1) {
+        for (a, b) in (0..CURVES).flat_map(|a| (a + 1..CURVES).map(move |b| (a, b))) {
+            // Lower curve first at this point.
+            let (a, b) = if position[k][a] < position[k][b] {
+                (a, b)
+            } else {
+                (b, a)
+            };
+            let gap = |j: usize| {
+                let (x, y) = (curves[a].frequencies[j], curves[b].frequencies[j]);
+                if x + y > 0.0 {
+                    (y - x) / (0.5 * (x + y))
+                } else {
+                    f64::INFINITY
+                }
+            };
+            let g = gap(k);
+            if !(g > 0.0 && g < gap(k - 1) && g <= gap(k + 1)) {
+                continue;
+            }
+            // A crossing nearby is not a veering.
+            if gap(k - 1) <= 0.0 || gap(k + 1) <= 0.0 {
+                continue;
+            }
+            // Out to where the gap has grown to VEERING_WINDOW times its minimum, stopping
+            // early where it stops growing (another interaction begins there).
+            let mut k0 = k;
+            while k0 > 0 && gap(k0) < VEERING_WINDOW * g && gap(k0 - 1) > gap(k0) {
+                k0 -= 1;
+            }
+            let mut k1 = k;
+            while k1 + 1 < n && gap(k1) < VEERING_WINDOW * g && gap(k1 + 1) > gap(k1) {
+                k1 += 1;
+            }
+            let shape = |c: usize, j: usize| &points[j].shapes[position[j][c]];
+            let mac = |u: &SVector<f64, DOF>, v: &SVector<f64, DOF>| (u.dot(&(m * v))).powi(2);
+            let exchange =
+                0.5 * (mac(shape(a, k0), shape(b, k1)) + mac(shape(b, k0), shape(a, k1)));
+            if exchange >= VEERING_EXCHANGE {
+                found.push(Veering {
+                    curves: (a, b),
+                    at: values[k],
+                    frequency: 0.5 * (curves[a].frequencies[k] + curves[b].frequencies[k]),
+                    gap: g,
+                    exchange,
+                });
+            }
+        }
+    }
+    found
+}
+
+/// Frequencies against the fuselage bending frequency ω_f,1 at fixed Ω (fig. 4).
+pub fn fuselage_frequency_sweep(
+    helicopter: &Helicopter,
+    parameters: &Parameters,
+    values: &[f64],
+) -> Result<TrackedSweep, SolveError> {
+    let points: Vec<Parameters> = values
+        .iter()
+        .map(|&w| parameters.with_fuselage_bending_frequency(w))
+        .collect();
+    track(helicopter, &points, values.to_vec())
+}
+
+/// Frequencies against the Southwell coefficient K of both rotors at fixed Ω (fig. 5).
+pub fn southwell_sweep(
+    helicopter: &Helicopter,
+    parameters: &Parameters,
+    values: &[f64],
+) -> Result<TrackedSweep, SolveError> {
+    let points: Vec<Parameters> = values
+        .iter()
+        .map(|&k| parameters.with_southwell(k))
+        .collect();
+    track(helicopter, &points, values.to_vec())
+}
+
+/// Frequencies against rotor speed (fig. 2's coupled curves).
+pub fn rotor_speed_sweep(
+    helicopter: &Helicopter,
+    parameters: &Parameters,
+    rotor_speeds: &[f64],
+) -> Result<TrackedSweep, SolveError> {
+    let points: Vec<Parameters> = rotor_speeds
+        .iter()
+        .map(|&w| parameters.with_rotor_speed(w))
+        .collect();
+    track(helicopter, &points, rotor_speeds.to_vec())
+}
