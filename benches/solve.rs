@@ -1,18 +1,61 @@
-//! `cargo bench`: one coupled solve (K(Ω) assembly, eigen solve, normalization) at Ω = 30.
+//! `cargo bench --bench solve`: the solver's costs on the literal preset. Figures are
+//! recorded in docs/PERFORMANCE.md.
 
-use tandem::solver::{self, Parameters};
+use tandem::analysis::{AnalysisSettings, analyse};
+use tandem::solver::response::{LoadCase, ResponseSettings, response_curve};
+use tandem::solver::{self, Parameters, campbell::campbell, linspace};
 use tandem::{Helicopter, presets};
 
 fn main() {
     divan::main();
 }
 
+fn preset() -> (Helicopter, Parameters) {
+    match Helicopter::from_toml(presets::TN3849.toml) {
+        Ok(h) => {
+            let p = Parameters::of(&h);
+            (h, p)
+        }
+        Err(e) => panic!("the shipped preset must load: {e}"),
+    }
+}
+
+/// One solve at Ω = 30: K(Ω), the condensed eigenproblem, normalization, labels.
 #[divan::bench]
 fn one_solve(bencher: divan::Bencher) {
-    let helicopter = match Helicopter::from_toml(presets::TN3849.toml) {
-        Ok(h) => h,
-        Err(e) => panic!("the shipped preset must load: {e}"),
-    };
-    let parameters = Parameters::of(&helicopter);
-    bencher.bench(|| solver::solve(divan::black_box(&helicopter), divan::black_box(&parameters)));
+    let (h, p) = preset();
+    bencher.bench(|| solver::solve(divan::black_box(&h), divan::black_box(&p)));
+}
+
+/// Fig. 2: 400 rotor speeds over 0–40 rad/s with mode tracking, events and intersections.
+#[divan::bench]
+fn campbell_400(bencher: divan::Bencher) {
+    let (h, p) = preset();
+    let speeds = linspace(0.0, 40.0, 400);
+    bencher.bench(|| campbell(divan::black_box(&h), &p, &speeds));
+}
+
+/// The four load cases at 800 forcing frequencies each, modes already solved.
+#[divan::bench]
+fn response_4x800(bencher: divan::Bencher) {
+    let (h, p) = preset();
+    let modes = solver::solve(&h, &p).unwrap_or_else(|e| panic!("{e}"));
+    let frequencies = linspace(0.0, 200.0, 800);
+    bencher.bench(|| {
+        LoadCase::ALL.map(|case| {
+            let settings = ResponseSettings {
+                case,
+                ..ResponseSettings::PAPER
+            };
+            response_curve(&h, divan::black_box(&modes), &settings, &frequencies)
+        })
+    });
+}
+
+/// Everything the app recomputes when a slider moves (`analysis::analyse`).
+#[divan::bench]
+fn frame_bundle(bencher: divan::Bencher) {
+    let (h, p) = preset();
+    let settings = AnalysisSettings::default();
+    bencher.bench(|| analyse(divan::black_box(&h), divan::black_box(&p), &settings));
 }

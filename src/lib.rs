@@ -6,6 +6,7 @@
 //! into natural frequencies and modal coefficients; [`report`] formats results as text.
 //! Nothing here draws or touches files.
 
+pub mod analysis;
 pub mod model;
 pub mod presets;
 pub mod report;

@@ -6,7 +6,7 @@ use tandem::model::{FuselageStation, ModelFile};
 use tandem::solver::campbell::{campbell, margins};
 use tandem::solver::response::{LoadCase, Method, ResponseSettings, response_at};
 use tandem::solver::sweep::{CURVES, TrackedCurve, fuselage_frequency_sweep, southwell_sweep};
-use tandem::solver::trends::{harmonic_response, three_mode_comparison};
+use tandem::solver::trends::rotor_speed_trends;
 use tandem::solver::{self, Parameters, Symmetry, linspace};
 use tandem::{Helicopter, presets};
 
@@ -337,8 +337,15 @@ fn southwell_coefficient_moves_the_blade_modes() {
 #[test]
 fn three_mode_analysis_is_half_to_seven_percent_low() {
     let h = preset();
-    let comparison =
-        three_mode_comparison(&h, &Parameters::of(&h), &[0.0, 20.0, 30.0]).expect("fig 6");
+    let comparison = rotor_speed_trends(
+        &h,
+        &Parameters::of(&h),
+        &ResponseSettings::PAPER,
+        3,
+        &[0.0, 20.0, 30.0],
+    )
+    .expect("fig 6")
+    .three_mode;
     // physics.md §17: Ω = 30: −2.6, −2.0, −5.0 %; Ω = 20: −0.8, −2.0, −6.1 %; Ω = 0: −0.8,
     // −2.0, −5.6 %.
     let expected = [[-0.8, -2.0, -5.6], [-0.8, -2.0, -6.1], [-2.6, -2.0, -5.0]];
@@ -359,9 +366,16 @@ fn blade_passage_response_equals_single_responses() {
         station: 0.0,
         method: Method::Full,
     };
-    let speeds = linspace(5.0, 40.0, 8);
-    let trend = harmonic_response(&h, &base, &settings, 3, &speeds).expect("3P response");
-    for (w, point) in speeds.iter().zip(&trend.points) {
+    let speeds = linspace(0.0, 40.0, 9);
+    let trend = rotor_speed_trends(&h, &base, &settings, 3, &speeds)
+        .expect("3P response")
+        .harmonic;
+    assert_eq!(
+        trend.rotor_speeds,
+        speeds[1..],
+        "Ω = 0 (no forcing frequency) is left out"
+    );
+    for (w, point) in trend.rotor_speeds.iter().zip(&trend.points) {
         let p = base.with_rotor_speed(*w);
         let direct =
             solver::response::direct_response(&h, &p, LoadCase::III, 0.0, 3.0 * w).expect("direct");
@@ -373,9 +387,5 @@ fn blade_passage_response_equals_single_responses() {
             response_at(&h, &modes, &settings, 3.0 * w).expect("point")
         );
     }
-    assert!(harmonic_response(&h, &base, &settings, 0, &speeds).is_err());
-    assert!(
-        harmonic_response(&h, &base, &settings, 3, &[0.0]).is_err(),
-        "full at ω = 0"
-    );
+    assert!(rotor_speed_trends(&h, &base, &settings, 0, &speeds).is_err());
 }

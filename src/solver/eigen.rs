@@ -27,44 +27,59 @@ pub struct Eigen<const N: usize> {
 
 /// Solves A v = λ v for a symmetric A (only its lower triangle is read).
 pub fn symmetric_eigen<const N: usize>(a: &SMatrix<f64, N, N>) -> Result<Eigen<N>, SolveError> {
+    let rows: [[f64; N]; N] = std::array::from_fn(|i| std::array::from_fn(|j| a[(i, j)]));
+    let (values, vectors) = eigen_rows(&rows)?;
+    Ok(Eigen {
+        values: SVector::from(values),
+        vectors: SMatrix::from_fn(|row, col| vectors[col][row]),
+    })
+}
+
+/// The eigen-decomposition on arrays: ascending eigenvalues and the eigenvectors as rows.
+fn eigen_rows<const N: usize>(a: &[[f64; N]; N]) -> Result<([f64; N], [[f64; N]; N]), SolveError> {
     // NaN would keep the QL iteration from converging: refuse it before starting.
-    if a.iter().any(|x| !x.is_finite()) {
+    if a.iter().flatten().any(|x| !x.is_finite()) {
         return Err(SolveError::NonFinite("matrix of the eigenproblem"));
+    }
+    if N == 0 {
+        return Ok(([0.0; N], [[0.0; N]; N]));
     }
     // Scaled to a largest entry of 1 so that the plain √(x² + y²) below (much faster than
     // `hypot`) can neither overflow nor underflow.
-    let largest = a.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+    let largest = a.iter().flatten().fold(0.0_f64, |m, x| m.max(x.abs()));
     let scale = if largest > 0.0 { largest } else { 1.0 };
+    let inverse_scale = 1.0 / scale;
     // v[row][col], initialised to the lower triangle of A.
     let mut v = [[0.0; N]; N];
-    for (i, row) in v.iter_mut().enumerate() {
-        for (j, x) in row.iter_mut().enumerate() {
-            *x = if i >= j { a[(i, j)] } else { a[(j, i)] } / scale;
+    for i in 0..N {
+        for j in 0..=i {
+            v[i][j] = a[i][j] * inverse_scale;
+            v[j][i] = v[i][j];
         }
     }
     let mut d = [0.0; N];
     let mut e = [0.0; N];
-    if N == 0 {
-        return Ok(Eigen {
-            values: SVector::zeros(),
-            vectors: SMatrix::zeros(),
-        });
-    }
     tridiagonalize(&mut v, &mut d, &mut e);
     let mut vt = [[0.0; N]; N];
-    for (i, row) in v.iter().enumerate() {
-        for (j, x) in row.iter().enumerate() {
-            vt[j][i] = *x;
+    for i in 0..N {
+        for j in 0..N {
+            vt[j][i] = v[i][j];
         }
     }
     diagonalize(&mut vt, &mut d, &mut e)?;
-
-    // Ascending order, eigenvectors permuted with their values (insertion sort: N ≤ 8).
-    let mut order: [usize; N] = std::array::from_fn(|i| i);
-    order.sort_unstable_by(|&x, &y| d[x].total_cmp(&d[y]));
-    let values = SVector::<f64, N>::from_fn(|i, _| d[order[i]] * scale);
-    let vectors = SMatrix::<f64, N, N>::from_fn(|row, col| vt[order[col]][row]);
-    Ok(Eigen { values, vectors })
+    // Ascending order, eigenvectors moved with their values (selection sort: N ≤ 8).
+    for i in 0..N {
+        let mut k = i;
+        for j in i + 1..N {
+            if d[j] < d[k] {
+                k = j;
+            }
+        }
+        d.swap(i, k);
+        vt.swap(i, k);
+        d[i] *= scale;
+    }
+    Ok((d, vt))
 }
 
 /// Householder reduction to tridiagonal form: on return `d` is the diagonal, `e[1..]` the
@@ -252,8 +267,10 @@ fn diagonalize<const N: usize>(
 pub struct Factored<const N: usize> {
     /// The matrix itself.
     pub matrix: SMatrix<f64, N, N>,
-    /// L⁻¹, where matrix = L Lᵀ.
+    /// L⁻¹, where matrix = L Lᵀ (lower triangular).
     pub inverse_factor: SMatrix<f64, N, N>,
+    /// L⁻¹ by rows, for the hot loop.
+    lower: [[f64; N]; N],
 }
 
 impl<const N: usize> Factored<N> {
@@ -266,9 +283,11 @@ impl<const N: usize> Factored<N> {
         let inverse_factor = cholesky
             .l()
             .solve_lower_triangular(&SMatrix::<f64, N, N>::identity())?;
+        let lower = std::array::from_fn(|i| std::array::from_fn(|j| inverse_factor[(i, j)]));
         Some(Self {
             matrix,
             inverse_factor,
+            lower,
         })
     }
 }
@@ -284,8 +303,9 @@ pub fn generalized_eigen<const N: usize>(
     Ok(back_transform(symmetric_eigen(&standard)?, l_inv))
 }
 
-/// The same for a diagonal K ≥ 0 given by its diagonal: L⁻¹ K L⁻ᵀ = B Bᵀ with
-/// B = L⁻¹ diag(√k), one product instead of two.
+/// The same for a diagonal K ≥ 0 given by its diagonal. With L⁻¹ lower triangular,
+/// (L⁻¹ K L⁻ᵀ)ᵢⱼ = Σ_{m ≤ min(i, j)} L⁻¹ᵢₘ kₘ L⁻¹ⱼₘ and qₘ = Σ_{i ≥ m} L⁻¹ᵢₘ vᵢ: a quarter of
+/// the dense products.
 pub fn generalized_eigen_diagonal<const N: usize>(
     stiffness: &[f64; N],
     mass: &Factored<N>,
@@ -293,12 +313,29 @@ pub fn generalized_eigen_diagonal<const N: usize>(
     if stiffness.iter().any(|k| !k.is_finite() || *k < 0.0) {
         return Err(SolveError::NonFinite("stiffness matrix K"));
     }
-    let l_inv = &mass.inverse_factor;
-    let b = SMatrix::<f64, N, N>::from_fn(|i, j| l_inv[(i, j)] * stiffness[j].sqrt());
-    Ok(back_transform(
-        symmetric_eigen(&(b * b.transpose()))?,
-        l_inv,
-    ))
+    let l = &mass.lower;
+    let mut a = [[0.0; N]; N];
+    for i in 0..N {
+        for j in 0..=i {
+            let mut sum = 0.0;
+            for m in 0..=j {
+                sum += l[i][m] * stiffness[m] * l[j][m];
+            }
+            a[i][j] = sum;
+        }
+    }
+    let (values, rows) = eigen_rows(&a)?;
+    let vectors = SMatrix::<f64, N, N>::from_fn(|m, j| {
+        let mut sum = 0.0;
+        for i in m..N {
+            sum += l[i][m] * rows[j][i];
+        }
+        sum
+    });
+    Ok(Eigen {
+        values: SVector::from(values),
+        vectors,
+    })
 }
 
 fn back_transform<const N: usize>(eigen: Eigen<N>, l_inv: &SMatrix<f64, N, N>) -> Eigen<N> {

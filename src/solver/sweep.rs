@@ -36,6 +36,7 @@ struct PointModes {
     /// M-normalized shapes.
     shapes: [SVector<f64, DOF>; CURVES],
     symmetry: [Symmetry; CURVES],
+    dominant: [Coordinate; CURVES],
 }
 
 /// One tracked mode across a sweep.
@@ -104,7 +105,7 @@ pub fn track(
     let flapping = flapping_limit(helicopter)?;
     let points = parameters
         .iter()
-        .map(|p| Ok(point_modes(&solve(helicopter, p)?, &flapping)))
+        .map(|p| Ok(point_modes(helicopter, &solve(helicopter, p)?, &flapping)))
         .collect::<Result<Vec<_>, SolveError>>()?;
     Ok(track_points(helicopter, &points, values))
 }
@@ -140,9 +141,7 @@ fn track_points(helicopter: &Helicopter, points: &[PointModes], values: Vec<f64>
                 .map(|k| points[k].frequencies[position[k][c]])
                 .collect(),
             symmetry: (0..n).map(|k| points[k].symmetry[position[k][c]]).collect(),
-            dominant: (0..n)
-                .map(|k| dominant(helicopter, &points[k].shapes[position[k][c]]))
-                .collect(),
+            dominant: (0..n).map(|k| points[k].dominant[position[k][c]]).collect(),
             confidence: (0..n).map(|k| confidence[k][c]).collect(),
             sorted_index: (0..n).map(|k| position[k][c]).collect(),
         })
@@ -209,7 +208,7 @@ fn assign(
     }
 }
 
-fn point_modes(modes: &Modes, flapping: &FlappingLimit) -> PointModes {
+fn point_modes(helicopter: &Helicopter, modes: &Modes, flapping: &FlappingLimit) -> PointModes {
     let mut frequencies = [0.0; CURVES];
     let mut shapes = [SVector::zeros(); CURVES];
     let mut symmetry = [Symmetry::S; CURVES];
@@ -224,18 +223,23 @@ fn point_modes(modes: &Modes, flapping: &FlappingLimit) -> PointModes {
         shapes[missing + i] = mode.vector() / mode.generalized_mass.sqrt();
         symmetry[missing + i] = mode.symmetry;
     }
+    let m = &helicopter.mass;
+    let dominant = shapes.map(|shape| {
+        let mut best = (0, 0.0);
+        for i in 0..DOF {
+            let share = shape[i] * shape[i] * m[(i, i)];
+            if share > best.1 {
+                best = (i, share);
+            }
+        }
+        Coordinate::ALL[best.0]
+    });
     PointModes {
         frequencies,
         shapes,
         symmetry,
+        dominant,
     }
-}
-
-fn dominant(helicopter: &Helicopter, shape: &SVector<f64, DOF>) -> Coordinate {
-    let m = &helicopter.mass;
-    (0..DOF)
-        .max_by(|&a, &b| (shape[a].powi(2) * m[(a, a)]).total_cmp(&(shape[b].powi(2) * m[(b, b)])))
-        .map_or(Coordinate::B1, |i| Coordinate::ALL[i])
 }
 
 /// The shapes the two flapping modes tend to as Ω → 0, in ascending frequency. At rest they
@@ -318,22 +322,26 @@ fn veerings(
     let m = &helicopter.mass;
     let n = values.len();
     let mut found = Vec::new();
-    for k in 1..n.saturating_sub(1) {
-        for (a, b) in (0..CURVES).flat_map(|a| (a + 1..CURVES).map(move |b| (a, b))) {
-            // Lower curve first at this point.
-            let (a, b) = if position[k][a] < position[k][b] {
-                (a, b)
-            } else {
-                (b, a)
-            };
-            let gap = |j: usize| {
-                let (x, y) = (curves[a].frequencies[j], curves[b].frequencies[j]);
+    for (first, second) in (0..CURVES).flat_map(|a| (a + 1..CURVES).map(move |b| (a, b))) {
+        // Signed relative gap, computed once per pair.
+        let signed: Vec<f64> = (0..n)
+            .map(|j| {
+                let (x, y) = (curves[first].frequencies[j], curves[second].frequencies[j]);
                 if x + y > 0.0 {
                     (y - x) / (0.5 * (x + y))
                 } else {
                     f64::INFINITY
                 }
+            })
+            .collect();
+        for k in 1..n.saturating_sub(1) {
+            // Lower curve first at this point.
+            let (a, b, sign) = if signed[k] >= 0.0 {
+                (first, second, 1.0)
+            } else {
+                (second, first, -1.0)
             };
+            let gap = |j: usize| sign * signed[j];
             let g = gap(k);
             if !(g > 0.0 && g < gap(k - 1) && g <= gap(k + 1)) {
                 continue;
@@ -367,6 +375,7 @@ fn veerings(
             }
         }
     }
+    found.sort_by(|x, y| x.at.total_cmp(&y.at));
     found
 }
 

@@ -22,38 +22,6 @@ pub struct ThreeModeComparison {
 /// The paper's numbers of the eight-mode modes the three-mode analysis approximates.
 const COMPARED_MODES: [usize; 3] = [3, 4, 5];
 
-/// Fig. 6: the three-mode analysis against the eight-mode one.
-pub fn three_mode_comparison(
-    helicopter: &Helicopter,
-    parameters: &Parameters,
-    rotor_speeds: &[f64],
-) -> Result<ThreeModeComparison, SolveError> {
-    let mut comparison = ThreeModeComparison {
-        rotor_speeds: rotor_speeds.to_vec(),
-        three_mode: Vec::with_capacity(rotor_speeds.len()),
-        eight_mode: Vec::with_capacity(rotor_speeds.len()),
-        difference_percent: Vec::with_capacity(rotor_speeds.len()),
-    };
-    for &w in rotor_speeds {
-        let p = parameters.with_rotor_speed(w);
-        let three = solve_three_mode(helicopter, &p)?.frequencies;
-        let modes = solve(helicopter, &p)?;
-        let eight = COMPARED_MODES.map(|number| {
-            modes
-                .elastic
-                .iter()
-                .find(|m| m.number == number)
-                .map_or(f64::NAN, |m| m.frequency)
-        });
-        comparison.three_mode.push(three);
-        comparison.eight_mode.push(eight);
-        comparison
-            .difference_percent
-            .push(std::array::from_fn(|i| 100.0 * (three[i] / eight[i] - 1.0)));
-    }
-    Ok(comparison)
-}
-
 /// The response at the n-per-rev forcing frequency ω = nΩ at each rotor speed — the cockpit
 /// vibration against rotor speed a designer wants (n = blade count: blade passage).
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -66,14 +34,23 @@ pub struct HarmonicResponse {
     pub points: Vec<ResponsePoint>,
 }
 
-/// The n-per-rev response across rotor speeds.
-pub fn harmonic_response(
+/// The rotor-speed trends, from one solve per speed.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct RotorSpeedTrends {
+    /// Fig. 6.
+    pub three_mode: ThreeModeComparison,
+    /// The n-per-rev response (rotor speed 0, where nΩ = 0, is left out).
+    pub harmonic: HarmonicResponse,
+}
+
+/// Fig. 6 and the n-per-rev response across `rotor_speeds`.
+pub fn rotor_speed_trends(
     helicopter: &Helicopter,
     parameters: &Parameters,
     settings: &ResponseSettings,
     harmonic: u32,
     rotor_speeds: &[f64],
-) -> Result<HarmonicResponse, SolveError> {
+) -> Result<RotorSpeedTrends, SolveError> {
     if harmonic == 0 {
         return Err(SolveError::Parameter(FieldError {
             field: "harmonic".into(),
@@ -81,16 +58,43 @@ pub fn harmonic_response(
         }));
     }
     let n = f64::from(harmonic);
-    let points = rotor_speeds
-        .iter()
-        .map(|&w| {
-            let p = parameters.with_rotor_speed(w);
-            response_at(helicopter, &solve(helicopter, &p)?, settings, n * w)
-        })
-        .collect::<Result<Vec<_>, _>>()?;
-    Ok(HarmonicResponse {
-        harmonic,
+    let count = rotor_speeds.len();
+    let mut three_mode = ThreeModeComparison {
         rotor_speeds: rotor_speeds.to_vec(),
-        points,
+        three_mode: Vec::with_capacity(count),
+        eight_mode: Vec::with_capacity(count),
+        difference_percent: Vec::with_capacity(count),
+    };
+    let mut response = HarmonicResponse {
+        harmonic,
+        rotor_speeds: Vec::with_capacity(count),
+        points: Vec::with_capacity(count),
+    };
+    for &w in rotor_speeds {
+        let p = parameters.with_rotor_speed(w);
+        let three = solve_three_mode(helicopter, &p)?.frequencies;
+        let modes = solve(helicopter, &p)?;
+        let eight = COMPARED_MODES.map(|number| {
+            modes
+                .elastic
+                .iter()
+                .find(|m| m.number == number)
+                .map_or(f64::NAN, |m| m.frequency)
+        });
+        three_mode.three_mode.push(three);
+        three_mode.eight_mode.push(eight);
+        three_mode
+            .difference_percent
+            .push(std::array::from_fn(|i| 100.0 * (three[i] / eight[i] - 1.0)));
+        if w > 0.0 {
+            response.rotor_speeds.push(w);
+            response
+                .points
+                .push(response_at(helicopter, &modes, settings, n * w)?);
+        }
+    }
+    Ok(RotorSpeedTrends {
+        three_mode,
+        harmonic: response,
     })
 }

@@ -1,0 +1,139 @@
+//! Everything the app shows, computed in one call from a helicopter and the slider values.
+//!
+//! This is the per-frame bundle: when a slider moves, the app calls [`analyse`] and draws the
+//! result; nothing else is solved. Its cost is benchmarked (`cargo bench --bench solve`).
+
+use serde::{Deserialize, Serialize};
+
+use crate::model::Helicopter;
+use crate::solver::campbell::{Campbell, Margins, campbell, margins};
+use crate::solver::response::{LoadCase, Method, ResponseCurve, ResponseSettings, response_curve};
+use crate::solver::sweep::{TrackedSweep, fuselage_frequency_sweep, southwell_sweep};
+use crate::solver::trends::{RotorSpeedTrends, rotor_speed_trends};
+use crate::solver::{
+    Modes, Parameters, ReducedMatrix, SolveError, linspace, reduced_matrix, solve,
+};
+
+/// Ranges and resolutions of the plots.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct AnalysisSettings {
+    /// Rotor speeds of the Campbell diagram and the rotor-speed trends, rad/s.
+    pub rotor_speed_range: (f64, f64),
+    /// Points of the Campbell diagram.
+    pub campbell_points: usize,
+    /// Forcing frequencies of the response curves, rad/s.
+    pub forcing_range: (f64, f64),
+    /// Points of each response curve.
+    pub response_points: usize,
+    /// Points of each trend (figs. 4–6, blade-passage response).
+    pub trend_points: usize,
+    /// Fuselage bending frequencies of fig. 4, rad/s.
+    pub fuselage_range: (f64, f64),
+    /// Southwell coefficients of fig. 5.
+    pub southwell_range: (f64, f64),
+    /// Response station and method; the trend uses `response.case`.
+    pub response: ResponseSettings,
+    /// Half-width of the operating band for the margins, as a fraction of Ω.
+    pub band: f64,
+}
+
+impl Default for AnalysisSettings {
+    fn default() -> Self {
+        Self {
+            rotor_speed_range: (0.0, 40.0),
+            campbell_points: 400,
+            forcing_range: (0.0, 200.0),
+            response_points: 800,
+            trend_points: 60,
+            fuselage_range: (40.0, 160.0),
+            southwell_range: (0.0, 12.0),
+            response: ResponseSettings::PAPER,
+            band: 0.05,
+        }
+    }
+}
+
+/// The whole numerical content of the app at one set of parameters.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Analysis {
+    /// The parameters solved for.
+    pub parameters: Parameters,
+    /// Natural modes at the current parameters.
+    pub modes: Modes,
+    /// The reduced matrix A13.
+    pub reduced: ReducedMatrix,
+    /// Fig. 2.
+    pub campbell: Campbell,
+    /// Response curves of the four load cases, in the order I–IV.
+    pub responses: Vec<ResponseCurve>,
+    /// Fig. 4: frequencies against ω_f1.
+    pub fuselage_trend: TrackedSweep,
+    /// Fig. 5: frequencies against K.
+    pub southwell_trend: TrackedSweep,
+    /// Fig. 6 (three-mode against eight-mode) and the cockpit response at the front rotor's
+    /// blade-passage frequency against rotor speed.
+    pub rotor_speed_trends: RotorSpeedTrends,
+    /// Resonance margins around the operating speed (none at Ω = 0).
+    pub margins: Option<Margins>,
+}
+
+/// Computes everything the app shows.
+pub fn analyse(
+    helicopter: &Helicopter,
+    parameters: &Parameters,
+    settings: &AnalysisSettings,
+) -> Result<Analysis, SolveError> {
+    let modes = solve(helicopter, parameters)?;
+    let (lo, hi) = settings.rotor_speed_range;
+    let campbell = campbell(
+        helicopter,
+        parameters,
+        &linspace(lo, hi, settings.campbell_points),
+    )?;
+    let (f0, f1) = settings.forcing_range;
+    let mut forcing = linspace(f0, f1, settings.response_points);
+    if settings.response.method == Method::Full {
+        // A free body has no steady response to a static force.
+        forcing.retain(|w| *w > 0.0);
+    }
+    let responses = LoadCase::ALL
+        .iter()
+        .map(|&case| {
+            let s = ResponseSettings {
+                case,
+                ..settings.response
+            };
+            response_curve(helicopter, &modes, &s, &forcing)
+        })
+        .collect::<Result<Vec<_>, _>>()?;
+    let n = settings.trend_points;
+    let (w0, w1) = settings.fuselage_range;
+    let fuselage_trend = fuselage_frequency_sweep(helicopter, parameters, &linspace(w0, w1, n))?;
+    let (k0, k1) = settings.southwell_range;
+    let southwell_trend = southwell_sweep(helicopter, parameters, &linspace(k0, k1, n))?;
+    let rotor_speed_trends = rotor_speed_trends(
+        helicopter,
+        parameters,
+        &settings.response,
+        helicopter.model.rotor.front.blades,
+        &linspace(lo, hi, n),
+    )?;
+    let omega = parameters.rotor_speed;
+    let margins = if omega > 0.0 {
+        let band = (omega * (1.0 - settings.band), omega * (1.0 + settings.band));
+        Some(margins(helicopter, parameters, band, 21)?)
+    } else {
+        None
+    };
+    Ok(Analysis {
+        parameters: *parameters,
+        reduced: reduced_matrix(helicopter, parameters)?,
+        modes,
+        campbell,
+        responses,
+        fuselage_trend,
+        southwell_trend,
+        rotor_speed_trends,
+        margins,
+    })
+}
