@@ -6,7 +6,10 @@ use std::process::ExitCode;
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
 use tandem::report::{self, Format};
-use tandem::solver::{self, Parameters};
+use tandem::solver::campbell::{campbell, margins};
+use tandem::solver::response::{LoadCase, Method, ResponseSettings, response_curve};
+use tandem::solver::sweep::{fuselage_frequency_sweep, southwell_sweep};
+use tandem::solver::{self, Parameters, linspace};
 use tandem::{Helicopter, presets};
 
 /// Coupled frequencies and mode shapes of tandem helicopters (NACA TN 3849).
@@ -26,6 +29,134 @@ enum Command {
     /// The paper's reduced matrix A13 (printed as A16 at Omega = 30, A17 at Omega = 0).
     #[command(allow_negative_numbers = true)]
     Matrix(Common),
+    /// Response at a fuselage station to a unit harmonic force, over forcing frequencies.
+    #[command(allow_negative_numbers = true)]
+    Response(ResponseArgs),
+    /// Campbell diagram: tracked coupled frequencies against rotor speed, uncoupled curves,
+    /// crossings, veerings and nP resonances.
+    #[command(allow_negative_numbers = true)]
+    Campbell(CampbellArgs),
+    /// Natural frequencies against the fuselage frequency (fig. 4) or the Southwell
+    /// coefficient (fig. 5) at fixed rotor speed.
+    #[command(allow_negative_numbers = true)]
+    Sweep(SweepArgs),
+    /// Smallest distance of each mode from each nP line over a band around the rotor speed.
+    #[command(allow_negative_numbers = true)]
+    Margins(MarginsArgs),
+}
+
+/// Largest number of points a sweep may ask for.
+const MAX_POINTS: usize = 1_000_000;
+
+#[derive(Args)]
+struct Range {
+    /// First value.
+    #[arg(long, value_name = "W0")]
+    from: Option<f64>,
+    /// Last value (inclusive).
+    #[arg(long, value_name = "W1")]
+    to: Option<f64>,
+    /// Number of equally spaced values from --from to --to.
+    #[arg(long, value_name = "N")]
+    points: Option<usize>,
+}
+
+impl Range {
+    /// The values, with defaults for what was not given.
+    fn values(&self, default: (f64, f64, usize)) -> Result<Vec<f64>, String> {
+        let from = self.from.unwrap_or(default.0);
+        let to = self.to.unwrap_or(default.1);
+        let points = self.points.unwrap_or(default.2);
+        if !from.is_finite() || !to.is_finite() || from > to {
+            return Err(format!(
+                "--from/--to: need finite values with --from <= --to, got {from} and {to}"
+            ));
+        }
+        if !(1..=MAX_POINTS).contains(&points) {
+            return Err(format!(
+                "--points: must be within [1, {MAX_POINTS}], got {points}"
+            ));
+        }
+        Ok(linspace(from, to, points))
+    }
+}
+
+#[derive(Args)]
+struct ResponseArgs {
+    #[command(flatten)]
+    common: Common,
+    /// Load case: I front hub, II rear hub, III half at each in phase, IV half at each opposite.
+    #[arg(long, value_enum, ignore_case = true)]
+    case: CaseName,
+    /// Structural damping g_h.
+    #[arg(long, value_name = "G", default_value_t = solver::PAPER_STRUCTURAL_DAMPING)]
+    damping: f64,
+    /// Response station s/l (0 = front hub, the paper's cockpit).
+    #[arg(long, value_name = "S", default_value_t = 0.0)]
+    station: f64,
+    /// paper: elastic modes only (eqs. 22-28); full: with the rigid-body motion.
+    #[arg(long, value_enum, default_value_t = MethodName::Paper)]
+    method: MethodName,
+    /// Forcing frequencies, rad/s (--from, --to and --points are required).
+    #[command(flatten)]
+    range: Range,
+}
+
+#[derive(Args)]
+struct CampbellArgs {
+    #[command(flatten)]
+    common: Common,
+    /// Rotor speeds, rad/s [default: --from 0 --to 40 --points 401].
+    #[command(flatten)]
+    range: Range,
+}
+
+#[derive(Args)]
+struct SweepArgs {
+    /// The swept quantity.
+    #[arg(value_enum)]
+    parameter: SweptName,
+    #[command(flatten)]
+    common: Common,
+    /// Swept values [default: fuselage-frequency 40..160, southwell 0..12, 61 points].
+    #[command(flatten)]
+    range: Range,
+}
+
+#[derive(Args)]
+struct MarginsArgs {
+    #[command(flatten)]
+    common: Common,
+    /// Half-width of the operating band around --omega, percent.
+    #[arg(long, value_name = "PERCENT", default_value_t = 5.0)]
+    band: f64,
+    /// Rotor speeds sampled across the band.
+    #[arg(long, value_name = "N", default_value_t = 21)]
+    points: usize,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum CaseName {
+    #[value(name = "I")]
+    I,
+    #[value(name = "II")]
+    II,
+    #[value(name = "III")]
+    III,
+    #[value(name = "IV")]
+    IV,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum MethodName {
+    Paper,
+    Full,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum SweptName {
+    FuselageFrequency,
+    Southwell,
 }
 
 #[derive(Args)]
@@ -118,10 +249,11 @@ fn flag_name(error: tandem::FieldError) -> String {
 }
 
 fn run(cli: &Cli) -> Result<String, String> {
+    let fail = |e: solver::SolveError| e.to_string();
     match &cli.command {
         Command::Modes(common) => {
             let (helicopter, parameters) = common.load()?;
-            let modes = solver::solve(&helicopter, &parameters).map_err(|e| e.to_string())?;
+            let modes = solver::solve(&helicopter, &parameters).map_err(fail)?;
             Ok(report::modes_report(
                 &helicopter.model.title,
                 &modes,
@@ -130,13 +262,101 @@ fn run(cli: &Cli) -> Result<String, String> {
         }
         Command::Matrix(common) => {
             let (helicopter, parameters) = common.load()?;
-            let matrix =
-                solver::reduced_matrix(&helicopter, &parameters).map_err(|e| e.to_string())?;
+            let matrix = solver::reduced_matrix(&helicopter, &parameters).map_err(fail)?;
             Ok(report::matrix_report(
                 parameters.rotor_speed,
                 &matrix,
                 common.format.into(),
             ))
+        }
+        Command::Response(args) => {
+            let (helicopter, parameters) = args.common.load()?;
+            let parameters = Parameters {
+                structural_damping: args.damping,
+                ..parameters
+            };
+            parameters
+                .validate()
+                .map_err(|e| format!("--damping: {}", e.message))?;
+            let (Some(_), Some(_), Some(_)) = (args.range.from, args.range.to, args.range.points)
+            else {
+                return Err("response needs --from, --to and --points".into());
+            };
+            let frequencies = args.range.values((0.0, 0.0, 1))?;
+            let modes = solver::solve(&helicopter, &parameters).map_err(fail)?;
+            let settings = ResponseSettings {
+                case: match args.case {
+                    CaseName::I => LoadCase::I,
+                    CaseName::II => LoadCase::II,
+                    CaseName::III => LoadCase::III,
+                    CaseName::IV => LoadCase::IV,
+                },
+                station: args.station,
+                method: match args.method {
+                    MethodName::Paper => Method::Paper,
+                    MethodName::Full => Method::Full,
+                },
+            };
+            let curve =
+                response_curve(&helicopter, &modes, &settings, &frequencies).map_err(fail)?;
+            Ok(report::response_report(
+                parameters.rotor_speed,
+                &curve,
+                args.common.format.into(),
+            ))
+        }
+        Command::Campbell(args) => {
+            let (helicopter, parameters) = args.common.load()?;
+            let speeds = args.range.values((0.0, 40.0, 401))?;
+            let fan = campbell(&helicopter, &parameters, &speeds).map_err(fail)?;
+            Ok(report::campbell_report(&fan, args.common.format.into()))
+        }
+        Command::Sweep(args) => {
+            let (helicopter, parameters) = args.common.load()?;
+            let (name, sweep) = match args.parameter {
+                SweptName::FuselageFrequency => {
+                    let values = args.range.values((40.0, 160.0, 61))?;
+                    (
+                        "fuselage_frequency",
+                        fuselage_frequency_sweep(&helicopter, &parameters, &values),
+                    )
+                }
+                SweptName::Southwell => {
+                    let values = args.range.values((0.0, 12.0, 61))?;
+                    (
+                        "southwell",
+                        southwell_sweep(&helicopter, &parameters, &values),
+                    )
+                }
+            };
+            let sweep = sweep.map_err(fail)?;
+            Ok(report::sweep_report(
+                name,
+                parameters.rotor_speed,
+                &sweep,
+                args.common.format.into(),
+            ))
+        }
+        Command::Margins(args) => {
+            let (helicopter, parameters) = args.common.load()?;
+            let half = args.band / 100.0;
+            if !(half.is_finite() && half > 0.0 && half < 1.0) {
+                return Err(format!(
+                    "--band: must be within (0, 100) percent, got {}",
+                    args.band
+                ));
+            }
+            if !(2..=MAX_POINTS).contains(&args.points) {
+                return Err(format!(
+                    "--points: must be within [2, {MAX_POINTS}], got {}",
+                    args.points
+                ));
+            }
+            let omega = parameters.rotor_speed;
+            let band = (omega * (1.0 - half), omega * (1.0 + half));
+            let report = margins(&helicopter, &parameters, band, args.points)
+                .map_err(|e| format!("{e} (margins need --omega > 0)"))?;
+            Ok(report::margins_report(&report, args.common.format.into()))
         }
     }
 }

@@ -138,3 +138,106 @@ fn matrix_prints_the_paper_order() {
     let s11 = doc["rows"][0][0].as_f64().expect("entry");
     assert!((s11 / 0.0001516 - 1.0).abs() < 0.012, "A17 (1,1) = {s11}");
 }
+
+#[test]
+fn response_json_has_the_points_asked_for() {
+    let doc = json(&[
+        "response", "--case", "I", "--from", "0", "--to", "150", "--points", "1501", "--format",
+        "json",
+    ]);
+    let points = doc["points"].as_array().expect("points");
+    assert_eq!(points.len(), 1501);
+    assert_eq!(points[0]["frequency"], 0.0);
+    assert_eq!(points[1500]["frequency"], 150.0);
+    assert!((points[10]["frequency"].as_f64().expect("number") - 1.0).abs() < 1e-12);
+    for key in ["in_phase", "out_of_phase", "amplitude"] {
+        assert!(points[700][key].is_f64(), "{key}");
+    }
+    assert_eq!(
+        points[700]["modes"].as_array().expect("modal terms").len(),
+        6
+    );
+    let peaks: Vec<(f64, u64)> = doc["peaks"]
+        .as_array()
+        .expect("peaks")
+        .iter()
+        .map(|p| {
+            (
+                p["frequency"].as_f64().expect("f"),
+                p["dominant_mode"].as_u64().expect("mode"),
+            )
+        })
+        .collect();
+    let expected = [(31.3, 2), (71.6, 3), (92.4, 5)];
+    assert_eq!(peaks.len(), 3, "{peaks:?}");
+    for ((f, m), (ef, em)) in peaks.iter().zip(expected) {
+        assert!((f - ef).abs() <= 1.0 && *m == em, "{peaks:?}");
+    }
+    let full = json(&[
+        "response",
+        "--case",
+        "iv",
+        "--method",
+        "full",
+        "--damping",
+        "0.05",
+        "--station",
+        "0.5",
+        "--from",
+        "10",
+        "--to",
+        "20",
+        "--points",
+        "3",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(full["settings"]["method"], "full");
+    assert_eq!(full["damping"], 0.05);
+    let csv = tandem(&[
+        "response", "--case", "II", "--from", "1", "--to", "2", "--points", "2", "--format", "csv",
+    ]);
+    assert_eq!(csv.lines().count(), 3);
+    assert!(csv.starts_with("frequency,in_phase,out_of_phase,amplitude,mode1_in_phase"));
+}
+
+#[test]
+fn campbell_sweep_and_margins_json() {
+    let doc = json(&[
+        "campbell", "--from", "0", "--to", "40", "--points", "41", "--format", "json",
+    ]);
+    assert_eq!(doc["rotor_speeds"].as_array().expect("speeds").len(), 41);
+    let curves = doc["curves"].as_array().expect("curves");
+    assert_eq!(curves.len(), 6);
+    for (c, curve) in curves.iter().enumerate() {
+        assert_eq!(curve["frequencies"].as_array().expect("f").len(), 41);
+        assert_eq!(curve["symmetry"].as_array().expect("s").len(), 41);
+        // Flapping has no frequency at rest.
+        assert_eq!(curve["frequencies"][0] == 0.0, c < 2);
+    }
+    assert!(doc["crossings"].is_array() && doc["veerings"].is_array());
+    assert_eq!(doc["per_rev"][2]["blade_passage"], true);
+    let fig4 = json(&[
+        "sweep",
+        "fuselage-frequency",
+        "--from",
+        "60",
+        "--to",
+        "120",
+        "--points",
+        "7",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(fig4["parameter"], "fuselage_frequency");
+    assert_eq!(fig4["values"][6], 120.0);
+    let fig5 = tandem(&["sweep", "southwell", "--points", "3", "--format", "csv"]);
+    assert_eq!(fig5.lines().count(), 4);
+    let margins = json(&[
+        "margins", "--omega", "30", "--band", "5", "--format", "json",
+    ]);
+    let modes = margins["modes"].as_array().expect("modes");
+    assert_eq!(modes.len(), 6);
+    assert_eq!(modes[4]["closest_harmonic"], 3);
+    assert_eq!(modes[4]["smallest_margin"], 0.0);
+}

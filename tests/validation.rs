@@ -309,6 +309,58 @@ fn cli_refuses_bad_flags_and_files() {
         &tandem(&["modes", "--config", "/nonexistent/model.toml"]),
         "cannot read /nonexistent/model.toml",
     );
+    assert_refused(
+        &tandem(&["response", "--case", "I"]),
+        "needs --from, --to and --points",
+    );
+    assert_refused(
+        &tandem(&[
+            "response", "--case", "V", "--from", "0", "--to", "1", "--points", "2",
+        ]),
+        "invalid value 'V'",
+    );
+    assert_refused(
+        &tandem(&[
+            "response", "--case", "I", "--from", "5", "--to", "1", "--points", "2",
+        ]),
+        "--from <= --to",
+    );
+    assert_refused(
+        &tandem(&["campbell", "--points", "0"]),
+        "--points: must be within",
+    );
+    assert_refused(
+        &tandem(&[
+            "response",
+            "--case",
+            "I",
+            "--from",
+            "0",
+            "--to",
+            "1",
+            "--points",
+            "2",
+            "--damping",
+            "-1",
+        ]),
+        "--damping: must be >= 0",
+    );
+    assert_refused(
+        &tandem(&[
+            "response", "--case", "I", "--method", "full", "--from", "0", "--to", "1", "--points",
+            "2",
+        ]),
+        "forcing_frequency: must be > 0",
+    );
+    assert_refused(
+        &tandem(&["margins", "--omega", "0"]),
+        "margins need --omega > 0",
+    );
+    assert_refused(
+        &tandem(&["margins", "--band", "150"]),
+        "--band: must be within",
+    );
+    assert_refused(&tandem(&["sweep", "southwell", "--to", "nan"]), "finite");
     let garbage = temp_file("garbage", "rotor = 3\n");
     assert_refused(
         &tandem(&["modes", "--config", &garbage.to_string_lossy()]),

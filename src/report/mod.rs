@@ -1,9 +1,13 @@
 //! Text forms of the results (the CLI prints them; the app can show or export them).
 
+mod sweeps;
+mod table;
+
 use std::fmt::Write as _;
 
 use serde::Serialize;
 
+pub use self::sweeps::{campbell_report, margins_report, response_report, sweep_report};
 use crate::solver::{Coordinate, ElasticMode, Modes, ReducedMatrix};
 
 /// Output format of a report.
