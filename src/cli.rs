@@ -86,8 +86,8 @@ struct ResponseArgs {
     #[command(flatten)]
     common: Common,
     /// Load case: I front hub, II rear hub, III half at each in phase, IV half at each opposite.
-    #[arg(long, value_enum, ignore_case = true)]
-    case: CaseName,
+    #[arg(long, value_parser = parse_case)]
+    case: LoadCase,
     /// Structural damping g_h.
     #[arg(long, value_name = "G", default_value_t = solver::PAPER_STRUCTURAL_DAMPING)]
     damping: f64,
@@ -95,8 +95,8 @@ struct ResponseArgs {
     #[arg(long, value_name = "S", default_value_t = 0.0)]
     station: f64,
     /// paper: elastic modes only (eqs. 22-28); full: with the rigid-body motion.
-    #[arg(long, value_enum, default_value_t = MethodName::Paper)]
-    method: MethodName,
+    #[arg(long, value_parser = parse_method, default_value = "paper")]
+    method: Method,
     /// Forcing frequencies, rad/s (--from, --to and --points are required).
     #[command(flatten)]
     range: Range,
@@ -135,22 +135,19 @@ struct MarginsArgs {
     points: usize,
 }
 
-#[derive(Clone, Copy, ValueEnum)]
-enum CaseName {
-    #[value(name = "I")]
-    I,
-    #[value(name = "II")]
-    II,
-    #[value(name = "III")]
-    III,
-    #[value(name = "IV")]
-    IV,
+fn parse_case(text: &str) -> Result<LoadCase, String> {
+    LoadCase::ALL
+        .into_iter()
+        .find(|c| c.name().eq_ignore_ascii_case(text))
+        .ok_or_else(|| format!("invalid value '{text}': use I, II, III or IV"))
 }
 
-#[derive(Clone, Copy, ValueEnum)]
-enum MethodName {
-    Paper,
-    Full,
+fn parse_method(text: &str) -> Result<Method, String> {
+    match text {
+        "paper" => Ok(Method::Paper),
+        "full" => Ok(Method::Full),
+        _ => Err(format!("invalid value '{text}': use paper or full")),
+    }
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -285,17 +282,9 @@ fn run(cli: &Cli) -> Result<String, String> {
             let frequencies = args.range.values((0.0, 0.0, 1))?;
             let modes = solver::solve(&helicopter, &parameters).map_err(fail)?;
             let settings = ResponseSettings {
-                case: match args.case {
-                    CaseName::I => LoadCase::I,
-                    CaseName::II => LoadCase::II,
-                    CaseName::III => LoadCase::III,
-                    CaseName::IV => LoadCase::IV,
-                },
+                case: args.case,
                 station: args.station,
-                method: match args.method {
-                    MethodName::Paper => Method::Paper,
-                    MethodName::Full => Method::Full,
-                },
+                method: args.method,
             };
             let curve =
                 response_curve(&helicopter, &modes, &settings, &frequencies).map_err(fail)?;
