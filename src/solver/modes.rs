@@ -90,57 +90,97 @@ pub struct Modes {
     pub elastic: Vec<ElasticMode>,
 }
 
-/// Solves the coupled 8-mode system: the unstiffened coordinates are eliminated exactly
-/// ([`Condensed`]) and the elastic rest is a small generalized eigenproblem.
+/// Solves the coupled 8-mode system (see [`orthonormal_modes`]) and normalizes as Table II.
 pub fn solve(helicopter: &Helicopter, parameters: &Parameters) -> Result<Modes, SolveError> {
-    parameters.validate().map_err(SolveError::Parameter)?;
-    let stiffness = stiffness_diagonal(helicopter, parameters);
-    let condensed = &helicopter.condensed;
-    if parameters.rotor_speed > 0.0 {
-        modes_of(helicopter, parameters, &condensed.rotating, &stiffness)
-    } else {
-        modes_of(helicopter, parameters, &condensed.at_rest, &stiffness)
-    }
-}
-
-fn modes_of<const E: usize>(
-    helicopter: &Helicopter,
-    parameters: &Parameters,
-    condensed: &Condensed<E>,
-    stiffness: &[f64; DOF],
-) -> Result<Modes, SolveError> {
-    let eigen = generalized_eigen_diagonal(&condensed.stiffness(stiffness), &condensed.mass)?;
-    let rigid_count = DOF - E;
+    let raw = orthonormal_modes(helicopter, parameters)?;
+    let rigid_count = DOF - raw.count;
     // Mode numbers skip the zero-frequency flapping modes, as the paper's Ω = 0 table does.
     let first_number = 1 + rigid_count.saturating_sub(2);
-    let elastic = (0..E)
+    let elastic = (0..raw.count)
         .map(|j| {
             // M-orthonormal, so the generalized mass after scaling by `scale` is 1/scale².
-            let orthonormal = condensed.recovery * eigen.vectors.column(j);
+            let orthonormal = &raw.shapes[j];
             let (normalized_by, scale) =
                 normalization(orthonormal.as_slice(), Coordinate::B1.index());
             let coefficients = Coefficients((orthonormal / scale).into());
-            let front = coefficients.front_hub(helicopter);
-            let rear = coefficients.rear_hub(helicopter);
             ElasticMode {
                 number: first_number + j,
-                frequency: eigen.values[j].max(0.0).sqrt(),
-                symmetry: if front * rear > 0.0 {
-                    Symmetry::S
-                } else {
-                    Symmetry::A
-                },
+                frequency: raw.frequencies[j],
+                symmetry: symmetry(helicopter, orthonormal),
                 generalized_mass: 1.0 / (scale * scale),
                 normalized_by: Coordinate::ALL[normalized_by],
                 coefficients,
             }
         })
         .collect();
+    let condensed = &helicopter.condensed;
     Ok(Modes {
         parameters: *parameters,
-        rigid_body: condensed.rigid_body.clone(),
+        rigid_body: if raw.count == CONDENSED_ROTATING {
+            condensed.rotating.rigid_body.clone()
+        } else {
+            condensed.at_rest.rigid_body.clone()
+        },
         elastic,
     })
+}
+
+/// The S/A label of a modal vector (any scaling): symmetrical if both hubs move the same way.
+pub(crate) fn symmetry(helicopter: &Helicopter, q: &SVector<f64, DOF>) -> Symmetry {
+    let (b0, b0bar, b1) = (q[0], q[1], q[Coordinate::B1.index()]);
+    let front = b0 + helicopter.fuselage.mode_front * b1;
+    let rear = b0 + b0bar + helicopter.fuselage.mode_rear * b1;
+    if front * rear > 0.0 {
+        Symmetry::S
+    } else {
+        Symmetry::A
+    }
+}
+
+/// Elastic coordinates when rotating (a0, c0, b1, a1, c1, w_f).
+const CONDENSED_ROTATING: usize = 6;
+
+/// The elastic modes before any normalization: what sweeps need, without the allocations.
+pub(crate) struct Orthonormal {
+    /// Number of elastic modes (6 rotating, 4 at rest); the arrays hold them first.
+    pub count: usize,
+    /// Natural frequencies, ascending, rad/s.
+    pub frequencies: [f64; CONDENSED_ROTATING],
+    /// M-orthonormal modal vectors.
+    pub shapes: [SVector<f64, DOF>; CONDENSED_ROTATING],
+}
+
+/// The elastic modes, M-orthonormal: the unstiffened coordinates are eliminated exactly
+/// ([`Condensed`]) and the elastic rest is a small generalized eigenproblem.
+pub(crate) fn orthonormal_modes(
+    helicopter: &Helicopter,
+    parameters: &Parameters,
+) -> Result<Orthonormal, SolveError> {
+    parameters.validate().map_err(SolveError::Parameter)?;
+    let stiffness = stiffness_diagonal(helicopter, parameters);
+    let condensed = &helicopter.condensed;
+    if parameters.rotor_speed > 0.0 {
+        orthonormal_of(&condensed.rotating, &stiffness)
+    } else {
+        orthonormal_of(&condensed.at_rest, &stiffness)
+    }
+}
+
+fn orthonormal_of<const E: usize>(
+    condensed: &Condensed<E>,
+    stiffness: &[f64; DOF],
+) -> Result<Orthonormal, SolveError> {
+    let eigen = generalized_eigen_diagonal(&condensed.stiffness(stiffness), &condensed.mass)?;
+    let mut raw = Orthonormal {
+        count: E.min(CONDENSED_ROTATING),
+        frequencies: [0.0; CONDENSED_ROTATING],
+        shapes: [SVector::zeros(); CONDENSED_ROTATING],
+    };
+    for j in 0..raw.count {
+        raw.frequencies[j] = eigen.values[j].max(0.0).sqrt();
+        raw.shapes[j] = condensed.recovery * eigen.vectors.column(j);
+    }
+    Ok(raw)
 }
 
 /// The divisor that makes `preferred` equal 1, or the largest coefficient when `preferred` is

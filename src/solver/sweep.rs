@@ -12,8 +12,8 @@ use pathfinding::matrix::Matrix;
 use serde::Serialize;
 
 use super::eigen::symmetric_eigen;
-use super::modes::{Coefficients, Modes, Symmetry};
-use super::{Coordinate, DOF, Parameters, SolveError, solve};
+use super::modes::{self, Orthonormal, Symmetry, orthonormal_modes};
+use super::{Coordinate, DOF, Parameters, SolveError};
 use crate::model::Helicopter;
 
 /// Number of tracked curves: the elastic modes at Ω > 0 (at rest the two flapping curves have
@@ -105,7 +105,13 @@ pub fn track(
     let flapping = flapping_limit(helicopter)?;
     let points = parameters
         .iter()
-        .map(|p| Ok(point_modes(helicopter, &solve(helicopter, p)?, &flapping)))
+        .map(|p| {
+            Ok(point_modes(
+                helicopter,
+                &orthonormal_modes(helicopter, p)?,
+                &flapping,
+            ))
+        })
         .collect::<Result<Vec<_>, SolveError>>()?;
     Ok(track_points(helicopter, &points, values))
 }
@@ -208,20 +214,24 @@ fn assign(
     }
 }
 
-fn point_modes(helicopter: &Helicopter, modes: &Modes, flapping: &FlappingLimit) -> PointModes {
+fn point_modes(
+    helicopter: &Helicopter,
+    modes: &Orthonormal,
+    flapping: &FlappingLimit,
+) -> PointModes {
     let mut frequencies = [0.0; CURVES];
     let mut shapes = [SVector::zeros(); CURVES];
     let mut symmetry = [Symmetry::S; CURVES];
     // At rest the two flapping modes have no frequency: their limiting shapes stand in.
-    let missing = CURVES.saturating_sub(modes.elastic.len());
+    let missing = CURVES.saturating_sub(modes.count);
     for (i, (shape, label)) in flapping.shapes.iter().take(missing).enumerate() {
         shapes[i] = *shape;
         symmetry[i] = *label;
     }
-    for (i, mode) in modes.elastic.iter().enumerate().take(CURVES - missing) {
-        frequencies[missing + i] = mode.frequency;
-        shapes[missing + i] = mode.vector() / mode.generalized_mass.sqrt();
-        symmetry[missing + i] = mode.symmetry;
+    for j in 0..CURVES - missing {
+        frequencies[missing + j] = modes.frequencies[j];
+        shapes[missing + j] = modes.shapes[j];
+        symmetry[missing + j] = modes::symmetry(helicopter, &modes.shapes[j]);
     }
     let m = &helicopter.mass;
     let dominant = shapes.map(|shape| {
@@ -277,13 +287,7 @@ fn flapping_limit(helicopter: &Helicopter) -> Result<FlappingLimit, SolveError> 
     let eigen = symmetric_eigen(&k)?;
     let shape = |j: usize| {
         let v = g3 * eigen.vectors[(0, j)] + g4 * eigen.vectors[(1, j)];
-        let c = Coefficients(v.into());
-        let label = if c.front_hub(helicopter) * c.rear_hub(helicopter) > 0.0 {
-            Symmetry::S
-        } else {
-            Symmetry::A
-        };
-        (v, label)
+        (v, modes::symmetry(helicopter, &v))
     };
     Ok(FlappingLimit {
         shapes: [shape(0), shape(1)],
