@@ -2,10 +2,11 @@
 //!
 //! The standard solver is Householder tridiagonalization followed by the implicit QL method
 //! with shifts (EISPACK tred2/tql2, after the public-domain JAMA version), on plain arrays.
-//! nalgebra's `SymmetricEigen` gives the same results but costs 1.9 µs for the 8×8 problem
-//! and 1.6 µs for 6×6 on this project's machine — most of the per-frame budget once a
-//! Campbell sweep needs hundreds of solves; this one is several times faster (see
-//! docs/PERFORMANCE.md). The tests compare the two.
+//! Why not nalgebra's `SymmetricEigen`: it needs typenum bounds that a const-generic size
+//! cannot satisfy, and on this problem's 6×6 matrix it is ~15 % slower (1.74–1.95 µs against
+//! 1.54–1.68 µs on this project's machine), which is the margin between meeting and missing the
+//! 2 µs per-solve target (docs/PERFORMANCE.md). `tests/identities.rs` checks this solver
+//! against nalgebra's on random, degenerate and graded matrices.
 
 // The index loops follow the published algorithm line by line, which keeps it checkable.
 #![allow(clippy::needless_range_loop)]
