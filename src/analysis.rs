@@ -8,7 +8,7 @@ use serde::{Deserialize, Serialize};
 use crate::model::Helicopter;
 use crate::solver::campbell::{Campbell, Margins, campbell, margins};
 use crate::solver::response::{LoadCase, Method, ResponseCurve, ResponseSettings, response_curve};
-use crate::solver::sweep::{TrackedSweep, fuselage_frequency_sweep, southwell_sweep};
+use crate::solver::sweep::{Swept, TrackedSweep, sweep};
 use crate::solver::trends::{RotorSpeedTrends, rotor_speed_trends};
 use crate::solver::{
     Modes, Parameters, ReducedMatrix, SolveError, linspace, reduced_matrix, solve,
@@ -107,10 +107,9 @@ pub fn analyse(
         })
         .collect::<Result<Vec<_>, _>>()?;
     let n = settings.trend_points;
-    let (w0, w1) = settings.fuselage_range;
-    let fuselage_trend = fuselage_frequency_sweep(helicopter, parameters, &linspace(w0, w1, n))?;
-    let (k0, k1) = settings.southwell_range;
-    let southwell_trend = southwell_sweep(helicopter, parameters, &linspace(k0, k1, n))?;
+    let trend = |swept, (from, to)| sweep(helicopter, parameters, swept, &linspace(from, to, n));
+    let fuselage_trend = trend(Swept::FuselageFrequency, settings.fuselage_range)?;
+    let southwell_trend = trend(Swept::Southwell, settings.southwell_range)?;
     let rotor_speed_trends = rotor_speed_trends(
         helicopter,
         parameters,

@@ -8,7 +8,7 @@ use clap::{Args, Parser, Subcommand, ValueEnum};
 use tandem::report::{self, Format};
 use tandem::solver::campbell::{campbell, margins};
 use tandem::solver::response::{LoadCase, Method, ResponseSettings, response_curve};
-use tandem::solver::sweep::{fuselage_frequency_sweep, southwell_sweep};
+use tandem::solver::sweep::{Swept, sweep};
 use tandem::solver::{self, Parameters, linspace};
 use tandem::{Helicopter, presets};
 
@@ -302,27 +302,16 @@ fn run(cli: &Cli) -> Result<String, String> {
         }
         Command::Sweep(args) => {
             let (helicopter, parameters) = args.common.load()?;
-            let (name, sweep) = match args.parameter {
-                SweptName::FuselageFrequency => {
-                    let values = args.range.values((40.0, 160.0, 61))?;
-                    (
-                        "fuselage_frequency",
-                        fuselage_frequency_sweep(&helicopter, &parameters, &values),
-                    )
-                }
-                SweptName::Southwell => {
-                    let values = args.range.values((0.0, 12.0, 61))?;
-                    (
-                        "southwell",
-                        southwell_sweep(&helicopter, &parameters, &values),
-                    )
-                }
+            let (swept, default) = match args.parameter {
+                SweptName::FuselageFrequency => (Swept::FuselageFrequency, (40.0, 160.0, 61)),
+                SweptName::Southwell => (Swept::Southwell, (0.0, 12.0, 61)),
             };
-            let sweep = sweep.map_err(fail)?;
+            let values = args.range.values(default)?;
+            let trend = sweep(&helicopter, &parameters, swept, &values).map_err(fail)?;
             Ok(report::sweep_report(
-                name,
+                swept.name(),
                 parameters.rotor_speed,
-                &sweep,
+                &trend,
                 args.common.format.into(),
             ))
         }

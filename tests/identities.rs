@@ -2,6 +2,9 @@
 //! hand-solved 2×2 problem, the kinetic energy behind M, mirror symmetry with different front
 //! and rear rotors, exact fore-aft symmetry, and slider overrides equal to edited models.
 
+mod common;
+
+use common::fore_aft_symmetric;
 use nalgebra::{Matrix2, SMatrix, SVector};
 use tandem::model::{BladeStation, FuselageStation, ModelFile};
 use tandem::solver::{self, Coordinate, DOF, Factored, Modes, Parameters, Symmetry};
@@ -227,29 +230,6 @@ fn mirrored_helicopter_with_unequal_rotors_has_the_same_modes() {
         );
         assert!((equal.frequencies()[0] - modes.frequencies()[0]).abs() > 0.1);
     }
-}
-
-/// Identical rotors, a fuselage symmetric about s/l = 0.5 and the engine at mid-length.
-fn fore_aft_symmetric() -> ModelFile {
-    let mut model = preset_model();
-    let stations = [
-        (0.0, 1.5, 1.0),
-        (0.25, 1.0, -0.2),
-        (0.5, 2.0, -0.6),
-        (0.75, 1.0, -0.2),
-        (1.0, 1.5, 1.0),
-    ];
-    model.fuselage.stations = stations
-        .iter()
-        .map(|&(s_over_l, mass, mode)| FuselageStation {
-            s_over_l,
-            length: 40.0,
-            mass,
-            mode,
-        })
-        .collect();
-    model.engine.position_over_l = 0.5;
-    model
 }
 
 #[test]

@@ -2,10 +2,11 @@
 //! crossing, a veering and the near-degenerate flapping pair, nP intersections, margins and
 //! the trend claims of the paper.
 
-use tandem::model::{FuselageStation, ModelFile};
+mod common;
+
 use tandem::solver::campbell::{campbell, margins};
 use tandem::solver::response::{LoadCase, Method, ResponseSettings, response_at};
-use tandem::solver::sweep::{CURVES, TrackedCurve, fuselage_frequency_sweep, southwell_sweep};
+use tandem::solver::sweep::{CURVES, Swept, TrackedCurve, sweep};
 use tandem::solver::trends::rotor_speed_trends;
 use tandem::solver::{self, Parameters, Symmetry, linspace};
 use tandem::{Helicopter, presets};
@@ -14,28 +15,8 @@ fn preset() -> Helicopter {
     Helicopter::from_toml(presets::TN3849.toml).expect("preset")
 }
 
-/// Identical rotors, a fuselage symmetric about mid-length and the engine there: symmetric
-/// and antisymmetric modes decouple exactly.
 fn fore_aft_symmetric() -> Helicopter {
-    let mut model = ModelFile::from_toml(presets::TN3849.toml).expect("preset");
-    let stations = [
-        (0.0, 1.5, 1.0),
-        (0.25, 1.0, -0.2),
-        (0.5, 2.0, -0.6),
-        (0.75, 1.0, -0.2),
-        (1.0, 1.5, 1.0),
-    ];
-    model.fuselage.stations = stations
-        .iter()
-        .map(|&(s_over_l, mass, mode)| FuselageStation {
-            s_over_l,
-            length: 40.0,
-            mass,
-            mode,
-        })
-        .collect();
-    model.engine.position_over_l = 0.5;
-    model.validate().expect("valid")
+    common::fore_aft_symmetric().validate().expect("valid")
 }
 
 fn single_solve(h: &Helicopter, p: &Parameters) -> Vec<f64> {
@@ -53,9 +34,9 @@ fn every_sweep_point_equals_a_single_solve() {
     let speeds = linspace(0.0, 40.0, 21);
     let fan = campbell(&h, &base, &speeds).expect("campbell");
     let fuselage = linspace(40.0, 160.0, 13);
-    let fig4 = fuselage_frequency_sweep(&h, &base, &fuselage).expect("fig 4");
+    let fig4 = sweep(&h, &base, Swept::FuselageFrequency, &fuselage).expect("fig 4");
     let southwell = linspace(0.0, 12.0, 13);
-    let fig5 = southwell_sweep(&h, &base, &southwell).expect("fig 5");
+    let fig5 = sweep(&h, &base, Swept::Southwell, &southwell).expect("fig 5");
     let check = |sorted: &[Vec<f64>], curves: &[TrackedCurve], points: Vec<Parameters>| {
         assert_eq!(sorted.len(), CURVES);
         for (k, p) in points.iter().enumerate() {
@@ -286,8 +267,13 @@ fn fuselage_frequency_moves_the_symmetric_modes_only() {
     // physics.md §17 over ω_f1 = 60–120 at Ω = 30: antisymmetric modes 2 and 4 ≤ 0.01 %,
     // symmetric modes 3 and 5 about 31–32 %.
     let h = preset();
-    let sweep = fuselage_frequency_sweep(&h, &Parameters::of(&h), &linspace(60.0, 120.0, 61))
-        .expect("fig 4");
+    let sweep = sweep(
+        &h,
+        &Parameters::of(&h),
+        Swept::FuselageFrequency,
+        &linspace(60.0, 120.0, 61),
+    )
+    .expect("fig 4");
     let at = |c: usize| {
         sweep
             .curves
@@ -316,7 +302,7 @@ fn southwell_coefficient_moves_the_blade_modes() {
     // flapping and engine modes are insensitive (< 0.03 %).
     let h = preset();
     let values = [5.2, 6.2 * 0.99, 6.2, 6.2 * 1.01, 7.2];
-    let sweep = southwell_sweep(&h, &Parameters::of(&h), &values).expect("fig 5");
+    let sweep = sweep(&h, &Parameters::of(&h), Swept::Southwell, &values).expect("fig 5");
     for (mode, slope) in [(3, 0.24), (4, 0.45), (5, 0.21)] {
         let f = &sweep.sorted[mode - 1];
         let got = (f[3] / f[1]).ln() / (values[3] / values[1]).ln();

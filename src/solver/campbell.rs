@@ -4,7 +4,7 @@
 
 use serde::Serialize;
 
-use super::sweep::{Crossing, TrackedCurve, TrackedSweep, Veering, rotor_speed_sweep};
+use super::sweep::{Crossing, Swept, TrackedCurve, TrackedSweep, Veering, sweep};
 use super::{Parameters, SolveError, linspace};
 use crate::model::{FieldError, Helicopter};
 
@@ -86,7 +86,7 @@ pub fn campbell(
     parameters: &Parameters,
     rotor_speeds: &[f64],
 ) -> Result<Campbell, SolveError> {
-    let sweep = rotor_speed_sweep(helicopter, parameters, rotor_speeds)?;
+    let sweep = sweep(helicopter, parameters, Swept::RotorSpeed, rotor_speeds)?;
     let per_rev = per_rev_lines(helicopter);
     let intersections = intersections(&sweep, &per_rev);
     let bending = |rotor: &super::RotorProperties, southwell: f64| {
@@ -200,7 +200,7 @@ pub fn margins(
     speeds.sort_by(f64::total_cmp);
     speeds.dedup();
     let at = speeds.iter().position(|&w| w == omega).unwrap_or(0);
-    let sweep = rotor_speed_sweep(helicopter, parameters, &speeds)?;
+    let sweep = sweep(helicopter, parameters, Swept::RotorSpeed, &speeds)?;
     let per_rev = per_rev_lines(helicopter);
     let mut modes: Vec<ModeMargins> = sweep
         .curves

@@ -383,41 +383,45 @@ fn veerings(
     found
 }
 
-/// Frequencies against the fuselage bending frequency ω_f,1 at fixed Ω (fig. 4).
-pub fn fuselage_frequency_sweep(
-    helicopter: &Helicopter,
-    parameters: &Parameters,
-    values: &[f64],
-) -> Result<TrackedSweep, SolveError> {
-    let points: Vec<Parameters> = values
-        .iter()
-        .map(|&w| parameters.with_fuselage_bending_frequency(w))
-        .collect();
-    track(helicopter, &points, values.to_vec())
+/// The quantity a sweep varies, the others held at their values.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Swept {
+    /// Rotor speed Ω (fig. 2).
+    RotorSpeed,
+    /// Fuselage bending frequency ω_f,1 at fixed Ω (fig. 4).
+    FuselageFrequency,
+    /// Southwell coefficient K of both rotors at fixed Ω (fig. 5).
+    Southwell,
 }
 
-/// Frequencies against the Southwell coefficient K of both rotors at fixed Ω (fig. 5).
-pub fn southwell_sweep(
-    helicopter: &Helicopter,
-    parameters: &Parameters,
-    values: &[f64],
-) -> Result<TrackedSweep, SolveError> {
-    let points: Vec<Parameters> = values
-        .iter()
-        .map(|&k| parameters.with_southwell(k))
-        .collect();
-    track(helicopter, &points, values.to_vec())
+impl Swept {
+    /// The parameters with this quantity set to `value`.
+    pub fn apply(self, parameters: &Parameters, value: f64) -> Parameters {
+        match self {
+            Self::RotorSpeed => parameters.with_rotor_speed(value),
+            Self::FuselageFrequency => parameters.with_fuselage_bending_frequency(value),
+            Self::Southwell => parameters.with_southwell(value),
+        }
+    }
+
+    /// The name used in reports.
+    pub const fn name(self) -> &'static str {
+        match self {
+            Self::RotorSpeed => "rotor_speed",
+            Self::FuselageFrequency => "fuselage_frequency",
+            Self::Southwell => "southwell",
+        }
+    }
 }
 
-/// Frequencies against rotor speed (fig. 2's coupled curves).
-pub fn rotor_speed_sweep(
+/// Tracked frequencies against one swept quantity.
+pub fn sweep(
     helicopter: &Helicopter,
     parameters: &Parameters,
-    rotor_speeds: &[f64],
+    swept: Swept,
+    values: &[f64],
 ) -> Result<TrackedSweep, SolveError> {
-    let points: Vec<Parameters> = rotor_speeds
-        .iter()
-        .map(|&w| parameters.with_rotor_speed(w))
-        .collect();
-    track(helicopter, &points, rotor_speeds.to_vec())
+    let points: Vec<Parameters> = values.iter().map(|&v| swept.apply(parameters, v)).collect();
+    track(helicopter, &points, values.to_vec())
 }
