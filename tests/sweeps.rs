@@ -375,3 +375,39 @@ fn blade_passage_response_equals_single_responses() {
     }
     assert!(rotor_speed_trends(&h, &base, &settings, 0, &speeds).is_err());
 }
+
+#[test]
+fn the_per_frame_analysis_is_the_sum_of_its_parts() {
+    use tandem::analysis::{AnalysisSettings, analyse};
+    let h = preset();
+    let base = Parameters::of(&h);
+    let settings = AnalysisSettings::default();
+    let all = analyse(&h, &base, &settings).expect("analysis");
+    assert_eq!(all.modes, solver::solve(&h, &base).expect("solve"));
+    assert_eq!(all.reduced, solver::reduced_matrix(&h, &base).expect("A13"));
+    assert_eq!(
+        all.campbell,
+        campbell(&h, &base, &linspace(0.0, 40.0, 400)).expect("campbell")
+    );
+    assert_eq!(all.responses.len(), 4);
+    assert!(all.responses.iter().all(|r| r.points.len() == 800));
+    let margins = all.margins.expect("margins at Ω = 30");
+    assert_eq!(margins.band, (28.5, 31.5));
+    assert_eq!(all.rotor_speed_trends.harmonic.harmonic, 3);
+    assert_eq!(all.fuselage_trend.values.len(), 60);
+    // At rest there are no margins; the full method leaves out ω = 0.
+    let at_rest = analyse(
+        &h,
+        &base.with_rotor_speed(0.0),
+        &AnalysisSettings {
+            response: ResponseSettings {
+                method: Method::Full,
+                ..ResponseSettings::PAPER
+            },
+            ..settings
+        },
+    )
+    .expect("analysis at rest");
+    assert!(at_rest.margins.is_none());
+    assert!(at_rest.responses.iter().all(|r| r.points.len() == 799));
+}
