@@ -12,12 +12,13 @@ use tandem::solver::sweep::{Swept, sweep};
 use tandem::solver::{self, Parameters, linspace};
 use tandem::{Helicopter, presets};
 
-/// Coupled frequencies and mode shapes of tandem helicopters (NACA TN 3849).
+/// Coupled frequencies and mode shapes of tandem helicopters (NACA TN 3849). Without a
+/// subcommand it opens the app in a window.
 #[derive(Parser)]
 #[command(name = "tandem", version, about)]
 struct Cli {
     #[command(subcommand)]
-    command: Command,
+    command: Option<Command>,
 }
 
 #[derive(Subcommand)]
@@ -245,9 +246,9 @@ fn flag_name(error: tandem::FieldError) -> String {
     format!("{flag}: {}", error.message)
 }
 
-fn run(cli: &Cli) -> Result<String, String> {
+fn run(command: &Command) -> Result<String, String> {
     let fail = |e: solver::SolveError| e.to_string();
-    match &cli.command {
+    match command {
         Command::Modes(common) => {
             let (helicopter, parameters) = common.load()?;
             let modes = solver::solve(&helicopter, &parameters).map_err(fail)?;
@@ -341,7 +342,16 @@ fn run(cli: &Cli) -> Result<String, String> {
 
 pub fn main() -> ExitCode {
     let cli = Cli::parse();
-    match run(&cli) {
+    let Some(command) = &cli.command else {
+        return match open_window() {
+            Ok(()) => ExitCode::SUCCESS,
+            Err(message) => {
+                eprintln!("error: {message}");
+                ExitCode::from(2)
+            }
+        };
+    };
+    match run(command) {
         Ok(text) => {
             print!("{text}");
             ExitCode::SUCCESS
@@ -351,4 +361,17 @@ pub fn main() -> ExitCode {
             ExitCode::from(2)
         }
     }
+}
+
+/// The app in a native window.
+fn open_window() -> Result<(), String> {
+    let app = tandem::app::TandemApp::new()?;
+    let options = eframe::NativeOptions {
+        viewport: egui::ViewportBuilder::default()
+            .with_inner_size([1280.0, 800.0])
+            .with_title("Tandem — NACA TN 3849"),
+        ..Default::default()
+    };
+    eframe::run_native("Tandem", options, Box::new(|_cc| Ok(Box::new(app))))
+        .map_err(|e| e.to_string())
 }

@@ -7,6 +7,7 @@
 //! Nothing here draws or touches files.
 
 pub mod analysis;
+pub mod app;
 pub mod model;
 pub mod presets;
 pub mod report;

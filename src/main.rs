@@ -1,7 +1,10 @@
-//! The `tandem` binary: the command-line face of the library.
+//! The `tandem` binary: the command-line tool and the native window (`src/cli.rs`), or the
+//! web app's entry point on wasm32 (`src/web.rs`).
 
 #[cfg(not(target_arch = "wasm32"))]
 mod cli;
+#[cfg(target_arch = "wasm32")]
+mod web;
 
 #[cfg(not(target_arch = "wasm32"))]
 fn main() -> std::process::ExitCode {
@@ -9,4 +12,6 @@ fn main() -> std::process::ExitCode {
 }
 
 #[cfg(target_arch = "wasm32")]
-fn main() {}
+fn main() {
+    web::start();
+}

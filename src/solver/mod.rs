@@ -12,6 +12,7 @@ pub mod eigen;
 mod modes;
 mod reduced;
 pub mod response;
+pub mod shape;
 pub mod sweep;
 pub mod trends;
 

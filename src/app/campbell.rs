@@ -1,0 +1,159 @@
+//! Fig. 2: the Campbell diagram, with the rotor-speed cursor that can be dragged.
+
+use egui::{Color32, Stroke, Ui};
+use egui_plot::{Legend, Line, LineStyle, MarkerShape, Plot, PlotPoints, Points, Span, VLine};
+
+use super::{AppState, mode_color};
+use crate::analysis::Analysis;
+
+pub fn campbell_ui(ui: &mut Ui, analysis: &Analysis, state: &mut AppState, height: f32) {
+    let fan = &analysis.campbell;
+    let omega = state.parameters.rotor_speed;
+    let speeds = &fan.rotor_speeds;
+    let top = speeds.last().copied().unwrap_or(40.0);
+    ui.label("Campbell diagram (fig. 2): coupled frequencies against rotor speed")
+        .on_hover_text("Solid: coupled modes, tracked by shape (one colour per mode). Dashed: uncoupled components. Grey rays: n per rev, blade passage bold. Drag or click to set Ω.");
+    let response = Plot::new("campbell")
+        .height(height - 24.0)
+        .legend(Legend::default())
+        .x_axis_label("rotor speed Ω (rad/s)")
+        .y_axis_label("frequency (rad/s)")
+        .include_y(0.0)
+        .include_y(200.0)
+        .allow_drag(false)
+        .allow_zoom(false)
+        .allow_scroll(false)
+        .show(ui, |plot| {
+            if let Some(margins) = &analysis.margins {
+                let (lo, hi) = margins.band;
+                plot.span(
+                    Span::new("operating band ±5 %", lo..=hi)
+                        .fill(Color32::from_rgba_unmultiplied(120, 120, 120, 30)),
+                );
+            }
+            for line in &fan.per_rev {
+                let n = f64::from(line.harmonic);
+                let (width, color) = if line.blade_passage {
+                    (2.0, Color32::from_rgb(230, 140, 0))
+                } else {
+                    (0.8, Color32::GRAY)
+                };
+                plot.line(
+                    Line::new(
+                        format!("{}P", line.harmonic),
+                        vec![[0.0, 0.0], [top, n * top]],
+                    )
+                    .color(color)
+                    .width(width),
+                );
+            }
+            let u = &fan.uncoupled;
+            let dashed = LineStyle::Dashed { length: 6.0 };
+            let uncoupled = [
+                ("uncoupled flapping (Ω)", &u.flapping),
+                ("uncoupled front blade bending", &u.front_bending),
+                ("uncoupled rear blade bending", &u.rear_bending),
+            ];
+            for (name, values) in uncoupled {
+                let points: PlotPoints = speeds.iter().zip(values).map(|(w, f)| [*w, *f]).collect();
+                plot.line(
+                    Line::new(name, points)
+                        .style(dashed)
+                        .color(Color32::DARK_GRAY),
+                );
+            }
+            for (name, value) in [
+                ("uncoupled fuselage ω_f1", u.fuselage_bending),
+                ("uncoupled engine ω_e", u.engine),
+            ] {
+                plot.line(
+                    Line::new(name, vec![[0.0, value], [top, value]])
+                        .style(dashed)
+                        .color(Color32::DARK_GRAY),
+                );
+            }
+            for (c, curve) in fan.curves.iter().enumerate() {
+                let points: PlotPoints = speeds
+                    .iter()
+                    .zip(&curve.frequencies)
+                    .filter(|(_, f)| **f > 0.0)
+                    .map(|(w, f)| [*w, *f])
+                    .collect();
+                let label = format!(
+                    "curve {} ({:?}, {})",
+                    c + 1,
+                    curve
+                        .symmetry
+                        .first()
+                        .copied()
+                        .unwrap_or(crate::solver::Symmetry::S),
+                    curve.dominant.first().map_or("", |d| d.name())
+                );
+                plot.line(Line::new(label, points).color(mode_color(c)).width(2.0));
+            }
+            let marks = |name: &str, points: Vec<[f64; 2]>, shape: MarkerShape| {
+                Points::new(name.to_owned(), points)
+                    .shape(shape)
+                    .radius(5.0)
+                    .color(Color32::BLACK)
+            };
+            plot.points(marks(
+                "crossings",
+                fan.crossings.iter().map(|c| [c.at, c.frequency]).collect(),
+                MarkerShape::Cross,
+            ));
+            plot.points(marks(
+                "veerings",
+                fan.veerings.iter().map(|v| [v.at, v.frequency]).collect(),
+                MarkerShape::Diamond,
+            ));
+            plot.points(
+                Points::new(
+                    "nP resonances",
+                    fan.intersections
+                        .iter()
+                        .map(|x| [x.rotor_speed, x.frequency])
+                        .collect::<Vec<_>>(),
+                )
+                .radius(3.0)
+                .color(Color32::from_rgb(200, 0, 0)),
+            );
+            plot.vline(
+                VLine::new("Ω", omega).stroke(Stroke::new(2.0, Color32::from_rgb(200, 0, 0))),
+            );
+            plot.pointer_coordinate()
+        });
+    let plot_response = &response.response;
+    if (plot_response.dragged() || plot_response.clicked())
+        && let Some(pointer) = response.inner
+    {
+        state.parameters.rotor_speed = (pointer.x * 10.0).round().clamp(0.0, top * 10.0) / 10.0;
+        if plot_response.clicked() {
+            select_nearest_mode(analysis, state, pointer.x, pointer.y);
+        }
+    }
+}
+
+/// Selects the mode whose curve passes nearest the clicked point.
+fn select_nearest_mode(analysis: &Analysis, state: &mut AppState, x: f64, y: f64) {
+    let fan = &analysis.campbell;
+    let Some(k) = (0..fan.rotor_speeds.len()).min_by(|&a, &b| {
+        (fan.rotor_speeds[a] - x)
+            .abs()
+            .total_cmp(&(fan.rotor_speeds[b] - x).abs())
+    }) else {
+        return;
+    };
+    let nearest = fan.curves.iter().min_by(|a, b| {
+        (a.frequencies[k] - y)
+            .abs()
+            .total_cmp(&(b.frequencies[k] - y).abs())
+    });
+    if let Some(curve) = nearest {
+        // The curve's rank among the elastic modes (the flapping pair has none at rest).
+        let missing = crate::solver::sweep::CURVES - analysis.modes.elastic.len();
+        if let Some(index) = curve.sorted_index[k].checked_sub(missing) {
+            state.selected_mode = index;
+        }
+    }
+}

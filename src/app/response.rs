@@ -1,0 +1,112 @@
+//! Figs. 7–12: the cockpit response to a unit oscillating force.
+
+use egui::{Color32, Stroke, Ui};
+use egui_plot::{Legend, Line, LineStyle, Plot, PlotPoints, VLine};
+
+use super::{AppState, mode_color};
+use crate::analysis::Analysis;
+
+pub fn response_ui(ui: &mut Ui, analysis: &Analysis, state: &mut AppState, height: f32) {
+    let Some(curve) = analysis
+        .responses
+        .iter()
+        .find(|c| c.settings.case == state.case)
+    else {
+        return;
+    };
+    ui.horizontal(|ui| {
+        ui.label(format!(
+            "Cockpit response, case {} ({}), g = {}",
+            state.case.name(),
+            state.case.description(),
+            curve.damping
+        ))
+        .on_hover_text("Response at the front-hub station (s/l = 0) per unit force, in/lb: in-phase X, out-of-phase Y and amplitude |φ|; φ(t) = Re[(X − iY) e^{iωt}]");
+        ui.checkbox(&mut state.log_amplitude, "log")
+            .on_hover_text("Amplitude on a logarithmic scale");
+    });
+    let log = state.log_amplitude;
+    let y = |v: f64| {
+        if log {
+            v.abs().max(1e-12).log10()
+        } else {
+            v * 1e3
+        }
+    };
+    let omega = analysis.parameters.rotor_speed;
+    let blades = f64::from(
+        analysis
+            .campbell
+            .per_rev
+            .iter()
+            .filter(|l| l.blade_passage)
+            .map(|l| l.harmonic)
+            .min()
+            .unwrap_or(3),
+    );
+    let selected = state.selected_mode;
+    Plot::new("response")
+        .height(height - 24.0)
+        .legend(Legend::default())
+        .x_axis_label("forcing frequency ω (rad/s)")
+        .y_axis_label(if log {
+            "log10 amplitude (in/lb)"
+        } else {
+            "response (1e-3 in/lb)"
+        })
+        .allow_drag(false)
+        .allow_scroll(false)
+        .show(ui, |plot| {
+            for mode in &analysis.modes.elastic {
+                plot.vline(
+                    VLine::new(format!("ω{}", mode.number), mode.frequency)
+                        .style(LineStyle::Dashed { length: 5.0 })
+                        .stroke(Stroke::new(1.0, Color32::GRAY)),
+                );
+            }
+            for (name, n) in [("2P", 2.0), ("blade passage", blades)] {
+                plot.vline(
+                    VLine::new(name, n * omega)
+                        .stroke(Stroke::new(2.0, Color32::from_rgb(230, 140, 0))),
+                );
+            }
+            let series = |f: &dyn Fn(usize) -> f64| -> PlotPoints<'static> {
+                curve
+                    .points
+                    .iter()
+                    .enumerate()
+                    .map(|(i, p)| [p.frequency, y(f(i))])
+                    .collect()
+            };
+            plot.line(
+                Line::new("amplitude |φ|", series(&|i| curve.points[i].amplitude))
+                    .width(2.0)
+                    .color(Color32::BLACK),
+            );
+            if !log {
+                plot.line(
+                    Line::new("in-phase X", series(&|i| curve.points[i].in_phase))
+                        .color(Color32::from_rgb(31, 119, 180)),
+                );
+                plot.line(
+                    Line::new("out-of-phase Y", series(&|i| curve.points[i].out_of_phase))
+                        .color(Color32::from_rgb(214, 39, 40)),
+                );
+            }
+            if let Some(number) = analysis.modes.elastic.get(selected).map(|m| m.number) {
+                plot.line(
+                    Line::new(
+                        format!("mode {number} alone"),
+                        series(&|i| {
+                            curve
+                                .terms_at(i)
+                                .get(selected)
+                                .map_or(0.0, |t| t.amplitude())
+                        }),
+                    )
+                    .color(mode_color(selected))
+                    .style(LineStyle::Dotted { spacing: 4.0 }),
+                );
+            }
+        });
+}

@@ -1,0 +1,67 @@
+//! The modal table (the CLI's `modes`) and the reduced matrix A13.
+
+use egui::{Grid, RichText, Ui};
+
+use crate::analysis::Analysis;
+use crate::report::{hertz, per_rev, significant};
+use crate::solver::Coordinate;
+
+pub fn modes_table_ui(ui: &mut Ui, analysis: &Analysis) {
+    let omega = analysis.parameters.rotor_speed;
+    egui::ScrollArea::both()
+        .id_salt("modes_table")
+        .show(ui, |ui| {
+            Grid::new("modes_grid").striped(true).show(ui, |ui| {
+                for header in ["mode", "rad/s", "Hz", "per rev", "S/A", "gen. mass"] {
+                    ui.label(RichText::new(header).strong());
+                }
+                for c in Coordinate::ALL {
+                    ui.label(RichText::new(c.name()).strong());
+                }
+                ui.end_row();
+                for mode in &analysis.modes.elastic {
+                    ui.label(mode.number.to_string());
+                    ui.label(format!("{:.3}", mode.frequency));
+                    ui.label(format!("{:.3}", hertz(mode.frequency)));
+                    ui.label(
+                        per_rev(mode.frequency, omega)
+                            .map_or("-".to_owned(), |p| format!("{p:.3}")),
+                    );
+                    ui.label(format!("{:?}", mode.symmetry));
+                    ui.label(significant(mode.generalized_mass, 4));
+                    for x in mode.coefficients.0 {
+                        ui.label(significant(x, 4));
+                    }
+                    ui.end_row();
+                }
+            });
+            ui.label(
+                "Normalized b1 = 1 as in Table II (or the largest coefficient where b1 vanishes).",
+            );
+        });
+}
+
+pub fn matrix_ui(ui: &mut Ui, analysis: &Analysis) {
+    let matrix = &analysis.reduced;
+    ui.label(format!(
+        "S = ε^-½ (δ − β'α^-1β) ε^-½ at Ω = {} rad/s; the paper prints S − I/ω² ({}). Its eigenvalues are 1/ω².",
+        analysis.parameters.rotor_speed,
+        if matrix.order.len() == 6 { "A16" } else { "A17" }
+    ));
+    egui::ScrollArea::both().id_salt("matrix").show(ui, |ui| {
+        Grid::new("matrix_grid").striped(true).show(ui, |ui| {
+            ui.label("");
+            for c in &matrix.order {
+                ui.label(RichText::new(c.name()).strong());
+            }
+            ui.end_row();
+            for (c, row) in matrix.order.iter().zip(&matrix.rows) {
+                ui.label(RichText::new(c.name()).strong());
+                for x in row {
+                    ui.label(format!("{x:.4e}"));
+                }
+                ui.end_row();
+            }
+        });
+    });
+}

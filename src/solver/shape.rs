@@ -1,0 +1,156 @@
+//! A mode drawn as a side view of the helicopter (physics.md §11, fig. 3), and where its
+//! kinetic energy sits.
+//!
+//! The longitudinal coordinate σ runs rearward from the leading edge of the front rotor disk:
+//! front blade σ = R_F − r, fuselage σ = R_F + s, rear blade σ = R_F + l + r, engine
+//! σ = R_F + l_e. Deflections follow eqs. 3–6.
+
+use serde::Serialize;
+
+use super::Coordinate::{A0, A1, B0, B0bar, B1, C0, C1, Wf};
+use super::modes::Coefficients;
+use crate::model::{Helicopter, Rotor};
+
+/// Polylines of one modal vector, (σ, deflection) in inches.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ModeShape {
+    /// The fuselage through its stations.
+    pub fuselage: Vec<[f64; 2]>,
+    /// A front blade from its tip (σ = 0) to the hinge at the front hub.
+    pub front_blade: Vec<[f64; 2]>,
+    /// A rear blade from the hinge at the rear hub to its tip.
+    pub rear_blade: Vec<[f64; 2]>,
+    /// The engine mass.
+    pub engine: [f64; 2],
+    /// The fuselage point the engine is mounted on.
+    pub engine_mount: [f64; 2],
+}
+
+/// Shares of a mode's kinetic energy, summing to 1.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct EnergyShares {
+    pub fuselage: f64,
+    pub rotors: f64,
+    pub engine: f64,
+}
+
+/// The blade's bending mode through the hinge (x1 = 0 at r = 0), its stations, and linearly
+/// extrapolated to the tip: (r, x1) pairs.
+fn blade_mode_points(rotor: &Rotor) -> Vec<(f64, f64)> {
+    let mut points = vec![(0.0, 0.0)];
+    points.extend(rotor.stations.iter().map(|s| (s.r, s.mode)));
+    if let [.., (r0, x0), (r1, x1)] = points[..]
+        && r1 < rotor.radius
+        && r1 > r0
+    {
+        let slope = (x1 - x0) / (r1 - r0);
+        points.push((rotor.radius, x1 + slope * (rotor.radius - r1)));
+    }
+    points
+}
+
+/// The side view of modal vector `q`.
+pub fn mode_shape(helicopter: &Helicopter, q: &Coefficients) -> ModeShape {
+    let model = &helicopter.model;
+    let fuselage = &helicopter.fuselage;
+    let (front, rear) = (&model.rotor.front, &model.rotor.rear);
+    let l = fuselage.hub_distance;
+    let rigid = |s_over_l: f64| q.get(B0) + q.get(B0bar) * s_over_l;
+    let fuselage_line = fuselage
+        .stations
+        .iter()
+        .map(|s| {
+            [
+                front.radius + s.s_over_l * l,
+                rigid(s.s_over_l) + q.get(B1) * s.mode,
+            ]
+        })
+        .collect();
+    let front_hub = q.front_hub(helicopter);
+    let rear_hub = q.rear_hub(helicopter);
+    let blade = |rotor: &Rotor, hub: f64, flap: f64, bend: f64| -> Vec<(f64, f64)> {
+        let radius = rotor.radius;
+        blade_mode_points(rotor)
+            .into_iter()
+            .map(|(r, x)| (r, hub + flap * r / radius + bend * x))
+            .collect()
+    };
+    let mut front_blade: Vec<[f64; 2]> = blade(front, front_hub, q.get(A0), q.get(A1))
+        .into_iter()
+        .map(|(r, w)| [front.radius - r, w])
+        .collect();
+    front_blade.reverse();
+    let rear_blade = blade(rear, rear_hub, q.get(C0), q.get(C1))
+        .into_iter()
+        .map(|(r, w)| [front.radius + l + r, w])
+        .collect();
+    let e = helicopter.engine.position_over_l;
+    let mount = rigid(e) + q.get(B1) * fuselage.mode_engine;
+    let sigma = front.radius + e * l;
+    ModeShape {
+        fuselage: fuselage_line,
+        front_blade,
+        rear_blade,
+        engine: [sigma, mount + q.get(Wf)],
+        engine_mount: [sigma, mount],
+    }
+}
+
+/// Kinetic energy (∝ Σ m w²) of each component in a mode, from the displacement fields:
+/// fuselage stations, the engine mass, and each rotor's blades with the blade mass not in the
+/// station table at the hinge (physics.md §3).
+pub fn energy_shares(helicopter: &Helicopter, q: &Coefficients) -> EnergyShares {
+    let model = &helicopter.model;
+    let fuselage: f64 = model
+        .fuselage
+        .stations
+        .iter()
+        .map(|s| s.mass * (q.get(B0) + q.get(B0bar) * s.s_over_l + q.get(B1) * s.mode).powi(2))
+        .sum();
+    let e = helicopter.engine.position_over_l;
+    let engine = helicopter.engine.mass
+        * (q.get(B0) + q.get(B0bar) * e + q.get(B1) * helicopter.fuselage.mode_engine + q.get(Wf))
+            .powi(2);
+    let rotor = |rotor: &Rotor, hub: f64, flap: f64, bend: f64| {
+        let lengths = super::components::blade_element_lengths(rotor);
+        let blades = f64::from(rotor.blades);
+        let distributed: f64 = rotor
+            .stations
+            .iter()
+            .zip(&lengths)
+            .map(|(s, dr)| s.mass * dr)
+            .sum();
+        let stations: f64 = rotor
+            .stations
+            .iter()
+            .zip(&lengths)
+            .map(|(s, dr)| s.mass * dr * (hub + flap * s.r / rotor.radius + bend * s.mode).powi(2))
+            .sum();
+        blades * ((rotor.blade_mass - distributed).max(0.0) * hub * hub + stations)
+    };
+    let rotors = rotor(
+        &model.rotor.front,
+        q.front_hub(helicopter),
+        q.get(A0),
+        q.get(A1),
+    ) + rotor(
+        &model.rotor.rear,
+        q.rear_hub(helicopter),
+        q.get(C0),
+        q.get(C1),
+    );
+    let total = fuselage + engine + rotors;
+    if total > 0.0 {
+        EnergyShares {
+            fuselage: fuselage / total,
+            rotors: rotors / total,
+            engine: engine / total,
+        }
+    } else {
+        EnergyShares {
+            fuselage: 0.0,
+            rotors: 0.0,
+            engine: 0.0,
+        }
+    }
+}
