@@ -3,20 +3,33 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
+source scripts/env.sh
 
 step() { printf '\n== %s\n' "$*"; }
+log=$(mktemp)
+trap 'rm -f "$log"' EXIT
 
 step "format"
 cargo fmt --all -- --check
 step "clippy (native, all targets)"
 cargo clippy --locked --all-targets -- -D warnings
-step "clippy (wasm32 library)"
-cargo clippy --locked --lib --target wasm32-unknown-unknown -- -D warnings
-step "build (wasm32 library)"
-cargo build --locked --lib --target wasm32-unknown-unknown
-step "tests"
-log=$(mktemp)
-cargo test --locked 2>&1 | tee "$log"
-# One closing line over every test binary (cargo prints one per binary).
-awk '/^test result:/ { p += $4; f += $6 } END { printf "\ntests: %d passed, %d failed\n", p, f }' "$log"
-rm -f "$log"
+step "clippy (wasm32: library, web binary, browser tests)"
+cargo clippy --locked --target wasm32-unknown-unknown --lib --bins --test wasm -- -D warnings
+
+step "tests (native: solver, CLI, app with egui_kittest)"
+cargo test --locked 2>&1 | tee -a "$log"
+
+step "tests (wasm32 library in headless Chromium, wasm-bindgen-test)"
+WASM_BINDGEN_TEST_TIMEOUT=180 CHROMEDRIVER=$(command -v chromedriver) \
+  cargo test --locked --target wasm32-unknown-unknown --test wasm 2>&1 | tee -a "$log"
+
+step "web bundle (trunk build --release) and its size budget"
+trunk build --release
+bash scripts/bundle-size.sh dist | tee -a "$log"
+
+step "end to end in headless Chromium (tests/e2e/e2e.mjs)"
+node tests/e2e/e2e.mjs dist 2>&1 | tee -a "$log"
+
+# One closing line over every test binary and the end-to-end run.
+awk '/^test result:/ { p += $4; f += $6 } /^(e2e|bundle): [0-9]+ passed/ { p += $2; f += $4 }
+     END { printf "\ntests: %d passed, %d failed\n", p, f }' "$log"

@@ -1,0 +1,45 @@
+//! The library compiled to wasm32 and run in headless Chromium (wasm-bindgen-test): the same
+//! frequencies as natively (physics.md §14), and the per-frame analysis timed with
+//! performance.now through web-time.
+#![cfg(target_arch = "wasm32")]
+
+use tandem::analysis::{AnalysisSettings, analyse};
+use tandem::solver::{self, Parameters};
+use tandem::{Helicopter, presets};
+use wasm_bindgen_test::{console_log, wasm_bindgen_test, wasm_bindgen_test_configure};
+
+wasm_bindgen_test_configure!(run_in_browser);
+
+const FREQUENCIES: [(f64, &[f64]); 2] = [
+    (0.0, &[25.443, 25.815, 82.890, 161.918]),
+    (30.0, &[30.326, 31.493, 72.385, 80.445, 91.846, 162.033]),
+];
+
+#[wasm_bindgen_test]
+fn same_frequencies_as_native() {
+    let h = Helicopter::from_toml(presets::TN3849.toml).expect("preset");
+    for (omega, expected) in FREQUENCIES {
+        let modes = solver::solve(&h, &Parameters::of(&h).with_rotor_speed(omega)).expect("solve");
+        let got = modes.frequencies();
+        assert_eq!(got.len(), expected.len());
+        for (g, e) in got.iter().zip(expected) {
+            assert!(((g - e) / e).abs() < 1e-4, "Ω = {omega}: {g} vs {e}");
+        }
+    }
+}
+
+#[wasm_bindgen_test]
+fn per_frame_analysis_in_the_browser() {
+    let h = Helicopter::from_toml(presets::TN3849.toml).expect("preset");
+    let settings = AnalysisSettings::default();
+    let mut times = Vec::new();
+    for i in 0..15 {
+        let p = Parameters::of(&h).with_rotor_speed(20.0 + f64::from(i));
+        let start = web_time::Instant::now();
+        let analysis = analyse(&h, &p, &settings).expect("analysis");
+        times.push(start.elapsed().as_secs_f64() * 1e3);
+        assert_eq!(analysis.campbell.rotor_speeds.len(), 400);
+    }
+    times.sort_by(f64::total_cmp);
+    console_log!("wasm per-frame analysis: median {:.3} ms over 15 runs", times[7]);
+}
