@@ -59,3 +59,16 @@ fn frame_bundle(bencher: divan::Bencher) {
     let settings = AnalysisSettings::default();
     bencher.bench(|| analyse(divan::black_box(&h), divan::black_box(&p), &settings));
 }
+
+/// What the app recomputes while Ω is dragged: the Campbell diagram and the rotor-speed
+/// trends are reused from the previous frame (`analysis::analyse_from`).
+#[divan::bench]
+fn frame_rotor_speed_drag(bencher: divan::Bencher) {
+    let (h, p) = preset();
+    let settings = AnalysisSettings::default();
+    let previous =
+        analyse(&h, &p.with_rotor_speed(29.9), &settings).unwrap_or_else(|e| panic!("{e}"));
+    bencher.bench(|| {
+        tandem::analysis::analyse_from(divan::black_box(&h), &p, &settings, Some(&previous))
+    });
+}

@@ -1,7 +1,9 @@
 //! Everything the app shows, computed in one call from a helicopter and the slider values.
 //!
-//! This is the per-frame bundle: when a slider moves, the app calls [`analyse`] and draws the
-//! result; nothing else is solved. Its cost is benchmarked (`cargo bench --bench solve`).
+//! This is the per-frame bundle: when a slider moves, the app calls [`analyse_from`] with the
+//! previous result and draws the new one; nothing else is solved. Its cost is benchmarked
+//! (`cargo bench --bench solve`): `frame_bundle` for everything, `frame_rotor_speed_drag` for
+//! what changes while Ω is dragged.
 
 use serde::{Deserialize, Serialize};
 
@@ -58,6 +60,8 @@ impl Default for AnalysisSettings {
 pub struct Analysis {
     /// The parameters solved for.
     pub parameters: Parameters,
+    /// The ranges and resolutions used.
+    pub settings: AnalysisSettings,
     /// Natural modes at the current parameters.
     pub modes: Modes,
     /// The reduced matrix A13.
@@ -83,13 +87,38 @@ pub fn analyse(
     parameters: &Parameters,
     settings: &AnalysisSettings,
 ) -> Result<Analysis, SolveError> {
+    analyse_from(helicopter, parameters, settings, None)
+}
+
+/// The same as [`analyse`], reusing the parts of `previous` (an analysis of the same helicopter)
+/// whose inputs did not change: dragging Ω leaves the Campbell diagram and the rotor-speed
+/// trends as they were, dragging ω_f1 leaves fig. 4. The result equals a full [`analyse`].
+pub fn analyse_from(
+    helicopter: &Helicopter,
+    parameters: &Parameters,
+    settings: &AnalysisSettings,
+    previous: Option<&Analysis>,
+) -> Result<Analysis, SolveError> {
+    let previous = previous.filter(|a| a.settings == *settings);
+    let before = previous.map(|a| a.parameters);
+    let same = |f: fn(&Parameters) -> [f64; 2]| before.is_some_and(|q| f(&q) == f(parameters));
+    let omega = parameters.rotor_speed;
+    let same_rotor_speed = before.is_some_and(|q| q.rotor_speed == omega);
+    let same_fuselage = same(|p| [p.fuselage_bending_frequency, 0.0]);
+    let same_southwell = same(|p| [p.southwell_front, p.southwell_rear]);
+    let same_damping = same(|p| [p.structural_damping, 0.0]);
+    let reuse = |unchanged: bool| previous.filter(|_| unchanged);
+
     let modes = solve(helicopter, parameters)?;
     let (lo, hi) = settings.rotor_speed_range;
-    let campbell = campbell(
-        helicopter,
-        parameters,
-        &linspace(lo, hi, settings.campbell_points),
-    )?;
+    let campbell = match reuse(same_fuselage && same_southwell) {
+        Some(a) => a.campbell.clone(),
+        None => campbell(
+            helicopter,
+            parameters,
+            &linspace(lo, hi, settings.campbell_points),
+        )?,
+    };
     let (f0, f1) = settings.forcing_range;
     let mut forcing = linspace(f0, f1, settings.response_points);
     if settings.response.method == Method::Full {
@@ -108,24 +137,35 @@ pub fn analyse(
         .collect::<Result<Vec<_>, _>>()?;
     let n = settings.trend_points;
     let trend = |swept, (from, to)| sweep(helicopter, parameters, swept, &linspace(from, to, n));
-    let fuselage_trend = trend(Swept::FuselageFrequency, settings.fuselage_range)?;
-    let southwell_trend = trend(Swept::Southwell, settings.southwell_range)?;
-    let rotor_speed_trends = rotor_speed_trends(
-        helicopter,
-        parameters,
-        &settings.response,
-        helicopter.model.rotor.front.blades,
-        &linspace(lo, hi, n),
-    )?;
-    let omega = parameters.rotor_speed;
-    let margins = if omega > 0.0 {
-        let band = (omega * (1.0 - settings.band), omega * (1.0 + settings.band));
-        Some(margins(helicopter, parameters, band, 21)?)
-    } else {
-        None
+    let fuselage_trend = match reuse(same_rotor_speed && same_southwell) {
+        Some(a) => a.fuselage_trend.clone(),
+        None => trend(Swept::FuselageFrequency, settings.fuselage_range)?,
+    };
+    let southwell_trend = match reuse(same_rotor_speed && same_fuselage) {
+        Some(a) => a.southwell_trend.clone(),
+        None => trend(Swept::Southwell, settings.southwell_range)?,
+    };
+    let rotor_speed_trends = match reuse(same_fuselage && same_southwell && same_damping) {
+        Some(a) => a.rotor_speed_trends.clone(),
+        None => rotor_speed_trends(
+            helicopter,
+            parameters,
+            &settings.response,
+            helicopter.model.rotor.front.blades,
+            &linspace(lo, hi, n),
+        )?,
+    };
+    let margins = match reuse(same_rotor_speed && same_fuselage && same_southwell) {
+        Some(a) => a.margins.clone(),
+        None if omega > 0.0 => {
+            let band = (omega * (1.0 - settings.band), omega * (1.0 + settings.band));
+            Some(margins(helicopter, parameters, band, 21)?)
+        }
+        None => None,
     };
     Ok(Analysis {
         parameters: *parameters,
+        settings: *settings,
         reduced: reduced_matrix(helicopter, parameters)?,
         modes,
         campbell,

@@ -9,10 +9,10 @@ use tandem::solver::response::LoadCase;
 use tandem::solver::{self, Parameters};
 use tandem::{Helicopter, presets};
 
-const FUSELAGE: &str = "Fuselage frequency ω_f1 (rad/s)";
-const ROTOR_SPEED: &str = "Rotor speed Ω (rad/s)";
-const SOUTHWELL: &str = "Southwell coefficient K";
-const DAMPING: &str = "Structural damping g_h";
+const FUSELAGE: &str = "Fuselage ω_f1";
+const ROTOR_SPEED: &str = "Rotor speed Ω";
+const SOUTHWELL: &str = "Southwell K";
+const DAMPING: &str = "Damping g_h";
 
 fn harness() -> Harness<'static, TandemApp> {
     let app = TandemApp::new().expect("the app starts on the shipped preset");

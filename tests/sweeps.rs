@@ -411,3 +411,39 @@ fn the_per_frame_analysis_is_the_sum_of_its_parts() {
     assert!(at_rest.margins.is_none());
     assert!(at_rest.responses.iter().all(|r| r.points.len() == 799));
 }
+
+#[test]
+fn incremental_analysis_equals_a_full_one() {
+    use tandem::analysis::{AnalysisSettings, analyse, analyse_from};
+    let h = preset();
+    let settings = AnalysisSettings {
+        campbell_points: 41,
+        response_points: 50,
+        trend_points: 7,
+        ..AnalysisSettings::default()
+    };
+    let base = Parameters::of(&h);
+    let steps = [
+        base.with_rotor_speed(25.0),
+        base.with_rotor_speed(25.0)
+            .with_fuselage_bending_frequency(100.0),
+        base.with_rotor_speed(25.0)
+            .with_fuselage_bending_frequency(100.0)
+            .with_southwell(7.0),
+        Parameters {
+            structural_damping: 0.2,
+            ..base.with_rotor_speed(0.0)
+        },
+        base,
+    ];
+    let mut previous = analyse(&h, &base, &settings).expect("first");
+    for p in steps {
+        let incremental = analyse_from(&h, &p, &settings, Some(&previous)).expect("incremental");
+        assert_eq!(
+            incremental,
+            analyse(&h, &p, &settings).expect("full"),
+            "{p:?}"
+        );
+        previous = incremental;
+    }
+}

@@ -41,5 +41,8 @@ fn per_frame_analysis_in_the_browser() {
         assert_eq!(analysis.campbell.rotor_speeds.len(), 400);
     }
     times.sort_by(f64::total_cmp);
-    console_log!("wasm per-frame analysis: median {:.3} ms over 15 runs", times[7]);
+    console_log!(
+        "wasm per-frame analysis: median {:.3} ms over 15 runs",
+        times[7]
+    );
 }

@@ -1,7 +1,10 @@
 //! Fig. 2: the Campbell diagram, with the rotor-speed cursor that can be dragged.
 
 use egui::{Color32, Stroke, Ui};
-use egui_plot::{Legend, Line, LineStyle, MarkerShape, Plot, PlotPoints, Points, Span, VLine};
+use egui_plot::{
+    Corner, Legend, Line, LineStyle, MarkerShape, Plot, PlotPoint, PlotPoints, Points, Span, Text,
+    VLine,
+};
 
 use super::{AppState, mode_color};
 use crate::analysis::Analysis;
@@ -15,7 +18,12 @@ pub fn campbell_ui(ui: &mut Ui, analysis: &Analysis, state: &mut AppState, heigh
         .on_hover_text("Solid: coupled modes, tracked by shape (one colour per mode). Dashed: uncoupled components. Grey rays: n per rev, blade passage bold. Drag or click to set Ω.");
     let response = Plot::new("campbell")
         .height(height - 24.0)
-        .legend(Legend::default())
+        .legend(
+            Legend::default()
+                .position(Corner::LeftTop)
+                .text_style(egui::TextStyle::Small)
+                .background_alpha(0.6),
+        )
         .x_axis_label("rotor speed Ω (rad/s)")
         .y_axis_label("frequency (rad/s)")
         .include_y(0.0)
@@ -62,15 +70,13 @@ pub fn campbell_ui(ui: &mut Ui, analysis: &Analysis, state: &mut AppState, heigh
                         .color(Color32::DARK_GRAY),
                 );
             }
-            for (name, value) in [
-                ("uncoupled fuselage ω_f1", u.fuselage_bending),
-                ("uncoupled engine ω_e", u.engine),
-            ] {
+            for (name, value) in [("ω_f1", u.fuselage_bending), ("ω_e", u.engine)] {
                 plot.line(
-                    Line::new(name, vec![[0.0, value], [top, value]])
+                    Line::new("uncoupled (dashed)", vec![[0.0, value], [top, value]])
                         .style(dashed)
                         .color(Color32::DARK_GRAY),
                 );
+                plot.text(Text::new("", PlotPoint::new(0.04 * top, value + 4.0), name));
             }
             for (c, curve) in fan.curves.iter().enumerate() {
                 let points: PlotPoints = speeds
@@ -119,7 +125,7 @@ pub fn campbell_ui(ui: &mut Ui, analysis: &Analysis, state: &mut AppState, heigh
                 .color(Color32::from_rgb(200, 0, 0)),
             );
             plot.vline(
-                VLine::new("Ω", omega).stroke(Stroke::new(2.0, Color32::from_rgb(200, 0, 0))),
+                VLine::new("", omega).stroke(Stroke::new(2.0, Color32::from_rgb(200, 0, 0))),
             );
             plot.pointer_coordinate()
         });

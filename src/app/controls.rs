@@ -17,10 +17,10 @@ pub enum Action {
 }
 
 /// Labels of the sliders (the tests find the sliders by them).
-pub const ROTOR_SPEED: &str = "Rotor speed Ω (rad/s)";
-pub const FUSELAGE_FREQUENCY: &str = "Fuselage frequency ω_f1 (rad/s)";
-pub const SOUTHWELL: &str = "Southwell coefficient K";
-pub const DAMPING: &str = "Structural damping g_h";
+pub const ROTOR_SPEED: &str = "Rotor speed Ω";
+pub const FUSELAGE_FREQUENCY: &str = "Fuselage ω_f1";
+pub const SOUTHWELL: &str = "Southwell K";
+pub const DAMPING: &str = "Damping g_h";
 
 pub fn controls_ui(
     ui: &mut Ui,
@@ -34,13 +34,14 @@ pub fn controls_ui(
     ui.label("Coupled vibrations of a tandem helicopter (NACA TN 3849)");
     ui.separator();
 
+    ui.spacing_mut().slider_width = 150.0;
     let p = &mut state.parameters;
     ui.add(
         Slider::new(&mut p.rotor_speed, 0.0..=40.0)
             .text(ROTOR_SPEED)
             .step_by(0.1),
     )
-    .on_hover_text("Ω: rotor speed. The paper's operating speed is 30 rad/s. Drag the cursor on the Campbell diagram too.");
+    .on_hover_text("Ω: rotor speed, rad/s. The paper's operating speed is 30 rad/s. Drag the cursor on the Campbell diagram too.");
     ui.label(format!(
         "   = {:.1} rpm = {:.3} Hz",
         rpm(p.rotor_speed),
@@ -51,7 +52,7 @@ pub fn controls_ui(
             .text(FUSELAGE_FREQUENCY)
             .step_by(0.1),
     )
-    .on_hover_text("ω_f,1: first free-free bending frequency of the uncoupled fuselage (Table I: 89.2). Fig. 4 sweeps it.");
+    .on_hover_text("ω_f,1: first free-free bending frequency of the uncoupled fuselage, rad/s (Table I: 89.2). Fig. 4 sweeps it.");
     let mut southwell = p.southwell_front;
     if ui
         .add(

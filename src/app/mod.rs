@@ -141,6 +141,7 @@ impl TandemApp {
                 self.state = AppState::for_preset(index, &h);
                 self.helicopter = h;
                 self.computed = None;
+                self.analysis = None;
             }
             Err(e) => self.error = Some(e),
         }
@@ -167,7 +168,14 @@ impl TandemApp {
             ..AnalysisSettings::default()
         };
         let start = web_time::Instant::now();
-        let result = analysis::analyse(&self.helicopter, &inputs.parameters, &settings);
+        // Parts that do not depend on what changed are kept (same helicopter: a preset switch
+        // clears the analysis first).
+        let result = analysis::analyse_from(
+            &self.helicopter,
+            &inputs.parameters,
+            &settings,
+            self.analysis.as_ref(),
+        );
         self.recompute_ms = start.elapsed().as_secs_f64() * 1e3;
         self.computed = Some(inputs);
         match result {

@@ -71,7 +71,8 @@ pub fn mode_shape_ui(
         .fold(f64::INFINITY, f64::min);
     Plot::new("mode_shape")
         .height(height - 48.0)
-        .data_aspect(1.0)
+        .include_y(-1.3 * state.amplitude)
+        .include_y(1.3 * state.amplitude)
         .x_axis_label("σ, rearward from the front rotor disk (in)")
         .y_axis_label("deflection (in)")
         .allow_drag(false)

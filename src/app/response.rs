@@ -1,7 +1,7 @@
 //! Figs. 7–12: the cockpit response to a unit oscillating force.
 
 use egui::{Color32, Stroke, Ui};
-use egui_plot::{Legend, Line, LineStyle, Plot, PlotPoints, VLine};
+use egui_plot::{Corner, Legend, Line, LineStyle, Plot, PlotPoints, VLine};
 
 use super::{AppState, mode_color};
 use crate::analysis::Analysis;
@@ -47,7 +47,12 @@ pub fn response_ui(ui: &mut Ui, analysis: &Analysis, state: &mut AppState, heigh
     let selected = state.selected_mode;
     Plot::new("response")
         .height(height - 24.0)
-        .legend(Legend::default())
+        .legend(
+            Legend::default()
+                .position(Corner::RightTop)
+                .text_style(egui::TextStyle::Small)
+                .background_alpha(0.6),
+        )
         .x_axis_label("forcing frequency ω (rad/s)")
         .y_axis_label(if log {
             "log10 amplitude (in/lb)"
@@ -59,14 +64,14 @@ pub fn response_ui(ui: &mut Ui, analysis: &Analysis, state: &mut AppState, heigh
         .show(ui, |plot| {
             for mode in &analysis.modes.elastic {
                 plot.vline(
-                    VLine::new(format!("ω{}", mode.number), mode.frequency)
+                    VLine::new("natural frequencies", mode.frequency)
                         .style(LineStyle::Dashed { length: 5.0 })
                         .stroke(Stroke::new(1.0, Color32::GRAY)),
                 );
             }
-            for (name, n) in [("2P", 2.0), ("blade passage", blades)] {
+            for n in [2.0, blades] {
                 plot.vline(
-                    VLine::new(name, n * omega)
+                    VLine::new("2P and blade passage", n * omega)
                         .stroke(Stroke::new(2.0, Color32::from_rgb(230, 140, 0))),
                 );
             }

@@ -1,7 +1,7 @@
 //! Figs. 4–6 and the vibration at the blade-passage frequency against rotor speed.
 
 use egui::{Color32, Stroke, Ui};
-use egui_plot::{Legend, Line, LineStyle, Plot, PlotPoints, VLine};
+use egui_plot::{Line, LineStyle, Plot, PlotPoints, VLine};
 
 use super::{AppState, mode_color};
 use crate::analysis::Analysis;
@@ -52,7 +52,6 @@ pub fn trends_ui(ui: &mut Ui, analysis: &Analysis, state: &AppState, height: f32
 fn sweep_plot(ui: &mut Ui, id: &str, sweep: &TrackedSweep, current: f64, height: f32) {
     Plot::new(id)
         .height(height)
-        .legend(Legend::default())
         .y_axis_label("rad/s")
         .allow_drag(false)
         .allow_scroll(false)
