@@ -1,6 +1,6 @@
 //! The library compiled to wasm32 and run in headless Chromium (wasm-bindgen-test): the same
-//! frequencies as natively (physics.md §14), and the per-frame analysis timed with
-//! performance.now through web-time.
+//! frequencies as natively (physics.md §14), and the per-frame analysis with the app's clock
+//! (web-time, which is performance.now here; std's Instant would panic in the browser).
 #![cfg(target_arch = "wasm32")]
 
 use tandem::analysis::{AnalysisSettings, analyse};

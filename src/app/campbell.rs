@@ -35,8 +35,7 @@ pub fn campbell_ui(ui: &mut Ui, analysis: &Analysis, state: &mut AppState, heigh
             if let Some(margins) = &analysis.margins {
                 let (lo, hi) = margins.band;
                 plot.span(
-                    Span::new("operating band ±5 %", lo..=hi)
-                        .fill(Color32::from_rgba_unmultiplied(120, 120, 120, 30)),
+                    Span::new("", lo..=hi).fill(Color32::from_rgba_unmultiplied(120, 120, 120, 30)),
                 );
             }
             for line in &fan.per_rev {
@@ -47,25 +46,24 @@ pub fn campbell_ui(ui: &mut Ui, analysis: &Analysis, state: &mut AppState, heigh
                     (0.8, Color32::GRAY)
                 };
                 plot.line(
-                    Line::new(
-                        format!("{}P", line.harmonic),
-                        vec![[0.0, 0.0], [top, n * top]],
-                    )
-                    .color(color)
-                    .width(width),
+                    Line::new("n per rev", vec![[0.0, 0.0], [top, n * top]])
+                        .color(color)
+                        .width(width),
                 );
+                // Label each ray where it leaves the plot (200 rad/s or the last Ω).
+                let end = top.min(190.0 / n);
+                plot.text(Text::new(
+                    "",
+                    PlotPoint::new(end, n * end + 5.0),
+                    format!("{}P", line.harmonic),
+                ));
             }
             let u = &fan.uncoupled;
             let dashed = LineStyle::Dashed { length: 6.0 };
-            let uncoupled = [
-                ("uncoupled flapping (Ω)", &u.flapping),
-                ("uncoupled front blade bending", &u.front_bending),
-                ("uncoupled rear blade bending", &u.rear_bending),
-            ];
-            for (name, values) in uncoupled {
+            for values in [&u.flapping, &u.front_bending, &u.rear_bending] {
                 let points: PlotPoints = speeds.iter().zip(values).map(|(w, f)| [*w, *f]).collect();
                 plot.line(
-                    Line::new(name, points)
+                    Line::new("uncoupled (dashed)", points)
                         .style(dashed)
                         .color(Color32::DARK_GRAY),
                 );
@@ -104,18 +102,18 @@ pub fn campbell_ui(ui: &mut Ui, analysis: &Analysis, state: &mut AppState, heigh
                     .color(Color32::BLACK)
             };
             plot.points(marks(
-                "crossings",
+                "crossing",
                 fan.crossings.iter().map(|c| [c.at, c.frequency]).collect(),
                 MarkerShape::Cross,
             ));
             plot.points(marks(
-                "veerings",
+                "veering",
                 fan.veerings.iter().map(|v| [v.at, v.frequency]).collect(),
                 MarkerShape::Diamond,
             ));
             plot.points(
                 Points::new(
-                    "nP resonances",
+                    "nP resonance",
                     fan.intersections
                         .iter()
                         .map(|x| [x.rotor_speed, x.frequency])

@@ -34,7 +34,7 @@ pub fn controls_ui(
     ui.label("Coupled vibrations of a tandem helicopter (NACA TN 3849)");
     ui.separator();
 
-    ui.spacing_mut().slider_width = 150.0;
+    ui.spacing_mut().slider_width = 130.0;
     let p = &mut state.parameters;
     ui.add(
         Slider::new(&mut p.rotor_speed, 0.0..=40.0)

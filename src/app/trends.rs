@@ -38,11 +38,17 @@ pub fn trends_ui(ui: &mut Ui, analysis: &Analysis, state: &AppState, height: f32
         Plot::new("blade_passage")
             .height(half)
             .x_axis_label("Ω (rad/s)")
-            .y_axis_label("1e-3 in/lb")
+            .y_axis_label("log10 amplitude (in/lb)")
             .allow_drag(false)
             .allow_scroll(false)
             .show(&mut columns[1], |plot| {
-                let points: PlotPoints = h.rotor_speeds.iter().zip(&h.points).map(|(w, r)| [*w, r.amplitude * 1e3]).collect();
+                // Log scale: near rest the soft flapping modes make the response huge.
+                let points: PlotPoints = h
+                    .rotor_speeds
+                    .iter()
+                    .zip(&h.points)
+                    .map(|(w, r)| [*w, r.amplitude.max(1e-12).log10()])
+                    .collect();
                 plot.line(Line::new("amplitude", points).color(Color32::BLACK).width(2.0));
                 plot.vline(VLine::new("Ω", p.rotor_speed).stroke(Stroke::new(1.5, Color32::from_rgb(200, 0, 0))));
             });
