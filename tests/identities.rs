@@ -454,3 +454,48 @@ fn condensed_solve_equals_the_plain_eight_by_eight_problem() {
         }
     }
 }
+
+#[test]
+fn mode_shape_lines_follow_the_displacement_fields() {
+    use tandem::solver::Coefficients;
+    use tandem::solver::shape::{energy_shares, mode_shape};
+    let h = helicopter(&preset_model());
+    let modes = solve(&h, &Parameters::of(&h));
+    for mode in &modes.elastic {
+        let q = &mode.coefficients;
+        let shape = mode_shape(&h, q);
+        let r = 210.0;
+        let l = h.fuselage.hub_distance;
+        // Front blade from its tip (σ = 0) to the hinge at the front hub (σ = R).
+        let hinge = shape.front_blade.last().expect("points");
+        assert_eq!(hinge[0], r);
+        assert!((hinge[1] - q.front_hub(&h)).abs() < 1e-12);
+        assert_eq!(shape.front_blade[0][0], 0.0, "extrapolated to the tip");
+        let rear_hinge = shape.rear_blade[0];
+        assert_eq!(rear_hinge[0], r + l);
+        assert!((rear_hinge[1] - q.rear_hub(&h)).abs() < 1e-12);
+        // Fuselage stations: y = b0 + b0bar s/l + b1 y1.
+        assert_eq!(shape.fuselage.len(), 9);
+        let station = &preset_model().fuselage.stations[4];
+        let expected = q.get(Coordinate::B0)
+            + q.get(Coordinate::B0bar) * station.s_over_l
+            + q.get(Coordinate::B1) * station.mode;
+        assert!((shape.fuselage[4][1] - expected).abs() < 1e-12);
+        assert!((shape.engine[1] - shape.engine_mount[1] - q.get(Coordinate::Wf)).abs() < 1e-12);
+        let shares = energy_shares(&h, q);
+        let sum = shares.fuselage + shares.rotors + shares.engine;
+        assert!((sum - 1.0).abs() < 1e-12, "shares sum to 1: {shares:?}");
+    }
+    // physics.md §17: the engine's relative motion dominates only mode 6.
+    let engine: Vec<f64> = modes
+        .elastic
+        .iter()
+        .map(|m| energy_shares(&h, &m.coefficients).engine)
+        .collect();
+    let top = (0..6).max_by(|&a, &b| engine[a].total_cmp(&engine[b]));
+    assert_eq!(top, Some(5), "{engine:?}");
+    // Pure relative engine motion is all engine energy.
+    let mut wf = [0.0; DOF];
+    wf[Coordinate::Wf.index()] = 1.0;
+    assert_eq!(energy_shares(&h, &Coefficients(wf)).engine, 1.0);
+}

@@ -115,7 +115,8 @@ try {
 
   // Drag the rotor-speed slider (the first slider of the left panel) to the left.
   const before = recomputes.length;
-  const slider = { y: 84, from: 140, to: 60 };
+  // The slider rail spans x ≈ 8–138 (130 px, Ω 0–40) at y ≈ 78 (see target/e2e/loaded.png).
+  const slider = { y: 78, from: 100, to: 30 };
   await page.mouse.move(slider.from, slider.y);
   await page.mouse.down();
   for (let x = slider.from; x >= slider.to; x -= 10) {
