@@ -2,11 +2,10 @@
 
 use egui::{Color32, Stroke, Ui};
 use egui_plot::{
-    Corner, Legend, Line, LineStyle, MarkerShape, Plot, PlotPoint, PlotPoints, Points, Span, Text,
-    VLine,
+    Corner, Line, LineStyle, MarkerShape, Plot, PlotPoint, PlotPoints, Points, Span, Text, VLine,
 };
 
-use super::{AppState, mode_color};
+use super::{AppState, compact_legend, mode_color};
 use crate::analysis::Analysis;
 
 pub fn campbell_ui(ui: &mut Ui, analysis: &Analysis, state: &mut AppState, height: f32) {
@@ -18,12 +17,7 @@ pub fn campbell_ui(ui: &mut Ui, analysis: &Analysis, state: &mut AppState, heigh
         .on_hover_text("Solid: coupled modes, tracked by shape (one colour per mode). Dashed: uncoupled components. Grey rays: n per rev, blade passage bold. Drag or click to set Ω.");
     let response = Plot::new("campbell")
         .height(height - 24.0)
-        .legend(
-            Legend::default()
-                .position(Corner::LeftTop)
-                .text_style(egui::TextStyle::Small)
-                .background_alpha(0.6),
-        )
+        .legend(compact_legend(Corner::LeftTop))
         .x_axis_label("rotor speed Ω (rad/s)")
         .y_axis_label("frequency (rad/s)")
         .include_y(0.0)

@@ -267,6 +267,14 @@ pub fn mode_label(mode: &ElasticMode, rotor_speed: f64) -> String {
     )
 }
 
+/// A small, translucent legend in one corner of a plot.
+pub fn compact_legend(corner: egui_plot::Corner) -> egui_plot::Legend {
+    egui_plot::Legend::default()
+        .position(corner)
+        .text_style(egui::TextStyle::Small)
+        .background_alpha(0.6)
+}
+
 /// One colour per tracked curve / mode.
 pub fn mode_color(index: usize) -> Color32 {
     const PALETTE: [Color32; 6] = [

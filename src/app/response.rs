@@ -1,9 +1,9 @@
 //! Figs. 7–12: the cockpit response to a unit oscillating force.
 
 use egui::{Color32, Stroke, Ui};
-use egui_plot::{Corner, Legend, Line, LineStyle, Plot, PlotPoints, VLine};
+use egui_plot::{Corner, Line, LineStyle, Plot, PlotPoints, VLine};
 
-use super::{AppState, mode_color};
+use super::{AppState, compact_legend, mode_color};
 use crate::analysis::Analysis;
 
 pub fn response_ui(ui: &mut Ui, analysis: &Analysis, state: &mut AppState, height: f32) {
@@ -47,12 +47,7 @@ pub fn response_ui(ui: &mut Ui, analysis: &Analysis, state: &mut AppState, heigh
     let selected = state.selected_mode;
     Plot::new("response")
         .height(height - 24.0)
-        .legend(
-            Legend::default()
-                .position(Corner::RightTop)
-                .text_style(egui::TextStyle::Small)
-                .background_alpha(0.6),
-        )
+        .legend(compact_legend(Corner::RightTop))
         .x_axis_label("forcing frequency ω (rad/s)")
         .y_axis_label(if log {
             "log10 amplitude (in/lb)"
