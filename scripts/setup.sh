@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs what building and testing Tandem needs, skipping what is already present:
 # the pinned Rust toolchain with clippy, rustfmt and the wasm32 target; trunk and
-# wasm-bindgen-cli (versions pinned, from crates.io); wasm-opt (binaryen) and playwright-core
+# wasm-bindgen-cli (versions pinned, cargo install); wasm-opt (binaryen) and playwright-core
 # from npm (web/package-lock.json); Debian's chromium and chromium-driver.
 # A second run only compares versions and takes about a second.
 #   bash scripts/setup.sh          everything
