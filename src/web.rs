@@ -17,7 +17,7 @@ pub fn start() {
                     Box::new(|_cc| Ok(Box::new(tandem::app::TandemApp::new()?))),
                 )
                 .await
-                .map_err(|e| format!("{e:?}")),
+                .map_err(|e| e.as_string().unwrap_or_else(|| format!("{e:?}"))),
             Err(message) => Err(message),
         };
         match result {

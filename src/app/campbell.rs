@@ -21,7 +21,7 @@ pub fn campbell_ui(ui: &mut Ui, analysis: &Analysis, state: &mut AppState, heigh
         .x_axis_label("rotor speed Ω (rad/s)")
         .y_axis_label("frequency (rad/s)")
         .include_y(0.0)
-        .include_y(200.0)
+        .include_y(215.0)
         .allow_drag(false)
         .allow_zoom(false)
         .allow_scroll(false)
@@ -121,37 +121,53 @@ pub fn campbell_ui(ui: &mut Ui, analysis: &Analysis, state: &mut AppState, heigh
             );
             plot.pointer_coordinate()
         });
-    let plot_response = &response.response;
-    if (plot_response.dragged() || plot_response.clicked())
-        && let Some(pointer) = response.inner
-    {
+    let plot_response = response.response.clone();
+    let Some(pointer) = response.inner else {
+        return;
+    };
+    if plot_response.dragged() || plot_response.clicked() {
         state.parameters.rotor_speed = (pointer.x * 10.0).round().clamp(0.0, top * 10.0) / 10.0;
-        if plot_response.clicked() {
-            select_nearest_mode(analysis, state, pointer.x, pointer.y);
+        if plot_response.clicked()
+            && let Some((curve, k)) = nearest_curve(analysis, pointer.x, pointer.y)
+        {
+            // The curve's rank among the elastic modes (the flapping pair has none at rest).
+            let missing = crate::solver::sweep::CURVES - analysis.modes.elastic.len();
+            if let Some(index) = fan.curves[curve].sorted_index[k].checked_sub(missing) {
+                state.selected_mode = index;
+            }
+        }
+    } else if plot_response.hovered()
+        && let Some((c, k)) = nearest_curve(analysis, pointer.x, pointer.y)
+    {
+        let curve = &fan.curves[c];
+        let f = curve.frequencies[k];
+        if (f - pointer.y).abs() < 8.0 {
+            let _ = plot_response.on_hover_text_at_pointer(format!(
+                "curve {} — mode {} at Ω = {:.1} rad/s: {:.2} rad/s ({:.2} per rev), {:?}, mostly {}",
+                c + 1,
+                curve.sorted_index[k] + 1,
+                speeds[k],
+                f,
+                if speeds[k] > 0.0 { f / speeds[k] } else { 0.0 },
+                curve.symmetry[k],
+                curve.dominant[k].name()
+            ));
         }
     }
 }
 
-/// Selects the mode whose curve passes nearest the clicked point.
-fn select_nearest_mode(analysis: &Analysis, state: &mut AppState, x: f64, y: f64) {
+/// The tracked curve passing nearest (x, y) at the sweep point nearest x, and that point.
+fn nearest_curve(analysis: &Analysis, x: f64, y: f64) -> Option<(usize, usize)> {
     let fan = &analysis.campbell;
-    let Some(k) = (0..fan.rotor_speeds.len()).min_by(|&a, &b| {
+    let k = (0..fan.rotor_speeds.len()).min_by(|&a, &b| {
         (fan.rotor_speeds[a] - x)
             .abs()
             .total_cmp(&(fan.rotor_speeds[b] - x).abs())
-    }) else {
-        return;
-    };
-    let nearest = fan.curves.iter().min_by(|a, b| {
-        (a.frequencies[k] - y)
+    })?;
+    let c = (0..fan.curves.len()).min_by(|&a, &b| {
+        (fan.curves[a].frequencies[k] - y)
             .abs()
-            .total_cmp(&(b.frequencies[k] - y).abs())
-    });
-    if let Some(curve) = nearest {
-        // The curve's rank among the elastic modes (the flapping pair has none at rest).
-        let missing = crate::solver::sweep::CURVES - analysis.modes.elastic.len();
-        if let Some(index) = curve.sorted_index[k].checked_sub(missing) {
-            state.selected_mode = index;
-        }
-    }
+            .total_cmp(&(fan.curves[b].frequencies[k] - y).abs())
+    })?;
+    Some((c, k))
 }

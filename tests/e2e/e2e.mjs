@@ -2,7 +2,8 @@
 //   node tests/e2e/e2e.mjs [dist]
 // Serves `dist` on 127.0.0.1, loads the page, checks that there is no console error, that the
 // canvas is drawn, that dragging the rotor-speed slider re-solves and changes the picture,
-// and reports the app's per-frame recompute time (performance.now, logged by the app).
+// reports the app's per-frame recompute time (performance.now, logged by the app), and checks
+// that without WebGL the page says why instead of staying blank.
 // Screenshots go to target/e2e/.
 import { spawn } from 'node:child_process';
 import { mkdirSync, mkdtempSync, writeFileSync } from 'node:fs';
@@ -75,24 +76,30 @@ async function pixelStats(page, png, other) {
   );
 }
 
-let context;
-try {
-  await waitForServer();
-  context = await chromium.launchPersistentContext(mkdtempSync(join(tmpdir(), 'tandem-chromium-')), {
+const flags = [
+  '--no-sandbox',
+  '--disable-gpu',
+  '--disable-quic',
+  '--no-first-run',
+  '--disable-background-networking',
+  '--disable-component-update',
+  '--disable-sync',
+  '--disable-dev-shm-usage',
+];
+
+function launch(extra = []) {
+  return chromium.launchPersistentContext(mkdtempSync(join(tmpdir(), 'tandem-chromium-')), {
     executablePath: '/usr/bin/chromium',
     headless: true,
     viewport: { width: 1280, height: 800 },
-    args: [
-      '--no-sandbox',
-      '--disable-gpu',
-      '--disable-quic',
-      '--no-first-run',
-      '--disable-background-networking',
-      '--disable-component-update',
-      '--disable-sync',
-      '--disable-dev-shm-usage',
-    ],
+    args: [...flags, ...extra],
   });
+}
+
+let context;
+try {
+  await waitForServer();
+  context = await launch();
   const page = context.pages()[0] ?? (await context.newPage());
   const errors = [];
   const recomputes = [];
@@ -137,6 +144,17 @@ try {
   const summary = { recomputes: times.length, median_ms: median, max_ms: times.at(-1) };
   writeFileSync(join(out, 'recompute.json'), JSON.stringify(summary, null, 2));
   console.log(`per-frame recompute in wasm: ${JSON.stringify(summary)}`);
+  await context.close();
+  context = null;
+
+  // Without WebGL the page says so instead of staying blank.
+  context = await launch(['--disable-webgl', '--disable-3d-apis']);
+  const bare = context.pages()[0] ?? (await context.newPage());
+  await bare.goto(url);
+  const status = await bare.waitForSelector('#status.error', { timeout: 60_000 }).catch(() => null);
+  const text = status ? await status.textContent() : '';
+  await bare.screenshot({ path: join(out, 'no-webgl.png') });
+  check('without WebGL the page shows a message', /could not start/.test(text ?? ''), text ?? '');
 } catch (error) {
   check('e2e run', false, String(error));
 } finally {
