@@ -2,7 +2,7 @@
 # Installs what building and testing Tandem needs, skipping what is already present:
 # the pinned Rust toolchain with clippy, rustfmt and the wasm32 target; trunk and
 # wasm-bindgen-cli (versions pinned, cargo install); wasm-opt (binaryen) and playwright-core
-# from npm (web/package-lock.json); Debian's chromium and chromium-driver.
+# from npm (web/package-lock.json); Debian's chromium, chromium-driver, xvfb and xauth.
 # A second run only compares versions and takes about a second.
 #   bash scripts/setup.sh          everything
 #   bash scripts/setup.sh --build  only what building the web bundle needs (no browser)
@@ -47,8 +47,9 @@ if [ ! -x web/node_modules/.bin/wasm-opt ] || [ ! -d web/node_modules/playwright
   (cd web && npm ci --no-audit --no-fund)
 fi
 
-if [ "$need_browser" = 1 ] && { ! command -v chromium >/dev/null || ! command -v chromedriver >/dev/null; }; then
-  echo "setup: installing Debian's chromium and chromium-driver"
+if [ "$need_browser" = 1 ] && { ! command -v chromium >/dev/null || ! command -v chromedriver >/dev/null \
+  || ! command -v xvfb-run >/dev/null || ! command -v xauth >/dev/null; }; then
+  echo "setup: installing Debian's chromium, chromium-driver, xvfb and xauth"
   apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium chromium-driver
+  DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium chromium-driver xvfb xauth
 fi

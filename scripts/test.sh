@@ -19,6 +19,9 @@ cargo clippy --locked --target wasm32-unknown-unknown --lib --bins --test wasm -
 step "tests (native: solver, CLI, app with egui_kittest)"
 cargo test --locked 2>&1 | tee -a "$log"
 
+step "native window under Xvfb"
+bash scripts/native-smoke.sh target/debug/tandem | tee -a "$log"
+
 step "tests (wasm32 library in headless Chromium, wasm-bindgen-test)"
 WASM_BINDGEN_TEST_TIMEOUT=180 CHROMEDRIVER=$(command -v chromedriver) \
   cargo test --locked --target wasm32-unknown-unknown --test wasm 2>&1 | tee -a "$log"
@@ -31,5 +34,5 @@ step "end to end in headless Chromium (tests/e2e/e2e.mjs)"
 node tests/e2e/e2e.mjs dist 2>&1 | tee -a "$log"
 
 # One closing line over every test binary and the end-to-end run.
-awk '/^test result:/ { p += $4; f += $6 } /^(e2e|bundle): [0-9]+ passed/ { p += $2; f += $4 }
+awk '/^test result:/ { p += $4; f += $6 } /^(e2e|bundle|native): [0-9]+ passed/ { p += $2; f += $4 }
      END { printf "\ntests: %d passed, %d failed\n", p, f }' "$log"
