@@ -142,13 +142,14 @@ pub fn campbell_ui(ui: &mut Ui, analysis: &Analysis, state: &mut AppState, heigh
         let curve = &fan.curves[c];
         let f = curve.frequencies[k];
         if (f - pointer.y).abs() < 8.0 {
+            let per_rev = crate::report::per_rev(f, speeds[k])
+                .map_or_else(String::new, |p| format!(" ({p:.2} per rev)"));
             let _ = plot_response.on_hover_text_at_pointer(format!(
-                "curve {} — mode {} at Ω = {:.1} rad/s: {:.2} rad/s ({:.2} per rev), {:?}, mostly {}",
+                "curve {} — mode {} at Ω = {:.1} rad/s: {:.2} rad/s{per_rev}, {:?}, mostly {}",
                 c + 1,
                 curve.sorted_index[k] + 1,
                 speeds[k],
                 f,
-                if speeds[k] > 0.0 { f / speeds[k] } else { 0.0 },
                 curve.symmetry[k],
                 curve.dominant[k].name()
             ));
