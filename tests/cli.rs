@@ -120,6 +120,8 @@ fn overrides_and_formats_agree() {
         table.contains("30.326") && table.contains("162.033"),
         "{table}"
     );
+    // 30 rad/s × 60 / 2π = 286.48 rpm (the app's rpm readout uses the same helper).
+    assert!(table.contains("(286.5 rpm)"), "{table}");
 }
 
 #[test]
