@@ -363,15 +363,26 @@ pub fn main() -> ExitCode {
     }
 }
 
-/// The app in a native window.
+/// The app in a native window, with the state it had when it was last closed.
 fn open_window() -> Result<(), String> {
-    let app = tandem::app::TandemApp::new()?;
     let options = eframe::NativeOptions {
         viewport: egui::ViewportBuilder::default()
             .with_inner_size([1280.0, 800.0])
             .with_title("Tandem — NACA TN 3849"),
         ..Default::default()
     };
-    eframe::run_native("Tandem", options, Box::new(|_cc| Ok(Box::new(app))))
-        .map_err(|e| e.to_string())
+    eframe::run_native(
+        "Tandem",
+        options,
+        Box::new(|cc| {
+            let saved = cc
+                .storage
+                .and_then(|s| s.get_string(tandem::app::session::STORAGE_KEY));
+            Ok(Box::new(tandem::app::TandemApp::restore(
+                None,
+                saved.as_deref(),
+            )?))
+        }),
+    )
+    .map_err(|e| e.to_string())
 }

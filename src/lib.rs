@@ -12,6 +12,7 @@ pub mod model;
 pub mod presets;
 pub mod report;
 pub mod solver;
+pub mod units;
 
 pub use model::{FieldError, Helicopter, ModelError, ModelFile};
 pub use solver::{Coordinate, Modes, Parameters, SolveError};

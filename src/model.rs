@@ -50,7 +50,7 @@ pub struct Rotor {
 }
 
 /// One blade element.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct BladeStation {
     /// Radial location r from the hinge, in.
@@ -85,7 +85,7 @@ pub struct Fuselage {
 }
 
 /// One fuselage element, lumped at its station.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct FuselageStation {
     /// Location s/l aft of the front hub.

@@ -14,7 +14,13 @@ pub fn start() {
                 .start(
                     canvas,
                     eframe::WebOptions::default(),
-                    Box::new(|_cc| Ok(Box::new(tandem::app::TandemApp::new()?))),
+                    Box::new(|_cc| {
+                        let (fragment, saved) = page_state();
+                        Ok(Box::new(tandem::app::TandemApp::restore(
+                            fragment.as_deref(),
+                            saved.as_deref(),
+                        )?))
+                    }),
                 )
                 .await
                 .map_err(|e| e.as_string().unwrap_or_else(|| format!("{e:?}"))),
@@ -28,6 +34,20 @@ pub fn start() {
         }
         watch_for_panic(runner);
     });
+}
+
+/// The link's fragment and the saved state, if the page has them.
+fn page_state() -> (Option<String>, Option<String>) {
+    let Some(window) = web_sys::window() else {
+        return (None, None);
+    };
+    let fragment = window.location().hash().ok();
+    let saved = window
+        .local_storage()
+        .ok()
+        .flatten()
+        .and_then(|s| s.get_item(tandem::app::session::STORAGE_KEY).ok().flatten());
+    (fragment, saved)
 }
 
 fn canvas() -> Result<web_sys::HtmlCanvasElement, String> {

@@ -7,6 +7,7 @@ use egui_kittest::kittest::Queryable;
 use tandem::app::{TandemApp, mode_label};
 use tandem::solver::response::LoadCase;
 use tandem::solver::{self, Parameters};
+use tandem::units::Units;
 use tandem::{Helicopter, presets};
 
 const FUSELAGE: &str = "Fuselage ω_f1";
@@ -31,7 +32,7 @@ fn preset() -> Helicopter {
 fn assert_readouts(harness: &Harness<'_, TandemApp>, parameters: &Parameters) {
     let modes = solver::solve(&preset(), parameters).expect("solve");
     for mode in &modes.elastic {
-        let label = mode_label(mode, parameters.rotor_speed);
+        let label = mode_label(mode, parameters.rotor_speed, Units::default());
         let _ = harness.get_by_label(&label);
     }
 }
@@ -92,7 +93,7 @@ fn a_mode_is_selected_by_clicking_it() {
     let mut harness = harness();
     let modes = solver::solve(&preset(), &Parameters::of(&preset())).expect("solve");
     harness
-        .get_by_label(&mode_label(&modes.elastic[4], 30.0))
+        .get_by_label(&mode_label(&modes.elastic[4], 30.0, Units::default()))
         .click();
     harness.run();
     assert_eq!(harness.state().state.selected_mode, 4);

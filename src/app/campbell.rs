@@ -5,23 +5,88 @@ use egui_plot::{
     Corner, Line, LineStyle, MarkerShape, Plot, PlotPoint, PlotPoints, Points, Span, Text, VLine,
 };
 
-use super::{AppState, compact_legend, mode_color};
+use super::{AppState, Export, ExportButtons, compact_legend, mode_color};
 use crate::analysis::Analysis;
+use crate::report::{Format, campbell_report};
+use crate::units::{FrequencyUnit, Units};
 
-pub fn campbell_ui(ui: &mut Ui, analysis: &Analysis, state: &mut AppState, height: f32) {
+/// Plot coordinates of (Ω, ω) in the chosen units; per-rev divides by each point's own Ω.
+#[derive(Clone, Copy)]
+struct Axes {
+    units: Units,
+    /// Highest plotted value (per-rev only: the hyperbolas of fixed frequencies go to infinity
+    /// at rest).
+    ceiling: f64,
+}
+
+impl Axes {
+    fn new(units: Units) -> Self {
+        let ceiling = if units.frequency == FrequencyUnit::PerRev {
+            8.0
+        } else {
+            f64::INFINITY
+        };
+        Self { units, ceiling }
+    }
+
+    fn x(self, rotor_speed: f64) -> f64 {
+        rotor_speed * self.units.rotor_speed.scale()
+    }
+
+    fn y(self, rotor_speed: f64, frequency: f64) -> Option<f64> {
+        let y = frequency * self.units.frequency.scale(rotor_speed)?;
+        (y <= self.ceiling).then_some(y)
+    }
+
+    fn point(self, rotor_speed: f64, frequency: f64) -> Option<[f64; 2]> {
+        Some([self.x(rotor_speed), self.y(rotor_speed, frequency)?])
+    }
+
+    /// A polyline over the sweep's rotor speeds.
+    fn curve(self, speeds: &[f64], frequency: impl Fn(usize, f64) -> f64) -> PlotPoints<'static> {
+        speeds
+            .iter()
+            .enumerate()
+            .filter_map(|(k, &w)| self.point(w, frequency(k, w)))
+            .collect()
+    }
+}
+
+pub fn campbell_ui(
+    ui: &mut Ui,
+    analysis: &Analysis,
+    state: &mut AppState,
+    height: f32,
+    exports: &mut Vec<Export>,
+) {
     let fan = &analysis.campbell;
     let omega = state.parameters.rotor_speed;
     let speeds = &fan.rotor_speeds;
     let top = speeds.last().copied().unwrap_or(40.0);
-    ui.label("Campbell diagram (fig. 2): coupled frequencies against rotor speed")
-        .on_hover_text("Solid: coupled modes, tracked by shape (one colour per mode). Dashed: uncoupled components. Grey rays: n per rev, blade passage bold. Drag or click to set Ω.");
+    let axes = Axes::new(state.units);
+    let (x_unit, y_unit) = (
+        state.units.rotor_speed.symbol(),
+        state.units.frequency.symbol(),
+    );
+    let buttons = ui
+        .horizontal(|ui| {
+            ui.label("Campbell diagram (fig. 2): coupled frequencies against rotor speed")
+                .on_hover_text("Solid: coupled modes, tracked by shape (one colour per mode). Dashed: uncoupled components. Grey rays: n per rev, blade passage bold. Drag or click to set Ω.");
+            ExportButtons::ui(ui, "the Campbell diagram", true)
+        })
+        .inner;
+    let per_rev = state.units.frequency == FrequencyUnit::PerRev;
     let response = Plot::new("campbell")
         .height(height - 24.0)
         .legend(compact_legend(Corner::LeftTop))
-        .x_axis_label("rotor speed Ω (rad/s)")
-        .y_axis_label("frequency (rad/s)")
+        .x_axis_label(format!("rotor speed Ω ({x_unit})"))
+        .y_axis_label(format!("frequency ({y_unit})"))
         .include_y(0.0)
-        .include_y(215.0)
+        .include_y(if per_rev {
+            axes.ceiling
+        } else {
+            215.0 * state.units.frequency.scale(1.0).unwrap_or(1.0)
+        })
         .allow_drag(false)
         .allow_zoom(false)
         .allow_scroll(false)
@@ -29,7 +94,8 @@ pub fn campbell_ui(ui: &mut Ui, analysis: &Analysis, state: &mut AppState, heigh
             if let Some(margins) = &analysis.margins {
                 let (lo, hi) = margins.band;
                 plot.span(
-                    Span::new("", lo..=hi).fill(Color32::from_rgba_unmultiplied(120, 120, 120, 30)),
+                    Span::new("", axes.x(lo)..=axes.x(hi))
+                        .fill(Color32::from_rgba_unmultiplied(120, 120, 120, 30)),
                 );
             }
             for line in &fan.per_rev {
@@ -40,42 +106,55 @@ pub fn campbell_ui(ui: &mut Ui, analysis: &Analysis, state: &mut AppState, heigh
                     (0.8, Color32::GRAY)
                 };
                 plot.line(
-                    Line::new("n per rev", vec![[0.0, 0.0], [top, n * top]])
+                    Line::new("n per rev", axes.curve(speeds, |_, w| n * w))
                         .color(color)
                         .width(width),
                 );
                 // Label each ray where it leaves the plot (200 rad/s or the last Ω).
-                let end = top.min(190.0 / n);
-                plot.text(Text::new(
-                    "",
-                    PlotPoint::new(end, n * end + 5.0),
-                    format!("{}P", line.harmonic),
-                ));
+                let end = if per_rev {
+                    0.9 * top
+                } else {
+                    top.min(190.0 / n)
+                };
+                if let Some([x, y]) = axes.point(end, n * end) {
+                    let lift = if per_rev {
+                        0.15
+                    } else {
+                        5.0 * axes.units.frequency.scale(1.0).unwrap_or(1.0)
+                    };
+                    plot.text(Text::new(
+                        "",
+                        PlotPoint::new(x, y + lift),
+                        format!("{}P", line.harmonic),
+                    ));
+                }
             }
             let u = &fan.uncoupled;
             let dashed = LineStyle::Dashed { length: 6.0 };
             for values in [&u.flapping, &u.front_bending, &u.rear_bending] {
-                let points: PlotPoints = speeds.iter().zip(values).map(|(w, f)| [*w, *f]).collect();
                 plot.line(
-                    Line::new("uncoupled (dashed)", points)
+                    Line::new("uncoupled (dashed)", axes.curve(speeds, |k, _| values[k]))
                         .style(dashed)
                         .color(Color32::DARK_GRAY),
                 );
             }
             for (name, value) in [("ω_f1", u.fuselage_bending), ("ω_e", u.engine)] {
                 plot.line(
-                    Line::new("uncoupled (dashed)", vec![[0.0, value], [top, value]])
+                    Line::new("uncoupled (dashed)", axes.curve(speeds, |_, _| value))
                         .style(dashed)
                         .color(Color32::DARK_GRAY),
                 );
-                plot.text(Text::new("", PlotPoint::new(0.04 * top, value + 4.0), name));
+                let at = if per_rev { 0.9 * top } else { 0.04 * top };
+                if let Some([x, y]) = axes.point(at, value) {
+                    plot.text(Text::new("", PlotPoint::new(x, y * 1.04), name));
+                }
             }
             for (c, curve) in fan.curves.iter().enumerate() {
                 let points: PlotPoints = speeds
                     .iter()
                     .zip(&curve.frequencies)
                     .filter(|(_, f)| **f > 0.0)
-                    .map(|(w, f)| [*w, *f])
+                    .filter_map(|(w, f)| axes.point(*w, *f))
                     .collect();
                 let label = format!(
                     "curve {} ({:?}, {})",
@@ -97,12 +176,18 @@ pub fn campbell_ui(ui: &mut Ui, analysis: &Analysis, state: &mut AppState, heigh
             };
             plot.points(marks(
                 "crossing",
-                fan.crossings.iter().map(|c| [c.at, c.frequency]).collect(),
+                fan.crossings
+                    .iter()
+                    .filter_map(|c| axes.point(c.at, c.frequency))
+                    .collect(),
                 MarkerShape::Cross,
             ));
             plot.points(marks(
                 "veering",
-                fan.veerings.iter().map(|v| [v.at, v.frequency]).collect(),
+                fan.veerings
+                    .iter()
+                    .filter_map(|v| axes.point(v.at, v.frequency))
+                    .collect(),
                 MarkerShape::Diamond,
             ));
             plot.points(
@@ -110,25 +195,34 @@ pub fn campbell_ui(ui: &mut Ui, analysis: &Analysis, state: &mut AppState, heigh
                     "nP resonance",
                     fan.intersections
                         .iter()
-                        .map(|x| [x.rotor_speed, x.frequency])
+                        .filter_map(|x| axes.point(x.rotor_speed, x.frequency))
                         .collect::<Vec<_>>(),
                 )
                 .radius(3.0)
                 .color(Color32::from_rgb(200, 0, 0)),
             );
             plot.vline(
-                VLine::new("", omega).stroke(Stroke::new(2.0, Color32::from_rgb(200, 0, 0))),
+                VLine::new("", axes.x(omega))
+                    .stroke(Stroke::new(2.0, Color32::from_rgb(200, 0, 0))),
             );
             plot.pointer_coordinate()
         });
     let plot_response = response.response.clone();
+    buttons.queue(
+        "tandem-campbell",
+        plot_response.rect,
+        || campbell_report(fan, Format::Csv),
+        exports,
+    );
     let Some(pointer) = response.inner else {
         return;
     };
+    // The pointer back in rad/s.
+    let pointer_speed = pointer.x / state.units.rotor_speed.scale();
     if plot_response.dragged() || plot_response.clicked() {
-        state.parameters.rotor_speed = (pointer.x * 10.0).round().clamp(0.0, top * 10.0) / 10.0;
+        state.parameters.rotor_speed = (pointer_speed * 10.0).round().clamp(0.0, top * 10.0) / 10.0;
         if plot_response.clicked()
-            && let Some((curve, k)) = nearest_curve(analysis, pointer.x, pointer.y)
+            && let Some((curve, k)) = nearest_curve(analysis, axes, pointer_speed, pointer.y)
         {
             // The curve's rank among the elastic modes (the flapping pair has none at rest).
             let missing = crate::solver::sweep::CURVES - analysis.modes.elastic.len();
@@ -137,19 +231,23 @@ pub fn campbell_ui(ui: &mut Ui, analysis: &Analysis, state: &mut AppState, heigh
             }
         }
     } else if plot_response.hovered()
-        && let Some((c, k)) = nearest_curve(analysis, pointer.x, pointer.y)
+        && let Some((c, k)) = nearest_curve(analysis, axes, pointer_speed, pointer.y)
     {
         let curve = &fan.curves[c];
         let f = curve.frequencies[k];
-        if (f - pointer.y).abs() < 8.0 {
-            let per_rev = crate::report::per_rev(f, speeds[k])
+        let w = speeds[k];
+        // Near the curve: 8 rad/s, or its equivalent in the plot's unit.
+        let near = 8.0 * state.units.frequency.scale(w).unwrap_or(1.0);
+        if axes.y(w, f).is_some_and(|y| (y - pointer.y).abs() < near) {
+            let unit = state.units.frequency.absolute();
+            let per_rev = crate::report::per_rev(f, w)
                 .map_or_else(String::new, |p| format!(" ({p:.2} per rev)"));
             let _ = plot_response.on_hover_text_at_pointer(format!(
-                "curve {} — mode {} at Ω = {:.1} rad/s: {:.2} rad/s{per_rev}, {:?}, mostly {}",
+                "curve {} — mode {} at Ω = {:.1} {x_unit}: {}{per_rev}, {:?}, mostly {}",
                 c + 1,
                 curve.sorted_index[k] + 1,
-                speeds[k],
-                f,
+                axes.x(w),
+                unit.format(f, w, 2),
                 curve.symmetry[k],
                 curve.dominant[k].name()
             ));
@@ -157,18 +255,20 @@ pub fn campbell_ui(ui: &mut Ui, analysis: &Analysis, state: &mut AppState, heigh
     }
 }
 
-/// The tracked curve passing nearest (x, y) at the sweep point nearest x, and that point.
-fn nearest_curve(analysis: &Analysis, x: f64, y: f64) -> Option<(usize, usize)> {
+/// The tracked curve passing nearest (Ω, y) at the sweep point nearest Ω (rad/s), and that
+/// point; `y` is in the plot's unit.
+fn nearest_curve(analysis: &Analysis, axes: Axes, speed: f64, y: f64) -> Option<(usize, usize)> {
     let fan = &analysis.campbell;
     let k = (0..fan.rotor_speeds.len()).min_by(|&a, &b| {
-        (fan.rotor_speeds[a] - x)
+        (fan.rotor_speeds[a] - speed)
             .abs()
-            .total_cmp(&(fan.rotor_speeds[b] - x).abs())
+            .total_cmp(&(fan.rotor_speeds[b] - speed).abs())
     })?;
-    let c = (0..fan.curves.len()).min_by(|&a, &b| {
-        (fan.curves[a].frequencies[k] - y)
-            .abs()
-            .total_cmp(&(fan.curves[b].frequencies[k] - y).abs())
-    })?;
+    let w = fan.rotor_speeds[k];
+    let distance = |c: usize| {
+        axes.y(w, fan.curves[c].frequencies[k])
+            .map_or(f64::INFINITY, |f| (f - y).abs())
+    };
+    let c = (0..fan.curves.len()).min_by(|&a, &b| distance(a).total_cmp(&distance(b)))?;
     Some((c, k))
 }

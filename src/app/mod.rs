@@ -6,80 +6,51 @@
 //! one result — `campbell::campbell_ui`, `mode_shape::mode_shape_ui`,
 //! `response::response_ui`, `trends::trends_ui`, `tables::tables_ui`. No panel solves
 //! anything. Nothing changes and nothing animates: no repaint is requested, the app idles.
+//!
+//! The component data editor (`editor`) edits `AppState::model`; each valid edit replaces the
+//! solved [`Helicopter`], an invalid one leaves it and is marked. `session` turns the state into
+//! a saved state or a link and back; `platform` holds what differs between desktop and web.
 
 mod campbell;
 mod controls;
+mod editor;
 mod mode_shape;
+pub mod platform;
 mod response;
+pub mod session;
+pub mod state;
 mod tables;
 mod trends;
 
-use egui::{Color32, Ui};
+use std::sync::{Arc, Mutex};
 
+use egui::{Color32, Rect, Ui};
+
+pub use self::state::{AppState, LowerTab};
 use crate::analysis::{self, Analysis, AnalysisSettings};
-use crate::model::Helicopter;
+use crate::model::{FieldError, Helicopter, ModelError, ModelFile};
 use crate::presets;
 use crate::solver::response::{LoadCase, Method, ResponseSettings};
 use crate::solver::{ElasticMode, Parameters};
+use crate::units::{FrequencyUnit, Units};
 
-/// Which view the lower right panel shows.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum LowerTab {
-    /// Figs. 4–6 and the blade-passage response against rotor speed.
-    Trends,
-    /// Natural frequencies and modal coefficients.
-    Modes,
-    /// The reduced matrix A13.
-    Matrix,
-}
-
-/// Everything the user has set: plain data, no solver results.
-#[derive(Debug, Clone, PartialEq)]
-pub struct AppState {
-    /// Index into [`presets::ALL`].
-    pub preset: usize,
-    /// Ω, ω_f1, K, g_h.
-    pub parameters: Parameters,
-    /// Load case of the response panel.
-    pub case: LoadCase,
-    /// Modal sum over the elastic modes or all modes.
-    pub method: Method,
-    /// Index of the selected elastic mode at the current Ω.
-    pub selected_mode: usize,
-    /// Mode-shape animation running.
-    pub playing: bool,
-    /// Mode-shape amplitude scale (largest deflection drawn, in).
-    pub amplitude: f64,
-    /// Superpose all modes, each at its own frequency.
-    pub superpose: bool,
-    /// Response amplitude on a log scale.
-    pub log_amplitude: bool,
-    /// Lower right view.
-    pub lower_tab: LowerTab,
-}
-
-impl AppState {
-    /// The defaults for a preset: its own parameters at Ω = 30 rad/s.
-    pub fn for_preset(preset: usize, helicopter: &Helicopter) -> Self {
-        Self {
-            preset,
-            parameters: Parameters::of(helicopter),
-            case: LoadCase::I,
-            method: Method::Paper,
-            selected_mode: 0,
-            playing: false,
-            amplitude: 40.0,
-            superpose: false,
-            log_amplitude: false,
-            lower_tab: LowerTab::Trends,
-        }
-    }
+/// A file a panel asked for; the app writes it after the frame is drawn.
+#[derive(Debug, Clone)]
+pub enum Export {
+    /// A text file (CSV, TOML).
+    Text {
+        name: String,
+        mime: &'static str,
+        text: String,
+    },
+    /// A picture of the screen region `rect` (a plot), as PNG.
+    Png { name: String, rect: Rect },
 }
 
 /// What the last analysis was computed for.
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct Inputs {
-    preset: usize,
+    model_revision: u64,
     parameters: Parameters,
     case: LoadCase,
     method: Method,
@@ -89,33 +60,83 @@ struct Inputs {
 pub struct TandemApp {
     /// What the user has set.
     pub state: AppState,
+    /// The last valid model: what the plots show while the edited one is invalid.
     helicopter: Helicopter,
+    /// Counts the models solved, so that an analysis is never reused across models.
+    model_revision: u64,
+    /// Why the edited model is not the one solved (empty when it is).
+    model_errors: Vec<FieldError>,
     analysis: Option<Analysis>,
     computed: Option<Inputs>,
     /// Last solver error, shown instead of updating the plots.
     error: Option<String>,
     /// Wall time of the last recompute, ms.
     recompute_ms: f64,
+    /// A message for the user (a refused link, an import, a saved file), until dismissed.
+    notice: Option<String>,
+    /// The last link made with "Copy link", shown for copying by hand.
+    link: Option<String>,
+    /// Files picked in the browser, arriving after the frame that asked.
+    inbox: platform::Inbox,
+    /// A PNG waiting for the screenshot of its frame.
+    pending_png: Option<(String, Rect)>,
+    /// Where the screenshot arrives (the integration calls back from its own context).
+    screenshot: Arc<Mutex<Option<Arc<egui::ColorImage>>>>,
+    /// The state as last saved (the web saves on change).
+    saved: Option<AppState>,
+    /// The readout as last published to the page.
+    published: String,
 }
 
-fn load_preset(index: usize) -> Result<Helicopter, String> {
-    let preset = presets::ALL.get(index).ok_or("no such preset")?;
-    Helicopter::from_toml(preset.toml).map_err(|e| format!("preset {}: {e}", preset.name))
+fn load_preset(index: usize) -> Result<(presets::Preset, Helicopter), String> {
+    let preset = presets::ALL.get(index).copied().ok_or("no such preset")?;
+    let helicopter =
+        Helicopter::from_toml(preset.toml).map_err(|e| format!("preset {}: {e}", preset.name))?;
+    Ok((preset, helicopter))
 }
 
 impl TandemApp {
-    /// The app on the literal Table I preset.
+    /// The app on the literal Table I preset, the paper's units and operating point.
     pub fn new() -> Result<Self, String> {
-        let helicopter = load_preset(0)?;
+        let (preset, helicopter) = load_preset(0)?;
         let mut app = Self {
-            state: AppState::for_preset(0, &helicopter),
+            state: AppState::for_preset(&preset, &helicopter),
             helicopter,
+            model_revision: 0,
+            model_errors: Vec::new(),
             analysis: None,
             computed: None,
             error: None,
             recompute_ms: 0.0,
+            notice: None,
+            link: None,
+            inbox: platform::Inbox::default(),
+            pending_png: None,
+            screenshot: Arc::default(),
+            saved: None,
+            published: String::new(),
         };
         app.recompute_if_needed();
+        Ok(app)
+    }
+
+    /// The app as a link (`fragment`, the part after `#`) or else a saved state (`saved`, see
+    /// [`session::to_saved`]) describe it. A link or saved state that cannot be used leaves the
+    /// defaults and a message saying why.
+    pub fn restore(fragment: Option<&str>, saved: Option<&str>) -> Result<Self, String> {
+        let mut app = Self::new()?;
+        let fragment = fragment
+            .map(|f| f.strip_prefix('#').unwrap_or(f))
+            .filter(|f| !f.is_empty());
+        let restored = match (fragment, saved) {
+            (Some(fragment), _) => session::from_fragment(fragment),
+            (None, Some(saved)) => session::from_saved(saved),
+            (None, None) => return Ok(app),
+        };
+        match restored {
+            Ok(restored) => app.replace(restored.state, restored.helicopter),
+            Err(message) => app.notice = Some(message),
+        }
         Ok(app)
     }
 
@@ -124,7 +145,7 @@ impl TandemApp {
         self.analysis.as_ref()
     }
 
-    /// The model currently loaded.
+    /// The model currently solved (the last valid one).
     pub fn helicopter(&self) -> &Helicopter {
         &self.helicopter
     }
@@ -134,16 +155,109 @@ impl TandemApp {
         self.error.as_deref()
     }
 
-    /// Switches to another preset and resets the parameters to its values.
+    /// Why the edited model is not solved: empty when it is.
+    pub fn model_errors(&self) -> &[FieldError] {
+        &self.model_errors
+    }
+
+    /// The message shown to the user, if any.
+    pub fn notice(&self) -> Option<&str> {
+        self.notice.as_deref()
+    }
+
+    /// The state to save (JSON with its schema version).
+    pub fn saved_state(&self) -> String {
+        session::to_saved(&self.state)
+    }
+
+    /// Replaces the state and the model, dropping the analysis of the old model.
+    fn replace(&mut self, state: AppState, helicopter: Helicopter) {
+        self.state = state;
+        self.helicopter = helicopter;
+        self.model_errors.clear();
+        self.model_revision += 1;
+        self.analysis = None;
+        self.recompute_if_needed();
+    }
+
+    /// Switches to a preset's defaults (model, parameters, view), keeping the units.
     fn select_preset(&mut self, index: usize) {
         match load_preset(index) {
-            Ok(h) => {
-                self.state = AppState::for_preset(index, &h);
-                self.helicopter = h;
-                self.computed = None;
-                self.analysis = None;
+            Ok((preset, helicopter)) => {
+                let units = self.state.units;
+                let state = AppState {
+                    units,
+                    ..AppState::for_preset(&preset, &helicopter)
+                };
+                self.replace(state, helicopter);
             }
-            Err(e) => self.error = Some(e),
+            Err(e) => self.notice = Some(e),
+        }
+    }
+
+    /// Takes an edited model once it validates; keeps the last valid one otherwise and lists
+    /// why. A changed ω_f1 or K in the data moves its slider too.
+    fn apply_model_edit(&mut self) {
+        if self.state.model == self.helicopter.model {
+            self.model_errors.clear();
+            return;
+        }
+        match self.state.model.validate() {
+            Ok(helicopter) => {
+                let (old, new) = (&self.helicopter.model, &self.state.model);
+                let p = &mut self.state.parameters;
+                if new.fuselage.bending_frequency != old.fuselage.bending_frequency {
+                    p.fuselage_bending_frequency = new.fuselage.bending_frequency;
+                }
+                if new.rotor.front.southwell != old.rotor.front.southwell {
+                    p.southwell_front = new.rotor.front.southwell;
+                }
+                if new.rotor.rear.southwell != old.rotor.rear.southwell {
+                    p.southwell_rear = new.rotor.rear.southwell;
+                }
+                self.helicopter = helicopter;
+                self.model_revision += 1;
+                self.model_errors.clear();
+            }
+            Err(ModelError::Invalid(errors)) => self.model_errors = errors,
+            Err(ModelError::Parse(message)) => {
+                self.model_errors = vec![FieldError {
+                    field: "model".into(),
+                    message,
+                }];
+            }
+        }
+    }
+
+    /// Reads a model file (picked or dropped) into the editor. A file that does not parse
+    /// changes nothing; one that parses but has invalid values opens in the editor, marked.
+    pub fn import_model(&mut self, name: &str, bytes: &[u8]) {
+        let max = platform::MAX_IMPORT_BYTES;
+        let parsed = if bytes.len() > max {
+            Err(format!(
+                "{} bytes, more than the {max} an import may have",
+                bytes.len()
+            ))
+        } else {
+            std::str::from_utf8(bytes)
+                .map_err(|e| format!("not UTF-8 text ({e})"))
+                .and_then(|text| ModelFile::from_toml(text).map_err(|e| e.to_string()))
+        };
+        match parsed {
+            Ok(model) => {
+                self.state.model = model;
+                self.apply_model_edit();
+                self.notice = Some(if self.model_errors.is_empty() {
+                    format!("Imported {name}.")
+                } else {
+                    self.state.editor_open = true;
+                    format!(
+                        "Imported {name}: {} invalid value(s), marked in the editor; the plots keep the last valid model.",
+                        self.model_errors.len()
+                    )
+                });
+            }
+            Err(message) => self.notice = Some(format!("Not imported {name}: {message}")),
         }
     }
 
@@ -151,7 +265,7 @@ impl TandemApp {
     /// the last good analysis and records the message.
     fn recompute_if_needed(&mut self) {
         let inputs = Inputs {
-            preset: self.state.preset,
+            model_revision: self.model_revision,
             parameters: self.state.parameters,
             case: self.state.case,
             method: self.state.method,
@@ -168,14 +282,13 @@ impl TandemApp {
             ..AnalysisSettings::default()
         };
         let start = web_time::Instant::now();
-        // Parts that do not depend on what changed are kept (same helicopter: a preset switch
-        // clears the analysis first).
-        let result = analysis::analyse_from(
-            &self.helicopter,
-            &inputs.parameters,
-            &settings,
-            self.analysis.as_ref(),
-        );
+        // Parts that do not depend on what changed are kept, never across models.
+        let previous = self
+            .analysis
+            .as_ref()
+            .filter(|_| self.computed.map(|c| c.model_revision) == Some(self.model_revision));
+        let result =
+            analysis::analyse_from(&self.helicopter, &inputs.parameters, &settings, previous);
         self.recompute_ms = start.elapsed().as_secs_f64() * 1e3;
         self.computed = Some(inputs);
         match result {
@@ -192,6 +305,7 @@ impl TandemApp {
 
     /// The whole screen.
     pub fn ui(&mut self, ui: &mut Ui) {
+        self.receive_files(ui.ctx());
         let action = egui::Panel::left("controls")
             .exact_size(300.0)
             .show(ui, |ui| {
@@ -200,9 +314,14 @@ impl TandemApp {
                         controls::controls_ui(
                             ui,
                             &mut self.state,
-                            self.analysis.as_ref(),
-                            self.error.as_deref(),
-                            self.recompute_ms,
+                            controls::Status {
+                                analysis: self.analysis.as_ref(),
+                                error: self.error.as_deref(),
+                                model_errors: self.model_errors.len(),
+                                recompute_ms: self.recompute_ms,
+                            },
+                            &mut self.notice,
+                            self.link.as_deref(),
                         )
                     })
                     .inner
@@ -211,9 +330,32 @@ impl TandemApp {
         match action {
             controls::Action::None => {}
             controls::Action::SelectPreset(index) => self.select_preset(index),
-            controls::Action::Reset => self.select_preset(self.state.preset),
+            controls::Action::Reset => {
+                let index = presets::ALL
+                    .iter()
+                    .position(|p| p.name == self.state.preset)
+                    .unwrap_or(0);
+                self.select_preset(index);
+                self.state.units = Units::default();
+            }
+            controls::Action::CopyLink => {
+                let fragment = session::to_fragment(&self.state);
+                let link = platform::link(&fragment).unwrap_or_else(|| format!("#{fragment}"));
+                ui.ctx().copy_text(link.clone());
+                self.link = Some(link);
+            }
         }
+        let mut exports = Vec::new();
+        let edit = editor::editor_window(
+            ui.ctx(),
+            &mut self.state,
+            &self.model_errors,
+            &self.helicopter,
+        );
+        self.editor_action(edit, ui.ctx(), &mut exports);
+        self.apply_model_edit();
         self.recompute_if_needed();
+        self.publish();
         let Some(analysis) = self.analysis.as_ref() else {
             egui::CentralPanel::default().show(ui, |ui| {
                 ui.label(self.error.as_deref().unwrap_or("No analysis yet"));
@@ -228,16 +370,147 @@ impl TandemApp {
                 let (left, right) = columns.split_at_mut(1);
                 let (left, right) = (&mut left[0], &mut right[0]);
                 left.set_height(height);
-                campbell::campbell_ui(left, analysis, state, height);
-                response::response_ui(left, analysis, state, height);
-                mode_shape::mode_shape_ui(right, helicopter, analysis, state, height);
-                lower_ui(right, analysis, state, height);
+                campbell::campbell_ui(left, analysis, state, height, &mut exports);
+                response::response_ui(left, analysis, state, height, &mut exports);
+                mode_shape::mode_shape_ui(right, helicopter, analysis, state, height, &mut exports);
+                lower_ui(right, analysis, state, height, &mut exports);
             });
         });
+        self.carry_out(exports, ui.ctx());
+        self.take_screenshot(ui.ctx());
+        self.persist();
+    }
+
+    fn editor_action(
+        &mut self,
+        action: editor::Action,
+        ctx: &egui::Context,
+        exports: &mut Vec<Export>,
+    ) {
+        match action {
+            editor::Action::None => {}
+            editor::Action::Import => {
+                if let Err(message) = platform::pick_model_file(&self.inbox, ctx) {
+                    self.notice = Some(format!("Not imported: {message}"));
+                }
+            }
+            editor::Action::Export => match self.state.model.to_toml() {
+                Ok(text) => exports.push(Export::Text {
+                    name: "tandem-model.toml".into(),
+                    mime: "application/toml",
+                    text,
+                }),
+                Err(e) => self.notice = Some(format!("Not exported: {e}")),
+            },
+            editor::Action::Revert => {
+                if let Some(preset) = presets::find(&self.state.preset)
+                    && let Ok(model) = ModelFile::from_toml(preset.toml)
+                {
+                    self.state.model = model;
+                }
+            }
+        }
+    }
+
+    /// Files dropped on the window or picked become imports.
+    fn receive_files(&mut self, ctx: &egui::Context) {
+        for file in ctx.input(|i| i.raw.dropped_files.clone()) {
+            if let Err(message) = platform::read_dropped(file, &self.inbox, ctx) {
+                self.notice = Some(format!("Not imported: {message}"));
+            }
+        }
+        let files: Vec<platform::Picked> = self.inbox.borrow_mut().drain(..).collect();
+        for file in files {
+            self.import_model(&file.name, &file.bytes);
+        }
+    }
+
+    /// Writes the files the panels asked for; a PNG waits for the screenshot of this frame.
+    fn carry_out(&mut self, exports: Vec<Export>, ctx: &egui::Context) {
+        for export in exports {
+            match export {
+                Export::Text { name, mime, text } => self.save(&name, mime, text.as_bytes()),
+                Export::Png { name, rect } => {
+                    let slot = Arc::clone(&self.screenshot);
+                    let repaint = ctx.clone();
+                    ctx.request_screenshot(move |image| {
+                        if let Ok(mut slot) = slot.lock() {
+                            *slot = Some(image);
+                        }
+                        repaint.request_repaint();
+                    });
+                    self.pending_png = Some((name, rect));
+                }
+            }
+        }
+    }
+
+    fn take_screenshot(&mut self, ctx: &egui::Context) {
+        let image = self.screenshot.lock().ok().and_then(|mut slot| slot.take());
+        if let (Some(image), Some((name, rect))) = (image, self.pending_png.take()) {
+            let region = image.region(&rect, Some(ctx.pixels_per_point()));
+            match platform::encode_png(&region) {
+                Ok(bytes) => self.save(&name, "image/png", &bytes),
+                Err(message) => self.notice = Some(format!("Not saved {name}: {message}")),
+            }
+        }
+    }
+
+    fn save(&mut self, name: &str, mime: &str, bytes: &[u8]) {
+        match platform::save_file(name, mime, bytes) {
+            Ok(Some(place)) => self.notice = Some(format!("Saved {place}.")),
+            Ok(None) => {}
+            Err(message) => self.notice = Some(format!("Not saved {name}: {message}")),
+        }
+    }
+
+    /// Saves the state when it changed and its model is valid (an invalid draft is not worth
+    /// returning to after a reload: it would be refused).
+    fn persist(&mut self) {
+        if self.model_errors.is_empty() && self.saved.as_ref() != Some(&self.state) {
+            platform::store(&session::to_saved(&self.state));
+            self.saved = Some(self.state.clone());
+        }
+    }
+
+    /// The page's text readout of the current result, in the current units.
+    fn publish(&mut self) {
+        let Some(analysis) = &self.analysis else {
+            return;
+        };
+        let readout = readout(analysis, self.state.units);
+        if readout != self.published {
+            platform::publish_readout(&readout);
+            self.published = readout;
+        }
     }
 }
 
-fn lower_ui(ui: &mut Ui, analysis: &Analysis, state: &mut AppState, height: f32) {
+/// The current result as text: the parameters and each mode's label.
+pub fn readout(analysis: &Analysis, units: Units) -> String {
+    let p = &analysis.parameters;
+    let mut text = format!(
+        "Ω = {} rad/s, ω_f1 = {} rad/s, K = {} / {}, g_h = {}",
+        p.rotor_speed,
+        p.fuselage_bending_frequency,
+        p.southwell_front,
+        p.southwell_rear,
+        p.structural_damping
+    );
+    for mode in &analysis.modes.elastic {
+        text.push('\n');
+        text.push_str(&mode_label(mode, p.rotor_speed, units));
+    }
+    text
+}
+
+fn lower_ui(
+    ui: &mut Ui,
+    analysis: &Analysis,
+    state: &mut AppState,
+    height: f32,
+    exports: &mut Vec<Export>,
+) {
     ui.horizontal(|ui| {
         ui.selectable_value(&mut state.lower_tab, LowerTab::Trends, "Trends")
             .on_hover_text("Figs. 4–6: frequencies against ω_f1 and K, three-mode against eight-mode, and the blade-passage vibration against rotor speed");
@@ -248,23 +521,73 @@ fn lower_ui(ui: &mut Ui, analysis: &Analysis, state: &mut AppState, height: f32)
     });
     let height = height - 30.0;
     match state.lower_tab {
-        LowerTab::Trends => trends::trends_ui(ui, analysis, state, height),
-        LowerTab::Modes => tables::modes_table_ui(ui, analysis),
+        LowerTab::Trends => trends::trends_ui(ui, analysis, state, height, exports),
+        LowerTab::Modes => tables::modes_table_ui(ui, analysis, state.units, exports),
         LowerTab::Matrix => tables::matrix_ui(ui, analysis),
     }
 }
 
-/// The text of a mode in the mode list: number, S/A, rad/s, Hz and per-rev.
-pub fn mode_label(mode: &ElasticMode, rotor_speed: f64) -> String {
+/// The text of a mode in the mode list: number, S/A, frequency in the chosen unit and, unless
+/// that is per-rev already, per-rev.
+pub fn mode_label(mode: &ElasticMode, rotor_speed: f64, units: Units) -> String {
+    let unit = units.frequency.at(rotor_speed);
     let per_rev = crate::report::per_rev(mode.frequency, rotor_speed)
+        .filter(|_| unit != FrequencyUnit::PerRev)
         .map_or_else(String::new, |p| format!("  {p:.2}P"));
     format!(
-        "Mode {}  {:?}  {:.3} rad/s  {:.2} Hz{per_rev}",
+        "Mode {}  {:?}  {}{per_rev}",
         mode.number,
         mode.symmetry,
-        mode.frequency,
-        crate::report::hertz(mode.frequency)
+        unit.format(mode.frequency, rotor_speed, 3)
     )
+}
+
+/// The "CSV" and "PNG" buttons of a panel, and what was clicked.
+#[derive(Debug, Default, Clone, Copy)]
+pub struct ExportButtons {
+    csv: bool,
+    png: bool,
+}
+
+impl ExportButtons {
+    /// The buttons for `what` (a CSV button only if `with_csv`).
+    pub fn ui(ui: &mut Ui, what: &str, with_csv: bool) -> Self {
+        let mut clicked = Self::default();
+        if with_csv {
+            clicked.csv = ui
+                .small_button("CSV")
+                .on_hover_text(format!("Save {what} as CSV (rad/s, full precision)"))
+                .clicked();
+        }
+        clicked.png = ui
+            .small_button("PNG")
+            .on_hover_text(format!("Save a picture of {what}"))
+            .clicked();
+        clicked
+    }
+
+    /// Queues the files asked for: `name`.csv from `csv`, `name`.png of the screen's `rect`.
+    pub fn queue(
+        self,
+        name: &str,
+        rect: Rect,
+        csv: impl FnOnce() -> String,
+        exports: &mut Vec<Export>,
+    ) {
+        if self.csv {
+            exports.push(Export::Text {
+                name: format!("{name}.csv"),
+                mime: "text/csv",
+                text: csv(),
+            });
+        }
+        if self.png {
+            exports.push(Export::Png {
+                name: format!("{name}.png"),
+                rect,
+            });
+        }
+    }
 }
 
 /// A small, translucent legend in one corner of a plot.
@@ -300,5 +623,12 @@ fn report_recompute(_rotor_speed: f64, _ms: f64) {}
 impl eframe::App for TandemApp {
     fn ui(&mut self, ui: &mut Ui, _frame: &mut eframe::Frame) {
         TandemApp::ui(self, ui);
+    }
+
+    /// The desktop's saved state (the web saves on change, see `persist`).
+    fn save(&mut self, storage: &mut dyn eframe::Storage) {
+        if self.model_errors.is_empty() {
+            storage.set_string(session::STORAGE_KEY, self.saved_state());
+        }
     }
 }

@@ -3,7 +3,7 @@
 use egui::{Color32, Ui};
 use egui_plot::{Line, MarkerShape, Plot, Points};
 
-use super::{AppState, mode_color};
+use super::{AppState, Export, ExportButtons, mode_color};
 use crate::analysis::Analysis;
 use crate::model::Helicopter;
 use crate::solver::Coefficients;
@@ -15,30 +15,37 @@ pub fn mode_shape_ui(
     analysis: &Analysis,
     state: &mut AppState,
     height: f32,
+    exports: &mut Vec<Export>,
 ) {
     let modes = &analysis.modes.elastic;
     let Some(selected) = modes.get(state.selected_mode) else {
         ui.label("No elastic mode");
         return;
     };
-    ui.horizontal(|ui| {
-        ui.label(format!(
-            "Mode {} ({:?}) at {:.2} rad/s",
-            selected.number, selected.symmetry, selected.frequency
-        ));
-        let play = if state.playing { "Pause" } else { "Play" };
-        if ui
-            .button(play)
-            .on_hover_text("Animate the mode in time")
-            .clicked()
-        {
-            state.playing = !state.playing;
-        }
-        ui.checkbox(&mut state.superpose, "all modes")
-            .on_hover_text("Superpose every mode, each moving at its true relative frequency");
-        ui.add(egui::Slider::new(&mut state.amplitude, 5.0..=120.0).text("scale (in)"))
-            .on_hover_text("Largest deflection drawn, inches");
-    });
+    let omega = analysis.parameters.rotor_speed;
+    let buttons = ui
+        .horizontal(|ui| {
+            ui.label(format!(
+                "Mode {} ({:?}) at {}",
+                selected.number,
+                selected.symmetry,
+                state.units.frequency.format(selected.frequency, omega, 2)
+            ));
+            let play = if state.playing { "Pause" } else { "Play" };
+            if ui
+                .button(play)
+                .on_hover_text("Animate the mode in time")
+                .clicked()
+            {
+                state.playing = !state.playing;
+            }
+            ui.checkbox(&mut state.superpose, "all modes")
+                .on_hover_text("Superpose every mode, each moving at its true relative frequency");
+            ui.add(egui::Slider::new(&mut state.amplitude, 5.0..=120.0).text("scale (in)"))
+                .on_hover_text("Largest deflection drawn, inches");
+            ExportButtons::ui(ui, "the mode shape", false)
+        })
+        .inner;
     let EnergyShares {
         fuselage,
         rotors,
@@ -69,7 +76,7 @@ pub fn mode_shape_ui(
         .filter_map(|&i| modes.get(i))
         .map(|m| m.frequency)
         .fold(f64::INFINITY, f64::min);
-    Plot::new("mode_shape")
+    let plot = Plot::new("mode_shape")
         .height(height - 48.0)
         .include_y(-1.3 * state.amplitude)
         .include_y(1.3 * state.amplitude)
@@ -107,6 +114,12 @@ pub fn mode_shape_ui(
                 );
             }
         });
+    buttons.queue(
+        "tandem-mode-shape",
+        plot.response.rect,
+        String::new,
+        exports,
+    );
 }
 
 fn draw(

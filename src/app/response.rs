@@ -3,10 +3,17 @@
 use egui::{Color32, Stroke, Ui};
 use egui_plot::{Corner, Line, LineStyle, Plot, PlotPoints, VLine};
 
-use super::{AppState, compact_legend, mode_color};
+use super::{AppState, Export, ExportButtons, compact_legend, mode_color};
 use crate::analysis::Analysis;
+use crate::report::{Format, response_report};
 
-pub fn response_ui(ui: &mut Ui, analysis: &Analysis, state: &mut AppState, height: f32) {
+pub fn response_ui(
+    ui: &mut Ui,
+    analysis: &Analysis,
+    state: &mut AppState,
+    height: f32,
+    exports: &mut Vec<Export>,
+) {
     let Some(curve) = analysis
         .responses
         .iter()
@@ -14,7 +21,7 @@ pub fn response_ui(ui: &mut Ui, analysis: &Analysis, state: &mut AppState, heigh
     else {
         return;
     };
-    ui.horizontal(|ui| {
+    let buttons = ui.horizontal(|ui| {
         ui.label(format!(
             "Cockpit response, case {} ({}), g = {}",
             state.case.name(),
@@ -24,7 +31,8 @@ pub fn response_ui(ui: &mut Ui, analysis: &Analysis, state: &mut AppState, heigh
         .on_hover_text("Response at the front-hub station (s/l = 0) per unit force, in/lb: in-phase X, out-of-phase Y and amplitude |φ|; φ(t) = Re[(X − iY) e^{iωt}]");
         ui.checkbox(&mut state.log_amplitude, "log")
             .on_hover_text("Amplitude on a logarithmic scale");
-    });
+        ExportButtons::ui(ui, "the response curves", true)
+    }).inner;
     let log = state.log_amplitude;
     let y = |v: f64| {
         if log {
@@ -34,6 +42,9 @@ pub fn response_ui(ui: &mut Ui, analysis: &Analysis, state: &mut AppState, heigh
         }
     };
     let omega = analysis.parameters.rotor_speed;
+    // Forcing frequency in the chosen unit (per-rev: of the current Ω).
+    let unit = state.units.frequency.at(omega);
+    let x_scale = unit.scale(omega).unwrap_or(1.0);
     let blades = f64::from(
         analysis
             .campbell
@@ -45,10 +56,10 @@ pub fn response_ui(ui: &mut Ui, analysis: &Analysis, state: &mut AppState, heigh
             .unwrap_or(3),
     );
     let selected = state.selected_mode;
-    Plot::new("response")
+    let plot = Plot::new("response")
         .height(height - 24.0)
         .legend(compact_legend(Corner::RightTop))
-        .x_axis_label("forcing frequency ω (rad/s)")
+        .x_axis_label(format!("forcing frequency ω ({})", unit.symbol()))
         .y_axis_label(if log {
             "log10 amplitude (in/lb)"
         } else {
@@ -59,14 +70,14 @@ pub fn response_ui(ui: &mut Ui, analysis: &Analysis, state: &mut AppState, heigh
         .show(ui, |plot| {
             for mode in &analysis.modes.elastic {
                 plot.vline(
-                    VLine::new("natural frequencies", mode.frequency)
+                    VLine::new("natural frequencies", mode.frequency * x_scale)
                         .style(LineStyle::Dashed { length: 5.0 })
                         .stroke(Stroke::new(1.0, Color32::GRAY)),
                 );
             }
             for n in [2.0, blades] {
                 plot.vline(
-                    VLine::new("2P and blade passage", n * omega)
+                    VLine::new("2P and blade passage", n * omega * x_scale)
                         .stroke(Stroke::new(2.0, Color32::from_rgb(230, 140, 0))),
                 );
             }
@@ -75,7 +86,7 @@ pub fn response_ui(ui: &mut Ui, analysis: &Analysis, state: &mut AppState, heigh
                     .points
                     .iter()
                     .enumerate()
-                    .map(|(i, p)| [p.frequency, y(f(i))])
+                    .map(|(i, p)| [p.frequency * x_scale, y(f(i))])
                     .collect()
             };
             plot.line(
@@ -109,4 +120,10 @@ pub fn response_ui(ui: &mut Ui, analysis: &Analysis, state: &mut AppState, heigh
                 );
             }
         });
+    buttons.queue(
+        &format!("tandem-response-case-{}", state.case.name()),
+        plot.response.rect,
+        || response_report(omega, curve, Format::Csv),
+        exports,
+    );
 }

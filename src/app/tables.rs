@@ -2,17 +2,44 @@
 
 use egui::{Grid, RichText, Ui};
 
+use super::{Export, ExportButtons};
 use crate::analysis::Analysis;
-use crate::report::{hertz, per_rev, significant};
+use crate::report::{Format, hertz, modes_report, per_rev, significant};
 use crate::solver::Coordinate;
+use crate::units::{FrequencyUnit, Units};
 
-pub fn modes_table_ui(ui: &mut Ui, analysis: &Analysis) {
+pub fn modes_table_ui(ui: &mut Ui, analysis: &Analysis, units: Units, exports: &mut Vec<Export>) {
     let omega = analysis.parameters.rotor_speed;
+    let buttons = ui
+        .horizontal(|ui| {
+            ui.label("Elastic modes at the current Ω");
+            ExportButtons::ui(ui, "the modal table", true)
+        })
+        .inner;
+    buttons.queue(
+        "tandem-modes",
+        ui.max_rect(),
+        || modes_report("Tandem", &analysis.modes, Format::Csv),
+        exports,
+    );
+    // The chosen unit's column, unless it is one of the fixed ones.
+    let extra = (units.frequency == FrequencyUnit::CyclesPerMinute).then_some(units.frequency);
     egui::ScrollArea::both()
         .id_salt("modes_table")
         .show(ui, |ui| {
             Grid::new("modes_grid").striped(true).show(ui, |ui| {
-                for header in ["mode", "rad/s", "Hz", "per rev", "S/A", "gen. mass"] {
+                ui.label(RichText::new("mode").strong());
+                for unit in [
+                    FrequencyUnit::RadPerSec,
+                    FrequencyUnit::Hertz,
+                    FrequencyUnit::PerRev,
+                ]
+                .into_iter()
+                .chain(extra)
+                {
+                    ui.label(RichText::new(unit.symbol()).strong());
+                }
+                for header in ["S/A", "gen. mass"] {
                     ui.label(RichText::new(header).strong());
                 }
                 for c in Coordinate::ALL {
@@ -27,6 +54,9 @@ pub fn modes_table_ui(ui: &mut Ui, analysis: &Analysis) {
                         per_rev(mode.frequency, omega)
                             .map_or("-".to_owned(), |p| format!("{p:.3}")),
                     );
+                    if let Some(scale) = extra.and_then(|u| u.scale(omega)) {
+                        ui.label(format!("{:.1}", mode.frequency * scale));
+                    }
                     ui.label(format!("{:?}", mode.symmetry));
                     ui.label(significant(mode.generalized_mass, 4));
                     for x in mode.coefficients.0 {

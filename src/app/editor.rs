@@ -1,0 +1,398 @@
+//! The component data editor: every table and scalar of the model, checked by the model's own
+//! validation. An invalid value is marked where it is typed; the plots keep the last valid model.
+
+use egui::{DragValue, Grid, RichText, Stroke, Ui};
+
+use super::state::AppState;
+use crate::model::{BladeStation, FieldError, FuselageStation, Helicopter, Rotor};
+
+/// What the editor asks of the app.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Action {
+    None,
+    Import,
+    Export,
+    Revert,
+}
+
+/// Title of the editor's window (the tests find it by it).
+pub const TITLE: &str = "Component data";
+
+/// The editor window, when open. `valid` is the model the plots show (its derived values seed
+/// an override when one is switched on).
+pub fn editor_window(
+    ctx: &egui::Context,
+    state: &mut AppState,
+    errors: &[FieldError],
+    valid: &Helicopter,
+) -> Action {
+    let mut action = Action::None;
+    let AppState {
+        editor_open, model, ..
+    } = state;
+    egui::Window::new(TITLE)
+        .open(editor_open)
+        .default_size([560.0, 620.0])
+        .vscroll(true)
+        .show(ctx, |ui| {
+            ui.horizontal(|ui| {
+                if ui
+                    .button("Import TOML…")
+                    .on_hover_text(
+                        "Load a model file in the presets' format (or drop one on the window)",
+                    )
+                    .clicked()
+                {
+                    action = Action::Import;
+                }
+                if ui
+                    .add_enabled(errors.is_empty(), egui::Button::new("Export TOML…"))
+                    .on_hover_text("Save this model in the presets' format")
+                    .on_disabled_hover_text("Correct the marked values first")
+                    .clicked()
+                {
+                    action = Action::Export;
+                }
+                if ui
+                    .button("Revert to preset")
+                    .on_hover_text("Discard the edits: the preset's own data")
+                    .clicked()
+                {
+                    action = Action::Revert;
+                }
+            });
+            status_ui(ui, errors);
+            ui.horizontal(|ui| {
+                let label = ui.label("Title");
+                ui.text_edit_singleline(&mut model.title)
+                    .labelled_by(label.id);
+            });
+            let fields = Fields { errors };
+            for (name, rotor, path) in [
+                (
+                    "Front rotor (hub at s = 0)",
+                    &mut model.rotor.front,
+                    "rotor.front",
+                ),
+                (
+                    "Rear rotor (hub at s = l)",
+                    &mut model.rotor.rear,
+                    "rotor.rear",
+                ),
+            ] {
+                egui::CollapsingHeader::new(name)
+                    .default_open(false)
+                    .show(ui, |ui| rotor_ui(ui, &fields, rotor, path));
+            }
+            egui::CollapsingHeader::new("Fuselage")
+                .default_open(false)
+                .show(ui, |ui| {
+                    let f = &mut model.fuselage;
+                    let derived = &valid.fuselage;
+                    fields.number(
+                        ui,
+                        "fuselage.bending_frequency",
+                        "ω_f1 (rad/s)",
+                        "First free-free bending frequency of the fuselage",
+                        &mut f.bending_frequency,
+                    );
+                    fields.optional(
+                        ui,
+                        "fuselage.hub_distance",
+                        "l (in)",
+                        "Hub-to-hub distance; only dimensional output uses it",
+                        &mut f.hub_distance,
+                        derived.hub_distance,
+                    );
+                    fields.optional(
+                        ui,
+                        "fuselage.mass",
+                        "M_f (lb-sec²/in)",
+                        "Fuselage mass; default the sum of the stations",
+                        &mut f.mass,
+                        derived.mass,
+                    );
+                    fields.optional(
+                        ui,
+                        "fuselage.cg_over_l",
+                        "l_cg/l",
+                        "Centre of gravity aft of the front hub; default from the stations",
+                        &mut f.cg_over_l,
+                        derived.cg_over_l,
+                    );
+                    fields.optional(
+                        ui,
+                        "fuselage.gyration_over_l",
+                        "k/l",
+                        "Radius of gyration about the front hub; default from the stations",
+                        &mut f.gyration_over_l,
+                        derived.gyration_sq.sqrt(),
+                    );
+                    fields.stations(
+                        ui,
+                        "fuselage.stations",
+                        ["s_over_l", "length", "mass", "mode"],
+                        "s/l · Δs (in) · m_f Δs (lb-sec²/in) · y_1 (in)",
+                        &mut f.stations,
+                        |s: &mut FuselageStation| {
+                            [&mut s.s_over_l, &mut s.length, &mut s.mass, &mut s.mode]
+                        },
+                    );
+                });
+            egui::CollapsingHeader::new("Engine")
+                .default_open(false)
+                .show(ui, |ui| {
+                    let e = &mut model.engine;
+                    fields.number(
+                        ui,
+                        "engine.mass",
+                        "M_e (lb-sec²/in)",
+                        "Engine mass",
+                        &mut e.mass,
+                    );
+                    fields.number(
+                        ui,
+                        "engine.mount_frequency",
+                        "ω_e (rad/s)",
+                        "Engine on its mount, fuselage held fixed",
+                        &mut e.mount_frequency,
+                    );
+                    fields.number(
+                        ui,
+                        "engine.position_over_l",
+                        "l_e/l",
+                        "Mount location aft of the front hub",
+                        &mut e.position_over_l,
+                    );
+                });
+        });
+    action
+}
+
+fn status_ui(ui: &mut Ui, errors: &[FieldError]) {
+    if errors.is_empty() {
+        ui.label("Valid: the plots show this model.");
+        return;
+    }
+    ui.label(
+        RichText::new(format!(
+            "{} invalid value{}: the plots show the last valid model.",
+            errors.len(),
+            if errors.len() == 1 { "" } else { "s" }
+        ))
+        .color(ui.visuals().error_fg_color),
+    );
+    for error in errors {
+        ui.label(
+            RichText::new(error.to_string())
+                .color(ui.visuals().error_fg_color)
+                .small(),
+        );
+    }
+}
+
+fn rotor_ui(ui: &mut Ui, fields: &Fields<'_>, rotor: &mut Rotor, path: &str) {
+    ui.horizontal(|ui| {
+        let label = ui.label("blades p, q");
+        ui.add(DragValue::new(&mut rotor.blades).range(0..=64))
+            .labelled_by(label.id);
+    });
+    fields.mark(ui, &format!("{path}.blades"));
+    fields.number(
+        ui,
+        &format!("{path}.radius"),
+        "R (in)",
+        "Blade radius",
+        &mut rotor.radius,
+    );
+    fields.number(
+        ui,
+        &format!("{path}.blade_mass"),
+        "M (lb-sec²/in)",
+        "Mass of one blade (hub-mass terms)",
+        &mut rotor.blade_mass,
+    );
+    fields.number(
+        ui,
+        &format!("{path}.bending_frequency"),
+        "ω_1 (rad/s)",
+        "Non-rotating first flapwise bending frequency",
+        &mut rotor.bending_frequency,
+    );
+    fields.number(
+        ui,
+        &format!("{path}.southwell"),
+        "K_1",
+        "Southwell coefficient of the first bending mode",
+        &mut rotor.southwell,
+    );
+    fields.stations(
+        ui,
+        &format!("{path}.stations"),
+        ["r", "mass", "mode"],
+        "r (in) · m (lb-sec²/in²) · x_1 or z_1 (in)",
+        &mut rotor.stations,
+        |s: &mut BladeStation| [&mut s.r, &mut s.mass, &mut s.mode],
+    );
+}
+
+/// Draws fields and marks those the validation rejected.
+struct Fields<'a> {
+    errors: &'a [FieldError],
+}
+
+impl Fields<'_> {
+    fn error(&self, path: &str) -> Option<&FieldError> {
+        self.errors.iter().find(|e| e.field == path)
+    }
+
+    /// The rejection of `path`, if any, under the field.
+    fn mark(&self, ui: &mut Ui, path: &str) {
+        if let Some(error) = self.error(path) {
+            ui.label(
+                RichText::new(&error.message)
+                    .color(ui.visuals().error_fg_color)
+                    .small(),
+            );
+        }
+    }
+
+    /// One value; the model's path is its accessible name's suffix and its tooltip.
+    fn value(&self, ui: &mut Ui, path: &str, value: &mut f64) -> egui::Response {
+        let speed = (value.abs() * 0.005).max(1e-6);
+        let response = ui
+            .add(DragValue::new(value).speed(speed).max_decimals(8))
+            .on_hover_text(path);
+        if self.error(path).is_some() {
+            ui.painter().rect_stroke(
+                response.rect.expand(1.0),
+                2.0,
+                Stroke::new(1.5, ui.visuals().error_fg_color),
+                egui::StrokeKind::Outside,
+            );
+        }
+        response
+    }
+
+    fn number(&self, ui: &mut Ui, path: &str, label: &str, hint: &str, value: &mut f64) {
+        ui.horizontal(|ui| {
+            let label = ui.label(label).on_hover_text(hint);
+            self.value(ui, path, value).labelled_by(label.id);
+        });
+        self.mark(ui, path);
+    }
+
+    /// An override: off means the value derived from the stations (`derived`, shown greyed).
+    fn optional(
+        &self,
+        ui: &mut Ui,
+        path: &str,
+        label: &str,
+        hint: &str,
+        value: &mut Option<f64>,
+        derived: f64,
+    ) {
+        ui.horizontal(|ui| {
+            let mut on = value.is_some();
+            if ui
+                .checkbox(&mut on, label)
+                .on_hover_text(format!("{hint}. Tick to override."))
+                .changed()
+            {
+                *value = on.then_some(derived);
+            }
+            match value {
+                Some(v) => {
+                    self.value(ui, path, v);
+                }
+                None => {
+                    ui.weak(format!("{derived:.5} (derived)"));
+                }
+            }
+        });
+        self.mark(ui, path);
+    }
+
+    /// A table of stations with a row per station, a remove button per row and an add button.
+    fn stations<T: Copy + Default, const N: usize>(
+        &self,
+        ui: &mut Ui,
+        path: &str,
+        columns: [&str; N],
+        units: &str,
+        stations: &mut Vec<T>,
+        values: fn(&mut T) -> [&mut f64; N],
+    ) {
+        ui.label(RichText::new(format!("Stations: {units}")).small());
+        let mut remove = None;
+        Grid::new(path).striped(true).show(ui, |ui| {
+            ui.label("");
+            for column in columns {
+                ui.label(RichText::new(column).strong());
+            }
+            ui.end_row();
+            for (i, station) in stations.iter_mut().enumerate() {
+                ui.label(i.to_string());
+                for (column, value) in columns.iter().zip(values(station)) {
+                    self.value(ui, &format!("{path}[{i}].{column}"), value);
+                }
+                if ui
+                    .small_button("Remove")
+                    .on_hover_text(format!("Remove station {i}"))
+                    .clicked()
+                {
+                    remove = Some(i);
+                }
+                ui.end_row();
+            }
+        });
+        for i in 0..stations.len() {
+            for column in columns {
+                let field = format!("{path}[{i}].{column}");
+                if let Some(error) = self.error(&field) {
+                    ui.label(
+                        RichText::new(error.to_string())
+                            .color(ui.visuals().error_fg_color)
+                            .small(),
+                    );
+                }
+            }
+        }
+        if let Some(i) = remove {
+            stations.remove(i);
+        }
+        if ui
+            .button("Add station")
+            .on_hover_text(format!(
+                "Append a station to {path} after the last, one spacing further out"
+            ))
+            .clicked()
+        {
+            append_station(stations, values);
+        }
+        self.mark(ui, path);
+    }
+}
+
+/// Appends a copy of the last station, its first value (the position) one spacing further.
+fn append_station<T: Copy + Default, const N: usize>(
+    stations: &mut Vec<T>,
+    values: fn(&mut T) -> [&mut f64; N],
+) {
+    let Some(mut last) = stations.last().copied() else {
+        // Zeros, which the validation marks for the user to fill in.
+        stations.push(T::default());
+        return;
+    };
+    let spacing = match stations.len() {
+        0 | 1 => 0.1,
+        n => {
+            let mut before = stations[n - 2];
+            *values(&mut last)[0] - *values(&mut before)[0]
+        }
+    };
+    if let Some(position) = values(&mut last).into_iter().next() {
+        *position += spacing;
+    }
+    stations.push(last);
+}

@@ -1,0 +1,209 @@
+//! What differs between the desktop and the page: saving a file (a dialog, or a browser
+//! download), picking one, and on the web the address, the storage and the page's text readout.
+
+use std::cell::RefCell;
+use std::rc::Rc;
+
+/// Largest file the app imports.
+pub const MAX_IMPORT_BYTES: usize = 1 << 20;
+
+/// A file the user picked or dropped, waiting for the next frame.
+#[derive(Debug, Clone)]
+pub struct Picked {
+    pub name: String,
+    pub bytes: Vec<u8>,
+}
+
+/// Files picked asynchronously (the browser's picker answers after the frame that asked).
+pub type Inbox = Rc<RefCell<Vec<Picked>>>;
+
+/// An image as a PNG file.
+pub fn encode_png(image: &egui::ColorImage) -> Result<Vec<u8>, String> {
+    let [width, height] = image.size;
+    let (width, height) = (
+        u32::try_from(width).map_err(|e| e.to_string())?,
+        u32::try_from(height).map_err(|e| e.to_string())?,
+    );
+    let mut bytes = Vec::new();
+    let mut encoder = png::Encoder::new(&mut bytes, width, height);
+    encoder.set_color(png::ColorType::Rgba);
+    encoder.set_depth(png::BitDepth::Eight);
+    let mut writer = encoder.write_header().map_err(|e| e.to_string())?;
+    writer
+        .write_image_data(image.as_raw())
+        .map_err(|e| e.to_string())?;
+    writer.finish().map_err(|e| e.to_string())?;
+    Ok(bytes)
+}
+
+#[cfg(not(target_arch = "wasm32"))]
+mod imp {
+    use super::{Inbox, MAX_IMPORT_BYTES, Picked};
+
+    /// Asks where to save and writes the file; `Ok(None)` when the user cancels.
+    pub fn save_file(name: &str, _mime: &str, bytes: &[u8]) -> Result<Option<String>, String> {
+        let Some(path) = rfd::FileDialog::new().set_file_name(name).save_file() else {
+            return Ok(None);
+        };
+        std::fs::write(&path, bytes).map_err(|e| format!("{}: {e}", path.display()))?;
+        Ok(Some(path.display().to_string()))
+    }
+
+    /// Asks for a model file and reads it (refusing large files before reading them).
+    pub fn pick_model_file(inbox: &Inbox, _ctx: &egui::Context) -> Result<(), String> {
+        let Some(path) = rfd::FileDialog::new()
+            .add_filter("Tandem model (TOML)", &["toml"])
+            .pick_file()
+        else {
+            return Ok(());
+        };
+        let size = std::fs::metadata(&path)
+            .map_err(|e| format!("{}: {e}", path.display()))?
+            .len();
+        if size > MAX_IMPORT_BYTES as u64 {
+            return Err(format!(
+                "{}: {size} bytes, more than the {MAX_IMPORT_BYTES} an import may have",
+                path.display()
+            ));
+        }
+        let bytes = std::fs::read(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+        let name = path.file_name().map_or_else(
+            || path.display().to_string(),
+            |n| n.to_string_lossy().into_owned(),
+        );
+        inbox.borrow_mut().push(Picked { name, bytes });
+        Ok(())
+    }
+
+    /// Reads a dropped file (refusing large files before reading them).
+    pub fn read_dropped(
+        file: egui::DroppedFileHandle,
+        inbox: &Inbox,
+        _ctx: &egui::Context,
+    ) -> Result<(), String> {
+        let path = file.path();
+        let name = path.display().to_string();
+        if let Ok(metadata) = std::fs::metadata(path)
+            && metadata.len() > MAX_IMPORT_BYTES as u64
+        {
+            return Err(format!(
+                "{name}: {} bytes, more than the {MAX_IMPORT_BYTES} an import may have",
+                metadata.len()
+            ));
+        }
+        let bytes = file.bytes().map_err(|e| format!("{name}: {e}"))?;
+        inbox.borrow_mut().push(Picked { name, bytes });
+        Ok(())
+    }
+
+    /// The desktop has no page address.
+    pub fn link(_fragment: &str) -> Option<String> {
+        None
+    }
+
+    pub fn publish_readout(_text: &str) {}
+
+    pub fn store(_json: &str) {}
+}
+
+#[cfg(target_arch = "wasm32")]
+mod imp {
+    use wasm_bindgen::JsCast as _;
+
+    use super::{Inbox, Picked};
+    use crate::app::session::STORAGE_KEY;
+
+    fn document() -> Result<web_sys::Document, String> {
+        web_sys::window()
+            .and_then(|w| w.document())
+            .ok_or_else(|| "no document".to_owned())
+    }
+
+    fn js_error(e: wasm_bindgen::JsValue) -> String {
+        e.as_string().unwrap_or_else(|| format!("{e:?}"))
+    }
+
+    /// Offers the bytes as a browser download.
+    pub fn save_file(name: &str, mime: &str, bytes: &[u8]) -> Result<Option<String>, String> {
+        let parts = js_sys::Array::of1(&js_sys::Uint8Array::from(bytes));
+        let options = web_sys::BlobPropertyBag::new();
+        options.set_type(mime);
+        let blob = web_sys::Blob::new_with_u8_array_sequence_and_options(&parts, &options)
+            .map_err(js_error)?;
+        let url = web_sys::Url::create_object_url_with_blob(&blob).map_err(js_error)?;
+        let anchor: web_sys::HtmlAnchorElement = document()?
+            .create_element("a")
+            .map_err(js_error)?
+            .dyn_into()
+            .map_err(|_| "not an anchor".to_owned())?;
+        anchor.set_href(&url);
+        anchor.set_download(name);
+        anchor.click();
+        let _ = web_sys::Url::revoke_object_url(&url);
+        Ok(Some(format!("{name} (download)")))
+    }
+
+    /// Opens the browser's file picker; the file arrives in `inbox` a few frames later.
+    pub fn pick_model_file(inbox: &Inbox, ctx: &egui::Context) -> Result<(), String> {
+        let inbox = inbox.clone();
+        let ctx = ctx.clone();
+        wasm_bindgen_futures::spawn_local(async move {
+            let Some(file) = rfd::AsyncFileDialog::new()
+                .add_filter("Tandem model (TOML)", &["toml"])
+                .pick_file()
+                .await
+            else {
+                return;
+            };
+            let bytes = file.read().await;
+            inbox.borrow_mut().push(Picked {
+                name: file.file_name(),
+                bytes,
+            });
+            ctx.request_repaint();
+        });
+        Ok(())
+    }
+
+    /// Reads a file dropped on the page; it arrives in `inbox` a few frames later.
+    pub fn read_dropped(
+        file: egui::DroppedFileHandle,
+        inbox: &Inbox,
+        ctx: &egui::Context,
+    ) -> Result<(), String> {
+        let inbox = inbox.clone();
+        let ctx = ctx.clone();
+        wasm_bindgen_futures::spawn_local(async move {
+            let name = file.path().display().to_string();
+            // A file that cannot be read arrives empty, and its import says it is not a model.
+            let bytes = file.bytes_async().await.unwrap_or_default();
+            inbox.borrow_mut().push(Picked { name, bytes });
+            ctx.request_repaint();
+        });
+        Ok(())
+    }
+
+    /// This page's address with `fragment`.
+    pub fn link(fragment: &str) -> Option<String> {
+        let href = web_sys::window()?.location().href().ok()?;
+        let base = href.split('#').next().unwrap_or(&href);
+        Some(format!("{base}#{fragment}"))
+    }
+
+    /// The page's text summary of the current result (read by screen readers and the browser
+    /// test).
+    pub fn publish_readout(text: &str) {
+        if let Ok(Some(element)) = document().map(|d| d.get_element_by_id("readout")) {
+            element.set_text_content(Some(text));
+        }
+    }
+
+    /// Saves the state in the browser's storage (silently skipped where storage is off).
+    pub fn store(json: &str) {
+        if let Some(Ok(Some(storage))) = web_sys::window().map(|w| w.local_storage()) {
+            let _ = storage.set_item(STORAGE_KEY, json);
+        }
+    }
+}
+
+pub use imp::{link, pick_model_file, publish_readout, read_dropped, save_file, store};

@@ -1,0 +1,213 @@
+//! The state outside the running app: the saved state (browser storage or eframe's) and the
+//! shareable link's URL fragment. Both decode into a state that is checked as a whole before it
+//! replaces anything; on any doubt the caller keeps the defaults and shows the message.
+
+use base64::Engine as _;
+use base64::engine::general_purpose::URL_SAFE_NO_PAD;
+use serde::{Deserialize, Serialize};
+
+use super::state::AppState;
+use crate::model::{Helicopter, ModelFile};
+use crate::presets;
+use crate::solver::response::{LoadCase, Method};
+use crate::solver::{self, Parameters};
+use crate::units::{FrequencyUnit, RotorSpeedUnit, Units};
+
+/// Version of the saved state's layout. A saved state of another version is not guessed at: the
+/// app starts from the defaults and says so.
+pub const SCHEMA_VERSION: u32 = 1;
+/// Version of the link's layout (`v=` in the fragment).
+pub const LINK_VERSION: u32 = 1;
+/// Longest fragment read; a longer one is refused before it is parsed.
+pub const MAX_FRAGMENT_LEN: usize = 64 * 1024;
+/// Largest model a link may inflate to (a compression bomb stops here).
+const MAX_MODEL_BYTES: usize = 1 << 20;
+/// Key of the saved state in browser storage and eframe's storage.
+pub const STORAGE_KEY: &str = "tandem.state";
+
+/// A decoded state that passed every check, with the helicopter its model gives.
+#[derive(Debug, Clone)]
+pub struct Restored {
+    pub state: AppState,
+    pub helicopter: Helicopter,
+}
+
+/// Checks a decoded state as a whole: a known preset, valid parameters and model, a finite view
+/// scale, and a solve that succeeds.
+pub fn restore(state: AppState) -> Result<Restored, String> {
+    if presets::find(&state.preset).is_none() {
+        return Err(format!("preset: no preset named {:?}", state.preset));
+    }
+    state.parameters.validate().map_err(|e| e.to_string())?;
+    if !(state.amplitude.is_finite() && state.amplitude > 0.0) {
+        return Err(format!(
+            "amplitude: must be a finite number > 0, got {}",
+            state.amplitude
+        ));
+    }
+    let helicopter = state
+        .model
+        .validate()
+        .map_err(|e| format!("model: {}", e.to_string().replace('\n', "; ")))?;
+    solver::solve(&helicopter, &state.parameters).map_err(|e| e.to_string())?;
+    Ok(Restored { state, helicopter })
+}
+
+#[derive(Serialize)]
+struct SavedRef<'a> {
+    schema: u32,
+    state: &'a AppState,
+}
+
+/// The saved layout; the state is read only once the schema is known.
+#[derive(Deserialize)]
+struct Saved {
+    schema: u32,
+    state: serde_json::Value,
+}
+
+/// The state as saved: JSON with its schema version.
+pub fn to_saved(state: &AppState) -> String {
+    serde_json::to_string(&SavedRef {
+        schema: SCHEMA_VERSION,
+        state,
+    })
+    .unwrap_or_default()
+}
+
+/// A saved state, checked. The message says why it was not usable.
+pub fn from_saved(text: &str) -> Result<Restored, String> {
+    let fail =
+        |why: String| format!("The saved state was not used ({why}); starting from the defaults.");
+    let saved: Saved = serde_json::from_str(text).map_err(|e| fail(format!("unreadable: {e}")))?;
+    if saved.schema != SCHEMA_VERSION {
+        return Err(fail(format!(
+            "it was saved by another version of Tandem, schema {}; this one reads schema {SCHEMA_VERSION}",
+            saved.schema
+        )));
+    }
+    let state: AppState =
+        serde_json::from_value(saved.state).map_err(|e| fail(format!("unreadable: {e}")))?;
+    restore(state).map_err(fail)
+}
+
+/// The link's fields: short keys, the model only when edited.
+#[derive(Debug, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Link {
+    v: u32,
+    preset: String,
+    /// Ω, rad/s.
+    omega: f64,
+    /// ω_f1, rad/s.
+    wf: f64,
+    /// K_F,1 and K_R,1.
+    kf: f64,
+    kr: f64,
+    /// g_h.
+    g: f64,
+    case: LoadCase,
+    method: Method,
+    mode: usize,
+    fu: FrequencyUnit,
+    su: RotorSpeedUnit,
+    /// The edited model: JSON, deflated, base64url.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    model: Option<String>,
+}
+
+/// The preset's own model, if the preset exists and parses.
+fn preset_model(name: &str) -> Option<ModelFile> {
+    ModelFile::from_toml(presets::find(name)?.toml).ok()
+}
+
+/// The URL fragment (without `#`) that reopens this view: slider values, load case, method,
+/// selected mode, units, preset and, if edited, the model.
+pub fn to_fragment(state: &AppState) -> String {
+    let p = &state.parameters;
+    let edited = preset_model(&state.preset).as_ref() != Some(&state.model);
+    let link = Link {
+        v: LINK_VERSION,
+        preset: state.preset.clone(),
+        omega: p.rotor_speed,
+        wf: p.fuselage_bending_frequency,
+        kf: p.southwell_front,
+        kr: p.southwell_rear,
+        g: p.structural_damping,
+        case: state.case,
+        method: state.method,
+        mode: state.selected_mode,
+        fu: state.units.frequency,
+        su: state.units.rotor_speed,
+        model: edited.then(|| encode_model(&state.model)),
+    };
+    serde_urlencoded::to_string(&link).unwrap_or_default()
+}
+
+fn encode_model(model: &ModelFile) -> String {
+    let json = serde_json::to_vec(model).unwrap_or_default();
+    URL_SAFE_NO_PAD.encode(miniz_oxide::deflate::compress_to_vec(&json, 9))
+}
+
+fn decode_model(text: &str) -> Result<ModelFile, String> {
+    let deflated = URL_SAFE_NO_PAD
+        .decode(text)
+        .map_err(|e| format!("model: not base64url ({e})"))?;
+    let json = miniz_oxide::inflate::decompress_to_vec_with_limit(&deflated, MAX_MODEL_BYTES)
+        .map_err(|e| format!("model: not a compressed model ({})", e.status as i32))?;
+    serde_json::from_slice(&json).map_err(|e| format!("model: {e}"))
+}
+
+/// Opens a link's fragment (with or without the leading `#`). Everything not in a link takes
+/// the preset's defaults. The message names what is wrong.
+pub fn from_fragment(fragment: &str) -> Result<Restored, String> {
+    let fail = |why: String| format!("The link was not used ({why}); showing the defaults.");
+    let fragment = fragment.strip_prefix('#').unwrap_or(fragment);
+    if fragment.len() > MAX_FRAGMENT_LEN {
+        return Err(fail(format!(
+            "it is {} characters long, more than {MAX_FRAGMENT_LEN}",
+            fragment.len()
+        )));
+    }
+    let pairs: Vec<(String, String)> =
+        serde_urlencoded::from_str(fragment).map_err(|e| fail(e.to_string()))?;
+    let version = pairs
+        .iter()
+        .find(|(k, _)| k == "v")
+        .map(|(_, v)| v.as_str());
+    if version != Some(LINK_VERSION.to_string().as_str()) {
+        return Err(fail(format!(
+            "link version {}, this Tandem reads version {LINK_VERSION}",
+            version.unwrap_or("missing")
+        )));
+    }
+    let link: Link = serde_urlencoded::from_str(fragment).map_err(|e| fail(e.to_string()))?;
+    let model = match &link.model {
+        Some(text) => decode_model(text).map_err(fail)?,
+        None => preset_model(&link.preset)
+            .ok_or_else(|| fail(format!("preset: no preset named {:?}", link.preset)))?,
+    };
+    let helicopter = model.validate().map_err(|e| fail(format!("model: {e}")))?;
+    let defaults = AppState::for_preset(
+        &presets::find(&link.preset).unwrap_or(presets::TN3849),
+        &helicopter,
+    );
+    let state = AppState {
+        parameters: Parameters {
+            rotor_speed: link.omega,
+            fuselage_bending_frequency: link.wf,
+            southwell_front: link.kf,
+            southwell_rear: link.kr,
+            structural_damping: link.g,
+        },
+        case: link.case,
+        method: link.method,
+        selected_mode: link.mode,
+        units: Units {
+            frequency: link.fu,
+            rotor_speed: link.su,
+        },
+        ..defaults
+    };
+    restore(state).map_err(fail)
+}
