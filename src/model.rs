@@ -299,6 +299,19 @@ fn check_station_position(
     }
 }
 
+/// Most stations a table may have: far beyond any measured data, small enough to edit.
+pub const MAX_STATIONS: usize = 1000;
+
+fn check_station_count(errors: &mut Vec<FieldError>, field: &str, count: usize) {
+    if count > MAX_STATIONS {
+        push(
+            errors,
+            field,
+            format!("at most {MAX_STATIONS} stations, got {count}"),
+        );
+    }
+}
+
 fn check_rotor(rotor: &Rotor, path: &str, errors: &mut Vec<FieldError>) {
     if rotor.blades < 1 {
         push(
@@ -328,6 +341,7 @@ fn check_rotor(rotor: &Rotor, path: &str, errors: &mut Vec<FieldError>) {
             "needs at least 1 station".into(),
         );
     }
+    check_station_count(errors, &format!("{path}.stations"), rotor.stations.len());
     let range = (
         0.0,
         if radius_ok {
@@ -376,6 +390,7 @@ fn check_fuselage(fuselage: &Fuselage, errors: &mut Vec<FieldError>) {
             ),
         );
     }
+    check_station_count(errors, "fuselage.stations", fuselage.stations.len());
     let mut previous = None;
     for (i, station) in fuselage.stations.iter().enumerate() {
         let at = format!("fuselage.stations[{i}]");

@@ -141,3 +141,191 @@ fn the_load_case_switches_the_response_and_reset_restores_the_preset() {
     assert_eq!(harness.state().state.parameters, Parameters::of(&h));
     assert_readouts(&harness, &Parameters::of(&h));
 }
+
+/// Picks `item` in the combo box labelled `combo`.
+fn choose(harness: &mut Harness<'_, TandemApp>, combo: &str, item: &str) {
+    harness.get_by_label(combo).click();
+    harness.run();
+    harness.get_by_label(item).click();
+    harness.run();
+}
+
+#[test]
+fn units_switch_the_readouts_not_the_values() {
+    use std::f64::consts::TAU;
+    let mut harness = harness();
+    let base = Parameters::of(&preset());
+    let modes = solver::solve(&preset(), &base).expect("solve");
+    let second = modes.elastic[1].frequency;
+    let s = format!("{:?}", modes.elastic[1].symmetry);
+    // Hand values: ω/2π, 60 ω/2π, ω/Ω.
+    for (item, text) in [
+        (
+            "Hz",
+            format!("Mode 2  {s}  {:.3} Hz  {:.2}P", second / TAU, second / 30.0),
+        ),
+        (
+            "cpm",
+            format!(
+                "Mode 2  {s}  {:.3} cpm  {:.2}P",
+                second * 60.0 / TAU,
+                second / 30.0
+            ),
+        ),
+        (
+            "per rev",
+            format!("Mode 2  {s}  {:.3} per rev", second / 30.0),
+        ),
+    ] {
+        choose(&mut harness, "Frequency unit", item);
+        let _ = harness.get_by_label(&text);
+        assert_eq!(
+            harness.state().state.parameters,
+            base,
+            "a unit never moves a value"
+        );
+    }
+    // Per-rev at rest falls back to rad/s.
+    harness
+        .get_by_role_and_label(Role::Slider, ROTOR_SPEED)
+        .set_value_accesskit(0.0);
+    harness.run();
+    let at_rest = solver::solve(&preset(), &base.with_rotor_speed(0.0)).expect("solve");
+    let first = &at_rest.elastic[0];
+    let _ = harness.get_by_label(&format!(
+        "Mode {}  {:?}  {:.3} rad/s",
+        first.number, first.symmetry, first.frequency
+    ));
+
+    // Rotor speed in rpm: the slider reads and sets rpm, the solver gets rad/s.
+    choose(&mut harness, "Rotor speed unit", "rpm");
+    harness
+        .get_by_role_and_label(Role::Slider, ROTOR_SPEED)
+        .set_value_accesskit(191.0);
+    harness.run();
+    let omega = harness.state().state.parameters.rotor_speed;
+    assert!((omega - 191.0 * TAU / 60.0).abs() < 1e-12, "{omega}");
+    let _ = harness.get_by_label(&format!("   = {omega:.3} rad/s = {:.3} Hz", omega / TAU));
+}
+
+/// Opens the editor and the section `header`.
+fn open_editor(harness: &mut Harness<'_, TandemApp>, header: &str) {
+    harness.get_by_label("Component data").click();
+    harness.run();
+    harness.get_by_label(header).click();
+    harness.run();
+}
+
+#[test]
+fn an_invalid_edit_is_marked_and_the_plots_keep_the_last_valid_model() {
+    let mut harness = harness();
+    open_editor(&mut harness, "Engine");
+    let before = harness.state().analysis().expect("analysis").modes.clone();
+
+    harness
+        .get_by_label("M_e (lb-sec²/in)")
+        .set_value_accesskit(-1.0);
+    harness.run();
+    let app = harness.state();
+    assert_eq!(
+        app.state.model.engine.mass, -1.0,
+        "the edit is kept for correcting"
+    );
+    assert_eq!(
+        app.helicopter().model.engine.mass,
+        2.861,
+        "the solved model is the last valid"
+    );
+    assert_eq!(app.model_errors().len(), 1);
+    assert_eq!(app.model_errors()[0].field, "engine.mass");
+    assert_eq!(app.analysis().expect("analysis").modes, before);
+    let _ = harness.get_by_label("must be > 0, got -1");
+    let _ = harness.get_by_label("Component data (1 invalid)");
+
+    harness
+        .get_by_label("M_e (lb-sec²/in)")
+        .set_value_accesskit(3.5);
+    harness.run();
+    let app = harness.state();
+    assert!(app.model_errors().is_empty());
+    assert_eq!(app.helicopter().model.engine.mass, 3.5);
+    let mut edited = app.state.model.clone();
+    edited.engine.mass = 3.5;
+    let expected =
+        solver::solve(&edited.validate().expect("valid"), &app.state.parameters).expect("solve");
+    assert_eq!(app.analysis().expect("analysis").modes, expected);
+    assert_readouts_of(&harness, &expected);
+}
+
+/// Every mode's label in the list.
+fn assert_readouts_of(harness: &Harness<'_, TandemApp>, modes: &tandem::Modes) {
+    for mode in &modes.elastic {
+        let _ = harness.get_by_label(&mode_label(
+            mode,
+            modes.parameters.rotor_speed,
+            Units::default(),
+        ));
+    }
+}
+
+#[test]
+fn stations_are_added_and_removed() {
+    let mut harness = harness();
+    open_editor(&mut harness, "Front rotor (hub at s = 0)");
+    let count = || preset().model.rotor.front.stations.len();
+    harness.get_by_label("Add station").click();
+    harness.run();
+    let app = harness.state();
+    assert_eq!(app.state.model.rotor.front.stations.len(), count() + 1);
+    // One spacing beyond the last station: past the tip, so marked.
+    let field = format!("rotor.front.stations[{}].r", count());
+    assert!(
+        app.model_errors().iter().any(|e| e.field == field),
+        "{:?}",
+        app.model_errors()
+    );
+
+    let removes = harness.get_all_by_label("Remove").collect::<Vec<_>>();
+    assert_eq!(removes.len(), count() + 1);
+    removes[count()].click();
+    harness.run();
+    let app = harness.state();
+    assert_eq!(app.state.model, preset().model);
+    assert!(app.model_errors().is_empty());
+}
+
+#[test]
+fn imports_are_checked_before_they_replace_anything() {
+    let mut harness = harness();
+    let mut model = preset().model;
+    model.fuselage.bending_frequency = 120.0;
+    let text = model.to_toml().expect("export");
+    harness
+        .state_mut()
+        .import_model("mine.toml", text.as_bytes());
+    harness.run();
+    let app = harness.state();
+    assert_eq!(app.helicopter().model, model);
+    assert_eq!(
+        app.state.parameters.fuselage_bending_frequency, 120.0,
+        "the slider follows"
+    );
+    assert_eq!(app.notice(), Some("Imported mine.toml."));
+
+    let before = harness.state().state.clone();
+    for (bytes, says) in [
+        (b"[rotor]\nfront = 3\n".to_vec(), "line 2"),
+        (vec![0xff, 0xfe], "not UTF-8"),
+        (vec![b'#'; (1 << 20) + 1], "more than the 1048576"),
+    ] {
+        harness.state_mut().import_model("bad.toml", &bytes);
+        harness.run();
+        let app = harness.state();
+        assert_eq!(app.state, before);
+        let notice = app.notice().expect("a message");
+        assert!(
+            notice.starts_with("Not imported bad.toml") && notice.contains(says),
+            "{notice}"
+        );
+    }
+}

@@ -155,6 +155,19 @@ fn cases() -> Vec<(fn(&mut ModelFile), &'static str, &'static str)> {
             "model",
             "not positive definite",
         ),
+        (
+            |m| {
+                let station = m.rotor.front.stations[0];
+                m.rotor.front.stations = (0..=tandem::model::MAX_STATIONS)
+                    .map(|i| tandem::model::BladeStation {
+                        r: 0.1 + 0.2 * i as f64,
+                        ..station
+                    })
+                    .collect();
+            },
+            "rotor.front.stations",
+            "at most 1000 stations, got 1001",
+        ),
     ]
 }
 

@@ -182,16 +182,16 @@ pub fn from_fragment(fragment: &str) -> Result<Restored, String> {
         )));
     }
     let link: Link = serde_urlencoded::from_str(fragment).map_err(|e| fail(e.to_string()))?;
+    let preset = presets::find(&link.preset)
+        .ok_or_else(|| fail(format!("preset: no preset named {:?}", link.preset)))?;
     let model = match &link.model {
         Some(text) => decode_model(text).map_err(fail)?,
-        None => preset_model(&link.preset)
-            .ok_or_else(|| fail(format!("preset: no preset named {:?}", link.preset)))?,
+        None => ModelFile::from_toml(preset.toml).map_err(|e| fail(e.to_string()))?,
     };
-    let helicopter = model.validate().map_err(|e| fail(format!("model: {e}")))?;
-    let defaults = AppState::for_preset(
-        &presets::find(&link.preset).unwrap_or(presets::TN3849),
-        &helicopter,
-    );
+    let helicopter = model
+        .validate()
+        .map_err(|e| fail(format!("model: {}", e.to_string().replace('\n', "; "))))?;
+    let defaults = AppState::for_preset(&preset, &helicopter);
     let state = AppState {
         parameters: Parameters {
             rotor_speed: link.omega,

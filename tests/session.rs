@@ -1,0 +1,203 @@
+//! What leaves the app and comes back: TOML export and import, the link's fragment, the saved
+//! state, and the hostile inputs each must refuse without harm.
+
+use base64::Engine as _;
+use tandem::app::session::{self, MAX_FRAGMENT_LEN};
+use tandem::app::{AppState, LowerTab, TandemApp};
+use tandem::model::{BladeStation, ModelFile};
+use tandem::solver::response::{LoadCase, Method};
+use tandem::units::{FrequencyUnit, RotorSpeedUnit, Units};
+use tandem::{Helicopter, presets};
+
+fn defaults() -> AppState {
+    let helicopter = Helicopter::from_toml(presets::TN3849.toml).expect("preset");
+    AppState::for_preset(&presets::TN3849, &helicopter)
+}
+
+/// A model no preset has: values without short decimal forms, a station added.
+fn edited_model() -> ModelFile {
+    let mut model = defaults().model;
+    model.title = "edited = \"quoted\" & #hashed".into();
+    model.engine.mass = 0.1 + 0.2;
+    model.rotor.front.stations.push(BladeStation {
+        r: 209.999_999_999_9,
+        mass: 1.0 / 3.0 * 1e-3,
+        mode: std::f64::consts::PI / 4.0,
+    });
+    model.fuselage.gyration_over_l = Some(0.575_000_000_000_01);
+    model.fuselage.hub_distance = None;
+    model
+}
+
+/// A state away from every default.
+fn edited_state() -> AppState {
+    let mut state = defaults();
+    state.model = edited_model();
+    state.parameters = state
+        .parameters
+        .with_rotor_speed(27.3)
+        .with_fuselage_bending_frequency(101.7);
+    state.parameters.southwell_rear = 5.05;
+    state.parameters.structural_damping = 0.07;
+    state.case = LoadCase::III;
+    state.method = Method::Full;
+    state.selected_mode = 3;
+    state.units = Units {
+        frequency: FrequencyUnit::CyclesPerMinute,
+        rotor_speed: RotorSpeedUnit::Rpm,
+    };
+    state
+}
+
+/// The presets' round trip is in `validation.rs`; this one has values without short forms.
+#[test]
+fn toml_export_then_import_gives_the_identical_edited_model() {
+    let model = edited_model();
+    let text = model.to_toml().expect("export");
+    assert_eq!(ModelFile::from_toml(&text).expect("import"), model);
+    model.validate().expect("the edited model is valid");
+}
+
+#[test]
+fn a_link_reopens_the_same_view() {
+    let state = edited_state();
+    let fragment = session::to_fragment(&state);
+    assert!(
+        fragment.contains("model="),
+        "an edited model travels in the link"
+    );
+    let restored = session::from_fragment(&fragment)
+        .expect("the link opens")
+        .state;
+    // A link carries the view's inputs, not its cosmetics: those are the defaults.
+    let expected = AppState {
+        amplitude: restored.amplitude,
+        lower_tab: LowerTab::Trends,
+        ..state
+    };
+    assert_eq!(restored, expected);
+    // With and without '#'.
+    let again = session::from_fragment(&format!("#{fragment}")).expect("opens");
+    assert_eq!(again.state, restored);
+}
+
+#[test]
+fn an_unedited_model_is_named_not_copied() {
+    let mut state = defaults();
+    state.parameters = state.parameters.with_rotor_speed(12.5);
+    let fragment = session::to_fragment(&state);
+    assert!(!fragment.contains("model="), "{fragment}");
+    assert!(fragment.len() < 200, "{} characters", fragment.len());
+    let restored = session::from_fragment(&fragment).expect("opens");
+    assert_eq!(restored.state, state);
+    assert_eq!(restored.helicopter.model, state.model);
+}
+
+/// A valid link with one field replaced.
+fn with_field(key: &str, value: &str) -> String {
+    let fragment = session::to_fragment(&edited_state());
+    fragment
+        .split('&')
+        .map(|pair| match pair.split_once('=') {
+            Some((k, _)) if k == key => format!("{k}={value}"),
+            _ => pair.to_owned(),
+        })
+        .collect::<Vec<_>>()
+        .join("&")
+}
+
+fn deflated_base64(bytes: &[u8]) -> String {
+    base64::engine::general_purpose::URL_SAFE_NO_PAD
+        .encode(miniz_oxide::deflate::compress_to_vec(bytes, 9))
+}
+
+#[test]
+fn hostile_links_open_the_defaults_with_a_message() {
+    let bomb = deflated_base64(&vec![b' '; 4 << 20]);
+    let mut negative = edited_model();
+    negative.engine.mass = -2.0;
+    let negative = deflated_base64(&serde_json::to_vec(&negative).expect("json"));
+    let cases: Vec<(String, &str)> = vec![
+        ("%%%&&&==garbage\u{0}".into(), "version"),
+        ("v=1".into(), "missing field"),
+        (with_field("v", "2"), "version 2"),
+        (with_field("v", "NaN"), "version NaN"),
+        ("x".repeat(MAX_FRAGMENT_LEN + 1), "characters long"),
+        (with_field("omega", "NaN"), "rotor_speed"),
+        (with_field("omega", "inf"), "rotor_speed"),
+        (with_field("omega", "-1"), "rotor_speed"),
+        (with_field("omega", "1e400"), "rotor_speed"),
+        (with_field("wf", "0"), "fuselage_bending_frequency"),
+        (with_field("g", "abc"), "invalid float"),
+        (with_field("case", "V"), "unknown variant"),
+        (with_field("preset", "nope"), "preset"),
+        (with_field("model", "!!!"), "base64"),
+        (with_field("model", "AAAA"), "model"),
+        (
+            with_field("model", &deflated_base64(b"{\"title\": 1}")),
+            "model",
+        ),
+        (with_field("model", &bomb), "model"),
+        (with_field("model", &negative), "engine.mass"),
+        (
+            format!("{}&extra=1", session::to_fragment(&defaults())),
+            "extra",
+        ),
+    ];
+    for (fragment, names) in cases {
+        let message = match session::from_fragment(&fragment) {
+            Ok(_) => panic!("accepted {:.80}", fragment),
+            Err(message) => message,
+        };
+        assert!(message.contains(names), "{message:?} should name {names:?}");
+        let app = TandemApp::restore(Some(&fragment), None).expect("the app still starts");
+        assert_eq!(app.state, defaults(), "{message}");
+        assert_eq!(app.notice(), Some(message.as_str()));
+        assert!(app.analysis().is_some(), "the defaults are solved");
+    }
+}
+
+#[test]
+fn the_saved_state_returns_whole() {
+    let mut state = edited_state();
+    state.playing = true;
+    state.superpose = true;
+    state.amplitude = 17.5;
+    state.lower_tab = LowerTab::Matrix;
+    state.editor_open = true;
+    let saved = session::to_saved(&state);
+    assert_eq!(session::from_saved(&saved).expect("loads").state, state);
+    let app = TandemApp::restore(None, Some(&saved)).expect("starts");
+    assert_eq!(app.state, state);
+    assert_eq!(app.notice(), None);
+    // A link wins over the saved state.
+    let link = session::to_fragment(&defaults());
+    let app = TandemApp::restore(Some(&link), Some(&saved)).expect("starts");
+    assert_eq!(app.state, defaults());
+}
+
+#[test]
+fn a_saved_state_of_another_version_or_broken_falls_back_with_a_message() {
+    let saved = session::to_saved(&edited_state());
+    let schema = format!("\"schema\":{}", session::SCHEMA_VERSION);
+    let mut invalid = edited_state();
+    invalid.model.rotor.rear.radius = -5.0;
+    let cases = [
+        (saved.replace(&schema, "\"schema\":0"), "schema 0"),
+        (saved.replace(&schema, "\"schema\":99"), "schema 99"),
+        (saved.replace("\"units\"", "\"unitz\""), "unitz"),
+        ("{not json".to_owned(), "unreadable"),
+        (saved.replace("27.3", "-27.3"), "rotor_speed"),
+        (session::to_saved(&invalid), "rotor.rear.radius"),
+    ];
+    for (text, names) in cases {
+        let message = match session::from_saved(&text) {
+            Ok(_) => panic!("accepted {text:.80}"),
+            Err(message) => message,
+        };
+        assert!(message.contains(names), "{message:?} should name {names:?}");
+        let app = TandemApp::restore(None, Some(&text)).expect("starts");
+        assert_eq!(app.state, defaults());
+        assert_eq!(app.notice(), Some(message.as_str()));
+    }
+}
