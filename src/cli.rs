@@ -375,6 +375,7 @@ fn open_window() -> Result<(), String> {
         "Tandem",
         options,
         Box::new(|cc| {
+            tandem::app::install_fonts(&cc.egui_ctx);
             let saved = cc
                 .storage
                 .and_then(|s| s.get_string(tandem::app::session::STORAGE_KEY));

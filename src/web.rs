@@ -14,7 +14,8 @@ pub fn start() {
                 .start(
                     canvas,
                     eframe::WebOptions::default(),
-                    Box::new(|_cc| {
+                    Box::new(|cc| {
+                        tandem::app::install_fonts(&cc.egui_ctx);
                         let (fragment, saved) = page_state();
                         Ok(Box::new(tandem::app::TandemApp::restore(
                             fragment.as_deref(),

@@ -19,6 +19,7 @@ fn harness() -> Harness<'static, TandemApp> {
     let app = TandemApp::new().expect("the app starts on the shipped preset");
     let mut harness = Harness::builder()
         .with_size([1280.0, 800.0])
+        .with_context_setup(tandem::app::install_fonts)
         .build_ui_state(|ui, app: &mut TandemApp| app.ui(ui), app);
     harness.run();
     harness

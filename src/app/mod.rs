@@ -590,6 +590,23 @@ impl ExportButtons {
     }
 }
 
+/// The app's typeface for all text, proportional and monospace: egui's Ubuntu-Light. Call it
+/// once on the context before the first frame.
+pub fn install_fonts(ctx: &egui::Context) {
+    const NAME: &str = "Ubuntu-Light";
+    let mut fonts = egui::FontDefinitions::empty();
+    fonts.font_data.insert(
+        NAME.to_owned(),
+        std::sync::Arc::new(egui::FontData::from_static(
+            epaint_default_fonts::UBUNTU_LIGHT,
+        )),
+    );
+    for family in [egui::FontFamily::Proportional, egui::FontFamily::Monospace] {
+        fonts.families.insert(family, vec![NAME.to_owned()]);
+    }
+    ctx.set_fonts(fonts);
+}
+
 /// A small, translucent legend in one corner of a plot.
 pub fn compact_legend(corner: egui_plot::Corner) -> egui_plot::Legend {
     egui_plot::Legend::default()
