@@ -5,7 +5,7 @@ use egui_plot::{
     Corner, Line, LineStyle, MarkerShape, Plot, PlotPoint, PlotPoints, Points, Span, Text, VLine,
 };
 
-use super::{AppState, Export, ExportButtons, compact_legend, mode_color};
+use super::{AppState, Export, ExportButtons, compact_legend, mode_color, region};
 use crate::analysis::Analysis;
 use crate::report::{Format, campbell_report};
 use crate::units::{FrequencyUnit, Units};
@@ -76,141 +76,143 @@ pub fn campbell_ui(
         })
         .inner;
     let per_rev = state.units.frequency == FrequencyUnit::PerRev;
-    let response = Plot::new("campbell")
-        .height(height - 24.0)
-        .legend(compact_legend(Corner::LeftTop))
-        .x_axis_label(format!("rotor speed Ω ({x_unit})"))
-        .y_axis_label(format!("frequency ({y_unit})"))
-        .include_y(0.0)
-        .include_y(if per_rev {
-            axes.ceiling
-        } else {
-            215.0 * state.units.frequency.scale(1.0).unwrap_or(1.0)
-        })
-        .allow_drag(false)
-        .allow_zoom(false)
-        .allow_scroll(false)
-        .show(ui, |plot| {
-            if let Some(margins) = &analysis.margins {
-                let (lo, hi) = margins.band;
-                plot.span(
-                    Span::new("", axes.x(lo)..=axes.x(hi))
-                        .fill(Color32::from_rgba_unmultiplied(120, 120, 120, 30)),
-                );
-            }
-            for line in &fan.per_rev {
-                let n = f64::from(line.harmonic);
-                let (width, color) = if line.blade_passage {
-                    (2.0, Color32::from_rgb(230, 140, 0))
-                } else {
-                    (0.8, Color32::GRAY)
-                };
-                plot.line(
-                    Line::new("n per rev", axes.curve(speeds, |_, w| n * w))
-                        .color(color)
-                        .width(width),
-                );
-                // Label each ray where it leaves the plot (200 rad/s or the last Ω).
-                let end = if per_rev {
-                    0.9 * top
-                } else {
-                    top.min(190.0 / n)
-                };
-                if let Some([x, y]) = axes.point(end, n * end) {
-                    let lift = if per_rev {
-                        0.15
+    let (response, plot_area) = region(ui, |ui| {
+        Plot::new("campbell")
+            .height(height - 30.0)
+            .legend(compact_legend(Corner::LeftTop))
+            .x_axis_label(format!("rotor speed Ω ({x_unit})"))
+            .y_axis_label(format!("frequency ({y_unit})"))
+            .include_y(0.0)
+            .include_y(if per_rev {
+                axes.ceiling
+            } else {
+                215.0 * state.units.frequency.scale(1.0).unwrap_or(1.0)
+            })
+            .allow_drag(false)
+            .allow_zoom(false)
+            .allow_scroll(false)
+            .show(ui, |plot| {
+                if let Some(margins) = &analysis.margins {
+                    let (lo, hi) = margins.band;
+                    plot.span(
+                        Span::new("", axes.x(lo)..=axes.x(hi))
+                            .fill(Color32::from_rgba_unmultiplied(120, 120, 120, 30)),
+                    );
+                }
+                for line in &fan.per_rev {
+                    let n = f64::from(line.harmonic);
+                    let (width, color) = if line.blade_passage {
+                        (2.0, Color32::from_rgb(230, 140, 0))
                     } else {
-                        5.0 * axes.units.frequency.scale(1.0).unwrap_or(1.0)
+                        (0.8, Color32::GRAY)
                     };
-                    plot.text(Text::new(
-                        "",
-                        PlotPoint::new(x, y + lift),
-                        format!("{}P", line.harmonic),
-                    ));
+                    plot.line(
+                        Line::new("n per rev", axes.curve(speeds, |_, w| n * w))
+                            .color(color)
+                            .width(width),
+                    );
+                    // Label each ray where it leaves the plot (200 rad/s or the last Ω).
+                    let end = if per_rev {
+                        0.9 * top
+                    } else {
+                        top.min(190.0 / n)
+                    };
+                    if let Some([x, y]) = axes.point(end, n * end) {
+                        let lift = if per_rev {
+                            0.15
+                        } else {
+                            5.0 * axes.units.frequency.scale(1.0).unwrap_or(1.0)
+                        };
+                        plot.text(Text::new(
+                            "",
+                            PlotPoint::new(x, y + lift),
+                            format!("{}P", line.harmonic),
+                        ));
+                    }
                 }
-            }
-            let u = &fan.uncoupled;
-            let dashed = LineStyle::Dashed { length: 6.0 };
-            for values in [&u.flapping, &u.front_bending, &u.rear_bending] {
-                plot.line(
-                    Line::new("uncoupled (dashed)", axes.curve(speeds, |k, _| values[k]))
-                        .style(dashed)
-                        .color(Color32::DARK_GRAY),
-                );
-            }
-            for (name, value) in [("ω_f1", u.fuselage_bending), ("ω_e", u.engine)] {
-                plot.line(
-                    Line::new("uncoupled (dashed)", axes.curve(speeds, |_, _| value))
-                        .style(dashed)
-                        .color(Color32::DARK_GRAY),
-                );
-                let at = if per_rev { 0.9 * top } else { 0.04 * top };
-                if let Some([x, y]) = axes.point(at, value) {
-                    plot.text(Text::new("", PlotPoint::new(x, y * 1.04), name));
+                let u = &fan.uncoupled;
+                let dashed = LineStyle::Dashed { length: 6.0 };
+                for values in [&u.flapping, &u.front_bending, &u.rear_bending] {
+                    plot.line(
+                        Line::new("uncoupled (dashed)", axes.curve(speeds, |k, _| values[k]))
+                            .style(dashed)
+                            .color(Color32::DARK_GRAY),
+                    );
                 }
-            }
-            for (c, curve) in fan.curves.iter().enumerate() {
-                let points: PlotPoints = speeds
-                    .iter()
-                    .zip(&curve.frequencies)
-                    .filter(|(_, f)| **f > 0.0)
-                    .filter_map(|(w, f)| axes.point(*w, *f))
-                    .collect();
-                let label = format!(
-                    "curve {} ({:?}, {})",
-                    c + 1,
-                    curve
-                        .symmetry
-                        .first()
-                        .copied()
-                        .unwrap_or(crate::solver::Symmetry::S),
-                    curve.dominant.first().map_or("", |d| d.name())
-                );
-                plot.line(Line::new(label, points).color(mode_color(c)).width(2.0));
-            }
-            let marks = |name: &str, points: Vec<[f64; 2]>, shape: MarkerShape| {
-                Points::new(name.to_owned(), points)
-                    .shape(shape)
-                    .radius(5.0)
-                    .color(Color32::BLACK)
-            };
-            plot.points(marks(
-                "crossing",
-                fan.crossings
-                    .iter()
-                    .filter_map(|c| axes.point(c.at, c.frequency))
-                    .collect(),
-                MarkerShape::Cross,
-            ));
-            plot.points(marks(
-                "veering",
-                fan.veerings
-                    .iter()
-                    .filter_map(|v| axes.point(v.at, v.frequency))
-                    .collect(),
-                MarkerShape::Diamond,
-            ));
-            plot.points(
-                Points::new(
-                    "nP resonance",
-                    fan.intersections
+                for (name, value) in [("ω_f1", u.fuselage_bending), ("ω_e", u.engine)] {
+                    plot.line(
+                        Line::new("uncoupled (dashed)", axes.curve(speeds, |_, _| value))
+                            .style(dashed)
+                            .color(Color32::DARK_GRAY),
+                    );
+                    let at = if per_rev { 0.9 * top } else { 0.04 * top };
+                    if let Some([x, y]) = axes.point(at, value) {
+                        plot.text(Text::new("", PlotPoint::new(x, y * 1.04), name));
+                    }
+                }
+                for (c, curve) in fan.curves.iter().enumerate() {
+                    let points: PlotPoints = speeds
                         .iter()
-                        .filter_map(|x| axes.point(x.rotor_speed, x.frequency))
-                        .collect::<Vec<_>>(),
-                )
-                .radius(3.0)
-                .color(Color32::from_rgb(200, 0, 0)),
-            );
-            plot.vline(
-                VLine::new("", axes.x(omega))
-                    .stroke(Stroke::new(2.0, Color32::from_rgb(200, 0, 0))),
-            );
-            plot.pointer_coordinate()
-        });
+                        .zip(&curve.frequencies)
+                        .filter(|(_, f)| **f > 0.0)
+                        .filter_map(|(w, f)| axes.point(*w, *f))
+                        .collect();
+                    let label = format!(
+                        "curve {} ({:?}, {})",
+                        c + 1,
+                        curve
+                            .symmetry
+                            .first()
+                            .copied()
+                            .unwrap_or(crate::solver::Symmetry::S),
+                        curve.dominant.first().map_or("", |d| d.name())
+                    );
+                    plot.line(Line::new(label, points).color(mode_color(c)).width(2.0));
+                }
+                let marks = |name: &str, points: Vec<[f64; 2]>, shape: MarkerShape| {
+                    Points::new(name.to_owned(), points)
+                        .shape(shape)
+                        .radius(5.0)
+                        .color(Color32::BLACK)
+                };
+                plot.points(marks(
+                    "crossing",
+                    fan.crossings
+                        .iter()
+                        .filter_map(|c| axes.point(c.at, c.frequency))
+                        .collect(),
+                    MarkerShape::Cross,
+                ));
+                plot.points(marks(
+                    "veering",
+                    fan.veerings
+                        .iter()
+                        .filter_map(|v| axes.point(v.at, v.frequency))
+                        .collect(),
+                    MarkerShape::Diamond,
+                ));
+                plot.points(
+                    Points::new(
+                        "nP resonance",
+                        fan.intersections
+                            .iter()
+                            .filter_map(|x| axes.point(x.rotor_speed, x.frequency))
+                            .collect::<Vec<_>>(),
+                    )
+                    .radius(3.0)
+                    .color(Color32::from_rgb(200, 0, 0)),
+                );
+                plot.vline(
+                    VLine::new("", axes.x(omega))
+                        .stroke(Stroke::new(2.0, Color32::from_rgb(200, 0, 0))),
+                );
+                plot.pointer_coordinate()
+            })
+    });
     let plot_response = response.response.clone();
     buttons.queue(
         "tandem-campbell",
-        plot_response.rect,
+        plot_area,
         || campbell_report(fan, Format::Csv),
         exports,
     );

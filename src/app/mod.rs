@@ -340,7 +340,7 @@ impl TandemApp {
             }
             controls::Action::CopyLink => {
                 let fragment = session::to_fragment(&self.state);
-                let link = platform::link(&fragment).unwrap_or_else(|| format!("#{fragment}"));
+                let link = platform::share(&fragment).unwrap_or_else(|| format!("#{fragment}"));
                 ui.ctx().copy_text(link.clone());
                 self.link = Some(link);
             }
@@ -446,8 +446,16 @@ impl TandemApp {
     }
 
     fn take_screenshot(&mut self, ctx: &egui::Context) {
-        let image = self.screenshot.lock().ok().and_then(|mut slot| slot.take());
-        if let (Some(image), Some((name, rect))) = (image, self.pending_png.take()) {
+        if self.pending_png.is_none() {
+            return;
+        }
+        // Keep frames coming until the picture arrives: a repaint asked for from the
+        // integration's callback, during painting, can be missed.
+        ctx.request_repaint();
+        let Some(image) = self.screenshot.lock().ok().and_then(|mut slot| slot.take()) else {
+            return;
+        };
+        if let Some((name, rect)) = self.pending_png.take() {
             let region = image.region(&rect, Some(ctx.pixels_per_point()));
             match platform::encode_png(&region) {
                 Ok(bytes) => self.save(&name, "image/png", &bytes),
@@ -489,13 +497,16 @@ impl TandemApp {
 /// The current result as text: the parameters and each mode's label.
 pub fn readout(analysis: &Analysis, units: Units) -> String {
     let p = &analysis.parameters;
+    let s = &analysis.settings.response;
     let mut text = format!(
-        "Ω = {} rad/s, ω_f1 = {} rad/s, K = {} / {}, g_h = {}",
+        "Ω = {} rad/s, ω_f1 = {} rad/s, K = {} / {}, g_h = {}, case {}, {:?}",
         p.rotor_speed,
         p.fuselage_bending_frequency,
         p.southwell_front,
         p.southwell_rear,
-        p.structural_damping
+        p.structural_damping,
+        s.case.name(),
+        s.method
     );
     for mode in &analysis.modes.elastic {
         text.push('\n');
@@ -605,6 +616,12 @@ pub fn install_fonts(ctx: &egui::Context) {
         fonts.families.insert(family, vec![NAME.to_owned()]);
     }
     ctx.set_fonts(fonts);
+}
+
+/// What `add` drew and the screen region it took (a plot with its axes, for a PNG).
+pub fn region<R>(ui: &mut Ui, add: impl FnOnce(&mut Ui) -> R) -> (R, Rect) {
+    let scope = ui.scope(add);
+    (scope.inner, scope.response.rect)
 }
 
 /// A small, translucent legend in one corner of a plot.

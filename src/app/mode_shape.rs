@@ -3,7 +3,7 @@
 use egui::{Color32, Ui};
 use egui_plot::{Line, MarkerShape, Plot, Points};
 
-use super::{AppState, Export, ExportButtons, mode_color};
+use super::{AppState, Export, ExportButtons, mode_color, region};
 use crate::analysis::Analysis;
 use crate::model::Helicopter;
 use crate::solver::Coefficients;
@@ -31,6 +31,8 @@ pub fn mode_shape_ui(
                 selected.symmetry,
                 state.units.frequency.format(selected.frequency, omega, 2)
             ));
+            let buttons = ExportButtons::ui(ui, "the mode shape", false);
+            ui.spacing_mut().slider_width = 70.0;
             let play = if state.playing { "Pause" } else { "Play" };
             if ui
                 .button(play)
@@ -43,7 +45,7 @@ pub fn mode_shape_ui(
                 .on_hover_text("Superpose every mode, each moving at its true relative frequency");
             ui.add(egui::Slider::new(&mut state.amplitude, 5.0..=120.0).text("scale (in)"))
                 .on_hover_text("Largest deflection drawn, inches");
-            ExportButtons::ui(ui, "the mode shape", false)
+            buttons
         })
         .inner;
     let EnergyShares {
@@ -76,50 +78,47 @@ pub fn mode_shape_ui(
         .filter_map(|&i| modes.get(i))
         .map(|m| m.frequency)
         .fold(f64::INFINITY, f64::min);
-    let plot = Plot::new("mode_shape")
-        .height(height - 48.0)
-        .include_y(-1.3 * state.amplitude)
-        .include_y(1.3 * state.amplitude)
-        .x_axis_label("σ, rearward from the front rotor disk (in)")
-        .y_axis_label("deflection (in)")
-        .allow_drag(false)
-        .allow_scroll(false)
-        .show(ui, |plot| {
-            let neutral = mode_shape(helicopter, &Coefficients([0.0; crate::solver::DOF]));
-            draw(plot, &neutral, Color32::LIGHT_GRAY, "at rest");
-            for &i in &drawn {
-                let Some(mode) = modes.get(i) else { continue };
-                let phase = if state.playing && slowest.is_finite() && slowest > 0.0 {
-                    (std::f64::consts::PI * time * mode.frequency / slowest).cos()
-                } else {
-                    1.0
-                };
-                let largest = mode
-                    .coefficients
-                    .0
-                    .iter()
-                    .fold(0.0_f64, |a, x| a.max(x.abs()));
-                let scale = if largest > 0.0 {
-                    state.amplitude * phase / largest
-                } else {
-                    0.0
-                };
-                let scaled = Coefficients(mode.coefficients.0.map(|x| x * scale));
-                let shape = mode_shape(helicopter, &scaled);
-                draw(
-                    plot,
-                    &shape,
-                    mode_color(i),
-                    &format!("mode {}", mode.number),
-                );
-            }
-        });
-    buttons.queue(
-        "tandem-mode-shape",
-        plot.response.rect,
-        String::new,
-        exports,
-    );
+    let (_, plot_area) = region(ui, |ui| {
+        Plot::new("mode_shape")
+            .height(height - 54.0)
+            .include_y(-1.3 * state.amplitude)
+            .include_y(1.3 * state.amplitude)
+            .x_axis_label("σ, rearward from the front rotor disk (in)")
+            .y_axis_label("deflection (in)")
+            .allow_drag(false)
+            .allow_scroll(false)
+            .show(ui, |plot| {
+                let neutral = mode_shape(helicopter, &Coefficients([0.0; crate::solver::DOF]));
+                draw(plot, &neutral, Color32::LIGHT_GRAY, "at rest");
+                for &i in &drawn {
+                    let Some(mode) = modes.get(i) else { continue };
+                    let phase = if state.playing && slowest.is_finite() && slowest > 0.0 {
+                        (std::f64::consts::PI * time * mode.frequency / slowest).cos()
+                    } else {
+                        1.0
+                    };
+                    let largest = mode
+                        .coefficients
+                        .0
+                        .iter()
+                        .fold(0.0_f64, |a, x| a.max(x.abs()));
+                    let scale = if largest > 0.0 {
+                        state.amplitude * phase / largest
+                    } else {
+                        0.0
+                    };
+                    let scaled = Coefficients(mode.coefficients.0.map(|x| x * scale));
+                    let shape = mode_shape(helicopter, &scaled);
+                    draw(
+                        plot,
+                        &shape,
+                        mode_color(i),
+                        &format!("mode {}", mode.number),
+                    );
+                }
+            })
+    });
+    buttons.queue("tandem-mode-shape", plot_area, String::new, exports);
 }
 
 fn draw(

@@ -97,7 +97,7 @@ mod imp {
     }
 
     /// The desktop has no page address.
-    pub fn link(_fragment: &str) -> Option<String> {
+    pub fn share(_fragment: &str) -> Option<String> {
         None
     }
 
@@ -183,11 +183,17 @@ mod imp {
         Ok(())
     }
 
-    /// This page's address with `fragment`.
-    pub fn link(fragment: &str) -> Option<String> {
-        let href = web_sys::window()?.location().href().ok()?;
+    /// Puts `fragment` in the address bar (without a new history entry) and returns the whole
+    /// link.
+    pub fn share(fragment: &str) -> Option<String> {
+        let window = web_sys::window()?;
+        let href = window.location().href().ok()?;
         let base = href.split('#').next().unwrap_or(&href);
-        Some(format!("{base}#{fragment}"))
+        let link = format!("{base}#{fragment}");
+        if let Ok(history) = window.history() {
+            let _ = history.replace_state_with_url(&wasm_bindgen::JsValue::NULL, "", Some(&link));
+        }
+        Some(link)
     }
 
     /// The page's text summary of the current result (read by screen readers and the browser
@@ -206,4 +212,4 @@ mod imp {
     }
 }
 
-pub use imp::{link, pick_model_file, publish_readout, read_dropped, save_file, store};
+pub use imp::{pick_model_file, publish_readout, read_dropped, save_file, share, store};
