@@ -32,7 +32,10 @@ pub fn editor_window(
     } = state;
     egui::Window::new(TITLE)
         .open(editor_open)
-        .default_size([560.0, 620.0])
+        // Over the right-hand column: the controls, the Campbell diagram and the response
+        // stay in view while editing.
+        .default_pos([780.0, 30.0])
+        .default_size([480.0, 700.0])
         .vscroll(true)
         .show(ctx, |ui| {
             ui.horizontal(|ui| {
