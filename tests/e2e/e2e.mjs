@@ -254,6 +254,30 @@ try {
   const hostile = await loadedReadout(linked, `${url}#v=1&omega=NaN%00%%` + 'x'.repeat(70_000));
   await linked.screenshot({ path: join(out, 'hostile-link.png') });
   check('a hostile link opens the defaults', hostile === initial, hostile.split('\n')[0]);
+
+  // A model file dropped on the page is imported: the preset with ω_f1 = 120 rad/s.
+  const drop = (name, text) =>
+    linked.evaluate(
+      ([name, text]) => {
+        const data = new DataTransfer();
+        data.items.add(new File([text], name, { type: 'application/toml' }));
+        const canvas = document.getElementById('tandem_canvas');
+        for (const type of ['dragover', 'drop']) {
+          canvas.dispatchEvent(new DragEvent(type, { dataTransfer: data, bubbles: true, cancelable: true }));
+        }
+      },
+      [name, text],
+    );
+  const preset = readFileSync(new URL('../../assets/presets/tn3849.toml', import.meta.url), 'utf8');
+  await drop('broken.toml', preset.replace('[engine]', '[engine]\nmass = "heavy"'));
+  await sleep(1500);
+  const refused = await linked.textContent('#readout');
+  check('a broken dropped file changes nothing', refused === hostile, refused.split('\n')[0]);
+  await drop('stiffer.toml', preset.replace('bending_frequency = 89.2', 'bending_frequency = 120.0'));
+  await sleep(1500);
+  const dropped = await linked.textContent('#readout');
+  await linked.screenshot({ path: join(out, 'dropped.png') });
+  check('a model file dropped on the page is imported', dropped.includes('ω_f1 = 120 rad/s') && dropped !== hostile, dropped.split('\n')[0]);
   await other.close();
 
   check('no console errors in these pages', laterErrors.length === 0, laterErrors.join(' | '));
