@@ -5,7 +5,9 @@ use egui_plot::{
     Corner, Line, LineStyle, MarkerShape, Plot, PlotPoint, PlotPoints, Points, Span, Text, VLine,
 };
 
-use super::{AppState, Export, ExportButtons, compact_legend, mode_color, region};
+use super::{
+    AppState, Export, ExportButtons, compact_legend, frequency_ceiling, mode_color, region,
+};
 use crate::analysis::Analysis;
 use crate::report::{Format, campbell_report};
 use crate::units::{FrequencyUnit, Units};
@@ -21,12 +23,10 @@ struct Axes {
 
 impl Axes {
     fn new(units: Units) -> Self {
-        let ceiling = if units.frequency == FrequencyUnit::PerRev {
-            8.0
-        } else {
-            f64::INFINITY
-        };
-        Self { units, ceiling }
+        Self {
+            units,
+            ceiling: frequency_ceiling(units.frequency),
+        }
     }
 
     fn x(self, rotor_speed: f64) -> f64 {

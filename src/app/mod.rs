@@ -618,6 +618,16 @@ pub fn install_fonts(ctx: &egui::Context) {
     ctx.set_fonts(fonts);
 }
 
+/// Highest frequency a plot draws in `unit`: per-rev stops at 8P (a fixed frequency goes to
+/// infinity per rev at rest), the absolute units do not stop.
+pub fn frequency_ceiling(unit: FrequencyUnit) -> f64 {
+    if unit == FrequencyUnit::PerRev {
+        8.0
+    } else {
+        f64::INFINITY
+    }
+}
+
 /// What `add` drew and the screen region it took (a plot with its axes, for a PNG).
 pub fn region<R>(ui: &mut Ui, add: impl FnOnce(&mut Ui) -> R) -> (R, Rect) {
     let scope = ui.scope(add);

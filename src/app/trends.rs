@@ -3,7 +3,7 @@
 use egui::{Color32, Stroke, Ui};
 use egui_plot::{Line, LineStyle, Plot, PlotPoints, VLine};
 
-use super::{AppState, Export, ExportButtons, mode_color};
+use super::{AppState, Export, ExportButtons, frequency_ceiling, mode_color};
 use crate::analysis::Analysis;
 use crate::solver::sweep::TrackedSweep;
 
@@ -41,7 +41,11 @@ pub fn trends_ui(
             .allow_scroll(false)
             .show(&mut columns[0], |plot| {
                 let c = &trends.three_mode;
-                let point = |w: f64, f: f64| Some([w * speed_unit.scale(), f * units.frequency.scale(w)?]);
+                let ceiling = frequency_ceiling(units.frequency);
+                let point = |w: f64, f: f64| {
+                    let y = f * units.frequency.scale(w)?;
+                    (y <= ceiling).then_some([w * speed_unit.scale(), y])
+                };
                 for i in 0..3 {
                     let eight: PlotPoints = c.rotor_speeds.iter().zip(&c.eight_mode).filter_map(|(w, f)| point(*w, f[i])).collect();
                     let three: PlotPoints = c.rotor_speeds.iter().zip(&c.three_mode).filter_map(|(w, f)| point(*w, f[i])).collect();
