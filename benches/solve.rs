@@ -72,3 +72,24 @@ fn frame_rotor_speed_drag(bencher: divan::Bencher) {
         tandem::analysis::analyse_from(divan::black_box(&h), &p, &settings, Some(&previous))
     });
 }
+
+fn edited_state() -> tandem::app::AppState {
+    let (h, _) = preset();
+    let mut state = tandem::app::AppState::for_preset(&presets::TN3849, &h);
+    state.model.engine.mass = 3.0; // edited: the link carries the model
+    state
+}
+
+/// The saved state (JSON), made when the state changed (the web writes it to browser storage).
+#[divan::bench]
+fn saved_state(bencher: divan::Bencher) {
+    let state = edited_state();
+    bencher.bench(|| tandem::app::session::to_saved(divan::black_box(&state)));
+}
+
+/// "Copy link" with an edited model: JSON, deflate, base64url.
+#[divan::bench]
+fn link(bencher: divan::Bencher) {
+    let state = edited_state();
+    bencher.bench(|| tandem::app::session::to_fragment(divan::black_box(&state)));
+}
