@@ -1,6 +1,7 @@
 //! The library compiled to wasm32 and run in headless Chromium (wasm-bindgen-test): the same
 //! frequencies as natively (physics.md §14), and the per-frame analysis with the app's clock
-//! (web-time, which is performance.now here; std's Instant would panic in the browser).
+//! (web-time, which is performance.now here; std's Instant would panic in the browser), and a
+//! link carrying an edited model (deflate and base64 in wasm).
 #![cfg(target_arch = "wasm32")]
 
 use tandem::analysis::{AnalysisSettings, analyse};
@@ -45,4 +46,17 @@ fn per_frame_analysis_in_the_browser() {
         "wasm per-frame analysis: median {:.3} ms over 15 runs",
         times[7]
     );
+}
+
+#[wasm_bindgen_test]
+fn an_edited_model_travels_in_a_link() {
+    let h = Helicopter::from_toml(presets::TN3849.toml).expect("preset");
+    let mut state = tandem::app::AppState::for_preset(&presets::TN3849, &h);
+    state.model.engine.mass = 0.1 + 0.2;
+    state.parameters = state.parameters.with_rotor_speed(21.7);
+    let fragment = tandem::app::session::to_fragment(&state);
+    assert!(fragment.contains("&model="), "{fragment}");
+    let restored = tandem::app::session::from_fragment(&fragment).expect("opens");
+    assert_eq!(restored.state, state);
+    assert_eq!(restored.helicopter.model.engine.mass, 0.1 + 0.2);
 }
