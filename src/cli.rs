@@ -19,6 +19,10 @@ use tandem::{Helicopter, presets};
 struct Cli {
     #[command(subcommand)]
     command: Option<Command>,
+    /// Open the window on a link made by "Copy link" (the whole address or the part after
+    /// '#'); a link that cannot be used opens the defaults and says why.
+    #[arg(long, value_name = "LINK")]
+    link: Option<String>,
 }
 
 #[derive(Subcommand)]
@@ -343,7 +347,7 @@ fn run(command: &Command) -> Result<String, String> {
 pub fn main() -> ExitCode {
     let cli = Cli::parse();
     let Some(command) = &cli.command else {
-        return match open_window() {
+        return match open_window(cli.link.as_deref()) {
             Ok(()) => ExitCode::SUCCESS,
             Err(message) => {
                 eprintln!("error: {message}");
@@ -363,8 +367,10 @@ pub fn main() -> ExitCode {
     }
 }
 
-/// The app in a native window, with the state it had when it was last closed.
-fn open_window() -> Result<(), String> {
+/// The app in a native window: on `link` if given, else with the state it had when it was last
+/// closed.
+fn open_window(link: Option<&str>) -> Result<(), String> {
+    let fragment = link.map(|l| l.split_once('#').map_or(l, |(_, f)| f).to_owned());
     let options = eframe::NativeOptions {
         viewport: egui::ViewportBuilder::default()
             .with_inner_size([1280.0, 800.0])
@@ -380,7 +386,7 @@ fn open_window() -> Result<(), String> {
                 .storage
                 .and_then(|s| s.get_string(tandem::app::session::STORAGE_KEY));
             Ok(Box::new(tandem::app::TandemApp::restore(
-                None,
+                fragment.as_deref(),
                 saved.as_deref(),
             )?))
         }),
