@@ -369,7 +369,6 @@ impl TandemApp {
             ui.columns(2, |columns| {
                 let (left, right) = columns.split_at_mut(1);
                 let (left, right) = (&mut left[0], &mut right[0]);
-                left.set_height(height);
                 campbell::campbell_ui(left, analysis, state, height, &mut exports);
                 response::response_ui(left, analysis, state, height, &mut exports);
                 mode_shape::mode_shape_ui(right, helicopter, analysis, state, height, &mut exports);
