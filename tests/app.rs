@@ -330,3 +330,29 @@ fn imports_are_checked_before_they_replace_anything() {
         );
     }
 }
+
+#[test]
+fn a_rejected_value_in_a_field_is_named_and_the_last_solution_stays() {
+    let mut harness = harness();
+    let before = harness.state().analysis().expect("analysis").modes.clone();
+    for (value, message) in [
+        (f64::NAN, "rotor_speed: must be a finite number, got NaN"),
+        (-5.0, "rotor_speed: must be >= 0, got -5"),
+    ] {
+        harness
+            .get_by_role_and_label(Role::Slider, ROTOR_SPEED)
+            .set_value_accesskit(value);
+        harness.run();
+        let app = harness.state();
+        assert_eq!(app.error(), Some(message));
+        assert_eq!(app.analysis().expect("kept").modes, before);
+        let _ = harness.get_by_label(&format!("Not updated: {message}"));
+    }
+    // Back to a valid value: solved again.
+    harness
+        .get_by_role_and_label(Role::Slider, ROTOR_SPEED)
+        .set_value_accesskit(20.0);
+    harness.run();
+    assert_eq!(harness.state().error(), None);
+    assert_readouts(&harness, &Parameters::of(&preset()).with_rotor_speed(20.0));
+}

@@ -60,7 +60,8 @@ pub fn campbell_ui(
     exports: &mut Vec<Export>,
 ) {
     let fan = &analysis.campbell;
-    let omega = state.parameters.rotor_speed;
+    // The cursor marks the Ω solved (a rejected value typed in a field is not drawn).
+    let omega = analysis.parameters.rotor_speed;
     let speeds = &fan.rotor_speeds;
     let top = speeds.last().copied().unwrap_or(40.0);
     let axes = Axes::new(state.units);

@@ -255,22 +255,32 @@ pub fn controls_ui(
 
 fn units_ui(ui: &mut Ui, state: &mut AppState) {
     let units = &mut state.units;
-    egui::ComboBox::from_label(FREQUENCY_UNIT)
-        .selected_text(units.frequency.symbol())
-        .show_ui(ui, |ui| {
-            for unit in FrequencyUnit::ALL {
-                ui.selectable_value(&mut units.frequency, unit, unit.symbol());
-            }
-        })
-        .response
+    unit_choice_ui(ui, FREQUENCY_UNIT, &mut units.frequency, FrequencyUnit::ALL, FrequencyUnit::symbol)
         .on_hover_text("Frequencies in rad/s (the paper's), Hz, cycles per minute, or per rotor revolution ω/Ω (rad/s at rest)");
-    egui::ComboBox::from_label(ROTOR_SPEED_UNIT)
-        .selected_text(units.rotor_speed.symbol())
+    unit_choice_ui(
+        ui,
+        ROTOR_SPEED_UNIT,
+        &mut units.rotor_speed,
+        RotorSpeedUnit::ALL,
+        RotorSpeedUnit::symbol,
+    )
+    .on_hover_text("Rotor speed in rad/s (the paper's) or revolutions per minute");
+}
+
+/// A combo box choosing one of `all`, each shown by its symbol.
+fn unit_choice_ui<U: Copy + PartialEq, const N: usize>(
+    ui: &mut Ui,
+    label: &str,
+    value: &mut U,
+    all: [U; N],
+    symbol: fn(U) -> &'static str,
+) -> egui::Response {
+    egui::ComboBox::from_label(label)
+        .selected_text(symbol(*value))
         .show_ui(ui, |ui| {
-            for unit in RotorSpeedUnit::ALL {
-                ui.selectable_value(&mut units.rotor_speed, unit, unit.symbol());
+            for unit in all {
+                ui.selectable_value(value, unit, symbol(unit));
             }
         })
         .response
-        .on_hover_text("Rotor speed in rad/s (the paper's) or revolutions per minute");
 }

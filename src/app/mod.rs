@@ -471,10 +471,11 @@ impl TandemApp {
         }
     }
 
-    /// Saves the state when it changed and its model is valid (an invalid draft is not worth
-    /// returning to after a reload: it would be refused).
+    /// Saves the state when it changed and was solved (an invalid model or value is not worth
+    /// returning to after a reload: it would be refused, so the last good save stays).
     fn persist(&mut self) {
-        if self.model_errors.is_empty() && self.saved.as_ref() != Some(&self.state) {
+        let solved = self.model_errors.is_empty() && self.error.is_none();
+        if solved && self.saved.as_ref() != Some(&self.state) {
             platform::store(&session::to_saved(&self.state));
             self.saved = Some(self.state.clone());
         }
@@ -670,7 +671,7 @@ impl eframe::App for TandemApp {
 
     /// The desktop's saved state (the web saves on change, see `persist`).
     fn save(&mut self, storage: &mut dyn eframe::Storage) {
-        if self.model_errors.is_empty() {
+        if self.model_errors.is_empty() && self.error.is_none() {
             storage.set_string(session::STORAGE_KEY, self.saved_state());
         }
     }

@@ -14,7 +14,7 @@ pub fn trends_ui(
     height: f32,
     exports: &mut Vec<Export>,
 ) {
-    let p = &state.parameters;
+    let p = &analysis.parameters;
     let units = state.units;
     let omega = p.rotor_speed;
     let speed_unit = units.rotor_speed;
