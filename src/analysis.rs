@@ -7,13 +7,14 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::model::Helicopter;
+use crate::ranges;
 use crate::solver::campbell::{Campbell, Margins, campbell, margins};
 use crate::solver::response::{LoadCase, Method, ResponseCurve, ResponseSettings, response_curve};
 use crate::solver::sweep::{Swept, TrackedSweep, sweep};
 use crate::solver::trends::{RotorSpeedTrends, rotor_speed_trends};
 use crate::solver::{
-    Modes, Parameters, ReducedMatrix, SolveError, linspace, reduced_matrix, solve,
+    Condition, Helicopter, Modes, Parameters, ReducedMatrix, SolveError, linspace, reduced_matrix,
+    solve,
 };
 
 /// Ranges and resolutions of the plots.
@@ -42,15 +43,15 @@ pub struct AnalysisSettings {
 impl Default for AnalysisSettings {
     fn default() -> Self {
         Self {
-            rotor_speed_range: (0.0, 40.0),
-            campbell_points: 400,
-            forcing_range: (0.0, 200.0),
-            response_points: 800,
-            trend_points: 60,
-            fuselage_range: (40.0, 160.0),
-            southwell_range: (0.0, 12.0),
+            rotor_speed_range: ranges::ROTOR_SPEED,
+            campbell_points: ranges::CAMPBELL_POINTS,
+            forcing_range: ranges::FORCING_FREQUENCY,
+            response_points: ranges::RESPONSE_POINTS,
+            trend_points: ranges::TREND_POINTS,
+            fuselage_range: ranges::FUSELAGE_BENDING_FREQUENCY,
+            southwell_range: ranges::SOUTHWELL,
             response: ResponseSettings::PAPER,
-            band: 0.05,
+            band: ranges::MARGIN_BAND,
         }
     }
 }
@@ -157,9 +158,14 @@ pub fn analyse_from(
     };
     let margins = match reuse(same_rotor_speed && same_fuselage && same_southwell) {
         Some(a) => a.margins.clone(),
-        None if omega > 0.0 => {
+        None if Condition::of(omega) == Condition::Rotating => {
             let band = (omega * (1.0 - settings.band), omega * (1.0 + settings.band));
-            Some(margins(helicopter, parameters, band, 21)?)
+            Some(margins(
+                helicopter,
+                parameters,
+                band,
+                ranges::MARGIN_POINTS,
+            )?)
         }
         None => None,
     };

@@ -5,6 +5,7 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
+use tandem::ranges::{self, MAX_POINTS};
 use tandem::report::{self, Format};
 use tandem::solver::campbell::{campbell, margins};
 use tandem::solver::response::{LoadCase, Method, ResponseSettings, response_curve};
@@ -49,9 +50,6 @@ enum Command {
     #[command(allow_negative_numbers = true)]
     Margins(MarginsArgs),
 }
-
-/// Largest number of points a sweep may ask for.
-const MAX_POINTS: usize = 1_000_000;
 
 #[derive(Args)]
 struct Range {
@@ -133,10 +131,10 @@ struct MarginsArgs {
     #[command(flatten)]
     common: Common,
     /// Half-width of the operating band around --omega, percent.
-    #[arg(long, value_name = "PERCENT", default_value_t = 5.0)]
+    #[arg(long, value_name = "PERCENT", default_value_t = 100.0 * ranges::MARGIN_BAND)]
     band: f64,
     /// Rotor speeds sampled across the band.
-    #[arg(long, value_name = "N", default_value_t = 21)]
+    #[arg(long, value_name = "N", default_value_t = ranges::MARGIN_POINTS)]
     points: usize,
 }
 
@@ -301,17 +299,20 @@ fn run(command: &Command) -> Result<String, String> {
         }
         Command::Campbell(args) => {
             let (helicopter, parameters) = args.common.load()?;
-            let speeds = args.range.values((0.0, 40.0, 401))?;
+            let (from, to) = ranges::ROTOR_SPEED;
+            let speeds = args.range.values((from, to, ranges::CAMPBELL_POINTS))?;
             let fan = campbell(&helicopter, &parameters, &speeds).map_err(fail)?;
             Ok(report::campbell_report(&fan, args.common.format.into()))
         }
         Command::Sweep(args) => {
             let (helicopter, parameters) = args.common.load()?;
-            let (swept, default) = match args.parameter {
-                SweptName::FuselageFrequency => (Swept::FuselageFrequency, (40.0, 160.0, 61)),
-                SweptName::Southwell => (Swept::Southwell, (0.0, 12.0, 61)),
+            let (swept, (from, to)) = match args.parameter {
+                SweptName::FuselageFrequency => {
+                    (Swept::FuselageFrequency, ranges::FUSELAGE_BENDING_FREQUENCY)
+                }
+                SweptName::Southwell => (Swept::Southwell, ranges::SOUTHWELL),
             };
-            let values = args.range.values(default)?;
+            let values = args.range.values((from, to, ranges::TREND_POINTS))?;
             let trend = sweep(&helicopter, &parameters, swept, &values).map_err(fail)?;
             Ok(report::sweep_report(
                 swept.name(),
@@ -369,6 +370,7 @@ pub fn main() -> ExitCode {
 
 /// The app in a native window: on `link` if given, else with the state it had when it was last
 /// closed.
+#[cfg(feature = "app")]
 fn open_window(link: Option<&str>) -> Result<(), String> {
     let fragment = link.map(|l| l.split_once('#').map_or(l, |(_, f)| f).to_owned());
     let options = eframe::NativeOptions {
@@ -392,4 +394,13 @@ fn open_window(link: Option<&str>) -> Result<(), String> {
         }),
     )
     .map_err(|e| e.to_string())
+}
+
+/// Built without the app (`--no-default-features`): the CLI alone.
+#[cfg(not(feature = "app"))]
+fn open_window(_link: Option<&str>) -> Result<(), String> {
+    Err(
+        "this tandem was built without the app (feature \"app\"); give a subcommand, see --help"
+            .into(),
+    )
 }

@@ -7,12 +7,14 @@
 //! Nothing here draws or touches files.
 
 pub mod analysis;
+#[cfg(feature = "app")]
 pub mod app;
 pub mod model;
 pub mod presets;
+pub mod ranges;
 pub mod report;
 pub mod solver;
 pub mod units;
 
-pub use model::{FieldError, Helicopter, ModelError, ModelFile};
-pub use solver::{Coordinate, Modes, Parameters, SolveError};
+pub use model::{FieldError, ModelError, ModelFile};
+pub use solver::{Coordinate, Helicopter, Modes, Parameters, SolveError};

@@ -3,7 +3,7 @@
 
 #[cfg(not(target_arch = "wasm32"))]
 mod cli;
-#[cfg(target_arch = "wasm32")]
+#[cfg(all(target_arch = "wasm32", feature = "app"))]
 mod web;
 
 #[cfg(not(target_arch = "wasm32"))]
@@ -11,7 +11,11 @@ fn main() -> std::process::ExitCode {
     cli::main()
 }
 
-#[cfg(target_arch = "wasm32")]
+#[cfg(all(target_arch = "wasm32", feature = "app"))]
 fn main() {
     web::start();
 }
+
+/// The web entry needs the app.
+#[cfg(all(target_arch = "wasm32", not(feature = "app")))]
+fn main() {}

@@ -1,5 +1,6 @@
 //! The input model: uncoupled component data in the paper's terms and units, its TOML form, and
-//! the validation that turns it into a [`Helicopter`] ready to solve.
+//! the rule of every field (`FieldError` names the field that breaks one). It knows nothing of
+//! the solver: [`crate::solver::system`] turns a valid model into the coupled system.
 //!
 //! Units throughout are the paper's: inches, lb, seconds, masses in lb-sec²/in, frequencies in
 //! rad/s. See `docs/MODEL_FORMAT.md` for the file format.
@@ -7,9 +8,6 @@
 use std::fmt;
 
 use serde::{Deserialize, Serialize};
-
-use crate::solver::components::{FuselageProperties, RotorProperties};
-use crate::solver::{Condensations, Factored, Matrix8, THREE_MODE, assemble_mass_matrix};
 
 /// A whole helicopter as read from a model file: two rotors, the fuselage and the engine.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -156,7 +154,7 @@ impl std::error::Error for ModelError {}
 impl ModelFile {
     /// Parses a model from TOML text. Only the shape is checked here; see [`Self::validate`].
     pub fn from_toml(text: &str) -> Result<Self, ModelError> {
-        toml::from_str(text).map_err(|e| ModelError::Parse(e.to_string().trim_end().to_owned()))
+        toml::from_str(text).map_err(|e| ModelError::Parse(parse_message(text, &e)))
     }
 
     /// The model as TOML text in the presets' format.
@@ -164,74 +162,52 @@ impl ModelFile {
         toml::to_string(self).map_err(|e| ModelError::Parse(e.to_string()))
     }
 
-    /// Checks every value and derives the component integrals and the mass matrix.
-    pub fn validate(&self) -> Result<Helicopter, ModelError> {
+    /// Checks every value against its field rule; all problems are listed. A valid model is
+    /// turned into the solver's system by [`crate::solver::system::Helicopter::new`].
+    pub fn validate(&self) -> Result<(), ModelError> {
         let mut errors = Vec::new();
         check_rotor(&self.rotor.front, "rotor.front", &mut errors);
         check_rotor(&self.rotor.rear, "rotor.rear", &mut errors);
         check_fuselage(&self.fuselage, &mut errors);
         check_engine(&self.engine, &mut errors);
-        if !errors.is_empty() {
-            return Err(ModelError::Invalid(errors));
+        if errors.is_empty() {
+            Ok(())
+        } else {
+            Err(ModelError::Invalid(errors))
         }
-        let front = RotorProperties::from_rotor(&self.rotor.front);
-        let rear = RotorProperties::from_rotor(&self.rotor.rear);
-        let engine = self.engine;
-        let fuselage = FuselageProperties::from_fuselage(&self.fuselage, engine.position_over_l);
-        let mass = assemble_mass_matrix(&front, &rear, &fuselage, &engine);
-        let not_positive_definite = || {
-            ModelError::Invalid(vec![FieldError {
-                field: "model".into(),
-                message: "the mass matrix M is not positive definite (Cholesky failed); \
-                          check fuselage.cg_over_l against fuselage.gyration_over_l and the masses"
-                    .into(),
-            }])
-        };
-        let condensed = Condensations::new(&mass).ok_or_else(not_positive_definite)?;
-        let kept = THREE_MODE.map(|c| c.index());
-        let three_mode_mass =
-            Factored::new(nalgebra::Matrix3::from_fn(|i, j| mass[(kept[i], kept[j])]))
-                .ok_or_else(not_positive_definite)?;
-        Ok(Helicopter {
-            model: self.clone(),
-            front,
-            rear,
-            fuselage,
-            engine,
-            mass,
-            condensed,
-            three_mode_mass,
-        })
     }
 }
 
-/// A validated helicopter: the model it came from, its component integrals and its mass matrix
-/// (which no slider changes, so it is factored once).
-#[derive(Debug, Clone)]
-pub struct Helicopter {
-    /// The model as given.
-    pub model: ModelFile,
-    /// Front-rotor integrals A0, C0, A1, C1 and scalars.
-    pub front: RotorProperties,
-    /// Rear-rotor integrals B0, D0, B1, D1 and scalars.
-    pub rear: RotorProperties,
-    /// Fuselage integrals and mode ordinates at the hubs and the engine.
-    pub fuselage: FuselageProperties,
-    /// The engine as given.
-    pub engine: Engine,
-    /// The mass matrix M (physics.md §6).
-    pub mass: Matrix8,
-    /// The unstiffened coordinates eliminated from M, for Ω > 0 and Ω = 0.
-    pub condensed: Condensations,
-    /// M restricted to b1, a1, c1 (the three-mode analysis), factored.
-    pub three_mode_mass: Factored<3>,
-}
+/// Longest excerpt of the offending line a parse error quotes.
+const EXCERPT_CHARS: usize = 60;
 
-impl Helicopter {
-    /// Parses and validates TOML text in one step.
-    pub fn from_toml(text: &str) -> Result<Self, ModelError> {
-        ModelFile::from_toml(text)?.validate()
-    }
+/// A short parse error: line, column, what is wrong, and at most [`EXCERPT_CHARS`] characters
+/// of the line around the place (a file of one 40 000-character line gives a short message).
+fn parse_message(text: &str, error: &toml::de::Error) -> String {
+    let mut message: String = error.message().trim_end().chars().take(200).collect();
+    let Some(span) = error.span() else {
+        return message;
+    };
+    let at = text.floor_char_boundary(span.start.min(text.len()));
+    let line_start = text[..at].rfind('\n').map_or(0, |i| i + 1);
+    let line_end = text[at..].find('\n').map_or(text.len(), |i| at + i);
+    let line_number = text[..at].matches('\n').count() + 1;
+    let column = text[line_start..at].chars().count() + 1;
+    let line = &text[line_start..line_end];
+    let before: Vec<char> = text[line_start..at].chars().collect();
+    let skip = before.len().saturating_sub(EXCERPT_CHARS / 2);
+    let excerpt: String = line.chars().skip(skip).take(EXCERPT_CHARS).collect();
+    let cut_left = if skip > 0 { "…" } else { "" };
+    let cut_right = if line.chars().count() > skip + EXCERPT_CHARS {
+        "…"
+    } else {
+        ""
+    };
+    message = format!(
+        "line {line_number}, column {column}: {message} (at `{cut_left}{}{cut_right}`)",
+        excerpt.trim()
+    );
+    message
 }
 
 fn push(errors: &mut Vec<FieldError>, field: impl Into<String>, message: String) {
@@ -312,12 +288,16 @@ fn check_station_count(errors: &mut Vec<FieldError>, field: &str, count: usize) 
     }
 }
 
+/// Most blades a rotor may have: beyond any helicopter, and it bounds the nP lines drawn
+/// (n up to twice the larger blade count).
+pub const MAX_BLADES: u32 = 64;
+
 fn check_rotor(rotor: &Rotor, path: &str, errors: &mut Vec<FieldError>) {
-    if rotor.blades < 1 {
+    if !(1..=MAX_BLADES).contains(&rotor.blades) {
         push(
             errors,
             format!("{path}.blades"),
-            format!("must be >= 1, got {}", rotor.blades),
+            format!("must be within [1, {MAX_BLADES}], got {}", rotor.blades),
         );
     }
     let radius_ok = check_positive(errors, &format!("{path}.radius"), rotor.radius);

@@ -127,7 +127,11 @@ fn the_load_case_switches_the_response_and_reset_restores_the_preset() {
         &Parameters::of(&h),
         &settings,
         3,
-        &solver::linspace(0.0, 40.0, 60),
+        &solver::linspace(
+            tandem::ranges::ROTOR_SPEED.0,
+            tandem::ranges::ROTOR_SPEED.1,
+            tandem::ranges::TREND_POINTS,
+        ),
     )
     .expect("trends");
     assert_eq!(trend.harmonic, expected.harmonic);
@@ -252,8 +256,11 @@ fn an_invalid_edit_is_marked_and_the_plots_keep_the_last_valid_model() {
     assert_eq!(app.helicopter().model.engine.mass, 3.5);
     let mut edited = app.state.model.clone();
     edited.engine.mass = 3.5;
-    let expected =
-        solver::solve(&edited.validate().expect("valid"), &app.state.parameters).expect("solve");
+    let expected = solver::solve(
+        &Helicopter::new(&edited).expect("valid"),
+        &app.state.parameters,
+    )
+    .expect("solve");
     assert_eq!(app.analysis().expect("analysis").modes, expected);
     assert_readouts_of(&harness, &expected);
 }

@@ -15,9 +15,7 @@ fn preset_model() -> ModelFile {
 }
 
 fn helicopter(model: &ModelFile) -> Helicopter {
-    model
-        .validate()
-        .unwrap_or_else(|e| panic!("model must validate: {e}"))
+    Helicopter::new(model).unwrap_or_else(|e| panic!("model must validate: {e}"))
 }
 
 fn solve(h: &Helicopter, parameters: &Parameters) -> Modes {

@@ -55,7 +55,7 @@ fn toml_export_then_import_gives_the_identical_edited_model() {
     let model = edited_model();
     let text = model.to_toml().expect("export");
     assert_eq!(ModelFile::from_toml(&text).expect("import"), model);
-    model.validate().expect("the edited model is valid");
+    tandem::Helicopter::new(&model).expect("the edited model is valid");
 }
 
 #[test]

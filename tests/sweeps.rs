@@ -16,7 +16,7 @@ fn preset() -> Helicopter {
 }
 
 fn fore_aft_symmetric() -> Helicopter {
-    common::fore_aft_symmetric().validate().expect("valid")
+    Helicopter::new(&common::fore_aft_symmetric()).expect("valid")
 }
 
 fn single_solve(h: &Helicopter, p: &Parameters) -> Vec<f64> {
@@ -387,14 +387,15 @@ fn the_per_frame_analysis_is_the_sum_of_its_parts() {
     assert_eq!(all.reduced, solver::reduced_matrix(&h, &base).expect("A13"));
     assert_eq!(
         all.campbell,
-        campbell(&h, &base, &linspace(0.0, 40.0, 400)).expect("campbell")
+        campbell(&h, &base, &linspace(0.0, 40.0, settings.campbell_points)).expect("campbell")
     );
     assert_eq!(all.responses.len(), 4);
-    assert!(all.responses.iter().all(|r| r.points.len() == 800));
+    let points = settings.response_points;
+    assert!(all.responses.iter().all(|r| r.points.len() == points));
     let margins = all.margins.expect("margins at Ω = 30");
     assert_eq!(margins.band, (28.5, 31.5));
     assert_eq!(all.rotor_speed_trends.harmonic.harmonic, 3);
-    assert_eq!(all.fuselage_trend.values.len(), 60);
+    assert_eq!(all.fuselage_trend.values.len(), settings.trend_points);
     // At rest there are no margins; the full method leaves out ω = 0.
     let at_rest = analyse(
         &h,
@@ -409,7 +410,12 @@ fn the_per_frame_analysis_is_the_sum_of_its_parts() {
     )
     .expect("analysis at rest");
     assert!(at_rest.margins.is_none());
-    assert!(at_rest.responses.iter().all(|r| r.points.len() == 799));
+    assert!(
+        at_rest
+            .responses
+            .iter()
+            .all(|r| r.points.len() == points - 1)
+    );
 }
 
 #[test]

@@ -12,7 +12,7 @@ fn preset() -> ModelFile {
 }
 
 fn errors_of(model: &ModelFile) -> Vec<FieldError> {
-    match model.validate() {
+    match tandem::Helicopter::new(model) {
         Err(ModelError::Invalid(errors)) => errors,
         Err(other) => panic!("expected field errors, got {other}"),
         Ok(_) => panic!("expected the model to be refused"),
@@ -26,7 +26,12 @@ fn cases() -> Vec<(fn(&mut ModelFile), &'static str, &'static str)> {
         (
             |m| m.rotor.front.blades = 0,
             "rotor.front.blades",
-            "must be >= 1, got 0",
+            "must be within [1, 64], got 0",
+        ),
+        (
+            |m| m.rotor.rear.blades = 1_000_000,
+            "rotor.rear.blades",
+            "must be within [1, 64], got 1000000",
         ),
         (
             |m| m.rotor.rear.radius = -1.0,

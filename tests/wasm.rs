@@ -39,7 +39,10 @@ fn per_frame_analysis_in_the_browser() {
         let start = web_time::Instant::now();
         let analysis = analyse(&h, &p, &settings).expect("analysis");
         times.push(start.elapsed().as_secs_f64() * 1e3);
-        assert_eq!(analysis.campbell.rotor_speeds.len(), 400);
+        assert_eq!(
+            analysis.campbell.rotor_speeds.len(),
+            tandem::ranges::CAMPBELL_POINTS
+        );
     }
     times.sort_by(f64::total_cmp);
     console_log!(

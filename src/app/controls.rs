@@ -5,10 +5,10 @@ use egui::{RichText, Slider, Ui};
 
 use super::{AppState, mode_label};
 use crate::analysis::Analysis;
-use crate::presets;
 use crate::report::hertz;
 use crate::solver::response::{LoadCase, Method};
 use crate::units::{FrequencyUnit, RotorSpeedUnit};
+use crate::{presets, ranges};
 
 /// What the controls ask of the app beyond editing the state.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -93,7 +93,7 @@ pub fn controls_ui(
     let units = state.units;
     let p = &mut state.parameters;
     let speed = units.rotor_speed;
-    scaled_slider(ui, &mut p.rotor_speed, (0.0, 40.0), (speed.scale(), speed.symbol()), ROTOR_SPEED)
+    scaled_slider(ui, &mut p.rotor_speed, ranges::ROTOR_SPEED, (speed.scale(), speed.symbol()), ROTOR_SPEED)
         .on_hover_text("Ω: rotor speed. The paper's operating speed is 30 rad/s (286.5 rpm). Drag the cursor on the Campbell diagram too.");
     ui.label(match speed {
         RotorSpeedUnit::RadPerSec => format!(
@@ -112,7 +112,7 @@ pub fn controls_ui(
     scaled_slider(
         ui,
         &mut p.fuselage_bending_frequency,
-        (40.0, 160.0),
+        ranges::FUSELAGE_BENDING_FREQUENCY,
         (absolute.scale(1.0).unwrap_or(1.0), absolute.symbol()),
         FUSELAGE_FREQUENCY,
     )
@@ -120,7 +120,7 @@ pub fn controls_ui(
     let mut southwell = p.southwell_front;
     if ui
         .add(
-            Slider::new(&mut southwell, 0.0..=12.0)
+            Slider::new(&mut southwell, ranges::SOUTHWELL.0..=ranges::SOUTHWELL.1)
                 .text(SOUTHWELL)
                 .step_by(0.05),
         )
@@ -130,7 +130,10 @@ pub fn controls_ui(
         *p = p.with_southwell(southwell);
     }
     ui.add(
-        Slider::new(&mut p.structural_damping, 0.0..=0.5)
+        Slider::new(
+            &mut p.structural_damping,
+            ranges::STRUCTURAL_DAMPING.0..=ranges::STRUCTURAL_DAMPING.1,
+        )
             .text(DAMPING)
             .step_by(0.005),
     )

@@ -4,7 +4,8 @@
 use egui::{DragValue, Grid, RichText, Stroke, Ui};
 
 use super::state::AppState;
-use crate::model::{BladeStation, FieldError, FuselageStation, Helicopter, Rotor};
+use crate::model::{BladeStation, FieldError, FuselageStation, Rotor};
+use crate::solver::Helicopter;
 
 /// What the editor asks of the app.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

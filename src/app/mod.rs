@@ -28,8 +28,9 @@ use egui::{Color32, Rect, Ui};
 
 pub use self::state::{AppState, LowerTab};
 use crate::analysis::{self, Analysis, AnalysisSettings};
-use crate::model::{FieldError, Helicopter, ModelError, ModelFile};
+use crate::model::{FieldError, ModelError, ModelFile};
 use crate::presets;
+use crate::solver::Helicopter;
 use crate::solver::response::{LoadCase, Method, ResponseSettings};
 use crate::solver::{ElasticMode, Parameters};
 use crate::units::{FrequencyUnit, Units};
@@ -202,7 +203,7 @@ impl TandemApp {
             self.model_errors.clear();
             return;
         }
-        match self.state.model.validate() {
+        match Helicopter::new(&self.state.model) {
             Ok(helicopter) => {
                 let (old, new) = (&self.helicopter.model, &self.state.model);
                 let p = &mut self.state.parameters;

@@ -5,8 +5,8 @@ use egui_plot::{Line, MarkerShape, Plot, Points};
 
 use super::{AppState, Export, ExportButtons, mode_color, region};
 use crate::analysis::Analysis;
-use crate::model::Helicopter;
 use crate::solver::Coefficients;
+use crate::solver::Helicopter;
 use crate::solver::shape::{EnergyShares, energy_shares, mode_shape};
 
 pub fn mode_shape_ui(

@@ -7,8 +7,9 @@ use base64::engine::general_purpose::URL_SAFE_NO_PAD;
 use serde::{Deserialize, Serialize};
 
 use super::state::AppState;
-use crate::model::{Helicopter, ModelFile};
+use crate::model::ModelFile;
 use crate::presets;
+use crate::solver::Helicopter;
 use crate::solver::response::{LoadCase, Method};
 use crate::solver::{self, Parameters};
 use crate::units::{FrequencyUnit, RotorSpeedUnit, Units};
@@ -45,9 +46,7 @@ pub fn restore(state: AppState) -> Result<Restored, String> {
             state.amplitude
         ));
     }
-    let helicopter = state
-        .model
-        .validate()
+    let helicopter = Helicopter::new(&state.model)
         .map_err(|e| format!("model: {}", e.to_string().replace('\n', "; ")))?;
     solver::solve(&helicopter, &state.parameters).map_err(|e| e.to_string())?;
     Ok(Restored { state, helicopter })
@@ -188,8 +187,7 @@ pub fn from_fragment(fragment: &str) -> Result<Restored, String> {
         Some(text) => decode_model(text).map_err(fail)?,
         None => ModelFile::from_toml(preset.toml).map_err(|e| fail(e.to_string()))?,
     };
-    let helicopter = model
-        .validate()
+    let helicopter = Helicopter::new(&model)
         .map_err(|e| fail(format!("model: {}", e.to_string().replace('\n', "; "))))?;
     let defaults = AppState::for_preset(&preset, &helicopter);
     let state = AppState {

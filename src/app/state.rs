@@ -3,8 +3,9 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::model::{Helicopter, ModelFile};
+use crate::model::ModelFile;
 use crate::presets::Preset;
+use crate::solver::Helicopter;
 use crate::solver::Parameters;
 use crate::solver::response::{LoadCase, Method};
 use crate::units::Units;

@@ -6,7 +6,8 @@ use serde::Serialize;
 
 use super::sweep::{Crossing, Swept, TrackedCurve, TrackedSweep, Veering, sweep};
 use super::{Parameters, SolveError, linspace};
-use crate::model::{FieldError, Helicopter};
+use crate::model::FieldError;
+use crate::solver::Helicopter;
 
 /// The uncoupled component frequencies of fig. 2, rad/s, at each rotor speed.
 #[derive(Debug, Clone, PartialEq, Serialize)]

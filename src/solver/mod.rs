@@ -14,6 +14,7 @@ mod reduced;
 pub mod response;
 pub mod shape;
 pub mod sweep;
+pub mod system;
 pub mod trends;
 
 use std::fmt;
@@ -31,7 +32,8 @@ pub use self::modes::{
     solve_three_mode,
 };
 pub use self::reduced::{ReducedMatrix, reduced_matrix};
-use crate::model::{Engine, FieldError, Helicopter};
+pub use self::system::Helicopter;
+use crate::model::{Engine, FieldError};
 
 /// Number of generalized coordinates.
 pub const DOF: usize = 8;
@@ -121,11 +123,49 @@ pub const OPERATING_ROTOR_SPEED: f64 = 30.0;
 /// The paper's structural damping for the response curves.
 pub const PAPER_STRUCTURAL_DAMPING: f64 = 0.1;
 
-impl Parameters {
-    /// Smallest non-zero rotor speed accepted, rad/s (0.01 rpm). Below it the flapping modes,
-    /// whose stiffness is C0 Ω², would lose their accuracy against the stiff modes.
+/// Whether the rotors turn: it decides which coordinates have no stiffness (PHYSICS.md §10).
+/// Rotating, the flapping a0, c0 is stiffened by C0 Ω² and only the rigid translation and pitch
+/// are free; at rest the flapping is free too, and the elastic problem is smaller. Every choice
+/// between the two is made here.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Condition {
+    /// Ω ≥ [`Condition::MIN_ROTOR_SPEED`]: six elastic modes (A16).
+    Rotating,
+    /// Ω below it: four elastic modes, the flapping pair at zero frequency (A17).
+    AtRest,
+}
+
+impl Condition {
+    /// Smallest rotor speed solved as rotating, rad/s (0.01 rpm). Below it the flapping
+    /// stiffness C0 Ω² is under 1e-6 of the blades' and the at-rest condensation is the exact
+    /// limit, where the rotating one would lose the flapping modes' accuracy.
     pub const MIN_ROTOR_SPEED: f64 = 1e-3;
 
+    /// The condition at rotor speed Ω, rad/s.
+    pub fn of(rotor_speed: f64) -> Self {
+        if rotor_speed >= Self::MIN_ROTOR_SPEED {
+            Self::Rotating
+        } else {
+            Self::AtRest
+        }
+    }
+
+    /// Number of zero-frequency modes: rigid translation and pitch, and at rest the flapping.
+    pub const fn rigid_body_count(self) -> usize {
+        match self {
+            Self::Rotating => 2,
+            Self::AtRest => 4,
+        }
+    }
+
+    /// Number of the lowest elastic mode: the paper numbers the modes at rest from 3, as if the
+    /// two flapping modes (zero frequency there) kept numbers 1 and 2.
+    pub const fn first_mode_number(self) -> usize {
+        self.rigid_body_count() - 1
+    }
+}
+
+impl Parameters {
     /// The model's own values at the paper's operating point Ω = 30 rad/s, g_h = 0.1.
     pub fn of(helicopter: &Helicopter) -> Self {
         Self {

@@ -6,8 +6,8 @@ use serde::{Serialize, Serializer};
 
 use super::condensed::Condensed;
 use super::eigen::generalized_eigen_diagonal;
-use super::{Coordinate, DOF, Parameters, SolveError, stiffness_diagonal};
-use crate::model::Helicopter;
+use super::{Condition, Coordinate, DOF, Parameters, SolveError, stiffness_diagonal};
+use crate::solver::Helicopter;
 
 /// Below this fraction of the largest coefficient, b1 is too small to normalize by
 /// (e.g. it is exactly zero in the antisymmetric modes of a fore-aft symmetric helicopter).
@@ -93,9 +93,8 @@ pub struct Modes {
 /// Solves the coupled 8-mode system (see [`orthonormal_modes`]) and normalizes as Table II.
 pub fn solve(helicopter: &Helicopter, parameters: &Parameters) -> Result<Modes, SolveError> {
     let raw = orthonormal_modes(helicopter, parameters)?;
-    let rigid_count = DOF - raw.count;
-    // Mode numbers skip the zero-frequency flapping modes, as the paper's Ω = 0 table does.
-    let first_number = 1 + rigid_count.saturating_sub(2);
+    let condition = Condition::of(parameters.rotor_speed);
+    let first_number = condition.first_mode_number();
     let elastic = (0..raw.count)
         .map(|j| {
             // M-orthonormal, so the generalized mass after scaling by `scale` is 1/scale².
@@ -116,10 +115,9 @@ pub fn solve(helicopter: &Helicopter, parameters: &Parameters) -> Result<Modes, 
     let condensed = &helicopter.condensed;
     Ok(Modes {
         parameters: *parameters,
-        rigid_body: if raw.count == CONDENSED_ROTATING {
-            condensed.rotating.rigid_body.clone()
-        } else {
-            condensed.at_rest.rigid_body.clone()
+        rigid_body: match condition {
+            Condition::Rotating => condensed.rotating.rigid_body.clone(),
+            Condition::AtRest => condensed.at_rest.rigid_body.clone(),
         },
         elastic,
     })
@@ -159,10 +157,9 @@ pub(crate) fn orthonormal_modes(
     parameters.validate().map_err(SolveError::Parameter)?;
     let stiffness = stiffness_diagonal(helicopter, parameters);
     let condensed = &helicopter.condensed;
-    if parameters.rotor_speed > 0.0 {
-        orthonormal_of(&condensed.rotating, &stiffness)
-    } else {
-        orthonormal_of(&condensed.at_rest, &stiffness)
+    match Condition::of(parameters.rotor_speed) {
+        Condition::Rotating => orthonormal_of(&condensed.rotating, &stiffness),
+        Condition::AtRest => orthonormal_of(&condensed.at_rest, &stiffness),
     }
 }
 

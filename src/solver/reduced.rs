@@ -5,8 +5,8 @@ use nalgebra::DMatrix;
 use serde::Serialize;
 
 use super::condensed::Condensed;
-use super::{Coordinate, Parameters, SolveError, stiffness_diagonal};
-use crate::model::Helicopter;
+use super::{Condition, Coordinate, Parameters, SolveError, stiffness_diagonal};
+use crate::solver::Helicopter;
 
 /// S = ε^(-1/2) (δ − βᵀ α⁻¹ β) ε^(-1/2); its eigenvalues are 1/ω² of the elastic modes.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -49,10 +49,9 @@ pub fn reduced_matrix(
     parameters.validate().map_err(SolveError::Parameter)?;
     let stiffness = stiffness_diagonal(helicopter, parameters);
     let condensed = &helicopter.condensed;
-    Ok(if parameters.rotor_speed > 0.0 {
-        scaled(&condensed.rotating, &stiffness, &A16_ORDER)
-    } else {
-        scaled(&condensed.at_rest, &stiffness, &A17_ORDER)
+    Ok(match Condition::of(parameters.rotor_speed) {
+        Condition::Rotating => scaled(&condensed.rotating, &stiffness, &A16_ORDER),
+        Condition::AtRest => scaled(&condensed.at_rest, &stiffness, &A17_ORDER),
     })
 }
 

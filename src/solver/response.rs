@@ -9,7 +9,8 @@ use serde::{Deserialize, Serialize};
 
 use super::modes::Modes;
 use super::{DOF, SolveError, stiffness_diagonal};
-use crate::model::{FieldError, Helicopter};
+use crate::model::FieldError;
+use crate::solver::Helicopter;
 
 /// Where the unit force acts (each case has unit total magnitude).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]

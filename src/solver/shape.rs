@@ -9,7 +9,8 @@ use serde::Serialize;
 
 use super::Coordinate::{A0, A1, B0, B0bar, B1, C0, C1, Wf};
 use super::modes::Coefficients;
-use crate::model::{Helicopter, Rotor};
+use crate::model::Rotor;
+use crate::solver::Helicopter;
 
 /// Polylines of one modal vector, (σ, deflection) in inches.
 #[derive(Debug, Clone, PartialEq, Serialize)]

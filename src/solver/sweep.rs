@@ -14,7 +14,7 @@ use serde::Serialize;
 use super::eigen::symmetric_eigen;
 use super::modes::{self, Orthonormal, Symmetry, orthonormal_modes};
 use super::{Coordinate, DOF, Parameters, SolveError};
-use crate::model::Helicopter;
+use crate::solver::Helicopter;
 
 /// Number of tracked curves: the elastic modes at Ω > 0 (at rest the two flapping curves have
 /// frequency 0).

@@ -3,8 +3,9 @@
 use serde::Serialize;
 
 use super::response::{ResponsePoint, ResponseSettings, response_at};
-use super::{Parameters, SolveError, solve, solve_three_mode};
-use crate::model::{FieldError, Helicopter};
+use super::{Condition, Parameters, SolveError, solve, solve_three_mode};
+use crate::model::FieldError;
+use crate::solver::Helicopter;
 
 /// Three-mode against eight-mode frequencies across rotor speeds (fig. 6).
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -86,7 +87,7 @@ pub fn rotor_speed_trends(
         three_mode
             .difference_percent
             .push(std::array::from_fn(|i| 100.0 * (three[i] / eight[i] - 1.0)));
-        if w > 0.0 {
+        if Condition::of(w) == Condition::Rotating {
             response.rotor_speeds.push(w);
             response
                 .points
