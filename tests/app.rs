@@ -1,6 +1,8 @@
 //! The app's behaviour with egui_kittest: sliders found by label, frames run, readouts checked
 //! against the solver.
 
+mod common;
+
 use egui::accesskit::Role;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
@@ -362,4 +364,39 @@ fn a_rejected_value_in_a_field_is_named_and_the_last_solution_stays() {
     harness.run();
     assert_eq!(harness.state().error(), None);
     assert_readouts(&harness, &Parameters::of(&preset()).with_rotor_speed(20.0));
+}
+
+#[test]
+fn absurd_models_imported_or_dropped_are_refused_and_the_app_keeps_drawing() {
+    for (what, model, field) in common::absurd_models() {
+        let mut harness = harness();
+        let text = model.to_toml().expect("export");
+        harness
+            .state_mut()
+            .import_model("absurd.toml", text.as_bytes());
+        // Frames with the editor open on the refused values, and a frame with it closed.
+        harness.run_steps(3);
+        harness.state_mut().state.editor_open = false;
+        harness.run_steps(2);
+        let app = harness.state();
+        assert!(app.analysis().is_some(), "{what}: the plots are drawn");
+        match field {
+            Some(field) => {
+                assert!(
+                    app.model_errors().iter().any(|e| e.field == field),
+                    "{what}: {:?}",
+                    app.model_errors()
+                );
+                assert_eq!(app.helicopter().model, preset().model, "{what}");
+                let notice = app.notice().expect("a message");
+                assert!(notice.contains("invalid"), "{what}: {notice}");
+                // The editor shows the refused value as it is, not clamped to the bound.
+                assert_eq!(app.state.model, model, "{what}");
+            }
+            None => {
+                assert!(app.model_errors().is_empty(), "{what}");
+                assert_eq!(app.helicopter().model, model, "{what}");
+            }
+        }
+    }
 }

@@ -1,6 +1,8 @@
 //! What leaves the app and comes back: TOML export and import, the link's fragment, the saved
 //! state, and the hostile inputs each must refuse without harm.
 
+mod common;
+
 use base64::Engine as _;
 use tandem::app::session::{self, MAX_FRAGMENT_LEN};
 use tandem::app::{AppState, LowerTab, TandemApp};
@@ -61,7 +63,7 @@ fn toml_export_then_import_gives_the_identical_edited_model() {
 #[test]
 fn a_link_reopens_the_same_view() {
     let state = edited_state();
-    let fragment = session::to_fragment(&state);
+    let fragment = session::to_fragment(&state).expect("a link");
     assert!(
         fragment.contains("model="),
         "an edited model travels in the link"
@@ -85,7 +87,7 @@ fn a_link_reopens_the_same_view() {
 fn an_unedited_model_is_named_not_copied() {
     let mut state = defaults();
     state.parameters = state.parameters.with_rotor_speed(12.5);
-    let fragment = session::to_fragment(&state);
+    let fragment = session::to_fragment(&state).expect("a link");
     assert!(!fragment.contains("model="), "{fragment}");
     assert!(fragment.len() < 200, "{} characters", fragment.len());
     let restored = session::from_fragment(&fragment).expect("opens");
@@ -95,7 +97,7 @@ fn an_unedited_model_is_named_not_copied() {
 
 /// A valid link with one field replaced.
 fn with_field(key: &str, value: &str) -> String {
-    let fragment = session::to_fragment(&edited_state());
+    let fragment = session::to_fragment(&edited_state()).expect("a link");
     fragment
         .split('&')
         .map(|pair| match pair.split_once('=') {
@@ -140,7 +142,10 @@ fn hostile_links_open_the_defaults_with_a_message() {
         (with_field("model", &bomb), "model"),
         (with_field("model", &negative), "engine.mass"),
         (
-            format!("{}&extra=1", session::to_fragment(&defaults())),
+            format!(
+                "{}&extra=1",
+                session::to_fragment(&defaults()).expect("a link")
+            ),
             "extra",
         ),
     ];
@@ -165,20 +170,20 @@ fn the_saved_state_returns_whole() {
     state.amplitude = 17.5;
     state.lower_tab = LowerTab::Matrix;
     state.editor_open = true;
-    let saved = session::to_saved(&state);
+    let saved = session::to_saved(&state).expect("saved");
     assert_eq!(session::from_saved(&saved).expect("loads").state, state);
     let app = TandemApp::restore(None, Some(&saved)).expect("starts");
     assert_eq!(app.state, state);
     assert_eq!(app.notice(), None);
     // A link wins over the saved state.
-    let link = session::to_fragment(&defaults());
+    let link = session::to_fragment(&defaults()).expect("a link");
     let app = TandemApp::restore(Some(&link), Some(&saved)).expect("starts");
     assert_eq!(app.state, defaults());
 }
 
 #[test]
 fn a_saved_state_of_another_version_or_broken_falls_back_with_a_message() {
-    let saved = session::to_saved(&edited_state());
+    let saved = session::to_saved(&edited_state()).expect("saved");
     let schema = format!("\"schema\":{}", session::SCHEMA_VERSION);
     let mut invalid = edited_state();
     invalid.model.rotor.rear.radius = -5.0;
@@ -188,7 +193,10 @@ fn a_saved_state_of_another_version_or_broken_falls_back_with_a_message() {
         (saved.replace("\"units\"", "\"unitz\""), "unitz"),
         ("{not json".to_owned(), "unreadable"),
         (saved.replace("27.3", "-27.3"), "rotor_speed"),
-        (session::to_saved(&invalid), "rotor.rear.radius"),
+        (
+            session::to_saved(&invalid).expect("saved"),
+            "rotor.rear.radius",
+        ),
     ];
     for (text, names) in cases {
         let message = match session::from_saved(&text) {
@@ -199,5 +207,30 @@ fn a_saved_state_of_another_version_or_broken_falls_back_with_a_message() {
         let app = TandemApp::restore(None, Some(&text)).expect("starts");
         assert_eq!(app.state, defaults());
         assert_eq!(app.notice(), Some(message.as_str()));
+    }
+}
+
+#[test]
+fn absurd_models_in_links_are_refused_naming_the_field() {
+    for (what, model, field) in common::absurd_models() {
+        let state = AppState {
+            model: model.clone(),
+            ..defaults()
+        };
+        let fragment = session::to_fragment(&state).expect("a link");
+        let app = TandemApp::restore(Some(&fragment), None).expect("the app still starts");
+        assert!(app.analysis().is_some(), "{what}");
+        match field {
+            Some(field) => {
+                let notice = app.notice().expect("a message");
+                assert!(notice.contains(field), "{what}: {notice}");
+                assert!(notice.len() < 400, "{what}: {notice}");
+                assert_eq!(app.state, defaults(), "{what}");
+            }
+            None => {
+                assert_eq!(app.notice(), None, "{what}");
+                assert_eq!(app.state.model, model, "{what}");
+            }
+        }
     }
 }

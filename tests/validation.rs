@@ -1,6 +1,8 @@
 //! Every validation error path, from the library and through the CLI: each names its field
 //! and value, and nothing panics.
 
+mod common;
+
 use std::path::PathBuf;
 use std::process::{Command, Output};
 
@@ -385,4 +387,71 @@ fn cli_refuses_bad_flags_and_files() {
         "invalid type",
     );
     let _ = std::fs::remove_file(garbage);
+}
+
+/// Longest message a refusal may print: a field, its rule and a short excerpt.
+const SHORT: usize = 300;
+
+#[test]
+fn absurd_models_are_refused_naming_the_field_or_solve_at_the_bounds() {
+    for (what, model, field) in common::absurd_models() {
+        let path = temp_file(
+            &what.replace(' ', "-"),
+            &model.to_toml().expect("serializes"),
+        );
+        let config = path.to_string_lossy();
+        let output = tandem(&["campbell", "--config", &config, "--format", "json"]);
+        match (tandem::Helicopter::new(&model), field) {
+            (Err(error), Some(field)) => {
+                let message = error.to_string();
+                assert!(message.contains(field), "{what}: {message}");
+                assert!(message.len() < SHORT, "{what}: {} chars", message.len());
+                assert_refused(&output, field);
+                assert!(output.stderr.len() < SHORT, "{what}");
+            }
+            (Ok(helicopter), None) => {
+                let parameters = tandem::Parameters::of(&helicopter);
+                let fan = tandem::solver::campbell::campbell(
+                    &helicopter,
+                    &parameters,
+                    &tandem::solver::linspace(0.0, 40.0, 41),
+                )
+                .unwrap_or_else(|e| panic!("{what}: {e}"));
+                let most = 2 * tandem::model::MAX_BLADES;
+                assert_eq!(fan.per_rev.len(), most as usize, "{what}");
+                assert_eq!(output.status.code(), Some(0), "{what}");
+                // 401 rotor speeds: the output stays a few megabytes.
+                assert!(
+                    output.stdout.len() < 5 << 20,
+                    "{what}: {} bytes",
+                    output.stdout.len()
+                );
+            }
+            (result, field) => panic!("{what}: expected {field:?}, got {:?}", result.err()),
+        }
+        let _ = std::fs::remove_file(&path);
+    }
+}
+
+#[test]
+fn parse_errors_quote_a_short_excerpt_of_the_line() {
+    let nested = format!("title = {}", "[".repeat(20_000));
+    let long_line = format!("title = \"{}\" x", "a".repeat(40_000));
+    let bad_value = presets::TN3849.toml.replace("mass = 2.12", "mass = 2.12.5");
+    for (what, text, needle) in [
+        ("20 000 nested brackets", nested, "line 1"),
+        ("a 40 000-character line", long_line, "line 1"),
+        ("a bad number", bad_value, "mass = 2.12.5"),
+    ] {
+        let message = ModelFile::from_toml(&text)
+            .err()
+            .unwrap_or_else(|| panic!("{what}: accepted"))
+            .to_string();
+        assert!(
+            message.len() < SHORT,
+            "{what}: {} chars: {message:.400}",
+            message.len()
+        );
+        assert!(message.contains(needle), "{what}: {message}");
+    }
 }

@@ -4,7 +4,7 @@
 use egui::{DragValue, Grid, RichText, Stroke, Ui};
 
 use super::state::AppState;
-use crate::model::{BladeStation, FieldError, FuselageStation, Rotor};
+use crate::model::{BladeStation, FieldError, FuselageStation, MAX_BLADES, Rotor};
 use crate::solver::Helicopter;
 
 /// What the editor asks of the app.
@@ -198,8 +198,14 @@ fn status_ui(ui: &mut Ui, errors: &[FieldError]) {
 fn rotor_ui(ui: &mut Ui, fields: &Fields<'_>, rotor: &mut Rotor, path: &str) {
     ui.horizontal(|ui| {
         let label = ui.label("blades p, q");
-        ui.add(DragValue::new(&mut rotor.blades).range(0..=64))
-            .labelled_by(label.id);
+        // The model's own bound; a value outside it (an import) is shown and marked, not
+        // silently clamped.
+        ui.add(
+            DragValue::new(&mut rotor.blades)
+                .range(1..=MAX_BLADES)
+                .clamp_existing_to_range(false),
+        )
+        .labelled_by(label.id);
     });
     fields.mark(ui, &format!("{path}.blades"));
     fields.number(

@@ -85,6 +85,8 @@ pub struct TandemApp {
     screenshot: Arc<Mutex<Option<Arc<egui::ColorImage>>>>,
     /// The state as last saved (the web saves on change).
     saved: Option<AppState>,
+    /// Why the last save failed, said once until it changes.
+    save_failed: Option<String>,
     /// The readout as last published to the page.
     published: String,
 }
@@ -115,6 +117,7 @@ impl TandemApp {
             pending_png: None,
             screenshot: Arc::default(),
             saved: None,
+            save_failed: None,
             published: String::new(),
         };
         app.recompute_if_needed();
@@ -167,7 +170,7 @@ impl TandemApp {
     }
 
     /// The state to save (JSON with its schema version).
-    pub fn saved_state(&self) -> String {
+    pub fn saved_state(&self) -> Result<String, String> {
         session::to_saved(&self.state)
     }
 
@@ -339,12 +342,14 @@ impl TandemApp {
                 self.select_preset(index);
                 self.state.units = Units::default();
             }
-            controls::Action::CopyLink => {
-                let fragment = session::to_fragment(&self.state);
-                let link = platform::share(&fragment).unwrap_or_else(|| format!("#{fragment}"));
-                ui.ctx().copy_text(link.clone());
-                self.link = Some(link);
-            }
+            controls::Action::CopyLink => match session::to_fragment(&self.state) {
+                Ok(fragment) => {
+                    let link = platform::share(&fragment).unwrap_or_else(|| format!("#{fragment}"));
+                    ui.ctx().copy_text(link.clone());
+                    self.link = Some(link);
+                }
+                Err(message) => self.notice = Some(format!("No link: {message}")),
+            },
         }
         let mut exports = Vec::new();
         let edit = editor::editor_window(
@@ -477,8 +482,16 @@ impl TandemApp {
     fn persist(&mut self) {
         let solved = self.model_errors.is_empty() && self.error.is_none();
         if solved && self.saved.as_ref() != Some(&self.state) {
-            platform::store(&session::to_saved(&self.state));
-            self.saved = Some(self.state.clone());
+            match session::to_saved(&self.state).and_then(|json| platform::store(&json)) {
+                Ok(()) => self.saved = Some(self.state.clone()),
+                // Said once: the state stays unsaved, and is tried again when it changes.
+                Err(message) => {
+                    if self.save_failed.as_deref() != Some(message.as_str()) {
+                        self.notice = Some(format!("Not saved in the browser: {message}"));
+                        self.save_failed = Some(message);
+                    }
+                }
+            }
         }
     }
 
@@ -673,7 +686,11 @@ impl eframe::App for TandemApp {
     /// The desktop's saved state (the web saves on change, see `persist`).
     fn save(&mut self, storage: &mut dyn eframe::Storage) {
         if self.model_errors.is_empty() && self.error.is_none() {
-            storage.set_string(session::STORAGE_KEY, self.saved_state());
+            match self.saved_state() {
+                Ok(json) => storage.set_string(session::STORAGE_KEY, json),
+                // The window is closing: the log is the only place left to say it.
+                Err(message) => eprintln!("tandem: the state was not saved: {message}"),
+            }
         }
     }
 }

@@ -103,7 +103,10 @@ mod imp {
 
     pub fn publish_readout(_text: &str) {}
 
-    pub fn store(_json: &str) {}
+    /// The desktop saves through eframe's storage when the window closes (`TandemApp::save`).
+    pub fn store(_json: &str) -> Result<(), String> {
+        Ok(())
+    }
 }
 
 #[cfg(target_arch = "wasm32")]
@@ -204,11 +207,14 @@ mod imp {
         }
     }
 
-    /// Saves the state in the browser's storage (silently skipped where storage is off).
-    pub fn store(json: &str) {
-        if let Some(Ok(Some(storage))) = web_sys::window().map(|w| w.local_storage()) {
-            let _ = storage.set_item(STORAGE_KEY, json);
-        }
+    /// Saves the state in the browser's storage; says why not where storage is off or full.
+    pub fn store(json: &str) -> Result<(), String> {
+        let storage = web_sys::window()
+            .ok_or("no window")?
+            .local_storage()
+            .map_err(js_error)?
+            .ok_or("the browser offers no storage here")?;
+        storage.set_item(STORAGE_KEY, json).map_err(js_error)
     }
 }
 

@@ -65,13 +65,14 @@ struct Saved {
     state: serde_json::Value,
 }
 
-/// The state as saved: JSON with its schema version.
-pub fn to_saved(state: &AppState) -> String {
+/// The state as saved: JSON with its schema version. Fails only if the state holds what JSON
+/// cannot (a non-finite number), and says so.
+pub fn to_saved(state: &AppState) -> Result<String, String> {
     serde_json::to_string(&SavedRef {
         schema: SCHEMA_VERSION,
         state,
     })
-    .unwrap_or_default()
+    .map_err(|e| format!("the state could not be written as JSON: {e}"))
 }
 
 /// A saved state, checked. The message says why it was not usable.
@@ -122,7 +123,7 @@ fn preset_model(name: &str) -> Option<ModelFile> {
 
 /// The URL fragment (without `#`) that reopens this view: slider values, load case, method,
 /// selected mode, units, preset and, if edited, the model.
-pub fn to_fragment(state: &AppState) -> String {
+pub fn to_fragment(state: &AppState) -> Result<String, String> {
     let p = &state.parameters;
     let edited = preset_model(&state.preset).as_ref() != Some(&state.model);
     let link = Link {
@@ -138,14 +139,15 @@ pub fn to_fragment(state: &AppState) -> String {
         mode: state.selected_mode,
         fu: state.units.frequency,
         su: state.units.rotor_speed,
-        model: edited.then(|| encode_model(&state.model)),
+        model: edited.then(|| encode_model(&state.model)).transpose()?,
     };
-    serde_urlencoded::to_string(&link).unwrap_or_default()
+    serde_urlencoded::to_string(&link).map_err(|e| format!("the link could not be written: {e}"))
 }
 
-fn encode_model(model: &ModelFile) -> String {
-    let json = serde_json::to_vec(model).unwrap_or_default();
-    URL_SAFE_NO_PAD.encode(miniz_oxide::deflate::compress_to_vec(&json, 9))
+fn encode_model(model: &ModelFile) -> Result<String, String> {
+    let json =
+        serde_json::to_vec(model).map_err(|e| format!("the model could not be written: {e}"))?;
+    Ok(URL_SAFE_NO_PAD.encode(miniz_oxide::deflate::compress_to_vec(&json, 9)))
 }
 
 fn decode_model(text: &str) -> Result<ModelFile, String> {

@@ -267,6 +267,8 @@ pub enum SolveError {
     NoConvergence,
     /// A matrix that must be inverted is singular.
     Singular(&'static str),
+    /// Matching the modes of one sweep point to the next failed (where and why).
+    Tracking(String),
 }
 
 impl fmt::Display for SolveError {
@@ -277,6 +279,7 @@ impl fmt::Display for SolveError {
             Self::NotPositiveDefinite(what) => write!(f, "{what} is not positive definite"),
             Self::NoConvergence => f.write_str("the eigenvalue iteration did not converge"),
             Self::Singular(what) => write!(f, "{what} is singular"),
+            Self::Tracking(why) => write!(f, "mode tracking failed {why}"),
         }
     }
 }

@@ -113,10 +113,14 @@ pub fn track(
             ))
         })
         .collect::<Result<Vec<_>, SolveError>>()?;
-    Ok(track_points(helicopter, &points, values))
+    track_points(helicopter, &points, values)
 }
 
-fn track_points(helicopter: &Helicopter, points: &[PointModes], values: Vec<f64>) -> TrackedSweep {
+fn track_points(
+    helicopter: &Helicopter,
+    points: &[PointModes],
+    values: Vec<f64>,
+) -> Result<TrackedSweep, SolveError> {
     let n = points.len();
     let m = &helicopter.mass;
     // position[k][c]: sorted index of curve c at point k.
@@ -135,7 +139,8 @@ fn track_points(helicopter: &Helicopter, points: &[PointModes], values: Vec<f64>
         let mac = std::array::from_fn::<[f64; CURVES], CURVES, _>(|i| {
             std::array::from_fn(|j| weighted[i].dot(&next.shapes[j]).powi(2))
         });
-        let assignment = assign(&mac, &previous.frequencies, &next.frequencies);
+        let assignment = assign(&mac, &previous.frequencies, &next.frequencies)
+            .map_err(|why| SolveError::Tracking(format!("at {}: {why}", values[k])))?;
         let before = position[k - 1];
         position.push(before.map(|i| assignment[i]));
         confidence.push(before.map(|i| mac[i][assignment[i]]));
@@ -157,13 +162,13 @@ fn track_points(helicopter: &Helicopter, points: &[PointModes], values: Vec<f64>
         .collect();
     let crossings = crossings(&curves, &values);
     let veerings = veerings(helicopter, &curves, points, &position, &values);
-    TrackedSweep {
+    Ok(TrackedSweep {
         values,
         curves,
         sorted,
         crossings,
         veerings,
-    }
+    })
 }
 
 /// The one-to-one matching of sorted modes at one point to the next with the least total cost
@@ -174,7 +179,7 @@ fn assign(
     mac: &[[f64; CURVES]; CURVES],
     before: &[f64; CURVES],
     after: &[f64; CURVES],
-) -> [usize; CURVES] {
+) -> Result<[usize; CURVES], String> {
     let cost: [[f64; CURVES]; CURVES] = std::array::from_fn(|i| {
         std::array::from_fn(|j| {
             let scale = before[i].max(after[j]);
@@ -186,6 +191,9 @@ fn assign(
             1.0 - mac[i][j] + FREQUENCY_WEIGHT * distance
         })
     });
+    if cost.iter().flatten().any(|c| !c.is_finite()) {
+        return Err("a mode's frequency or shape is not finite".into());
+    }
     let cheapest = cost.map(|row| {
         (0..CURVES)
             .min_by(|&a, &b| row[a].total_cmp(&row[b]))
@@ -196,7 +204,7 @@ fn assign(
         .iter()
         .all(|&j| !std::mem::replace(&mut used[j], true))
     {
-        return cheapest;
+        return Ok(cheapest);
     }
     // Integer weights for the Hungarian method (costs are within [0, 1.2]).
     let weights = Matrix::square_from_vec(
@@ -205,13 +213,17 @@ fn assign(
             .map(|c| (c * 1e12).round() as i64)
             .collect(),
     );
-    match weights {
-        Ok(w) => {
-            let (_, columns) = kuhn_munkres_min(&w);
-            std::array::from_fn(|i| columns.get(i).copied().unwrap_or(i))
+    let weights = weights.map_err(|e| format!("the assignment's cost matrix: {e}"))?;
+    let (_, columns) = kuhn_munkres_min(&weights);
+    let mut assignment = [0; CURVES];
+    let mut used = [false; CURVES];
+    for (i, slot) in assignment.iter_mut().enumerate() {
+        match columns.get(i) {
+            Some(&j) if j < CURVES && !std::mem::replace(&mut used[j], true) => *slot = j,
+            _ => return Err("the assignment is not one-to-one".into()),
         }
-        Err(_) => std::array::from_fn(|i| i),
     }
+    Ok(assignment)
 }
 
 fn point_modes(

@@ -1,4 +1,6 @@
 //! Models shared by the tests.
+// Each test crate uses a part of this module.
+#![allow(dead_code)]
 
 use tandem::model::{FuselageStation, ModelFile};
 use tandem::presets;
@@ -25,4 +27,81 @@ pub fn fore_aft_symmetric() -> ModelFile {
         .collect();
     model.engine.position_over_l = 0.5;
     model
+}
+
+/// Absurd but well-formed models, each with the field its refusal must name (`None`: the model
+/// is at the bounds and must solve).
+pub fn absurd_models() -> Vec<(&'static str, ModelFile, Option<&'static str>)> {
+    let preset = || ModelFile::from_toml(presets::TN3849.toml).expect("preset parses");
+    let with = |change: fn(&mut ModelFile)| {
+        let mut model = preset();
+        change(&mut model);
+        model
+    };
+    vec![
+        (
+            "a million blades",
+            with(|m| m.rotor.front.blades = 1_000_000),
+            Some("rotor.front.blades"),
+        ),
+        (
+            "2^31 blades",
+            with(|m| m.rotor.rear.blades = 1 << 31),
+            Some("rotor.rear.blades"),
+        ),
+        (
+            "u32::MAX blades",
+            with(|m| m.rotor.front.blades = u32::MAX),
+            Some("rotor.front.blades"),
+        ),
+        (
+            "1001 fuselage stations",
+            with(|m| m.fuselage.stations = fuselage_stations(1001)),
+            Some("fuselage.stations"),
+        ),
+        (
+            "1000 stations in every table, 64 blades",
+            with(|m| {
+                for rotor in [&mut m.rotor.front, &mut m.rotor.rear] {
+                    rotor.blades = tandem::model::MAX_BLADES;
+                    rotor.stations = blade_stations(rotor.radius, tandem::model::MAX_STATIONS);
+                }
+                m.fuselage.stations = fuselage_stations(tandem::model::MAX_STATIONS);
+            }),
+            None,
+        ),
+    ]
+}
+
+/// `n` blade stations evenly from the hinge to the tip: uniform mass, and a mode orthogonal to the
+/// rigid flapping and translation as the paper assumes (the Legendre polynomial P2 in r/R).
+pub fn blade_stations(radius: f64, n: usize) -> Vec<tandem::model::BladeStation> {
+    (0..n)
+        .map(|i| {
+            let r = radius * (i as f64 + 0.5) / n as f64;
+            tandem::model::BladeStation {
+                r,
+                mass: 0.0009,
+                mode: {
+                    let u = r / radius;
+                    6.0 * u * u - 6.0 * u + 1.0
+                },
+            }
+        })
+        .collect()
+}
+
+/// `n` fuselage stations from hub to hub with a symmetric bending mode.
+pub fn fuselage_stations(n: usize) -> Vec<FuselageStation> {
+    (0..n)
+        .map(|i| {
+            let s_over_l = i as f64 / (n - 1) as f64;
+            FuselageStation {
+                s_over_l,
+                length: 500.0 / n as f64,
+                mass: 10.0 / n as f64,
+                mode: (std::f64::consts::TAU * s_over_l).cos(),
+            }
+        })
+        .collect()
 }
