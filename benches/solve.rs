@@ -84,7 +84,9 @@ fn edited_state() -> tandem::app::AppState {
 #[divan::bench]
 fn saved_state(bencher: divan::Bencher) {
     let state = edited_state();
-    bencher.bench(|| tandem::app::session::to_saved(divan::black_box(&state)));
+    bencher.bench(|| {
+        tandem::app::session::to_saved(divan::black_box(&state), &tandem::app::Views::default())
+    });
 }
 
 /// "Copy link" with an edited model: JSON, deflate, base64url.

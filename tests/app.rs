@@ -400,3 +400,65 @@ fn absurd_models_imported_or_dropped_are_refused_and_the_app_keeps_drawing() {
         }
     }
 }
+
+/// A point the app recorded in its layout this frame.
+fn recorded(harness: &Harness<'_, TandemApp>, name: &str) -> egui::Pos2 {
+    tandem::app::layout::rects(&harness.ctx)
+        .get(name)
+        .unwrap_or_else(|| panic!("{name} is recorded"))
+        .center()
+}
+
+#[test]
+fn dragging_on_the_campbell_diagram_sets_the_rotor_speed() {
+    let mut harness = harness();
+    let (low, high) = (
+        recorded(&harness, "campbell.rotor_speed_min"),
+        recorded(&harness, "campbell.rotor_speed_max"),
+    );
+    let at = |speed: f64| egui::pos2(low.x + (high.x - low.x) * (speed / 40.0) as f32, low.y);
+    // From the cursor at 30 rad/s to 20, in steps, as a hand would.
+    harness.drag_at(at(30.0));
+    harness.run();
+    for speed in [28.0, 25.0, 22.0, 20.0] {
+        harness.hover_at(at(speed));
+        harness.run();
+    }
+    harness.drop_at(at(20.0));
+    harness.run();
+    let p = harness.state().state.parameters;
+    assert!(
+        (p.rotor_speed - 20.0).abs() <= 0.1 + 1e-9,
+        "Ω = {}",
+        p.rotor_speed
+    );
+    assert_readouts(
+        &harness,
+        &Parameters::of(&preset()).with_rotor_speed(p.rotor_speed),
+    );
+    // A click sets Ω to 0.1 rad/s; past the end it stops at the end.
+    harness.drag_at(at(35.0));
+    harness.drop_at(at(35.0));
+    harness.run();
+    let speed = harness.state().state.parameters.rotor_speed;
+    assert!((speed - 35.0).abs() <= 0.1 + 1e-9, "Ω = {speed}");
+    assert_eq!((speed * 10.0).round(), speed * 10.0, "a multiple of 0.1");
+}
+
+#[test]
+fn clicking_a_curve_on_the_campbell_diagram_selects_its_mode() {
+    let mut harness = harness();
+    let modes = solver::solve(&preset(), &Parameters::of(&preset())).expect("solve");
+    for index in [2, 4, 0] {
+        let point = recorded(
+            &harness,
+            &format!("campbell.mode{}", modes.elastic[index].number),
+        );
+        harness.drag_at(point);
+        harness.drop_at(point);
+        harness.run();
+        let state = &harness.state().state;
+        assert_eq!(state.selected_mode, index);
+        assert!((state.parameters.rotor_speed - 30.0).abs() < 0.1 + 1e-9);
+    }
+}

@@ -5,7 +5,7 @@ mod common;
 
 use base64::Engine as _;
 use tandem::app::session::{self, MAX_FRAGMENT_LEN};
-use tandem::app::{AppState, LowerTab, TandemApp};
+use tandem::app::{AppState, LowerTab, TandemApp, Views};
 use tandem::model::{BladeStation, ModelFile};
 use tandem::solver::response::{LoadCase, Method};
 use tandem::units::{FrequencyUnit, RotorSpeedUnit, Units};
@@ -68,19 +68,13 @@ fn a_link_reopens_the_same_view() {
         fragment.contains("model="),
         "an edited model travels in the link"
     );
-    let restored = session::from_fragment(&fragment)
-        .expect("the link opens")
-        .state;
-    // A link carries the view's inputs, not its cosmetics: those are the defaults.
-    let expected = AppState {
-        amplitude: restored.amplitude,
-        lower_tab: LowerTab::Trends,
-        ..state
-    };
-    assert_eq!(restored, expected);
+    let restored = session::from_fragment(&fragment).expect("the link opens");
+    assert_eq!(restored.state, state);
+    // A link carries the view's inputs, not the panels' own state: those are the defaults.
+    assert_eq!(restored.views, Views::default());
     // With and without '#'.
     let again = session::from_fragment(&format!("#{fragment}")).expect("opens");
-    assert_eq!(again.state, restored);
+    assert_eq!(again.state, restored.state);
 }
 
 #[test]
@@ -165,15 +159,18 @@ fn hostile_links_open_the_defaults_with_a_message() {
 #[test]
 fn the_saved_state_returns_whole() {
     let mut state = edited_state();
-    state.playing = true;
-    state.superpose = true;
-    state.amplitude = 17.5;
-    state.lower_tab = LowerTab::Matrix;
     state.editor_open = true;
-    let saved = session::to_saved(&state).expect("saved");
-    assert_eq!(session::from_saved(&saved).expect("loads").state, state);
+    let mut views = Views::default();
+    views.mode_shape.playing = true;
+    views.mode_shape.superpose = true;
+    views.mode_shape.amplitude = 17.5;
+    views.response.log_amplitude = true;
+    views.lower.tab = LowerTab::Matrix;
+    let saved = session::to_saved(&state, &views).expect("saved");
+    let loaded = session::from_saved(&saved).expect("loads");
+    assert_eq!((&loaded.state, &loaded.views), (&state, &views));
     let app = TandemApp::restore(None, Some(&saved)).expect("starts");
-    assert_eq!(app.state, state);
+    assert_eq!((&app.state, &app.views), (&state, &views));
     assert_eq!(app.notice(), None);
     // A link wins over the saved state.
     let link = session::to_fragment(&defaults()).expect("a link");
@@ -183,7 +180,8 @@ fn the_saved_state_returns_whole() {
 
 #[test]
 fn a_saved_state_of_another_version_or_broken_falls_back_with_a_message() {
-    let saved = session::to_saved(&edited_state()).expect("saved");
+    let views = Views::default();
+    let saved = session::to_saved(&edited_state(), &views).expect("saved");
     let schema = format!("\"schema\":{}", session::SCHEMA_VERSION);
     let mut invalid = edited_state();
     invalid.model.rotor.rear.radius = -5.0;
@@ -192,9 +190,13 @@ fn a_saved_state_of_another_version_or_broken_falls_back_with_a_message() {
         (saved.replace(&schema, "\"schema\":99"), "schema 99"),
         (saved.replace("\"units\"", "\"unitz\""), "unitz"),
         ("{not json".to_owned(), "unreadable"),
+        (
+            saved.replace("\"amplitude\":40.0", "\"amplitude\":1e9"),
+            "mode_shape.amplitude",
+        ),
         (saved.replace("27.3", "-27.3"), "rotor_speed"),
         (
-            session::to_saved(&invalid).expect("saved"),
+            session::to_saved(&invalid, &views).expect("saved"),
             "rotor.rear.radius",
         ),
     ];

@@ -1,16 +1,26 @@
 //! Fig. 2: the Campbell diagram, with the rotor-speed cursor that can be dragged.
 
-use egui::{Color32, Stroke, Ui};
+use egui::{Color32, Response, Stroke, Ui};
 use egui_plot::{
-    Corner, Line, LineStyle, MarkerShape, Plot, PlotPoint, PlotPoints, Points, Span, Text, VLine,
+    Corner, Line, LineStyle, MarkerShape, Plot, PlotPoint, PlotPoints, PlotTransform, PlotUi,
+    Points, Span, Text, VLine,
 };
 
-use super::{
-    AppState, Export, ExportButtons, compact_legend, frequency_ceiling, mode_color, region,
-};
+use super::export::ExportButtons;
+use super::layout;
+use super::style::{CURSOR, HARMONIC, compact_legend, frequency_ceiling, mode_color};
+use super::view::{Action, Inputs, View};
 use crate::analysis::Analysis;
 use crate::report::{Format, campbell_report};
+use crate::solver::campbell::Campbell;
 use crate::units::{FrequencyUnit, Units};
+
+/// The Campbell panel (it keeps no state of its own).
+#[derive(Debug, Default)]
+pub struct CampbellView;
+
+const HOVER: &str = "Solid: coupled modes, tracked by shape (one colour per mode). Dashed: \
+    uncoupled components. Grey rays: n per rev, blade passage bold. Drag or click to set Ω.";
 
 /// Plot coordinates of (Ω, ω) in the chosen units; per-rev divides by each point's own Ω.
 #[derive(Clone, Copy)]
@@ -19,16 +29,11 @@ struct Axes {
     /// Highest plotted value (per-rev only: the hyperbolas of fixed frequencies go to infinity
     /// at rest).
     ceiling: f64,
+    /// The last rotor speed of the diagram, rad/s.
+    top: f64,
 }
 
 impl Axes {
-    fn new(units: Units) -> Self {
-        Self {
-            units,
-            ceiling: frequency_ceiling(units.frequency),
-        }
-    }
-
     fn x(self, rotor_speed: f64) -> f64 {
         rotor_speed * self.units.rotor_speed.scale()
     }
@@ -50,218 +55,307 @@ impl Axes {
             .filter_map(|(k, &w)| self.point(w, frequency(k, w)))
             .collect()
     }
+
+    fn per_rev(self) -> bool {
+        self.units.frequency == FrequencyUnit::PerRev
+    }
+
+    /// One rad/s in the plot's frequency unit (away from per-rev).
+    fn frequency_scale(self) -> f64 {
+        self.units.frequency.scale(1.0).unwrap_or(1.0)
+    }
 }
 
-pub fn campbell_ui(
-    ui: &mut Ui,
-    analysis: &Analysis,
-    state: &mut AppState,
-    height: f32,
-    exports: &mut Vec<Export>,
-) {
-    let fan = &analysis.campbell;
-    // The cursor marks the Ω solved (a rejected value typed in a field is not drawn).
-    let omega = analysis.parameters.rotor_speed;
-    let speeds = &fan.rotor_speeds;
-    let top = speeds.last().copied().unwrap_or(40.0);
-    let axes = Axes::new(state.units);
-    let (x_unit, y_unit) = (
-        state.units.rotor_speed.symbol(),
-        state.units.frequency.symbol(),
-    );
-    let buttons = ui
-        .horizontal(|ui| {
-            ui.label("Campbell diagram (fig. 2): coupled frequencies against rotor speed")
-                .on_hover_text("Solid: coupled modes, tracked by shape (one colour per mode). Dashed: uncoupled components. Grey rays: n per rev, blade passage bold. Drag or click to set Ω.");
-            ExportButtons::ui(ui, "the Campbell diagram", true)
-        })
-        .inner;
-    let per_rev = state.units.frequency == FrequencyUnit::PerRev;
-    let (response, plot_area) = region(ui, |ui| {
-        Plot::new("campbell")
-            .height(height - 30.0)
-            .legend(compact_legend(Corner::LeftTop))
-            .x_axis_label(format!("rotor speed Ω ({x_unit})"))
-            .y_axis_label(format!("frequency ({y_unit})"))
-            .include_y(0.0)
-            .include_y(if per_rev {
-                axes.ceiling
-            } else {
-                215.0 * state.units.frequency.scale(1.0).unwrap_or(1.0)
+impl View for CampbellView {
+    fn ui(&mut self, ui: &mut Ui, inputs: Inputs<'_>) -> Vec<Action> {
+        let Inputs {
+            state, analysis, ..
+        } = inputs;
+        let fan = &analysis.campbell;
+        let axes = Axes {
+            units: state.units,
+            ceiling: frequency_ceiling(state.units.frequency),
+            top: analysis.settings.rotor_speed_range.1,
+        };
+        let buttons = ui
+            .horizontal_wrapped(|ui| {
+                ui.label("Campbell diagram (fig. 2): coupled frequencies against rotor speed")
+                    .on_hover_text(HOVER);
+                ExportButtons::ui(ui, "campbell", "the Campbell diagram", true)
             })
-            .allow_drag(false)
-            .allow_zoom(false)
-            .allow_scroll(false)
-            .show(ui, |plot| {
-                if let Some(margins) = &analysis.margins {
-                    let (lo, hi) = margins.band;
-                    plot.span(
-                        Span::new("", axes.x(lo)..=axes.x(hi))
-                            .fill(Color32::from_rgba_unmultiplied(120, 120, 120, 30)),
+            .inner;
+        let forcing_top = analysis.settings.forcing_range.1;
+        let (plot, area) = layout::region(ui, |ui| {
+            Plot::new("campbell")
+                .legend(compact_legend(Corner::LeftTop))
+                .x_axis_label(format!(
+                    "rotor speed Ω ({})",
+                    state.units.rotor_speed.symbol()
+                ))
+                .y_axis_label(format!("frequency ({})", state.units.frequency.symbol()))
+                .include_y(0.0)
+                .include_y(if axes.per_rev() {
+                    axes.ceiling
+                } else {
+                    forcing_top * axes.frequency_scale()
+                })
+                .allow_drag(false)
+                .allow_zoom(false)
+                .allow_scroll(false)
+                .show(ui, |plot| {
+                    band_items(plot, analysis, axes);
+                    per_rev_items(plot, fan, axes);
+                    uncoupled_items(plot, fan, axes);
+                    coupled_items(plot, fan, axes);
+                    marker_items(plot, fan, axes);
+                    plot.vline(
+                        VLine::new("", axes.x(analysis.parameters.rotor_speed))
+                            .stroke(Stroke::new(2.0, CURSOR)),
                     );
-                }
-                for line in &fan.per_rev {
-                    let n = f64::from(line.harmonic);
-                    let (width, color) = if line.blade_passage {
-                        (2.0, Color32::from_rgb(230, 140, 0))
-                    } else {
-                        (0.8, Color32::GRAY)
-                    };
-                    plot.line(
-                        Line::new("n per rev", axes.curve(speeds, |_, w| n * w))
-                            .color(color)
-                            .width(width),
-                    );
-                    // Label each ray where it leaves the plot (200 rad/s or the last Ω).
-                    let end = if per_rev {
-                        0.9 * top
-                    } else {
-                        top.min(190.0 / n)
-                    };
-                    if let Some([x, y]) = axes.point(end, n * end) {
-                        let lift = if per_rev {
-                            0.15
-                        } else {
-                            5.0 * axes.units.frequency.scale(1.0).unwrap_or(1.0)
-                        };
-                        plot.text(Text::new(
-                            "",
-                            PlotPoint::new(x, y + lift),
-                            format!("{}P", line.harmonic),
-                        ));
-                    }
-                }
-                let u = &fan.uncoupled;
-                let dashed = LineStyle::Dashed { length: 6.0 };
-                for values in [&u.flapping, &u.front_bending, &u.rear_bending] {
-                    plot.line(
-                        Line::new("uncoupled (dashed)", axes.curve(speeds, |k, _| values[k]))
-                            .style(dashed)
-                            .color(Color32::DARK_GRAY),
-                    );
-                }
-                for (name, value) in [("ω_f1", u.fuselage_bending), ("ω_e", u.engine)] {
-                    plot.line(
-                        Line::new("uncoupled (dashed)", axes.curve(speeds, |_, _| value))
-                            .style(dashed)
-                            .color(Color32::DARK_GRAY),
-                    );
-                    let at = if per_rev { 0.9 * top } else { 0.04 * top };
-                    if let Some([x, y]) = axes.point(at, value) {
-                        plot.text(Text::new("", PlotPoint::new(x, y * 1.04), name));
-                    }
-                }
-                for (c, curve) in fan.curves.iter().enumerate() {
-                    let points: PlotPoints = speeds
-                        .iter()
-                        .zip(&curve.frequencies)
-                        .filter(|(_, f)| **f > 0.0)
-                        .filter_map(|(w, f)| axes.point(*w, *f))
-                        .collect();
-                    let label = format!(
-                        "curve {} ({:?}, {})",
-                        c + 1,
-                        curve
-                            .symmetry
-                            .first()
-                            .copied()
-                            .unwrap_or(crate::solver::Symmetry::S),
-                        curve.dominant.first().map_or("", |d| d.name())
-                    );
-                    plot.line(Line::new(label, points).color(mode_color(c)).width(2.0));
-                }
-                let marks = |name: &str, points: Vec<[f64; 2]>, shape: MarkerShape| {
-                    Points::new(name.to_owned(), points)
-                        .shape(shape)
-                        .radius(5.0)
-                        .color(Color32::BLACK)
-                };
-                plot.points(marks(
-                    "crossing",
-                    fan.crossings
-                        .iter()
-                        .filter_map(|c| axes.point(c.at, c.frequency))
-                        .collect(),
-                    MarkerShape::Cross,
-                ));
-                plot.points(marks(
-                    "veering",
-                    fan.veerings
-                        .iter()
-                        .filter_map(|v| axes.point(v.at, v.frequency))
-                        .collect(),
-                    MarkerShape::Diamond,
-                ));
-                plot.points(
-                    Points::new(
-                        "nP resonance",
-                        fan.intersections
-                            .iter()
-                            .filter_map(|x| axes.point(x.rotor_speed, x.frequency))
-                            .collect::<Vec<_>>(),
-                    )
-                    .radius(3.0)
-                    .color(Color32::from_rgb(200, 0, 0)),
-                );
-                plot.vline(
-                    VLine::new("", axes.x(omega))
-                        .stroke(Stroke::new(2.0, Color32::from_rgb(200, 0, 0))),
-                );
-                plot.pointer_coordinate()
-            })
-    });
-    let plot_response = response.response.clone();
-    buttons.queue(
-        "tandem-campbell",
-        plot_area,
-        || campbell_report(fan, Format::Csv),
-        exports,
-    );
-    let Some(pointer) = response.inner else {
-        return;
-    };
-    // The pointer back in rad/s.
-    let pointer_speed = pointer.x / state.units.rotor_speed.scale();
-    if plot_response.dragged() || plot_response.clicked() {
-        state.parameters.rotor_speed = (pointer_speed * 10.0).round().clamp(0.0, top * 10.0) / 10.0;
-        if plot_response.clicked()
-            && let Some((curve, k)) = nearest_curve(analysis, axes, pointer_speed, pointer.y)
-        {
-            // The curve's rank among the elastic modes (the flapping pair has none at rest).
-            let missing = crate::solver::sweep::CURVES - analysis.modes.elastic.len();
-            if let Some(index) = fan.curves[curve].sorted_index[k].checked_sub(missing) {
-                state.selected_mode = index;
-            }
+                    plot.pointer_coordinate()
+                })
+        });
+        layout::record(ui.ctx(), "campbell.plot", plot.response.rect);
+        record_positions(ui.ctx(), &plot.transform, analysis, axes);
+        let csv = || campbell_report(fan, Format::Csv);
+        let mut actions = buttons.actions("tandem-campbell", area, Some(&csv));
+        if let Some(pointer) = plot.inner {
+            actions.extend(pointer_actions(&plot.response, analysis, axes, pointer));
         }
-    } else if plot_response.hovered()
-        && let Some((c, k)) = nearest_curve(analysis, axes, pointer_speed, pointer.y)
-    {
-        let curve = &fan.curves[c];
-        let f = curve.frequencies[k];
-        let w = speeds[k];
-        // Near the curve: 8 rad/s, or its equivalent in the plot's unit.
-        let near = 8.0 * state.units.frequency.scale(w).unwrap_or(1.0);
-        if axes.y(w, f).is_some_and(|y| (y - pointer.y).abs() < near) {
-            let unit = state.units.frequency.absolute();
-            let per_rev = crate::report::per_rev(f, w)
-                .map_or_else(String::new, |p| format!(" ({p:.2} per rev)"));
-            let _ = plot_response.on_hover_text_at_pointer(format!(
-                "curve {} — mode {} at Ω = {:.1} {x_unit}: {}{per_rev}, {:?}, mostly {}",
-                c + 1,
-                curve.sorted_index[k] + 1,
-                axes.x(w),
-                unit.format(f, w, 2),
-                curve.symmetry[k],
-                curve.dominant[k].name()
+        actions
+    }
+}
+
+/// Screen points of the plot for the tests: the ends of the rotor-speed axis
+/// (`campbell.rotor_speed_min`, `…_max`, at mid height) and each elastic mode at the current Ω
+/// (`campbell.mode{number}`).
+fn record_positions(
+    ctx: &egui::Context,
+    transform: &PlotTransform,
+    analysis: &Analysis,
+    axes: Axes,
+) {
+    let mid = transform.frame().center().y;
+    let at = |name: &str, x: f32, y: f32| {
+        layout::record(
+            ctx,
+            name,
+            egui::Rect::from_min_size(egui::pos2(x, y), egui::Vec2::ZERO),
+        );
+    };
+    let (low, high) = analysis.settings.rotor_speed_range;
+    at(
+        "campbell.rotor_speed_min",
+        transform.position_from_point_x(axes.x(low)),
+        mid,
+    );
+    at(
+        "campbell.rotor_speed_max",
+        transform.position_from_point_x(axes.x(high)),
+        mid,
+    );
+    let omega = analysis.parameters.rotor_speed;
+    for mode in &analysis.modes.elastic {
+        if let Some([x, y]) = axes.point(omega, mode.frequency) {
+            let position = transform.position_from_point(&PlotPoint::new(x, y));
+            at(
+                &format!("campbell.mode{}", mode.number),
+                position.x,
+                position.y,
+            );
+        }
+    }
+}
+
+/// The operating band of the margins, shaded.
+fn band_items(plot: &mut PlotUi<'_>, analysis: &Analysis, axes: Axes) {
+    if let Some(margins) = &analysis.margins {
+        let (lo, hi) = margins.band;
+        plot.span(
+            Span::new("", axes.x(lo)..=axes.x(hi))
+                .fill(Color32::from_rgba_unmultiplied(120, 120, 120, 30)),
+        );
+    }
+}
+
+/// The n-per-rev rays, blade passage bold, each labelled where it leaves the plot.
+fn per_rev_items(plot: &mut PlotUi<'_>, fan: &Campbell, axes: Axes) {
+    let speeds = &fan.rotor_speeds;
+    for line in &fan.per_rev {
+        let n = f64::from(line.harmonic);
+        let (width, color) = if line.blade_passage {
+            (2.0, HARMONIC)
+        } else {
+            (0.8, Color32::GRAY)
+        };
+        plot.line(
+            Line::new("n per rev", axes.curve(speeds, |_, w| n * w))
+                .color(color)
+                .width(width),
+        );
+        // At 190 rad/s (near the top of the plot) or the last Ω.
+        let end = if axes.per_rev() {
+            0.9 * axes.top
+        } else {
+            axes.top.min(190.0 / n)
+        };
+        if let Some([x, y]) = axes.point(end, n * end) {
+            let lift = if axes.per_rev() {
+                0.15
+            } else {
+                5.0 * axes.frequency_scale()
+            };
+            plot.text(Text::new(
+                "",
+                PlotPoint::new(x, y + lift),
+                format!("{}P", line.harmonic),
             ));
         }
     }
 }
 
+/// The uncoupled components, dashed: flapping, blade bending, fuselage and engine.
+fn uncoupled_items(plot: &mut PlotUi<'_>, fan: &Campbell, axes: Axes) {
+    let speeds = &fan.rotor_speeds;
+    let u = &fan.uncoupled;
+    let dashed = |points| {
+        Line::new("uncoupled (dashed)", points)
+            .style(LineStyle::Dashed { length: 6.0 })
+            .color(Color32::DARK_GRAY)
+    };
+    for values in [&u.flapping, &u.front_bending, &u.rear_bending] {
+        plot.line(dashed(axes.curve(speeds, |k, _| values[k])));
+    }
+    for (name, value) in [("ω_f1", u.fuselage_bending), ("ω_e", u.engine)] {
+        plot.line(dashed(axes.curve(speeds, |_, _| value)));
+        let at = if axes.per_rev() {
+            0.9 * axes.top
+        } else {
+            0.04 * axes.top
+        };
+        if let Some([x, y]) = axes.point(at, value) {
+            plot.text(Text::new("", PlotPoint::new(x, y * 1.04), name));
+        }
+    }
+}
+
+/// The coupled modes, one colour per tracked curve.
+fn coupled_items(plot: &mut PlotUi<'_>, fan: &Campbell, axes: Axes) {
+    for (c, curve) in fan.curves.iter().enumerate() {
+        let points: PlotPoints = fan
+            .rotor_speeds
+            .iter()
+            .zip(&curve.frequencies)
+            .filter(|(_, f)| **f > 0.0)
+            .filter_map(|(w, f)| axes.point(*w, *f))
+            .collect();
+        let label = match (curve.symmetry.first(), curve.dominant.first()) {
+            (Some(symmetry), Some(dominant)) => {
+                format!("curve {} ({symmetry:?}, {})", c + 1, dominant.name())
+            }
+            _ => format!("curve {}", c + 1),
+        };
+        plot.line(Line::new(label, points).color(mode_color(c)).width(2.0));
+    }
+}
+
+/// Crossings, veerings and nP resonances.
+fn marker_items(plot: &mut PlotUi<'_>, fan: &Campbell, axes: Axes) {
+    let marks = |name: &str, points: Vec<[f64; 2]>, shape: MarkerShape| {
+        Points::new(name.to_owned(), points)
+            .shape(shape)
+            .radius(5.0)
+            .color(Color32::BLACK)
+    };
+    plot.points(marks(
+        "crossing",
+        fan.crossings
+            .iter()
+            .filter_map(|c| axes.point(c.at, c.frequency))
+            .collect(),
+        MarkerShape::Cross,
+    ));
+    plot.points(marks(
+        "veering",
+        fan.veerings
+            .iter()
+            .filter_map(|v| axes.point(v.at, v.frequency))
+            .collect(),
+        MarkerShape::Diamond,
+    ));
+    plot.points(
+        Points::new(
+            "nP resonance",
+            fan.intersections
+                .iter()
+                .filter_map(|x| axes.point(x.rotor_speed, x.frequency))
+                .collect::<Vec<_>>(),
+        )
+        .radius(3.0)
+        .color(CURSOR),
+    );
+}
+
+/// Dragging or clicking sets Ω (to 0.1 rad/s); a click near a curve selects its mode; hovering
+/// names the mode under the pointer.
+fn pointer_actions(
+    response: &Response,
+    analysis: &Analysis,
+    axes: Axes,
+    pointer: PlotPoint,
+) -> Vec<Action> {
+    let fan = &analysis.campbell;
+    // The pointer back in rad/s.
+    let speed = pointer.x / axes.units.rotor_speed.scale();
+    let nearest = nearest_curve(fan, axes, speed, pointer.y);
+    let mut actions = Vec::new();
+    if response.dragged() || response.clicked() {
+        let speed = (speed * 10.0).round().clamp(0.0, axes.top * 10.0) / 10.0;
+        // Only a change is asked for: a held drag asks nothing and the app can idle.
+        if speed != analysis.parameters.rotor_speed {
+            actions.push(Action::SetRotorSpeed(speed));
+        }
+        // The curve's rank among the elastic modes (the flapping pair has none at rest).
+        let missing = crate::solver::sweep::CURVES - analysis.modes.elastic.len();
+        if response.clicked()
+            && let Some((curve, k)) = nearest
+            && let Some(index) = fan.curves[curve].sorted_index[k].checked_sub(missing)
+        {
+            actions.push(Action::SelectMode(index));
+        }
+    } else if response.hovered()
+        && let Some((c, k)) = nearest
+    {
+        hover_ui(response, fan, axes, (c, k), pointer.y);
+    }
+    actions
+}
+
+fn hover_ui(response: &Response, fan: &Campbell, axes: Axes, (c, k): (usize, usize), y: f64) {
+    let curve = &fan.curves[c];
+    let (f, w) = (curve.frequencies[k], fan.rotor_speeds[k]);
+    // Near the curve: 8 rad/s, or its equivalent in the plot's unit.
+    let near = 8.0 * axes.units.frequency.scale(w).unwrap_or(1.0);
+    if axes.y(w, f).is_some_and(|at| (at - y).abs() < near) {
+        let unit = axes.units.frequency.absolute();
+        let per_rev =
+            crate::report::per_rev(f, w).map_or_else(String::new, |p| format!(" ({p:.2} per rev)"));
+        response.clone().on_hover_text_at_pointer(format!(
+            "curve {} — mode {} at Ω = {:.1} {}: {}{per_rev}, {:?}, mostly {}",
+            c + 1,
+            curve.sorted_index[k] + 1,
+            axes.x(w),
+            axes.units.rotor_speed.symbol(),
+            unit.format(f, w, 2),
+            curve.symmetry[k],
+            curve.dominant[k].name()
+        ));
+    }
+}
+
 /// The tracked curve passing nearest (Ω, y) at the sweep point nearest Ω (rad/s), and that
 /// point; `y` is in the plot's unit.
-fn nearest_curve(analysis: &Analysis, axes: Axes, speed: f64, y: f64) -> Option<(usize, usize)> {
-    let fan = &analysis.campbell;
+fn nearest_curve(fan: &Campbell, axes: Axes, speed: f64, y: f64) -> Option<(usize, usize)> {
     let k = (0..fan.rotor_speeds.len()).min_by(|&a, &b| {
         (fan.rotor_speeds[a] - speed)
             .abs()

@@ -3,21 +3,16 @@
 
 use egui::{RichText, Slider, Ui};
 
-use super::{AppState, mode_label};
+use super::layout;
+use super::mode_label;
+use super::state::AppState;
+use super::view::Action;
 use crate::analysis::Analysis;
 use crate::report::hertz;
+use crate::solver::Parameters;
 use crate::solver::response::{LoadCase, Method};
-use crate::units::{FrequencyUnit, RotorSpeedUnit};
+use crate::units::{FrequencyUnit, RotorSpeedUnit, Units};
 use crate::{presets, ranges};
-
-/// What the controls ask of the app beyond editing the state.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Action {
-    None,
-    SelectPreset(usize),
-    Reset,
-    CopyLink,
-}
 
 /// What the controls show of the app's condition.
 pub struct Status<'a> {
@@ -26,6 +21,10 @@ pub struct Status<'a> {
     /// Number of invalid values in the edited model.
     pub model_errors: usize,
     pub recompute_ms: f64,
+    /// A message for the user, until dismissed.
+    pub notice: Option<&'a str>,
+    /// The last link made with "Copy link".
+    pub link: Option<&'a str>,
 }
 
 /// Labels of the sliders (the tests find the sliders by them).
@@ -61,40 +60,92 @@ fn scaled_slider(
             .clamping(egui::SliderClamping::Never)
             .step_by(step),
     );
+    record_slider(ui, label, &response);
     if response.changed() {
         *value = shown / scale;
     }
     response
 }
 
-pub fn controls_ui(
-    ui: &mut Ui,
-    state: &mut AppState,
-    status: Status<'_>,
-    notice: &mut Option<String>,
-    link: Option<&str>,
-) -> Action {
-    let mut action = Action::None;
+/// Records a slider's rail and number field (`{label}.rail`, `{label}.field`) for the page.
+fn record_slider(ui: &Ui, label: &str, response: &egui::Response) {
+    let rail_width = ui.spacing().slider_width;
+    let rect = response.rect;
+    let rail = egui::Rect::from_min_size(rect.min, egui::vec2(rail_width, rect.height()));
+    let mut field = rect;
+    field.min.x = rail.max.x + ui.spacing().item_spacing.x;
+    layout::record(ui.ctx(), &format!("{label}.rail"), rail);
+    layout::record(ui.ctx(), &format!("{label}.field"), field);
+}
+
+const ROTOR_SPEED_HOVER: &str = "Ω: rotor speed. The paper's operating speed is 30 rad/s \
+    (286.5 rpm). Drag the cursor on the Campbell diagram too.";
+const FUSELAGE_HOVER: &str = "ω_f,1: first free-free bending frequency of the uncoupled \
+    fuselage (Table I: 89.2 rad/s). Fig. 4 sweeps it.";
+const SOUTHWELL_HOVER: &str = "K_F,1 = K_R,1: Southwell coefficient of the blades' first \
+    bending mode, both rotors (Table I: 6.2). Rotating blade frequency √(ω_1² + K Ω²). Fig. 5 \
+    sweeps it.";
+const DAMPING_HOVER: &str = "g_h: structural damping, multiplying the whole stiffness \
+    K(1 + i g). The paper's response curves use 0.1.";
+const PRESET_HOVER: &str = "tn3849: Table I as printed. tn3849-authors: with l_cg/l = 0.465, \
+    k/l = 0.575, closer to the printed matrices.";
+const LINK_HOVER: &str = "A link that opens this view: sliders, load case, method, selected \
+    mode, units, preset and any edited data";
+const MARGIN_HOVER: &str =
+    "The paper's design rule: natural frequencies away from integral multiples of the rotor speed";
+
+/// The left panel. It edits copies of the state's values and asks for each change.
+pub fn controls_ui(ui: &mut Ui, state: &AppState, status: &Status<'_>) -> Vec<Action> {
+    let mut actions = Vec::new();
     ui.heading("Tandem");
     ui.label("Coupled vibrations of a tandem helicopter (NACA TN 3849)");
-    if let Some(message) = notice.as_deref() {
-        let mut dismiss = false;
+    if let Some(message) = status.notice {
         ui.horizontal_wrapped(|ui| {
             ui.label(RichText::new(message).color(ui.visuals().warn_fg_color));
-            dismiss = ui.small_button("OK").clicked();
+            if ui.small_button("OK").clicked() {
+                actions.push(Action::DismissNotice);
+            }
         });
-        if dismiss {
-            *notice = None;
-        }
     }
     ui.separator();
+    let mut parameters = state.parameters;
+    sliders_ui(ui, state.units, &mut parameters);
+    if parameters != state.parameters {
+        actions.push(Action::SetParameters(parameters));
+    }
+    let mut units = state.units;
+    units_ui(ui, &mut units);
+    if units != state.units {
+        actions.push(Action::SetUnits(units));
+    }
+    ui.separator();
+    case_and_method_ui(ui, state, &mut actions);
+    ui.separator();
+    model_buttons_ui(ui, state, status, &mut actions);
+    ui.separator();
+    if let Some(message) = status.error {
+        ui.label(
+            RichText::new(format!("Not updated: {message}")).color(ui.visuals().error_fg_color),
+        );
+    }
+    if let Some(analysis) = status.analysis {
+        modes_ui(ui, state, analysis, &mut actions);
+    }
+    ui.label(RichText::new(format!("recompute {:.2} ms", status.recompute_ms)).weak());
+    actions
+}
 
+fn sliders_ui(ui: &mut Ui, units: Units, p: &mut Parameters) {
     ui.spacing_mut().slider_width = 110.0;
-    let units = state.units;
-    let p = &mut state.parameters;
     let speed = units.rotor_speed;
-    scaled_slider(ui, &mut p.rotor_speed, ranges::ROTOR_SPEED, (speed.scale(), speed.symbol()), ROTOR_SPEED)
-        .on_hover_text("Ω: rotor speed. The paper's operating speed is 30 rad/s (286.5 rpm). Drag the cursor on the Campbell diagram too.");
+    scaled_slider(
+        ui,
+        &mut p.rotor_speed,
+        ranges::ROTOR_SPEED,
+        (speed.scale(), speed.symbol()),
+        ROTOR_SPEED,
+    )
+    .on_hover_text(ROTOR_SPEED_HOVER);
     ui.label(match speed {
         RotorSpeedUnit::RadPerSec => format!(
             "   = {:.1} rpm = {:.3} Hz",
@@ -116,50 +167,66 @@ pub fn controls_ui(
         (absolute.scale(1.0).unwrap_or(1.0), absolute.symbol()),
         FUSELAGE_FREQUENCY,
     )
-    .on_hover_text("ω_f,1: first free-free bending frequency of the uncoupled fuselage (Table I: 89.2 rad/s). Fig. 4 sweeps it.");
+    .on_hover_text(FUSELAGE_HOVER);
     let mut southwell = p.southwell_front;
-    if ui
-        .add(
-            Slider::new(&mut southwell, ranges::SOUTHWELL.0..=ranges::SOUTHWELL.1)
-                .text(SOUTHWELL)
-                .step_by(0.05),
-        )
-        .on_hover_text("K_F,1 = K_R,1: Southwell coefficient of the blades' first bending mode, both rotors (Table I: 6.2). Rotating blade frequency √(ω_1² + K Ω²). Fig. 5 sweeps it.")
-        .changed()
-    {
+    let (low, high) = ranges::SOUTHWELL;
+    let response = ui.add(
+        Slider::new(&mut southwell, low..=high)
+            .text(SOUTHWELL)
+            .step_by(0.05),
+    );
+    record_slider(ui, SOUTHWELL, &response);
+    if response.on_hover_text(SOUTHWELL_HOVER).changed() {
         *p = p.with_southwell(southwell);
     }
-    ui.add(
-        Slider::new(
-            &mut p.structural_damping,
-            ranges::STRUCTURAL_DAMPING.0..=ranges::STRUCTURAL_DAMPING.1,
-        )
+    let (low, high) = ranges::STRUCTURAL_DAMPING;
+    let response = ui.add(
+        Slider::new(&mut p.structural_damping, low..=high)
             .text(DAMPING)
             .step_by(0.005),
-    )
-    .on_hover_text("g_h: structural damping, multiplying the whole stiffness K(1 + i g). The paper's response curves use 0.1.");
-    units_ui(ui, state);
-    ui.separator();
+    );
+    record_slider(ui, DAMPING, &response);
+    response.on_hover_text(DAMPING_HOVER);
+}
 
+fn case_and_method_ui(ui: &mut Ui, state: &AppState, actions: &mut Vec<Action>) {
     ui.label("Load case (unit force)")
         .on_hover_text("Where the oscillating force acts; the response is read at the cockpit (front-hub station, s/l = 0).");
     ui.horizontal_wrapped(|ui| {
         for case in LoadCase::ALL {
-            ui.radio_value(&mut state.case, case, case.name())
+            let radio = ui
+                .radio(state.case == case, case.name())
                 .on_hover_text(case.description());
+            layout::record(ui.ctx(), &format!("case {}", case.name()), radio.rect);
+            if radio.clicked() {
+                actions.push(Action::SetCase(case));
+            }
         }
     });
     ui.label("Response method");
-    ui.radio_value(&mut state.method, Method::Paper, "paper: elastic modes")
-        .on_hover_text("The paper's modal sum over the six elastic modes (eqs. 22–28)");
-    ui.radio_value(
-        &mut state.method,
-        Method::Full,
-        "full: with rigid-body motion",
-    )
-    .on_hover_text("All eight modes: the free helicopter's rigid translation and pitch included");
-    ui.separator();
+    for (method, name, hover) in [
+        (
+            Method::Paper,
+            "paper: elastic modes",
+            "The paper's modal sum over the six elastic modes (eqs. 22–28)",
+        ),
+        (
+            Method::Full,
+            "full: with rigid-body motion",
+            "All eight modes: the free helicopter's rigid translation and pitch included",
+        ),
+    ] {
+        if ui
+            .radio(state.method == method, name)
+            .on_hover_text(hover)
+            .clicked()
+        {
+            actions.push(Action::SetMethod(method));
+        }
+    }
+}
 
+fn model_buttons_ui(ui: &mut Ui, state: &AppState, status: &Status<'_>, actions: &mut Vec<Action>) {
     egui::ComboBox::from_label("Preset")
         .selected_text(state.preset.as_str())
         .show_ui(ui, |ui| {
@@ -169,12 +236,12 @@ pub fn controls_ui(
                     .on_hover_text(preset.description)
                     .clicked()
                 {
-                    action = Action::SelectPreset(i);
+                    actions.push(Action::SelectPreset(i));
                 }
             }
         })
         .response
-        .on_hover_text("tn3849: Table I as printed. tn3849-authors: with l_cg/l = 0.465, k/l = 0.575, closer to the printed matrices.");
+        .on_hover_text(PRESET_HOVER);
     ui.horizontal(|ui| {
         if ui
             .button("Reset")
@@ -183,81 +250,73 @@ pub fn controls_ui(
             )
             .clicked()
         {
-            action = Action::Reset;
+            actions.push(Action::Reset);
         }
         let editor = if status.model_errors > 0 {
             format!("Component data ({} invalid)", status.model_errors)
         } else {
             "Component data".to_owned()
         };
-        ui.toggle_value(&mut state.editor_open, editor)
-            .on_hover_text("Edit the rotors, fuselage and engine; import or export them as TOML");
+        let mut open = state.editor_open;
+        if ui
+            .toggle_value(&mut open, editor)
+            .on_hover_text("Edit the rotors, fuselage and engine; import or export them as TOML")
+            .changed()
+        {
+            actions.push(Action::ShowEditor(open));
+        }
     });
-    if ui
-        .button("Copy link")
-        .on_hover_text("A link that opens this view: sliders, load case, method, selected mode, units, preset and any edited data")
-        .clicked()
-    {
-        action = Action::CopyLink;
+    let copy = ui.button("Copy link").on_hover_text(LINK_HOVER);
+    layout::record(ui.ctx(), "copy_link", copy.rect);
+    if copy.clicked() {
+        actions.push(Action::CopyLink);
     }
-    if let Some(link) = link {
+    if let Some(link) = status.link {
         let mut text = link.to_owned();
         ui.add(egui::TextEdit::singleline(&mut text).desired_width(f32::INFINITY))
             .on_hover_text("Copied to the clipboard; select it to copy by hand");
     }
-    ui.separator();
-
-    let Status {
-        analysis,
-        error,
-        recompute_ms,
-        ..
-    } = status;
-    if let Some(message) = error {
-        ui.label(
-            RichText::new(format!("Not updated: {message}")).color(ui.visuals().error_fg_color),
-        );
-    }
-    if let Some(analysis) = analysis {
-        ui.label(RichText::new("Natural modes").strong())
-            .on_hover_text("Coupled elastic modes at the current Ω; click one to show its shape");
-        let omega = analysis.parameters.rotor_speed;
-        for (i, mode) in analysis.modes.elastic.iter().enumerate() {
-            if ui
-                .selectable_label(state.selected_mode == i, mode_label(mode, omega, units))
-                .clicked()
-            {
-                state.selected_mode = i;
-            }
-        }
-        ui.label(format!(
-            "{} zero-frequency modes (rigid body{})",
-            analysis.modes.rigid_body_count(),
-            if analysis.modes.rigid_body_count() > 2 {
-                ", flapping at rest"
-            } else {
-                ""
-            }
-        ));
-        if let Some(margins) = &analysis.margins
-            && let Some(worst) = margins
-                .modes
-                .iter()
-                .min_by(|a, b| a.smallest_margin.total_cmp(&b.smallest_margin))
-        {
-            ui.label(format!(
-                "Smallest resonance margin within ±5 % of Ω: mode {} to {}P, {:.1} %",
-                worst.number, worst.closest_harmonic, worst.smallest_margin
-            ))
-            .on_hover_text("The paper's design rule: natural frequencies away from integral multiples of the rotor speed");
-        }
-    }
-    ui.label(RichText::new(format!("recompute {recompute_ms:.2} ms")).weak());
-    action
 }
 
-fn units_ui(ui: &mut Ui, state: &mut AppState) {
-    let units = &mut state.units;
+/// The mode list (click one to select it) and the smallest resonance margin.
+fn modes_ui(ui: &mut Ui, state: &AppState, analysis: &Analysis, actions: &mut Vec<Action>) {
+    ui.label(RichText::new("Natural modes").strong())
+        .on_hover_text("Coupled elastic modes at the current Ω; click one to show its shape");
+    let omega = analysis.parameters.rotor_speed;
+    for (i, mode) in analysis.modes.elastic.iter().enumerate() {
+        if ui
+            .selectable_label(
+                state.selected_mode == i,
+                mode_label(mode, omega, state.units),
+            )
+            .clicked()
+        {
+            actions.push(Action::SelectMode(i));
+        }
+    }
+    let rigid = analysis.modes.rigid_body_count();
+    ui.label(format!(
+        "{rigid} zero-frequency modes (rigid body{})",
+        if rigid > 2 { ", flapping at rest" } else { "" }
+    ));
+    if let Some(margins) = &analysis.margins
+        && let Some(worst) = margins
+            .modes
+            .iter()
+            .min_by(|a, b| a.smallest_margin.total_cmp(&b.smallest_margin))
+    {
+        ui.label(format!(
+            "Smallest resonance margin within ±{:.0} % of Ω: mode {} to {}P, {:.1} %",
+            100.0 * analysis.settings.band,
+            worst.number,
+            worst.closest_harmonic,
+            worst.smallest_margin
+        ))
+        .on_hover_text(MARGIN_HOVER);
+    }
+}
+
+fn units_ui(ui: &mut Ui, units: &mut Units) {
     unit_choice_ui(ui, FREQUENCY_UNIT, &mut units.frequency, FrequencyUnit::ALL, FrequencyUnit::symbol)
         .on_hover_text("Frequencies in rad/s (the paper's), Hz, cycles per minute, or per rotor revolution ω/Ω (rad/s at rest)");
     unit_choice_ui(

@@ -4,17 +4,9 @@
 use egui::{DragValue, Grid, RichText, Stroke, Ui};
 
 use super::state::AppState;
+use super::view::Action;
 use crate::model::{BladeStation, FieldError, FuselageStation, MAX_BLADES, Rotor};
 use crate::solver::Helicopter;
-
-/// What the editor asks of the app.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Action {
-    None,
-    Import,
-    Export,
-    Revert,
-}
 
 /// Title of the editor's window (the tests find it by it).
 pub const TITLE: &str = "Component data";
@@ -23,16 +15,16 @@ pub const TITLE: &str = "Component data";
 /// an override when one is switched on).
 pub fn editor_window(
     ctx: &egui::Context,
-    state: &mut AppState,
+    state: &AppState,
     errors: &[FieldError],
     valid: &Helicopter,
-) -> Action {
-    let mut action = Action::None;
-    let AppState {
-        editor_open, model, ..
-    } = state;
+) -> Vec<Action> {
+    let mut actions = Vec::new();
+    let mut open = state.editor_open;
+    let mut edited = state.model.clone();
+    let model = &mut edited;
     egui::Window::new(TITLE)
-        .open(editor_open)
+        .open(&mut open)
         // Over the right-hand column: the controls, the Campbell diagram and the response
         // stay in view while editing.
         .default_pos([780.0, 30.0])
@@ -47,7 +39,7 @@ pub fn editor_window(
                     )
                     .clicked()
                 {
-                    action = Action::Import;
+                    actions.push(Action::ImportModel);
                 }
                 if ui
                     .add_enabled(errors.is_empty(), egui::Button::new("Export TOML…"))
@@ -55,14 +47,14 @@ pub fn editor_window(
                     .on_disabled_hover_text("Correct the marked values first")
                     .clicked()
                 {
-                    action = Action::Export;
+                    actions.push(Action::ExportModel);
                 }
                 if ui
                     .button("Revert to preset")
                     .on_hover_text("Discard the edits: the preset's own data")
                     .clicked()
                 {
-                    action = Action::Revert;
+                    actions.push(Action::RevertModel);
                 }
             });
             status_ui(ui, errors);
@@ -170,7 +162,13 @@ pub fn editor_window(
                     );
                 });
         });
-    action
+    if open != state.editor_open {
+        actions.push(Action::ShowEditor(open));
+    }
+    if edited != state.model {
+        actions.push(Action::EditModel(Box::new(edited)));
+    }
+    actions
 }
 
 fn status_ui(ui: &mut Ui, errors: &[FieldError]) {

@@ -1,56 +1,55 @@
 //! The Tandem app: one screen of panels over the solver library.
 //!
-//! How a slider reaches the plots: [`controls::controls_ui`] edits [`AppState`] (plain data);
-//! [`TandemApp::ui`] sees that the parameters differ from those of the last
-//! [`analysis::Analysis`], calls [`analysis::analyse`] once, and every panel then draws from that
-//! one result — `campbell::campbell_ui`, `mode_shape::mode_shape_ui`,
-//! `response::response_ui`, `trends::trends_ui`, `tables::tables_ui`. No panel solves
-//! anything. Nothing changes and nothing animates: no repaint is requested, the app idles.
+//! How a slider reaches the plots, in one frame of [`TandemApp::ui`]:
+//! 1. [`controls::controls_ui`] draws the sliders from [`AppState`] (read only) and returns an
+//!    [`Action::SetParameters`] when one moves; the editor window returns its edits the same way.
+//! 2. [`TandemApp::apply`] carries the actions out on the state; an edited model is validated.
+//! 3. [`TandemApp::recompute_if_needed`] sees that the parameters differ from those of the last
+//!    [`analysis::Analysis`] and calls [`analysis::analyse_from`] once.
+//! 4. The four panels — [`campbell::CampbellView`], [`mode_shape::ModeShapeView`],
+//!    [`response::ResponseView`], [`lower::LowerView`] (trends and tables) — each draw in their
+//!    own cell of [`layout::grid`] from that one result and return actions (the Campbell
+//!    cursor's [`Action::SetRotorSpeed`], a clicked mode), applied after them.
 //!
-//! The component data editor (`editor`) edits `AppState::model`; each valid edit replaces the
-//! solved [`Helicopter`], an invalid one leaves it and is marked. `session` turns the state into
-//! a saved state or a link and back; `platform` holds what differs between desktop and web.
+//! No panel solves anything or writes the state; each keeps its own view state ([`Views`]).
+//! Nothing changes and nothing animates: no repaint is requested, the app idles. `session`
+//! turns the state into a saved state or a link and back; `platform` holds what differs between
+//! desktop and web; `export` writes files; `style` is the look.
 
 mod campbell;
 mod controls;
 mod editor;
+mod export;
+pub mod layout;
+mod lower;
 mod mode_shape;
 pub mod platform;
 mod response;
 pub mod session;
 pub mod state;
+mod style;
 mod tables;
 mod trends;
+mod view;
 
-use std::sync::{Arc, Mutex};
+use egui::Ui;
 
-use egui::{Color32, Rect, Ui};
-
-pub use self::state::{AppState, LowerTab};
+pub use self::lower::{LowerTab, LowerView};
+pub use self::mode_shape::ModeShapeView;
+pub use self::response::ResponseView;
+pub use self::state::{AppState, Views};
+pub use self::style::install_fonts;
+pub use self::view::{Action, Export, Inputs, View};
 use crate::analysis::{self, Analysis, AnalysisSettings};
 use crate::model::{FieldError, ModelError, ModelFile};
 use crate::presets;
-use crate::solver::Helicopter;
 use crate::solver::response::{LoadCase, Method, ResponseSettings};
-use crate::solver::{ElasticMode, Parameters};
+use crate::solver::{ElasticMode, Helicopter, Parameters};
 use crate::units::{FrequencyUnit, Units};
-
-/// A file a panel asked for; the app writes it after the frame is drawn.
-#[derive(Debug, Clone)]
-pub enum Export {
-    /// A text file (CSV, TOML).
-    Text {
-        name: String,
-        mime: &'static str,
-        text: String,
-    },
-    /// A picture of the screen region `rect` (a plot), as PNG.
-    Png { name: String, rect: Rect },
-}
 
 /// What the last analysis was computed for.
 #[derive(Debug, Clone, Copy, PartialEq)]
-struct Inputs {
+struct Solved {
     model_revision: u64,
     parameters: Parameters,
     case: LoadCase,
@@ -61,6 +60,9 @@ struct Inputs {
 pub struct TandemApp {
     /// What the user has set.
     pub state: AppState,
+    /// The panels' own view state.
+    pub views: Views,
+    campbell: campbell::CampbellView,
     /// The last valid model: what the plots show while the edited one is invalid.
     helicopter: Helicopter,
     /// Counts the models solved, so that an analysis is never reused across models.
@@ -68,7 +70,7 @@ pub struct TandemApp {
     /// Why the edited model is not the one solved (empty when it is).
     model_errors: Vec<FieldError>,
     analysis: Option<Analysis>,
-    computed: Option<Inputs>,
+    computed: Option<Solved>,
     /// Last solver error, shown instead of updating the plots.
     error: Option<String>,
     /// Wall time of the last recompute, ms.
@@ -79,16 +81,13 @@ pub struct TandemApp {
     link: Option<String>,
     /// Files picked in the browser, arriving after the frame that asked.
     inbox: platform::Inbox,
-    /// A PNG waiting for the screenshot of its frame.
-    pending_png: Option<(String, Rect)>,
-    /// Where the screenshot arrives (the integration calls back from its own context).
-    screenshot: Arc<Mutex<Option<Arc<egui::ColorImage>>>>,
-    /// The state as last saved (the web saves on change).
-    saved: Option<AppState>,
+    exporter: export::Exporter,
+    /// The state and views as last saved (the web saves on change).
+    saved: Option<(AppState, Views)>,
     /// Why the last save failed, said once until it changes.
     save_failed: Option<String>,
-    /// The readout as last published to the page.
-    published: String,
+    /// What was last published to the page: readout, notice, layout.
+    published: [String; 3],
 }
 
 fn load_preset(index: usize) -> Result<(presets::Preset, Helicopter), String> {
@@ -104,6 +103,8 @@ impl TandemApp {
         let (preset, helicopter) = load_preset(0)?;
         let mut app = Self {
             state: AppState::for_preset(&preset, &helicopter),
+            views: Views::default(),
+            campbell: campbell::CampbellView,
             helicopter,
             model_revision: 0,
             model_errors: Vec::new(),
@@ -114,11 +115,10 @@ impl TandemApp {
             notice: None,
             link: None,
             inbox: platform::Inbox::default(),
-            pending_png: None,
-            screenshot: Arc::default(),
+            exporter: export::Exporter::default(),
             saved: None,
             save_failed: None,
-            published: String::new(),
+            published: Default::default(),
         };
         app.recompute_if_needed();
         Ok(app)
@@ -138,7 +138,10 @@ impl TandemApp {
             (None, None) => return Ok(app),
         };
         match restored {
-            Ok(restored) => app.replace(restored.state, restored.helicopter),
+            Ok(restored) => {
+                app.views = restored.views;
+                app.replace(restored.state, restored.helicopter);
+            }
             Err(message) => app.notice = Some(message),
         }
         Ok(app)
@@ -171,7 +174,7 @@ impl TandemApp {
 
     /// The state to save (JSON with its schema version).
     pub fn saved_state(&self) -> Result<String, String> {
-        session::to_saved(&self.state)
+        session::to_saved(&self.state, &self.views)
     }
 
     /// Replaces the state and the model, dropping the analysis of the old model.
@@ -255,9 +258,12 @@ impl TandemApp {
                     format!("Imported {name}.")
                 } else {
                     self.state.editor_open = true;
+                    let first = self.model_errors.first().map(ToString::to_string);
                     format!(
-                        "Imported {name}: {} invalid value(s), marked in the editor; the plots keep the last valid model.",
-                        self.model_errors.len()
+                        "Imported {name}: {} invalid value(s), marked in the editor ({}); the \
+                         plots keep the last valid model.",
+                        self.model_errors.len(),
+                        first.unwrap_or_default()
                     )
                 });
             }
@@ -268,7 +274,7 @@ impl TandemApp {
     /// Recomputes the analysis when the inputs changed since the last one; on failure keeps
     /// the last good analysis and records the message.
     fn recompute_if_needed(&mut self) {
-        let inputs = Inputs {
+        let inputs = Solved {
             model_revision: self.model_revision,
             parameters: self.state.parameters,
             case: self.state.case,
@@ -309,111 +315,140 @@ impl TandemApp {
 
     /// The whole screen.
     pub fn ui(&mut self, ui: &mut Ui) {
-        self.receive_files(ui.ctx());
-        let action = egui::Panel::left("controls")
+        let ctx = ui.ctx().clone();
+        layout::begin(&ctx);
+        self.receive_files(&ctx);
+        if let Some(message) = self.exporter.receive().pop() {
+            self.notice = Some(message);
+        }
+        let status = controls::Status {
+            analysis: self.analysis.as_ref(),
+            error: self.error.as_deref(),
+            model_errors: self.model_errors.len(),
+            recompute_ms: self.recompute_ms,
+            notice: self.notice.as_deref(),
+            link: self.link.as_deref(),
+        };
+        let mut actions = egui::Panel::left("controls")
             .exact_size(300.0)
             .show(ui, |ui| {
                 egui::ScrollArea::vertical()
-                    .show(ui, |ui| {
-                        controls::controls_ui(
-                            ui,
-                            &mut self.state,
-                            controls::Status {
-                                analysis: self.analysis.as_ref(),
-                                error: self.error.as_deref(),
-                                model_errors: self.model_errors.len(),
-                                recompute_ms: self.recompute_ms,
-                            },
-                            &mut self.notice,
-                            self.link.as_deref(),
-                        )
-                    })
+                    .show(ui, |ui| controls::controls_ui(ui, &self.state, &status))
                     .inner
             })
             .inner;
-        match action {
-            controls::Action::None => {}
-            controls::Action::SelectPreset(index) => self.select_preset(index),
-            controls::Action::Reset => {
-                let index = presets::ALL
-                    .iter()
-                    .position(|p| p.name == self.state.preset)
-                    .unwrap_or(0);
-                self.select_preset(index);
-                self.state.units = Units::default();
-            }
-            controls::Action::CopyLink => match session::to_fragment(&self.state) {
-                Ok(fragment) => {
-                    let link = platform::share(&fragment).unwrap_or_else(|| format!("#{fragment}"));
-                    ui.ctx().copy_text(link.clone());
-                    self.link = Some(link);
-                }
-                Err(message) => self.notice = Some(format!("No link: {message}")),
-            },
-        }
-        let mut exports = Vec::new();
-        let edit = editor::editor_window(
-            ui.ctx(),
-            &mut self.state,
+        actions.extend(editor::editor_window(
+            &ctx,
+            &self.state,
             &self.model_errors,
             &self.helicopter,
-        );
-        self.editor_action(edit, ui.ctx(), &mut exports);
-        self.apply_model_edit();
+        ));
+        self.apply(actions, &ctx);
         self.recompute_if_needed();
-        self.publish();
-        let Some(analysis) = self.analysis.as_ref() else {
-            egui::CentralPanel::default().show(ui, |ui| {
-                ui.label(self.error.as_deref().unwrap_or("No analysis yet"));
-            });
-            return;
-        };
-        let state = &mut self.state;
-        let helicopter = &self.helicopter;
-        egui::CentralPanel::default().show(ui, |ui| {
-            let height = (ui.available_height() - 8.0) / 2.0;
-            ui.columns(2, |columns| {
-                let (left, right) = columns.split_at_mut(1);
-                let (left, right) = (&mut left[0], &mut right[0]);
-                campbell::campbell_ui(left, analysis, state, height, &mut exports);
-                response::response_ui(left, analysis, state, height, &mut exports);
-                mode_shape::mode_shape_ui(right, helicopter, analysis, state, height, &mut exports);
-                lower_ui(right, analysis, state, height, &mut exports);
-            });
-        });
-        self.carry_out(exports, ui.ctx());
-        self.take_screenshot(ui.ctx());
+        let actions = egui::CentralPanel::default()
+            .show(ui, |ui| self.panels_ui(ui))
+            .inner;
+        if !actions.is_empty() {
+            // What the panels asked for shows in the next frame.
+            ctx.request_repaint();
+            self.apply(actions, &ctx);
+        }
+        self.publish(&ctx);
         self.persist();
     }
 
-    fn editor_action(
-        &mut self,
-        action: editor::Action,
-        ctx: &egui::Context,
-        exports: &mut Vec<Export>,
-    ) {
-        match action {
-            editor::Action::None => {}
-            editor::Action::Import => {
-                if let Err(message) = platform::pick_model_file(&self.inbox, ctx) {
-                    self.notice = Some(format!("Not imported: {message}"));
+    /// The four panels in a 2×2 grid: Campbell and mode shape above, response and the lower
+    /// tabs below.
+    fn panels_ui(&mut self, ui: &mut Ui) -> Vec<Action> {
+        let Some(analysis) = self.analysis.as_ref() else {
+            ui.label(self.error.as_deref().unwrap_or("No analysis yet"));
+            return Vec::new();
+        };
+        let inputs = Inputs {
+            state: &self.state,
+            analysis,
+            helicopter: &self.helicopter,
+        };
+        let area = ui.available_rect_before_wrap();
+        let views: [(&str, &mut dyn View); 4] = [
+            ("campbell", &mut self.campbell),
+            ("mode_shape", &mut self.views.mode_shape),
+            ("response", &mut self.views.response),
+            ("lower", &mut self.views.lower),
+        ];
+        let mut actions = Vec::new();
+        for (cell, (name, view)) in layout::grid(area, 2, 2, layout::GAP).into_iter().zip(views) {
+            actions.extend(layout::cell(ui, cell, name, |ui| view.ui(ui, inputs)));
+        }
+        actions
+    }
+
+    /// Carries out what the controls and panels asked for.
+    pub fn apply(&mut self, actions: Vec<Action>, ctx: &egui::Context) {
+        for action in actions {
+            match action {
+                Action::SetParameters(parameters) => self.state.parameters = parameters,
+                Action::SetRotorSpeed(speed) => self.state.parameters.rotor_speed = speed,
+                Action::SelectMode(index) => self.state.selected_mode = index,
+                Action::SetCase(case) => self.state.case = case,
+                Action::SetMethod(method) => self.state.method = method,
+                Action::SetUnits(units) => self.state.units = units,
+                Action::SelectPreset(index) => self.select_preset(index),
+                Action::Reset => {
+                    let index = presets::ALL
+                        .iter()
+                        .position(|p| p.name == self.state.preset)
+                        .unwrap_or(0);
+                    self.select_preset(index);
+                    self.state.units = Units::default();
                 }
-            }
-            editor::Action::Export => match self.state.model.to_toml() {
-                Ok(text) => exports.push(Export::Text {
-                    name: "tandem-model.toml".into(),
-                    mime: "application/toml",
-                    text,
-                }),
-                Err(e) => self.notice = Some(format!("Not exported: {e}")),
-            },
-            editor::Action::Revert => {
-                if let Some(preset) = presets::find(&self.state.preset)
-                    && let Ok(model) = ModelFile::from_toml(preset.toml)
+                Action::CopyLink => self.copy_link(ctx),
+                Action::DismissNotice => self.notice = None,
+                Action::ShowEditor(open) => self.state.editor_open = open,
+                Action::EditModel(model) => self.state.model = *model,
+                Action::ImportModel => {
+                    if let Err(message) = platform::pick_model_file(&self.inbox, ctx) {
+                        self.notice = Some(format!("Not imported: {message}"));
+                    }
+                }
+                Action::ExportModel => match self.state.model.to_toml() {
+                    Ok(text) => self.export(
+                        Export::Text {
+                            name: "tandem-model.toml".into(),
+                            mime: "application/toml",
+                            text,
+                        },
+                        ctx,
+                    ),
+                    Err(e) => self.notice = Some(format!("Not exported: {e}")),
+                },
+                Action::RevertModel => match presets::find(&self.state.preset)
+                    .ok_or_else(|| format!("no preset named {:?}", self.state.preset))
+                    .and_then(|p| ModelFile::from_toml(p.toml).map_err(|e| e.to_string()))
                 {
-                    self.state.model = model;
-                }
+                    Ok(model) => self.state.model = model,
+                    Err(message) => self.notice = Some(format!("Not reverted: {message}")),
+                },
+                Action::Export(export) => self.export(export, ctx),
             }
+        }
+        self.apply_model_edit();
+    }
+
+    fn export(&mut self, export: Export, ctx: &egui::Context) {
+        if let Some(message) = self.exporter.export(export, ctx) {
+            self.notice = Some(message);
+        }
+    }
+
+    fn copy_link(&mut self, ctx: &egui::Context) {
+        match session::to_fragment(&self.state) {
+            Ok(fragment) => {
+                let link = platform::share(&fragment).unwrap_or_else(|| format!("#{fragment}"));
+                ctx.copy_text(link.clone());
+                self.link = Some(link);
+            }
+            Err(message) => self.notice = Some(format!("No link: {message}")),
         }
     }
 
@@ -430,80 +465,49 @@ impl TandemApp {
         }
     }
 
-    /// Writes the files the panels asked for; a PNG waits for the screenshot of this frame.
-    fn carry_out(&mut self, exports: Vec<Export>, ctx: &egui::Context) {
-        for export in exports {
-            match export {
-                Export::Text { name, mime, text } => self.save(&name, mime, text.as_bytes()),
-                Export::Png { name, rect } => {
-                    let slot = Arc::clone(&self.screenshot);
-                    let repaint = ctx.clone();
-                    ctx.request_screenshot(move |image| {
-                        if let Ok(mut slot) = slot.lock() {
-                            *slot = Some(image);
-                        }
-                        repaint.request_repaint();
-                    });
-                    self.pending_png = Some((name, rect));
-                }
-            }
-        }
-    }
-
-    fn take_screenshot(&mut self, ctx: &egui::Context) {
-        if self.pending_png.is_none() {
-            return;
-        }
-        // Keep frames coming until the picture arrives: a repaint asked for from the
-        // integration's callback, during painting, can be missed.
-        ctx.request_repaint();
-        let Some(image) = self.screenshot.lock().ok().and_then(|mut slot| slot.take()) else {
-            return;
-        };
-        if let Some((name, rect)) = self.pending_png.take() {
-            let region = image.region(&rect, Some(ctx.pixels_per_point()));
-            match platform::encode_png(&region) {
-                Ok(bytes) => self.save(&name, "image/png", &bytes),
-                Err(message) => self.notice = Some(format!("Not saved {name}: {message}")),
-            }
-        }
-    }
-
-    fn save(&mut self, name: &str, mime: &str, bytes: &[u8]) {
-        match platform::save_file(name, mime, bytes) {
-            Ok(Some(place)) => self.notice = Some(format!("Saved {place}.")),
-            Ok(None) => {}
-            Err(message) => self.notice = Some(format!("Not saved {name}: {message}")),
-        }
-    }
-
     /// Saves the state when it changed and was solved (an invalid model or value is not worth
     /// returning to after a reload: it would be refused, so the last good save stays).
     fn persist(&mut self) {
         let solved = self.model_errors.is_empty() && self.error.is_none();
-        if solved && self.saved.as_ref() != Some(&self.state) {
-            match session::to_saved(&self.state).and_then(|json| platform::store(&json)) {
-                Ok(()) => self.saved = Some(self.state.clone()),
-                // Said once: the state stays unsaved, and is tried again when it changes.
-                Err(message) => {
-                    if self.save_failed.as_deref() != Some(message.as_str()) {
-                        self.notice = Some(format!("Not saved in the browser: {message}"));
-                        self.save_failed = Some(message);
-                    }
+        let current = (&self.state, &self.views);
+        if !solved || self.saved.as_ref().is_some_and(|(s, v)| (s, v) == current) {
+            return;
+        }
+        match self.saved_state().and_then(|json| platform::store(&json)) {
+            Ok(()) => {
+                self.saved = Some((self.state.clone(), self.views.clone()));
+                self.save_failed = None;
+            }
+            // Said once: the state stays unsaved, and is tried again when it changes.
+            Err(message) => {
+                if self.save_failed.as_deref() != Some(message.as_str()) {
+                    self.notice = Some(format!("Not saved in the browser: {message}"));
+                    self.save_failed = Some(message);
                 }
             }
         }
     }
 
-    /// The page's text readout of the current result, in the current units.
-    fn publish(&mut self) {
-        let Some(analysis) = &self.analysis else {
-            return;
-        };
-        let readout = readout(analysis, self.state.units);
-        if readout != self.published {
-            platform::publish_readout(&readout);
-            self.published = readout;
+    /// The page's text readout of the current result, the message shown and the panels'
+    /// rectangles (for screen readers and the browser test).
+    fn publish(&mut self, ctx: &egui::Context) {
+        let texts = [
+            self.analysis
+                .as_ref()
+                .map(|a| readout(a, self.state.units))
+                .unwrap_or_default(),
+            self.notice.clone().unwrap_or_default(),
+            layout::rects(ctx).to_json(ctx.zoom_factor()),
+        ];
+        for ((id, text), published) in platform::PAGE_ELEMENTS
+            .iter()
+            .zip(texts)
+            .zip(&mut self.published)
+        {
+            if text != *published {
+                platform::publish(id, &text);
+                *published = text;
+            }
         }
     }
 }
@@ -529,29 +533,6 @@ pub fn readout(analysis: &Analysis, units: Units) -> String {
     text
 }
 
-fn lower_ui(
-    ui: &mut Ui,
-    analysis: &Analysis,
-    state: &mut AppState,
-    height: f32,
-    exports: &mut Vec<Export>,
-) {
-    ui.horizontal(|ui| {
-        ui.selectable_value(&mut state.lower_tab, LowerTab::Trends, "Trends")
-            .on_hover_text("Figs. 4–6: frequencies against ω_f1 and K, three-mode against eight-mode, and the blade-passage vibration against rotor speed");
-        ui.selectable_value(&mut state.lower_tab, LowerTab::Modes, "Modal table")
-            .on_hover_text("Natural frequencies and modal coefficients (Table II's form, b1 = 1)");
-        ui.selectable_value(&mut state.lower_tab, LowerTab::Matrix, "Matrix A13")
-            .on_hover_text("The paper's reduced matrix, printed as A16 at Ω > 0 and A17 at Ω = 0");
-    });
-    let height = height - 30.0;
-    match state.lower_tab {
-        LowerTab::Trends => trends::trends_ui(ui, analysis, state, height, exports),
-        LowerTab::Modes => tables::modes_table_ui(ui, analysis, state.units, exports),
-        LowerTab::Matrix => tables::matrix_ui(ui, analysis),
-    }
-}
-
 /// The text of a mode in the mode list: number, S/A, frequency in the chosen unit and, unless
 /// that is per-rev already, per-rev.
 pub fn mode_label(mode: &ElasticMode, rotor_speed: f64, units: Units) -> String {
@@ -565,108 +546,6 @@ pub fn mode_label(mode: &ElasticMode, rotor_speed: f64, units: Units) -> String 
         mode.symmetry,
         unit.format(mode.frequency, rotor_speed, 3)
     )
-}
-
-/// The "CSV" and "PNG" buttons of a panel, and what was clicked.
-#[derive(Debug, Default, Clone, Copy)]
-pub struct ExportButtons {
-    csv: bool,
-    png: bool,
-}
-
-impl ExportButtons {
-    /// The buttons for `what` (a CSV button only if `with_csv`).
-    pub fn ui(ui: &mut Ui, what: &str, with_csv: bool) -> Self {
-        let mut clicked = Self::default();
-        if with_csv {
-            clicked.csv = ui
-                .small_button("CSV")
-                .on_hover_text(format!("Save {what} as CSV (rad/s, full precision)"))
-                .clicked();
-        }
-        clicked.png = ui
-            .small_button("PNG")
-            .on_hover_text(format!("Save a picture of {what}"))
-            .clicked();
-        clicked
-    }
-
-    /// Queues the files asked for: `name`.csv from `csv`, `name`.png of the screen's `rect`.
-    pub fn queue(
-        self,
-        name: &str,
-        rect: Rect,
-        csv: impl FnOnce() -> String,
-        exports: &mut Vec<Export>,
-    ) {
-        if self.csv {
-            exports.push(Export::Text {
-                name: format!("{name}.csv"),
-                mime: "text/csv",
-                text: csv(),
-            });
-        }
-        if self.png {
-            exports.push(Export::Png {
-                name: format!("{name}.png"),
-                rect,
-            });
-        }
-    }
-}
-
-/// The app's typeface for all text, proportional and monospace: egui's Ubuntu-Light. Call it
-/// once on the context before the first frame.
-pub fn install_fonts(ctx: &egui::Context) {
-    const NAME: &str = "Ubuntu-Light";
-    let mut fonts = egui::FontDefinitions::empty();
-    fonts.font_data.insert(
-        NAME.to_owned(),
-        std::sync::Arc::new(egui::FontData::from_static(
-            epaint_default_fonts::UBUNTU_LIGHT,
-        )),
-    );
-    for family in [egui::FontFamily::Proportional, egui::FontFamily::Monospace] {
-        fonts.families.insert(family, vec![NAME.to_owned()]);
-    }
-    ctx.set_fonts(fonts);
-}
-
-/// Highest frequency a plot draws in `unit`: per-rev stops at 8P (a fixed frequency goes to
-/// infinity per rev at rest), the absolute units do not stop.
-pub fn frequency_ceiling(unit: FrequencyUnit) -> f64 {
-    if unit == FrequencyUnit::PerRev {
-        8.0
-    } else {
-        f64::INFINITY
-    }
-}
-
-/// What `add` drew and the screen region it took (a plot with its axes, for a PNG).
-pub fn region<R>(ui: &mut Ui, add: impl FnOnce(&mut Ui) -> R) -> (R, Rect) {
-    let scope = ui.scope(add);
-    (scope.inner, scope.response.rect)
-}
-
-/// A small, translucent legend in one corner of a plot.
-pub fn compact_legend(corner: egui_plot::Corner) -> egui_plot::Legend {
-    egui_plot::Legend::default()
-        .position(corner)
-        .text_style(egui::TextStyle::Small)
-        .background_alpha(0.6)
-}
-
-/// One colour per tracked curve / mode.
-pub fn mode_color(index: usize) -> Color32 {
-    const PALETTE: [Color32; 6] = [
-        Color32::from_rgb(31, 119, 180),
-        Color32::from_rgb(214, 39, 40),
-        Color32::from_rgb(44, 160, 44),
-        Color32::from_rgb(148, 103, 189),
-        Color32::from_rgb(255, 127, 14),
-        Color32::from_rgb(23, 190, 207),
-    ];
-    PALETTE[index % PALETTE.len()]
 }
 
 /// Tells the page how long the last recompute took (the browser test reads it).

@@ -1,132 +1,170 @@
 //! Fig. 3: the selected mode as an animated side view of the helicopter.
 
 use egui::{Color32, Ui};
-use egui_plot::{Line, MarkerShape, Plot, Points};
+use egui_plot::{Line, MarkerShape, Plot, PlotUi, Points};
+use serde::{Deserialize, Serialize};
 
-use super::{AppState, Export, ExportButtons, mode_color, region};
-use crate::analysis::Analysis;
-use crate::solver::Coefficients;
-use crate::solver::Helicopter;
-use crate::solver::shape::{EnergyShares, energy_shares, mode_shape};
+use super::export::ExportButtons;
+use super::layout;
+use super::style::mode_color;
+use super::view::{Action, Inputs, View};
+use crate::solver::shape::{EnergyShares, ModeShape, energy_shares, mode_shape};
+use crate::solver::{Coefficients, DOF, ElasticMode};
 
-pub fn mode_shape_ui(
-    ui: &mut Ui,
-    helicopter: &Helicopter,
-    analysis: &Analysis,
-    state: &mut AppState,
-    height: f32,
-    exports: &mut Vec<Export>,
-) {
-    let modes = &analysis.modes.elastic;
-    let Some(selected) = modes.get(state.selected_mode) else {
-        ui.label("No elastic mode");
-        return;
-    };
-    let omega = analysis.parameters.rotor_speed;
-    let buttons = ui
-        .horizontal(|ui| {
-            ui.label(format!(
-                "Mode {} ({:?}) at {}",
-                selected.number,
-                selected.symmetry,
-                state.units.frequency.format(selected.frequency, omega, 2)
-            ));
-            let buttons = ExportButtons::ui(ui, "the mode shape", false);
-            ui.spacing_mut().slider_width = 70.0;
-            let play = if state.playing { "Pause" } else { "Play" };
-            if ui
-                .button(play)
-                .on_hover_text("Animate the mode in time")
-                .clicked()
-            {
-                state.playing = !state.playing;
-            }
-            ui.checkbox(&mut state.superpose, "all modes")
-                .on_hover_text("Superpose every mode, each moving at its true relative frequency");
-            ui.add(egui::Slider::new(&mut state.amplitude, 5.0..=120.0).text("scale (in)"))
-                .on_hover_text("Largest deflection drawn, inches");
-            buttons
-        })
-        .inner;
-    let EnergyShares {
-        fuselage,
-        rotors,
-        engine,
-    } = energy_shares(helicopter, &selected.coefficients);
-    ui.label(format!(
-        "kinetic energy: fuselage {:.0} %, rotors {:.0} %, engine {:.0} %",
-        100.0 * fuselage,
-        100.0 * rotors,
-        100.0 * engine
-    ))
-    .on_hover_text(
-        "Share of the mode's kinetic energy in each component (displacement fields of eqs. 3–6)",
-    );
-
-    let time = ui.input(|i| i.time);
-    if state.playing {
-        ui.ctx().request_repaint();
-    }
-    let drawn: Vec<usize> = if state.superpose {
-        (0..modes.len()).collect()
-    } else {
-        vec![state.selected_mode]
-    };
-    // One period of the slowest drawn mode takes 2 s; the others keep their true ratios.
-    let slowest = drawn
-        .iter()
-        .filter_map(|&i| modes.get(i))
-        .map(|m| m.frequency)
-        .fold(f64::INFINITY, f64::min);
-    let (_, plot_area) = region(ui, |ui| {
-        Plot::new("mode_shape")
-            .height(height - 54.0)
-            .include_y(-1.3 * state.amplitude)
-            .include_y(1.3 * state.amplitude)
-            .x_axis_label("σ, rearward from the front rotor disk (in)")
-            .y_axis_label("deflection (in)")
-            .allow_drag(false)
-            .allow_scroll(false)
-            .show(ui, |plot| {
-                let neutral = mode_shape(helicopter, &Coefficients([0.0; crate::solver::DOF]));
-                draw(plot, &neutral, Color32::LIGHT_GRAY, "at rest");
-                for &i in &drawn {
-                    let Some(mode) = modes.get(i) else { continue };
-                    let phase = if state.playing && slowest.is_finite() && slowest > 0.0 {
-                        (std::f64::consts::PI * time * mode.frequency / slowest).cos()
-                    } else {
-                        1.0
-                    };
-                    let largest = mode
-                        .coefficients
-                        .0
-                        .iter()
-                        .fold(0.0_f64, |a, x| a.max(x.abs()));
-                    let scale = if largest > 0.0 {
-                        state.amplitude * phase / largest
-                    } else {
-                        0.0
-                    };
-                    let scaled = Coefficients(mode.coefficients.0.map(|x| x * scale));
-                    let shape = mode_shape(helicopter, &scaled);
-                    draw(
-                        plot,
-                        &shape,
-                        mode_color(i),
-                        &format!("mode {}", mode.number),
-                    );
-                }
-            })
-    });
-    buttons.queue("tandem-mode-shape", plot_area, String::new, exports);
+/// The mode-shape panel's own state.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ModeShapeView {
+    /// The animation runs.
+    pub playing: bool,
+    /// Largest deflection drawn, in.
+    pub amplitude: f64,
+    /// Every mode at once, each at its own frequency.
+    pub superpose: bool,
 }
 
-fn draw(
-    plot: &mut egui_plot::PlotUi<'_>,
-    shape: &crate::solver::shape::ModeShape,
-    color: Color32,
-    name: &str,
-) {
+impl Default for ModeShapeView {
+    fn default() -> Self {
+        Self {
+            playing: false,
+            amplitude: 40.0,
+            superpose: false,
+        }
+    }
+}
+
+/// Range of the scale slider, in.
+pub const AMPLITUDE_RANGE: (f64, f64) = (5.0, 120.0);
+
+impl View for ModeShapeView {
+    fn ui(&mut self, ui: &mut Ui, inputs: Inputs<'_>) -> Vec<Action> {
+        let Inputs {
+            state,
+            analysis,
+            helicopter,
+        } = inputs;
+        let modes = &analysis.modes.elastic;
+        let Some(selected) = modes.get(state.selected_mode) else {
+            ui.label("No elastic mode");
+            return Vec::new();
+        };
+        let omega = analysis.parameters.rotor_speed;
+        let buttons = ui
+            .horizontal_wrapped(|ui| {
+                ui.label(format!(
+                    "Mode {} ({:?}) at {}",
+                    selected.number,
+                    selected.symmetry,
+                    state.units.frequency.format(selected.frequency, omega, 2)
+                ));
+                let buttons = ExportButtons::ui(ui, "mode_shape", "the mode shape", false);
+                self.controls_ui(ui);
+                buttons
+            })
+            .inner;
+        let EnergyShares {
+            fuselage,
+            rotors,
+            engine,
+        } = energy_shares(helicopter, &selected.coefficients);
+        ui.label(format!(
+            "kinetic energy: fuselage {:.0} %, rotors {:.0} %, engine {:.0} %",
+            100.0 * fuselage,
+            100.0 * rotors,
+            100.0 * engine
+        ))
+        .on_hover_text(
+            "Share of the mode's kinetic energy in each component (displacement fields of eqs. 3–6)",
+        );
+        if self.playing {
+            ui.ctx().request_repaint();
+        }
+        let drawn: Vec<&ElasticMode> = if self.superpose {
+            modes.iter().collect()
+        } else {
+            vec![selected]
+        };
+        let time = ui.input(|i| i.time);
+        let neutral = mode_shape(helicopter, &Coefficients([0.0; DOF]));
+        let shapes: Vec<(String, Color32, ModeShape)> = drawn
+            .iter()
+            .map(|mode| {
+                let scaled = self.scaled(mode, &drawn, time);
+                (
+                    format!("mode {}", mode.number),
+                    mode_color(mode.number - 1),
+                    mode_shape(helicopter, &scaled),
+                )
+            })
+            .collect();
+        let amplitude = self.amplitude;
+        let (_, area) = layout::region(ui, |ui| {
+            Plot::new("mode_shape")
+                .include_y(-1.3 * amplitude)
+                .include_y(1.3 * amplitude)
+                .x_axis_label("σ, rearward from the front rotor disk (in)")
+                .y_axis_label("deflection (in)")
+                .allow_drag(false)
+                .allow_scroll(false)
+                .show(ui, |plot| {
+                    shape_items(plot, &neutral, Color32::LIGHT_GRAY, "at rest");
+                    for (name, color, shape) in &shapes {
+                        shape_items(plot, shape, *color, name);
+                    }
+                })
+        });
+        layout::record(ui.ctx(), "mode_shape.plot", area);
+        buttons.actions("tandem-mode-shape", area, None)
+    }
+}
+
+impl ModeShapeView {
+    fn controls_ui(&mut self, ui: &mut Ui) {
+        ui.spacing_mut().slider_width = 70.0;
+        let play = if self.playing { "Pause" } else { "Play" };
+        if ui
+            .button(play)
+            .on_hover_text("Animate the mode in time")
+            .clicked()
+        {
+            self.playing = !self.playing;
+        }
+        ui.checkbox(&mut self.superpose, "all modes")
+            .on_hover_text("Superpose every mode, each moving at its true relative frequency");
+        let (low, high) = AMPLITUDE_RANGE;
+        ui.add(egui::Slider::new(&mut self.amplitude, low..=high).text("scale (in)"))
+            .on_hover_text("Largest deflection drawn, inches");
+    }
+
+    /// The mode's coefficients scaled so that its largest is the drawn amplitude, times the
+    /// animation's phase. One period of the slowest drawn mode takes 2 s; the others keep
+    /// their true ratios.
+    fn scaled(&self, mode: &ElasticMode, drawn: &[&ElasticMode], time: f64) -> Coefficients {
+        let slowest = drawn
+            .iter()
+            .map(|m| m.frequency)
+            .fold(f64::INFINITY, f64::min);
+        let phase = if self.playing && slowest.is_finite() && slowest > 0.0 {
+            (std::f64::consts::PI * time * mode.frequency / slowest).cos()
+        } else {
+            1.0
+        };
+        let largest = mode
+            .coefficients
+            .0
+            .iter()
+            .fold(0.0_f64, |a, x| a.max(x.abs()));
+        let scale = if largest > 0.0 {
+            self.amplitude * phase / largest
+        } else {
+            0.0
+        };
+        Coefficients(mode.coefficients.0.map(|x| x * scale))
+    }
+}
+
+/// The lines of one deflected shape: blades and fuselage, the engine on its mount.
+fn shape_items(plot: &mut PlotUi<'_>, shape: &ModeShape, color: Color32, name: &str) {
     for part in [&shape.front_blade, &shape.fuselage, &shape.rear_blade] {
         plot.line(
             Line::new(name.to_owned(), part.clone())

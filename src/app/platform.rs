@@ -7,6 +7,10 @@ use std::rc::Rc;
 /// Largest file the app imports.
 pub const MAX_IMPORT_BYTES: usize = 1 << 20;
 
+/// The page's elements the app writes (see [`publish`]): the text readout of the result, the
+/// message shown to the user, and the layout's rectangles as JSON.
+pub const PAGE_ELEMENTS: [&str; 3] = ["readout", "notice", "layout"];
+
 /// A file the user picked or dropped, waiting for the next frame.
 #[derive(Debug, Clone)]
 pub struct Picked {
@@ -101,7 +105,8 @@ mod imp {
         None
     }
 
-    pub fn publish_readout(_text: &str) {}
+    /// The desktop has no page.
+    pub fn publish(_id: &str, _text: &str) {}
 
     /// The desktop saves through eframe's storage when the window closes (`TandemApp::save`).
     pub fn store(_json: &str) -> Result<(), String> {
@@ -199,10 +204,10 @@ mod imp {
         Some(link)
     }
 
-    /// The page's text summary of the current result (read by screen readers and the browser
-    /// test).
-    pub fn publish_readout(text: &str) {
-        if let Ok(Some(element)) = document().map(|d| d.get_element_by_id("readout")) {
+    /// Writes `text` into the page's element `id` (one of [`super::PAGE_ELEMENTS`]; a page
+    /// without it is left alone).
+    pub fn publish(id: &str, text: &str) {
+        if let Ok(Some(element)) = document().map(|d| d.get_element_by_id(id)) {
             element.set_text_content(Some(text));
         }
     }
@@ -218,4 +223,4 @@ mod imp {
     }
 }
 
-pub use imp::{pick_model_file, publish_readout, read_dropped, save_file, share, store};
+pub use imp::{pick_model_file, publish, read_dropped, save_file, share, store};

@@ -1,131 +1,169 @@
 //! Figs. 7–12: the cockpit response to a unit oscillating force.
 
 use egui::{Color32, Stroke, Ui};
-use egui_plot::{Corner, Line, LineStyle, Plot, PlotPoints, VLine};
+use egui_plot::{Corner, Line, LineStyle, Plot, PlotPoints, PlotUi, VLine};
+use serde::{Deserialize, Serialize};
 
-use super::{AppState, Export, ExportButtons, compact_legend, mode_color, region};
-use crate::analysis::Analysis;
+use super::export::ExportButtons;
+use super::layout;
+use super::style::{HARMONIC, compact_legend, mode_color};
+use super::view::{Action, Inputs, View};
 use crate::report::{Format, response_report};
+use crate::solver::response::ResponseCurve;
 
-pub fn response_ui(
-    ui: &mut Ui,
-    analysis: &Analysis,
-    state: &mut AppState,
-    height: f32,
-    exports: &mut Vec<Export>,
-) {
-    let Some(curve) = analysis
-        .responses
-        .iter()
-        .find(|c| c.settings.case == state.case)
-    else {
-        return;
-    };
-    let buttons = ui.horizontal(|ui| {
-        ui.label(format!(
-            "Cockpit response, case {} ({}), g = {}",
-            state.case.name(),
-            state.case.description(),
-            curve.damping
-        ))
-        .on_hover_text("Response at the front-hub station (s/l = 0) per unit force, in/lb: in-phase X, out-of-phase Y and amplitude |φ|; φ(t) = Re[(X − iY) e^{iωt}]");
-        ui.checkbox(&mut state.log_amplitude, "log")
-            .on_hover_text("Amplitude on a logarithmic scale");
-        ExportButtons::ui(ui, "the response curves", true)
-    }).inner;
-    let log = state.log_amplitude;
-    let y = |v: f64| {
-        if log {
-            v.abs().max(1e-12).log10()
+/// The response panel's own state.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ResponseView {
+    /// Amplitude on a log scale.
+    pub log_amplitude: bool,
+}
+
+const HOVER: &str = "Response at the front-hub station (s/l = 0) per unit force, in/lb: \
+    in-phase X, out-of-phase Y and amplitude |φ|; φ(t) = Re[(X − iY) e^{iωt}]";
+
+/// The plot's axes: forcing frequency in the chosen unit, response in 1e-3 in/lb or log10.
+#[derive(Clone, Copy)]
+struct Axes {
+    x_scale: f64,
+    log: bool,
+}
+
+impl Axes {
+    fn y(self, value: f64) -> f64 {
+        if self.log {
+            value.abs().max(1e-12).log10()
         } else {
-            v * 1e3
+            value * 1e3
         }
-    };
-    let omega = analysis.parameters.rotor_speed;
-    // Forcing frequency in the chosen unit (per-rev: of the current Ω).
-    let unit = state.units.frequency.at(omega);
-    let x_scale = unit.scale(omega).unwrap_or(1.0);
-    let blades = f64::from(
-        analysis
+    }
+
+    fn series(self, curve: &ResponseCurve, value: impl Fn(usize) -> f64) -> PlotPoints<'static> {
+        curve
+            .points
+            .iter()
+            .enumerate()
+            .map(|(i, p)| [p.frequency * self.x_scale, self.y(value(i))])
+            .collect()
+    }
+}
+
+impl View for ResponseView {
+    fn ui(&mut self, ui: &mut Ui, inputs: Inputs<'_>) -> Vec<Action> {
+        let Inputs {
+            state, analysis, ..
+        } = inputs;
+        let Some(curve) = analysis
+            .responses
+            .iter()
+            .find(|c| c.settings.case == state.case)
+        else {
+            return Vec::new();
+        };
+        let buttons = ui
+            .horizontal_wrapped(|ui| {
+                ui.label(format!(
+                    "Cockpit response, case {} ({}), g = {}",
+                    state.case.name(),
+                    state.case.description(),
+                    curve.damping
+                ))
+                .on_hover_text(HOVER);
+                ui.checkbox(&mut self.log_amplitude, "log")
+                    .on_hover_text("Amplitude on a logarithmic scale");
+                ExportButtons::ui(ui, "response", "the response curves", true)
+            })
+            .inner;
+        let omega = analysis.parameters.rotor_speed;
+        // Forcing frequency in the chosen unit (per-rev: of the current Ω).
+        let unit = state.units.frequency.at(omega);
+        let axes = Axes {
+            x_scale: unit.scale(omega).unwrap_or(1.0),
+            log: self.log_amplitude,
+        };
+        let blade_passage = analysis
             .campbell
             .per_rev
             .iter()
             .filter(|l| l.blade_passage)
-            .map(|l| l.harmonic)
-            .min()
-            .unwrap_or(3),
+            .map(|l| f64::from(l.harmonic))
+            .fold(f64::INFINITY, f64::min);
+        let selected = analysis.modes.elastic.get(state.selected_mode);
+        let (_, area) = layout::region(ui, |ui| {
+            Plot::new("response")
+                .legend(compact_legend(Corner::RightTop))
+                .x_axis_label(format!("forcing frequency ω ({})", unit.symbol()))
+                .y_axis_label(if axes.log {
+                    "log10 amplitude (in/lb)"
+                } else {
+                    "response (1e-3 in/lb)"
+                })
+                .allow_drag(false)
+                .allow_scroll(false)
+                .show(ui, |plot| {
+                    for mode in &analysis.modes.elastic {
+                        plot.vline(
+                            VLine::new("natural frequencies", mode.frequency * axes.x_scale)
+                                .style(LineStyle::Dashed { length: 5.0 })
+                                .stroke(Stroke::new(1.0, Color32::GRAY)),
+                        );
+                    }
+                    for n in [2.0, blade_passage].into_iter().filter(|n| n.is_finite()) {
+                        plot.vline(
+                            VLine::new("2P and blade passage", n * omega * axes.x_scale)
+                                .stroke(Stroke::new(2.0, HARMONIC)),
+                        );
+                    }
+                    curve_items(plot, curve, axes);
+                    if let Some(mode) = selected {
+                        let index = state.selected_mode;
+                        plot.line(
+                            Line::new(
+                                format!("mode {} alone", mode.number),
+                                axes.series(curve, |i| {
+                                    curve.terms_at(i).get(index).map_or(0.0, |t| t.amplitude())
+                                }),
+                            )
+                            .color(mode_color(mode.number - 1))
+                            .style(LineStyle::Dotted { spacing: 4.0 }),
+                        );
+                    }
+                })
+        });
+        layout::record(ui.ctx(), "response.plot", area);
+        let csv = || response_report(omega, curve, Format::Csv);
+        buttons.actions(
+            &format!("tandem-response-case-{}", state.case.name()),
+            area,
+            Some(&csv),
+        )
+    }
+}
+
+/// Amplitude, and on a linear scale the in-phase and out-of-phase parts.
+fn curve_items(plot: &mut PlotUi<'_>, curve: &ResponseCurve, axes: Axes) {
+    plot.line(
+        Line::new(
+            "amplitude |φ|",
+            axes.series(curve, |i| curve.points[i].amplitude),
+        )
+        .width(2.0)
+        .color(Color32::BLACK),
     );
-    let selected = state.selected_mode;
-    let (_, plot_area) = region(ui, |ui| {
-        Plot::new("response")
-            .height(height - 30.0)
-            .legend(compact_legend(Corner::RightTop))
-            .x_axis_label(format!("forcing frequency ω ({})", unit.symbol()))
-            .y_axis_label(if log {
-                "log10 amplitude (in/lb)"
-            } else {
-                "response (1e-3 in/lb)"
-            })
-            .allow_drag(false)
-            .allow_scroll(false)
-            .show(ui, |plot| {
-                for mode in &analysis.modes.elastic {
-                    plot.vline(
-                        VLine::new("natural frequencies", mode.frequency * x_scale)
-                            .style(LineStyle::Dashed { length: 5.0 })
-                            .stroke(Stroke::new(1.0, Color32::GRAY)),
-                    );
-                }
-                for n in [2.0, blades] {
-                    plot.vline(
-                        VLine::new("2P and blade passage", n * omega * x_scale)
-                            .stroke(Stroke::new(2.0, Color32::from_rgb(230, 140, 0))),
-                    );
-                }
-                let series = |f: &dyn Fn(usize) -> f64| -> PlotPoints<'static> {
-                    curve
-                        .points
-                        .iter()
-                        .enumerate()
-                        .map(|(i, p)| [p.frequency * x_scale, y(f(i))])
-                        .collect()
-                };
-                plot.line(
-                    Line::new("amplitude |φ|", series(&|i| curve.points[i].amplitude))
-                        .width(2.0)
-                        .color(Color32::BLACK),
-                );
-                if !log {
-                    plot.line(
-                        Line::new("in-phase X", series(&|i| curve.points[i].in_phase))
-                            .color(Color32::from_rgb(31, 119, 180)),
-                    );
-                    plot.line(
-                        Line::new("out-of-phase Y", series(&|i| curve.points[i].out_of_phase))
-                            .color(Color32::from_rgb(214, 39, 40)),
-                    );
-                }
-                if let Some(number) = analysis.modes.elastic.get(selected).map(|m| m.number) {
-                    plot.line(
-                        Line::new(
-                            format!("mode {number} alone"),
-                            series(&|i| {
-                                curve
-                                    .terms_at(i)
-                                    .get(selected)
-                                    .map_or(0.0, |t| t.amplitude())
-                            }),
-                        )
-                        .color(mode_color(selected))
-                        .style(LineStyle::Dotted { spacing: 4.0 }),
-                    );
-                }
-            })
-    });
-    buttons.queue(
-        &format!("tandem-response-case-{}", state.case.name()),
-        plot_area,
-        || response_report(omega, curve, Format::Csv),
-        exports,
-    );
+    if !axes.log {
+        plot.line(
+            Line::new(
+                "in-phase X",
+                axes.series(curve, |i| curve.points[i].in_phase),
+            )
+            .color(mode_color(0)),
+        );
+        plot.line(
+            Line::new(
+                "out-of-phase Y",
+                axes.series(curve, |i| curve.points[i].out_of_phase),
+            )
+            .color(mode_color(1)),
+        );
+    }
 }

@@ -6,7 +6,8 @@ use base64::Engine as _;
 use base64::engine::general_purpose::URL_SAFE_NO_PAD;
 use serde::{Deserialize, Serialize};
 
-use super::state::AppState;
+use super::mode_shape::AMPLITUDE_RANGE;
+use super::state::{AppState, Views};
 use crate::model::ModelFile;
 use crate::presets;
 use crate::solver::Helicopter;
@@ -16,7 +17,7 @@ use crate::units::{FrequencyUnit, RotorSpeedUnit, Units};
 
 /// Version of the saved state's layout. A saved state of another version is not guessed at: the
 /// app starts from the defaults and says so.
-pub const SCHEMA_VERSION: u32 = 1;
+pub const SCHEMA_VERSION: u32 = 2;
 /// Version of the link's layout (`v=` in the fragment).
 pub const LINK_VERSION: u32 = 1;
 /// Longest fragment read; a longer one is refused before it is parsed.
@@ -30,47 +31,57 @@ pub const STORAGE_KEY: &str = "tandem.state";
 #[derive(Debug, Clone)]
 pub struct Restored {
     pub state: AppState,
+    pub views: Views,
     pub helicopter: Helicopter,
 }
 
-/// Checks a decoded state as a whole: a known preset, valid parameters and model, a finite view
-/// scale, and a solve that succeeds.
-pub fn restore(state: AppState) -> Result<Restored, String> {
+/// Checks a decoded state as a whole: a known preset, valid parameters and model, a view scale
+/// within its slider's range, and a solve that succeeds.
+pub fn restore(state: AppState, views: Views) -> Result<Restored, String> {
     if presets::find(&state.preset).is_none() {
         return Err(format!("preset: no preset named {:?}", state.preset));
     }
     state.parameters.validate().map_err(|e| e.to_string())?;
-    if !(state.amplitude.is_finite() && state.amplitude > 0.0) {
+    let amplitude = views.mode_shape.amplitude;
+    let (low, high) = AMPLITUDE_RANGE;
+    if !(low..=high).contains(&amplitude) {
         return Err(format!(
-            "amplitude: must be a finite number > 0, got {}",
-            state.amplitude
+            "mode_shape.amplitude: must be within [{low}, {high}], got {amplitude}"
         ));
     }
     let helicopter = Helicopter::new(&state.model)
         .map_err(|e| format!("model: {}", e.to_string().replace('\n', "; ")))?;
     solver::solve(&helicopter, &state.parameters).map_err(|e| e.to_string())?;
-    Ok(Restored { state, helicopter })
+    Ok(Restored {
+        state,
+        views,
+        helicopter,
+    })
 }
 
 #[derive(Serialize)]
 struct SavedRef<'a> {
     schema: u32,
     state: &'a AppState,
+    views: &'a Views,
 }
 
 /// The saved layout; the state is read only once the schema is known.
 #[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
 struct Saved {
     schema: u32,
     state: serde_json::Value,
+    views: serde_json::Value,
 }
 
-/// The state as saved: JSON with its schema version. Fails only if the state holds what JSON
-/// cannot (a non-finite number), and says so.
-pub fn to_saved(state: &AppState) -> Result<String, String> {
+/// The state and views as saved: JSON with its schema version. Fails only if they hold what
+/// JSON cannot (a non-finite number), and says so.
+pub fn to_saved(state: &AppState, views: &Views) -> Result<String, String> {
     serde_json::to_string(&SavedRef {
         schema: SCHEMA_VERSION,
         state,
+        views,
     })
     .map_err(|e| format!("the state could not be written as JSON: {e}"))
 }
@@ -88,7 +99,9 @@ pub fn from_saved(text: &str) -> Result<Restored, String> {
     }
     let state: AppState =
         serde_json::from_value(saved.state).map_err(|e| fail(format!("unreadable: {e}")))?;
-    restore(state).map_err(fail)
+    let views: Views =
+        serde_json::from_value(saved.views).map_err(|e| fail(format!("unreadable: {e}")))?;
+    restore(state, views).map_err(fail)
 }
 
 /// The link's fields: short keys, the model only when edited.
@@ -209,5 +222,5 @@ pub fn from_fragment(fragment: &str) -> Result<Restored, String> {
         },
         ..defaults
     };
-    restore(state).map_err(fail)
+    restore(state, Views::default()).map_err(fail)
 }

@@ -1,28 +1,19 @@
-//! What the user has set: plain data, no solver results. It is what the app saves, and most of
-//! what a shared link carries (see `session`).
+//! What the user has set: plain data, no solver results. [`AppState`] is what the analysis
+//! depends on and what a shared link carries (see `session`); [`Views`] is each panel's own
+//! view state. Both are saved.
 
 use serde::{Deserialize, Serialize};
 
+use super::lower::LowerView;
+use super::mode_shape::ModeShapeView;
+use super::response::ResponseView;
 use crate::model::ModelFile;
 use crate::presets::Preset;
-use crate::solver::Helicopter;
-use crate::solver::Parameters;
 use crate::solver::response::{LoadCase, Method};
+use crate::solver::{Helicopter, Parameters};
 use crate::units::Units;
 
-/// Which view the lower right panel shows.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum LowerTab {
-    /// Figs. 4–6 and the blade-passage response against rotor speed.
-    Trends,
-    /// Natural frequencies and modal coefficients.
-    Modes,
-    /// The reduced matrix A13.
-    Matrix,
-}
-
-/// Everything the user has set.
+/// Everything the user has set that the analysis or a link depends on.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct AppState {
@@ -41,16 +32,6 @@ pub struct AppState {
     pub selected_mode: usize,
     /// Display units.
     pub units: Units,
-    /// Mode-shape animation running.
-    pub playing: bool,
-    /// Mode-shape amplitude scale (largest deflection drawn, in).
-    pub amplitude: f64,
-    /// Superpose all modes, each at its own frequency.
-    pub superpose: bool,
-    /// Response amplitude on a log scale.
-    pub log_amplitude: bool,
-    /// Lower right view.
-    pub lower_tab: LowerTab,
     /// The component data editor is open.
     pub editor_open: bool,
 }
@@ -67,12 +48,16 @@ impl AppState {
             method: Method::Paper,
             selected_mode: 0,
             units: Units::default(),
-            playing: false,
-            amplitude: 40.0,
-            superpose: false,
-            log_amplitude: false,
-            lower_tab: LowerTab::Trends,
             editor_open: false,
         }
     }
+}
+
+/// The panels' own view state: what each shows and how, nothing the analysis depends on.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Views {
+    pub mode_shape: ModeShapeView,
+    pub response: ResponseView,
+    pub lower: LowerView,
 }

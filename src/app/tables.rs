@@ -2,26 +2,27 @@
 
 use egui::{Grid, RichText, Ui};
 
-use super::{Export, ExportButtons};
+use super::export::ExportButtons;
+use super::view::{Action, Inputs};
 use crate::analysis::Analysis;
 use crate::report::{Format, hertz, modes_report, per_rev, significant};
 use crate::solver::Coordinate;
-use crate::units::{FrequencyUnit, Units};
+use crate::units::FrequencyUnit;
 
-pub fn modes_table_ui(ui: &mut Ui, analysis: &Analysis, units: Units, exports: &mut Vec<Export>) {
+pub fn modes_table_ui(ui: &mut Ui, inputs: Inputs<'_>) -> Vec<Action> {
+    let Inputs {
+        state, analysis, ..
+    } = inputs;
+    let units = state.units;
     let omega = analysis.parameters.rotor_speed;
     let buttons = ui
         .horizontal(|ui| {
             ui.label("Elastic modes at the current Ω");
-            ExportButtons::ui(ui, "the modal table", true)
+            ExportButtons::ui(ui, "modes", "the modal table", true)
         })
         .inner;
-    buttons.queue(
-        "tandem-modes",
-        ui.max_rect(),
-        || modes_report("Tandem", &analysis.modes, Format::Csv),
-        exports,
-    );
+    let csv = || modes_report("Tandem", &analysis.modes, Format::Csv);
+    let actions = buttons.actions("tandem-modes", ui.max_rect(), Some(&csv));
     // The chosen unit's column, unless it is one of the fixed ones.
     let extra = (units.frequency == FrequencyUnit::CyclesPerMinute).then_some(units.frequency);
     egui::ScrollArea::both()
@@ -69,6 +70,7 @@ pub fn modes_table_ui(ui: &mut Ui, analysis: &Analysis, units: Units, exports: &
                 "Normalized b1 = 1 as in Table II (or the largest coefficient where b1 vanishes).",
             );
         });
+    actions
 }
 
 pub fn matrix_ui(ui: &mut Ui, analysis: &Analysis) {

@@ -1,83 +1,105 @@
-//! Figs. 4–6 and the vibration at the blade-passage frequency against rotor speed.
+//! Figs. 4–6 and the vibration at the blade-passage frequency against rotor speed, in a 2×2
+//! grid of cells.
 
-use egui::{Color32, Stroke, Ui};
-use egui_plot::{Line, LineStyle, Plot, PlotPoints, VLine};
+use egui::{Stroke, Ui};
+use egui_plot::{Line, LineStyle, Plot, PlotPoints, PlotUi, VLine};
 
-use super::{AppState, Export, ExportButtons, frequency_ceiling, mode_color};
-use crate::analysis::Analysis;
+use super::export::ExportButtons;
+use super::layout;
+use super::style::{CURSOR, frequency_ceiling, mode_color};
+use super::view::{Action, Inputs};
 use crate::solver::sweep::TrackedSweep;
+use crate::solver::trends::RotorSpeedTrends;
+use crate::units::Units;
 
-pub fn trends_ui(
-    ui: &mut Ui,
-    analysis: &Analysis,
-    state: &AppState,
-    height: f32,
-    exports: &mut Vec<Export>,
-) {
+const BLADE_PASSAGE_HOVER: &str = "The vibration a designer sees across the rpm range: the response at the blade-passage \
+     frequency nΩ";
+
+/// One cell of the grid: its layout name, title, the title's hover text and its plot.
+type Cell<'a> = (&'a str, String, Option<&'a str>, &'a dyn Fn(&mut Ui));
+
+pub fn trends_ui(ui: &mut Ui, inputs: Inputs<'_>) -> Vec<Action> {
+    let Inputs {
+        state, analysis, ..
+    } = inputs;
     let p = &analysis.parameters;
     let units = state.units;
     let omega = p.rotor_speed;
-    let speed_unit = units.rotor_speed;
     // Figs. 4 and 5 are at the current Ω; fig. 6 divides by each point's own Ω in per-rev.
     let unit = units.frequency.at(omega);
-    let scale = unit.scale(omega).unwrap_or(1.0);
-    let buttons = ExportButtons::ui(ui, "the trend plots", false);
-    let half = (height - 60.0) / 2.0;
-    let area = ui.scope(|ui| ui.columns(2, |columns| {
-        columns[0].label("Fig. 4: against fuselage frequency ω_f1");
-        let absolute = units.frequency.absolute();
-        let x_scale = absolute.scale(omega).unwrap_or(1.0);
-        sweep_plot(&mut columns[0], "fig4", &analysis.fuselage_trend, (x_scale, scale), p.fuselage_bending_frequency, half, unit.symbol());
-        columns[1].label("Fig. 5: against Southwell coefficient K");
-        sweep_plot(&mut columns[1], "fig5", &analysis.southwell_trend, (1.0, scale), p.southwell_front, half, unit.symbol());
-        let trends = &analysis.rotor_speed_trends;
-        columns[0].label("Fig. 6: three-mode (dashed) against eight-mode");
-        let x_label = format!("Ω ({})", speed_unit.symbol());
-        Plot::new("fig6")
-            .height(half)
-            .x_axis_label(x_label.clone())
-            .y_axis_label(units.frequency.symbol())
-            .allow_drag(false)
-            .allow_scroll(false)
-            .show(&mut columns[0], |plot| {
-                let c = &trends.three_mode;
-                let ceiling = frequency_ceiling(units.frequency);
-                let point = |w: f64, f: f64| {
-                    let y = f * units.frequency.scale(w)?;
-                    (y <= ceiling).then_some([w * speed_unit.scale(), y])
-                };
-                for i in 0..3 {
-                    let eight: PlotPoints = c.rotor_speeds.iter().zip(&c.eight_mode).filter_map(|(w, f)| point(*w, f[i])).collect();
-                    let three: PlotPoints = c.rotor_speeds.iter().zip(&c.three_mode).filter_map(|(w, f)| point(*w, f[i])).collect();
-                    plot.line(Line::new(format!("8-mode {}", i + 3), eight).color(mode_color(i + 2)));
-                    plot.line(Line::new(format!("3-mode {}", i + 3), three).color(mode_color(i + 2)).style(LineStyle::Dashed { length: 5.0 }));
-                }
-                plot.vline(VLine::new("Ω", omega * speed_unit.scale()).stroke(Stroke::new(1.5, Color32::from_rgb(200, 0, 0))));
-            });
-        let h = &trends.harmonic;
-        columns[1].label(format!("Cockpit amplitude at {}P against Ω (case {})", h.harmonic, state.case.name()))
-            .on_hover_text("The vibration a designer sees across the rpm range: the response at the blade-passage frequency nΩ");
-        Plot::new("blade_passage")
-            .height(half)
-            .x_axis_label(x_label)
-            .y_axis_label("log10 amplitude (in/lb)")
-            .allow_drag(false)
-            .allow_scroll(false)
-            .show(&mut columns[1], |plot| {
-                // Log scale: near rest the soft flapping modes make the response huge.
-                let points: PlotPoints = h
-                    .rotor_speeds
-                    .iter()
-                    .zip(&h.points)
-                    .map(|(w, r)| [w * speed_unit.scale(), r.amplitude.max(1e-12).log10()])
-                    .collect();
-                plot.line(Line::new("amplitude", points).color(Color32::BLACK).width(2.0));
-                plot.vline(VLine::new("Ω", omega * speed_unit.scale()).stroke(Stroke::new(1.5, Color32::from_rgb(200, 0, 0))));
-            });
-    }))
-    .response
-    .rect;
-    buttons.queue("tandem-trends", area, String::new, exports);
+    let y_scale = unit.scale(omega).unwrap_or(1.0);
+    let buttons = ExportButtons::ui(ui, "trends", "the trend plots", false);
+    let area = ui.available_rect_before_wrap();
+    let cells = layout::grid(area, 2, 2, layout::GAP);
+    let trends = &analysis.rotor_speed_trends;
+    let fuselage_scale = units.frequency.absolute().scale(omega).unwrap_or(1.0);
+    let plots: [Cell<'_>; 4] = [
+        (
+            "trends.fig4",
+            "Fig. 4: against fuselage frequency ω_f1".to_owned(),
+            None,
+            &|ui| {
+                let scales = (fuselage_scale, y_scale);
+                let current = p.fuselage_bending_frequency;
+                sweep_plot(
+                    ui,
+                    "fig4",
+                    &analysis.fuselage_trend,
+                    scales,
+                    current,
+                    unit.symbol(),
+                );
+            },
+        ),
+        (
+            "trends.fig5",
+            "Fig. 5: against Southwell coefficient K".to_owned(),
+            None,
+            &|ui| {
+                let scales = (1.0, y_scale);
+                let current = p.southwell_front;
+                sweep_plot(
+                    ui,
+                    "fig5",
+                    &analysis.southwell_trend,
+                    scales,
+                    current,
+                    unit.symbol(),
+                );
+            },
+        ),
+        (
+            "trends.fig6",
+            "Fig. 6: three-mode (dashed) against eight-mode".to_owned(),
+            None,
+            &|ui| three_mode_plot(ui, trends, units, omega),
+        ),
+        (
+            "trends.blade_passage",
+            format!(
+                "Cockpit amplitude at {}P against Ω (case {})",
+                trends.harmonic.harmonic,
+                state.case.name()
+            ),
+            Some(BLADE_PASSAGE_HOVER),
+            &|ui| blade_passage_plot(ui, trends, units, omega),
+        ),
+    ];
+    for (cell, (name, title, hover, plot)) in cells.into_iter().zip(plots) {
+        layout::cell(ui, cell, name, |ui| {
+            let label = ui.add(egui::Label::new(title).truncate());
+            if let Some(hover) = hover {
+                label.on_hover_text(hover);
+            }
+            plot(ui);
+        });
+    }
+    ui.advance_cursor_after_rect(area);
+    buttons.actions("tandem-trends", area, None)
+}
+
+fn cursor(plot: &mut PlotUi<'_>, x: f64) {
+    plot.vline(VLine::new("current", x).stroke(Stroke::new(1.5, CURSOR)));
 }
 
 /// Natural frequencies against a swept parameter; `(x_scale, y_scale)` convert to the shown
@@ -88,11 +110,9 @@ fn sweep_plot(
     sweep: &TrackedSweep,
     (x_scale, y_scale): (f64, f64),
     current: f64,
-    height: f32,
     y_unit: &str,
 ) {
     Plot::new(id)
-        .height(height)
         .y_axis_label(y_unit)
         .allow_drag(false)
         .allow_scroll(false)
@@ -106,9 +126,67 @@ fn sweep_plot(
                     .collect();
                 plot.line(Line::new(format!("curve {}", c + 1), points).color(mode_color(c)));
             }
-            plot.vline(
-                VLine::new("current", current * x_scale)
-                    .stroke(Stroke::new(1.5, Color32::from_rgb(200, 0, 0))),
+            cursor(plot, current * x_scale);
+        });
+}
+
+fn three_mode_plot(ui: &mut Ui, trends: &RotorSpeedTrends, units: Units, omega: f64) {
+    let speed = units.rotor_speed;
+    Plot::new("fig6")
+        .x_axis_label(format!("Ω ({})", speed.symbol()))
+        .y_axis_label(units.frequency.symbol())
+        .allow_drag(false)
+        .allow_scroll(false)
+        .show(ui, |plot| {
+            let c = &trends.three_mode;
+            let ceiling = frequency_ceiling(units.frequency);
+            let point = |w: f64, f: f64| {
+                let y = f * units.frequency.scale(w)?;
+                (y <= ceiling).then_some([w * speed.scale(), y])
+            };
+            let series = |values: &[[f64; 3]], i: usize| -> PlotPoints<'static> {
+                c.rotor_speeds
+                    .iter()
+                    .zip(values)
+                    .filter_map(|(w, f)| point(*w, f[i]))
+                    .collect()
+            };
+            for i in 0..3 {
+                let color = mode_color(i + 2);
+                plot.line(
+                    Line::new(format!("8-mode {}", i + 3), series(&c.eight_mode, i)).color(color),
+                );
+                plot.line(
+                    Line::new(format!("3-mode {}", i + 3), series(&c.three_mode, i))
+                        .color(color)
+                        .style(LineStyle::Dashed { length: 5.0 }),
+                );
+            }
+            cursor(plot, omega * speed.scale());
+        });
+}
+
+fn blade_passage_plot(ui: &mut Ui, trends: &RotorSpeedTrends, units: Units, omega: f64) {
+    let speed = units.rotor_speed;
+    let h = &trends.harmonic;
+    Plot::new("blade_passage")
+        .x_axis_label(format!("Ω ({})", speed.symbol()))
+        .y_axis_label("log10 amplitude (in/lb)")
+        .allow_drag(false)
+        .allow_scroll(false)
+        .show(ui, |plot| {
+            // Log scale: near rest the soft flapping modes make the response huge.
+            let points: PlotPoints = h
+                .rotor_speeds
+                .iter()
+                .zip(&h.points)
+                .map(|(w, r)| [w * speed.scale(), r.amplitude.max(1e-12).log10()])
+                .collect();
+            plot.line(
+                Line::new("amplitude", points)
+                    .color(egui::Color32::BLACK)
+                    .width(2.0),
             );
+            cursor(plot, omega * speed.scale());
         });
 }

@@ -1,0 +1,65 @@
+//! The lower right panel: trends, the modal table or the matrix A13, by tab.
+
+use egui::Ui;
+use serde::{Deserialize, Serialize};
+
+use super::view::{Action, Inputs, View};
+use super::{tables, trends};
+
+/// Which view the lower right panel shows.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum LowerTab {
+    /// Figs. 4–6 and the blade-passage response against rotor speed.
+    #[default]
+    Trends,
+    /// Natural frequencies and modal coefficients.
+    Modes,
+    /// The reduced matrix A13.
+    Matrix,
+}
+
+/// The lower right panel's own state.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct LowerView {
+    pub tab: LowerTab,
+}
+
+const TABS: [(LowerTab, &str, &str); 3] = [
+    (
+        LowerTab::Trends,
+        "Trends",
+        "Figs. 4–6: frequencies against ω_f1 and K, three-mode against eight-mode, and the \
+         blade-passage vibration against rotor speed",
+    ),
+    (
+        LowerTab::Modes,
+        "Modal table",
+        "Natural frequencies and modal coefficients (Table II's form, b1 = 1)",
+    ),
+    (
+        LowerTab::Matrix,
+        "Matrix A13",
+        "The paper's reduced matrix, printed as A16 at Ω > 0 and A17 at Ω = 0",
+    ),
+];
+
+impl View for LowerView {
+    fn ui(&mut self, ui: &mut Ui, inputs: Inputs<'_>) -> Vec<Action> {
+        ui.horizontal(|ui| {
+            for (tab, name, hover) in TABS {
+                ui.selectable_value(&mut self.tab, tab, name)
+                    .on_hover_text(hover);
+            }
+        });
+        match self.tab {
+            LowerTab::Trends => trends::trends_ui(ui, inputs),
+            LowerTab::Modes => tables::modes_table_ui(ui, inputs),
+            LowerTab::Matrix => {
+                tables::matrix_ui(ui, inputs.analysis);
+                Vec::new()
+            }
+        }
+    }
+}

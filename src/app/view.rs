@@ -1,0 +1,71 @@
+//! What a panel is: a [`View`] draws from read-only inputs and its own view state, and asks for
+//! any change of the shared state by returning [`Action`]s, which the app carries out once the
+//! frame's panels are drawn.
+
+use egui::{Rect, Ui};
+
+use super::state::AppState;
+use crate::analysis::Analysis;
+use crate::model::ModelFile;
+use crate::solver::response::{LoadCase, Method};
+use crate::solver::{Helicopter, Parameters};
+use crate::units::Units;
+
+/// What every panel reads.
+#[derive(Clone, Copy)]
+pub struct Inputs<'a> {
+    pub state: &'a AppState,
+    pub analysis: &'a Analysis,
+    /// The model solved (the last valid one).
+    pub helicopter: &'a Helicopter,
+}
+
+/// A change a panel asks for.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Action {
+    /// New slider values Ω, ω_f1, K, g_h.
+    SetParameters(Parameters),
+    /// Rotor speed Ω alone (the Campbell cursor), rad/s.
+    SetRotorSpeed(f64),
+    /// Select the elastic mode with this index (ascending frequency).
+    SelectMode(usize),
+    SetCase(LoadCase),
+    SetMethod(Method),
+    SetUnits(Units),
+    SelectPreset(usize),
+    /// The preset's defaults and the paper's units.
+    Reset,
+    CopyLink,
+    DismissNotice,
+    /// Open or close the component data editor.
+    ShowEditor(bool),
+    /// The editor's changed model (perhaps invalid).
+    EditModel(Box<ModelFile>),
+    /// Ask for a model file to import.
+    ImportModel,
+    /// Save the edited model as TOML.
+    ExportModel,
+    /// Back to the preset's own model.
+    RevertModel,
+    /// Write a file.
+    Export(Export),
+}
+
+/// A file a panel asked for.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Export {
+    /// A text file (CSV, TOML).
+    Text {
+        name: String,
+        mime: &'static str,
+        text: String,
+    },
+    /// A picture of the screen region `rect` (a plot with its axes), as PNG.
+    Png { name: String, rect: Rect },
+}
+
+/// A panel of the app.
+pub trait View {
+    /// Draws the panel in `ui` (its cell) and returns what it asks of the app.
+    fn ui(&mut self, ui: &mut Ui, inputs: Inputs<'_>) -> Vec<Action>;
+}
