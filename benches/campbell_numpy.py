@@ -1,6 +1,6 @@
 """The Campbell sweep a user would otherwise write in numpy/scipy, timed.
 
-Builds M and K(Omega) for a Tandem model file exactly as docs/MODEL_FORMAT.md and physics.md
+Builds M and K(Omega) for a Tandem model file exactly as docs/MODEL_FORMAT.md and docs/PHYSICS.md
 describe (same lumped sums, same orthogonality assumptions), then computes the coupled
 frequencies at 400 rotor speeds over 0-40 rad/s in two ways:
 
@@ -113,7 +113,7 @@ def main():
         values, vectors = np.linalg.eigh(standard)
         return np.sqrt(np.abs(values)), l_inv.T @ vectors
 
-    # Same answer as Tandem: the elastic frequencies at Omega = 30 (physics.md section 14).
+    # Same answer as Tandem: the elastic frequencies at Omega = 30 (docs/PHYSICS.md §14).
     w30 = np.sqrt(np.abs(scipy.linalg.eigh(stiffness(30.0), mass, eigvals_only=True)))[2:]
     print("numpy/scipy frequencies at Omega = 30:", " ".join(f"{w:.3f}" for w in w30))
     for name, fn, number in (("loop (scipy.linalg.eigh)", loop, 5), ("batched (numpy.linalg.eigh)", batched, 50)):

@@ -8,14 +8,14 @@ pub struct Preset {
     pub toml: &'static str,
 }
 
-/// Table I of NACA TN 3849 as printed (with the unit reading and s/l = .125 of physics.md).
+/// Table I of NACA TN 3849 as printed (with the unit reading and s/l = .125 of PHYSICS.md §3).
 pub const TN3849: Preset = Preset {
     name: "tn3849",
     description: "NACA TN 3849 Table I, literal",
     toml: include_str!("../assets/presets/tn3849.toml"),
 };
 
-/// The same with the authors' inertia: l_cg/l = 0.465, k/l = 0.575 (physics.md §14).
+/// The same with the authors' inertia: l_cg/l = 0.465, k/l = 0.575 (PHYSICS.md §14).
 pub const TN3849_AUTHORS: Preset = Preset {
     name: "tn3849-authors",
     description: "NACA TN 3849 Table I with l_cg/l = 0.465, k/l = 0.575",

@@ -6,9 +6,15 @@ use wasm_bindgen::JsCast as _;
 /// Id of the canvas in `web/index.html`.
 const CANVAS_ID: &str = "tandem_canvas";
 
+/// The fragment that makes the app panic in its first frame: the browser test's trigger for
+/// the crash screen (it harms nothing but the page that asks for it).
+const PANIC_TRIGGER: &str = "#tandem-test-panic";
+
 pub fn start() {
     wasm_bindgen_futures::spawn_local(async {
         let runner = eframe::WebRunner::new();
+        // After eframe's own hook (installed by `new`), which it still calls first.
+        report_panics_to_the_page();
         let result = match canvas() {
             Ok(canvas) => runner
                 .start(
@@ -17,6 +23,9 @@ pub fn start() {
                     Box::new(|cc| {
                         tandem::app::install_fonts(&cc.egui_ctx);
                         let (fragment, saved) = page_state();
+                        if fragment.as_deref() == Some(PANIC_TRIGGER) {
+                            return Ok(Box::new(PanicOnFirstFrame));
+                        }
                         Ok(Box::new(tandem::app::TandemApp::restore(
                             fragment.as_deref(),
                             saved.as_deref(),
@@ -33,8 +42,34 @@ pub fn start() {
                 "Tandem could not start: {message}. It needs WebGL2 and WebAssembly."
             ))),
         }
-        watch_for_panic(runner);
     });
+}
+
+/// The test trigger's app.
+struct PanicOnFirstFrame;
+
+impl eframe::App for PanicOnFirstFrame {
+    fn ui(&mut self, _ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
+        panic!("the test trigger {PANIC_TRIGGER} asked for a panic");
+    }
+}
+
+/// A panic's message goes to the page's crash screen (`tandemCrashed` in web/index.html)
+/// before the module traps (panic = "abort"); the page's error handler shows the screen for any
+/// other trap.
+fn report_panics_to_the_page() {
+    let previous = std::panic::take_hook();
+    std::panic::set_hook(Box::new(move |info| {
+        previous(info);
+        let Some(window) = web_sys::window() else {
+            return;
+        };
+        if let Ok(crashed) = js_sys::Reflect::get(&window, &"tandemCrashed".into())
+            && let Ok(crashed) = crashed.dyn_into::<js_sys::Function>()
+        {
+            let _ = crashed.call1(&window, &info.to_string().into());
+        }
+    }));
 }
 
 /// The link's fragment and the saved state, if the page has them.
@@ -75,44 +110,4 @@ fn set_status(message: Option<&str>) {
             let _ = status.set_attribute("class", "error");
         }
     }
-}
-
-/// Checks once a second whether the app panicked and says so in the page.
-fn watch_for_panic(runner: eframe::WebRunner) {
-    wasm_bindgen_futures::spawn_local(async move {
-        loop {
-            sleep_ms(1000).await;
-            if runner.has_panicked() {
-                let summary = runner
-                    .panic_summary()
-                    .map_or_else(|| "unknown error".to_owned(), |s| s.message());
-                show_panic(&summary);
-                return;
-            }
-        }
-    });
-}
-
-fn show_panic(message: &str) {
-    let Some(document) = web_sys::window().and_then(|w| w.document()) else {
-        return;
-    };
-    if let Ok(element) = document.create_element("p") {
-        element.set_text_content(Some(&format!(
-            "Tandem stopped with an error: {message}. Reload the page to start again."
-        )));
-        let _ = element.set_attribute("class", "error");
-        if let Some(body) = document.body() {
-            let _ = body.append_child(&element);
-        }
-    }
-}
-
-async fn sleep_ms(ms: i32) {
-    let promise = js_sys::Promise::new(&mut |resolve, _| {
-        if let Some(window) = web_sys::window() {
-            let _ = window.set_timeout_with_callback_and_timeout_and_arguments_0(&resolve, ms);
-        }
-    });
-    let _ = wasm_bindgen_futures::JsFuture::from(promise).await;
 }

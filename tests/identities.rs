@@ -149,7 +149,7 @@ fn not_positive_definite_or_non_finite_matrices_are_refused() {
     assert!(solver::generalized_eigen(&k, &m).is_err());
 }
 
-/// ½ q̇ᵀ M q̇ must equal the kinetic energy of the displacement fields (physics.md §2, §5)
+/// ½ q̇ᵀ M q̇ must equal the kinetic energy of the displacement fields (PHYSICS.md §2, §5)
 /// evaluated station by station, less the inertia couplings the paper drops (§8), with the
 /// blade mass not in the distribution placed at the hinge (§3).
 #[test]
@@ -358,7 +358,7 @@ fn fuselage_mode_interpolates_and_extrapolates_linearly() {
 
 #[test]
 fn three_mode_analysis_is_lower_than_the_eight_mode_one() {
-    // physics.md §17 at Ω = 30: −2.6, −2.0 and −5.0 % against 8-mode modes 3, 4, 5.
+    // PHYSICS.md §17 at Ω = 30: −2.6, −2.0 and −5.0 % against 8-mode modes 3, 4, 5.
     let h = helicopter(&preset_model());
     let parameters = Parameters::of(&h);
     let three = solver::solve_three_mode(&h, &parameters).expect("three-mode");
@@ -484,7 +484,7 @@ fn mode_shape_lines_follow_the_displacement_fields() {
         let sum = shares.fuselage + shares.rotors + shares.engine;
         assert!((sum - 1.0).abs() < 1e-12, "shares sum to 1: {shares:?}");
     }
-    // physics.md §17: the engine's relative motion dominates only mode 6.
+    // PHYSICS.md §17: the engine's relative motion dominates only mode 6.
     let engine: Vec<f64> = modes
         .elastic
         .iter()

@@ -1,5 +1,5 @@
 //! The printed numbers of NACA TN 3849: A16, A17, Table II and the natural frequencies of
-//! physics.md §14, for both presets. Tolerances follow physics.md §§14–16.
+//! PHYSICS.md §14, for both presets. Tolerances follow PHYSICS.md §§14–16.
 
 use tandem::solver::{self, Coordinate, Modes, Parameters};
 use tandem::{Helicopter, presets};
@@ -31,7 +31,7 @@ fn full(upper: &[&[f64]]) -> Vec<Vec<f64>> {
 }
 
 /// A16 (Ω = 30), order [b1, wf, a0, a1, c0, c1], with wf-a0 and wf-a1 one decimal place
-/// smaller than the transcription (physics.md §15.9).
+/// smaller than the transcription (PHYSICS.md §15.9).
 fn a16() -> Vec<Vec<f64>> {
     full(&[
         &[
@@ -114,7 +114,7 @@ const A17_ORDER: [Coordinate; 4] = [B1, A1, C1, Wf];
 
 #[test]
 fn a16_literal_preset() {
-    // 19 entries within 1.5 % (physics.md: max 1.4 %); wf-a0 and wf-a1 depend on a small
+    // 19 entries within 1.5 % (PHYSICS.md §14: max 1.4 %); wf-a0 and wf-a1 depend on a small
     // difference of fuselage inertia terms and are 18 % off under the literal data.
     compare_matrix(
         "A16 (L)",
@@ -129,7 +129,7 @@ fn a16_literal_preset() {
 
 #[test]
 fn a16_authors_preset() {
-    // physics.md: 19 entries max 0.63 %; the two corrected entries 0.9 %.
+    // PHYSICS.md §14: 19 entries max 0.63 %; the two corrected entries 0.9 %.
     compare_matrix(
         "A16 (P)",
         &load(presets::TN3849_AUTHORS),
@@ -157,7 +157,7 @@ fn a17_literal_preset() {
 
 #[test]
 fn a17_authors_preset() {
-    // physics.md: all 10 entries within 0.79 %.
+    // PHYSICS.md §14: all 10 entries within 0.79 %.
     compare_matrix(
         "A17 (P)",
         &load(presets::TN3849_AUTHORS),
@@ -169,7 +169,7 @@ fn a17_authors_preset() {
     );
 }
 
-/// physics.md §14, model L, rad/s; the paper's mode numbers 3–6 at Ω = 0.
+/// PHYSICS.md §14, model L, rad/s; the paper's mode numbers 3–6 at Ω = 0.
 const FREQUENCIES: [(f64, &[f64]); 3] = [
     (0.0, &[25.443, 25.815, 82.890, 161.918]),
     (20.0, &[20.348, 21.000, 55.066, 56.995, 84.952, 161.964]),
@@ -218,7 +218,7 @@ fn authors_preset_frequencies_within_0_06_percent_of_literal() {
 }
 
 /// Table II, [b0, b0bar, a0, c0, a1, c1, wf] per mode (b1 = 1 throughout); `None` is the
-/// printed Ω = 20, mode 4 c1, which repeats the c0 entry (physics.md §15.12).
+/// printed Ω = 20, mode 4 c1, which repeats the c0 entry (PHYSICS.md §15.12).
 type Column = [Option<f64>; 7];
 
 fn table_ii() -> Vec<(f64, Vec<Column>)> {
@@ -335,7 +335,7 @@ fn compare_table_ii(
 
 #[test]
 fn table_ii_authors_preset() {
-    // physics.md §14: under P the median error is 0.24 %, with two known groups above 2 %:
+    // PHYSICS.md §14: under P the median error is 0.24 %, with two known groups above 2 %:
     // Ω = 30 mode 4 (~2.6 %, b1 is 1/1188 of a1) and mode 6 a1, c1 (~4 %) and b0 (4.8 %).
     // The 4 % on mode 6 a1 is 1.2 % of that mode's largest coefficient: shape tolerance 1.5 %.
     let loose = [
@@ -352,7 +352,7 @@ fn table_ii_authors_preset() {
 
 #[test]
 fn table_ii_literal_preset() {
-    // physics.md §16: about 8 % under L, except the entries that are small differences of
+    // PHYSICS.md §16: about 8 % under L, except the entries that are small differences of
     // large numbers: the b0 of the engine mode 6 (≈ 0.03, 21 %) and of mode 5 at Ω = 30.
     let loose = [
         (0.0, 6, Coordinate::B0, 0.25),

@@ -1,4 +1,4 @@
-//! Forced response (physics.md §12, §17): modal sum = direct solve, the load-case identities,
+//! Forced response (PHYSICS.md §12, §17): modal sum = direct solve, the load-case identities,
 //! the paper's peaks, the undamped limit and station interpolation.
 
 use tandem::solver::response::{
@@ -114,7 +114,7 @@ fn modal_terms_sum_to_the_response() {
     }
 }
 
-/// physics.md §17: g = 0.1, Ω = 30, cockpit at s = 0, elastic modes only.
+/// PHYSICS.md §17: g = 0.1, Ω = 30, cockpit at s = 0, elastic modes only.
 const PAPER_PEAKS: [(LoadCase, [f64; 3]); 4] = [
     (LoadCase::I, [31.3, 71.6, 92.4]),
     (LoadCase::II, [31.9, 71.4, 92.2]),
@@ -147,7 +147,7 @@ fn paper_peaks_and_their_dominant_modes() {
 
 #[test]
 fn case_four_is_small_above_sixty_rad_per_second() {
-    // physics.md §17: max above 60 rad/s is 0.035e-3 (IV) vs 0.166e-3 (III); at 90, III ≈ 4.5 IV.
+    // PHYSICS.md §17: max above 60 rad/s is 0.035e-3 (IV) vs 0.166e-3 (III); at 90, III ≈ 4.5 IV.
     let h = preset();
     let m = modes(&h, &Parameters::of(&h));
     let frequencies = linspace(60.0, 150.0, 901);

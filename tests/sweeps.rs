@@ -1,4 +1,4 @@
-//! Sweeps (physics.md §13, §17): every point equals a single solve, mode tracking through a
+//! Sweeps (PHYSICS.md §13, §17): every point equals a single solve, mode tracking through a
 //! crossing, a veering and the near-degenerate flapping pair, nP intersections, margins and
 //! the trend claims of the paper.
 
@@ -264,7 +264,7 @@ fn change(frequencies: &[f64]) -> f64 {
 
 #[test]
 fn fuselage_frequency_moves_the_symmetric_modes_only() {
-    // physics.md §17 over ω_f1 = 60–120 at Ω = 30: antisymmetric modes 2 and 4 ≤ 0.01 %,
+    // PHYSICS.md §17 over ω_f1 = 60–120 at Ω = 30: antisymmetric modes 2 and 4 ≤ 0.01 %,
     // symmetric modes 3 and 5 about 31–32 %.
     let h = preset();
     let sweep = sweep(
@@ -298,7 +298,7 @@ fn fuselage_frequency_moves_the_symmetric_modes_only() {
 
 #[test]
 fn southwell_coefficient_moves_the_blade_modes() {
-    // physics.md §17: d ln ω / d ln K ≈ 0.24, 0.45, 0.21 for modes 3, 4, 5 at K = 6.2; the
+    // PHYSICS.md §17: d ln ω / d ln K ≈ 0.24, 0.45, 0.21 for modes 3, 4, 5 at K = 6.2; the
     // flapping and engine modes are insensitive (< 0.03 %).
     let h = preset();
     let values = [5.2, 6.2 * 0.99, 6.2, 6.2 * 1.01, 7.2];
@@ -332,7 +332,7 @@ fn three_mode_analysis_is_half_to_seven_percent_low() {
     )
     .expect("fig 6")
     .three_mode;
-    // physics.md §17: Ω = 30: −2.6, −2.0, −5.0 %; Ω = 20: −0.8, −2.0, −6.1 %; Ω = 0: −0.8,
+    // PHYSICS.md §17: Ω = 30: −2.6, −2.0, −5.0 %; Ω = 20: −0.8, −2.0, −6.1 %; Ω = 0: −0.8,
     // −2.0, −5.6 %.
     let expected = [[-0.8, -2.0, -5.6], [-0.8, -2.0, -6.1], [-2.6, -2.0, -5.0]];
     for (row, want) in comparison.difference_percent.iter().zip(expected) {

@@ -1,5 +1,5 @@
 //! The library compiled to wasm32 and run in headless Chromium (wasm-bindgen-test): the same
-//! frequencies as natively (physics.md §14), and the per-frame analysis with the app's clock
+//! frequencies as natively (PHYSICS.md §14), and the per-frame analysis with the app's clock
 //! (web-time, which is performance.now here; std's Instant would panic in the browser), and a
 //! link carrying an edited model (deflate and base64 in wasm).
 #![cfg(target_arch = "wasm32")]

@@ -1,4 +1,4 @@
-//! Component integrals (physics.md §4): what the uncoupled rotor and fuselage data contribute
+//! Component integrals (PHYSICS.md §4): what the uncoupled rotor and fuselage data contribute
 //! to the coupled matrices.
 
 use serde::Serialize;
@@ -145,7 +145,7 @@ impl FuselageProperties {
         }
     }
 
-    /// y1 at any station s/l (physics.md §3).
+    /// y1 at any station s/l (PHYSICS.md §3).
     pub fn mode_at(&self, s_over_l: f64) -> f64 {
         interpolate_mode(&self.stations, s_over_l)
     }

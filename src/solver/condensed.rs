@@ -1,4 +1,4 @@
-//! Exact elimination of the unstiffened coordinates (the paper's A9–A11, physics.md §10).
+//! Exact elimination of the unstiffened coordinates (the paper's A9–A11, PHYSICS.md §10).
 //!
 //! The rigid set (b0, b̄0; and a0, c0 at Ω = 0) has no stiffness, so its equations of motion
 //! are pure inertia, α η1 + β η2 = 0, and η1 = −α⁻¹ β η2 exactly. What remains is the elastic

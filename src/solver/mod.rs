@@ -1,4 +1,4 @@
-//! The coupled system (physics.md §§5–10): M and K(Ω) in the generalized coordinates, the
+//! The coupled system (PHYSICS.md §§5–10): M and K(Ω) in the generalized coordinates, the
 //! natural modes, the paper's reduced matrix (A13) and the three-mode variant.
 //!
 //! Everything here is a pure function of a validated [`Helicopter`] and the slider
@@ -41,7 +41,7 @@ pub const DOF: usize = 8;
 /// An 8×8 matrix in the coordinate order of [`Coordinate::ALL`].
 pub type Matrix8 = SMatrix<f64, DOF, DOF>;
 
-/// The generalized coordinates q (physics.md §2), all deflections in inches.
+/// The generalized coordinates q (PHYSICS.md §2), all deflections in inches.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Coordinate {
@@ -286,7 +286,7 @@ impl fmt::Display for SolveError {
 
 impl std::error::Error for SolveError {}
 
-/// Assembles M (physics.md §6) under the paper's orthogonality assumptions (§8).
+/// Assembles M (PHYSICS.md §6) under the paper's orthogonality assumptions (§8).
 pub fn assemble_mass_matrix(
     front: &RotorProperties,
     rear: &RotorProperties,
@@ -343,7 +343,7 @@ pub fn assemble_mass_matrix(
     m
 }
 
-/// The diagonal of K(Ω) (physics.md §7); b0 and b̄0 have no stiffness, nor do a0 and c0 at Ω = 0.
+/// The diagonal of K(Ω) (PHYSICS.md §7); b0 and b̄0 have no stiffness, nor do a0 and c0 at Ω = 0.
 pub fn stiffness_diagonal(helicopter: &Helicopter, parameters: &Parameters) -> [f64; DOF] {
     let (front, rear) = (&helicopter.front, &helicopter.rear);
     let omega_sq = parameters.rotor_speed * parameters.rotor_speed;

@@ -1,4 +1,4 @@
-//! Natural modes of the coupled system (physics.md §9) and the three-mode variant (§13).
+//! Natural modes of the coupled system (PHYSICS.md §9) and the three-mode variant (§13).
 
 use nalgebra::SVector;
 use serde::ser::SerializeMap;
@@ -213,7 +213,7 @@ pub struct ThreeModeResult {
 /// The coordinates of the three-mode analysis.
 pub const THREE_MODE: [Coordinate; 3] = [Coordinate::B1, Coordinate::A1, Coordinate::C1];
 
-/// Solves the 3×3 problem of the b1, a1, c1 rows and columns (physics.md §13).
+/// Solves the 3×3 problem of the b1, a1, c1 rows and columns (PHYSICS.md §13).
 pub fn solve_three_mode(
     helicopter: &Helicopter,
     parameters: &Parameters,

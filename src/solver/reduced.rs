@@ -1,4 +1,4 @@
-//! The paper's reduced matrix (A13, physics.md §10): the rigid set eliminated through its
+//! The paper's reduced matrix (A13, PHYSICS.md §10): the rigid set eliminated through its
 //! stiffness-free inertia equation ([`super::Condensed`]), symmetrized by √ε.
 
 use nalgebra::DMatrix;

@@ -1,4 +1,4 @@
-//! Forced response to a unit harmonic force (physics.md §12, the paper's eqs. 12–28).
+//! Forced response to a unit harmonic force (PHYSICS.md §12, the paper's eqs. 12–28).
 //!
 //! The response at a fuselage station to a force F0 e^{iωt} is φ(t) = Re[(X − iY) e^{iωt}]:
 //! X is the in-phase and Y the out-of-phase component. Structural damping g multiplies the
@@ -49,7 +49,7 @@ impl LoadCase {
         }
     }
 
-    /// The generalized force vector f (the hubs' deflection rows, physics.md §12).
+    /// The generalized force vector f (the hubs' deflection rows, PHYSICS.md §12).
     pub fn force(self, helicopter: &Helicopter) -> SVector<f64, DOF> {
         let front = hub_row(helicopter.fuselage.mode_front, 0.0);
         let rear = hub_row(helicopter.fuselage.mode_rear, 1.0);
@@ -71,7 +71,7 @@ fn hub_row(mode: f64, s_over_l: f64) -> SVector<f64, DOF> {
     c
 }
 
-/// The deflection row of fuselage station s/l (y1 interpolated linearly, physics.md §3).
+/// The deflection row of fuselage station s/l (y1 interpolated linearly, PHYSICS.md §3).
 pub fn station_row(helicopter: &Helicopter, s_over_l: f64) -> SVector<f64, DOF> {
     hub_row(helicopter.fuselage.mode_at(s_over_l), s_over_l)
 }

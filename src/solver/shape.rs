@@ -1,4 +1,4 @@
-//! A mode drawn as a side view of the helicopter (physics.md §11, fig. 3), and where its
+//! A mode drawn as a side view of the helicopter (PHYSICS.md §11, fig. 3), and where its
 //! kinetic energy sits.
 //!
 //! The longitudinal coordinate σ runs rearward from the leading edge of the front rotor disk:
@@ -99,7 +99,7 @@ pub fn mode_shape(helicopter: &Helicopter, q: &Coefficients) -> ModeShape {
 
 /// Kinetic energy (∝ Σ m w²) of each component in a mode, from the displacement fields:
 /// fuselage stations, the engine mass, and each rotor's blades with the blade mass not in the
-/// station table at the hinge (physics.md §3).
+/// station table at the hinge (PHYSICS.md §3).
 pub fn energy_shares(helicopter: &Helicopter, q: &Coefficients) -> EnergyShares {
     let model = &helicopter.model;
     let fuselage: f64 = model

@@ -1,4 +1,4 @@
-//! Parameter sweeps with mode tracking (physics.md §13, fig. 2, 4, 5).
+//! Parameter sweeps with mode tracking (PHYSICS.md §13, fig. 2, 4, 5).
 //!
 //! A tracked curve is one physical mode: modes of neighbouring sweep points are matched by
 //! the mass-weighted modal assurance criterion MAC = (φᵢᵀ M φⱼ)² (M-normalized φ) with a small

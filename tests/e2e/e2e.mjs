@@ -8,11 +8,16 @@
 // and as the link "Copy link" makes; a reload keeps them (browser storage); a hostile fragment
 // opens the defaults; no request leaves the page's origin; and with the server stopped the page
 // still loads (service worker).
+// Widgets are found by name in the layout the app publishes (#layout: rectangles in CSS pixels),
+// never by pixel position. The crash screen is checked with the app's test trigger
+// (#tandem-test-panic), and absurd models in links and dropped files are refused with a
+// message (#notice) while the page keeps working.
 // Screenshots go to target/e2e/.
 import { spawn } from 'node:child_process';
 import { mkdirSync, mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
+import { deflateRawSync, inflateRawSync } from 'node:zlib';
 import { createRequire } from 'node:module';
 
 // playwright-core is installed with the web tools (web/package.json).
@@ -119,25 +124,34 @@ async function loadedReadout(page, address) {
   return page.textContent('#readout');
 }
 
-// Keyboard focus on the n-th widget of the left panel (Tab order: Ω slider, Ω field, ω_f1
-// slider, ω_f1 field, K slider, K field, g_h slider, g_h field, two unit boxes, load cases
-// I–IV, two methods, preset, Reset, Component data, Copy link).
-const TAB = { omega: 2, fuselage: 4, caseIII: 13, copyLink: 20 };
-async function focus(page, n) {
-  await page.mouse.click(150, 20); // the heading: takes focus from any widget
-  await sleep(150);
-  for (let i = 0; i < n; i++) {
-    await page.keyboard.press('Tab');
-    await sleep(60);
-  }
+// The rectangle [left, top, width, height] of a panel or widget the app recorded by `name`.
+async function rect(page, name) {
+  const layout = JSON.parse((await page.textContent('#layout')) || '{}');
+  if (!layout[name]) throw new Error(`${name} is not in the published layout: ${Object.keys(layout).join(', ')}`);
+  return layout[name];
 }
-async function typeInto(page, n, text) {
-  await focus(page, n);
+async function centre(page, name) {
+  const [x, y, w, h] = await rect(page, name);
+  return { x: x + w / 2, y: y + h / 2 };
+}
+async function click(page, name) {
+  const { x, y } = await centre(page, name);
+  await page.mouse.click(x, y);
+  await sleep(400);
+}
+// Types into a slider's number field: a click opens it for editing.
+async function typeInto(page, slider, text) {
+  await click(page, `${slider}.field`);
   await page.keyboard.press('Control+A');
   await page.keyboard.type(text);
   await page.keyboard.press('Enter');
   await sleep(400);
 }
+const notice = (page) => page.textContent('#notice');
+
+// Link models: JSON, raw deflate, base64url, as the app writes them.
+const decodeModel = (text) => JSON.parse(inflateRawSync(Buffer.from(text, 'base64url')).toString());
+const encodeModel = (model) => deflateRawSync(Buffer.from(JSON.stringify(model))).toString('base64url');
 
 let context;
 try {
@@ -154,23 +168,53 @@ try {
   });
   page.on('pageerror', (error) => errors.push(error.message));
 
+  // When the first readout appears, against the page's start (reported, not asserted: timing
+  // targets live in docs/PERFORMANCE.md).
+  await page.addInitScript(() => {
+    new MutationObserver(() => {
+      const readout = document.getElementById('readout');
+      if (readout?.textContent && !window.tandemFirstReadout) window.tandemFirstReadout = performance.now();
+    }).observe(document, { subtree: true, childList: true, characterData: true });
+  });
   await page.goto(url);
   await page.waitForSelector('#status', { state: 'detached', timeout: 90_000 });
   await sleep(3000);
+  const startup = await page.evaluate(() => {
+    const wasm = performance.getEntriesByType('resource').find((e) => e.name.endsWith('.wasm'));
+    const js = performance.getEntriesByType('resource').find((e) => e.name.endsWith('.js') && !e.name.endsWith('sw.js'));
+    const nav = performance.getEntriesByType('navigation')[0];
+    return {
+      first_readout_ms: Math.round(window.tandemFirstReadout ?? -1),
+      dom_content_loaded_ms: Math.round(nav?.domContentLoadedEventEnd ?? -1),
+      wasm_fetched_ms: Math.round(wasm?.responseEnd ?? -1),
+      js_fetched_ms: Math.round(js?.responseEnd ?? -1),
+    };
+  });
+  console.log(`start-up: ${JSON.stringify(startup)}`);
   const loaded = await page.screenshot({ path: join(out, 'loaded.png') });
   const first = await pixelStats(page, loaded);
   check('page loads without console errors', errors.length === 0, errors.join(' | '));
   check('the canvas is drawn', first.colours > 50, `${first.colours} distinct colours`);
   check('the app solved on start', recomputes.length > 0 && recomputes[0].omega === 30, JSON.stringify(recomputes[0]));
 
-  // Drag the rotor-speed slider (the first slider of the left panel) to the left.
+  // The four panels lie inside the window and do not overlap.
+  const panels = await Promise.all(['controls', 'campbell', 'mode_shape', 'response', 'lower'].map((n) => rect(page, n).catch(() => null)));
+  const cells = panels.slice(1);
+  const inside = cells.every((r) => r && r[0] >= 0 && r[1] >= 0 && r[0] + r[2] <= 1280 + 0.5 && r[1] + r[3] <= 800 + 0.5);
+  const overlap = (a, b) => a[0] < b[0] + b[2] - 0.5 && b[0] < a[0] + a[2] - 0.5 && a[1] < b[1] + b[3] - 0.5 && b[1] < a[1] + a[3] - 0.5;
+  const disjoint = cells.every((a, i) => cells.every((b, j) => i === j || !a || !b || !overlap(a, b)));
+  check('the panels fit the window without overlapping', inside && disjoint, JSON.stringify(cells));
+
+  // Drag the rotor-speed slider's handle to the left along its rail.
   const before = recomputes.length;
-  // The slider rail spans x ≈ 8–138 (130 px, Ω 0–40) at y ≈ 78 (see target/e2e/loaded.png).
-  const slider = { y: 78, from: 100, to: 30 };
-  await page.mouse.move(slider.from, slider.y);
+  const [railX, railY, railW, railH] = await rect(page, 'Rotor speed Ω.rail');
+  const y = railY + railH / 2;
+  const from = railX + railW * 0.75; // Ω = 30 of 0–40
+  const to = railX + railW * 0.25;
+  await page.mouse.move(from, y);
   await page.mouse.down();
-  for (let x = slider.from; x >= slider.to; x -= 10) {
-    await page.mouse.move(x, slider.y);
+  for (let x = from; x >= to; x -= 10) {
+    await page.mouse.move(x, y);
     await sleep(60);
   }
   await page.mouse.up();
@@ -184,7 +228,7 @@ try {
 
   const times = recomputes.map((r) => r.ms).sort((a, b) => a - b);
   const median = times[Math.floor(times.length / 2)];
-  const summary = { recomputes: times.length, median_ms: median, max_ms: times.at(-1) };
+  const summary = { recomputes: times.length, median_ms: median, max_ms: times.at(-1), ...startup };
   writeFileSync(join(out, 'recompute.json'), JSON.stringify(summary, null, 2));
   console.log(`per-frame recompute in wasm: ${JSON.stringify(summary)}`);
   await context.close();
@@ -207,18 +251,16 @@ try {
   const hand = context.pages()[0] ?? (await context.newPage());
   watch(hand, laterErrors);
   const initial = await loadedReadout(hand, url);
-  await typeInto(hand, TAB.omega, '25');
-  await typeInto(hand, TAB.fuselage, '100');
-  await focus(hand, TAB.caseIII);
-  await hand.keyboard.press('Space');
-  await sleep(800);
+  await typeInto(hand, 'Rotor speed Ω', '25');
+  await typeInto(hand, 'Fuselage ω_f1', '100');
+  await click(hand, 'case III');
+  await sleep(400);
   const byHand = await hand.textContent('#readout');
   await hand.screenshot({ path: join(out, 'by-hand.png') });
   check('values typed by hand re-solve', byHand.startsWith('Ω = 25 rad/s, ω_f1 = 100 rad/s') && byHand.includes('case III'), byHand.split('\n')[0]);
   check('the readout changed', byHand !== initial);
-  await focus(hand, TAB.copyLink);
-  await hand.keyboard.press('Space');
-  await sleep(800);
+  await click(hand, 'copy_link');
+  await sleep(400);
   const copied = hand.url();
   check('"Copy link" puts the link in the address bar', copied.includes('#v=1&') && copied.includes('case=III'), copied);
 
@@ -236,19 +278,23 @@ try {
   check('a link shows the same readout as setting its values by hand', fromLink === byHand, fromLink.split('\n')[0]);
   const fromCopied = await loadedReadout(linked, copied);
   check('the copied link shows the same readout', fromCopied === byHand, fromCopied.split('\n')[0]);
-  // Exports are browser downloads. The buttons by position (see target/e2e/from-link.png).
-  const download = async (x, y) => {
+  // Exports are browser downloads.
+  const download = async (button) => {
+    const { x, y } = await centre(linked, button);
     const [file] = await Promise.all([linked.waitForEvent('download', { timeout: 15_000 }), linked.mouse.click(x, y)]);
     return { name: file.suggestedFilename(), bytes: readFileSync(await file.path()) };
   };
-  const csv = await download(717, 18);
+  const csv = await download('campbell.csv');
   const header = csv.bytes.toString().split('\n')[0];
   check('the Campbell CSV downloads', csv.name === 'tandem-campbell.csv' && header.startsWith('omega') && csv.bytes.toString().split('\n').length > 400, `${csv.name}: ${header.slice(0, 60)}`);
-  const png = await download(768, 18);
+  const png = await download('campbell.png');
   const [width, height] = [png.bytes.readUInt32BE(16), png.bytes.readUInt32BE(20)];
-  check('the Campbell PNG downloads', png.name === 'tandem-campbell.png' && png.bytes.toString('latin1', 1, 4) === 'PNG' && width > 440 && width < 520 && height > 320 && height < 420, `${png.name}: ${width}×${height}`);
+  // The picture is the plot with its axes: most of the Campbell panel, never more.
+  const [, , panelW, panelH] = await rect(linked, 'campbell');
+  const fits = width <= panelW + 1 && width > 0.8 * panelW && height <= panelH + 1 && height > 0.6 * panelH;
+  check('the Campbell PNG downloads', png.name === 'tandem-campbell.png' && png.bytes.toString('latin1', 1, 4) === 'PNG' && fits, `${png.name}: ${width}×${height} of a ${panelW}×${panelH} panel`);
   writeFileSync(join(out, 'campbell-export.png'), png.bytes);
-  const response = await download(722, 403);
+  const response = await download('response.csv');
   check('the response CSV downloads', response.name === 'tandem-response-case-III.csv', response.name);
 
   const hostile = await loadedReadout(linked, `${url}#v=1&omega=NaN%00%%` + 'x'.repeat(70_000));
@@ -278,7 +324,58 @@ try {
   const dropped = await linked.textContent('#readout');
   await linked.screenshot({ path: join(out, 'dropped.png') });
   check('a model file dropped on the page is imported', dropped.includes('ω_f1 = 120 rad/s') && dropped !== hostile, dropped.split('\n')[0]);
+
+  // Absurd but well-formed models: refused with a message naming the field, the page works on.
+  await click(linked, 'copy_link');
+  const edited = new URL(linked.url()).hash.slice(1);
+  const model = decodeModel(new URLSearchParams(edited).get('model'));
+  for (const [what, blades] of [['a million blades', 1_000_000], ['2^31 blades', 2 ** 31]]) {
+    const absurd = structuredClone(model);
+    absurd.rotor.front.blades = blades;
+    const params = new URLSearchParams(edited);
+    params.set('model', encodeModel(absurd));
+    const opened = await loadedReadout(linked, `${url}#${params}`);
+    const said = await notice(linked);
+    check(`a link with ${what} opens the defaults and says why`, opened === initial && said.includes('rotor.front.blades'), said);
+  }
+  await drop('blades.toml', preset.replace('blades = 3', 'blades = 1000000'));
+  await sleep(1500);
+  const saidDrop = await notice(linked);
+  check('a dropped file with a million blades is refused by name', saidDrop.includes('rotor.front.blades') && (await linked.textContent('#readout')) === initial, saidDrop);
+  // 1000 stations in every table and 64 blades: at the bounds, so it is solved.
+  const bladeTable = Array.from({ length: 1000 }, (_, i) => {
+    const u = (i + 0.5) / 1000;
+    return `  { r = ${210 * u}, mass = 0.0009, mode = ${6 * u * u - 6 * u + 1} },`;
+  }).join('\n');
+  const fuselageTable = Array.from({ length: 1000 }, (_, i) => {
+    const s = i / 999;
+    return `  { s_over_l = ${s}, length = 0.5, mass = 0.01, mode = ${Math.cos(2 * Math.PI * s)} },`;
+  }).join('\n');
+  const big = preset
+    .replaceAll('blades = 3 ', 'blades = 64 ')
+    .replace(/stations = \[[^\]]*\]/g, (_, offset) => `stations = [\n${offset < preset.indexOf('[fuselage]') ? bladeTable : fuselageTable}\n]`);
+  await drop('big.toml', big);
+  await sleep(3000);
+  const saidBig = await notice(linked);
+  const bigReadout = await linked.textContent('#readout');
+  await linked.screenshot({ path: join(out, 'thousand-stations.png') });
+  check('1000 stations in every table and 64 blades are solved', saidBig.startsWith('Imported big.toml.') && bigReadout !== dropped, `${saidBig} / ${bigReadout.split('\n')[1]}`);
   await other.close();
+
+  // Whatever still stops the app shows a message and a way back, never a blank page.
+  const crashContext = await launch();
+  const crashPage = crashContext.pages()[0] ?? (await crashContext.newPage());
+  await crashPage.goto(`${url}#tandem-test-panic`);
+  const crash = await crashPage.waitForSelector('#crash.shown', { timeout: 90_000 }).catch(() => null);
+  const crashText = crash ? await crashPage.textContent('#crash-message') : '';
+  await crashPage.screenshot({ path: join(out, 'crash.png') });
+  check('a panic shows the crash screen with its message', /test trigger/.test(crashText), crashText);
+  await crashPage.click('#crash-defaults');
+  await crashPage.waitForSelector('#status', { state: 'detached', timeout: 90_000 });
+  await sleep(1500);
+  const recovered = await crashPage.textContent('#readout');
+  check('"Open the defaults" on the crash screen opens a working app', recovered === initial && !(await crashPage.isVisible('#crash')), recovered.split('\n')[0]);
+  await crashContext.close();
 
   check('no console errors in these pages', laterErrors.length === 0, laterErrors.join(' | '));
   const foreign = requests.filter((r) => !r.startsWith(url) && !/^(data|blob|about):/.test(r));

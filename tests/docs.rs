@@ -1,0 +1,103 @@
+//! Every section the code cites ("PHYSICS.md §n", "§§a–b", "§n.m") is a heading of
+//! docs/PHYSICS.md, and nothing cites the old specification outside the repository by its
+//! lowercase name.
+
+use std::path::Path;
+
+/// The section numbers of docs/PHYSICS.md's headings ("## §4 …", "### §15.9 …").
+fn headings() -> Vec<String> {
+    let text = std::fs::read_to_string("docs/PHYSICS.md").expect("docs/PHYSICS.md");
+    text.lines()
+        .filter(|line| line.starts_with('#'))
+        .filter_map(|line| {
+            let rest = line
+                .trim_start_matches('#')
+                .trim_start()
+                .strip_prefix('§')?;
+            Some(rest.split_whitespace().next()?.to_owned())
+        })
+        .collect()
+}
+
+/// The section numbers cited in `text`: single ones and both ends and the inside of ranges.
+fn citations(text: &str) -> Vec<String> {
+    let mut cited = Vec::new();
+    let mut rest = text;
+    while let Some(at) = rest.find('§') {
+        rest = &rest[at..];
+        let reference: String = rest
+            .chars()
+            .take_while(|c| *c == '§' || *c == '–' || *c == '.' || c.is_ascii_digit())
+            .collect();
+        rest = &rest[reference.len()..];
+        let numbers: Vec<&str> = reference
+            .split('–')
+            .map(|part| part.trim_start_matches('§').trim_end_matches('.'))
+            .collect();
+        match numbers.as_slice() {
+            [from, to] => match (from.parse::<u32>(), to.parse::<u32>()) {
+                (Ok(from), Ok(to)) => cited.extend((from..=to).map(|n| n.to_string())),
+                _ => cited.push(reference.clone()),
+            },
+            [one] => cited.push((*one).to_owned()),
+            _ => cited.push(reference.clone()),
+        }
+    }
+    cited
+}
+
+fn sources(dir: &Path, found: &mut Vec<std::path::PathBuf>) {
+    for entry in std::fs::read_dir(dir)
+        .expect("a source directory")
+        .flatten()
+    {
+        let path = entry.path();
+        if path.is_dir() {
+            sources(&path, found);
+        } else if path
+            .extension()
+            .is_some_and(|e| e == "rs" || e == "py" || e == "mjs" || e == "toml")
+        {
+            found.push(path);
+        }
+    }
+}
+
+#[test]
+fn every_cited_section_is_a_heading_of_physics_md() {
+    let headings = headings();
+    assert!(headings.len() > 20, "{headings:?}");
+    let mut files = Vec::new();
+    for dir in ["src", "tests", "benches", "assets"] {
+        sources(Path::new(dir), &mut files);
+    }
+    let mut checked = 0;
+    let old_name = ["physics", ".md"].concat();
+    // This file quotes citations as examples.
+    for file in files.into_iter().filter(|f| !f.ends_with("tests/docs.rs")) {
+        let text = std::fs::read_to_string(&file).expect("readable");
+        assert!(
+            !text.contains(&old_name),
+            "{}: cites {old_name}, which is not in the repository; cite docs/PHYSICS.md",
+            file.display()
+        );
+        for section in citations(&text) {
+            assert!(
+                headings.contains(&section),
+                "{}: §{section} is not a heading of docs/PHYSICS.md",
+                file.display()
+            );
+            checked += 1;
+        }
+    }
+    assert!(checked > 40, "only {checked} citations found");
+}
+
+#[test]
+fn citations_are_read_with_their_ranges() {
+    assert_eq!(
+        citations("PHYSICS.md §§5–7 and §15.9."),
+        ["5", "6", "7", "15.9"]
+    );
+    assert_eq!(citations("§4–§6"), ["4", "5", "6"]);
+}
