@@ -68,12 +68,16 @@ fn scaled_slider(
 }
 
 /// Records a slider's rail and number field (`{label}.rail`, `{label}.field`) for the page.
+/// The field follows the rail after the item spacing and is at least the interaction width
+/// wide: that much of it is recorded, all inside the field.
 fn record_slider(ui: &Ui, label: &str, response: &egui::Response) {
-    let rail_width = ui.spacing().slider_width;
+    let spacing = ui.spacing();
     let rect = response.rect;
-    let rail = egui::Rect::from_min_size(rect.min, egui::vec2(rail_width, rect.height()));
-    let mut field = rect;
-    field.min.x = rail.max.x + ui.spacing().item_spacing.x;
+    let rail = egui::Rect::from_min_size(rect.min, egui::vec2(spacing.slider_width, rect.height()));
+    let field = egui::Rect::from_min_size(
+        egui::pos2(rail.max.x + spacing.item_spacing.x, rect.min.y),
+        egui::vec2(spacing.interact_size.x, rect.height()),
+    );
     layout::record(ui.ctx(), &format!("{label}.rail"), rail);
     layout::record(ui.ctx(), &format!("{label}.field"), field);
 }

@@ -4,16 +4,18 @@ use egui::Color32;
 
 use crate::units::FrequencyUnit;
 
-/// The app's typeface for all text, proportional and monospace: egui's Ubuntu-Light. Call it
-/// once on the context before the first frame.
+/// egui's Ubuntu-Light cut to the characters Tandem prints and a user may type
+/// (`scripts/subset-font.sh`): 68 kB instead of 362 kB in the bundle.
+const TYPEFACE: &[u8] = include_bytes!("../../assets/fonts/Ubuntu-Light-subset.ttf");
+
+/// The app's typeface for all text, proportional and monospace. Call it once on the context
+/// before the first frame.
 pub fn install_fonts(ctx: &egui::Context) {
     const NAME: &str = "Ubuntu-Light";
     let mut fonts = egui::FontDefinitions::empty();
     fonts.font_data.insert(
         NAME.to_owned(),
-        std::sync::Arc::new(egui::FontData::from_static(
-            epaint_default_fonts::UBUNTU_LIGHT,
-        )),
+        std::sync::Arc::new(egui::FontData::from_static(TYPEFACE)),
     );
     for family in [egui::FontFamily::Proportional, egui::FontFamily::Monospace] {
         fonts.families.insert(family, vec![NAME.to_owned()]);
