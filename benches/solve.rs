@@ -1,5 +1,7 @@
 //! `cargo bench --bench solve`: the solver's costs on the literal preset. Figures are
 //! recorded in docs/PERFORMANCE.md.
+// A failed expectation is the test failing; pedantic lints are for the library and binary.
+#![allow(clippy::expect_used, clippy::unwrap_used, clippy::pedantic)]
 
 use tandem::analysis::{AnalysisSettings, analyse};
 use tandem::solver::response::{LoadCase, ResponseSettings, response_curve};

@@ -208,19 +208,18 @@ impl From<FormatName> for Format {
 
 impl Common {
     fn load(&self) -> Result<(Helicopter, Parameters), String> {
-        let (source, text) = match &self.config {
-            Some(path) => (
+        let (source, text) = if let Some(path) = &self.config {
+            (
                 path.display().to_string(),
                 std::fs::read_to_string(path)
                     .map_err(|e| format!("cannot read {}: {e}", path.display()))?,
-            ),
-            None => {
-                let preset = match self.preset {
-                    PresetName::Tn3849 => presets::TN3849,
-                    PresetName::Tn3849Authors => presets::TN3849_AUTHORS,
-                };
-                (format!("preset {}", preset.name), preset.toml.to_owned())
-            }
+            )
+        } else {
+            let preset = match self.preset {
+                PresetName::Tn3849 => presets::TN3849,
+                PresetName::Tn3849Authors => presets::TN3849_AUTHORS,
+            };
+            (format!("preset {}", preset.name), preset.toml.to_owned())
         };
         let helicopter = Helicopter::from_toml(&text).map_err(|e| format!("{source}:\n{e}"))?;
         let mut parameters = Parameters::of(&helicopter).with_rotor_speed(self.omega);
@@ -232,13 +231,13 @@ impl Common {
         }
         parameters
             .validate()
-            .map_err(|e| format!("{} (from the command line)", flag_name(e)))?;
+            .map_err(|e| format!("{} (from the command line)", flag_name(&e)))?;
         Ok((helicopter, parameters))
     }
 }
 
 /// Names a parameter error by the flag that set it.
-fn flag_name(error: tandem::FieldError) -> String {
+fn flag_name(error: &tandem::FieldError) -> String {
     let flag = match error.field.as_str() {
         "rotor_speed" => "--omega",
         "fuselage_bending_frequency" => "--fuselage-frequency",

@@ -68,6 +68,7 @@ impl FrequencyUnit {
 
     /// The unit that does not depend on Ω: itself, or rad/s in place of per-rev (for
     /// quantities such as ω_f1 that a slider sets independently of Ω).
+    #[must_use]
     pub fn absolute(self) -> Self {
         match self {
             Self::PerRev => Self::RadPerSec,
@@ -76,6 +77,7 @@ impl FrequencyUnit {
     }
 
     /// The unit actually used at Ω: per-rev falls back to rad/s at rest.
+    #[must_use]
     pub fn at(self, rotor_speed: f64) -> Self {
         if self.scale(rotor_speed).is_some() {
             self

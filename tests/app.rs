@@ -1,5 +1,7 @@
 //! The app's behaviour with egui_kittest: sliders found by label, frames run, readouts checked
 //! against the solver.
+// A failed expectation is the test failing; pedantic lints are for the library and binary.
+#![allow(clippy::expect_used, clippy::unwrap_used, clippy::pedantic)]
 
 mod common;
 
@@ -380,6 +382,7 @@ fn absurd_models_imported_or_dropped_are_refused_and_the_app_keeps_drawing() {
         harness.run_steps(2);
         let app = harness.state();
         assert!(app.analysis().is_some(), "{what}: the plots are drawn");
+        #[allow(clippy::single_match_else)] // both arms are a case of the table
         match field {
             Some(field) => {
                 assert!(

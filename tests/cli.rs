@@ -1,4 +1,6 @@
 //! The CLI's output: the frequencies, the JSON shape, CSV and the reduced matrix.
+// A failed expectation is the test failing; pedantic lints are for the library and binary.
+#![allow(clippy::expect_used, clippy::unwrap_used, clippy::pedantic)]
 
 use std::process::Command;
 

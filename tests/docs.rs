@@ -1,6 +1,8 @@
 //! Every section the code cites ("PHYSICS.md §n", "§§a–b", "§n.m") is a heading of
 //! docs/PHYSICS.md, and nothing cites the old specification outside the repository by its
 //! lowercase name.
+// A failed expectation is the test failing; pedantic lints are for the library and binary.
+#![allow(clippy::expect_used, clippy::unwrap_used, clippy::pedantic)]
 
 use std::path::Path;
 
@@ -100,4 +102,27 @@ fn citations_are_read_with_their_ranges() {
         ["5", "6", "7", "15.9"]
     );
     assert_eq!(citations("§4–§6"), ["4", "5", "6"]);
+}
+
+/// rustfmt leaves a line it cannot fit (a long string literal in a call chain) as it is, and
+/// `cargo fmt --check` still passes: a line over its width (100) marks such a place.
+#[test]
+fn rustfmt_formatted_every_line() {
+    let mut files = Vec::new();
+    for dir in ["src", "tests", "benches"] {
+        sources(Path::new(dir), &mut files);
+    }
+    let long: Vec<String> = files
+        .iter()
+        .filter(|f| f.extension().is_some_and(|e| e == "rs"))
+        .flat_map(|file| {
+            let text = std::fs::read_to_string(file).expect("readable");
+            text.lines()
+                .enumerate()
+                .filter(|(_, line)| line.chars().count() > 100)
+                .map(|(i, _)| format!("{}:{}", file.display(), i + 1))
+                .collect::<Vec<_>>()
+        })
+        .collect();
+    assert!(long.is_empty(), "lines over 100 characters: {long:?}");
 }

@@ -1,6 +1,8 @@
 //! Identities the solver must satisfy whatever the data: eigen residual, M-orthogonality, a
 //! hand-solved 2×2 problem, the kinetic energy behind M, mirror symmetry with different front
 //! and rear rotors, exact fore-aft symmetry, and slider overrides equal to edited models.
+// A failed expectation is the test failing; pedantic lints are for the library and binary.
+#![allow(clippy::expect_used, clippy::unwrap_used, clippy::pedantic)]
 
 mod common;
 
@@ -67,7 +69,12 @@ fn all_vectors(modes: &Modes) -> Vec<SVector<f64, DOF>> {
         .rigid_body
         .iter()
         .map(|c| SVector::from(c.0))
-        .chain(modes.elastic.iter().map(|m| m.vector()))
+        .chain(
+            modes
+                .elastic
+                .iter()
+                .map(tandem::solver::ElasticMode::vector),
+        )
         .collect()
 }
 

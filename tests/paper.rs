@@ -1,5 +1,7 @@
 //! The printed numbers of NACA TN 3849: A16, A17, Table II and the natural frequencies of
 //! PHYSICS.md §14, for both presets. Tolerances follow PHYSICS.md §§14–16.
+// A failed expectation is the test failing; pedantic lints are for the library and binary.
+#![allow(clippy::expect_used, clippy::unwrap_used, clippy::pedantic)]
 
 use tandem::solver::{self, Coordinate, Modes, Parameters};
 use tandem::{Helicopter, presets};
@@ -189,11 +191,10 @@ fn natural_frequencies_literal_preset() {
                 "Ω = {rotor_speed}: {g} vs {e}"
             );
         }
-        let symmetry: String = modes
+        let symmetry = modes
             .elastic
             .iter()
-            .map(|m| format!("{:?}", m.symmetry))
-            .collect();
+            .fold(String::new(), |s, m| s + &format!("{:?}", m.symmetry));
         let expected_symmetry = if rotor_speed == 0.0 { "SASA" } else { "SASASA" };
         assert_eq!(symmetry, expected_symmetry, "Ω = {rotor_speed}");
         let numbers: Vec<usize> = modes.elastic.iter().map(|m| m.number).collect();

@@ -1,5 +1,7 @@
 //! Forced response (PHYSICS.md §12, §17): modal sum = direct solve, the load-case identities,
 //! the paper's peaks, the undamped limit and station interpolation.
+// A failed expectation is the test failing; pedantic lints are for the library and binary.
+#![allow(clippy::expect_used, clippy::unwrap_used, clippy::pedantic)]
 
 use tandem::solver::response::{
     self, LoadCase, Method, ResponseSettings, direct_response, peaks, response_at, response_curve,
@@ -74,11 +76,11 @@ fn cases_three_and_four_are_half_sum_and_half_difference() {
             let close = |x: f64, y: f64| (x - y).abs() <= 1e-12 * scale;
             assert!(close(
                 three.points[i].in_phase,
-                (a.in_phase + b.in_phase) / 2.0
+                f64::midpoint(a.in_phase, b.in_phase)
             ));
             assert!(close(
                 three.points[i].out_of_phase,
-                (a.out_of_phase + b.out_of_phase) / 2.0
+                f64::midpoint(a.out_of_phase, b.out_of_phase)
             ));
             assert!(close(
                 four.points[i].in_phase,
@@ -229,7 +231,7 @@ fn station_between_stations_interpolates_linearly() {
     }
     let row = response::station_row(&h, 0.1875);
     assert!(
-        (row[4] - (0.36 + 0.03) / 2.0).abs() < 1e-12,
+        (row[4] - f64::midpoint(0.36, 0.03)).abs() < 1e-12,
         "y1 midway between stations 2 and 3"
     );
 }

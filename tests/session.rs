@@ -1,5 +1,7 @@
 //! What leaves the app and comes back: TOML export and import, the link's fragment, the saved
 //! state, and the hostile inputs each must refuse without harm.
+// A failed expectation is the test failing; pedantic lints are for the library and binary.
+#![allow(clippy::expect_used, clippy::unwrap_used, clippy::pedantic)]
 
 mod common;
 
@@ -144,9 +146,8 @@ fn hostile_links_open_the_defaults_with_a_message() {
         ),
     ];
     for (fragment, names) in cases {
-        let message = match session::from_fragment(&fragment) {
-            Ok(_) => panic!("accepted {:.80}", fragment),
-            Err(message) => message,
+        let Err(message) = session::from_fragment(&fragment) else {
+            panic!("accepted {fragment:.80}")
         };
         assert!(message.contains(names), "{message:?} should name {names:?}");
         let app = TandemApp::restore(Some(&fragment), None).expect("the app still starts");
@@ -201,9 +202,8 @@ fn a_saved_state_of_another_version_or_broken_falls_back_with_a_message() {
         ),
     ];
     for (text, names) in cases {
-        let message = match session::from_saved(&text) {
-            Ok(_) => panic!("accepted {text:.80}"),
-            Err(message) => message,
+        let Err(message) = session::from_saved(&text) else {
+            panic!("accepted {text:.80}")
         };
         assert!(message.contains(names), "{message:?} should name {names:?}");
         let app = TandemApp::restore(None, Some(&text)).expect("starts");
@@ -222,17 +222,14 @@ fn absurd_models_in_links_are_refused_naming_the_field() {
         let fragment = session::to_fragment(&state).expect("a link");
         let app = TandemApp::restore(Some(&fragment), None).expect("the app still starts");
         assert!(app.analysis().is_some(), "{what}");
-        match field {
-            Some(field) => {
-                let notice = app.notice().expect("a message");
-                assert!(notice.contains(field), "{what}: {notice}");
-                assert!(notice.len() < 400, "{what}: {notice}");
-                assert_eq!(app.state, defaults(), "{what}");
-            }
-            None => {
-                assert_eq!(app.notice(), None, "{what}");
-                assert_eq!(app.state.model, model, "{what}");
-            }
+        if let Some(field) = field {
+            let notice = app.notice().expect("a message");
+            assert!(notice.contains(field), "{what}: {notice}");
+            assert!(notice.len() < 400, "{what}: {notice}");
+            assert_eq!(app.state, defaults(), "{what}");
+        } else {
+            assert_eq!(app.notice(), None, "{what}");
+            assert_eq!(app.state.model, model, "{what}");
         }
     }
 }

@@ -1,6 +1,8 @@
 //! Sweeps (PHYSICS.md §13, §17): every point equals a single solve, mode tracking through a
 //! crossing, a veering and the near-degenerate flapping pair, nP intersections, margins and
 //! the trend claims of the paper.
+// A failed expectation is the test failing; pedantic lints are for the library and binary.
+#![allow(clippy::expect_used, clippy::unwrap_used, clippy::pedantic)]
 
 mod common;
 

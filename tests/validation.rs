@@ -1,5 +1,7 @@
 //! Every validation error path, from the library and through the CLI: each names its field
 //! and value, and nothing panics.
+// A failed expectation is the test failing; pedantic lints are for the library and binary.
+#![allow(clippy::expect_used, clippy::unwrap_used, clippy::pedantic)]
 
 mod common;
 
@@ -22,7 +24,8 @@ fn errors_of(model: &ModelFile) -> Vec<FieldError> {
 }
 
 /// One broken model per rule: (what to break, the field named, a piece of the message).
-#[allow(clippy::type_complexity)]
+// A table of every rule, one row each.
+#[allow(clippy::type_complexity, clippy::too_many_lines)]
 fn cases() -> Vec<(fn(&mut ModelFile), &'static str, &'static str)> {
     vec![
         (

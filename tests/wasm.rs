@@ -2,6 +2,8 @@
 //! frequencies as natively (PHYSICS.md §14), and the per-frame analysis with the app's clock
 //! (web-time, which is performance.now here; std's Instant would panic in the browser), and a
 //! link carrying an edited model (deflate and base64 in wasm).
+// A failed expectation is the test failing; pedantic lints are for the library and binary.
+#![allow(clippy::expect_used, clippy::unwrap_used, clippy::pedantic)]
 #![cfg(target_arch = "wasm32")]
 
 use tandem::analysis::{AnalysisSettings, analyse};

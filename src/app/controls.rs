@@ -95,6 +95,10 @@ const PRESET_HOVER: &str = "tn3849: Table I as printed. tn3849-authors: with l_c
     k/l = 0.575, closer to the printed matrices.";
 const LINK_HOVER: &str = "A link that opens this view: sliders, load case, method, selected \
     mode, units, preset and any edited data";
+const CASE_HOVER: &str = "Where the oscillating force acts; the response is read at the \
+    cockpit (front-hub station, s/l = 0).";
+const FREQUENCY_UNIT_HOVER: &str = "Frequencies in rad/s (the paper's), Hz, cycles per minute, \
+    or per rotor revolution ω/Ω (rad/s at rest)";
 const MARGIN_HOVER: &str =
     "The paper's design rule: natural frequencies away from integral multiples of the rotor speed";
 
@@ -194,8 +198,7 @@ fn sliders_ui(ui: &mut Ui, units: Units, p: &mut Parameters) {
 }
 
 fn case_and_method_ui(ui: &mut Ui, state: &AppState, actions: &mut Vec<Action>) {
-    ui.label("Load case (unit force)")
-        .on_hover_text("Where the oscillating force acts; the response is read at the cockpit (front-hub station, s/l = 0).");
+    ui.label("Load case (unit force)").on_hover_text(CASE_HOVER);
     ui.horizontal_wrapped(|ui| {
         for case in LoadCase::ALL {
             let radio = ui
@@ -321,8 +324,14 @@ fn modes_ui(ui: &mut Ui, state: &AppState, analysis: &Analysis, actions: &mut Ve
 }
 
 fn units_ui(ui: &mut Ui, units: &mut Units) {
-    unit_choice_ui(ui, FREQUENCY_UNIT, &mut units.frequency, FrequencyUnit::ALL, FrequencyUnit::symbol)
-        .on_hover_text("Frequencies in rad/s (the paper's), Hz, cycles per minute, or per rotor revolution ω/Ω (rad/s at rest)");
+    unit_choice_ui(
+        ui,
+        FREQUENCY_UNIT,
+        &mut units.frequency,
+        FrequencyUnit::ALL,
+        FrequencyUnit::symbol,
+    )
+    .on_hover_text(FREQUENCY_UNIT_HOVER);
     unit_choice_ui(
         ui,
         ROTOR_SPEED_UNIT,

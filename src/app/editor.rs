@@ -5,7 +5,9 @@ use egui::{DragValue, Grid, RichText, Stroke, Ui};
 
 use super::state::AppState;
 use super::view::Action;
-use crate::model::{BladeStation, FieldError, FuselageStation, MAX_BLADES, Rotor};
+use crate::model::{
+    BladeStation, Engine, FieldError, Fuselage, FuselageStation, MAX_BLADES, Rotor,
+};
 use crate::solver::Helicopter;
 
 /// Title of the editor's window (the tests find it by it).
@@ -83,84 +85,11 @@ pub fn editor_window(
             egui::CollapsingHeader::new("Fuselage")
                 .default_open(false)
                 .show(ui, |ui| {
-                    let f = &mut model.fuselage;
-                    let derived = &valid.fuselage;
-                    fields.number(
-                        ui,
-                        "fuselage.bending_frequency",
-                        "ω_f1 (rad/s)",
-                        "First free-free bending frequency of the fuselage",
-                        &mut f.bending_frequency,
-                    );
-                    fields.optional(
-                        ui,
-                        "fuselage.hub_distance",
-                        "l (in)",
-                        "Hub-to-hub distance; only dimensional output uses it",
-                        &mut f.hub_distance,
-                        derived.hub_distance,
-                    );
-                    fields.optional(
-                        ui,
-                        "fuselage.mass",
-                        "M_f (lb-sec²/in)",
-                        "Fuselage mass; default the sum of the stations",
-                        &mut f.mass,
-                        derived.mass,
-                    );
-                    fields.optional(
-                        ui,
-                        "fuselage.cg_over_l",
-                        "l_cg/l",
-                        "Centre of gravity aft of the front hub; default from the stations",
-                        &mut f.cg_over_l,
-                        derived.cg_over_l,
-                    );
-                    fields.optional(
-                        ui,
-                        "fuselage.gyration_over_l",
-                        "k/l",
-                        "Radius of gyration about the front hub; default from the stations",
-                        &mut f.gyration_over_l,
-                        derived.gyration_sq.sqrt(),
-                    );
-                    fields.stations(
-                        ui,
-                        "fuselage.stations",
-                        ["s_over_l", "length", "mass", "mode"],
-                        "s/l · Δs (in) · m_f Δs (lb-sec²/in) · y_1 (in)",
-                        &mut f.stations,
-                        |s: &mut FuselageStation| {
-                            [&mut s.s_over_l, &mut s.length, &mut s.mass, &mut s.mode]
-                        },
-                    );
+                    fuselage_ui(ui, &fields, &mut model.fuselage, valid);
                 });
             egui::CollapsingHeader::new("Engine")
                 .default_open(false)
-                .show(ui, |ui| {
-                    let e = &mut model.engine;
-                    fields.number(
-                        ui,
-                        "engine.mass",
-                        "M_e (lb-sec²/in)",
-                        "Engine mass",
-                        &mut e.mass,
-                    );
-                    fields.number(
-                        ui,
-                        "engine.mount_frequency",
-                        "ω_e (rad/s)",
-                        "Engine on its mount, fuselage held fixed",
-                        &mut e.mount_frequency,
-                    );
-                    fields.number(
-                        ui,
-                        "engine.position_over_l",
-                        "l_e/l",
-                        "Mount location aft of the front hub",
-                        &mut e.position_over_l,
-                    );
-                });
+                .show(ui, |ui| engine_ui(ui, &fields, &mut model.engine));
         });
     if open != state.editor_open {
         actions.push(Action::ShowEditor(open));
@@ -169,6 +98,83 @@ pub fn editor_window(
         actions.push(Action::EditModel(Box::new(edited)));
     }
     actions
+}
+
+/// The fuselage's frequency, optional overrides (off: the value derived from the stations of
+/// the valid model) and station table.
+fn fuselage_ui(ui: &mut Ui, fields: &Fields<'_>, f: &mut Fuselage, valid: &Helicopter) {
+    let derived = &valid.fuselage;
+    fields.number(
+        ui,
+        "fuselage.bending_frequency",
+        "ω_f1 (rad/s)",
+        "First free-free bending frequency of the fuselage",
+        &mut f.bending_frequency,
+    );
+    fields.optional(
+        ui,
+        "fuselage.hub_distance",
+        "l (in)",
+        "Hub-to-hub distance; only dimensional output uses it",
+        &mut f.hub_distance,
+        derived.hub_distance,
+    );
+    fields.optional(
+        ui,
+        "fuselage.mass",
+        "M_f (lb-sec²/in)",
+        "Fuselage mass; default the sum of the stations",
+        &mut f.mass,
+        derived.mass,
+    );
+    fields.optional(
+        ui,
+        "fuselage.cg_over_l",
+        "l_cg/l",
+        "Centre of gravity aft of the front hub; default from the stations",
+        &mut f.cg_over_l,
+        derived.cg_over_l,
+    );
+    fields.optional(
+        ui,
+        "fuselage.gyration_over_l",
+        "k/l",
+        "Radius of gyration about the front hub; default from the stations",
+        &mut f.gyration_over_l,
+        derived.gyration_sq.sqrt(),
+    );
+    fields.stations(
+        ui,
+        "fuselage.stations",
+        ["s_over_l", "length", "mass", "mode"],
+        "s/l · Δs (in) · m_f Δs (lb-sec²/in) · y_1 (in)",
+        &mut f.stations,
+        |s: &mut FuselageStation| [&mut s.s_over_l, &mut s.length, &mut s.mass, &mut s.mode],
+    );
+}
+
+fn engine_ui(ui: &mut Ui, fields: &Fields<'_>, e: &mut Engine) {
+    fields.number(
+        ui,
+        "engine.mass",
+        "M_e (lb-sec²/in)",
+        "Engine mass",
+        &mut e.mass,
+    );
+    fields.number(
+        ui,
+        "engine.mount_frequency",
+        "ω_e (rad/s)",
+        "Engine on its mount, fuselage held fixed",
+        &mut e.mount_frequency,
+    );
+    fields.number(
+        ui,
+        "engine.position_over_l",
+        "l_e/l",
+        "Mount location aft of the front hub",
+        &mut e.position_over_l,
+    );
 }
 
 fn status_ui(ui: &mut Ui, errors: &[FieldError]) {

@@ -33,6 +33,9 @@ impl Default for ModeShapeView {
     }
 }
 
+const ENERGY_HOVER: &str =
+    "Share of the mode's kinetic energy in each component (displacement fields of eqs. 3–6)";
+
 /// Range of the scale slider, in.
 pub const AMPLITUDE_RANGE: (f64, f64) = (5.0, 120.0);
 
@@ -73,9 +76,7 @@ impl View for ModeShapeView {
             100.0 * rotors,
             100.0 * engine
         ))
-        .on_hover_text(
-            "Share of the mode's kinetic energy in each component (displacement fields of eqs. 3–6)",
-        );
+        .on_hover_text(ENERGY_HOVER);
         if self.playing {
             ui.ctx().request_repaint();
         }

@@ -80,6 +80,7 @@ mod imp {
     }
 
     /// Reads a dropped file (refusing large files before reading them).
+    #[allow(clippy::needless_pass_by_value)] // the web's reader takes it into its task
     pub fn read_dropped(
         file: egui::DroppedFileHandle,
         inbox: &Inbox,
@@ -127,6 +128,7 @@ mod imp {
             .ok_or_else(|| "no document".to_owned())
     }
 
+    #[allow(clippy::needless_pass_by_value)] // the shape `map_err` takes
     fn js_error(e: wasm_bindgen::JsValue) -> String {
         e.as_string().unwrap_or_else(|| format!("{e:?}"))
     }

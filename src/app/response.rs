@@ -121,7 +121,10 @@ impl View for ResponseView {
                             Line::new(
                                 format!("mode {} alone", mode.number),
                                 axes.series(curve, |i| {
-                                    curve.terms_at(i).get(index).map_or(0.0, |t| t.amplitude())
+                                    curve
+                                        .terms_at(i)
+                                        .get(index)
+                                        .map_or(0.0, crate::solver::response::ModalTerm::amplitude)
                                 }),
                             )
                             .color(mode_color(mode.number - 1))

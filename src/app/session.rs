@@ -93,7 +93,8 @@ pub fn from_saved(text: &str) -> Result<Restored, String> {
     let saved: Saved = serde_json::from_str(text).map_err(|e| fail(format!("unreadable: {e}")))?;
     if saved.schema != SCHEMA_VERSION {
         return Err(fail(format!(
-            "it was saved by another version of Tandem, schema {}; this one reads schema {SCHEMA_VERSION}",
+            "it was saved by another version of Tandem, schema {}; \
+             this one reads schema {SCHEMA_VERSION}",
             saved.schema
         )));
     }

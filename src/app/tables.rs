@@ -76,9 +76,14 @@ pub fn modes_table_ui(ui: &mut Ui, inputs: Inputs<'_>) -> Vec<Action> {
 pub fn matrix_ui(ui: &mut Ui, analysis: &Analysis) {
     let matrix = &analysis.reduced;
     ui.label(format!(
-        "S = ε^-½ (δ − β'α^-1β) ε^-½ at Ω = {} rad/s; the paper prints S − I/ω² ({}). Its eigenvalues are 1/ω².",
+        "S = ε^-½ (δ − β'α^-1β) ε^-½ at Ω = {} rad/s; the paper prints S − I/ω² ({}). \
+         Its eigenvalues are 1/ω².",
         analysis.parameters.rotor_speed,
-        if matrix.order.len() == 6 { "A16" } else { "A17" }
+        if matrix.order.len() == 6 {
+            "A16"
+        } else {
+            "A17"
+        }
     ));
     egui::ScrollArea::both().id_salt("matrix").show(ui, |ui| {
         Grid::new("matrix_grid").striped(true).show(ui, |ui| {

@@ -12,8 +12,8 @@ use crate::solver::sweep::TrackedSweep;
 use crate::solver::trends::RotorSpeedTrends;
 use crate::units::Units;
 
-const BLADE_PASSAGE_HOVER: &str = "The vibration a designer sees across the rpm range: the response at the blade-passage \
-     frequency nΩ";
+const BLADE_PASSAGE_HOVER: &str = "The vibration a designer sees across the rpm range: the \
+    response at the blade-passage frequency nΩ";
 
 /// One cell of the grid: its layout name, title, the title's hover text and its plot.
 type Cell<'a> = (&'a str, String, Option<&'a str>, &'a dyn Fn(&mut Ui));

@@ -44,7 +44,11 @@ pub fn significant(x: f64, digits: usize) -> String {
     }
     let magnitude = x.abs().log10().floor() as i32;
     if (-3..6).contains(&magnitude) {
-        let decimals = (digits as i32 - 1 - magnitude).max(0) as usize;
+        // Magnitudes here are -3..6: the decimals are digits - 1 - magnitude, at least 0.
+        let decimals = usize::try_from(magnitude).map_or_else(
+            |_| digits + magnitude.unsigned_abs() as usize - 1,
+            |m| digits.saturating_sub(1 + m),
+        );
         format!("{x:.decimals$}")
     } else {
         format!("{x:.prec$e}", prec = digits.saturating_sub(1))
@@ -215,7 +219,8 @@ pub fn matrix_report(rotor_speed: f64, matrix: &ReducedMatrix, format: Format) -
         }
         Format::Table => {
             let mut out = format!(
-                "Reduced matrix A13 at Omega = {rotor_speed} rad/s, S = eps^-1/2 (delta - beta' alpha^-1 beta) eps^-1/2\n\
+                "Reduced matrix A13 at Omega = {rotor_speed} rad/s, \
+                 S = eps^-1/2 (delta - beta' alpha^-1 beta) eps^-1/2\n\
                  (the paper prints S - I/omega^2; rows and columns in its order: {})\n\n",
                 if matrix.order.len() == 6 {
                     "A16"

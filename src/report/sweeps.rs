@@ -160,7 +160,8 @@ fn events_text(crossings: &[Crossing], veerings: &[Veering], axis: &str) -> Stri
     for v in veerings {
         let _ = writeln!(
             out,
-            "veering: curves {} and {} at {axis} = {:.3}, {:.2} rad/s, gap {:.1} %, shapes exchanged {:.0} %",
+            "veering: curves {} and {} at {axis} = {:.3}, {:.2} rad/s, gap {:.1} %, \
+             shapes exchanged {:.0} %",
             v.curves.0 + 1,
             v.curves.1 + 1,
             v.at,

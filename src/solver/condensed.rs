@@ -86,7 +86,7 @@ pub struct Condensations {
 impl Condensations {
     /// `None` if M is not positive definite.
     pub fn new(m: &Matrix8) -> Option<Self> {
-        use Coordinate::*;
+        use Coordinate::{A0, A1, B1, C0, C1, Wf};
         Some(Self {
             rotating: Condensed::new(m, [A0, C0, B1, A1, C1, Wf])?,
             at_rest: Condensed::new(m, [B1, A1, C1, Wf])?,

@@ -178,6 +178,7 @@ impl Parameters {
     }
 
     /// Sets the rotor speed Ω.
+    #[must_use]
     pub fn with_rotor_speed(self, rotor_speed: f64) -> Self {
         Self {
             rotor_speed,
@@ -186,6 +187,7 @@ impl Parameters {
     }
 
     /// Sets one Southwell coefficient for both rotors.
+    #[must_use]
     pub fn with_southwell(self, southwell: f64) -> Self {
         Self {
             southwell_front: southwell,
@@ -195,6 +197,7 @@ impl Parameters {
     }
 
     /// Sets the fuselage bending frequency ω_f,1.
+    #[must_use]
     pub fn with_fuselage_bending_frequency(self, frequency: f64) -> Self {
         Self {
             fuselage_bending_frequency: frequency,
@@ -293,7 +296,7 @@ pub fn assemble_mass_matrix(
     fuselage: &FuselageProperties,
     engine: &Engine,
 ) -> Matrix8 {
-    use Coordinate::*;
+    use Coordinate::{A0, A1, B0, B0bar, B1, C0, C1, Wf};
     let (mf, me, e) = (fuselage.mass, engine.mass, engine.position_over_l);
     let (y0, yl, ye) = (
         fuselage.mode_front,

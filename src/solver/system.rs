@@ -53,7 +53,7 @@ impl Helicopter {
             }]));
         }
         let condensed = Condensations::new(&mass).ok_or_else(not_positive_definite)?;
-        let kept = THREE_MODE.map(|c| c.index());
+        let kept = THREE_MODE.map(super::Coordinate::index);
         let three_mode_mass =
             Factored::new(nalgebra::Matrix3::from_fn(|i, j| mass[(kept[i], kept[j])]))
                 .ok_or_else(not_positive_definite)?;

@@ -1,4 +1,6 @@
 //! Models shared by the tests.
+// A failed expectation is the test failing; pedantic lints are for the library and binary.
+#![allow(clippy::expect_used, clippy::unwrap_used, clippy::pedantic)]
 // Each test crate uses a part of this module.
 #![allow(dead_code)]
 
