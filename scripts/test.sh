@@ -16,8 +16,15 @@ cargo clippy --locked --all-targets -- -D warnings
 step "clippy (wasm32: library, web binary, browser tests)"
 cargo clippy --locked --target wasm32-unknown-unknown --lib --bins --test wasm -- -D warnings
 
-step "tests (native: solver, CLI, app with egui_kittest)"
-cargo test --locked 2>&1 | tee -a "$log"
+step "tests without the app (--no-default-features: solver, CLI, docs; no egui or eframe built)"
+tree=$(cargo tree --locked --no-default-features -e normal)
+if grep -Eq 'egui|eframe' <<<"$tree"; then
+  echo "FAIL the library without the app depends on egui or eframe"; exit 1
+fi
+cargo test --locked --no-default-features 2>&1 | tee -a "$log"
+
+step "tests of the app (egui_kittest; links and saved state)"
+cargo test --locked --test app --test session 2>&1 | tee -a "$log"
 
 step "native window under Xvfb"
 bash scripts/native-smoke.sh target/debug/tandem | tee -a "$log"

@@ -11,6 +11,7 @@ const CANVAS_ID: &str = "tandem_canvas";
 const PANIC_TRIGGER: &str = "#tandem-test-panic";
 
 pub fn start() {
+    report_time("main");
     wasm_bindgen_futures::spawn_local(async {
         let runner = eframe::WebRunner::new();
         // After eframe's own hook (installed by `new`), which it still calls first.
@@ -21,6 +22,7 @@ pub fn start() {
                     canvas,
                     eframe::WebOptions::default(),
                     Box::new(|cc| {
+                        report_time("app");
                         tandem::app::install_fonts(&cc.egui_ctx);
                         let (fragment, saved) = page_state();
                         if fragment.as_deref() == Some(PANIC_TRIGGER) {
@@ -43,6 +45,15 @@ pub fn start() {
             ))),
         }
     });
+}
+
+/// Logs when the start reaches `what` (ms since the page's start): the browser test reads it
+/// to tell the module's compile and start from the app's first frame.
+fn report_time(what: &str) {
+    if let Some(performance) = web_sys::window().and_then(|w| w.performance()) {
+        let message = format!("tandem start: {what} at {:.0} ms", performance.now());
+        web_sys::console::log_1(&message.into());
+    }
 }
 
 /// The test trigger's app.

@@ -60,11 +60,10 @@ impl View for ModeShapeView {
                     selected.symmetry,
                     state.units.frequency.format(selected.frequency, omega, 2)
                 ));
-                let buttons = ExportButtons::ui(ui, "mode_shape", "the mode shape", false);
-                self.controls_ui(ui);
-                buttons
+                ExportButtons::ui(ui, "mode_shape", "the mode shape", false)
             })
             .inner;
+        ui.horizontal_wrapped(|ui| self.controls_ui(ui));
         let EnergyShares {
             fuselage,
             rotors,

@@ -160,9 +160,12 @@ try {
   const page = context.pages()[0] ?? (await context.newPage());
   const errors = [];
   const recomputes = [];
+  const startTimes = {};
   page.on('console', (message) => {
     const text = message.text();
     if (message.type() === 'error') errors.push(text);
+    const started = /tandem start: (\w+) at (\d+) ms/.exec(text);
+    if (started) startTimes[`${started[1]}_ms`] = Number(started[2]);
     const match = /tandem recompute: omega=([\d.]+) ms=([\d.]+)/.exec(text);
     if (match) recomputes.push({ omega: Number(match[1]), ms: Number(match[2]) });
   });
@@ -190,6 +193,8 @@ try {
       js_fetched_ms: Math.round(js?.responseEnd ?? -1),
     };
   });
+  // main: the module compiled and started; app: eframe is up and creates the app.
+  Object.assign(startup, startTimes, { first_analysis_ms: recomputes[0]?.ms });
   console.log(`start-up: ${JSON.stringify(startup)}`);
   const loaded = await page.screenshot({ path: join(out, 'loaded.png') });
   const first = await pixelStats(page, loaded);
