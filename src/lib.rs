@@ -1,10 +1,18 @@
 //! Tandem: the coupled vertical vibrations of a tandem helicopter after NACA TN 3849
 //! (Brooks & Houbolt, 1956).
 //!
-//! The library is pure: a model ([`model::ModelFile`], read from TOML) is validated into a
-//! [`model::Helicopter`]; [`solver`] turns a helicopter and the slider [`solver::Parameters`]
-//! into natural frequencies and modal coefficients; [`report`] formats results as text.
-//! Nothing here draws or touches files.
+//! Layers, each using only those above it:
+//! - [`model`]: the input data ([`model::ModelFile`], read from TOML) and the rule of every
+//!   field ([`model::ModelFile::validate`], [`FieldError`]);
+//! - [`solver`]: pure functions from a validated [`solver::Helicopter`] (built from a model by
+//!   [`solver::Helicopter::new`]) and the slider [`solver::Parameters`] to natural modes,
+//!   responses and sweeps; [`ranges`] holds every range and resolution;
+//! - [`analysis`]: everything the app shows, in one call; [`report`] and [`units`]: text and
+//!   display units.
+//!
+//! These are pure: parameters in, results out, no drawing and no I/O. The app ([`app`], egui and
+//! eframe, behind the default feature `app`) sits above them; without it
+//! (`--no-default-features`) the library builds without any GUI.
 
 pub mod analysis;
 #[cfg(feature = "app")]

@@ -1,13 +1,13 @@
 //! The Tandem app: one screen of panels over the solver library.
 //!
 //! How a slider reaches the plots, in one frame of [`TandemApp::ui`]:
-//! 1. [`controls::controls_ui`] draws the sliders from [`AppState`] (read only) and returns an
+//! 1. `controls::controls_ui` draws the sliders from [`AppState`] (read only) and returns an
 //!    [`Action::SetParameters`] when one moves; the editor window returns its edits the same way.
 //! 2. [`TandemApp::apply`] carries the actions out on the state; an edited model is validated.
-//! 3. [`TandemApp::recompute_if_needed`] sees that the parameters differ from those of the last
+//! 3. `TandemApp::recompute_if_needed` sees that the parameters differ from those of the last
 //!    [`analysis::Analysis`] and calls [`analysis::analyse_from`] once.
-//! 4. The four panels — [`campbell::CampbellView`], [`mode_shape::ModeShapeView`],
-//!    [`response::ResponseView`], [`lower::LowerView`] (trends and tables) — each draw in their
+//! 4. The four panels — `campbell::CampbellView`, [`ModeShapeView`],
+//!    [`ResponseView`], [`LowerView`] (trends and tables) — each draw in their
 //!    own cell of [`layout::grid`] from that one result and return actions (the Campbell
 //!    cursor's [`Action::SetRotorSpeed`], a clicked mode), applied after them.
 //!

@@ -67,13 +67,14 @@ pub struct Campbell {
     pub intersections: Vec<Intersection>,
 }
 
-/// The nP lines n = 1 … 2·max(p, q), blade-passage harmonics marked.
+/// The nP lines n = 1 … 2·max(p, q), blade-passage harmonics marked. The blade counts are
+/// validated (at most [`crate::model::MAX_BLADES`]), and the product saturates regardless.
 pub fn per_rev_lines(helicopter: &Helicopter) -> Vec<PerRevLine> {
     let (p, q) = (
         helicopter.model.rotor.front.blades,
         helicopter.model.rotor.rear.blades,
     );
-    (1..=2 * p.max(q))
+    (1..=p.max(q).saturating_mul(2))
         .map(|harmonic| PerRevLine {
             harmonic,
             blade_passage: harmonic == p || harmonic == q,

@@ -90,7 +90,7 @@ pub struct Modes {
     pub elastic: Vec<ElasticMode>,
 }
 
-/// Solves the coupled 8-mode system (see [`orthonormal_modes`]) and normalizes as Table II.
+/// Solves the coupled 8-mode system (see `orthonormal_modes`) and normalizes as Table II.
 pub fn solve(helicopter: &Helicopter, parameters: &Parameters) -> Result<Modes, SolveError> {
     let raw = orthonormal_modes(helicopter, parameters)?;
     let condition = Condition::of(parameters.rotor_speed);
