@@ -28,10 +28,10 @@ pub fn start() {
                         if fragment.as_deref() == Some(PANIC_TRIGGER) {
                             return Ok(Box::new(PanicOnFirstFrame));
                         }
-                        Ok(Box::new(tandem::app::TandemApp::restore(
-                            fragment.as_deref(),
-                            saved.as_deref(),
-                        )?))
+                        let app =
+                            tandem::app::TandemApp::restore(fragment.as_deref(), saved.as_deref())?;
+                        report_time("analysed");
+                        Ok(Box::new(FirstFrameTimed { app, drawn: false }))
                     }),
                 )
                 .await
@@ -53,6 +53,24 @@ fn report_time(what: &str) {
     if let Some(performance) = web_sys::window().and_then(|w| w.performance()) {
         let message = format!("tandem start: {what} at {:.0} ms", performance.now());
         web_sys::console::log_1(&message.into());
+    }
+}
+
+/// The app, with the start and end of its first frame reported (see [`report_time`]).
+struct FirstFrameTimed {
+    app: tandem::app::TandemApp,
+    drawn: bool,
+}
+
+impl eframe::App for FirstFrameTimed {
+    fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
+        if self.drawn {
+            return eframe::App::ui(&mut self.app, ui, frame);
+        }
+        report_time("first_frame");
+        eframe::App::ui(&mut self.app, ui, frame);
+        report_time("first_frame_drawn");
+        self.drawn = true;
     }
 }
 
