@@ -465,3 +465,57 @@ fn clicking_a_curve_on_the_campbell_diagram_selects_its_mode() {
         assert!((state.parameters.rotor_speed - 30.0).abs() < 0.1 + 1e-9);
     }
 }
+
+#[test]
+fn each_physical_mode_has_one_colour_in_every_plot() {
+    let harness = harness();
+    let analysis = harness.state().analysis().expect("analysis");
+    let omega = analysis.parameters.rotor_speed;
+    let frequency_of = |number: usize| analysis.modes.elastic[number - 1].frequency;
+    // The Campbell curves and the curves of figs. 4 and 5 take the number (and so the colour)
+    // of the mode they are at the current parameters: the same frequency as that mode.
+    let p = analysis.parameters;
+    for (values, curves, current, on_grid) in [
+        (
+            &analysis.campbell.rotor_speeds,
+            &analysis.campbell.curves,
+            omega,
+            true,
+        ),
+        (
+            &analysis.fuselage_trend.values,
+            &analysis.fuselage_trend.curves,
+            p.fuselage_bending_frequency,
+            false,
+        ),
+        (
+            &analysis.southwell_trend.values,
+            &analysis.southwell_trend.curves,
+            p.southwell_front,
+            true,
+        ),
+    ] {
+        // Where the current value is a sweep point (Ω = 30, K = 6.2; ω_f1 = 89.2 lies between
+        // two) the curve there is the mode itself.
+        let k = values.iter().position(|v| (v - current).abs() < 1e-9);
+        assert_eq!(k.is_some(), on_grid, "{current} on the sweep's grid");
+        let mut numbers: Vec<usize> = curves
+            .iter()
+            .map(|curve| {
+                let number = tandem::app::curve_mode_number(curve, values, current);
+                if let Some(k) = k {
+                    let f = curve.frequencies[k];
+                    assert!(
+                        (f - frequency_of(number)).abs() < 1e-9,
+                        "{f} vs mode {number}"
+                    );
+                }
+                number
+            })
+            .collect();
+        numbers.sort_unstable();
+        assert_eq!(numbers, [1, 2, 3, 4, 5, 6]);
+    }
+    let colours: std::collections::HashSet<_> = (1..=6).map(tandem::app::mode_color).collect();
+    assert_eq!(colours.len(), 6, "six distinct colours");
+}

@@ -8,7 +8,9 @@ use egui_plot::{
 
 use super::export::ExportButtons;
 use super::layout;
-use super::style::{CURSOR, HARMONIC, compact_legend, frequency_ceiling, mode_color};
+use super::style::{
+    CURSOR, HARMONIC, compact_legend, curve_mode_number, frequency_ceiling, mode_color, mode_style,
+};
 use super::view::{Action, Inputs, View};
 use crate::analysis::Analysis;
 use crate::report::{Format, campbell_report};
@@ -106,7 +108,7 @@ impl View for CampbellView {
                     band_items(plot, analysis, axes);
                     per_rev_items(plot, fan, axes);
                     uncoupled_items(plot, fan, axes);
-                    coupled_items(plot, fan, axes);
+                    coupled_items(plot, fan, axes, analysis.parameters.rotor_speed);
                     marker_items(plot, fan, axes);
                     plot.vline(
                         VLine::new("", axes.x(analysis.parameters.rotor_speed))
@@ -239,9 +241,10 @@ fn uncoupled_items(plot: &mut PlotUi<'_>, fan: &Campbell, axes: Axes) {
     }
 }
 
-/// The coupled modes, one colour per tracked curve.
-fn coupled_items(plot: &mut PlotUi<'_>, fan: &Campbell, axes: Axes) {
+/// The coupled modes, each in the colour and style of the mode it is at the current Ω.
+fn coupled_items(plot: &mut PlotUi<'_>, fan: &Campbell, axes: Axes, omega: f64) {
     for (c, curve) in fan.curves.iter().enumerate() {
+        let number = curve_mode_number(curve, &fan.rotor_speeds, omega);
         let points: PlotPoints = fan
             .rotor_speeds
             .iter()
@@ -255,7 +258,12 @@ fn coupled_items(plot: &mut PlotUi<'_>, fan: &Campbell, axes: Axes) {
             }
             _ => format!("curve {}", c + 1),
         };
-        plot.line(Line::new(label, points).color(mode_color(c)).width(2.0));
+        plot.line(
+            Line::new(label, points)
+                .color(mode_color(number))
+                .style(mode_style(number))
+                .width(2.0),
+        );
     }
 }
 

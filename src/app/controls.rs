@@ -6,6 +6,7 @@ use egui::{RichText, Slider, Ui};
 use super::layout;
 use super::mode_label;
 use super::state::AppState;
+use super::style::mode_color;
 use super::view::Action;
 use crate::analysis::Analysis;
 use crate::report::hertz;
@@ -291,15 +292,21 @@ fn modes_ui(ui: &mut Ui, state: &AppState, analysis: &Analysis, actions: &mut Ve
         .on_hover_text("Coupled elastic modes at the current Ω; click one to show its shape");
     let omega = analysis.parameters.rotor_speed;
     for (i, mode) in analysis.modes.elastic.iter().enumerate() {
-        if ui
-            .selectable_label(
-                state.selected_mode == i,
-                mode_label(mode, omega, state.units),
-            )
-            .clicked()
-        {
-            actions.push(Action::SelectMode(i));
-        }
+        ui.horizontal(|ui| {
+            // The mode's colour in every plot.
+            let (swatch, _) = ui.allocate_exact_size(egui::vec2(12.0, 12.0), egui::Sense::hover());
+            ui.painter()
+                .rect_filled(swatch, 2.0, mode_color(mode.number));
+            if ui
+                .selectable_label(
+                    state.selected_mode == i,
+                    mode_label(mode, omega, state.units),
+                )
+                .clicked()
+            {
+                actions.push(Action::SelectMode(i));
+            }
+        });
     }
     let rigid = analysis.modes.rigid_body_count();
     ui.label(format!(

@@ -38,7 +38,7 @@ pub use self::lower::{LowerTab, LowerView};
 pub use self::mode_shape::ModeShapeView;
 pub use self::response::ResponseView;
 pub use self::state::{AppState, Views};
-pub use self::style::install_fonts;
+pub use self::style::{curve_mode_number, install_fonts, mode_color};
 pub use self::view::{Action, Export, Inputs, View};
 use crate::analysis::{self, Analysis, AnalysisSettings};
 use crate::model::{FieldError, ModelError, ModelFile};

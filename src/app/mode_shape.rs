@@ -92,7 +92,7 @@ impl View for ModeShapeView {
                 let scaled = self.scaled(mode, &drawn, time);
                 (
                     format!("mode {}", mode.number),
-                    mode_color(mode.number - 1),
+                    mode_color(mode.number),
                     mode_shape(helicopter, &scaled),
                 )
             })

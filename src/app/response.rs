@@ -105,7 +105,7 @@ impl View for ResponseView {
                         plot.vline(
                             VLine::new("natural frequencies", mode.frequency * axes.x_scale)
                                 .style(LineStyle::Dashed { length: 5.0 })
-                                .stroke(Stroke::new(1.0, Color32::GRAY)),
+                                .stroke(Stroke::new(1.5, mode_color(mode.number))),
                         );
                     }
                     for n in [2.0, blade_passage].into_iter().filter(|n| n.is_finite()) {
@@ -127,8 +127,9 @@ impl View for ResponseView {
                                         .map_or(0.0, crate::solver::response::ModalTerm::amplitude)
                                 }),
                             )
-                            .color(mode_color(mode.number - 1))
-                            .style(LineStyle::Dotted { spacing: 4.0 }),
+                            .color(mode_color(mode.number))
+                            .style(LineStyle::Dotted { spacing: 4.0 })
+                            .width(2.0),
                         );
                     }
                 })
@@ -159,14 +160,15 @@ fn curve_items(plot: &mut PlotUi<'_>, curve: &ResponseCurve, axes: Axes) {
                 "in-phase X",
                 axes.series(curve, |i| curve.points[i].in_phase),
             )
-            .color(mode_color(0)),
+            .color(Color32::DARK_GRAY),
         );
         plot.line(
             Line::new(
                 "out-of-phase Y",
                 axes.series(curve, |i| curve.points[i].out_of_phase),
             )
-            .color(mode_color(1)),
+            .color(Color32::GRAY)
+            .style(LineStyle::Dashed { length: 6.0 }),
         );
     }
 }

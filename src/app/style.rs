@@ -1,6 +1,9 @@
 //! The app's look: its typeface, the mode colours, legends.
 
 use egui::Color32;
+use egui_plot::LineStyle;
+
+use crate::solver::sweep::TrackedCurve;
 
 use crate::units::FrequencyUnit;
 
@@ -41,20 +44,46 @@ pub fn compact_legend(corner: egui_plot::Corner) -> egui_plot::Legend {
         .background_alpha(0.6)
 }
 
-/// One colour per tracked curve / mode.
-pub fn mode_color(index: usize) -> Color32 {
-    const PALETTE: [Color32; 6] = [
-        Color32::from_rgb(31, 119, 180),
-        Color32::from_rgb(214, 39, 40),
-        Color32::from_rgb(44, 160, 44),
-        Color32::from_rgb(148, 103, 189),
-        Color32::from_rgb(255, 127, 14),
-        Color32::from_rgb(23, 190, 207),
+/// The colour of the physical mode numbered `number` (1–6, ascending frequency at the current
+/// parameters) everywhere it is drawn: Okabe and Ito's palette, told apart by readers with any
+/// common colour vision deficiency (their yellow and black left out: too faint on white, and
+/// black is the response amplitude).
+pub fn mode_color(number: usize) -> Color32 {
+    const OKABE_ITO: [Color32; 6] = [
+        Color32::from_rgb(0, 114, 178),   // blue
+        Color32::from_rgb(213, 94, 0),    // vermillion
+        Color32::from_rgb(0, 158, 115),   // bluish green
+        Color32::from_rgb(204, 121, 167), // reddish purple
+        Color32::from_rgb(230, 159, 0),   // orange
+        Color32::from_rgb(86, 180, 233),  // sky blue
     ];
-    PALETTE[index % PALETTE.len()]
+    OKABE_ITO[number.saturating_sub(1) % OKABE_ITO.len()]
+}
+
+/// The line style of mode `number`: odd solid, even dashed, so that neighbours differ by more
+/// than colour.
+pub fn mode_style(number: usize) -> LineStyle {
+    if number % 2 == 1 {
+        LineStyle::Solid
+    } else {
+        LineStyle::Dashed { length: 10.0 }
+    }
+}
+
+/// The mode number a tracked curve has at the sweep point nearest `current`: its colour and
+/// style follow the physical mode it is at the current parameters.
+pub fn curve_mode_number(curve: &TrackedCurve, values: &[f64], current: f64) -> usize {
+    let nearest = (0..values.len()).min_by(|&a, &b| {
+        (values[a] - current)
+            .abs()
+            .total_cmp(&(values[b] - current).abs())
+    });
+    nearest
+        .and_then(|k| curve.sorted_index.get(k))
+        .map_or(0, |index| index + 1)
 }
 
 /// The cursor at the current value: Ω, ω_f1 or K.
-pub const CURSOR: Color32 = Color32::from_rgb(200, 0, 0);
+pub const CURSOR: Color32 = Color32::from_rgb(30, 30, 30);
 /// The n-per-rev harmonics marked on the plots (2P, blade passage).
-pub const HARMONIC: Color32 = Color32::from_rgb(230, 140, 0);
+pub const HARMONIC: Color32 = Color32::from_rgb(110, 110, 110);

@@ -6,7 +6,7 @@ use egui_plot::{Line, LineStyle, Plot, PlotPoints, PlotUi, VLine};
 
 use super::export::ExportButtons;
 use super::layout;
-use super::style::{CURSOR, frequency_ceiling, mode_color};
+use super::style::{CURSOR, curve_mode_number, frequency_ceiling, mode_color, mode_style};
 use super::view::{Action, Inputs};
 use crate::solver::sweep::TrackedSweep;
 use crate::solver::trends::RotorSpeedTrends;
@@ -124,7 +124,12 @@ fn sweep_plot(
                     .zip(&curve.frequencies)
                     .map(|(x, f)| [x * x_scale, f * y_scale])
                     .collect();
-                plot.line(Line::new(format!("curve {}", c + 1), points).color(mode_color(c)));
+                let number = curve_mode_number(curve, &sweep.values, current);
+                plot.line(
+                    Line::new(format!("curve {}", c + 1), points)
+                        .color(mode_color(number))
+                        .style(mode_style(number)),
+                );
             }
             cursor(plot, current * x_scale);
         });
@@ -152,7 +157,7 @@ fn three_mode_plot(ui: &mut Ui, trends: &RotorSpeedTrends, units: Units, omega: 
                     .collect()
             };
             for i in 0..3 {
-                let color = mode_color(i + 2);
+                let color = mode_color(i + 3);
                 plot.line(
                     Line::new(format!("8-mode {}", i + 3), series(&c.eight_mode, i)).color(color),
                 );
