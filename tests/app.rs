@@ -519,3 +519,73 @@ fn each_physical_mode_has_one_colour_in_every_plot() {
     let colours: std::collections::HashSet<_> = (1..=6).map(tandem::app::mode_color).collect();
     assert_eq!(colours.len(), 6, "six distinct colours");
 }
+
+#[test]
+fn the_keyboard_moves_the_rotor_speed_and_the_mode_and_plays() {
+    use egui::Key;
+    let mut harness = harness();
+    let press = |harness: &mut Harness<'_, TandemApp>, key: Key| {
+        harness.key_press(key);
+        harness.run();
+    };
+    let speed = |harness: &Harness<'_, TandemApp>| harness.state().state.parameters.rotor_speed;
+    press(&mut harness, Key::ArrowRight);
+    assert!((speed(&harness) - 30.1).abs() < 1e-9, "{}", speed(&harness));
+    press(&mut harness, Key::PageDown);
+    press(&mut harness, Key::PageDown);
+    assert!((speed(&harness) - 28.1).abs() < 1e-9, "{}", speed(&harness));
+    press(&mut harness, Key::ArrowLeft);
+    assert!((speed(&harness) - 28.0).abs() < 1e-9, "{}", speed(&harness));
+    assert_readouts(&harness, &Parameters::of(&preset()).with_rotor_speed(28.0));
+    // At the top of the range Ω stops.
+    for _ in 0..15 {
+        harness.key_press(Key::PageUp);
+    }
+    harness.run();
+    assert_eq!(speed(&harness), tandem::ranges::ROTOR_SPEED.1);
+
+    press(&mut harness, Key::ArrowDown);
+    press(&mut harness, Key::ArrowDown);
+    assert_eq!(harness.state().state.selected_mode, 2);
+    press(&mut harness, Key::ArrowUp);
+    assert_eq!(harness.state().state.selected_mode, 1);
+    press(&mut harness, Key::Num5);
+    assert_eq!(harness.state().state.selected_mode, 4);
+    let _ = harness.get_by_label(&format!(
+        "Mode 5 (S) at {:.2} rad/s",
+        harness.state().analysis().expect("analysis").modes.elastic[4].frequency
+    ));
+
+    harness.key_press(Key::Space);
+    harness.run_steps(3);
+    assert!(harness.state().views.mode_shape.playing);
+    harness.key_press(Key::Space);
+    harness.run();
+    assert!(!harness.state().views.mode_shape.playing);
+
+    press(&mut harness, Key::Questionmark);
+    for (key, _) in tandem::app::keys::KEYS {
+        let _ = harness.get_by_label(key);
+    }
+}
+
+#[test]
+fn keys_leave_a_field_being_typed_into_alone() {
+    use egui::Key;
+    let mut harness = harness();
+    // Click into the rotor speed's number field: the arrows are the field's now.
+    let field = tandem::app::layout::rects(&harness.ctx)
+        .get("Rotor speed Ω.field")
+        .expect("recorded")
+        .center();
+    harness.drag_at(field);
+    harness.drop_at(field);
+    harness.run();
+    harness.key_press(Key::Num5);
+    harness.run();
+    assert_eq!(
+        harness.state().state.selected_mode,
+        0,
+        "5 was typed, not a mode key"
+    );
+}

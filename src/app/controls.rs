@@ -141,6 +141,13 @@ pub fn controls_ui(ui: &mut Ui, state: &AppState, status: &Status<'_>) -> Vec<Ac
         modes_ui(ui, state, analysis, &mut actions);
     }
     ui.label(RichText::new(format!("recompute {:.2} ms", status.recompute_ms)).weak());
+    if ui
+        .small_button("Keys (?)")
+        .on_hover_text("The keyboard: Ω, modes, play, full screen")
+        .clicked()
+    {
+        actions.push(Action::ToggleKeys);
+    }
     actions
 }
 

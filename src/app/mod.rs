@@ -20,6 +20,7 @@ mod campbell;
 mod controls;
 mod editor;
 mod export;
+pub mod keys;
 pub mod layout;
 mod lower;
 mod mode_shape;
@@ -88,6 +89,8 @@ pub struct TandemApp {
     save_failed: Option<String>,
     /// What was last published to the page: readout, notice, layout.
     published: [String; 3],
+    /// The list of keys is shown.
+    keys_open: bool,
 }
 
 fn load_preset(index: usize) -> Result<(presets::Preset, Helicopter), String> {
@@ -119,6 +122,7 @@ impl TandemApp {
             saved: None,
             save_failed: None,
             published: Default::default(),
+            keys_open: false,
         };
         app.recompute_if_needed();
         Ok(app)
@@ -343,6 +347,12 @@ impl TandemApp {
             &self.model_errors,
             &self.helicopter,
         ));
+        actions.extend(keys::key_actions(
+            &ctx,
+            self.analysis.as_ref(),
+            self.state.selected_mode,
+        ));
+        keys::keys_window(&ctx, &mut self.keys_open);
         self.apply(actions, &ctx);
         self.recompute_if_needed();
         let actions = egui::CentralPanel::default()
@@ -430,6 +440,16 @@ impl TandemApp {
                     Err(message) => self.notice = Some(format!("Not reverted: {message}")),
                 },
                 Action::Export(export) => self.export(export, ctx),
+                Action::TogglePlay => {
+                    let view = &mut self.views.mode_shape;
+                    view.playing = !view.playing;
+                }
+                Action::ToggleFullscreen => {
+                    if let Err(message) = platform::toggle_fullscreen(ctx) {
+                        self.notice = Some(format!("No full screen: {message}"));
+                    }
+                }
+                Action::ToggleKeys => self.keys_open = !self.keys_open,
             }
         }
         self.apply_model_edit();

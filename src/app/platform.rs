@@ -109,6 +109,13 @@ mod imp {
     /// The desktop has no page.
     pub fn publish(_id: &str, _text: &str) {}
 
+    /// The window full screen, or back.
+    pub fn toggle_fullscreen(ctx: &egui::Context) -> Result<(), String> {
+        let fullscreen = ctx.input(|i| i.viewport().fullscreen.unwrap_or(false));
+        ctx.send_viewport_cmd(egui::ViewportCommand::Fullscreen(!fullscreen));
+        Ok(())
+    }
+
     /// The desktop saves through eframe's storage when the window closes (`TandemApp::save`).
     pub fn store(_json: &str) -> Result<(), String> {
         Ok(())
@@ -206,6 +213,21 @@ mod imp {
         Some(link)
     }
 
+    /// The page full screen (the browser's Fullscreen API), or back.
+    pub fn toggle_fullscreen(_ctx: &egui::Context) -> Result<(), String> {
+        let document = document()?;
+        if document.fullscreen_element().is_some() {
+            document.exit_fullscreen();
+            Ok(())
+        } else {
+            document
+                .document_element()
+                .ok_or("no document element")?
+                .request_fullscreen()
+                .map_err(js_error)
+        }
+    }
+
     /// Writes `text` into the page's element `id` (one of [`super::PAGE_ELEMENTS`]; a page
     /// without it is left alone).
     pub fn publish(id: &str, text: &str) {
@@ -225,4 +247,4 @@ mod imp {
     }
 }
 
-pub use imp::{pick_model_file, publish, read_dropped, save_file, share, store};
+pub use imp::{pick_model_file, publish, read_dropped, save_file, share, store, toggle_fullscreen};

@@ -49,6 +49,12 @@ pub enum Action {
     RevertModel,
     /// Write a file.
     Export(Export),
+    /// Play or pause the mode shape.
+    TogglePlay,
+    /// Full screen on or off (the browser's Fullscreen API on the web).
+    ToggleFullscreen,
+    /// Show or hide the list of keys.
+    ToggleKeys,
 }
 
 /// A file a panel asked for.
