@@ -32,7 +32,7 @@ pub fn key_actions(
     analysis: Option<&Analysis>,
     selected: usize,
 ) -> Vec<Action> {
-    if ctx.memory(|m| m.focused()).is_some() || ctx.egui_wants_keyboard_input() {
+    if ctx.memory(egui::Memory::focused).is_some() || ctx.egui_wants_keyboard_input() {
         return Vec::new();
     }
     let mut actions = Vec::new();
