@@ -589,3 +589,28 @@ fn keys_leave_a_field_being_typed_into_alone() {
         "5 was typed, not a mode key"
     );
 }
+
+#[test]
+fn a_narrow_screen_shows_one_panel_at_a_time_under_tabs() {
+    let app = TandemApp::new().expect("the app starts");
+    let mut harness = Harness::builder()
+        .with_size([390.0, 844.0])
+        .with_context_setup(tandem::app::install_fonts)
+        .build_ui_state(|ui, app: &mut TandemApp| app.ui(ui), app);
+    harness.run();
+    let rects = tandem::app::layout::rects(&harness.ctx);
+    assert!(rects.get("campbell").is_some() && rects.get("response").is_none());
+    harness.get_by_label("Response").click();
+    harness.run();
+    let _ = harness.get_by_label("Cockpit response, case I (unit force at the front hub), g = 0.1");
+    harness.get_by_label("Controls").click();
+    harness.run();
+    harness
+        .get_by_role_and_label(Role::Slider, ROTOR_SPEED)
+        .set_value_accesskit(20.0);
+    harness.run();
+    assert_eq!(harness.state().state.parameters.rotor_speed, 20.0);
+    let rects = tandem::app::layout::rects(&harness.ctx);
+    let controls = rects.get("controls").expect("the controls fill the screen");
+    assert!(controls.width() > 350.0 && controls.max.x <= 390.5);
+}

@@ -26,6 +26,8 @@ pub struct Status<'a> {
     pub notice: Option<&'a str>,
     /// The last link made with "Copy link".
     pub link: Option<&'a str>,
+    /// A narrow screen: sliders as wide as it allows, and taller, for a thumb.
+    pub narrow: bool,
 }
 
 /// Labels of the sliders (the tests find the sliders by them).
@@ -118,6 +120,14 @@ pub fn controls_ui(ui: &mut Ui, state: &AppState, status: &Status<'_>) -> Vec<Ac
     }
     ui.separator();
     let mut parameters = state.parameters;
+    if status.narrow {
+        let width = (ui.available_width() - 200.0).max(110.0);
+        let spacing = ui.spacing_mut();
+        spacing.interact_size.y = 32.0;
+        spacing.slider_width = width;
+    } else {
+        ui.spacing_mut().slider_width = 110.0;
+    }
     sliders_ui(ui, state.units, &mut parameters);
     if parameters != state.parameters {
         actions.push(Action::SetParameters(parameters));
@@ -152,7 +162,6 @@ pub fn controls_ui(ui: &mut Ui, state: &AppState, status: &Status<'_>) -> Vec<Ac
 }
 
 fn sliders_ui(ui: &mut Ui, units: Units, p: &mut Parameters) {
-    ui.spacing_mut().slider_width = 110.0;
     let speed = units.rotor_speed;
     scaled_slider(
         ui,

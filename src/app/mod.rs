@@ -38,7 +38,7 @@ use egui::Ui;
 pub use self::lower::{LowerTab, LowerView};
 pub use self::mode_shape::ModeShapeView;
 pub use self::response::ResponseView;
-pub use self::state::{AppState, Views};
+pub use self::state::{AppState, Panel, Views};
 pub use self::style::{curve_mode_number, install_fonts, mode_color};
 pub use self::view::{Action, Export, Inputs, View};
 use crate::analysis::{self, Analysis, AnalysisSettings};
@@ -47,6 +47,11 @@ use crate::presets;
 use crate::solver::response::{LoadCase, Method, ResponseSettings};
 use crate::solver::{ElasticMode, Helicopter, Parameters};
 use crate::units::{FrequencyUnit, Units};
+
+/// Below this width (points) the panels are shown one at a time: a phone, a tablet upright.
+pub const NARROW_WIDTH: f32 = 900.0;
+/// Width of the controls at the left of a wide screen, points.
+const CONTROLS_WIDTH: f32 = 300.0;
 
 /// What the last analysis was computed for.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -317,7 +322,8 @@ impl TandemApp {
         report_recompute(inputs.parameters.rotor_speed, self.recompute_ms);
     }
 
-    /// The whole screen.
+    /// The whole screen: on a wide one the controls at the left and the four panels in a
+    /// grid; on a narrow one (under [`NARROW_WIDTH`]) one panel at a time, chosen by tabs.
     pub fn ui(&mut self, ui: &mut Ui) {
         let ctx = ui.ctx().clone();
         layout::begin(&ctx);
@@ -325,22 +331,22 @@ impl TandemApp {
         if let Some(message) = self.exporter.receive().pop() {
             self.notice = Some(message);
         }
-        let status = controls::Status {
-            analysis: self.analysis.as_ref(),
-            error: self.error.as_deref(),
-            model_errors: self.model_errors.len(),
-            recompute_ms: self.recompute_ms,
-            notice: self.notice.as_deref(),
-            link: self.link.as_deref(),
-        };
-        let mut actions = egui::Panel::left("controls")
-            .exact_size(300.0)
-            .show(ui, |ui| {
-                egui::ScrollArea::vertical()
-                    .show(ui, |ui| controls::controls_ui(ui, &self.state, &status))
+        let narrow = ctx.content_rect().width() < NARROW_WIDTH;
+        let mut actions = if narrow {
+            self.tabs_ui(ui);
+            if self.views.narrow == Panel::Controls {
+                egui::CentralPanel::default()
+                    .show(ui, |ui| self.controls_panel_ui(ui, true))
                     .inner
-            })
-            .inner;
+            } else {
+                Vec::new()
+            }
+        } else {
+            egui::Panel::left("controls")
+                .exact_size(CONTROLS_WIDTH)
+                .show(ui, |ui| self.controls_panel_ui(ui, false))
+                .inner
+        };
         actions.extend(editor::editor_window(
             &ctx,
             &self.state,
@@ -355,9 +361,14 @@ impl TandemApp {
         keys::keys_window(&ctx, &mut self.keys_open);
         self.apply(actions, &ctx);
         self.recompute_if_needed();
-        let actions = egui::CentralPanel::default()
-            .show(ui, |ui| self.panels_ui(ui))
-            .inner;
+        let shown = (narrow && self.views.narrow != Panel::Controls).then_some(self.views.narrow);
+        let actions = if narrow && shown.is_none() {
+            Vec::new()
+        } else {
+            egui::CentralPanel::default()
+                .show(ui, |ui| self.panels_ui(ui, shown))
+                .inner
+        };
         if !actions.is_empty() {
             // What the panels asked for shows in the next frame.
             ctx.request_repaint();
@@ -367,9 +378,38 @@ impl TandemApp {
         self.persist();
     }
 
-    /// The four panels in a 2×2 grid: Campbell and mode shape above, response and the lower
-    /// tabs below.
-    fn panels_ui(&mut self, ui: &mut Ui) -> Vec<Action> {
+    /// The narrow screen's tabs, one per panel.
+    fn tabs_ui(&mut self, ui: &mut Ui) {
+        egui::Panel::top("tabs").show(ui, |ui| {
+            layout::record(ui.ctx(), "tabs", ui.max_rect());
+            ui.horizontal_wrapped(|ui| {
+                for panel in Panel::ALL {
+                    ui.selectable_value(&mut self.views.narrow, panel, panel.title());
+                }
+            });
+        });
+    }
+
+    /// The controls, scrolling; on a narrow screen the sliders take the width, for a thumb.
+    fn controls_panel_ui(&mut self, ui: &mut Ui, narrow: bool) -> Vec<Action> {
+        layout::record(ui.ctx(), "controls", ui.max_rect());
+        let status = controls::Status {
+            analysis: self.analysis.as_ref(),
+            error: self.error.as_deref(),
+            model_errors: self.model_errors.len(),
+            recompute_ms: self.recompute_ms,
+            notice: self.notice.as_deref(),
+            link: self.link.as_deref(),
+            narrow,
+        };
+        egui::ScrollArea::vertical()
+            .show(ui, |ui| controls::controls_ui(ui, &self.state, &status))
+            .inner
+    }
+
+    /// The four panels in a 2×2 grid — Campbell and mode shape above, response and the lower
+    /// tabs below — or only `shown`, filling the space.
+    fn panels_ui(&mut self, ui: &mut Ui, shown: Option<Panel>) -> Vec<Action> {
         let Some(analysis) = self.analysis.as_ref() else {
             ui.label(self.error.as_deref().unwrap_or("No analysis yet"));
             return Vec::new();
@@ -380,15 +420,24 @@ impl TandemApp {
             helicopter: &self.helicopter,
         };
         let area = ui.available_rect_before_wrap();
-        let views: [(&str, &mut dyn View); 4] = [
-            ("campbell", &mut self.campbell),
-            ("mode_shape", &mut self.views.mode_shape),
-            ("response", &mut self.views.response),
-            ("lower", &mut self.views.lower),
+        let views: [(Panel, &mut dyn View); 4] = [
+            (Panel::Campbell, &mut self.campbell),
+            (Panel::ModeShape, &mut self.views.mode_shape),
+            (Panel::Response, &mut self.views.response),
+            (Panel::Lower, &mut self.views.lower),
         ];
         let mut actions = Vec::new();
-        for (cell, (name, view)) in layout::grid(area, 2, 2, layout::GAP).into_iter().zip(views) {
-            actions.extend(layout::cell(ui, cell, name, |ui| view.ui(ui, inputs)));
+        if let Some(shown) = shown {
+            for (panel, view) in views.into_iter().filter(|(p, _)| *p == shown) {
+                let name = panel.layout_name();
+                actions.extend(layout::cell(ui, area, name, |ui| view.ui(ui, inputs)));
+            }
+        } else {
+            let cells = layout::grid(area, 2, 2, layout::GAP);
+            for (cell, (panel, view)) in cells.into_iter().zip(views) {
+                let name = panel.layout_name();
+                actions.extend(layout::cell(ui, cell, name, |ui| view.ui(ui, inputs)));
+            }
         }
         actions
     }

@@ -60,4 +60,50 @@ pub struct Views {
     pub mode_shape: ModeShapeView,
     pub response: ResponseView,
     pub lower: LowerView,
+    /// The panel shown on a narrow screen (a phone, a tablet upright), one at a time.
+    pub narrow: Panel,
+}
+
+/// The app's panels, as the narrow screen's tabs name them.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Panel {
+    Controls,
+    #[default]
+    Campbell,
+    ModeShape,
+    Response,
+    Lower,
+}
+
+impl Panel {
+    pub const ALL: [Self; 5] = [
+        Self::Controls,
+        Self::Campbell,
+        Self::ModeShape,
+        Self::Response,
+        Self::Lower,
+    ];
+
+    /// The tab's text.
+    pub const fn title(self) -> &'static str {
+        match self {
+            Self::Controls => "Controls",
+            Self::Campbell => "Campbell",
+            Self::ModeShape => "Mode shape",
+            Self::Response => "Response",
+            Self::Lower => "Trends & tables",
+        }
+    }
+
+    /// The name of its rectangle in the published layout.
+    pub const fn layout_name(self) -> &'static str {
+        match self {
+            Self::Controls => "controls",
+            Self::Campbell => "campbell",
+            Self::ModeShape => "mode_shape",
+            Self::Response => "response",
+            Self::Lower => "lower",
+        }
+    }
 }

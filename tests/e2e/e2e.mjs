@@ -202,13 +202,24 @@ try {
   check('the canvas is drawn', first.colours > 50, `${first.colours} distinct colours`);
   check('the app solved on start', recomputes.length > 0 && recomputes[0].omega === 30, JSON.stringify(recomputes[0]));
 
-  // The four panels lie inside the window and do not overlap.
-  const panels = await Promise.all(['controls', 'campbell', 'mode_shape', 'response', 'lower'].map((n) => rect(page, n).catch(() => null)));
-  const cells = panels.slice(1);
-  const inside = cells.every((r) => r && r[0] >= 0 && r[1] >= 0 && r[0] + r[2] <= 1280 + 0.5 && r[1] + r[3] <= 800 + 0.5);
+  // At every screen size the panels shown lie inside the window and do not overlap: all five
+  // side by side from 900 px up, one at a time under tabs below (a phone, a tablet upright).
+  const sizes = [[1024, 768], [1280, 800], [1366, 768], [1920, 1080], [2560, 1440], [390, 844], [820, 1180]];
+  const panelNames = ['tabs', 'controls', 'campbell', 'mode_shape', 'response', 'lower'];
   const overlap = (a, b) => a[0] < b[0] + b[2] - 0.5 && b[0] < a[0] + a[2] - 0.5 && a[1] < b[1] + b[3] - 0.5 && b[1] < a[1] + a[3] - 0.5;
-  const disjoint = cells.every((a, i) => cells.every((b, j) => i === j || !a || !b || !overlap(a, b)));
-  check('the panels fit the window without overlapping', inside && disjoint, JSON.stringify(cells));
+  for (const [width, height] of sizes) {
+    await page.setViewportSize({ width, height });
+    await sleep(1500);
+    const layout = JSON.parse((await page.textContent('#layout')) || '{}');
+    const shown = panelNames.filter((n) => layout[n]).map((n) => [n, layout[n]]);
+    const expected = width >= 900 ? 5 : 2; // the controls and four panels, or the tabs and one
+    const inside = shown.every(([, r]) => r[0] >= -0.5 && r[1] >= -0.5 && r[0] + r[2] <= width + 0.5 && r[1] + r[3] <= height + 0.5);
+    const disjoint = shown.every(([a, ra], i) => shown.every(([b, rb], j) => i === j || !overlap(ra, rb)));
+    await page.screenshot({ path: join(out, `size-${width}x${height}.png`) });
+    check(`at ${width}×${height} the panels fit the window without overlapping`, shown.length === expected && inside && disjoint, JSON.stringify(shown));
+  }
+  await page.setViewportSize({ width: 1280, height: 800 });
+  await sleep(1000);
 
   // Drag the rotor-speed slider's handle to the left along its rail.
   const before = recomputes.length;
