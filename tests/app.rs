@@ -614,3 +614,60 @@ fn a_narrow_screen_shows_one_panel_at_a_time_under_tabs() {
     let controls = rects.get("controls").expect("the controls fill the screen");
     assert!(controls.width() > 350.0 && controls.max.x <= 390.5);
 }
+
+#[test]
+fn the_projector_view_shows_two_large_plots_and_the_sliders() {
+    use egui::Key;
+    let mut harness = harness();
+    harness.key_press(Key::P);
+    harness.run();
+    assert!(harness.state().views.presentation);
+    assert_eq!(harness.ctx.zoom_factor(), tandem::app::PRESENTATION_ZOOM);
+    let rects = tandem::app::layout::rects(&harness.ctx);
+    let (campbell, shape) = (
+        rects.get("campbell").expect("Campbell shown"),
+        rects.get("mode_shape").expect("mode shape shown"),
+    );
+    assert!(rects.get("response").is_none() && rects.get("lower").is_none());
+    assert!(campbell.max.x <= shape.min.x, "side by side");
+    // Text at least 24 px: the body size times the zoom.
+    let body = harness
+        .ctx
+        .style_of(harness.ctx.theme())
+        .text_styles
+        .get(&egui::TextStyle::Body)
+        .expect("body text")
+        .size;
+    assert!(body * harness.ctx.zoom_factor() >= 24.0, "{body} pt");
+    // The sliders along the bottom still move Ω.
+    harness
+        .get_by_role_and_label(Role::Slider, ROTOR_SPEED)
+        .set_value_accesskit(25.0);
+    harness.run();
+    let expected = Parameters::of(&preset()).with_rotor_speed(25.0);
+    assert_eq!(
+        harness.state().analysis().expect("analysis").modes,
+        solver::solve(&preset(), &expected).expect("solve")
+    );
+    harness.key_press(Key::P);
+    harness.run();
+    assert!(!harness.state().views.presentation);
+    assert_eq!(harness.ctx.zoom_factor(), 1.0);
+}
+
+#[test]
+fn the_theme_and_the_zoom_are_kept_in_the_saved_state() {
+    let mut harness = harness();
+    harness.get_by_label("Dark").click();
+    harness.run();
+    assert_eq!(harness.ctx.theme(), egui::Theme::Dark);
+    // The user zooms (Ctrl +): the app keeps it as the user's zoom.
+    harness.ctx.set_zoom_factor(1.5);
+    harness.run();
+    let views = harness.state().views.clone();
+    assert_eq!(views.zoom, 1.5);
+    assert_eq!(views.theme, tandem::app::Theme::Dark);
+    let saved = harness.state().saved_state().expect("saved");
+    let app = TandemApp::restore(None, Some(&saved)).expect("restores");
+    assert_eq!(app.views, views);
+}

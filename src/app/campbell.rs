@@ -9,7 +9,7 @@ use egui_plot::{
 use super::export::ExportButtons;
 use super::layout;
 use super::style::{
-    CURSOR, HARMONIC, compact_legend, curve_mode_number, frequency_ceiling, mode_color, mode_style,
+    HARMONIC, Ink, compact_legend, curve_mode_number, frequency_ceiling, mode_color, mode_style,
 };
 use super::view::{Action, Inputs, View};
 use crate::analysis::Analysis;
@@ -87,6 +87,7 @@ impl View for CampbellView {
             })
             .inner;
         let forcing_top = analysis.settings.forcing_range.1;
+        let ink = Ink::of(ui.visuals());
         let (plot, area) = layout::region(ui, |ui| {
             Plot::new("campbell")
                 .legend(compact_legend(Corner::LeftTop))
@@ -106,13 +107,13 @@ impl View for CampbellView {
                 .allow_scroll(false)
                 .show(ui, |plot| {
                     band_items(plot, analysis, axes);
-                    per_rev_items(plot, fan, axes);
-                    uncoupled_items(plot, fan, axes);
+                    per_rev_items(plot, fan, axes, ink);
+                    uncoupled_items(plot, fan, axes, ink);
                     coupled_items(plot, fan, axes, analysis.parameters.rotor_speed);
-                    marker_items(plot, fan, axes);
+                    marker_items(plot, fan, axes, ink);
                     plot.vline(
                         VLine::new("", axes.x(analysis.parameters.rotor_speed))
-                            .stroke(Stroke::new(2.0, CURSOR)),
+                            .stroke(Stroke::new(2.0, ink.strong)),
                     );
                     plot.pointer_coordinate()
                 })
@@ -181,14 +182,14 @@ fn band_items(plot: &mut PlotUi<'_>, analysis: &Analysis, axes: Axes) {
 }
 
 /// The n-per-rev rays, blade passage bold, each labelled where it leaves the plot.
-fn per_rev_items(plot: &mut PlotUi<'_>, fan: &Campbell, axes: Axes) {
+fn per_rev_items(plot: &mut PlotUi<'_>, fan: &Campbell, axes: Axes, ink: Ink) {
     let speeds = &fan.rotor_speeds;
     for line in &fan.per_rev {
         let n = f64::from(line.harmonic);
         let (width, color) = if line.blade_passage {
             (2.0, HARMONIC)
         } else {
-            (0.8, Color32::GRAY)
+            (0.8, ink.weak)
         };
         plot.line(
             Line::new("n per rev", axes.curve(speeds, |_, w| n * w))
@@ -217,13 +218,13 @@ fn per_rev_items(plot: &mut PlotUi<'_>, fan: &Campbell, axes: Axes) {
 }
 
 /// The uncoupled components, dashed: flapping, blade bending, fuselage and engine.
-fn uncoupled_items(plot: &mut PlotUi<'_>, fan: &Campbell, axes: Axes) {
+fn uncoupled_items(plot: &mut PlotUi<'_>, fan: &Campbell, axes: Axes, ink: Ink) {
     let speeds = &fan.rotor_speeds;
     let u = &fan.uncoupled;
     let dashed = |points| {
         Line::new("uncoupled (dashed)", points)
             .style(LineStyle::Dashed { length: 6.0 })
-            .color(Color32::DARK_GRAY)
+            .color(ink.text)
     };
     for values in [&u.flapping, &u.front_bending, &u.rear_bending] {
         plot.line(dashed(axes.curve(speeds, |k, _| values[k])));
@@ -268,12 +269,12 @@ fn coupled_items(plot: &mut PlotUi<'_>, fan: &Campbell, axes: Axes, omega: f64) 
 }
 
 /// Crossings, veerings and nP resonances.
-fn marker_items(plot: &mut PlotUi<'_>, fan: &Campbell, axes: Axes) {
+fn marker_items(plot: &mut PlotUi<'_>, fan: &Campbell, axes: Axes, ink: Ink) {
     let marks = |name: &str, points: Vec<[f64; 2]>, shape: MarkerShape| {
         Points::new(name.to_owned(), points)
             .shape(shape)
             .radius(5.0)
-            .color(Color32::BLACK)
+            .color(ink.strong)
     };
     plot.points(marks(
         "crossing",
@@ -300,7 +301,7 @@ fn marker_items(plot: &mut PlotUi<'_>, fan: &Campbell, axes: Axes) {
                 .collect::<Vec<_>>(),
         )
         .radius(3.0)
-        .color(CURSOR),
+        .color(ink.strong),
     );
 }
 

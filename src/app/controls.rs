@@ -5,7 +5,7 @@ use egui::{RichText, Slider, Ui};
 
 use super::layout;
 use super::mode_label;
-use super::state::AppState;
+use super::state::{AppState, Theme};
 use super::style::mode_color;
 use super::view::Action;
 use crate::analysis::Analysis;
@@ -28,6 +28,8 @@ pub struct Status<'a> {
     pub link: Option<&'a str>,
     /// A narrow screen: sliders as wide as it allows, and taller, for a thumb.
     pub narrow: bool,
+    /// The theme shown.
+    pub theme: Theme,
 }
 
 /// Labels of the sliders (the tests find the sliders by them).
@@ -151,14 +153,48 @@ pub fn controls_ui(ui: &mut Ui, state: &AppState, status: &Status<'_>) -> Vec<Ac
         modes_ui(ui, state, analysis, &mut actions);
     }
     ui.label(RichText::new(format!("recompute {:.2} ms", status.recompute_ms)).weak());
-    if ui
-        .small_button("Keys (?)")
-        .on_hover_text("The keyboard: Ω, modes, play, full screen")
-        .clicked()
-    {
-        actions.push(Action::ToggleKeys);
-    }
+    ui.horizontal_wrapped(|ui| {
+        if ui
+            .small_button("Keys (?)")
+            .on_hover_text("The keyboard: Ω, modes, play, full screen, projector view")
+            .clicked()
+        {
+            actions.push(Action::ToggleKeys);
+        }
+        if ui
+            .small_button("Projector view (P)")
+            .on_hover_text("Large type and two big plots, for a lecture hall")
+            .clicked()
+        {
+            actions.push(Action::TogglePresentation);
+        }
+        let (other, name) = match status.theme {
+            Theme::Light => (Theme::Dark, "Dark"),
+            Theme::Dark => (Theme::Light, "Light"),
+        };
+        if ui
+            .small_button(name)
+            .on_hover_text("Switch the colour theme")
+            .clicked()
+        {
+            actions.push(Action::SetTheme(other));
+        }
+    });
     actions
+}
+
+/// The projector view's bar: the four sliders in a row, wrapping.
+pub fn compact_sliders_ui(ui: &mut Ui, state: &AppState) -> Vec<Action> {
+    let mut parameters = state.parameters;
+    ui.horizontal_wrapped(|ui| {
+        ui.spacing_mut().slider_width = 160.0;
+        sliders_ui(ui, state.units, &mut parameters);
+    });
+    if parameters == state.parameters {
+        Vec::new()
+    } else {
+        vec![Action::SetParameters(parameters)]
+    }
 }
 
 fn sliders_ui(ui: &mut Ui, units: Units, p: &mut Parameters) {

@@ -13,13 +13,17 @@ pub const FINE_STEP: f64 = 0.1;
 pub const COARSE_STEP: f64 = 1.0;
 
 /// The keys and what they do, as the list shows them.
-pub const KEYS: [(&str, &str); 7] = [
+pub const KEYS: [(&str, &str); 8] = [
     ("Left / Right arrow", "rotor speed Ω down / up by 0.1 rad/s"),
     ("Page Down / Page Up", "rotor speed Ω down / up by 1 rad/s"),
     ("Up / Down arrow", "the previous / next mode"),
     ("1 … 6", "mode 1 … 6"),
     ("Space", "play or pause the mode shape"),
     ("F", "full screen"),
+    (
+        "P",
+        "the projector view: large type, two plots, sliders below",
+    ),
     ("?", "this list of keys"),
 ];
 
@@ -80,6 +84,9 @@ pub fn key_actions(
     }
     if pressed(Key::F) {
         actions.push(Action::ToggleFullscreen);
+    }
+    if pressed(Key::P) {
+        actions.push(Action::TogglePresentation);
     }
     let question = ctx.input_mut(|i| {
         i.consume_key(egui::Modifiers::NONE, Key::Questionmark)

@@ -38,7 +38,7 @@ use egui::Ui;
 pub use self::lower::{LowerTab, LowerView};
 pub use self::mode_shape::ModeShapeView;
 pub use self::response::ResponseView;
-pub use self::state::{AppState, Panel, Views};
+pub use self::state::{AppState, PRESENTATION_ZOOM, Panel, Theme, Views, ZOOM_RANGE};
 pub use self::style::{curve_mode_number, install_fonts, mode_color};
 pub use self::view::{Action, Export, Inputs, View};
 use crate::analysis::{self, Analysis, AnalysisSettings};
@@ -96,6 +96,8 @@ pub struct TandemApp {
     published: [String; 3],
     /// The list of keys is shown.
     keys_open: bool,
+    /// The zoom factor last set on the context (None before the first frame).
+    applied_zoom: Option<f32>,
 }
 
 fn load_preset(index: usize) -> Result<(presets::Preset, Helicopter), String> {
@@ -128,6 +130,7 @@ impl TandemApp {
             save_failed: None,
             published: Default::default(),
             keys_open: false,
+            applied_zoom: None,
         };
         app.recompute_if_needed();
         Ok(app)
@@ -331,6 +334,10 @@ impl TandemApp {
         if let Some(message) = self.exporter.receive().pop() {
             self.notice = Some(message);
         }
+        self.apply_look(&ctx);
+        if self.views.presentation {
+            return self.presentation_ui(ui);
+        }
         let narrow = ctx.content_rect().width() < NARROW_WIDTH;
         let mut actions = if narrow {
             self.tabs_ui(ui);
@@ -361,16 +368,110 @@ impl TandemApp {
         keys::keys_window(&ctx, &mut self.keys_open);
         self.apply(actions, &ctx);
         self.recompute_if_needed();
-        let shown = (narrow && self.views.narrow != Panel::Controls).then_some(self.views.narrow);
-        let actions = if narrow && shown.is_none() {
+        let shown: &[Panel] = if !narrow {
+            &Panel::ALL[1..]
+        } else if self.views.narrow == Panel::Controls {
+            &[]
+        } else {
+            std::slice::from_ref(&self.views.narrow)
+        };
+        let shown = shown.to_vec();
+        let actions = if shown.is_empty() {
             Vec::new()
         } else {
             egui::CentralPanel::default()
-                .show(ui, |ui| self.panels_ui(ui, shown))
+                .show(ui, |ui| self.panels_ui(ui, &shown))
                 .inner
         };
         if !actions.is_empty() {
             // What the panels asked for shows in the next frame.
+            ctx.request_repaint();
+            self.apply(actions, &ctx);
+        }
+        self.publish(&ctx);
+        self.persist();
+    }
+
+    /// The theme, and the zoom: the user's (kept when they zoom with Ctrl + / −), times the
+    /// projector view's.
+    fn apply_look(&mut self, ctx: &egui::Context) {
+        let theme = match self.views.theme {
+            Theme::Light => egui::Theme::Light,
+            Theme::Dark => egui::Theme::Dark,
+        };
+        if ctx.theme() != theme {
+            ctx.set_theme(theme);
+        }
+        let factor = if self.views.presentation {
+            PRESENTATION_ZOOM
+        } else {
+            1.0
+        };
+        match self.applied_zoom {
+            // The user zoomed since: that is their zoom now.
+            Some(applied) if ctx.zoom_factor() != applied => {
+                let (low, high) = ZOOM_RANGE;
+                self.views.zoom = (ctx.zoom_factor() / factor).clamp(low, high);
+                self.applied_zoom = Some(ctx.zoom_factor());
+            }
+            Some(applied) if applied == self.views.zoom * factor => {}
+            _ => {
+                let zoom = self.views.zoom * factor;
+                ctx.set_zoom_factor(zoom);
+                self.applied_zoom = Some(zoom);
+            }
+        }
+    }
+
+    /// The projector view: a bar to choose the two plots (or leave), the two plots side by
+    /// side (stacked on an upright screen), the sliders along the bottom.
+    fn presentation_ui(&mut self, ui: &mut Ui) {
+        let ctx = ui.ctx().clone();
+        let mut actions = Vec::new();
+        egui::Panel::top("presentation_bar").show(ui, |ui| {
+            layout::record(ui.ctx(), "tabs", ui.max_rect());
+            ui.horizontal_wrapped(|ui| {
+                ui.strong("Tandem");
+                for (label, chosen) in ["first plot", "second plot"]
+                    .into_iter()
+                    .zip(self.views.presented.iter_mut())
+                {
+                    egui::ComboBox::from_label(label)
+                        .selected_text(chosen.title())
+                        .show_ui(ui, |ui| {
+                            for panel in &Panel::ALL[1..] {
+                                ui.selectable_value(chosen, *panel, panel.title());
+                            }
+                        });
+                }
+                if ui.button("Leave the projector view (P)").clicked() {
+                    actions.push(Action::TogglePresentation);
+                }
+            });
+        });
+        let bottom = egui::Panel::bottom("presentation_sliders").show(ui, |ui| {
+            layout::record(ui.ctx(), "controls", ui.max_rect());
+            controls::compact_sliders_ui(ui, &self.state)
+        });
+        actions.extend(bottom.inner);
+        actions.extend(keys::key_actions(
+            &ctx,
+            self.analysis.as_ref(),
+            self.state.selected_mode,
+        ));
+        keys::keys_window(&ctx, &mut self.keys_open);
+        self.apply(actions, &ctx);
+        self.recompute_if_needed();
+        let [first, second] = self.views.presented;
+        let shown: Vec<Panel> = if first == second {
+            vec![first]
+        } else {
+            vec![first, second]
+        };
+        let actions = egui::CentralPanel::default()
+            .show(ui, |ui| self.panels_ui(ui, &shown))
+            .inner;
+        if !actions.is_empty() {
             ctx.request_repaint();
             self.apply(actions, &ctx);
         }
@@ -401,15 +502,17 @@ impl TandemApp {
             notice: self.notice.as_deref(),
             link: self.link.as_deref(),
             narrow,
+            theme: self.views.theme,
         };
         egui::ScrollArea::vertical()
             .show(ui, |ui| controls::controls_ui(ui, &self.state, &status))
             .inner
     }
 
-    /// The four panels in a 2×2 grid — Campbell and mode shape above, response and the lower
-    /// tabs below — or only `shown`, filling the space.
-    fn panels_ui(&mut self, ui: &mut Ui, shown: Option<Panel>) -> Vec<Action> {
+    /// The panels `shown` in a grid of cells: four in 2×2 (Campbell and mode shape above,
+    /// response and the lower tabs below), two side by side (stacked on an upright screen),
+    /// one filling the space.
+    fn panels_ui(&mut self, ui: &mut Ui, shown: &[Panel]) -> Vec<Action> {
         let Some(analysis) = self.analysis.as_ref() else {
             ui.label(self.error.as_deref().unwrap_or("No analysis yet"));
             return Vec::new();
@@ -420,24 +523,24 @@ impl TandemApp {
             helicopter: &self.helicopter,
         };
         let area = ui.available_rect_before_wrap();
-        let views: [(Panel, &mut dyn View); 4] = [
-            (Panel::Campbell, &mut self.campbell),
-            (Panel::ModeShape, &mut self.views.mode_shape),
-            (Panel::Response, &mut self.views.response),
-            (Panel::Lower, &mut self.views.lower),
-        ];
+        let (columns, rows) = match shown.len() {
+            4 => (2, 2),
+            2 if area.width() >= area.height() => (2, 1),
+            2 => (1, 2),
+            _ => (1, 1),
+        };
+        let cells = layout::grid(area, columns, rows, layout::GAP);
         let mut actions = Vec::new();
-        if let Some(shown) = shown {
-            for (panel, view) in views.into_iter().filter(|(p, _)| *p == shown) {
-                let name = panel.layout_name();
-                actions.extend(layout::cell(ui, area, name, |ui| view.ui(ui, inputs)));
-            }
-        } else {
-            let cells = layout::grid(area, 2, 2, layout::GAP);
-            for (cell, (panel, view)) in cells.into_iter().zip(views) {
-                let name = panel.layout_name();
-                actions.extend(layout::cell(ui, cell, name, |ui| view.ui(ui, inputs)));
-            }
+        for (cell, panel) in cells.into_iter().zip(shown) {
+            let view: &mut dyn View = match panel {
+                Panel::Campbell => &mut self.campbell,
+                Panel::ModeShape => &mut self.views.mode_shape,
+                Panel::Response => &mut self.views.response,
+                Panel::Lower => &mut self.views.lower,
+                Panel::Controls => continue,
+            };
+            let name = panel.layout_name();
+            actions.extend(layout::cell(ui, cell, name, |ui| view.ui(ui, inputs)));
         }
         actions
     }
@@ -499,6 +602,8 @@ impl TandemApp {
                     }
                 }
                 Action::ToggleKeys => self.keys_open = !self.keys_open,
+                Action::TogglePresentation => self.views.presentation = !self.views.presentation,
+                Action::SetTheme(theme) => self.views.theme = theme,
             }
         }
         self.apply_model_edit();

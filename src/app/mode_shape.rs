@@ -98,6 +98,7 @@ impl View for ModeShapeView {
             })
             .collect();
         let amplitude = self.amplitude;
+        let rest = ui.visuals().weak_text_color().gamma_multiply(0.5);
         let (_, area) = layout::region(ui, |ui| {
             Plot::new("mode_shape")
                 .include_y(-1.3 * amplitude)
@@ -107,7 +108,7 @@ impl View for ModeShapeView {
                 .allow_drag(false)
                 .allow_scroll(false)
                 .show(ui, |plot| {
-                    shape_items(plot, &neutral, Color32::LIGHT_GRAY, "at rest");
+                    shape_items(plot, &neutral, rest, "at rest");
                     for (name, color, shape) in &shapes {
                         shape_items(plot, shape, *color, name);
                     }

@@ -1,12 +1,12 @@
 //! Figs. 7–12: the cockpit response to a unit oscillating force.
 
-use egui::{Color32, Stroke, Ui};
+use egui::{Stroke, Ui};
 use egui_plot::{Corner, Line, LineStyle, Plot, PlotPoints, PlotUi, VLine};
 use serde::{Deserialize, Serialize};
 
 use super::export::ExportButtons;
 use super::layout;
-use super::style::{HARMONIC, compact_legend, mode_color};
+use super::style::{HARMONIC, Ink, compact_legend, mode_color};
 use super::view::{Action, Inputs, View};
 use crate::report::{Format, response_report};
 use crate::solver::response::ResponseCurve;
@@ -89,6 +89,7 @@ impl View for ResponseView {
             .map(|l| f64::from(l.harmonic))
             .fold(f64::INFINITY, f64::min);
         let selected = analysis.modes.elastic.get(state.selected_mode);
+        let ink = Ink::of(ui.visuals());
         let (_, area) = layout::region(ui, |ui| {
             Plot::new("response")
                 .legend(compact_legend(Corner::RightTop))
@@ -114,7 +115,7 @@ impl View for ResponseView {
                                 .stroke(Stroke::new(2.0, HARMONIC)),
                         );
                     }
-                    curve_items(plot, curve, axes);
+                    curve_items(plot, curve, axes, ink);
                     if let Some(mode) = selected {
                         let index = state.selected_mode;
                         plot.line(
@@ -145,14 +146,14 @@ impl View for ResponseView {
 }
 
 /// Amplitude, and on a linear scale the in-phase and out-of-phase parts.
-fn curve_items(plot: &mut PlotUi<'_>, curve: &ResponseCurve, axes: Axes) {
+fn curve_items(plot: &mut PlotUi<'_>, curve: &ResponseCurve, axes: Axes, ink: Ink) {
     plot.line(
         Line::new(
             "amplitude |φ|",
             axes.series(curve, |i| curve.points[i].amplitude),
         )
         .width(2.0)
-        .color(Color32::BLACK),
+        .color(ink.strong),
     );
     if !axes.log {
         plot.line(
@@ -160,14 +161,14 @@ fn curve_items(plot: &mut PlotUi<'_>, curve: &ResponseCurve, axes: Axes) {
                 "in-phase X",
                 axes.series(curve, |i| curve.points[i].in_phase),
             )
-            .color(Color32::DARK_GRAY),
+            .color(ink.text),
         );
         plot.line(
             Line::new(
                 "out-of-phase Y",
                 axes.series(curve, |i| curve.points[i].out_of_phase),
             )
-            .color(Color32::GRAY)
+            .color(ink.weak)
             .style(LineStyle::Dashed { length: 6.0 }),
         );
     }

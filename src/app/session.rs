@@ -7,7 +7,7 @@ use base64::engine::general_purpose::URL_SAFE_NO_PAD;
 use serde::{Deserialize, Serialize};
 
 use super::mode_shape::AMPLITUDE_RANGE;
-use super::state::{AppState, Views};
+use super::state::{AppState, Views, ZOOM_RANGE};
 use crate::model::ModelFile;
 use crate::presets;
 use crate::solver::Helicopter;
@@ -42,6 +42,13 @@ pub fn restore(state: AppState, views: Views) -> Result<Restored, String> {
         return Err(format!("preset: no preset named {:?}", state.preset));
     }
     state.parameters.validate().map_err(|e| e.to_string())?;
+    let (low, high) = ZOOM_RANGE;
+    if !(low..=high).contains(&views.zoom) {
+        return Err(format!(
+            "views.zoom: must be within [{low}, {high}], got {}",
+            views.zoom
+        ));
+    }
     let amplitude = views.mode_shape.amplitude;
     let (low, high) = AMPLITUDE_RANGE;
     if !(low..=high).contains(&amplitude) {

@@ -83,7 +83,26 @@ pub fn curve_mode_number(curve: &TrackedCurve, values: &[f64], current: f64) -> 
         .map_or(0, |index| index + 1)
 }
 
-/// The cursor at the current value: Ω, ω_f1 or K.
-pub const CURSOR: Color32 = Color32::from_rgb(30, 30, 30);
-/// The n-per-rev harmonics marked on the plots (2P, blade passage).
-pub const HARMONIC: Color32 = Color32::from_rgb(110, 110, 110);
+/// The colours that are not a mode's, from the theme: dark on light, light on dark.
+#[derive(Debug, Clone, Copy)]
+pub struct Ink {
+    /// The cursor at the current value (Ω, ω_f1 or K), the response amplitude, markers.
+    pub strong: Color32,
+    /// Uncoupled curves, the in-phase response.
+    pub text: Color32,
+    /// Thin n-per-rev rays, the out-of-phase response, the machine at rest.
+    pub weak: Color32,
+}
+
+impl Ink {
+    pub fn of(visuals: &egui::Visuals) -> Self {
+        Self {
+            strong: visuals.strong_text_color(),
+            text: visuals.text_color(),
+            weak: visuals.weak_text_color(),
+        }
+    }
+}
+
+/// The n-per-rev harmonics marked on the plots (2P, blade passage): mid grey in either theme.
+pub const HARMONIC: Color32 = Color32::from_rgb(128, 128, 128);

@@ -6,7 +6,7 @@ use egui_plot::{Line, LineStyle, Plot, PlotPoints, PlotUi, VLine};
 
 use super::export::ExportButtons;
 use super::layout;
-use super::style::{CURSOR, curve_mode_number, frequency_ceiling, mode_color, mode_style};
+use super::style::{Ink, curve_mode_number, frequency_ceiling, mode_color, mode_style};
 use super::view::{Action, Inputs};
 use crate::solver::sweep::TrackedSweep;
 use crate::solver::trends::RotorSpeedTrends;
@@ -98,8 +98,8 @@ pub fn trends_ui(ui: &mut Ui, inputs: Inputs<'_>) -> Vec<Action> {
     buttons.actions("tandem-trends", area, None)
 }
 
-fn cursor(plot: &mut PlotUi<'_>, x: f64) {
-    plot.vline(VLine::new("current", x).stroke(Stroke::new(1.5, CURSOR)));
+fn cursor(plot: &mut PlotUi<'_>, x: f64, ink: Ink) {
+    plot.vline(VLine::new("current", x).stroke(Stroke::new(1.5, ink.strong)));
 }
 
 /// Natural frequencies against a swept parameter; `(x_scale, y_scale)` convert to the shown
@@ -112,6 +112,7 @@ fn sweep_plot(
     current: f64,
     y_unit: &str,
 ) {
+    let ink = Ink::of(ui.visuals());
     Plot::new(id)
         .y_axis_label(y_unit)
         .allow_drag(false)
@@ -131,11 +132,12 @@ fn sweep_plot(
                         .style(mode_style(number)),
                 );
             }
-            cursor(plot, current * x_scale);
+            cursor(plot, current * x_scale, ink);
         });
 }
 
 fn three_mode_plot(ui: &mut Ui, trends: &RotorSpeedTrends, units: Units, omega: f64) {
+    let ink = Ink::of(ui.visuals());
     let speed = units.rotor_speed;
     Plot::new("fig6")
         .x_axis_label(format!("Ω ({})", speed.symbol()))
@@ -167,11 +169,12 @@ fn three_mode_plot(ui: &mut Ui, trends: &RotorSpeedTrends, units: Units, omega: 
                         .style(LineStyle::Dashed { length: 5.0 }),
                 );
             }
-            cursor(plot, omega * speed.scale());
+            cursor(plot, omega * speed.scale(), ink);
         });
 }
 
 fn blade_passage_plot(ui: &mut Ui, trends: &RotorSpeedTrends, units: Units, omega: f64) {
+    let ink = Ink::of(ui.visuals());
     let speed = units.rotor_speed;
     let h = &trends.harmonic;
     Plot::new("blade_passage")
@@ -187,11 +190,7 @@ fn blade_passage_plot(ui: &mut Ui, trends: &RotorSpeedTrends, units: Units, omeg
                 .zip(&h.points)
                 .map(|(w, r)| [w * speed.scale(), r.amplitude.max(1e-12).log10()])
                 .collect();
-            plot.line(
-                Line::new("amplitude", points)
-                    .color(egui::Color32::BLACK)
-                    .width(2.0),
-            );
-            cursor(plot, omega * speed.scale());
+            plot.line(Line::new("amplitude", points).color(ink.strong).width(2.0));
+            cursor(plot, omega * speed.scale(), ink);
         });
 }

@@ -4,7 +4,7 @@
 
 use egui::{Rect, Ui};
 
-use super::state::AppState;
+use super::state::{AppState, Theme};
 use crate::analysis::Analysis;
 use crate::model::ModelFile;
 use crate::solver::response::{LoadCase, Method};
@@ -55,6 +55,9 @@ pub enum Action {
     ToggleFullscreen,
     /// Show or hide the list of keys.
     ToggleKeys,
+    /// Into the projector view or out of it.
+    TogglePresentation,
+    SetTheme(Theme),
 }
 
 /// A file a panel asked for.
