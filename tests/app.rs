@@ -671,3 +671,24 @@ fn the_theme_and_the_zoom_are_kept_in_the_saved_state() {
     let app = TandemApp::restore(None, Some(&saved)).expect("restores");
     assert_eq!(app.views, views);
 }
+
+#[test]
+fn the_mode_shape_is_the_machine_or_the_papers_line_and_says_how_slow_it_plays() {
+    use tandem::app::ShapeView;
+    let mut harness = harness();
+    assert_eq!(harness.state().views.mode_shape.view, ShapeView::Machine);
+    harness.get_by_label("as in fig. 3").click();
+    harness.run();
+    assert_eq!(harness.state().views.mode_shape.view, ShapeView::Sigma);
+    harness.get_by_label("machine").click();
+    harness.run();
+    harness.get_by_label("Play").click();
+    harness.run_steps(3);
+    // Mode 1 at 30.326 rad/s is 4.83 Hz: one cycle in 2 s is 9.65 times slower.
+    let mode = &harness.state().analysis().expect("analysis").modes.elastic[0];
+    let hertz = mode.frequency / std::f64::consts::TAU;
+    let _ = harness.get_by_label(&format!(
+        "slowed {:.0}×: mode 1 ({hertz:.2} Hz) takes 2 s a cycle",
+        hertz * 2.0
+    ));
+}

@@ -504,3 +504,24 @@ fn mode_shape_lines_follow_the_displacement_fields() {
     wf[Coordinate::Wf.index()] = 1.0;
     assert_eq!(energy_shares(&h, &Coefficients(wf)).engine, 1.0);
 }
+
+/// The fuselage-dominated mode 5 bends the fuselage through two nodes, as a free-free first
+/// bending mode does; a rigid translation has none.
+#[test]
+fn the_fuselage_bending_mode_has_two_nodes() {
+    use tandem::solver::shape::{fuselage_nodes, mode_shape};
+    let h = Helicopter::from_toml(presets::TN3849.toml).expect("preset");
+    let modes = solver::solve(&h, &Parameters::of(&h)).expect("solve");
+    let fifth = &modes.elastic[4];
+    let nodes = fuselage_nodes(&mode_shape(&h, &fifth.coefficients));
+    assert_eq!(nodes.len(), 2, "{nodes:?}");
+    let (start, end) = (
+        h.model.rotor.front.radius,
+        h.model.rotor.front.radius + h.fuselage.hub_distance,
+    );
+    assert!(nodes.iter().all(|s| (start..=end).contains(s)), "{nodes:?}");
+    let mut translation = [0.0; DOF];
+    translation[Coordinate::B0.index()] = 1.0;
+    let rigid = mode_shape(&h, &solver::Coefficients(translation));
+    assert!(fuselage_nodes(&rigid).is_empty());
+}

@@ -36,7 +36,7 @@ mod view;
 use egui::Ui;
 
 pub use self::lower::{LowerTab, LowerView};
-pub use self::mode_shape::ModeShapeView;
+pub use self::mode_shape::{ModeShapeView, ShapeView};
 pub use self::response::ResponseView;
 pub use self::state::{AppState, PRESENTATION_ZOOM, Panel, Theme, Views, ZOOM_RANGE};
 pub use self::style::{curve_mode_number, install_fonts, mode_color};

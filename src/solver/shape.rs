@@ -97,6 +97,19 @@ pub fn mode_shape(helicopter: &Helicopter, q: &Coefficients) -> ModeShape {
     }
 }
 
+/// Where the fuselage line of `shape` crosses zero deflection (σ, in): the nodes of its
+/// motion, linearly interpolated between stations. A free-free bending mode has two.
+pub fn fuselage_nodes(shape: &ModeShape) -> Vec<f64> {
+    shape
+        .fuselage
+        .windows(2)
+        .filter_map(|pair| {
+            let ([s0, y0], [s1, y1]) = (pair[0], pair[1]);
+            (y0 * y1 < 0.0 || (y1 == 0.0 && y0 != 0.0)).then(|| s0 + (s1 - s0) * y0 / (y0 - y1))
+        })
+        .collect()
+}
+
 /// Kinetic energy (∝ Σ m w²) of each component in a mode, from the displacement fields:
 /// fuselage stations, the engine mass, and each rotor's blades with the blade mass not in the
 /// station table at the hinge (PHYSICS.md §3).
