@@ -17,6 +17,7 @@
 pub mod analysis;
 #[cfg(feature = "app")]
 pub mod app;
+pub mod lessons;
 pub mod model;
 pub mod presets;
 pub mod ranges;

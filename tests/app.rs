@@ -692,3 +692,61 @@ fn the_mode_shape_is_the_machine_or_the_papers_line_and_says_how_slow_it_plays()
         hertz * 2.0
     ));
 }
+
+#[test]
+fn the_lesson_can_be_followed_to_the_end_with_the_keyboard_alone() {
+    use egui::Key;
+    use tandem::lessons::Lesson;
+    let lesson = Lesson::from_toml(tandem::lessons::SHIPPED[0]).expect("the lesson");
+    let mut harness = harness();
+    harness.key_press(Key::L);
+    harness.run();
+    for (index, step) in lesson.steps.iter().enumerate() {
+        assert_eq!(harness.state().lesson_step(), Some(("tn3849", index + 1)));
+        let _ = harness.get_by_label(&format!(
+            "Step {} of {}: {}",
+            index + 1,
+            lesson.steps.len(),
+            step.title
+        ));
+        // The step set its sliders.
+        let p = harness.state().state.parameters;
+        assert_eq!(
+            p,
+            step.set.parameters(Parameters::of(&preset())),
+            "{}",
+            step.title
+        );
+        harness.key_press(Key::A);
+        harness.run();
+        let _ = harness.get_by_label(&step.answer);
+        let checked = format!(
+            "Checked against the model now: {0} of {0} claims hold.",
+            step.claims.len()
+        );
+        let _ = harness.get_by_label(&checked);
+        harness.key_press(Key::N);
+        harness.run();
+    }
+    assert_eq!(
+        harness.state().lesson_step(),
+        Some(("tn3849", lesson.steps.len()))
+    );
+    harness.key_press(Key::B);
+    harness.run();
+    assert_eq!(
+        harness.state().lesson_step(),
+        Some(("tn3849", lesson.steps.len() - 1))
+    );
+}
+
+#[test]
+fn a_lesson_link_opens_the_app_at_its_step() {
+    let app = TandemApp::restore(Some("#lesson=tn3849&step=5"), None).expect("starts");
+    assert_eq!(app.lesson_step(), Some(("tn3849", 5)));
+    // Step 5 shows mode 4, the antisymmetric mode fig. 4 leaves where it is.
+    assert_eq!(app.state.selected_mode, 3);
+    let app = TandemApp::restore(Some("lesson=nope"), None).expect("starts");
+    assert_eq!(app.lesson_step(), None);
+    assert!(app.notice().is_some_and(|n| n.contains("nope")));
+}

@@ -161,6 +161,15 @@ pub fn controls_ui(ui: &mut Ui, state: &AppState, status: &Status<'_>) -> Vec<Ac
         {
             actions.push(Action::ToggleKeys);
         }
+        for name in crate::lessons::NAMES {
+            if ui
+                .small_button("Lesson: what the paper found")
+                .on_hover_text("A guided walk through NACA TN 3849's findings, step by step")
+                .clicked()
+            {
+                actions.push(Action::OpenLesson(name));
+            }
+        }
         if ui
             .small_button("Projector view (P)")
             .on_hover_text("Large type and two big plots, for a lecture hall")

@@ -1,6 +1,6 @@
-//! The keyboard (named in words: the typeface has no arrow glyphs): Ω fine and coarse, the selected mode, play/pause, full screen and the list of
-//! keys. Keys act only while no widget has keyboard focus (a number field being typed into
-//! keeps its arrows and digits).
+//! The keyboard (named in words: the typeface has no arrow glyphs): Ω fine and coarse, the selected
+//! mode, play/pause, full screen and the list of keys. Keys act only while no widget has keyboard
+//! focus (a number field being typed into keeps its arrows and digits).
 
 use egui::{Key, Ui};
 
@@ -13,7 +13,7 @@ pub const FINE_STEP: f64 = 0.1;
 pub const COARSE_STEP: f64 = 1.0;
 
 /// The keys and what they do, as the list shows them.
-pub const KEYS: [(&str, &str); 8] = [
+pub const KEYS: [(&str, &str); 11] = [
     ("Left / Right arrow", "rotor speed Ω down / up by 0.1 rad/s"),
     ("Page Down / Page Up", "rotor speed Ω down / up by 1 rad/s"),
     ("Up / Down arrow", "the previous / next mode"),
@@ -24,17 +24,22 @@ pub const KEYS: [(&str, &str); 8] = [
         "P",
         "the projector view: large type, two plots, sliders below",
     ),
+    ("L", "the lesson of the paper's findings"),
+    ("N / B", "a lesson's next / previous step"),
+    ("A", "a lesson step's answer"),
     ("?", "this list of keys"),
 ];
 
 /// Title of the list of keys (the tests find it by it).
 pub const KEYS_TITLE: &str = "Keys";
 
-/// What this frame's key presses ask for.
+/// What this frame's key presses ask for. `lesson`: the current step's index and the number
+/// of steps of a lesson being followed.
 pub fn key_actions(
     ctx: &egui::Context,
     analysis: Option<&Analysis>,
     selected: usize,
+    lesson: Option<(usize, usize)>,
 ) -> Vec<Action> {
     if ctx.memory(egui::Memory::focused).is_some() || ctx.egui_wants_keyboard_input() {
         return Vec::new();
@@ -87,6 +92,20 @@ pub fn key_actions(
     }
     if pressed(Key::P) {
         actions.push(Action::TogglePresentation);
+    }
+    if lesson.is_none() && pressed(Key::L) {
+        actions.push(Action::OpenLesson(crate::lessons::NAMES[0]));
+    }
+    if let Some((step, count)) = lesson {
+        if pressed(Key::N) && step + 1 < count {
+            actions.push(Action::LessonStep(step + 1));
+        }
+        if pressed(Key::B) && step > 0 {
+            actions.push(Action::LessonStep(step - 1));
+        }
+        if pressed(Key::A) {
+            actions.push(Action::ShowAnswer);
+        }
     }
     let question = ctx.input_mut(|i| {
         i.consume_key(egui::Modifiers::NONE, Key::Questionmark)

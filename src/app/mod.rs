@@ -22,6 +22,7 @@ mod editor;
 mod export;
 pub mod keys;
 pub mod layout;
+mod lesson;
 mod lower;
 mod mode_shape;
 pub mod platform;
@@ -98,6 +99,8 @@ pub struct TandemApp {
     keys_open: bool,
     /// The zoom factor last set on the context (None before the first frame).
     applied_zoom: Option<f32>,
+    /// The lesson being followed.
+    lesson: Option<lesson::LessonState>,
 }
 
 fn load_preset(index: usize) -> Result<(presets::Preset, Helicopter), String> {
@@ -131,6 +134,7 @@ impl TandemApp {
             published: Default::default(),
             keys_open: false,
             applied_zoom: None,
+            lesson: None,
         };
         app.recompute_if_needed();
         Ok(app)
@@ -144,6 +148,10 @@ impl TandemApp {
         let fragment = fragment
             .map(|f| f.strip_prefix('#').unwrap_or(f))
             .filter(|f| !f.is_empty());
+        if let Some(fragment) = fragment.filter(|f| f.starts_with("lesson=")) {
+            app.open_lesson_link(fragment);
+            return Ok(app);
+        }
         let restored = match (fragment, saved) {
             (Some(fragment), _) => session::from_fragment(fragment),
             (None, Some(saved)) => session::from_saved(saved),
@@ -157,6 +165,51 @@ impl TandemApp {
             Err(message) => app.notice = Some(message),
         }
         Ok(app)
+    }
+
+    /// Opens a lesson's link, `lesson=NAME&step=N` (N from 1; the first step without it).
+    fn open_lesson_link(&mut self, fragment: &str) {
+        #[derive(serde::Deserialize)]
+        #[serde(deny_unknown_fields)]
+        struct LessonLink {
+            lesson: String,
+            step: Option<usize>,
+        }
+        let opened = serde_urlencoded::from_str::<LessonLink>(fragment)
+            .map_err(|e| e.to_string())
+            .and_then(|link| lesson::LessonState::open(&link.lesson, link.step.unwrap_or(1)));
+        match opened {
+            Ok(lesson) => self.enter_lesson(lesson),
+            Err(message) => {
+                self.notice = Some(format!("The lesson link was not used ({message})."));
+            }
+        }
+    }
+
+    /// Follows `lesson` from its current step: its preset's model, then the step's settings.
+    fn enter_lesson(&mut self, lesson: lesson::LessonState) {
+        if let Some(index) = presets::ALL
+            .iter()
+            .position(|p| p.name == lesson.lesson.preset)
+            && (self.state.preset != lesson.lesson.preset
+                || self.state.model != self.helicopter.model)
+        {
+            self.select_preset(index);
+        }
+        let actions = lesson.enter(&self.helicopter);
+        self.lesson = Some(lesson);
+        for action in actions {
+            // A step sets only the state: nothing is left over for the context.
+            let _ = self.apply_state(action);
+        }
+        self.recompute_if_needed();
+    }
+
+    /// The lesson being followed: its name and current step (1-based).
+    pub fn lesson_step(&self) -> Option<(&str, usize)> {
+        self.lesson
+            .as_ref()
+            .map(|l| (l.lesson.name.as_str(), l.step + 1))
     }
 
     /// The analysis currently drawn.
@@ -360,12 +413,7 @@ impl TandemApp {
             &self.model_errors,
             &self.helicopter,
         ));
-        actions.extend(keys::key_actions(
-            &ctx,
-            self.analysis.as_ref(),
-            self.state.selected_mode,
-        ));
-        keys::keys_window(&ctx, &mut self.keys_open);
+        actions.extend(self.keys_and_lesson_ui(&ctx));
         self.apply(actions, &ctx);
         self.recompute_if_needed();
         let shown: &[Panel] = if !narrow {
@@ -454,12 +502,7 @@ impl TandemApp {
             controls::compact_sliders_ui(ui, &self.state)
         });
         actions.extend(bottom.inner);
-        actions.extend(keys::key_actions(
-            &ctx,
-            self.analysis.as_ref(),
-            self.state.selected_mode,
-        ));
-        keys::keys_window(&ctx, &mut self.keys_open);
+        actions.extend(self.keys_and_lesson_ui(&ctx));
         self.apply(actions, &ctx);
         self.recompute_if_needed();
         let [first, second] = self.views.presented;
@@ -477,6 +520,18 @@ impl TandemApp {
         }
         self.publish(&ctx);
         self.persist();
+    }
+
+    /// The keys pressed, the list of keys and the lesson window.
+    fn keys_and_lesson_ui(&mut self, ctx: &egui::Context) -> Vec<Action> {
+        let steps = self.lesson.as_ref().map(|l| (l.step, l.lesson.steps.len()));
+        let mut actions =
+            keys::key_actions(ctx, self.analysis.as_ref(), self.state.selected_mode, steps);
+        keys::keys_window(ctx, &mut self.keys_open);
+        if let Some(lesson) = &self.lesson {
+            actions.extend(lesson::lesson_window(ctx, lesson));
+        }
+        actions
     }
 
     /// The narrow screen's tabs, one per panel.
@@ -548,65 +603,113 @@ impl TandemApp {
     /// Carries out what the controls and panels asked for.
     pub fn apply(&mut self, actions: Vec<Action>, ctx: &egui::Context) {
         for action in actions {
-            match action {
-                Action::SetParameters(parameters) => self.state.parameters = parameters,
-                Action::SetRotorSpeed(speed) => self.state.parameters.rotor_speed = speed,
-                Action::SelectMode(index) => self.state.selected_mode = index,
-                Action::SetCase(case) => self.state.case = case,
-                Action::SetMethod(method) => self.state.method = method,
-                Action::SetUnits(units) => self.state.units = units,
-                Action::SelectPreset(index) => self.select_preset(index),
-                Action::Reset => {
-                    let index = presets::ALL
-                        .iter()
-                        .position(|p| p.name == self.state.preset)
-                        .unwrap_or(0);
-                    self.select_preset(index);
-                    self.state.units = Units::default();
-                }
-                Action::CopyLink => self.copy_link(ctx),
-                Action::DismissNotice => self.notice = None,
-                Action::ShowEditor(open) => self.state.editor_open = open,
-                Action::EditModel(model) => self.state.model = *model,
-                Action::ImportModel => {
-                    if let Err(message) = platform::pick_model_file(&self.inbox, ctx) {
-                        self.notice = Some(format!("Not imported: {message}"));
-                    }
-                }
-                Action::ExportModel => match self.state.model.to_toml() {
-                    Ok(text) => self.export(
-                        Export::Text {
-                            name: "tandem-model.toml".into(),
-                            mime: "application/toml",
-                            text,
-                        },
-                        ctx,
-                    ),
-                    Err(e) => self.notice = Some(format!("Not exported: {e}")),
-                },
-                Action::RevertModel => match presets::find(&self.state.preset)
-                    .ok_or_else(|| format!("no preset named {:?}", self.state.preset))
-                    .and_then(|p| ModelFile::from_toml(p.toml).map_err(|e| e.to_string()))
-                {
-                    Ok(model) => self.state.model = model,
-                    Err(message) => self.notice = Some(format!("Not reverted: {message}")),
-                },
-                Action::Export(export) => self.export(export, ctx),
-                Action::TogglePlay => {
-                    let view = &mut self.views.mode_shape;
-                    view.playing = !view.playing;
-                }
-                Action::ToggleFullscreen => {
-                    if let Err(message) = platform::toggle_fullscreen(ctx) {
-                        self.notice = Some(format!("No full screen: {message}"));
-                    }
-                }
-                Action::ToggleKeys => self.keys_open = !self.keys_open,
-                Action::TogglePresentation => self.views.presentation = !self.views.presentation,
-                Action::SetTheme(theme) => self.views.theme = theme,
+            if let Some(action) = self.apply_state(action) {
+                self.apply_with_context(action, ctx);
             }
         }
         self.apply_model_edit();
+    }
+
+    /// Carries out an action that changes only the app's state; returns the others.
+    fn apply_state(&mut self, action: Action) -> Option<Action> {
+        match action {
+            Action::SetParameters(parameters) => self.state.parameters = parameters,
+            Action::SetRotorSpeed(speed) => self.state.parameters.rotor_speed = speed,
+            Action::SelectMode(index) => self.state.selected_mode = index,
+            Action::SelectModeNumber(number) => {
+                // The mode numbers of the analysis about to be made for these parameters.
+                self.recompute_if_needed();
+                if let Some(index) = self
+                    .analysis
+                    .as_ref()
+                    .and_then(|a| a.modes.elastic.iter().position(|m| m.number == number))
+                {
+                    self.state.selected_mode = index;
+                }
+            }
+            Action::SetCase(case) => self.state.case = case,
+            Action::SetMethod(method) => self.state.method = method,
+            Action::SetUnits(units) => self.state.units = units,
+            Action::SelectPreset(index) => self.select_preset(index),
+            Action::Reset => {
+                let index = presets::ALL
+                    .iter()
+                    .position(|p| p.name == self.state.preset)
+                    .unwrap_or(0);
+                self.select_preset(index);
+                self.state.units = Units::default();
+            }
+            Action::DismissNotice => self.notice = None,
+            Action::ShowEditor(open) => self.state.editor_open = open,
+            Action::EditModel(model) => self.state.model = *model,
+            Action::RevertModel => match presets::find(&self.state.preset)
+                .ok_or_else(|| format!("no preset named {:?}", self.state.preset))
+                .and_then(|p| ModelFile::from_toml(p.toml).map_err(|e| e.to_string()))
+            {
+                Ok(model) => self.state.model = model,
+                Err(message) => self.notice = Some(format!("Not reverted: {message}")),
+            },
+            Action::TogglePlay => {
+                let view = &mut self.views.mode_shape;
+                view.playing = !view.playing;
+            }
+            Action::ToggleKeys => self.keys_open = !self.keys_open,
+            Action::TogglePresentation => self.views.presentation = !self.views.presentation,
+            Action::SetTheme(theme) => self.views.theme = theme,
+            Action::OpenLesson(name) => match lesson::LessonState::open(name, 1) {
+                Ok(lesson) => self.enter_lesson(lesson),
+                Err(message) => self.notice = Some(message),
+            },
+            Action::LessonStep(step) => {
+                if let Some(mut lesson) = self.lesson.take() {
+                    lesson.step = step.min(lesson.lesson.steps.len().saturating_sub(1));
+                    lesson.answer = None;
+                    self.enter_lesson(lesson);
+                }
+            }
+            Action::ShowAnswer => {
+                if let Some(lesson) = &self.lesson {
+                    let checks = lesson::check_step(lesson, &self.helicopter);
+                    if let Some(lesson) = &mut self.lesson {
+                        lesson.answer = Some(checks);
+                    }
+                }
+            }
+            Action::CloseLesson => self.lesson = None,
+            other => return Some(other),
+        }
+        None
+    }
+
+    /// Carries out an action that needs the context: files, the clipboard, full screen.
+    fn apply_with_context(&mut self, action: Action, ctx: &egui::Context) {
+        match action {
+            Action::CopyLink => self.copy_link(ctx),
+            Action::ImportModel => {
+                if let Err(message) = platform::pick_model_file(&self.inbox, ctx) {
+                    self.notice = Some(format!("Not imported: {message}"));
+                }
+            }
+            Action::ExportModel => match self.state.model.to_toml() {
+                Ok(text) => self.export(
+                    Export::Text {
+                        name: "tandem-model.toml".into(),
+                        mime: "application/toml",
+                        text,
+                    },
+                    ctx,
+                ),
+                Err(e) => self.notice = Some(format!("Not exported: {e}")),
+            },
+            Action::Export(export) => self.export(export, ctx),
+            Action::ToggleFullscreen => {
+                if let Err(message) = platform::toggle_fullscreen(ctx) {
+                    self.notice = Some(format!("No full screen: {message}"));
+                }
+            }
+            // The state's own actions are carried out by `apply_state`.
+            _ => {}
+        }
     }
 
     fn export(&mut self, export: Export, ctx: &egui::Context) {

@@ -57,6 +57,15 @@ pub enum Action {
     ToggleKeys,
     /// Into the projector view or out of it.
     TogglePresentation,
+    /// Select the elastic mode numbered so (1–6 as in the paper), if there is one.
+    SelectModeNumber(usize),
+    /// Open a shipped lesson by name at its first step.
+    OpenLesson(&'static str),
+    /// Go to the lesson's step (index).
+    LessonStep(usize),
+    /// Reveal the current step's answer.
+    ShowAnswer,
+    CloseLesson,
     SetTheme(Theme),
 }
 

@@ -1,0 +1,288 @@
+//! Lessons: guided steps through the paper's findings, written as data (`assets/lessons/*.toml`)
+//! so that a lecturer can write or translate one without touching Rust. Each step sets the
+//! sliders, says what to look at, asks a question with its answer, and states claims that
+//! [`check`] evaluates against the solver — a lesson cannot say what the model does not show
+//! (`tests/lessons.rs` checks every shipped step).
+
+use serde::Deserialize;
+
+use crate::solver::response::{LoadCase, Method, ResponseSettings, response_at};
+use crate::solver::{Helicopter, Parameters, Symmetry, solve, solve_three_mode};
+
+/// A lesson as written.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Lesson {
+    /// Short name, as in a link (`#lesson=tn3849`).
+    pub name: String,
+    pub title: String,
+    /// The preset the lesson is about.
+    pub preset: String,
+    #[serde(rename = "step")]
+    pub steps: Vec<Step>,
+}
+
+/// One step.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Step {
+    pub title: String,
+    /// What is happening and why, two or three sentences.
+    pub text: String,
+    /// What to look at.
+    pub look: String,
+    /// A question the student answers by moving a slider.
+    pub question: String,
+    /// Its answer, shown on demand.
+    pub answer: String,
+    /// What the step sets.
+    #[serde(default)]
+    pub set: Settings,
+    /// What the model must show for the text to be true.
+    #[serde(default)]
+    pub claims: Vec<Claim>,
+}
+
+/// Slider values and view a step sets; what it leaves out keeps the preset's value.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Settings {
+    /// Rotor speed Ω, rad/s.
+    pub omega: Option<f64>,
+    /// Fuselage bending frequency ω_f1, rad/s.
+    pub fuselage_frequency: Option<f64>,
+    /// Southwell coefficient K of both rotors.
+    pub southwell: Option<f64>,
+    /// Load case of the response.
+    pub case: Option<LoadCase>,
+    /// The mode to show, by number.
+    pub mode: Option<usize>,
+}
+
+impl Settings {
+    /// The parameters of these settings, the others from `base`.
+    pub fn parameters(&self, base: Parameters) -> Parameters {
+        let mut p = base;
+        if let Some(omega) = self.omega {
+            p = p.with_rotor_speed(omega);
+        }
+        if let Some(w) = self.fuselage_frequency {
+            p = p.with_fuselage_bending_frequency(w);
+        }
+        if let Some(k) = self.southwell {
+            p = p.with_southwell(k);
+        }
+        p
+    }
+}
+
+/// A number the model gives, at the step's settings changed by `at`.
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
+#[serde(tag = "quantity", rename_all = "snake_case", deny_unknown_fields)]
+pub enum Quantity {
+    /// A number as written.
+    Value { value: f64 },
+    /// Natural frequency of mode `mode` (numbered as in the paper), rad/s.
+    Frequency {
+        mode: usize,
+        #[serde(default)]
+        at: Settings,
+    },
+    /// The same in the three-mode analysis (modes 3–5).
+    ThreeMode {
+        mode: usize,
+        #[serde(default)]
+        at: Settings,
+    },
+    /// n times the rotor speed, rad/s.
+    Harmonic {
+        n: f64,
+        #[serde(default)]
+        at: Settings,
+    },
+    /// The uncoupled fuselage bending frequency ω_f1, rad/s.
+    UncoupledFuselage {
+        #[serde(default)]
+        at: Settings,
+    },
+    /// The uncoupled rotating front blade, √(ω_1² + K Ω²), rad/s.
+    UncoupledBlade {
+        #[serde(default)]
+        at: Settings,
+    },
+    /// The engine on its mount, ω_e, rad/s.
+    UncoupledEngine,
+    /// Cockpit amplitude (the paper's modal sum) for `case` at forcing frequency `frequency`,
+    /// in/lb.
+    Response {
+        case: LoadCase,
+        frequency: f64,
+        #[serde(default)]
+        at: Settings,
+    },
+    /// The engine's motion on its mount, w_f, over the mode's largest other coordinate.
+    EngineShare {
+        mode: usize,
+        #[serde(default)]
+        at: Settings,
+    },
+}
+
+/// What must hold.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(tag = "claim", rename_all = "snake_case", deny_unknown_fields)]
+pub enum Claim {
+    /// a within `percent` of b.
+    Within {
+        a: Quantity,
+        b: Quantity,
+        percent: f64,
+    },
+    /// a more than `percent` away from b.
+    Differs {
+        a: Quantity,
+        b: Quantity,
+        percent: f64,
+    },
+    /// a greater than b.
+    Greater { a: Quantity, b: Quantity },
+    /// The modes' S/A labels in ascending order, e.g. "SASASA".
+    Symmetry {
+        pattern: String,
+        #[serde(default)]
+        at: Settings,
+    },
+}
+
+/// The outcome of one claim: whether it holds and what was compared.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Checked {
+    pub holds: bool,
+    pub detail: String,
+}
+
+impl Lesson {
+    /// Parses a lesson; a step without claims or text is refused.
+    pub fn from_toml(text: &str) -> Result<Self, String> {
+        let lesson: Self = toml::from_str(text).map_err(|e| e.message().to_owned())?;
+        if lesson.steps.is_empty() {
+            return Err(format!("lesson {:?} has no steps", lesson.name));
+        }
+        Ok(lesson)
+    }
+}
+
+/// The shipped lessons.
+pub const SHIPPED: [&str; 1] = [include_str!("../assets/lessons/tn3849.toml")];
+/// Their names, in the same order (the app's buttons; a test checks they match).
+pub const NAMES: [&str; 1] = ["tn3849"];
+
+/// A shipped lesson by name.
+pub fn find(name: &str) -> Option<Lesson> {
+    SHIPPED
+        .iter()
+        .filter_map(|text| Lesson::from_toml(text).ok())
+        .find(|lesson| lesson.name == name)
+}
+
+/// Evaluates `claim` for a step whose settings are `step` on the model `helicopter`.
+pub fn check(helicopter: &Helicopter, step: &Settings, claim: &Claim) -> Result<Checked, String> {
+    let value = |q: &Quantity| quantity(helicopter, step, q);
+    Ok(match claim {
+        Claim::Within { a, b, percent } | Claim::Differs { a, b, percent } => {
+            let (a, b) = (value(a)?, value(b)?);
+            let off = 100.0 * (a / b - 1.0).abs();
+            let within = off <= *percent;
+            let holds = if matches!(claim, Claim::Within { .. }) {
+                within
+            } else {
+                !within
+            };
+            Checked {
+                holds,
+                detail: format!("{a:.4} against {b:.4}: {off:.2} % apart (limit {percent} %)"),
+            }
+        }
+        Claim::Greater { a, b } => {
+            let (a, b) = (value(a)?, value(b)?);
+            Checked {
+                holds: a > b,
+                detail: format!("{a:.4e} against {b:.4e}"),
+            }
+        }
+        Claim::Symmetry { pattern, at } => {
+            let p = at.parameters(step.parameters(Parameters::of(helicopter)));
+            let modes = solve(helicopter, &p).map_err(|e| e.to_string())?;
+            let labels: String = modes
+                .elastic
+                .iter()
+                .map(|m| match m.symmetry {
+                    Symmetry::S => 'S',
+                    Symmetry::A => 'A',
+                })
+                .collect();
+            Checked {
+                holds: labels == *pattern,
+                detail: format!("{labels} against {pattern}"),
+            }
+        }
+    })
+}
+
+fn quantity(helicopter: &Helicopter, step: &Settings, q: &Quantity) -> Result<f64, String> {
+    let base = step.parameters(Parameters::of(helicopter));
+    let parameters = |at: &Settings| at.parameters(base);
+    let mode_of = |at: &Settings, number: usize| {
+        let modes = solve(helicopter, &parameters(at)).map_err(|e| e.to_string())?;
+        modes
+            .elastic
+            .iter()
+            .find(|m| m.number == number)
+            .cloned()
+            .ok_or_else(|| format!("no mode {number} at these settings"))
+    };
+    match q {
+        Quantity::Value { value } => Ok(*value),
+        Quantity::Frequency { mode, at } => Ok(mode_of(at, *mode)?.frequency),
+        Quantity::ThreeMode { mode, at } => {
+            let three = solve_three_mode(helicopter, &parameters(at)).map_err(|e| e.to_string())?;
+            mode.checked_sub(3)
+                .and_then(|i| three.frequencies.get(i).copied())
+                .ok_or_else(|| format!("the three-mode analysis has modes 3–5, not {mode}"))
+        }
+        Quantity::Harmonic { n, at } => Ok(n * parameters(at).rotor_speed),
+        Quantity::UncoupledFuselage { at } => Ok(parameters(at).fuselage_bending_frequency),
+        Quantity::UncoupledBlade { at } => {
+            let p = parameters(at);
+            Ok(helicopter
+                .front
+                .rotating_bending_frequency(p.rotor_speed, p.southwell_front))
+        }
+        Quantity::UncoupledEngine => Ok(helicopter.engine.mount_frequency),
+        Quantity::Response {
+            case,
+            frequency,
+            at,
+        } => {
+            let p = parameters(at);
+            let modes = solve(helicopter, &p).map_err(|e| e.to_string())?;
+            let settings = ResponseSettings {
+                case: *case,
+                station: 0.0,
+                method: Method::Paper,
+            };
+            response_at(helicopter, &modes, &settings, *frequency)
+                .map(|r| r.amplitude)
+                .map_err(|e| e.to_string())
+        }
+        Quantity::EngineShare { mode, at } => {
+            let q = mode_of(at, *mode)?.coefficients;
+            let wf = crate::solver::Coordinate::Wf;
+            let others = crate::solver::Coordinate::ALL
+                .iter()
+                .filter(|c| **c != wf)
+                .fold(0.0_f64, |a, c| a.max(q.get(*c).abs()));
+            Ok(q.get(wf).abs() / others)
+        }
+    }
+}
