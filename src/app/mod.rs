@@ -476,8 +476,7 @@ impl TandemApp {
     fn presentation_ui(&mut self, ui: &mut Ui) {
         let ctx = ui.ctx().clone();
         let mut actions = Vec::new();
-        egui::Panel::top("presentation_bar").show(ui, |ui| {
-            layout::record(ui.ctx(), "tabs", ui.max_rect());
+        let bar = egui::Panel::top("presentation_bar").show(ui, |ui| {
             ui.horizontal_wrapped(|ui| {
                 ui.strong("Tandem");
                 for (label, chosen) in ["first plot", "second plot"]
@@ -497,10 +496,10 @@ impl TandemApp {
                 }
             });
         });
-        let bottom = egui::Panel::bottom("presentation_sliders").show(ui, |ui| {
-            layout::record(ui.ctx(), "controls", ui.max_rect());
-            controls::compact_sliders_ui(ui, &self.state)
-        });
+        layout::record(&ctx, "tabs", bar.response.rect);
+        let bottom = egui::Panel::bottom("presentation_sliders")
+            .show(ui, |ui| controls::compact_sliders_ui(ui, &self.state));
+        layout::record(&ctx, "controls", bottom.response.rect);
         actions.extend(bottom.inner);
         actions.extend(self.keys_and_lesson_ui(&ctx));
         self.apply(actions, &ctx);
@@ -536,14 +535,14 @@ impl TandemApp {
 
     /// The narrow screen's tabs, one per panel.
     fn tabs_ui(&mut self, ui: &mut Ui) {
-        egui::Panel::top("tabs").show(ui, |ui| {
-            layout::record(ui.ctx(), "tabs", ui.max_rect());
+        let tabs = egui::Panel::top("tabs").show(ui, |ui| {
             ui.horizontal_wrapped(|ui| {
                 for panel in Panel::ALL {
                     ui.selectable_value(&mut self.views.narrow, panel, panel.title());
                 }
             });
         });
+        layout::record(ui.ctx(), "tabs", tabs.response.rect);
     }
 
     /// The controls, scrolling; on a narrow screen the sliders take the width, for a thumb.

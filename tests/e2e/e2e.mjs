@@ -218,6 +218,22 @@ try {
     await page.screenshot({ path: join(out, `size-${width}x${height}.png`) });
     check(`at ${width}×${height} the panels fit the window without overlapping`, shown.length === expected && inside && disjoint, JSON.stringify(shown));
   }
+  // The projector view (key P) at 1024×768: two plots and the sliders, nothing overlapping.
+  await page.setViewportSize({ width: 1024, height: 768 });
+  await sleep(800);
+  await page.mouse.click(5, 760); // focus the canvas, on no widget
+  await page.keyboard.press('p');
+  await sleep(1500);
+  {
+    const layout = JSON.parse((await page.textContent('#layout')) || '{}');
+    const shown = ['tabs', 'controls', 'campbell', 'mode_shape'].filter((n) => layout[n]).map((n) => [n, layout[n]]);
+    const inside = shown.every(([, r]) => r[0] >= -0.5 && r[1] >= -0.5 && r[0] + r[2] <= 1024.5 && r[1] + r[3] <= 768.5);
+    const disjoint = shown.every(([a, ra], i) => shown.every(([b, rb], j) => i === j || !overlap(ra, rb)));
+    await page.screenshot({ path: join(out, 'projector-1024x768.png') });
+    check('the projector view shows two plots and the sliders at 1024×768', shown.length === 4 && inside && disjoint && !layout.response, JSON.stringify(shown));
+    await page.keyboard.press('p');
+    await sleep(800);
+  }
   await page.setViewportSize({ width: 1280, height: 800 });
   await sleep(1000);
 
@@ -377,6 +393,24 @@ try {
   await linked.screenshot({ path: join(out, 'thousand-stations.png') });
   check('1000 stations in every table and 64 blades are solved', saidBig.startsWith('Imported big.toml.') && bigReadout !== dropped, `${saidBig} / ${bigReadout.split('\n')[1]}`);
   await other.close();
+
+  // Every step of the lesson opens from its link and sets its rotor speed, with no error.
+  {
+    const lessonText = readFileSync(new URL('../../assets/lessons/tn3849.toml', import.meta.url), 'utf8');
+    const omegas = [...lessonText.matchAll(/^set = \{ omega = ([\d.]+)/gm)].map((m) => Number(m[1]));
+    const lessonContext = await launch();
+    const lessonPage = lessonContext.pages()[0] ?? (await lessonContext.newPage());
+    const lessonErrors = [];
+    watch(lessonPage, lessonErrors);
+    const wrong = [];
+    for (const [i, omega] of omegas.entries()) {
+      const shown = await loadedReadout(lessonPage, `${url}#lesson=tn3849&step=${i + 1}`);
+      if (!shown.startsWith(`Ω = ${omega} rad/s`)) wrong.push(`step ${i + 1}: ${shown.split('\n')[0]}`);
+      if (i === 0) await lessonPage.screenshot({ path: join(out, 'lesson-step-1.png') });
+    }
+    check(`every lesson step opens and sets its values (${omegas.length} steps)`, omegas.length >= 8 && wrong.length === 0 && lessonErrors.length === 0, [...wrong, ...lessonErrors].join(' | '));
+    await lessonContext.close();
+  }
 
   // Whatever still stops the app shows a message and a way back, never a blank page.
   const crashContext = await launch();
