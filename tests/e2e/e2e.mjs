@@ -221,7 +221,7 @@ try {
   // The projector view (key P) at 1024×768: two plots and the sliders, nothing overlapping.
   await page.setViewportSize({ width: 1024, height: 768 });
   await sleep(800);
-  await page.mouse.click(5, 760); // focus the canvas, on no widget
+  await page.focus('#tandem_canvas'); // the keys go to the app, no widget has focus
   await page.keyboard.press('p');
   await sleep(1500);
   {
