@@ -630,6 +630,10 @@ fn the_projector_view_shows_two_large_plots_and_the_sliders() {
     );
     assert!(rects.get("response").is_none() && rects.get("lower").is_none());
     assert!(campbell.max.x <= shape.min.x, "side by side");
+    // The sliders' bar fits the (zoomed) screen.
+    let screen = harness.ctx.content_rect();
+    let bar = rects.get("controls").expect("the sliders' bar");
+    assert!(screen.contains_rect(bar), "{bar:?} in {screen:?}");
     // Text at least 24 px: the body size times the zoom.
     let body = harness
         .ctx

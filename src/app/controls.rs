@@ -192,12 +192,19 @@ pub fn controls_ui(ui: &mut Ui, state: &AppState, status: &Status<'_>) -> Vec<Ac
     actions
 }
 
-/// The projector view's bar: the four sliders in a row, wrapping.
+/// The projector view's bar: the four sliders in two columns.
 pub fn compact_sliders_ui(ui: &mut Ui, state: &AppState) -> Vec<Action> {
     let mut parameters = state.parameters;
-    ui.horizontal_wrapped(|ui| {
-        ui.spacing_mut().slider_width = 160.0;
-        sliders_ui(ui, state.units, &mut parameters);
+    let units = state.units;
+    ui.columns(2, |columns| {
+        for column in columns.iter_mut() {
+            // Room for the number field and the label beside the rail.
+            column.spacing_mut().slider_width = (column.available_width() - 190.0).max(60.0);
+        }
+        rotor_speed_ui(&mut columns[0], units, &mut parameters);
+        fuselage_ui(&mut columns[0], units, &mut parameters);
+        southwell_ui(&mut columns[1], &mut parameters);
+        damping_ui(&mut columns[1], &mut parameters);
     });
     if parameters == state.parameters {
         Vec::new()
@@ -207,6 +214,14 @@ pub fn compact_sliders_ui(ui: &mut Ui, state: &AppState) -> Vec<Action> {
 }
 
 fn sliders_ui(ui: &mut Ui, units: Units, p: &mut Parameters) {
+    rotor_speed_ui(ui, units, p);
+    rotor_speed_readout_ui(ui, units, p);
+    fuselage_ui(ui, units, p);
+    southwell_ui(ui, p);
+    damping_ui(ui, p);
+}
+
+fn rotor_speed_ui(ui: &mut Ui, units: Units, p: &mut Parameters) {
     let speed = units.rotor_speed;
     scaled_slider(
         ui,
@@ -216,7 +231,11 @@ fn sliders_ui(ui: &mut Ui, units: Units, p: &mut Parameters) {
         ROTOR_SPEED,
     )
     .on_hover_text(ROTOR_SPEED_HOVER);
-    ui.label(match speed {
+}
+
+/// Ω in the other units.
+fn rotor_speed_readout_ui(ui: &mut Ui, units: Units, p: &Parameters) {
+    ui.label(match units.rotor_speed {
         RotorSpeedUnit::RadPerSec => format!(
             "   = {:.1} rpm = {:.3} Hz",
             p.rotor_speed * RotorSpeedUnit::Rpm.scale(),
@@ -228,6 +247,9 @@ fn sliders_ui(ui: &mut Ui, units: Units, p: &mut Parameters) {
             hertz(p.rotor_speed)
         ),
     });
+}
+
+fn fuselage_ui(ui: &mut Ui, units: Units, p: &mut Parameters) {
     // ω_f1 is set independently of Ω: per-rev shows it in rad/s.
     let absolute = units.frequency.absolute();
     scaled_slider(
@@ -238,6 +260,9 @@ fn sliders_ui(ui: &mut Ui, units: Units, p: &mut Parameters) {
         FUSELAGE_FREQUENCY,
     )
     .on_hover_text(FUSELAGE_HOVER);
+}
+
+fn southwell_ui(ui: &mut Ui, p: &mut Parameters) {
     let mut southwell = p.southwell_front;
     let (low, high) = ranges::SOUTHWELL;
     let response = ui.add(
@@ -249,6 +274,9 @@ fn sliders_ui(ui: &mut Ui, units: Units, p: &mut Parameters) {
     if response.on_hover_text(SOUTHWELL_HOVER).changed() {
         *p = p.with_southwell(southwell);
     }
+}
+
+fn damping_ui(ui: &mut Ui, p: &mut Parameters) {
     let (low, high) = ranges::STRUCTURAL_DAMPING;
     let response = ui.add(
         Slider::new(&mut p.structural_damping, low..=high)
