@@ -168,9 +168,7 @@ impl ModeShapeView {
                     .data_aspect(1.0)
                     .include_y(-1.2 * amplitude)
                     .include_y(REAR_MAST + 1.2 * amplitude)
-                    .x_axis_label(
-                        "σ, rearward from the front disc's edge (in); deflections exaggerated",
-                    )
+                    .x_axis_label("σ (in), rearward; deflections exaggerated")
                     .show(ui, |plot| {
                         machine_items(plot, neutral, rest, "at rest");
                         for (name, color, shape) in shapes {
