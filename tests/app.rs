@@ -20,9 +20,14 @@ const SOUTHWELL: &str = "Southwell K";
 const DAMPING: &str = "Damping g_h";
 
 fn harness() -> Harness<'static, TandemApp> {
+    harness_of_size([1280.0, 800.0])
+}
+
+/// The app on the shipped preset in a screen of `size` points, after its first frames.
+fn harness_of_size(size: [f32; 2]) -> Harness<'static, TandemApp> {
     let app = TandemApp::new().expect("the app starts on the shipped preset");
     let mut harness = Harness::builder()
-        .with_size([1280.0, 800.0])
+        .with_size(size)
         .with_context_setup(tandem::app::install_fonts)
         .build_ui_state(|ui, app: &mut TandemApp| app.ui(ui), app);
     harness.run();
@@ -592,12 +597,7 @@ fn keys_leave_a_field_being_typed_into_alone() {
 
 #[test]
 fn a_narrow_screen_shows_one_panel_at_a_time_under_tabs() {
-    let app = TandemApp::new().expect("the app starts");
-    let mut harness = Harness::builder()
-        .with_size([390.0, 844.0])
-        .with_context_setup(tandem::app::install_fonts)
-        .build_ui_state(|ui, app: &mut TandemApp| app.ui(ui), app);
-    harness.run();
+    let mut harness = harness_of_size([390.0, 844.0]);
     let rects = tandem::app::layout::rects(&harness.ctx);
     assert!(rects.get("campbell").is_some() && rects.get("response").is_none());
     harness.get_by_label("Response").click();

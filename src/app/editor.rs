@@ -21,8 +21,12 @@ pub fn editor_window(
     errors: &[FieldError],
     valid: &Helicopter,
 ) -> Vec<Action> {
+    if !state.editor_open {
+        return Vec::new();
+    }
     let mut actions = Vec::new();
-    let mut open = state.editor_open;
+    let mut open = true;
+    // A copy to edit (only while the window is open): a change is asked for, not made.
     let mut edited = state.model.clone();
     let model = &mut edited;
     egui::Window::new(TITLE)
@@ -91,8 +95,8 @@ pub fn editor_window(
                 .default_open(false)
                 .show(ui, |ui| engine_ui(ui, &fields, &mut model.engine));
         });
-    if open != state.editor_open {
-        actions.push(Action::ShowEditor(open));
+    if !open {
+        actions.push(Action::ShowEditor(false));
     }
     if edited != state.model {
         actions.push(Action::EditModel(Box::new(edited)));
