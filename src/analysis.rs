@@ -9,7 +9,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::ranges;
 use crate::solver::campbell::{Campbell, Margins, campbell, margins};
-use crate::solver::response::{LoadCase, Method, ResponseCurve, ResponseSettings, response_curve};
+use crate::solver::response::{Method, ResponseCurve, ResponseSettings, response_curve};
 use crate::solver::sweep::{Swept, TrackedSweep, sweep};
 use crate::solver::trends::{RotorSpeedTrends, rotor_speed_trends};
 use crate::solver::{
@@ -38,6 +38,16 @@ pub struct AnalysisSettings {
     pub response: ResponseSettings,
     /// Half-width of the operating band for the margins, as a fraction of Ω.
     pub band: f64,
+}
+
+impl AnalysisSettings {
+    /// The same ranges and resolutions (everything but the response settings).
+    pub fn same_grids(&self, other: &Self) -> bool {
+        Self {
+            response: other.response,
+            ..*self
+        } == *other
+    }
 }
 
 impl Default for AnalysisSettings {
@@ -69,8 +79,8 @@ pub struct Analysis {
     pub reduced: ReducedMatrix,
     /// Fig. 2.
     pub campbell: Campbell,
-    /// Response curves of the four load cases, in the order I–IV.
-    pub responses: Vec<ResponseCurve>,
+    /// The response curve of `settings.response` (its load case, station and method).
+    pub response: ResponseCurve,
     /// Fig. 4: frequencies against ω_f1.
     pub fuselage_trend: TrackedSweep,
     /// Fig. 5: frequencies against K.
@@ -100,7 +110,9 @@ pub fn analyse_from(
     settings: &AnalysisSettings,
     previous: Option<&Analysis>,
 ) -> Result<Analysis, SolveError> {
-    let previous = previous.filter(|a| a.settings == *settings);
+    // A changed load case or method only recomputes what depends on them.
+    let previous = previous.filter(|a| a.settings.same_grids(settings));
+    let same_response = previous.is_some_and(|a| a.settings.response == settings.response);
     let before = previous.map(|a| a.parameters);
     let same = |f: fn(&Parameters) -> [f64; 2]| before.is_some_and(|q| f(&q) == f(parameters));
     let omega = parameters.rotor_speed;
@@ -126,16 +138,7 @@ pub fn analyse_from(
         // A free body has no steady response to a static force.
         forcing.retain(|w| *w > 0.0);
     }
-    let responses = LoadCase::ALL
-        .iter()
-        .map(|&case| {
-            let s = ResponseSettings {
-                case,
-                ..settings.response
-            };
-            response_curve(helicopter, &modes, &s, &forcing)
-        })
-        .collect::<Result<Vec<_>, _>>()?;
+    let response = response_curve(helicopter, &modes, &settings.response, &forcing)?;
     let n = settings.trend_points;
     let trend = |swept, (from, to)| sweep(helicopter, parameters, swept, &linspace(from, to, n));
     let fuselage_trend = match reuse(same_rotor_speed && same_southwell) {
@@ -146,7 +149,8 @@ pub fn analyse_from(
         Some(a) => a.southwell_trend.clone(),
         None => trend(Swept::Southwell, settings.southwell_range)?,
     };
-    let rotor_speed_trends = match reuse(same_fuselage && same_southwell && same_damping) {
+    let rotor_speed_trends = match reuse(same_fuselage && same_southwell && same_damping && same_response)
+    {
         Some(a) => a.rotor_speed_trends.clone(),
         None => rotor_speed_trends(
             helicopter,
@@ -175,7 +179,7 @@ pub fn analyse_from(
         reduced: reduced_matrix(helicopter, parameters)?,
         modes,
         campbell,
-        responses,
+        response,
         fuselage_trend,
         southwell_trend,
         rotor_speed_trends,

@@ -8,7 +8,7 @@ use clap::{Args, Parser, Subcommand, ValueEnum};
 use tandem::ranges::{self, MAX_POINTS};
 use tandem::report::{self, Format};
 use tandem::solver::campbell::{campbell, margins};
-use tandem::solver::response::{LoadCase, Method, ResponseSettings, response_curve};
+use tandem::solver::response::{HubForce, HubForces, LoadCase, Method, ResponseSettings, response_curve};
 use tandem::solver::sweep::{Swept, sweep};
 use tandem::solver::{self, Parameters, linspace};
 use tandem::{Helicopter, presets};
@@ -88,9 +88,17 @@ impl Range {
 struct ResponseArgs {
     #[command(flatten)]
     common: Common,
-    /// Load case: I front hub, II rear hub, III half at each in phase, IV half at each opposite.
+    /// Load case: I front hub, II rear hub, III half at each in phase, IV half at each
+    /// opposite, V a force at each hub with its own amplitude and phase (--front-force,
+    /// --rear-force).
     #[arg(long, value_parser = parse_case)]
     case: LoadCase,
+    /// Case V: the front hub's force, amplitude[@phase in degrees] [default: 0.5@0].
+    #[arg(long, value_name = "A[@DEG]", value_parser = parse_hub_force)]
+    front_force: Option<HubForce>,
+    /// Case V: the rear hub's force, amplitude[@phase in degrees] [default: 0.5@-90].
+    #[arg(long, value_name = "A[@DEG]", value_parser = parse_hub_force)]
+    rear_force: Option<HubForce>,
     /// Structural damping g_h.
     #[arg(long, value_name = "G", default_value_t = solver::PAPER_STRUCTURAL_DAMPING)]
     damping: f64,
@@ -142,7 +150,21 @@ fn parse_case(text: &str) -> Result<LoadCase, String> {
     LoadCase::ALL
         .into_iter()
         .find(|c| c.name().eq_ignore_ascii_case(text))
-        .ok_or_else(|| format!("invalid value '{text}': use I, II, III or IV"))
+        .ok_or_else(|| format!("invalid value '{text}': use I, II, III, IV or V"))
+}
+
+/// "0.5" or "0.5@-90": amplitude and phase in degrees.
+fn parse_hub_force(text: &str) -> Result<HubForce, String> {
+    let (amplitude, phase) = text.split_once('@').unwrap_or((text, "0"));
+    let number = |what: &str, t: &str| {
+        t.trim()
+            .parse::<f64>()
+            .map_err(|_| format!("invalid {what} '{t}': write amplitude[@phase], e.g. 0.5@60"))
+    };
+    Ok(HubForce::new(
+        number("amplitude", amplitude)?,
+        number("phase", phase)?,
+    ))
 }
 
 fn parse_method(text: &str) -> Result<Method, String> {
@@ -283,8 +305,21 @@ fn run(command: &Command) -> Result<String, String> {
             };
             let frequencies = args.range.values((0.0, 0.0, 1))?;
             let modes = solver::solve(&helicopter, &parameters).map_err(fail)?;
+            if args.case != LoadCase::V && (args.front_force, args.rear_force) != (None, None) {
+                return Err("--front-force and --rear-force need --case V".into());
+            }
+            let default = HubForces::DEFAULT;
+            let hub_forces = HubForces {
+                front: args.front_force.unwrap_or(default.front),
+                rear: args.rear_force.unwrap_or(default.rear),
+            };
+            hub_forces.validate().map_err(|e| {
+                let flag = if e.field.contains("front") { "--front-force" } else { "--rear-force" };
+                format!("{flag}: {}", e.message)
+            })?;
             let settings = ResponseSettings {
                 case: args.case,
+                hub_forces,
                 station: args.station,
                 method: args.method,
             };

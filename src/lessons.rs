@@ -6,7 +6,7 @@
 
 use serde::Deserialize;
 
-use crate::solver::response::{LoadCase, Method, ResponseSettings, response_at};
+use crate::solver::response::{HubForces, LoadCase, Method, ResponseSettings, response_at};
 use crate::solver::{Helicopter, Parameters, Symmetry, solve, solve_three_mode};
 
 /// A lesson as written.
@@ -55,6 +55,8 @@ pub struct Settings {
     pub southwell: Option<f64>,
     /// Load case of the response.
     pub case: Option<LoadCase>,
+    /// Case V's hub forces.
+    pub hub_forces: Option<HubForces>,
     /// The mode to show, by number.
     pub mode: Option<usize>,
 }
@@ -116,6 +118,9 @@ pub enum Quantity {
     /// in/lb.
     Response {
         case: LoadCase,
+        /// Case V's forces (default [`HubForces::DEFAULT`]).
+        #[serde(default)]
+        hub_forces: HubForces,
         frequency: f64,
         #[serde(default)]
         at: Settings,
@@ -261,6 +266,7 @@ fn quantity(helicopter: &Helicopter, step: &Settings, q: &Quantity) -> Result<f6
         Quantity::UncoupledEngine => Ok(helicopter.engine.mount_frequency),
         Quantity::Response {
             case,
+            hub_forces,
             frequency,
             at,
         } => {
@@ -268,6 +274,7 @@ fn quantity(helicopter: &Helicopter, step: &Settings, q: &Quantity) -> Result<f6
             let modes = solve(helicopter, &p).map_err(|e| e.to_string())?;
             let settings = ResponseSettings {
                 case: *case,
+                hub_forces: *hub_forces,
                 station: 0.0,
                 method: Method::Paper,
             };

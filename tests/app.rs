@@ -81,7 +81,7 @@ fn sliders_re_solve_and_the_readout_follows() {
         .set_value_accesskit(0.25);
     harness.run();
     let analysis = harness.state().analysis().expect("analysis");
-    assert!(analysis.responses.iter().all(|r| r.damping == 0.25));
+    assert_eq!(analysis.response.damping, 0.25);
     assert_eq!(harness.state().error(), None);
 }
 
@@ -154,6 +154,40 @@ fn the_load_case_switches_the_response_and_reset_restores_the_preset() {
     harness.run();
     assert_eq!(harness.state().state.parameters, Parameters::of(&h));
     assert_readouts(&harness, &Parameters::of(&h));
+}
+
+#[test]
+fn case_five_takes_each_hubs_amplitude_and_phase() {
+    let mut harness = harness();
+    harness.get_by_label("V").click();
+    harness.run();
+    let _ = harness.get_by_label("rear hub");
+    harness.get_by_label("rear phase").set_value_accesskit(60.0);
+    harness.run();
+    let state = &harness.state().state;
+    assert_eq!(state.case, LoadCase::V);
+    assert_eq!(state.hub_forces.rear.phase, 60.0);
+    let settings = solver::response::ResponseSettings {
+        case: LoadCase::V,
+        hub_forces: state.hub_forces,
+        ..solver::response::ResponseSettings::PAPER
+    };
+    let h = preset();
+    let modes = solver::solve(&h, &Parameters::of(&h)).expect("modes");
+    let analysis = harness.state().analysis().expect("analysis");
+    let frequencies: Vec<f64> = analysis.response.points.iter().map(|p| p.frequency).collect();
+    let expected =
+        solver::response::response_curve(&h, &modes, &settings, &frequencies).expect("curve");
+    assert_eq!(analysis.response, expected);
+    let _ = harness.get_by_label(
+        "Cockpit response, case V (front 0.5 at 0 deg, rear 0.5 at 60 deg), g = 0.1",
+    );
+    // Another case and back: the forces are kept.
+    harness.get_by_label("I").click();
+    harness.run();
+    harness.get_by_label("V").click();
+    harness.run();
+    assert_eq!(harness.state().state.hub_forces.rear.phase, 60.0);
 }
 
 /// Picks `item` in the combo box labelled `combo`.

@@ -4,8 +4,10 @@
 #![allow(clippy::expect_used, clippy::unwrap_used, clippy::pedantic)]
 
 use tandem::solver::response::{
-    self, LoadCase, Method, ResponseSettings, direct_response, peaks, response_at, response_curve,
+    self, HubForce, HubForces, LoadCase, Method, ResponseSettings, direct_coordinates,
+    direct_response, forced_coordinates, peaks, response_at, response_curve, station_row,
 };
+use nalgebra::Complex;
 use tandem::solver::{self, Modes, Parameters, linspace};
 use tandem::{Helicopter, presets};
 
@@ -20,6 +22,7 @@ fn modes(h: &Helicopter, parameters: &Parameters) -> Modes {
 fn settings(case: LoadCase, station: f64, method: Method) -> ResponseSettings {
     ResponseSettings {
         case,
+        hub_forces: HubForces::DEFAULT,
         station,
         method,
     }
@@ -39,8 +42,7 @@ fn full_modal_sum_equals_the_direct_solve() {
                 for w in [3.0, 29.0, 71.3, 90.0, 150.0, 400.0] {
                     let s = settings(case, station, Method::Full);
                     let modal = response_at(&h, &m, &s, w).expect("modal");
-                    let direct =
-                        direct_response(&h, &parameters, case, station, w).expect("direct");
+                    let direct = direct_response(&h, &parameters, &s, w).expect("direct");
                     let scale = direct.amplitude.max(1e-300);
                     assert!(
                         (modal.in_phase - direct.in_phase).abs() <= 1e-10 * scale
@@ -90,6 +92,80 @@ fn cases_three_and_four_are_half_sum_and_half_difference() {
                 four.points[i].out_of_phase,
                 (a.out_of_phase - b.out_of_phase) / 2.0
             ));
+        }
+    }
+}
+
+/// Case V is linear in the hub forces (the paper's "adding X_I, X_II, Y_I and Y_II in the
+/// proper sense and proportions", with phases): z_V = F_f z_I + F_r z_II, z = X − iY.
+#[test]
+fn case_five_combines_cases_one_and_two_with_phases() {
+    let h = preset();
+    let m = modes(&h, &Parameters::of(&h));
+    let frequencies = linspace(1.0, 180.0, 61);
+    let forces = HubForces {
+        front: HubForce::new(0.7, 25.0),
+        rear: HubForce::new(1.3, -140.0),
+    };
+    for method in [Method::Paper, Method::Full] {
+        let curve = |case, hub_forces| {
+            let s = ResponseSettings {
+                hub_forces,
+                ..settings(case, 0.2, method)
+            };
+            response_curve(&h, &m, &s, &frequencies).expect("curve")
+        };
+        let one = curve(LoadCase::I, forces);
+        let two = curve(LoadCase::II, forces);
+        let five = curve(LoadCase::V, forces);
+        let z = |c: &response::ResponsePoint| Complex::new(c.in_phase, -c.out_of_phase);
+        let (ff, fr) = (forces.front.complex(), forces.rear.complex());
+        for i in 0..frequencies.len() {
+            let expected = ff * z(&one.points[i]) + fr * z(&two.points[i]);
+            let got = z(&five.points[i]);
+            assert!(
+                (got - expected).norm() <= 1e-12 * expected.norm(),
+                "{method:?}, ω = {}: {got} vs {expected}",
+                frequencies[i]
+            );
+            // The modal terms still sum to X and Y.
+            let x: f64 = five.terms_at(i).iter().map(|t| t.in_phase).sum();
+            if method == Method::Paper {
+                assert!((x - five.points[i].in_phase).abs() <= 1e-12 * expected.norm());
+            }
+        }
+        // Cases I–IV are case V with their own hub forces.
+        for case in [LoadCase::I, LoadCase::II, LoadCase::III, LoadCase::IV] {
+            let own = curve(case, forces);
+            let as_five = curve(LoadCase::V, case.hub_forces(forces));
+            for (a, b) in own.points.iter().zip(&as_five.points) {
+                assert!((z(a) - z(b)).norm() <= 1e-14 * z(a).norm().max(1e-12), "case {case:?}");
+            }
+        }
+    }
+}
+
+/// The forced motion of every coordinate: the sum over all modes equals the direct solve, and
+/// the station's deflection row applied to it is the response, for either method.
+#[test]
+fn forced_coordinates_match_the_direct_solve_and_the_response() {
+    let h = preset();
+    let parameters = Parameters::of(&h);
+    let m = modes(&h, &parameters);
+    for case in LoadCase::ALL {
+        for w in [5.0, 31.3, 90.0, 170.0] {
+            let full = settings(case, 0.0, Method::Full);
+            let modal = forced_coordinates(&h, &m, &full, w).expect("modal");
+            let direct = direct_coordinates(&h, &parameters, &full, w).expect("direct");
+            assert!((modal - direct).norm() <= 1e-10 * direct.norm(), "case {case:?}, ω = {w}");
+            for method in [Method::Paper, Method::Full] {
+                let s = settings(case, 0.4, method);
+                let q = forced_coordinates(&h, &m, &s, w).expect("coordinates");
+                let z = station_row(&h, 0.4).map(Complex::from).dot(&q);
+                let r = response_at(&h, &m, &s, w).expect("point");
+                assert!((z.re - r.in_phase).abs() <= 1e-12 * r.amplitude);
+                assert!((-z.im - r.out_of_phase).abs() <= 1e-12 * r.amplitude);
+            }
         }
     }
 }
@@ -246,6 +322,21 @@ fn bad_response_inputs_are_refused() {
     assert!(response_at(&h, &m, &settings(LoadCase::I, f64::NAN, Method::Paper), 5.0).is_err());
     assert!(response_at(&h, &m, &settings(LoadCase::I, 0.0, Method::Full), 0.0).is_err());
     assert!(response_at(&h, &m, &paper, 0.0).is_ok());
+    for (forces, field) in [
+        (HubForce::new(-1.0, 0.0), "amplitude"),
+        (HubForce::new(f64::INFINITY, 0.0), "amplitude"),
+        (HubForce::new(1.0, f64::NAN), "phase"),
+    ] {
+        let s = ResponseSettings {
+            hub_forces: HubForces {
+                rear: forces,
+                ..HubForces::DEFAULT
+            },
+            ..settings(LoadCase::V, 0.0, Method::Paper)
+        };
+        let message = response_at(&h, &m, &s, 5.0).expect_err("refused").to_string();
+        assert!(message.contains(&format!("hub_forces.rear.{field}")), "{message}");
+    }
     // Undamped, exactly at resonance: unbounded but no NaN.
     let undamped = Parameters {
         structural_damping: 0.0,

@@ -9,7 +9,7 @@ use base64::Engine as _;
 use tandem::app::session::{self, MAX_FRAGMENT_LEN};
 use tandem::app::{AppState, LowerTab, TandemApp, Views};
 use tandem::model::{BladeStation, ModelFile};
-use tandem::solver::response::{LoadCase, Method};
+use tandem::solver::response::{HubForce, HubForces, LoadCase, Method};
 use tandem::units::{FrequencyUnit, RotorSpeedUnit, Units};
 use tandem::{Helicopter, presets};
 
@@ -43,7 +43,11 @@ fn edited_state() -> AppState {
         .with_fuselage_bending_frequency(101.7);
     state.parameters.southwell_rear = 5.05;
     state.parameters.structural_damping = 0.07;
-    state.case = LoadCase::III;
+    state.case = LoadCase::V;
+    state.hub_forces = HubForces {
+        front: HubForce::new(0.8, 30.0),
+        rear: HubForce::new(0.25, -120.5),
+    };
     state.method = Method::Full;
     state.selected_mode = 3;
     state.units = Units {
@@ -127,7 +131,9 @@ fn hostile_links_open_the_defaults_with_a_message() {
         (with_field("omega", "1e400"), "rotor_speed"),
         (with_field("wf", "0"), "fuselage_bending_frequency"),
         (with_field("g", "abc"), "invalid float"),
-        (with_field("case", "V"), "unknown variant"),
+        (with_field("case", "VI"), "unknown variant"),
+        (with_field("fa", "-1"), "hub_forces.front.amplitude"),
+        (with_field("rp", "NaN"), "hub_forces.rear.phase"),
         (with_field("preset", "nope"), "preset"),
         (with_field("model", "!!!"), "base64"),
         (with_field("model", "AAAA"), "model"),

@@ -351,8 +351,8 @@ fn blade_passage_response_equals_single_responses() {
     let base = Parameters::of(&h);
     let settings = ResponseSettings {
         case: LoadCase::III,
-        station: 0.0,
         method: Method::Full,
+        ..ResponseSettings::PAPER
     };
     let speeds = linspace(0.0, 40.0, 9);
     let trend = rotor_speed_trends(&h, &base, &settings, 3, &speeds)
@@ -366,7 +366,7 @@ fn blade_passage_response_equals_single_responses() {
     for (w, point) in trend.rotor_speeds.iter().zip(&trend.points) {
         let p = base.with_rotor_speed(*w);
         let direct =
-            solver::response::direct_response(&h, &p, LoadCase::III, 0.0, 3.0 * w).expect("direct");
+            solver::response::direct_response(&h, &p, &settings, 3.0 * w).expect("direct");
         assert!((point.amplitude - direct.amplitude).abs() < 1e-10 * direct.amplitude);
         assert_eq!(point.frequency, 3.0 * w);
         let modes = solver::solve(&h, &p).expect("solve");
@@ -391,9 +391,9 @@ fn the_per_frame_analysis_is_the_sum_of_its_parts() {
         all.campbell,
         campbell(&h, &base, &linspace(0.0, 40.0, settings.campbell_points)).expect("campbell")
     );
-    assert_eq!(all.responses.len(), 4);
     let points = settings.response_points;
-    assert!(all.responses.iter().all(|r| r.points.len() == points));
+    assert_eq!(all.response.points.len(), points);
+    assert_eq!(all.response.settings, settings.response);
     let margins = all.margins.expect("margins at Ω = 30");
     assert_eq!(margins.band, (28.5, 31.5));
     assert_eq!(all.rotor_speed_trends.harmonic.harmonic, 3);
@@ -412,12 +412,7 @@ fn the_per_frame_analysis_is_the_sum_of_its_parts() {
     )
     .expect("analysis at rest");
     assert!(at_rest.margins.is_none());
-    assert!(
-        at_rest
-            .responses
-            .iter()
-            .all(|r| r.points.len() == points - 1)
-    );
+    assert_eq!(at_rest.response.points.len(), points - 1);
 }
 
 #[test]
@@ -444,14 +439,29 @@ fn incremental_analysis_equals_a_full_one() {
         },
         base,
     ];
+    // Another load case (its forces dragged) or method at the same parameters.
+    let five = AnalysisSettings {
+        response: ResponseSettings {
+            case: LoadCase::V,
+            ..settings.response
+        },
+        ..settings
+    };
+    let full = AnalysisSettings {
+        response: ResponseSettings {
+            method: Method::Full,
+            ..five.response
+        },
+        ..settings
+    };
     let mut previous = analyse(&h, &base, &settings).expect("first");
-    for p in steps {
-        let incremental = analyse_from(&h, &p, &settings, Some(&previous)).expect("incremental");
-        assert_eq!(
-            incremental,
-            analyse(&h, &p, &settings).expect("full"),
-            "{p:?}"
-        );
+    let runs = steps
+        .iter()
+        .map(|p| (p, &settings))
+        .chain([(&base, &five), (&base, &full), (&base, &settings)]);
+    for (p, s) in runs {
+        let incremental = analyse_from(&h, p, s, Some(&previous)).expect("incremental");
+        assert_eq!(incremental, analyse(&h, p, s).expect("full"), "{p:?}, {s:?}");
         previous = incremental;
     }
 }

@@ -11,7 +11,7 @@ use super::view::Action;
 use crate::analysis::Analysis;
 use crate::report::hertz;
 use crate::solver::Parameters;
-use crate::solver::response::{LoadCase, Method};
+use crate::solver::response::{HubForces, LoadCase, Method};
 use crate::units::{FrequencyUnit, RotorSpeedUnit, Units};
 use crate::{presets, ranges};
 
@@ -288,7 +288,7 @@ fn damping_ui(ui: &mut Ui, p: &mut Parameters) {
 }
 
 fn case_and_method_ui(ui: &mut Ui, state: &AppState, actions: &mut Vec<Action>) {
-    ui.label("Load case (unit force)").on_hover_text(CASE_HOVER);
+    ui.label("Load case").on_hover_text(CASE_HOVER);
     ui.horizontal_wrapped(|ui| {
         for case in LoadCase::ALL {
             let radio = ui
@@ -300,6 +300,9 @@ fn case_and_method_ui(ui: &mut Ui, state: &AppState, actions: &mut Vec<Action>) 
             }
         }
     });
+    if state.case == LoadCase::V {
+        hub_forces_ui(ui, state.hub_forces, actions);
+    }
     ui.label("Response method");
     for (method, name, hover) in [
         (
@@ -322,6 +325,54 @@ fn case_and_method_ui(ui: &mut Ui, state: &AppState, actions: &mut Vec<Action>) 
         }
     }
 }
+
+/// Case V: amplitude and phase of the force at each hub.
+fn hub_forces_ui(ui: &mut Ui, forces: HubForces, actions: &mut Vec<Action>) {
+    let mut edited = forces;
+    egui::Grid::new("hub_forces").num_columns(3).show(ui, |ui| {
+        for (hub, force) in [("front", &mut edited.front), ("rear", &mut edited.rear)] {
+            ui.label(format!("{hub} hub"));
+            named_field_ui(
+                ui,
+                &format!("{hub} amplitude"),
+                &mut force.amplitude,
+                |field| field.range(0.0..=HUB_FORCE_MAX).speed(0.01).prefix("a "),
+                "Amplitude, in units of the unit force",
+            );
+            named_field_ui(
+                ui,
+                &format!("{hub} phase"),
+                &mut force.phase,
+                |field| field.range(-180.0..=180.0).speed(1.0).suffix("°"),
+                "Phase θ in degrees (positive leads): the force is a e^{iθ}",
+            );
+            ui.end_row();
+        }
+    });
+    if edited != forces {
+        actions.push(Action::SetHubForces(edited));
+    }
+}
+
+/// A numeric field whose accessible name (and `#layout` entry) is `name`.
+fn named_field_ui(
+    ui: &mut Ui,
+    name: &str,
+    value: &mut f64,
+    configure: impl FnOnce(egui::DragValue<'_>) -> egui::DragValue<'_>,
+    hover: &str,
+) {
+    let shown = *value;
+    let response = ui.add(configure(egui::DragValue::new(value))).on_hover_text(hover);
+    response.widget_info(|| egui::WidgetInfo {
+        label: Some(name.to_owned()),
+        ..egui::WidgetInfo::drag_value(true, shown)
+    });
+    layout::record(ui.ctx(), name, response.rect);
+}
+
+/// The largest hub-force amplitude offered by the controls (the model accepts more).
+const HUB_FORCE_MAX: f64 = 10.0;
 
 fn model_buttons_ui(ui: &mut Ui, state: &AppState, status: &Status<'_>, actions: &mut Vec<Action>) {
     egui::ComboBox::from_label("Preset")

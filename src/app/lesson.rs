@@ -45,6 +45,9 @@ impl LessonState {
         if let Some(case) = step.set.case {
             actions.push(Action::SetCase(case));
         }
+        if let Some(forces) = step.set.hub_forces {
+            actions.push(Action::SetHubForces(forces));
+        }
         if let Some(number) = step.set.mode {
             actions.push(Action::SelectModeNumber(number));
         }

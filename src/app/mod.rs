@@ -45,7 +45,7 @@ pub use self::view::{Action, Export, Inputs, View};
 use crate::analysis::{self, Analysis, AnalysisSettings};
 use crate::model::{FieldError, ModelError, ModelFile};
 use crate::presets;
-use crate::solver::response::{LoadCase, Method, ResponseSettings};
+use crate::solver::response::{HubForces, LoadCase, Method, ResponseSettings};
 use crate::solver::{ElasticMode, Helicopter, Parameters};
 use crate::units::{FrequencyUnit, Units};
 
@@ -60,6 +60,7 @@ struct Solved {
     model_revision: u64,
     parameters: Parameters,
     case: LoadCase,
+    hub_forces: HubForces,
     method: Method,
 }
 
@@ -343,6 +344,7 @@ impl TandemApp {
             model_revision: self.model_revision,
             parameters: self.state.parameters,
             case: self.state.case,
+            hub_forces: self.state.hub_forces,
             method: self.state.method,
         };
         if self.computed == Some(inputs) {
@@ -351,6 +353,7 @@ impl TandemApp {
         let settings = AnalysisSettings {
             response: ResponseSettings {
                 case: inputs.case,
+                hub_forces: inputs.hub_forces,
                 station: 0.0,
                 method: inputs.method,
             },
@@ -627,6 +630,7 @@ impl TandemApp {
                 }
             }
             Action::SetCase(case) => self.state.case = case,
+            Action::SetHubForces(forces) => self.state.hub_forces = forces,
             Action::SetMethod(method) => self.state.method = method,
             Action::SetUnits(units) => self.state.units = units,
             Action::SelectPreset(index) => self.select_preset(index),
@@ -793,13 +797,13 @@ pub fn readout(analysis: &Analysis, units: Units) -> String {
     let p = &analysis.parameters;
     let s = &analysis.settings.response;
     let mut text = format!(
-        "Ω = {} rad/s, ω_f1 = {} rad/s, K = {} / {}, g_h = {}, case {}, {:?}",
+        "Ω = {} rad/s, ω_f1 = {} rad/s, K = {} / {}, g_h = {}, {}, {:?}",
         p.rotor_speed,
         p.fuselage_bending_frequency,
         p.southwell_front,
         p.southwell_rear,
         p.structural_damping,
-        s.case.name(),
+        s.case_label(),
         s.method
     );
     for mode in &analysis.modes.elastic {

@@ -53,19 +53,12 @@ impl View for ResponseView {
         let Inputs {
             state, analysis, ..
         } = inputs;
-        let Some(curve) = analysis
-            .responses
-            .iter()
-            .find(|c| c.settings.case == state.case)
-        else {
-            return Vec::new();
-        };
+        let curve = &analysis.response;
         let buttons = ui
             .horizontal_wrapped(|ui| {
                 ui.label(format!(
-                    "Cockpit response, case {} ({}), g = {}",
-                    state.case.name(),
-                    state.case.description(),
+                    "Cockpit response, {}, g = {}",
+                    curve.settings.case_label(),
                     curve.damping
                 ))
                 .on_hover_text(HOVER);
@@ -138,7 +131,7 @@ impl View for ResponseView {
         layout::record(ui.ctx(), "response.plot", area);
         let csv = || response_report(omega, curve, Format::Csv);
         buttons.actions(
-            &format!("tandem-response-case-{}", state.case.name()),
+            &format!("tandem-response-case-{}", curve.settings.case.name()),
             area,
             Some(&csv),
         )

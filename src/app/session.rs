@@ -11,7 +11,7 @@ use super::state::{AppState, Views, ZOOM_RANGE};
 use crate::model::ModelFile;
 use crate::presets;
 use crate::solver::Helicopter;
-use crate::solver::response::{LoadCase, Method};
+use crate::solver::response::{HubForce, HubForces, LoadCase, Method};
 use crate::solver::{self, Parameters};
 use crate::units::{FrequencyUnit, RotorSpeedUnit, Units};
 
@@ -42,6 +42,7 @@ pub fn restore(state: AppState, views: Views) -> Result<Restored, String> {
         return Err(format!("preset: no preset named {:?}", state.preset));
     }
     state.parameters.validate().map_err(|e| e.to_string())?;
+    state.hub_forces.validate().map_err(|e| e.to_string())?;
     let (low, high) = ZOOM_RANGE;
     if !(low..=high).contains(&views.zoom) {
         return Err(format!(
@@ -128,6 +129,15 @@ struct Link {
     /// g_h.
     g: f64,
     case: LoadCase,
+    /// Case V's hub forces: front and rear amplitude and phase (degrees), only for case V.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    fa: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    fp: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    ra: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    rp: Option<f64>,
     method: Method,
     mode: usize,
     fu: FrequencyUnit,
@@ -147,6 +157,7 @@ fn preset_model(name: &str) -> Option<ModelFile> {
 pub fn to_fragment(state: &AppState) -> Result<String, String> {
     let p = &state.parameters;
     let edited = preset_model(&state.preset).as_ref() != Some(&state.model);
+    let (v, forces) = (state.case == LoadCase::V, state.hub_forces);
     let link = Link {
         v: LINK_VERSION,
         preset: state.preset.clone(),
@@ -156,6 +167,10 @@ pub fn to_fragment(state: &AppState) -> Result<String, String> {
         kr: p.southwell_rear,
         g: p.structural_damping,
         case: state.case,
+        fa: v.then_some(forces.front.amplitude),
+        fp: v.then_some(forces.front.phase),
+        ra: v.then_some(forces.rear.amplitude),
+        rp: v.then_some(forces.rear.phase),
         method: state.method,
         mode: state.selected_mode,
         fu: state.units.frequency,
@@ -222,6 +237,16 @@ pub fn from_fragment(fragment: &str) -> Result<Restored, String> {
             structural_damping: link.g,
         },
         case: link.case,
+        hub_forces: HubForces {
+            front: HubForce::new(
+                link.fa.unwrap_or(HubForces::DEFAULT.front.amplitude),
+                link.fp.unwrap_or(HubForces::DEFAULT.front.phase),
+            ),
+            rear: HubForce::new(
+                link.ra.unwrap_or(HubForces::DEFAULT.rear.amplitude),
+                link.rp.unwrap_or(HubForces::DEFAULT.rear.phase),
+            ),
+        },
         method: link.method,
         selected_mode: link.mode,
         units: Units {

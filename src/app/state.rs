@@ -9,7 +9,7 @@ use super::mode_shape::ModeShapeView;
 use super::response::ResponseView;
 use crate::model::ModelFile;
 use crate::presets::Preset;
-use crate::solver::response::{LoadCase, Method};
+use crate::solver::response::{HubForces, LoadCase, Method};
 use crate::solver::{Helicopter, Parameters};
 use crate::units::Units;
 
@@ -26,6 +26,9 @@ pub struct AppState {
     pub parameters: Parameters,
     /// Load case of the response panel.
     pub case: LoadCase,
+    /// Case V's forces at the hubs, kept while another case is chosen.
+    #[serde(default)]
+    pub hub_forces: HubForces,
     /// Modal sum over the elastic modes or all modes.
     pub method: Method,
     /// Index of the selected elastic mode at the current Ω.
@@ -45,6 +48,7 @@ impl AppState {
             model: helicopter.model.clone(),
             parameters: Parameters::of(helicopter),
             case: LoadCase::I,
+            hub_forces: HubForces::DEFAULT,
             method: Method::Paper,
             selected_mode: 0,
             units: Units::default(),

@@ -79,7 +79,7 @@ pub fn trends_ui(ui: &mut Ui, inputs: Inputs<'_>) -> Vec<Action> {
             format!(
                 "Cockpit amplitude at {}P against Ω (case {})",
                 trends.harmonic.harmonic,
-                state.case.name()
+                analysis.settings.response.case.name()
             ),
             Some(BLADE_PASSAGE_HOVER),
             &|ui| blade_passage_plot(ui, trends, units, omega),

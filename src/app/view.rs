@@ -7,7 +7,7 @@ use egui::{Rect, Ui};
 use super::state::{AppState, Theme};
 use crate::analysis::Analysis;
 use crate::model::ModelFile;
-use crate::solver::response::{LoadCase, Method};
+use crate::solver::response::{HubForces, LoadCase, Method};
 use crate::solver::{Helicopter, Parameters};
 use crate::units::Units;
 
@@ -30,6 +30,8 @@ pub enum Action {
     /// Select the elastic mode with this index (ascending frequency).
     SelectMode(usize),
     SetCase(LoadCase),
+    /// Case V's forces at the hubs.
+    SetHubForces(HubForces),
     SetMethod(Method),
     SetUnits(Units),
     SelectPreset(usize),

@@ -93,11 +93,10 @@ pub fn response_report(omega: f64, curve: &ResponseCurve, format: Format) -> Str
                 return table.render(format);
             }
             let mut out = format!(
-                "Response at s/l = {} to a unit force, case {} ({}); Omega = {omega} rad/s, \
+                "Response at s/l = {} to {}; Omega = {omega} rad/s, \
                  g = {}, {} modes\nin/lb; phi(t) = Re[(X - iY) e^(i w t)]\n\n",
                 s.station,
-                s.case.name(),
-                s.case.description(),
+                s.case_label(),
                 curve.damping,
                 match s.method {
                     crate::solver::response::Method::Paper => "elastic (paper)",

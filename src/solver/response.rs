@@ -12,7 +12,8 @@ use super::{DOF, SolveError, stiffness_diagonal};
 use crate::model::FieldError;
 use crate::solver::Helicopter;
 
-/// Where the unit force acts (each case has unit total magnitude).
+/// Where the unit force acts. Cases I–IV have unit total magnitude; case V is a force at each
+/// hub with its own amplitude and phase ([`HubForces`]), of which I–IV are special cases.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
 pub enum LoadCase {
     /// At the front hub.
@@ -23,11 +24,13 @@ pub enum LoadCase {
     III,
     /// Half at each hub, opposite: a pure pitching moment.
     IV,
+    /// A force at each hub with its own amplitude and phase.
+    V,
 }
 
 impl LoadCase {
-    /// All four cases.
-    pub const ALL: [Self; 4] = [Self::I, Self::II, Self::III, Self::IV];
+    /// All five cases.
+    pub const ALL: [Self; 5] = [Self::I, Self::II, Self::III, Self::IV, Self::V];
 
     /// The roman numeral.
     pub const fn name(self) -> &'static str {
@@ -36,6 +39,7 @@ impl LoadCase {
             Self::II => "II",
             Self::III => "III",
             Self::IV => "IV",
+            Self::V => "V",
         }
     }
 
@@ -46,19 +50,103 @@ impl LoadCase {
             Self::II => "unit force at the rear hub",
             Self::III => "half at each hub, in phase",
             Self::IV => "half at each hub, opposite (pitching moment)",
+            Self::V => "a force at each hub, own amplitude and phase",
         }
     }
 
-    /// The generalized force vector f (the hubs' deflection rows, PHYSICS.md §12).
-    pub fn force(self, helicopter: &Helicopter) -> SVector<f64, DOF> {
+    /// The forces at the two hubs; `custom` is case V's.
+    pub fn hub_forces(self, custom: HubForces) -> HubForces {
+        fn at(front: f64, rear: f64) -> HubForces {
+            HubForces {
+                front: HubForce::new(front, 0.0),
+                rear: HubForce::new(rear.abs(), if rear < 0.0 { 180.0 } else { 0.0 }),
+            }
+        }
+        match self {
+            Self::I => at(1.0, 0.0),
+            Self::II => at(0.0, 1.0),
+            Self::III => at(0.5, 0.5),
+            Self::IV => at(0.5, -0.5),
+            Self::V => custom,
+        }
+    }
+
+    /// The generalized force vector f: each hub's deflection row (PHYSICS.md §12) times its
+    /// complex force a e^{iθ}; `custom` is case V's.
+    pub fn force(self, helicopter: &Helicopter, custom: HubForces) -> SVector<Complex<f64>, DOF> {
+        let forces = self.hub_forces(custom);
         let front = hub_row(helicopter.fuselage.mode_front, 0.0);
         let rear = hub_row(helicopter.fuselage.mode_rear, 1.0);
-        match self {
-            Self::I => front,
-            Self::II => rear,
-            Self::III => (front + rear) * 0.5,
-            Self::IV => (front - rear) * 0.5,
+        front.map(|x| x * forces.front.complex()) + rear.map(|x| x * forces.rear.complex())
+    }
+}
+
+/// An oscillating force at one hub, F = a e^{iθ} (the motion is Re[F e^{iωt}]).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct HubForce {
+    /// a, in units of the unit force (may be 0).
+    pub amplitude: f64,
+    /// θ, degrees; positive leads.
+    pub phase: f64,
+}
+
+impl HubForce {
+    /// A force of amplitude `amplitude` and phase `phase` degrees.
+    pub const fn new(amplitude: f64, phase: f64) -> Self {
+        Self { amplitude, phase }
+    }
+
+    /// a e^{iθ}.
+    pub fn complex(self) -> Complex<f64> {
+        Complex::from_polar(self.amplitude, self.phase.to_radians())
+    }
+}
+
+/// Case V's forces at the two hubs.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct HubForces {
+    /// At the front hub.
+    pub front: HubForce,
+    /// At the rear hub.
+    pub rear: HubForce,
+}
+
+impl HubForces {
+    /// Largest amplitude accepted, in units of the unit force.
+    pub const MAX_AMPLITUDE: f64 = 1e6;
+
+    /// Half at each hub, the rear a quarter period behind: between cases III and IV.
+    pub const DEFAULT: Self = Self {
+        front: HubForce::new(0.5, 0.0),
+        rear: HubForce::new(0.5, -90.0),
+    };
+
+    /// Each amplitude in [0, `MAX_AMPLITUDE`] and each phase finite, else the field at fault.
+    pub fn validate(&self) -> Result<(), FieldError> {
+        for (hub, force) in [("front", self.front), ("rear", self.rear)] {
+            let a = force.amplitude;
+            if !(a.is_finite() && (0.0..=Self::MAX_AMPLITUDE).contains(&a)) {
+                return Err(FieldError {
+                    field: format!("hub_forces.{hub}.amplitude"),
+                    message: format!("must be within [0, {:e}], got {a}", Self::MAX_AMPLITUDE),
+                });
+            }
+            if !force.phase.is_finite() {
+                return Err(FieldError {
+                    field: format!("hub_forces.{hub}.phase"),
+                    message: format!("must be a finite angle in degrees, got {}", force.phase),
+                });
+            }
         }
+        Ok(())
+    }
+}
+
+impl Default for HubForces {
+    fn default() -> Self {
+        Self::DEFAULT
     }
 }
 
@@ -126,6 +214,9 @@ impl ModalTerm {
 pub struct ResponseSettings {
     /// Load case.
     pub case: LoadCase,
+    /// Case V's hub forces (kept while another case is chosen).
+    #[serde(default)]
+    pub hub_forces: HubForces,
     /// Response station s/l (0 = front hub, the paper's cockpit; extrapolates past the ends).
     pub station: f64,
     /// Modal sum over the elastic modes or over all.
@@ -136,9 +227,29 @@ impl ResponseSettings {
     /// The paper's: case I, cockpit at the front hub, elastic modes.
     pub const PAPER: Self = Self {
         case: LoadCase::I,
+        hub_forces: HubForces::DEFAULT,
         station: 0.0,
         method: Method::Paper,
     };
+
+    /// "case III (half at each hub, in phase)"; case V with its forces.
+    pub fn case_label(&self) -> String {
+        match self.case {
+            LoadCase::V => {
+                let HubForces { front, rear } = self.hub_forces;
+                format!(
+                    "case V (front {} at {} deg, rear {} at {} deg)",
+                    front.amplitude, front.phase, rear.amplitude, rear.phase
+                )
+            }
+            case => format!("case {} ({})", case.name(), case.description()),
+        }
+    }
+
+    /// The generalized force vector of these settings.
+    pub fn force(&self, helicopter: &Helicopter) -> SVector<Complex<f64>, DOF> {
+        self.case.force(helicopter, self.hub_forces)
+    }
 }
 
 /// A response curve: points and, per point, each elastic mode's term.
@@ -165,76 +276,116 @@ impl ResponseCurve {
     }
 }
 
-/// The per-mode constants of a modal sum: modal force factor A_r/F0, deflection at the
-/// station φ_r(C) and ω_r; plus the rigid modes' −φ(A)φ(C) for the full method.
+/// The per-mode constants of a modal sum: modal force factor A_r/F0 (complex for phased hub
+/// forces), the mode's coordinates, its deflection at the station φ_r(C) and ω_r; plus, for the
+/// full method, the rigid modes' −φ(A)φ(C) and −φ(A) q (their static flexibility times ω²).
 struct ModalSum {
-    elastic: Vec<(f64, f64, f64)>,
-    rigid: f64,
+    elastic: Vec<ElasticTerm>,
+    rigid: Complex<f64>,
+    rigid_coordinates: SVector<Complex<f64>, DOF>,
+}
+
+struct ElasticTerm {
+    force: Complex<f64>,
+    coordinates: SVector<f64, DOF>,
+    deflection: f64,
+    natural: f64,
+}
+
+impl ElasticTerm {
+    /// The mode's response per unit modal deflection, A_r / (1 − β_r² + ig) = P_r − iQ_r.
+    fn factor(&self, frequency: f64, damping: f64) -> Complex<f64> {
+        let detuning = 1.0 - (frequency / self.natural).powi(2);
+        let denominator = detuning * detuning + damping * damping;
+        if denominator > 0.0 {
+            self.force * Complex::new(detuning, -damping) / denominator
+        } else {
+            // Undamped and exactly at resonance: the in-phase part vanishes, the
+            // out-of-phase part is unbounded.
+            Complex::new(0.0, -self.force.re.signum() * f64::INFINITY)
+        }
+    }
 }
 
 impl ModalSum {
     fn new(helicopter: &Helicopter, modes: &Modes, settings: &ResponseSettings) -> Self {
-        let force = settings.case.force(helicopter);
+        let force = settings.force(helicopter);
         let station = station_row(helicopter, settings.station);
+        let modal_force = |q: &SVector<f64, DOF>| force.dot(&q.map(Complex::from));
         let elastic = modes
             .elastic
             .iter()
             .map(|mode| {
-                let q = mode.vector();
-                let a = force.dot(&q) / (mode.frequency.powi(2) * mode.generalized_mass);
-                (a, station.dot(&q), mode.frequency)
+                let coordinates = mode.vector();
+                ElasticTerm {
+                    force: modal_force(&coordinates)
+                        / (mode.frequency.powi(2) * mode.generalized_mass),
+                    deflection: station.dot(&coordinates),
+                    coordinates,
+                    natural: mode.frequency,
+                }
             })
             .collect();
-        let rigid = match settings.method {
-            Method::Paper => 0.0,
-            // Each rigid mode (unit generalized mass) adds −φ(A) φ(C) / ω².
-            Method::Full => modes
-                .rigid_body
-                .iter()
-                .map(|r| {
-                    let q = SVector::<f64, DOF>::from(r.0);
-                    -force.dot(&q) * station.dot(&q)
-                })
-                .sum(),
-        };
-        Self { elastic, rigid }
+        let (mut rigid, mut rigid_coordinates) = (Complex::default(), SVector::zeros());
+        if settings.method == Method::Full {
+            // Each rigid mode (unit generalized mass) adds −φ(A) q / ω².
+            for r in &modes.rigid_body {
+                let q = SVector::<f64, DOF>::from(r.0);
+                let share = -modal_force(&q);
+                rigid += share * station.dot(&q);
+                rigid_coordinates += q.map(|x| share * x);
+            }
+        }
+        Self {
+            elastic,
+            rigid,
+            rigid_coordinates,
+        }
     }
 
     fn point(&self, frequency: f64, damping: f64, terms: &mut Vec<ModalTerm>) -> ResponsePoint {
-        let (mut x, mut y) = (0.0, 0.0);
-        for &(a, deflection, natural) in &self.elastic {
-            let detuning = 1.0 - (frequency / natural).powi(2);
-            let denominator = detuning * detuning + damping * damping;
-            let (p, q) = if denominator > 0.0 {
-                (a * detuning / denominator, a * damping / denominator)
-            } else {
-                // Undamped and exactly at resonance: the in-phase part vanishes, the
-                // out-of-phase part is unbounded.
-                (0.0, a.signum() * f64::INFINITY)
-            };
-            let term = ModalTerm {
+        // The paper's method has no rigid term, and ω = 0 is allowed there.
+        let mut z = if self.rigid == Complex::default() {
+            self.rigid
+        } else {
+            self.rigid / (frequency * frequency)
+        };
+        for term in &self.elastic {
+            let factor = term.factor(frequency, damping);
+            let (p, q) = (factor.re, -factor.im);
+            let modal = ModalTerm {
                 p,
                 q,
-                in_phase: p * deflection,
-                out_of_phase: q * deflection,
+                in_phase: p * term.deflection,
+                out_of_phase: q * term.deflection,
             };
-            x += term.in_phase;
-            y += term.out_of_phase;
-            terms.push(term);
-        }
-        if self.rigid != 0.0 {
-            x += self.rigid / (frequency * frequency);
+            z += Complex::new(modal.in_phase, -modal.out_of_phase);
+            terms.push(modal);
         }
         ResponsePoint {
             frequency,
-            in_phase: x,
-            out_of_phase: y,
-            amplitude: x.hypot(y),
+            in_phase: z.re,
+            out_of_phase: -z.im,
+            amplitude: z.norm(),
         }
+    }
+
+    fn coordinates(&self, frequency: f64, damping: f64) -> SVector<Complex<f64>, DOF> {
+        let mut z = if self.rigid == Complex::default() {
+            self.rigid_coordinates
+        } else {
+            self.rigid_coordinates / Complex::from(frequency * frequency)
+        };
+        for term in &self.elastic {
+            let factor = term.factor(frequency, damping);
+            z += term.coordinates.map(|x| factor * x);
+        }
+        z
     }
 }
 
 fn check_inputs(settings: &ResponseSettings, frequencies: &[f64]) -> Result<(), SolveError> {
+    settings.hub_forces.validate().map_err(SolveError::Parameter)?;
     let bad = |field: &str, message: String| {
         Err(SolveError::Parameter(FieldError {
             field: field.into(),
@@ -300,22 +451,30 @@ pub fn response_at(
     Ok(sum.point(frequency, modes.parameters.structural_damping, &mut terms))
 }
 
-/// The cross-check: z = c_s (K(1 + ig) − ω²M)⁻¹ f by complex LU, X = Re z, Y = −Im z.
-/// Includes the rigid-body motion, so it equals [`Method::Full`].
-pub fn direct_response(
+/// The forced motion at one frequency: every coordinate's complex amplitude q (the motion is
+/// Re[q e^{iωt}]), summed over the modes of `settings.method` with their complex amplitudes.
+/// The station row times q is [`response_at`]'s X − iY.
+pub fn forced_coordinates(
+    helicopter: &Helicopter,
+    modes: &Modes,
+    settings: &ResponseSettings,
+    frequency: f64,
+) -> Result<SVector<Complex<f64>, DOF>, SolveError> {
+    check_inputs(settings, &[frequency])?;
+    let sum = ModalSum::new(helicopter, modes, settings);
+    Ok(sum.coordinates(frequency, modes.parameters.structural_damping))
+}
+
+/// The direct solve's coordinates q = (K(1 + ig) − ω²M)⁻¹ f (the cross-check of
+/// [`forced_coordinates`] with [`Method::Full`]).
+pub fn direct_coordinates(
     helicopter: &Helicopter,
     parameters: &super::Parameters,
-    case: LoadCase,
-    station: f64,
+    settings: &ResponseSettings,
     frequency: f64,
-) -> Result<ResponsePoint, SolveError> {
+) -> Result<SVector<Complex<f64>, DOF>, SolveError> {
     parameters.validate().map_err(SolveError::Parameter)?;
-    let settings = ResponseSettings {
-        case,
-        station,
-        method: Method::Full,
-    };
-    check_inputs(&settings, &[frequency])?;
+    check_inputs(&ResponseSettings { method: Method::Full, ..*settings }, &[frequency])?;
     let k = stiffness_diagonal(helicopter, parameters);
     let g = parameters.structural_damping;
     let w2 = frequency * frequency;
@@ -327,13 +486,23 @@ pub fn direct_response(
         };
         stiffness - Complex::new(w2 * helicopter.mass[(i, j)], 0.0)
     });
-    let force = case.force(helicopter).map(|x| Complex::new(x, 0.0));
-    let solution = dynamic
+    dynamic
         .lu()
-        .solve(&force)
-        .ok_or(SolveError::Singular("dynamic stiffness K(1 + ig) − ω²M"))?;
-    let z = station_row(helicopter, station)
-        .map(|x| Complex::new(x, 0.0))
+        .solve(&settings.force(helicopter))
+        .ok_or(SolveError::Singular("dynamic stiffness K(1 + ig) − ω²M"))
+}
+
+/// The cross-check: z = c_s (K(1 + ig) − ω²M)⁻¹ f by complex LU, X = Re z, Y = −Im z.
+/// Includes the rigid-body motion, so it equals [`Method::Full`].
+pub fn direct_response(
+    helicopter: &Helicopter,
+    parameters: &super::Parameters,
+    settings: &ResponseSettings,
+    frequency: f64,
+) -> Result<ResponsePoint, SolveError> {
+    let solution = direct_coordinates(helicopter, parameters, settings, frequency)?;
+    let z = station_row(helicopter, settings.station)
+        .map(Complex::from)
         .dot(&solution);
     Ok(ResponsePoint {
         frequency,
