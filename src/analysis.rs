@@ -149,17 +149,17 @@ pub fn analyse_from(
         Some(a) => a.southwell_trend.clone(),
         None => trend(Swept::Southwell, settings.southwell_range)?,
     };
-    let rotor_speed_trends = match reuse(same_fuselage && same_southwell && same_damping && same_response)
-    {
-        Some(a) => a.rotor_speed_trends.clone(),
-        None => rotor_speed_trends(
-            helicopter,
-            parameters,
-            &settings.response,
-            helicopter.model.rotor.front.blades,
-            &linspace(lo, hi, n),
-        )?,
-    };
+    let rotor_speed_trends =
+        match reuse(same_fuselage && same_southwell && same_damping && same_response) {
+            Some(a) => a.rotor_speed_trends.clone(),
+            None => rotor_speed_trends(
+                helicopter,
+                parameters,
+                &settings.response,
+                helicopter.model.rotor.front.blades,
+                &linspace(lo, hi, n),
+            )?,
+        };
     let margins = match reuse(same_rotor_speed && same_fuselage && same_southwell) {
         Some(a) => a.margins.clone(),
         None if Condition::of(omega) == Condition::Rotating => {

@@ -8,7 +8,9 @@ use clap::{Args, Parser, Subcommand, ValueEnum};
 use tandem::ranges::{self, MAX_POINTS};
 use tandem::report::{self, Format};
 use tandem::solver::campbell::{campbell, margins};
-use tandem::solver::response::{HubForce, HubForces, LoadCase, Method, ResponseSettings, response_curve};
+use tandem::solver::response::{
+    HubForce, HubForces, LoadCase, Method, ResponseSettings, response_curve,
+};
 use tandem::solver::sweep::{Swept, sweep};
 use tandem::solver::{self, Parameters, linspace};
 use tandem::{Helicopter, presets};
@@ -111,6 +113,29 @@ struct ResponseArgs {
     /// Forcing frequencies, rad/s (--from, --to and --points are required).
     #[command(flatten)]
     range: Range,
+}
+
+impl ResponseArgs {
+    /// Case V's forces: the defaults where not given; refused with another case.
+    fn hub_forces(&self) -> Result<HubForces, String> {
+        if self.case != LoadCase::V && (self.front_force, self.rear_force) != (None, None) {
+            return Err("--front-force and --rear-force need --case V".into());
+        }
+        let default = HubForces::DEFAULT;
+        let hub_forces = HubForces {
+            front: self.front_force.unwrap_or(default.front),
+            rear: self.rear_force.unwrap_or(default.rear),
+        };
+        hub_forces.validate().map_err(|e| {
+            let flag = if e.field.contains("front") {
+                "--front-force"
+            } else {
+                "--rear-force"
+            };
+            format!("{flag}: {}", e.message)
+        })?;
+        Ok(hub_forces)
+    }
 }
 
 #[derive(Args)]
@@ -305,18 +330,7 @@ fn run(command: &Command) -> Result<String, String> {
             };
             let frequencies = args.range.values((0.0, 0.0, 1))?;
             let modes = solver::solve(&helicopter, &parameters).map_err(fail)?;
-            if args.case != LoadCase::V && (args.front_force, args.rear_force) != (None, None) {
-                return Err("--front-force and --rear-force need --case V".into());
-            }
-            let default = HubForces::DEFAULT;
-            let hub_forces = HubForces {
-                front: args.front_force.unwrap_or(default.front),
-                rear: args.rear_force.unwrap_or(default.rear),
-            };
-            hub_forces.validate().map_err(|e| {
-                let flag = if e.field.contains("front") { "--front-force" } else { "--rear-force" };
-                format!("{flag}: {}", e.message)
-            })?;
+            let hub_forces = args.hub_forces()?;
             let settings = ResponseSettings {
                 case: args.case,
                 hub_forces,

@@ -175,13 +175,17 @@ fn case_five_takes_each_hubs_amplitude_and_phase() {
     let h = preset();
     let modes = solver::solve(&h, &Parameters::of(&h)).expect("modes");
     let analysis = harness.state().analysis().expect("analysis");
-    let frequencies: Vec<f64> = analysis.response.points.iter().map(|p| p.frequency).collect();
+    let frequencies: Vec<f64> = analysis
+        .response
+        .points
+        .iter()
+        .map(|p| p.frequency)
+        .collect();
     let expected =
         solver::response::response_curve(&h, &modes, &settings, &frequencies).expect("curve");
     assert_eq!(analysis.response, expected);
-    let _ = harness.get_by_label(
-        "Cockpit response, case V (front 0.5 at 0 deg, rear 0.5 at 60 deg), g = 0.1",
-    );
+    let _ = harness
+        .get_by_label("Cockpit response, case V (front 0.5 at 0 deg, rear 0.5 at 60 deg), g = 0.1");
     // Another case and back: the forces are kept.
     harness.get_by_label("I").click();
     harness.run();

@@ -205,22 +205,49 @@ fn response_json_has_the_points_asked_for() {
     assert!(csv.starts_with("frequency,in_phase,out_of_phase,amplitude,mode1_in_phase"));
     // Case V with the whole force at the rear hub, a quarter period behind, is case II's
     // response turned by −90°: z_V = −i z_II with z = X − iY.
-    let range = ["--from", "20", "--to", "100", "--points", "5", "--format", "json"];
+    let range = [
+        "--from", "20", "--to", "100", "--points", "5", "--format", "json",
+    ];
     let two = json(&[&["response", "--case", "II"][..], &range].concat());
     let five = json(
         &[
-            &["response", "--case", "V", "--front-force", "0", "--rear-force", "1@-90"][..],
+            &[
+                "response",
+                "--case",
+                "V",
+                "--front-force",
+                "0",
+                "--rear-force",
+                "1@-90",
+            ][..],
             &range,
         ]
         .concat(),
     );
     assert_eq!(five["settings"]["hub_forces"]["rear"]["phase"], -90.0);
-    for (a, b) in two["points"].as_array().unwrap().iter().zip(five["points"].as_array().unwrap()) {
-        let (x2, y2) = (a["in_phase"].as_f64().unwrap(), a["out_of_phase"].as_f64().unwrap());
-        let (x5, y5) = (b["in_phase"].as_f64().unwrap(), b["out_of_phase"].as_f64().unwrap());
+    for (a, b) in two["points"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .zip(five["points"].as_array().unwrap())
+    {
+        let (x2, y2) = (
+            a["in_phase"].as_f64().unwrap(),
+            a["out_of_phase"].as_f64().unwrap(),
+        );
+        let (x5, y5) = (
+            b["in_phase"].as_f64().unwrap(),
+            b["out_of_phase"].as_f64().unwrap(),
+        );
         // −i (X − iY) = −Y − iX: X_V = −Y_II, Y_V = X_II.
-        assert!((x5 + y2).abs() <= 1e-12 * a["amplitude"].as_f64().unwrap(), "{a} {b}");
-        assert!((y5 - x2).abs() <= 1e-12 * a["amplitude"].as_f64().unwrap(), "{a} {b}");
+        assert!(
+            (x5 + y2).abs() <= 1e-12 * a["amplitude"].as_f64().unwrap(),
+            "{a} {b}"
+        );
+        assert!(
+            (y5 - x2).abs() <= 1e-12 * a["amplitude"].as_f64().unwrap(),
+            "{a} {b}"
+        );
     }
 }
 

@@ -3,11 +3,11 @@
 // A failed expectation is the test failing; pedantic lints are for the library and binary.
 #![allow(clippy::expect_used, clippy::unwrap_used, clippy::pedantic)]
 
+use nalgebra::Complex;
 use tandem::solver::response::{
     self, HubForce, HubForces, LoadCase, Method, ResponseSettings, direct_coordinates,
     direct_response, forced_coordinates, peaks, response_at, response_curve, station_row,
 };
-use nalgebra::Complex;
 use tandem::solver::{self, Modes, Parameters, linspace};
 use tandem::{Helicopter, presets};
 
@@ -120,13 +120,12 @@ fn case_five_combines_cases_one_and_two_with_phases() {
         let five = curve(LoadCase::V, forces);
         let z = |c: &response::ResponsePoint| Complex::new(c.in_phase, -c.out_of_phase);
         let (ff, fr) = (forces.front.complex(), forces.rear.complex());
-        for i in 0..frequencies.len() {
+        for (i, w) in frequencies.iter().enumerate() {
             let expected = ff * z(&one.points[i]) + fr * z(&two.points[i]);
             let got = z(&five.points[i]);
             assert!(
                 (got - expected).norm() <= 1e-12 * expected.norm(),
-                "{method:?}, ω = {}: {got} vs {expected}",
-                frequencies[i]
+                "{method:?}, ω = {w}: {got} vs {expected}"
             );
             // The modal terms still sum to X and Y.
             let x: f64 = five.terms_at(i).iter().map(|t| t.in_phase).sum();
@@ -139,7 +138,10 @@ fn case_five_combines_cases_one_and_two_with_phases() {
             let own = curve(case, forces);
             let as_five = curve(LoadCase::V, case.hub_forces(forces));
             for (a, b) in own.points.iter().zip(&as_five.points) {
-                assert!((z(a) - z(b)).norm() <= 1e-14 * z(a).norm().max(1e-12), "case {case:?}");
+                assert!(
+                    (z(a) - z(b)).norm() <= 1e-14 * z(a).norm().max(1e-12),
+                    "case {case:?}"
+                );
             }
         }
     }
@@ -157,7 +159,10 @@ fn forced_coordinates_match_the_direct_solve_and_the_response() {
             let full = settings(case, 0.0, Method::Full);
             let modal = forced_coordinates(&h, &m, &full, w).expect("modal");
             let direct = direct_coordinates(&h, &parameters, &full, w).expect("direct");
-            assert!((modal - direct).norm() <= 1e-10 * direct.norm(), "case {case:?}, ω = {w}");
+            assert!(
+                (modal - direct).norm() <= 1e-10 * direct.norm(),
+                "case {case:?}, ω = {w}"
+            );
             for method in [Method::Paper, Method::Full] {
                 let s = settings(case, 0.4, method);
                 let q = forced_coordinates(&h, &m, &s, w).expect("coordinates");
@@ -334,8 +339,13 @@ fn bad_response_inputs_are_refused() {
             },
             ..settings(LoadCase::V, 0.0, Method::Paper)
         };
-        let message = response_at(&h, &m, &s, 5.0).expect_err("refused").to_string();
-        assert!(message.contains(&format!("hub_forces.rear.{field}")), "{message}");
+        let message = response_at(&h, &m, &s, 5.0)
+            .expect_err("refused")
+            .to_string();
+        assert!(
+            message.contains(&format!("hub_forces.rear.{field}")),
+            "{message}"
+        );
     }
     // Undamped, exactly at resonance: unbounded but no NaN.
     let undamped = Parameters {

@@ -365,8 +365,7 @@ fn blade_passage_response_equals_single_responses() {
     );
     for (w, point) in trend.rotor_speeds.iter().zip(&trend.points) {
         let p = base.with_rotor_speed(*w);
-        let direct =
-            solver::response::direct_response(&h, &p, &settings, 3.0 * w).expect("direct");
+        let direct = solver::response::direct_response(&h, &p, &settings, 3.0 * w).expect("direct");
         assert!((point.amplitude - direct.amplitude).abs() < 1e-10 * direct.amplitude);
         assert_eq!(point.frequency, 3.0 * w);
         let modes = solver::solve(&h, &p).expect("solve");
@@ -455,13 +454,18 @@ fn incremental_analysis_equals_a_full_one() {
         ..settings
     };
     let mut previous = analyse(&h, &base, &settings).expect("first");
-    let runs = steps
-        .iter()
-        .map(|p| (p, &settings))
-        .chain([(&base, &five), (&base, &full), (&base, &settings)]);
+    let runs = steps.iter().map(|p| (p, &settings)).chain([
+        (&base, &five),
+        (&base, &full),
+        (&base, &settings),
+    ]);
     for (p, s) in runs {
         let incremental = analyse_from(&h, p, s, Some(&previous)).expect("incremental");
-        assert_eq!(incremental, analyse(&h, p, s).expect("full"), "{p:?}, {s:?}");
+        assert_eq!(
+            incremental,
+            analyse(&h, p, s).expect("full"),
+            "{p:?}, {s:?}"
+        );
         previous = incremental;
     }
 }

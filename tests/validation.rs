@@ -344,22 +344,48 @@ fn cli_refuses_bad_flags_and_files() {
     );
     assert_refused(
         &tandem(&[
-            "response", "--case", "I", "--front-force", "1", "--from", "1", "--to", "2",
-            "--points", "2",
+            "response",
+            "--case",
+            "I",
+            "--front-force",
+            "1",
+            "--from",
+            "1",
+            "--to",
+            "2",
+            "--points",
+            "2",
         ]),
         "need --case V",
     );
     assert_refused(
         &tandem(&[
-            "response", "--case", "V", "--rear-force=-1@5", "--from", "1", "--to", "2",
-            "--points", "2",
+            "response",
+            "--case",
+            "V",
+            "--rear-force=-1@5",
+            "--from",
+            "1",
+            "--to",
+            "2",
+            "--points",
+            "2",
         ]),
         "--rear-force: must be within [0",
     );
     assert_refused(
         &tandem(&[
-            "response", "--case", "V", "--front-force", "1@east", "--from", "1", "--to",
-            "2", "--points", "2",
+            "response",
+            "--case",
+            "V",
+            "--front-force",
+            "1@east",
+            "--from",
+            "1",
+            "--to",
+            "2",
+            "--points",
+            "2",
         ]),
         "invalid phase 'east'",
     );

@@ -363,7 +363,9 @@ fn named_field_ui(
     hover: &str,
 ) {
     let shown = *value;
-    let response = ui.add(configure(egui::DragValue::new(value))).on_hover_text(hover);
+    let response = ui
+        .add(configure(egui::DragValue::new(value)))
+        .on_hover_text(hover);
     response.widget_info(|| egui::WidgetInfo {
         label: Some(name.to_owned()),
         ..egui::WidgetInfo::drag_value(true, shown)

@@ -385,7 +385,10 @@ impl ModalSum {
 }
 
 fn check_inputs(settings: &ResponseSettings, frequencies: &[f64]) -> Result<(), SolveError> {
-    settings.hub_forces.validate().map_err(SolveError::Parameter)?;
+    settings
+        .hub_forces
+        .validate()
+        .map_err(SolveError::Parameter)?;
     let bad = |field: &str, message: String| {
         Err(SolveError::Parameter(FieldError {
             field: field.into(),
@@ -474,7 +477,13 @@ pub fn direct_coordinates(
     frequency: f64,
 ) -> Result<SVector<Complex<f64>, DOF>, SolveError> {
     parameters.validate().map_err(SolveError::Parameter)?;
-    check_inputs(&ResponseSettings { method: Method::Full, ..*settings }, &[frequency])?;
+    check_inputs(
+        &ResponseSettings {
+            method: Method::Full,
+            ..*settings
+        },
+        &[frequency],
+    )?;
     let k = stiffness_diagonal(helicopter, parameters);
     let g = parameters.structural_damping;
     let w2 = frequency * frequency;
