@@ -736,6 +736,46 @@ fn the_mode_shape_is_the_machine_or_the_papers_line_and_says_how_slow_it_plays()
 }
 
 #[test]
+fn clicking_the_response_shows_the_forced_motion_there() {
+    use tandem::app::Motion;
+    let mut harness = harness();
+    let (low, high) = (
+        recorded(&harness, "response.forcing_min"),
+        recorded(&harness, "response.forcing_max"),
+    );
+    let at = |w: f64| egui::pos2(low.x + (high.x - low.x) * (w / 200.0) as f32, low.y);
+    harness.drag_at(at(72.0));
+    harness.drop_at(at(72.0));
+    harness.run();
+    let app = harness.state();
+    let picked = app.state.forcing_frequency.expect("ω picked");
+    assert!((picked - 72.0).abs() <= 0.5, "{picked}");
+    assert_eq!(app.views.mode_shape.motion, Motion::Forced);
+    // Near mode 3 (72.4 rad/s) the forced motion is mostly mode 3.
+    let _ = harness.get_by_label(&format!(
+        "Forced at ω = {picked:.2} rad/s, case I (unit force at the front hub)"
+    ));
+    let shares = harness.query_by_label_contains("modal energy: mode 3");
+    assert!(shares.is_some(), "mode 3 leads at {picked}");
+    // Back to the blade passage: 3P = 90 rad/s at Ω = 30.
+    harness.get_by_label("blade passage").click();
+    harness.run();
+    assert_eq!(harness.state().state.forcing_frequency, None);
+    let _ = harness
+        .get_by_label("Forced at ω = 90.00 rad/s (3P), case I (unit force at the front hub)");
+    harness.get_by_label("mode").click();
+    harness.run();
+    harness.get_by_label("uncoupled").click();
+    harness.run();
+    // Mode 1 is the flapping of the blades, uncoupled at Ω.
+    assert!(
+        harness
+            .query_by_label_contains("faint: blade flapping alone, uncoupled at 30.00 rad/s")
+            .is_some()
+    );
+}
+
+#[test]
 fn the_lesson_can_be_followed_to_the_end_with_the_keyboard_alone() {
     use egui::Key;
     use tandem::lessons::Lesson;

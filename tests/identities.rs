@@ -525,3 +525,50 @@ fn the_fuselage_bending_mode_has_two_nodes() {
     let rigid = mode_shape(&h, &solver::Coefficients(translation));
     assert!(fuselage_nodes(&rigid).is_empty());
 }
+
+/// The uncoupled component each coupled mode is mostly made of (the mode-shape overlay) at
+/// Ω = 30: the two flapping modes, the two blade-bending modes, the fuselage mode and the engine
+/// (fig. 3's descriptions); and each component's part keeps only its own coordinates.
+#[test]
+fn each_mode_has_its_dominant_uncoupled_component() {
+    use tandem::solver::shape::Component;
+    let h = helicopter(&preset_model());
+    let p = Parameters::of(&h);
+    let modes = solve(&h, &p);
+    let found: Vec<Component> = modes
+        .elastic
+        .iter()
+        .map(|m| Component::dominant(&h, &m.coefficients))
+        .collect();
+    assert_eq!(
+        found,
+        [
+            Component::Flapping,
+            Component::Flapping,
+            Component::BladeBending,
+            Component::BladeBending,
+            Component::FuselageBending,
+            Component::Engine,
+        ]
+    );
+    // Each coupled frequency lies near its component's, nearer than to any other component.
+    for (mode, component) in modes.elastic.iter().zip(&found) {
+        let own = (mode.frequency - component.frequency(&h, &p)).abs();
+        for other in Component::ALL {
+            assert!(own <= (mode.frequency - other.frequency(&h, &p)).abs() + 1e-9);
+        }
+        let part = component.part(&mode.coefficients);
+        for c in Coordinate::ALL {
+            let kept = component.coordinates().contains(&c);
+            assert_eq!(
+                part.get(c),
+                if kept { mode.coefficients.get(c) } else { 0.0 }
+            );
+        }
+    }
+    assert_eq!(Component::Flapping.frequency(&h, &p), 30.0);
+    assert_eq!(
+        Component::FuselageBending.frequency(&h, &p),
+        p.fuselage_bending_frequency
+    );
+}

@@ -356,3 +356,35 @@ fn bad_response_inputs_are_refused() {
     let at = response_at(&h, &mu, &paper, mu.elastic[2].frequency).expect("point");
     assert!(!at.in_phase.is_nan() && !at.amplitude.is_nan());
 }
+
+/// Forced at a natural frequency, by hub forces in proportion to the mode's own hub motion (a
+/// case V), the motion is mostly that mode. Shares sum to 1.
+#[test]
+fn forced_at_a_natural_frequency_the_motion_is_that_mode() {
+    let h = preset();
+    let m = modes(&h, &Parameters::of(&h));
+    for mode in &m.elastic {
+        // Case V with each hub's force in proportion to the mode's own hub deflection.
+        let hub = |at: f64| {
+            let d = station_row(&h, at).dot(&mode.vector());
+            HubForce::new(d.abs(), if d < 0.0 { 180.0 } else { 0.0 })
+        };
+        let s = ResponseSettings {
+            hub_forces: HubForces {
+                front: hub(0.0),
+                rear: hub(1.0),
+            },
+            ..settings(LoadCase::V, 0.0, Method::Paper)
+        };
+        let shares = response::modal_shares(&h, &m, &s, mode.frequency).expect("shares");
+        let total: f64 = shares.iter().map(|(_, x)| x).sum();
+        assert!((total - 1.0).abs() < 1e-12);
+        let (number, share) = shares
+            .iter()
+            .copied()
+            .max_by(|a, b| a.1.total_cmp(&b.1))
+            .expect("a mode");
+        assert_eq!(number, mode.number, "{shares:?}");
+        assert!(share > 0.5, "mode {}: {share}", mode.number);
+    }
+}

@@ -49,6 +49,7 @@ fn edited_state() -> AppState {
         rear: HubForce::new(0.25, -120.5),
     };
     state.method = Method::Full;
+    state.forcing_frequency = Some(88.5);
     state.selected_mode = 3;
     state.units = Units {
         frequency: FrequencyUnit::CyclesPerMinute,
@@ -133,6 +134,7 @@ fn hostile_links_open_the_defaults_with_a_message() {
         (with_field("g", "abc"), "invalid float"),
         (with_field("case", "VI"), "unknown variant"),
         (with_field("fa", "-1"), "hub_forces.front.amplitude"),
+        (with_field("fw", "-3"), "forcing_frequency"),
         (with_field("rp", "NaN"), "hub_forces.rear.phase"),
         (with_field("preset", "nope"), "preset"),
         (with_field("model", "!!!"), "base64"),

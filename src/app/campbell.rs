@@ -139,13 +139,7 @@ fn record_positions(
     axes: Axes,
 ) {
     let mid = transform.frame().center().y;
-    let at = |name: &str, x: f32, y: f32| {
-        layout::record(
-            ctx,
-            name,
-            egui::Rect::from_min_size(egui::pos2(x, y), egui::Vec2::ZERO),
-        );
-    };
+    let at = |name: &str, x: f32, y: f32| layout::record_point(ctx, name, x, y);
     let (low, high) = analysis.settings.rotor_speed_range;
     at(
         "campbell.rotor_speed_min",

@@ -68,6 +68,15 @@ pub fn record(ctx: &egui::Context, name: &str, rect: Rect) {
     });
 }
 
+/// Records a point (an empty rectangle at `x`, `y`), e.g. where a plot puts a value.
+pub fn record_point(ctx: &egui::Context, name: &str, x: f32, y: f32) {
+    record(
+        ctx,
+        name,
+        Rect::from_min_size(egui::pos2(x, y), egui::Vec2::ZERO),
+    );
+}
+
 /// The rectangles recorded so far this frame.
 pub fn rects(ctx: &egui::Context) -> Rects {
     ctx.data(|d| d.get_temp::<Rects>(key()).unwrap_or_default())

@@ -37,7 +37,7 @@ mod view;
 use egui::Ui;
 
 pub use self::lower::{LowerTab, LowerView};
-pub use self::mode_shape::{ModeShapeView, ShapeView};
+pub use self::mode_shape::{ModeShapeView, Motion, ShapeView};
 pub use self::response::ResponseView;
 pub use self::state::{AppState, PRESENTATION_ZOOM, Panel, Theme, Views, ZOOM_RANGE};
 pub use self::style::{curve_mode_number, install_fonts, mode_color};
@@ -631,6 +631,13 @@ impl TandemApp {
             }
             Action::SetCase(case) => self.state.case = case,
             Action::SetHubForces(forces) => self.state.hub_forces = forces,
+            Action::SetForcingFrequency(frequency) => {
+                self.state.forcing_frequency = frequency;
+                // Picking ω is asking to see the motion there.
+                if frequency.is_some() {
+                    self.views.mode_shape.motion = Motion::Forced;
+                }
+            }
             Action::SetMethod(method) => self.state.method = method,
             Action::SetUnits(units) => self.state.units = units,
             Action::SelectPreset(index) => self.select_preset(index),

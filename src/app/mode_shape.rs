@@ -8,7 +8,10 @@ use super::export::ExportButtons;
 use super::layout;
 use super::style::{Ink, mode_color};
 use super::view::{Action, Inputs, View};
-use crate::solver::shape::{EnergyShares, ModeShape, energy_shares, fuselage_nodes, mode_shape};
+use crate::solver::response::{forced_coordinates, modal_shares, station_row};
+use crate::solver::shape::{
+    Component, EnergyShares, ModeShape, energy_shares, fuselage_nodes, mode_shape,
+};
 use crate::solver::{Coefficients, DOF, ElasticMode};
 
 /// The mode-shape panel's own state.
@@ -23,6 +26,24 @@ pub struct ModeShapeView {
     pub superpose: bool,
     /// The machine seen from the side, or the paper's unfolded σ-line.
     pub view: ShapeView,
+    /// A natural mode, or the forced motion at the forcing frequency.
+    #[serde(default)]
+    pub motion: Motion,
+    /// Overlay the mode's dominant uncoupled component mode.
+    #[serde(default)]
+    pub uncoupled: bool,
+}
+
+/// What moves.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Motion {
+    /// The selected natural mode (or all of them).
+    #[default]
+    Mode,
+    /// The forced response to the load case at the forcing frequency: every mode with its
+    /// complex amplitude.
+    Forced,
 }
 
 /// How the mode is drawn.
@@ -53,10 +74,17 @@ impl Default for ModeShapeView {
             amplitude: 40.0,
             superpose: false,
             view: ShapeView::default(),
+            motion: Motion::default(),
+            uncoupled: false,
         }
     }
 }
 
+const UNCOUPLED_HOVER: &str = "Faint: the component the mode is mostly made of, moving alone \
+    as it would uncoupled (its coordinates only); the difference from the coupled shape is the \
+    coupling";
+const FORCED_HOVER: &str = "The cockpit's amplitude per unit force, and the modes carrying most \
+    of the motion (|η_r|² M_r): near a natural frequency that mode dominates the shape";
 const ENERGY_HOVER: &str =
     "Share of the mode's kinetic energy in each component (displacement fields of eqs. 3–6)";
 
@@ -65,29 +93,107 @@ pub const AMPLITUDE_RANGE: (f64, f64) = (5.0, 120.0);
 
 impl View for ModeShapeView {
     fn ui(&mut self, ui: &mut Ui, inputs: Inputs<'_>) -> Vec<Action> {
-        let Inputs {
-            state,
-            analysis,
-            helicopter,
-        } = inputs;
-        let modes = &analysis.modes.elastic;
-        let Some(selected) = modes.get(state.selected_mode) else {
+        let Some(selected) = inputs
+            .analysis
+            .modes
+            .elastic
+            .get(inputs.state.selected_mode)
+        else {
             ui.label("No elastic mode");
             return Vec::new();
         };
-        let omega = analysis.parameters.rotor_speed;
+        let title = match self.motion {
+            Motion::Mode => mode_title(inputs, selected),
+            Motion::Forced => forced_title(inputs),
+        };
         let buttons = ui
             .horizontal_wrapped(|ui| {
-                ui.label(format!(
-                    "Mode {} ({:?}) at {}",
-                    selected.number,
-                    selected.symmetry,
-                    state.units.frequency.format(selected.frequency, omega, 2)
-                ));
+                ui.label(title);
                 ExportButtons::ui(ui, "mode_shape", "the mode shape", false)
             })
             .inner;
-        ui.horizontal_wrapped(|ui| self.controls_ui(ui));
+        let mut actions = Vec::new();
+        ui.horizontal_wrapped(|ui| {
+            self.controls_ui(ui);
+            if self.motion == Motion::Forced
+                && inputs.state.forcing_frequency.is_some()
+                && ui
+                    .button("blade passage")
+                    .on_hover_text("Force at the front rotor's blade-passage frequency again")
+                    .clicked()
+            {
+                actions.push(Action::SetForcingFrequency(None));
+            }
+        });
+        let time = ui.input(|i| i.time);
+        let shapes = match self.motion {
+            Motion::Mode => self.mode_shapes_ui(ui, inputs, selected, time),
+            Motion::Forced => self.forced_shapes_ui(ui, inputs, time),
+        };
+        if self.playing {
+            ui.ctx().request_repaint();
+        }
+        let neutral = mode_shape(inputs.helicopter, &Coefficients([0.0; DOF]));
+        let rest = ui.visuals().weak_text_color().gamma_multiply(0.5);
+        let area = self.plot_ui(ui, &shapes, &neutral, rest);
+        layout::record(ui.ctx(), "mode_shape.plot", area);
+        actions.extend(buttons.actions("tandem-mode-shape", area, None));
+        actions
+    }
+}
+
+/// One drawn shape: its legend name, colour and lines; an overlay is drawn thin and faint.
+struct Drawn {
+    name: String,
+    color: Color32,
+    shape: ModeShape,
+    overlay: bool,
+}
+
+fn mode_title(inputs: Inputs<'_>, mode: &ElasticMode) -> String {
+    let omega = inputs.analysis.parameters.rotor_speed;
+    format!(
+        "Mode {} ({:?}) at {}",
+        mode.number,
+        mode.symmetry,
+        inputs
+            .state
+            .units
+            .frequency
+            .format(mode.frequency, omega, 2)
+    )
+}
+
+fn forced_title(inputs: Inputs<'_>) -> String {
+    let omega = inputs.analysis.parameters.rotor_speed;
+    let w = inputs.forcing_frequency();
+    let per_rev = if omega > 0.0 && inputs.state.forcing_frequency.is_none() {
+        format!(" ({}P)", inputs.helicopter.model.rotor.front.blades)
+    } else {
+        String::new()
+    };
+    format!(
+        "Forced at ω = {}{per_rev}, {}",
+        inputs.state.units.frequency.format(w, omega, 2),
+        inputs.analysis.settings.response.case_label()
+    )
+}
+
+impl ModeShapeView {
+    /// The selected mode (or all), its energy shares, and the uncoupled overlay.
+    fn mode_shapes_ui(
+        &self,
+        ui: &mut Ui,
+        inputs: Inputs<'_>,
+        selected: &ElasticMode,
+        time: f64,
+    ) -> Vec<Drawn> {
+        let Inputs {
+            analysis,
+            helicopter,
+            ..
+        } = inputs;
+        let modes = &analysis.modes.elastic;
         let EnergyShares {
             fuselage,
             rotors,
@@ -100,48 +206,126 @@ impl View for ModeShapeView {
             100.0 * engine
         ))
         .on_hover_text(ENERGY_HOVER);
-        if self.playing {
-            ui.ctx().request_repaint();
-            if let Some(slowest) = modes_drawn_slowest(self.superpose, modes, selected) {
-                let hertz = crate::report::hertz(slowest.frequency);
-                ui.label(format!(
-                    "slowed {:.0}×: mode {} ({hertz:.2} Hz) takes {PERIOD_SECONDS:.0} s a cycle",
-                    hertz * PERIOD_SECONDS,
-                    slowest.number
-                ));
-            }
+        let component = Component::dominant(helicopter, &selected.coefficients);
+        if self.uncoupled && !self.superpose {
+            let omega = analysis.parameters.rotor_speed;
+            let w = component.frequency(helicopter, &analysis.parameters);
+            ui.label(format!(
+                "faint: {} alone, uncoupled at {} (coupled {})",
+                component.name(),
+                inputs.state.units.frequency.format(w, omega, 2),
+                inputs
+                    .state
+                    .units
+                    .frequency
+                    .format(selected.frequency, omega, 2)
+            ))
+            .on_hover_text(UNCOUPLED_HOVER);
+        }
+        if self.playing
+            && let Some(slowest) = modes_drawn_slowest(self.superpose, modes, selected)
+        {
+            slowed_ui(ui, &format!("mode {}", slowest.number), slowest.frequency);
         }
         let drawn: Vec<&ElasticMode> = if self.superpose {
             modes.iter().collect()
         } else {
             vec![selected]
         };
-        let time = ui.input(|i| i.time);
-        let neutral = mode_shape(helicopter, &Coefficients([0.0; DOF]));
-        let shapes: Vec<(String, Color32, ModeShape)> = drawn
+        let mut shapes: Vec<Drawn> = drawn
             .iter()
-            .map(|mode| {
-                let scaled = self.scaled(mode, &drawn, time);
-                (
-                    format!("mode {}", mode.number),
-                    mode_color(mode.number),
-                    mode_shape(helicopter, &scaled),
-                )
+            .map(|mode| Drawn {
+                name: format!("mode {}", mode.number),
+                color: mode_color(mode.number),
+                shape: mode_shape(helicopter, &self.scaled(mode, &drawn, time)),
+                overlay: false,
             })
             .collect();
-        let rest = ui.visuals().weak_text_color().gamma_multiply(0.5);
-        let area = self.plot_ui(ui, &shapes, &neutral, rest);
-        layout::record(ui.ctx(), "mode_shape.plot", area);
-        buttons.actions("tandem-mode-shape", area, None)
+        if self.uncoupled && !self.superpose {
+            let scaled = self.scaled(selected, &drawn, time);
+            shapes.push(Drawn {
+                name: format!("{} alone", component.name()),
+                color: mode_color(selected.number).gamma_multiply(0.45),
+                shape: mode_shape(helicopter, &component.part(&scaled)),
+                overlay: true,
+            });
+        }
+        shapes
     }
-}
 
-impl ModeShapeView {
+    /// The forced motion Re[q e^{iωt}] of every coordinate, with the modes' shares.
+    fn forced_shapes_ui(&self, ui: &mut Ui, inputs: Inputs<'_>, time: f64) -> Vec<Drawn> {
+        let Inputs {
+            analysis,
+            helicopter,
+            ..
+        } = inputs;
+        let w = inputs.forcing_frequency();
+        let settings = &analysis.settings.response;
+        let solved = forced_coordinates(helicopter, &analysis.modes, settings, w)
+            .and_then(|q| Ok((q, modal_shares(helicopter, &analysis.modes, settings, w)?)));
+        let (q, shares) = match solved {
+            Ok(found) if w > 0.0 => found,
+            Ok(_) => {
+                ui.label("At rest there is no blade passage: click the response plot to pick ω.");
+                return Vec::new();
+            }
+            Err(e) => {
+                ui.label(format!("No forced motion: {e}"));
+                return Vec::new();
+            }
+        };
+        let cockpit = station_row(helicopter, settings.station)
+            .map(nalgebra::Complex::from)
+            .dot(&q);
+        let mut shares = shares;
+        shares.sort_by(|a, b| b.1.total_cmp(&a.1));
+        let leading: Vec<String> = shares
+            .iter()
+            .take(2)
+            .filter(|(_, share)| *share >= 0.05)
+            .map(|(number, share)| format!("mode {number} {:.0} %", 100.0 * share))
+            .collect();
+        ui.label(format!(
+            "cockpit {:.3e} in/lb; modal energy: {}",
+            cockpit.norm(),
+            leading.join(", ")
+        ))
+        .on_hover_text(FORCED_HOVER);
+        if self.playing {
+            slowed_ui(ui, "the forcing", w);
+        }
+        let phase = if self.playing {
+            std::f64::consts::TAU * time / PERIOD_SECONDS
+        } else {
+            0.0
+        };
+        let largest = q.iter().fold(0.0_f64, |a, x| a.max(x.norm()));
+        let scale = if largest > 0.0 {
+            self.amplitude / largest
+        } else {
+            0.0
+        };
+        let turn = nalgebra::Complex::from_polar(scale, phase);
+        let coefficients = Coefficients(std::array::from_fn(|i| (q[i] * turn).re));
+        let color = shares
+            .first()
+            .map_or(Ink::of(ui.visuals()).strong, |(number, _)| {
+                mode_color(*number)
+            });
+        vec![Drawn {
+            name: "forced motion".into(),
+            color,
+            shape: mode_shape(helicopter, &coefficients),
+            overlay: false,
+        }]
+    }
+
     /// The plot of the drawn shapes over the machine at rest; its region (for a PNG).
     fn plot_ui(
         &self,
         ui: &mut Ui,
-        shapes: &[(String, Color32, ModeShape)],
+        shapes: &[Drawn],
         neutral: &ModeShape,
         rest: Color32,
     ) -> egui::Rect {
@@ -160,8 +344,8 @@ impl ModeShapeView {
                     .x_axis_label("σ, rearward from the front rotor disk (in)")
                     .show(ui, |plot| {
                         shape_items(plot, neutral, rest, "at rest");
-                        for (name, color, shape) in shapes {
-                            shape_items(plot, shape, *color, name);
+                        for d in shapes {
+                            shape_items(plot, &d.shape, d.color, &d.name);
                         }
                     }),
                 ShapeView::Machine => plot
@@ -170,9 +354,10 @@ impl ModeShapeView {
                     .include_y(REAR_MAST + 1.2 * amplitude)
                     .x_axis_label("σ (in), rearward; deflections exaggerated")
                     .show(ui, |plot| {
-                        machine_items(plot, neutral, rest, "at rest");
-                        for (name, color, shape) in shapes {
-                            machine_items(plot, shape, *color, name);
+                        machine_items(plot, neutral, rest, "at rest", 1.0);
+                        for d in shapes {
+                            let width = if d.overlay { 0.5 } else { 1.0 };
+                            machine_items(plot, &d.shape, d.color, &d.name, width);
                         }
                         marks_items(plot, shapes, neutral, ink);
                     }),
@@ -195,8 +380,19 @@ impl ModeShapeView {
             .on_hover_text("The helicopter seen from the side");
         ui.selectable_value(&mut self.view, ShapeView::Sigma, "as in fig. 3")
             .on_hover_text("The paper's unfolded line: front blade, fuselage, rear blade along σ");
-        ui.checkbox(&mut self.superpose, "all modes")
-            .on_hover_text("Superpose every mode, each moving at its true relative frequency");
+        ui.selectable_value(&mut self.motion, Motion::Mode, "mode")
+            .on_hover_text("The selected natural mode");
+        ui.selectable_value(&mut self.motion, Motion::Forced, "forced")
+            .on_hover_text(
+                "The forced motion at the forcing frequency (click the response plot to pick \
+                 it; the blade passage by default)",
+            );
+        if self.motion == Motion::Mode {
+            ui.checkbox(&mut self.superpose, "all modes")
+                .on_hover_text("Superpose every mode, each moving at its true relative frequency");
+            ui.checkbox(&mut self.uncoupled, "uncoupled")
+                .on_hover_text(UNCOUPLED_HOVER);
+        }
         let (low, high) = AMPLITUDE_RANGE;
         ui.add(egui::Slider::new(&mut self.amplitude, low..=high).text("scale (in)"))
             .on_hover_text("Largest deflection drawn, inches");
@@ -229,6 +425,15 @@ impl ModeShapeView {
     }
 }
 
+/// "slowed 31×: mode 5 (14.7 Hz) takes 2 s a cycle".
+fn slowed_ui(ui: &mut Ui, what: &str, frequency: f64) {
+    let hertz = crate::report::hertz(frequency);
+    ui.label(format!(
+        "slowed {:.0}×: {what} ({hertz:.2} Hz) takes {PERIOD_SECONDS:.0} s a cycle",
+        hertz * PERIOD_SECONDS
+    ));
+}
+
 /// The slowest mode drawn: the selected one, or with every mode superposed the lowest.
 fn modes_drawn_slowest<'a>(
     superpose: bool,
@@ -246,9 +451,19 @@ fn modes_drawn_slowest<'a>(
 /// [`crate::solver::shape`]): the fuselage beam; each rotor's mast on its hub and its two
 /// blades seen edge-on, both halves of the disc deflecting alike (all blades move together);
 /// the engine as a block on a spring above its mount.
-fn machine_items(plot: &mut PlotUi<'_>, shape: &ModeShape, color: Color32, name: &str) {
+fn machine_items(
+    plot: &mut PlotUi<'_>,
+    shape: &ModeShape,
+    color: Color32,
+    name: &str,
+    thickness: f32,
+) {
     let line = |plot: &mut PlotUi<'_>, points: Vec<[f64; 2]>, width: f32| {
-        plot.line(Line::new(name.to_owned(), points).color(color).width(width));
+        plot.line(
+            Line::new(name.to_owned(), points)
+                .color(color)
+                .width(width * thickness),
+        );
     };
     line(plot, shape.fuselage.clone(), 5.0);
     // The front blade runs tip to hinge, the rear one hinge to tip.
@@ -308,12 +523,7 @@ fn machine_items(plot: &mut PlotUi<'_>, shape: &ModeShape, color: Color32, name:
 
 /// The cockpit (at the front hub, where the response is read) and the nodes of each drawn
 /// fuselage line.
-fn marks_items(
-    plot: &mut PlotUi<'_>,
-    shapes: &[(String, Color32, ModeShape)],
-    rest: &ModeShape,
-    ink: Ink,
-) {
+fn marks_items(plot: &mut PlotUi<'_>, shapes: &[Drawn], rest: &ModeShape, ink: Ink) {
     if let Some(&[sigma, _]) = rest.fuselage.first() {
         plot.points(
             Points::new("cockpit", vec![[sigma, -12.0]])
@@ -325,7 +535,8 @@ fn marks_items(
     }
     let nodes: Vec<[f64; 2]> = shapes
         .iter()
-        .flat_map(|(_, _, shape)| fuselage_nodes(shape))
+        .filter(|d| !d.overlay)
+        .flat_map(|d| fuselage_nodes(&d.shape))
         .map(|sigma| [sigma, 0.0])
         .collect();
     plot.points(

@@ -20,7 +20,8 @@ pub struct ResponseView {
 }
 
 const HOVER: &str = "Response at the front-hub station (s/l = 0) per unit force, in/lb: \
-    in-phase X, out-of-phase Y and amplitude |φ|; φ(t) = Re[(X − iY) e^{iωt}]";
+    in-phase X, out-of-phase Y and amplitude |φ|; φ(t) = Re[(X − iY) e^{iωt}]. Click the plot \
+    to see the forced motion at that frequency in the mode shape.";
 
 /// The plot's axes: forcing frequency in the chosen unit, response in 1e-3 in/lb or log10.
 #[derive(Clone, Copy)]
@@ -74,16 +75,9 @@ impl View for ResponseView {
             x_scale: unit.scale(omega).unwrap_or(1.0),
             log: self.log_amplitude,
         };
-        let blade_passage = analysis
-            .campbell
-            .per_rev
-            .iter()
-            .filter(|l| l.blade_passage)
-            .map(|l| f64::from(l.harmonic))
-            .fold(f64::INFINITY, f64::min);
         let selected = analysis.modes.elastic.get(state.selected_mode);
         let ink = Ink::of(ui.visuals());
-        let (_, area) = layout::region(ui, |ui| {
+        let (plot, area) = layout::region(ui, |ui| {
             Plot::new("response")
                 .legend(compact_legend(Corner::RightTop))
                 .x_axis_label(format!("forcing frequency ω ({})", unit.symbol()))
@@ -95,19 +89,7 @@ impl View for ResponseView {
                 .allow_drag(false)
                 .allow_scroll(false)
                 .show(ui, |plot| {
-                    for mode in &analysis.modes.elastic {
-                        plot.vline(
-                            VLine::new("natural frequencies", mode.frequency * axes.x_scale)
-                                .style(LineStyle::Dashed { length: 5.0 })
-                                .stroke(Stroke::new(1.5, mode_color(mode.number))),
-                        );
-                    }
-                    for n in [2.0, blade_passage].into_iter().filter(|n| n.is_finite()) {
-                        plot.vline(
-                            VLine::new("2P and blade passage", n * omega * axes.x_scale)
-                                .stroke(Stroke::new(2.0, HARMONIC)),
-                        );
-                    }
+                    marker_items(plot, inputs, axes, ink);
                     curve_items(plot, curve, axes, ink);
                     if let Some(mode) = selected {
                         let index = state.selected_mode;
@@ -126,15 +108,70 @@ impl View for ResponseView {
                             .width(2.0),
                         );
                     }
+                    plot.pointer_coordinate()
                 })
         });
         layout::record(ui.ctx(), "response.plot", area);
+        // Where the ends of the forcing range are, for the tests' clicks.
+        let mid = plot.transform.frame().center().y;
+        let (low, high) = analysis.settings.forcing_range;
+        for (name, w) in [
+            ("response.forcing_min", low),
+            ("response.forcing_max", high),
+        ] {
+            let x = plot.transform.position_from_point_x(w * axes.x_scale);
+            layout::record_point(ui.ctx(), name, x, mid);
+        }
+        let picked = plot
+            .inner
+            .filter(|_| plot.response.clicked())
+            .map(|pointer| pointer.x / axes.x_scale)
+            .filter(|w| w.is_finite() && *w > 0.0);
         let csv = || response_report(omega, curve, Format::Csv);
-        buttons.actions(
+        let mut actions = buttons.actions(
             &format!("tandem-response-case-{}", curve.settings.case.name()),
             area,
             Some(&csv),
-        )
+        );
+        if let Some(w) = picked {
+            // To 0.1 rad/s, as the rotor speed is picked on the Campbell diagram.
+            actions.push(Action::SetForcingFrequency(Some((w * 10.0).round() / 10.0)));
+        }
+        actions
+    }
+}
+
+/// The natural frequencies (dashed, in each mode's colour), 2P and the blade passage, and the
+/// forced motion's frequency if one was picked.
+fn marker_items(plot: &mut PlotUi<'_>, inputs: Inputs<'_>, axes: Axes, ink: Ink) {
+    let analysis = inputs.analysis;
+    for mode in &analysis.modes.elastic {
+        plot.vline(
+            VLine::new("natural frequencies", mode.frequency * axes.x_scale)
+                .style(LineStyle::Dashed { length: 5.0 })
+                .stroke(Stroke::new(1.5, mode_color(mode.number))),
+        );
+    }
+    let blade_passage = analysis
+        .campbell
+        .per_rev
+        .iter()
+        .filter(|l| l.blade_passage)
+        .map(|l| f64::from(l.harmonic))
+        .fold(f64::INFINITY, f64::min);
+    let omega = analysis.parameters.rotor_speed;
+    for n in [2.0, blade_passage].into_iter().filter(|n| n.is_finite()) {
+        plot.vline(
+            VLine::new("2P and blade passage", n * omega * axes.x_scale)
+                .stroke(Stroke::new(2.0, HARMONIC)),
+        );
+    }
+    if let Some(w) = inputs.state.forcing_frequency {
+        plot.vline(
+            VLine::new("forced motion ω", w * axes.x_scale)
+                .style(LineStyle::Dotted { spacing: 3.0 })
+                .stroke(Stroke::new(2.0, ink.strong)),
+        );
     }
 }
 

@@ -43,6 +43,11 @@ pub fn restore(state: AppState, views: Views) -> Result<Restored, String> {
     }
     state.parameters.validate().map_err(|e| e.to_string())?;
     state.hub_forces.validate().map_err(|e| e.to_string())?;
+    if let Some(w) = state.forcing_frequency
+        && !(w.is_finite() && w > 0.0)
+    {
+        return Err(format!("forcing_frequency: must be > 0 rad/s, got {w}"));
+    }
     let (low, high) = ZOOM_RANGE;
     if !(low..=high).contains(&views.zoom) {
         return Err(format!(
@@ -139,6 +144,9 @@ struct Link {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     rp: Option<f64>,
     method: Method,
+    /// The forced motion's frequency, rad/s, if picked.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    fw: Option<f64>,
     mode: usize,
     fu: FrequencyUnit,
     su: RotorSpeedUnit,
@@ -172,6 +180,7 @@ pub fn to_fragment(state: &AppState) -> Result<String, String> {
         ra: v.then_some(forces.rear.amplitude),
         rp: v.then_some(forces.rear.phase),
         method: state.method,
+        fw: state.forcing_frequency,
         mode: state.selected_mode,
         fu: state.units.frequency,
         su: state.units.rotor_speed,
@@ -248,6 +257,7 @@ pub fn from_fragment(fragment: &str) -> Result<Restored, String> {
             ),
         },
         method: link.method,
+        forcing_frequency: link.fw,
         selected_mode: link.mode,
         units: Units {
             frequency: link.fu,

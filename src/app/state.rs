@@ -31,6 +31,9 @@ pub struct AppState {
     pub hub_forces: HubForces,
     /// Modal sum over the elastic modes or all modes.
     pub method: Method,
+    /// Forcing frequency of the forced motion, rad/s; none: the front rotor's blade passage.
+    #[serde(default)]
+    pub forcing_frequency: Option<f64>,
     /// Index of the selected elastic mode at the current Ω.
     pub selected_mode: usize,
     /// Display units.
@@ -50,6 +53,7 @@ impl AppState {
             case: LoadCase::I,
             hub_forces: HubForces::DEFAULT,
             method: Method::Paper,
+            forcing_frequency: None,
             selected_mode: 0,
             units: Units::default(),
             editor_open: false,

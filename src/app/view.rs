@@ -20,6 +20,17 @@ pub struct Inputs<'a> {
     pub helicopter: &'a Helicopter,
 }
 
+impl Inputs<'_> {
+    /// The forced motion's frequency, rad/s: the one picked on the response plot, else the
+    /// front rotor's blade passage (p Ω; 0 at rest).
+    pub fn forcing_frequency(&self) -> f64 {
+        self.state.forcing_frequency.unwrap_or_else(|| {
+            f64::from(self.helicopter.model.rotor.front.blades)
+                * self.analysis.parameters.rotor_speed
+        })
+    }
+}
+
 /// A change a panel asks for.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Action {
@@ -32,6 +43,8 @@ pub enum Action {
     SetCase(LoadCase),
     /// Case V's forces at the hubs.
     SetHubForces(HubForces),
+    /// The forced motion's frequency, rad/s (none: the blade passage).
+    SetForcingFrequency(Option<f64>),
     SetMethod(Method),
     SetUnits(Units),
     SelectPreset(usize),

@@ -468,6 +468,32 @@ pub fn forced_coordinates(
     Ok(sum.coordinates(frequency, modes.parameters.structural_damping))
 }
 
+/// Each elastic mode's share of the forced motion at one frequency: |η_r|² M_r over the sum,
+/// η_r = A_r / (1 − β_r² + ig) being its complex modal amplitude; ascending mode numbers.
+pub fn modal_shares(
+    helicopter: &Helicopter,
+    modes: &Modes,
+    settings: &ResponseSettings,
+    frequency: f64,
+) -> Result<Vec<(usize, f64)>, SolveError> {
+    check_inputs(settings, &[frequency])?;
+    let sum = ModalSum::new(helicopter, modes, settings);
+    let damping = modes.parameters.structural_damping;
+    let energies: Vec<f64> = sum
+        .elastic
+        .iter()
+        .zip(&modes.elastic)
+        .map(|(term, mode)| term.factor(frequency, damping).norm_sqr() * mode.generalized_mass)
+        .collect();
+    let total: f64 = energies.iter().sum();
+    Ok(modes
+        .elastic
+        .iter()
+        .zip(energies)
+        .map(|(mode, e)| (mode.number, if total > 0.0 { e / total } else { 0.0 }))
+        .collect())
+}
+
 /// The direct solve's coordinates q = (K(1 + ig) − ω²M)⁻¹ f (the cross-check of
 /// [`forced_coordinates`] with [`Method::Full`]).
 pub fn direct_coordinates(

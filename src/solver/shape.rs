@@ -168,3 +168,87 @@ pub fn energy_shares(helicopter: &Helicopter, q: &Coefficients) -> EnergyShares 
         }
     }
 }
+
+/// An uncoupled component mode of the paper's model (PHYSICS.md §13's uncoupled curves): the
+/// coordinates it moves and its own frequency.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+pub enum Component {
+    /// Rigid flapping of both rotors' blades, a0 and c0: Ω.
+    Flapping,
+    /// First bending of both rotors' blades, a1 and c1: √(ω_1² + K Ω²).
+    BladeBending,
+    /// Fuselage bending b1: ω_f1.
+    FuselageBending,
+    /// The engine on its mount w_f: ω_e.
+    Engine,
+}
+
+impl Component {
+    /// The components of the elastic modes (the rigid b0, b̄0 are no component mode).
+    pub const ALL: [Self; 4] = [
+        Self::Flapping,
+        Self::BladeBending,
+        Self::FuselageBending,
+        Self::Engine,
+    ];
+
+    /// The coordinates the component moves.
+    pub const fn coordinates(self) -> &'static [super::Coordinate] {
+        match self {
+            Self::Flapping => &[A0, C0],
+            Self::BladeBending => &[A1, C1],
+            Self::FuselageBending => &[B1],
+            Self::Engine => &[Wf],
+        }
+    }
+
+    /// What it is called.
+    pub const fn name(self) -> &'static str {
+        match self {
+            Self::Flapping => "blade flapping",
+            Self::BladeBending => "blade bending",
+            Self::FuselageBending => "fuselage bending",
+            Self::Engine => "engine on its mount",
+        }
+    }
+
+    /// The uncoupled frequency, rad/s (of the front rotor for the blades' components).
+    pub fn frequency(self, helicopter: &Helicopter, parameters: &super::Parameters) -> f64 {
+        let omega = parameters.rotor_speed;
+        match self {
+            Self::Flapping => omega,
+            Self::BladeBending => helicopter
+                .front
+                .rotating_bending_frequency(omega, parameters.southwell_front),
+            Self::FuselageBending => parameters.fuselage_bending_frequency,
+            Self::Engine => helicopter.engine.mount_frequency,
+        }
+    }
+
+    /// The part of `q` in this component: its coordinates kept, the others zero.
+    pub fn part(self, q: &Coefficients) -> Coefficients {
+        let mut part = [0.0; super::DOF];
+        for c in self.coordinates() {
+            part[c.index()] = q.get(*c);
+        }
+        Coefficients(part)
+    }
+
+    /// The component a mode is mostly made of: the largest Σ M_ii q_i² over its coordinates
+    /// (the kinetic energy each would have alone), ties to the first in [`Component::ALL`].
+    pub fn dominant(helicopter: &Helicopter, q: &Coefficients) -> Self {
+        let own = |c: Self| -> f64 {
+            c.coordinates()
+                .iter()
+                .map(|x| helicopter.mass[(x.index(), x.index())] * q.get(*x).powi(2))
+                .sum()
+        };
+        Self::ALL
+            .into_iter()
+            .fold((Self::Flapping, f64::NEG_INFINITY), |(best, e), c| {
+                let energy = own(c);
+                if energy > e { (c, energy) } else { (best, e) }
+            })
+            .0
+    }
+}
