@@ -681,6 +681,8 @@ fn the_projector_view_shows_two_large_plots_and_the_sliders() {
         .expect("body text")
         .size;
     assert!(body * harness.ctx.zoom_factor() >= 24.0, "{body} pt");
+    // Lines thicker than the zoom alone makes them.
+    assert_eq!(tandem::app::line_thickness(&harness.ctx), 1.5);
     // The sliders along the bottom still move Ω.
     harness
         .get_by_role_and_label(Role::Slider, ROTOR_SPEED)
@@ -695,6 +697,7 @@ fn the_projector_view_shows_two_large_plots_and_the_sliders() {
     harness.run();
     assert!(!harness.state().views.presentation);
     assert_eq!(harness.ctx.zoom_factor(), 1.0);
+    assert_eq!(tandem::app::line_thickness(&harness.ctx), 1.0);
 }
 
 #[test]
@@ -758,7 +761,7 @@ fn clicking_the_response_shows_the_forced_motion_there() {
     let shares = harness.query_by_label_contains("modal energy: mode 3");
     assert!(shares.is_some(), "mode 3 leads at {picked}");
     // Back to the blade passage: 3P = 90 rad/s at Ω = 30.
-    harness.get_by_label("blade passage").click();
+    harness.get_by_label("at blade passage").click();
     harness.run();
     assert_eq!(harness.state().state.forcing_frequency, None);
     let _ = harness

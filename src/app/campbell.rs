@@ -2,14 +2,14 @@
 
 use egui::{Color32, Response, Stroke, Ui};
 use egui_plot::{
-    Corner, Line, LineStyle, MarkerShape, Plot, PlotPoint, PlotPoints, PlotTransform, PlotUi,
-    Points, Span, Text, VLine,
+    Line, LineStyle, MarkerShape, Plot, PlotPoint, PlotPoints, PlotTransform, PlotUi, Points, Span,
+    Text, VLine,
 };
 
 use super::export::ExportButtons;
 use super::layout;
 use super::style::{
-    HARMONIC, Ink, compact_legend, curve_mode_number, frequency_ceiling, mode_color, mode_style,
+    HARMONIC, Ink, Sample, curve_mode_number, frequency_ceiling, key_ui, mode_color, mode_style,
 };
 use super::view::{Action, Inputs, View};
 use crate::analysis::Analysis;
@@ -87,10 +87,10 @@ impl View for CampbellView {
             })
             .inner;
         let forcing_top = analysis.settings.forcing_range.1;
-        let ink = Ink::of(ui.visuals());
+        let ink = Ink::of(ui);
+        key_ui(ui, &campbell_key(ink));
         let (plot, area) = layout::region(ui, |ui| {
             Plot::new("campbell")
-                .legend(compact_legend(Corner::LeftTop))
                 .x_axis_label(format!(
                     "rotor speed Ω ({})",
                     state.units.rotor_speed.symbol()
@@ -109,11 +109,11 @@ impl View for CampbellView {
                     band_items(plot, analysis, axes);
                     per_rev_items(plot, fan, axes, ink);
                     uncoupled_items(plot, fan, axes, ink);
-                    coupled_items(plot, fan, axes, analysis.parameters.rotor_speed);
+                    coupled_items(plot, fan, axes, analysis.parameters.rotor_speed, ink);
                     marker_items(plot, fan, axes, ink);
                     plot.vline(
                         VLine::new("", axes.x(analysis.parameters.rotor_speed))
-                            .stroke(Stroke::new(2.0, ink.strong)),
+                            .stroke(Stroke::new(ink.width(2.0), ink.strong)),
                     );
                     plot.pointer_coordinate()
                 })
@@ -127,6 +127,31 @@ impl View for CampbellView {
         }
         actions
     }
+}
+
+/// The Campbell diagram's key, above it.
+fn campbell_key(ink: Ink) -> [(Sample, &'static str); 7] {
+    let line = |color, width, dashed| Sample::Line {
+        color,
+        width,
+        dashed,
+    };
+    let marker = |shape| Sample::Marker {
+        color: ink.strong,
+        shape,
+    };
+    [
+        (
+            line(mode_color(1), 2.0, false),
+            "coupled (colour of the mode at Ω)",
+        ),
+        (line(ink.text, 1.0, true), "uncoupled components"),
+        (line(ink.weak, 0.8, false), "n per rev"),
+        (line(HARMONIC, 2.0, false), "blade passage"),
+        (marker(MarkerShape::Cross), "crossing"),
+        (marker(MarkerShape::Diamond), "veering"),
+        (marker(MarkerShape::Circle), "resonance nΩ = ω"),
+    ]
 }
 
 /// Screen points of the plot for the tests: the ends of the rotor-speed axis
@@ -188,7 +213,7 @@ fn per_rev_items(plot: &mut PlotUi<'_>, fan: &Campbell, axes: Axes, ink: Ink) {
         plot.line(
             Line::new("n per rev", axes.curve(speeds, |_, w| n * w))
                 .color(color)
-                .width(width),
+                .width(ink.width(width)),
         );
         // At 190 rad/s (near the top of the plot) or the last Ω.
         let end = if axes.per_rev() {
@@ -219,6 +244,7 @@ fn uncoupled_items(plot: &mut PlotUi<'_>, fan: &Campbell, axes: Axes, ink: Ink) 
         Line::new("uncoupled (dashed)", points)
             .style(LineStyle::Dashed { length: 6.0 })
             .color(ink.text)
+            .width(ink.width(1.5))
     };
     for values in [&u.flapping, &u.front_bending, &u.rear_bending] {
         plot.line(dashed(axes.curve(speeds, |k, _| values[k])));
@@ -237,7 +263,7 @@ fn uncoupled_items(plot: &mut PlotUi<'_>, fan: &Campbell, axes: Axes, ink: Ink) 
 }
 
 /// The coupled modes, each in the colour and style of the mode it is at the current Ω.
-fn coupled_items(plot: &mut PlotUi<'_>, fan: &Campbell, axes: Axes, omega: f64) {
+fn coupled_items(plot: &mut PlotUi<'_>, fan: &Campbell, axes: Axes, omega: f64, ink: Ink) {
     for (c, curve) in fan.curves.iter().enumerate() {
         let number = curve_mode_number(curve, &fan.rotor_speeds, omega);
         let points: PlotPoints = fan
@@ -257,7 +283,7 @@ fn coupled_items(plot: &mut PlotUi<'_>, fan: &Campbell, axes: Axes, omega: f64) 
             Line::new(label, points)
                 .color(mode_color(number))
                 .style(mode_style(number))
-                .width(2.0),
+                .width(ink.width(2.0)),
         );
     }
 }

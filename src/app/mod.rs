@@ -40,6 +40,7 @@ pub use self::lower::{LowerTab, LowerView};
 pub use self::mode_shape::{ModeShapeView, Motion, ShapeView};
 pub use self::response::ResponseView;
 pub use self::state::{AppState, PRESENTATION_ZOOM, Panel, Theme, Views, ZOOM_RANGE};
+pub use self::style::line_thickness;
 pub use self::style::{curve_mode_number, install_fonts, mode_color};
 pub use self::view::{Action, Export, Inputs, View};
 use crate::analysis::{self, Analysis, AnalysisSettings};
@@ -458,6 +459,8 @@ impl TandemApp {
         } else {
             1.0
         };
+        // Lines thicker again than the zoom makes them: read from the back of a hall.
+        style::set_line_thickness(ctx, if self.views.presentation { 1.5 } else { 1.0 });
         match self.applied_zoom {
             // The user zoomed since: that is their zoom now.
             Some(applied) if ctx.zoom_factor() != applied => {

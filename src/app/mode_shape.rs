@@ -118,7 +118,7 @@ impl View for ModeShapeView {
             if self.motion == Motion::Forced
                 && inputs.state.forcing_frequency.is_some()
                 && ui
-                    .button("blade passage")
+                    .button("at blade passage")
                     .on_hover_text("Force at the front rotor's blade-passage frequency again")
                     .clicked()
             {
@@ -310,9 +310,7 @@ impl ModeShapeView {
         let coefficients = Coefficients(std::array::from_fn(|i| (q[i] * turn).re));
         let color = shares
             .first()
-            .map_or(Ink::of(ui.visuals()).strong, |(number, _)| {
-                mode_color(*number)
-            });
+            .map_or(Ink::of(ui).strong, |(number, _)| mode_color(*number));
         vec![Drawn {
             name: "forced motion".into(),
             color,
@@ -331,7 +329,7 @@ impl ModeShapeView {
     ) -> egui::Rect {
         let amplitude = self.amplitude;
         let view = self.view;
-        let ink = Ink::of(ui.visuals());
+        let ink = Ink::of(ui);
         let (_, area) = layout::region(ui, |ui| {
             let plot = Plot::new("mode_shape")
                 .y_axis_label("deflection (in)")
@@ -354,10 +352,10 @@ impl ModeShapeView {
                     .include_y(REAR_MAST + 1.2 * amplitude)
                     .x_axis_label("σ (in), rearward; deflections exaggerated")
                     .show(ui, |plot| {
-                        machine_items(plot, neutral, rest, "at rest", 1.0);
+                        machine_items(plot, neutral, rest, "at rest", ink.width(1.0));
                         for d in shapes {
                             let width = if d.overlay { 0.5 } else { 1.0 };
-                            machine_items(plot, &d.shape, d.color, &d.name, width);
+                            machine_items(plot, &d.shape, d.color, &d.name, ink.width(width));
                         }
                         marks_items(plot, shapes, neutral, ink);
                     }),

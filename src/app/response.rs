@@ -1,12 +1,12 @@
 //! Figs. 7–12: the cockpit response to a unit oscillating force.
 
 use egui::{Stroke, Ui};
-use egui_plot::{Corner, Line, LineStyle, Plot, PlotPoints, PlotUi, VLine};
+use egui_plot::{Line, LineStyle, Plot, PlotPoints, PlotUi, VLine};
 use serde::{Deserialize, Serialize};
 
 use super::export::ExportButtons;
 use super::layout;
-use super::style::{HARMONIC, Ink, compact_legend, mode_color};
+use super::style::{HARMONIC, Ink, Sample, key_ui, mode_color};
 use super::view::{Action, Inputs, View};
 use crate::report::{Format, response_report};
 use crate::solver::response::ResponseCurve;
@@ -76,10 +76,10 @@ impl View for ResponseView {
             log: self.log_amplitude,
         };
         let selected = analysis.modes.elastic.get(state.selected_mode);
-        let ink = Ink::of(ui.visuals());
+        let ink = Ink::of(ui);
+        key_ui(ui, &self.key(inputs, ink));
         let (plot, area) = layout::region(ui, |ui| {
             Plot::new("response")
-                .legend(compact_legend(Corner::RightTop))
                 .x_axis_label(format!("forcing frequency ω ({})", unit.symbol()))
                 .y_axis_label(if axes.log {
                     "log10 amplitude (in/lb)"
@@ -105,7 +105,7 @@ impl View for ResponseView {
                             )
                             .color(mode_color(mode.number))
                             .style(LineStyle::Dotted { spacing: 4.0 })
-                            .width(2.0),
+                            .width(ink.width(2.0)),
                         );
                     }
                     plot.pointer_coordinate()
@@ -141,6 +141,40 @@ impl View for ResponseView {
     }
 }
 
+impl ResponseView {
+    /// The key above the plot: what is drawn at these settings.
+    fn key(&self, inputs: Inputs<'_>, ink: Ink) -> Vec<(Sample, String)> {
+        let line = |color, width, dashed| Sample::Line {
+            color,
+            width,
+            dashed,
+        };
+        let mut key = vec![(line(ink.strong, 2.0, false), "amplitude |φ|".to_owned())];
+        if !self.log_amplitude {
+            key.push((line(ink.text, 1.0, false), "in-phase X".into()));
+            key.push((line(ink.weak, 1.0, true), "out-of-phase Y".into()));
+        }
+        if let Some(mode) = inputs
+            .analysis
+            .modes
+            .elastic
+            .get(inputs.state.selected_mode)
+        {
+            let color = mode_color(mode.number);
+            key.push((
+                line(color, 2.0, true),
+                format!("mode {} alone", mode.number),
+            ));
+            key.push((line(color, 1.5, true), "natural frequencies".into()));
+        }
+        key.push((line(HARMONIC, 2.0, false), "2P, blade passage".into()));
+        if inputs.state.forcing_frequency.is_some() {
+            key.push((line(ink.strong, 2.0, true), "forced motion ω".into()));
+        }
+        key
+    }
+}
+
 /// The natural frequencies (dashed, in each mode's colour), 2P and the blade passage, and the
 /// forced motion's frequency if one was picked.
 fn marker_items(plot: &mut PlotUi<'_>, inputs: Inputs<'_>, axes: Axes, ink: Ink) {
@@ -149,7 +183,7 @@ fn marker_items(plot: &mut PlotUi<'_>, inputs: Inputs<'_>, axes: Axes, ink: Ink)
         plot.vline(
             VLine::new("natural frequencies", mode.frequency * axes.x_scale)
                 .style(LineStyle::Dashed { length: 5.0 })
-                .stroke(Stroke::new(1.5, mode_color(mode.number))),
+                .stroke(Stroke::new(ink.width(1.5), mode_color(mode.number))),
         );
     }
     let blade_passage = analysis
@@ -163,14 +197,14 @@ fn marker_items(plot: &mut PlotUi<'_>, inputs: Inputs<'_>, axes: Axes, ink: Ink)
     for n in [2.0, blade_passage].into_iter().filter(|n| n.is_finite()) {
         plot.vline(
             VLine::new("2P and blade passage", n * omega * axes.x_scale)
-                .stroke(Stroke::new(2.0, HARMONIC)),
+                .stroke(Stroke::new(ink.width(2.0), HARMONIC)),
         );
     }
     if let Some(w) = inputs.state.forcing_frequency {
         plot.vline(
             VLine::new("forced motion ω", w * axes.x_scale)
                 .style(LineStyle::Dotted { spacing: 3.0 })
-                .stroke(Stroke::new(2.0, ink.strong)),
+                .stroke(Stroke::new(ink.width(2.0), ink.strong)),
         );
     }
 }
@@ -182,7 +216,7 @@ fn curve_items(plot: &mut PlotUi<'_>, curve: &ResponseCurve, axes: Axes, ink: In
             "amplitude |φ|",
             axes.series(curve, |i| curve.points[i].amplitude),
         )
-        .width(2.0)
+        .width(ink.width(2.0))
         .color(ink.strong),
     );
     if !axes.log {
@@ -191,7 +225,8 @@ fn curve_items(plot: &mut PlotUi<'_>, curve: &ResponseCurve, axes: Axes, ink: In
                 "in-phase X",
                 axes.series(curve, |i| curve.points[i].in_phase),
             )
-            .color(ink.text),
+            .color(ink.text)
+            .width(ink.width(1.5)),
         );
         plot.line(
             Line::new(
@@ -199,6 +234,7 @@ fn curve_items(plot: &mut PlotUi<'_>, curve: &ResponseCurve, axes: Axes, ink: In
                 axes.series(curve, |i| curve.points[i].out_of_phase),
             )
             .color(ink.weak)
+            .width(ink.width(1.5))
             .style(LineStyle::Dashed { length: 6.0 }),
         );
     }

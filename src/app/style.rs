@@ -36,14 +36,6 @@ pub fn frequency_ceiling(unit: FrequencyUnit) -> f64 {
     }
 }
 
-/// A small, translucent legend in one corner of a plot.
-pub fn compact_legend(corner: egui_plot::Corner) -> egui_plot::Legend {
-    egui_plot::Legend::default()
-        .position(corner)
-        .text_style(egui::TextStyle::Small)
-        .background_alpha(0.6)
-}
-
 /// The colour of the physical mode numbered `number` (1–6, ascending frequency at the current
 /// parameters) everywhere it is drawn: Okabe and Ito's palette, told apart by readers with any
 /// common colour vision deficiency (their yellow and black left out: too faint on white, and
@@ -92,17 +84,106 @@ pub struct Ink {
     pub text: Color32,
     /// Thin n-per-rev rays, the out-of-phase response, the machine at rest.
     pub weak: Color32,
+    /// Factor on every plotted line's width: thicker in the projector view.
+    pub thickness: f32,
 }
 
 impl Ink {
-    pub fn of(visuals: &egui::Visuals) -> Self {
+    /// The theme's colours and the view's line thickness ([`set_line_thickness`]).
+    pub fn of(ui: &egui::Ui) -> Self {
+        let visuals = ui.visuals();
         Self {
             strong: visuals.strong_text_color(),
             text: visuals.text_color(),
             weak: visuals.weak_text_color(),
+            thickness: line_thickness(ui.ctx()),
         }
     }
+
+    /// A line width of `points` at this view's thickness.
+    pub fn width(self, points: f32) -> f32 {
+        points * self.thickness
+    }
+}
+
+fn thickness_id() -> egui::Id {
+    egui::Id::unique("tandem.line_thickness")
+}
+
+/// The factor on every plotted line's width (1 unless set).
+pub fn line_thickness(ctx: &egui::Context) -> f32 {
+    ctx.data(|d| d.get_temp::<f32>(thickness_id()))
+        .unwrap_or(1.0)
+}
+
+/// Makes every plotted line `factor` times as wide (from the next [`Ink::of`]).
+pub fn set_line_thickness(ctx: &egui::Context, factor: f32) {
+    ctx.data_mut(|d| d.insert_temp(thickness_id(), factor));
 }
 
 /// The n-per-rev harmonics marked on the plots (2P, blade passage): mid grey in either theme.
 pub const HARMONIC: Color32 = Color32::from_rgb(128, 128, 128);
+
+/// What a key entry shows: a short line as the plot draws it, or a marker.
+#[derive(Debug, Clone, Copy)]
+pub enum Sample {
+    Line {
+        color: Color32,
+        width: f32,
+        dashed: bool,
+    },
+    Marker {
+        color: Color32,
+        shape: egui_plot::MarkerShape,
+    },
+}
+
+/// A plot's key as one wrapped row above it (a legend inside the plot covers curves): each
+/// entry a small sample and its name.
+pub fn key_ui<S: AsRef<str>>(ui: &mut egui::Ui, entries: &[(Sample, S)]) {
+    use egui_plot::MarkerShape;
+    ui.horizontal_wrapped(|ui| {
+        ui.spacing_mut().item_spacing.x = 4.0;
+        for (sample, name) in entries {
+            let height = ui.text_style_height(&egui::TextStyle::Small);
+            let (rect, _) = ui.allocate_exact_size(egui::vec2(20.0, height), egui::Sense::hover());
+            let painter = ui.painter();
+            let (c, r) = (rect.center(), 0.3 * height);
+            match *sample {
+                Sample::Line {
+                    color,
+                    width,
+                    dashed,
+                } => {
+                    let ends = [rect.left_center(), rect.right_center()];
+                    let stroke = egui::Stroke::new(width, color);
+                    if dashed {
+                        painter.extend(egui::Shape::dashed_line(&ends, stroke, 5.0, 3.0));
+                    } else {
+                        painter.line_segment(ends, stroke);
+                    }
+                }
+                Sample::Marker { color, shape } => {
+                    let stroke = egui::Stroke::new(1.5, color);
+                    let v = egui::vec2;
+                    match shape {
+                        MarkerShape::Cross => {
+                            painter.line_segment([c - v(r, r), c + v(r, r)], stroke);
+                            painter.line_segment([c + v(-r, r), c + v(r, -r)], stroke);
+                        }
+                        MarkerShape::Diamond => {
+                            let points =
+                                vec![c - v(0.0, r), c + v(r, 0.0), c + v(0.0, r), c - v(r, 0.0)];
+                            painter.add(egui::Shape::convex_polygon(points, color, stroke));
+                        }
+                        _ => {
+                            painter.circle_filled(c, 0.6 * r, color);
+                        }
+                    }
+                }
+            }
+            ui.label(egui::RichText::new(name.as_ref()).small());
+            ui.add_space(6.0);
+        }
+    });
+}

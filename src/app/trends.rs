@@ -99,7 +99,7 @@ pub fn trends_ui(ui: &mut Ui, inputs: Inputs<'_>) -> Vec<Action> {
 }
 
 fn cursor(plot: &mut PlotUi<'_>, x: f64, ink: Ink) {
-    plot.vline(VLine::new("current", x).stroke(Stroke::new(1.5, ink.strong)));
+    plot.vline(VLine::new("current", x).stroke(Stroke::new(ink.width(1.5), ink.strong)));
 }
 
 /// Natural frequencies against a swept parameter; `(x_scale, y_scale)` convert to the shown
@@ -112,7 +112,7 @@ fn sweep_plot(
     current: f64,
     y_unit: &str,
 ) {
-    let ink = Ink::of(ui.visuals());
+    let ink = Ink::of(ui);
     Plot::new(id)
         .y_axis_label(y_unit)
         .allow_drag(false)
@@ -129,7 +129,8 @@ fn sweep_plot(
                 plot.line(
                     Line::new(format!("curve {}", c + 1), points)
                         .color(mode_color(number))
-                        .style(mode_style(number)),
+                        .style(mode_style(number))
+                        .width(ink.width(1.5)),
                 );
             }
             cursor(plot, current * x_scale, ink);
@@ -137,7 +138,7 @@ fn sweep_plot(
 }
 
 fn three_mode_plot(ui: &mut Ui, trends: &RotorSpeedTrends, units: Units, omega: f64) {
-    let ink = Ink::of(ui.visuals());
+    let ink = Ink::of(ui);
     let speed = units.rotor_speed;
     Plot::new("fig6")
         .x_axis_label(format!("Ω ({})", speed.symbol()))
@@ -161,11 +162,14 @@ fn three_mode_plot(ui: &mut Ui, trends: &RotorSpeedTrends, units: Units, omega: 
             for i in 0..3 {
                 let color = mode_color(i + 3);
                 plot.line(
-                    Line::new(format!("8-mode {}", i + 3), series(&c.eight_mode, i)).color(color),
+                    Line::new(format!("8-mode {}", i + 3), series(&c.eight_mode, i))
+                        .color(color)
+                        .width(ink.width(1.5)),
                 );
                 plot.line(
                     Line::new(format!("3-mode {}", i + 3), series(&c.three_mode, i))
                         .color(color)
+                        .width(ink.width(1.5))
                         .style(LineStyle::Dashed { length: 5.0 }),
                 );
             }
@@ -174,7 +178,7 @@ fn three_mode_plot(ui: &mut Ui, trends: &RotorSpeedTrends, units: Units, omega: 
 }
 
 fn blade_passage_plot(ui: &mut Ui, trends: &RotorSpeedTrends, units: Units, omega: f64) {
-    let ink = Ink::of(ui.visuals());
+    let ink = Ink::of(ui);
     let speed = units.rotor_speed;
     let h = &trends.harmonic;
     Plot::new("blade_passage")
@@ -190,7 +194,11 @@ fn blade_passage_plot(ui: &mut Ui, trends: &RotorSpeedTrends, units: Units, omeg
                 .zip(&h.points)
                 .map(|(w, r)| [w * speed.scale(), r.amplitude.max(1e-12).log10()])
                 .collect();
-            plot.line(Line::new("amplitude", points).color(ink.strong).width(2.0));
+            plot.line(
+                Line::new("amplitude", points)
+                    .color(ink.strong)
+                    .width(ink.width(2.0)),
+            );
             cursor(plot, omega * speed.scale(), ink);
         });
 }
