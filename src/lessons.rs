@@ -31,6 +31,10 @@ pub struct Step {
     pub text: String,
     /// What to look at.
     pub look: String,
+    /// The panels the step points at: the app frames them, and a narrow screen or the
+    /// projector view shows them.
+    #[serde(default)]
+    pub highlight: Vec<Look>,
     /// A question the student answers by moving a slider.
     pub question: String,
     /// Its answer, shown on demand.
@@ -59,6 +63,20 @@ pub struct Settings {
     pub hub_forces: Option<HubForces>,
     /// The mode to show, by number.
     pub mode: Option<usize>,
+    /// Show the forced motion at this forcing frequency, rad/s.
+    pub forcing_frequency: Option<f64>,
+}
+
+/// A panel a step points at.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Look {
+    Controls,
+    Campbell,
+    ModeShape,
+    Response,
+    /// Figs. 4–6 and the blade-passage trend.
+    Trends,
 }
 
 impl Settings {

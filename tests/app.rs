@@ -802,6 +802,23 @@ fn the_lesson_can_be_followed_to_the_end_with_the_keyboard_alone() {
             "{}",
             step.title
         );
+        // What the step points at is framed, and only that.
+        let rects = tandem::app::layout::rects(&harness.ctx);
+        let framed: Vec<&str> = ["controls", "campbell", "mode_shape", "response", "lower"]
+            .into_iter()
+            .filter(|name| rects.get(&format!("highlight.{name}")).is_some())
+            .collect();
+        assert!(!framed.is_empty(), "{}: nothing highlighted", step.title);
+        assert_eq!(framed.len(), step.highlight.len(), "{}", step.title);
+        // A forcing frequency in the step shows the forced motion there.
+        let app = harness.state();
+        assert_eq!(app.state.forcing_frequency, step.set.forcing_frequency);
+        let motion = if step.set.forcing_frequency.is_some() {
+            tandem::app::Motion::Forced
+        } else {
+            tandem::app::Motion::Mode
+        };
+        assert_eq!(app.views.mode_shape.motion, motion, "{}", step.title);
         harness.key_press(Key::A);
         harness.run();
         let _ = harness.get_by_label(&step.answer);

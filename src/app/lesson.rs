@@ -4,8 +4,11 @@
 
 use egui::{RichText, Ui};
 
+use super::layout;
+use super::mode_shape::Motion;
+use super::state::Panel;
 use super::view::Action;
-use crate::lessons::{self, Checked, Lesson};
+use crate::lessons::{self, Checked, Lesson, Look};
 use crate::solver::{Helicopter, Parameters};
 
 /// Title prefix of the window (the tests find it by it).
@@ -51,7 +54,51 @@ impl LessonState {
         if let Some(number) = step.set.mode {
             actions.push(Action::SelectModeNumber(number));
         }
+        // A step without a forcing frequency shows the mode, not a motion left from another.
+        actions.push(Action::SetForcingFrequency(step.set.forcing_frequency));
+        if step.set.forcing_frequency.is_none() {
+            actions.push(Action::ShowMotion(Motion::Mode));
+        }
         actions
+    }
+
+    /// The panels the current step points at.
+    pub fn highlighted(&self) -> Vec<Panel> {
+        self.lesson
+            .steps
+            .get(self.step)
+            .map(|step| {
+                step.highlight
+                    .iter()
+                    .map(|look| match look {
+                        Look::Controls => Panel::Controls,
+                        Look::Campbell => Panel::Campbell,
+                        Look::ModeShape => Panel::ModeShape,
+                        Look::Response => Panel::Response,
+                        Look::Trends => Panel::Lower,
+                    })
+                    .collect()
+            })
+            .unwrap_or_default()
+    }
+}
+
+/// A frame around each panel the step points at, drawn over the panels (their rectangles from
+/// this frame's layout), recorded as `highlight.<panel>`.
+pub fn highlight_ui(ui: &Ui, panels: &[Panel]) {
+    let rects = layout::rects(ui.ctx());
+    let stroke = egui::Stroke::new(4.0, ui.visuals().selection.bg_fill);
+    for panel in panels {
+        if let Some(rect) = rects.get(panel.layout_name()) {
+            let rect = rect.shrink(2.0);
+            ui.painter()
+                .rect_stroke(rect, 6.0, stroke, egui::StrokeKind::Inside);
+            layout::record(
+                ui.ctx(),
+                &format!("highlight.{}", panel.layout_name()),
+                rect,
+            );
+        }
     }
 }
 

@@ -199,12 +199,39 @@ impl TandemApp {
             self.select_preset(index);
         }
         let actions = lesson.enter(&self.helicopter);
+        self.show_panels(&lesson.highlighted());
         self.lesson = Some(lesson);
         for action in actions {
             // A step sets only the state: nothing is left over for the context.
             let _ = self.apply_state(action);
         }
         self.recompute_if_needed();
+    }
+
+    /// Brings the plots among `panels` into view on a narrow screen (the first) and in the
+    /// projector view (the first two, or the first beside one already shown).
+    fn show_panels(&mut self, panels: &[Panel]) {
+        let plots: Vec<Panel> = panels
+            .iter()
+            .copied()
+            .filter(|p| *p != Panel::Controls)
+            .collect();
+        let Some(&first) = plots.first() else {
+            return;
+        };
+        self.views.narrow = first;
+        let second = plots.get(1).copied().unwrap_or_else(|| {
+            let [a, b] = self.views.presented;
+            if a == first { b } else { a }
+        });
+        self.views.presented = [first, second];
+    }
+
+    /// The frames around what the lesson's step points at.
+    fn lesson_highlight_ui(&self, ui: &Ui) {
+        if let Some(lesson) = &self.lesson {
+            lesson::highlight_ui(ui, &lesson.highlighted());
+        }
     }
 
     /// The lesson being followed: its name and current step (1-based).
@@ -440,6 +467,7 @@ impl TandemApp {
             ctx.request_repaint();
             self.apply(actions, &ctx);
         }
+        self.lesson_highlight_ui(ui);
         self.publish(&ctx);
         self.persist();
     }
@@ -523,6 +551,7 @@ impl TandemApp {
             ctx.request_repaint();
             self.apply(actions, &ctx);
         }
+        self.lesson_highlight_ui(ui);
         self.publish(&ctx);
         self.persist();
     }
@@ -634,6 +663,7 @@ impl TandemApp {
             }
             Action::SetCase(case) => self.state.case = case,
             Action::SetHubForces(forces) => self.state.hub_forces = forces,
+            Action::ShowMotion(motion) => self.views.mode_shape.motion = motion,
             Action::SetForcingFrequency(frequency) => {
                 self.state.forcing_frequency = frequency;
                 // Picking ω is asking to see the motion there.
