@@ -718,6 +718,42 @@ fn the_theme_and_the_zoom_are_kept_in_the_saved_state() {
 }
 
 #[test]
+fn a_large_screen_gets_larger_type_and_keeps_the_users_zoom_apart() {
+    let body = |harness: &Harness<'_, TandemApp>| {
+        let style = harness.ctx.style_of(harness.ctx.theme());
+        style.text_styles[&egui::TextStyle::Body].size * harness.ctx.zoom_factor()
+    };
+    let mut small = harness_of_size([1366.0, 768.0]);
+    small.run();
+    assert_eq!(small.ctx.zoom_factor(), 1.0);
+    let mut large = harness_of_size([1920.0, 1080.0]);
+    large.run_steps(2);
+    assert_eq!(large.ctx.zoom_factor(), 1.3);
+    assert!(body(&large) >= 16.9, "{} px", body(&large));
+    assert_eq!(
+        large.state().views.zoom,
+        1.0,
+        "the screen's factor is not the user's zoom"
+    );
+    let rects = tandem::app::layout::rects(&large.ctx);
+    let screen = large.ctx.content_rect();
+    for name in ["controls", "campbell", "mode_shape", "response", "lower"] {
+        let rect = rects.get(name).unwrap_or_else(|| panic!("{name} shown"));
+        assert!(
+            screen.expand(1.0).contains_rect(rect),
+            "{name}: {rect:?} in {screen:?}"
+        );
+        // Its plot within it: a header row that overflows would push the plot out.
+        if let Some(plot) = rects.get(&format!("{name}.plot")) {
+            assert!(
+                rect.expand(0.5).contains_rect(plot),
+                "{name}.plot: {plot:?} in {rect:?}"
+            );
+        }
+    }
+}
+
+#[test]
 fn the_mode_shape_is_the_machine_or_the_papers_line_and_says_how_slow_it_plays() {
     use tandem::app::ShapeView;
     let mut harness = harness();

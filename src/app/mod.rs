@@ -485,7 +485,7 @@ impl TandemApp {
         let factor = if self.views.presentation {
             PRESENTATION_ZOOM
         } else {
-            1.0
+            screen_zoom(ctx)
         };
         // Lines thicker again than the zoom makes them: read from the back of a hall.
         style::set_line_thickness(ctx, if self.views.presentation { 1.5 } else { 1.0 });
@@ -831,6 +831,17 @@ impl TandemApp {
         }
     }
 }
+
+/// Screens wider than 1440 pt (at zoom 1) get larger type, up to 1.5× at 2160 pt: 17 px text
+/// on a 1920 px screen, 19.5 px on 2560, so that a large screen is readable from further away.
+/// In steps of 1/20 so that resizing the window does not re-lay every frame.
+fn screen_zoom(ctx: &egui::Context) -> f32 {
+    let unzoomed = ctx.content_rect().width() * ctx.zoom_factor();
+    ((unzoomed / SCREEN_ZOOM_FROM).clamp(1.0, 1.5) * 20.0).floor() / 20.0
+}
+
+/// The width (pt at zoom 1) above which the type grows with the screen.
+const SCREEN_ZOOM_FROM: f32 = 1440.0;
 
 /// The current result as text: the parameters and each mode's label.
 pub fn readout(analysis: &Analysis, units: Units) -> String {

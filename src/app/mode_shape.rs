@@ -392,6 +392,10 @@ impl ModeShapeView {
                 .on_hover_text(UNCOUPLED_HOVER);
         }
         let (low, high) = AMPLITUDE_RANGE;
+        // A slider is laid out as a row of its own, which does not wrap: make room first.
+        if ui.available_size_before_wrap().x < 200.0 {
+            ui.end_row();
+        }
         ui.add(egui::Slider::new(&mut self.amplitude, low..=high).text("scale (in)"))
             .on_hover_text("Largest deflection drawn, inches");
     }

@@ -146,6 +146,17 @@ pub fn key_ui<S: AsRef<str>>(ui: &mut egui::Ui, entries: &[(Sample, S)]) {
         ui.spacing_mut().item_spacing.x = 4.0;
         for (sample, name) in entries {
             let height = ui.text_style_height(&egui::TextStyle::Small);
+            let label = egui::WidgetText::from(egui::RichText::new(name.as_ref()).small())
+                .into_galley(
+                    ui,
+                    Some(egui::TextWrapMode::Extend),
+                    f32::INFINITY,
+                    egui::TextStyle::Small,
+                );
+            // A sample and its name stay on one line.
+            if ui.available_size_before_wrap().x < 24.0 + label.size().x {
+                ui.end_row();
+            }
             let (rect, _) = ui.allocate_exact_size(egui::vec2(20.0, height), egui::Sense::hover());
             let painter = ui.painter();
             let (c, r) = (rect.center(), 0.3 * height);
@@ -182,7 +193,7 @@ pub fn key_ui<S: AsRef<str>>(ui: &mut egui::Ui, entries: &[(Sample, S)]) {
                     }
                 }
             }
-            ui.label(egui::RichText::new(name.as_ref()).small());
+            ui.label(label);
             ui.add_space(6.0);
         }
     });

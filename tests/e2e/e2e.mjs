@@ -215,8 +215,12 @@ try {
     const expected = width >= 900 ? 5 : 2; // the controls and four panels, or the tabs and one
     const inside = shown.every(([, r]) => r[0] >= -0.5 && r[1] >= -0.5 && r[0] + r[2] <= width + 0.5 && r[1] + r[3] <= height + 0.5);
     const disjoint = shown.every(([a, ra], i) => shown.every(([b, rb], j) => i === j || !overlap(ra, rb)));
+    // Each plot shown lies within its panel: a header that does not wrap pushes it out.
+    const within = (r, c) => r[0] >= c[0] - 0.5 && r[1] >= c[1] - 0.5 && r[0] + r[2] <= c[0] + c[2] + 0.5 && r[1] + r[3] <= c[1] + c[3] + 0.5;
+    const plots = ['campbell', 'mode_shape', 'response'].filter((n) => layout[n] && layout[`${n}.plot`]);
+    const plotsWithin = plots.every((n) => within(layout[`${n}.plot`], layout[n]));
     await page.screenshot({ path: join(out, `size-${width}x${height}.png`) });
-    check(`at ${width}×${height} the panels fit the window without overlapping`, shown.length === expected && inside && disjoint, JSON.stringify(shown));
+    check(`at ${width}×${height} the panels fit the window without overlapping, each plot in its panel`, shown.length === expected && inside && disjoint && plotsWithin, JSON.stringify(shown.concat(plots.map((n) => [`${n}.plot`, layout[`${n}.plot`]]))));
   }
   // The projector view (key P) at 1024×768: two plots and the sliders, nothing overlapping.
   await page.setViewportSize({ width: 1024, height: 768 });
