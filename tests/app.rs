@@ -735,19 +735,31 @@ fn a_large_screen_gets_larger_type_and_keeps_the_users_zoom_apart() {
         1.0,
         "the screen's factor is not the user's zoom"
     );
-    let rects = tandem::app::layout::rects(&large.ctx);
-    let screen = large.ctx.content_rect();
+    for harness in [small, large] {
+        assert_panels_and_plots_fit(&harness);
+    }
+    for size in [[1024.0, 768.0], [1280.0, 800.0], [2560.0, 1440.0]] {
+        let mut harness = harness_of_size(size);
+        harness.run_steps(2);
+        assert_panels_and_plots_fit(&harness);
+    }
+}
+
+/// Every panel inside the screen, and each plot inside its panel: a header row that overflows
+/// would push the plot out.
+fn assert_panels_and_plots_fit(harness: &Harness<'_, TandemApp>) {
+    let rects = tandem::app::layout::rects(&harness.ctx);
+    let screen = harness.ctx.content_rect();
     for name in ["controls", "campbell", "mode_shape", "response", "lower"] {
         let rect = rects.get(name).unwrap_or_else(|| panic!("{name} shown"));
         assert!(
             screen.expand(1.0).contains_rect(rect),
             "{name}: {rect:?} in {screen:?}"
         );
-        // Its plot within it: a header row that overflows would push the plot out.
         if let Some(plot) = rects.get(&format!("{name}.plot")) {
             assert!(
                 rect.expand(0.5).contains_rect(plot),
-                "{name}.plot: {plot:?} in {rect:?}"
+                "{screen:?}: {name}.plot: {plot:?} in {rect:?}"
             );
         }
     }

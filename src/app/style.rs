@@ -144,7 +144,8 @@ pub fn key_ui<S: AsRef<str>>(ui: &mut egui::Ui, entries: &[(Sample, S)]) {
     use egui_plot::MarkerShape;
     ui.horizontal_wrapped(|ui| {
         ui.spacing_mut().item_spacing.x = 4.0;
-        for (sample, name) in entries {
+        let spacing = ui.spacing().item_spacing.x;
+        for (k, (sample, name)) in entries.iter().enumerate() {
             let height = ui.text_style_height(&egui::TextStyle::Small);
             let label = egui::WidgetText::from(egui::RichText::new(name.as_ref()).small())
                 .into_galley(
@@ -153,9 +154,13 @@ pub fn key_ui<S: AsRef<str>>(ui: &mut egui::Ui, entries: &[(Sample, S)]) {
                     f32::INFINITY,
                     egui::TextStyle::Small,
                 );
-            // A sample and its name stay on one line.
-            if ui.available_size_before_wrap().x < 24.0 + label.size().x {
+            // A sample and its name stay on one line, 6 pt apart from the previous entry.
+            let gap = if k == 0 { 0.0 } else { 6.0 + spacing };
+            let needed = gap + 20.0 + spacing + label.size().x;
+            if k > 0 && ui.available_size_before_wrap().x < needed {
                 ui.end_row();
+            } else if k > 0 {
+                ui.add_space(6.0);
             }
             let (rect, _) = ui.allocate_exact_size(egui::vec2(20.0, height), egui::Sense::hover());
             let painter = ui.painter();
@@ -194,7 +199,6 @@ pub fn key_ui<S: AsRef<str>>(ui: &mut egui::Ui, entries: &[(Sample, S)]) {
                 }
             }
             ui.label(label);
-            ui.add_space(6.0);
         }
     });
 }
