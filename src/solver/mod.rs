@@ -5,6 +5,7 @@
 //! [`Parameters`]; the mass matrix does not depend on the sliders and is condensed and factored
 //! once per model.
 
+pub mod beam;
 pub mod campbell;
 pub mod components;
 pub mod condensed;
@@ -272,6 +273,8 @@ pub enum SolveError {
     Singular(&'static str),
     /// Matching the modes of one sweep point to the next failed (where and why).
     Tracking(String),
+    /// A beam's data cannot be solved (what is wrong).
+    Beam(String),
 }
 
 impl fmt::Display for SolveError {
@@ -283,6 +286,7 @@ impl fmt::Display for SolveError {
             Self::NoConvergence => f.write_str("the eigenvalue iteration did not converge"),
             Self::Singular(what) => write!(f, "{what} is singular"),
             Self::Tracking(why) => write!(f, "mode tracking failed {why}"),
+            Self::Beam(why) => write!(f, "beam: {why}"),
         }
     }
 }
