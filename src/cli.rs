@@ -51,6 +51,53 @@ enum Command {
     /// Smallest distance of each mode from each nP line over a band around the rotor speed.
     #[command(allow_negative_numbers = true)]
     Margins(MarginsArgs),
+    /// A blade's bending modes from its structure (finite elements) at --omega: frequencies,
+    /// Southwell coefficients, ordinates at the model's stations.
+    #[command(allow_negative_numbers = true)]
+    Blade(BladeArgs),
+    /// The fuselage's free-free bending modes from its structure, and their ordinates.
+    #[command(allow_negative_numbers = true)]
+    Fuselage(FuselageArgs),
+}
+
+#[derive(Args)]
+struct BladeArgs {
+    #[command(flatten)]
+    common: Common,
+    /// Which rotor's blade.
+    #[arg(long, value_enum, default_value_t = RotorName::Front)]
+    rotor: RotorName,
+    /// Bending modes to compute.
+    #[arg(long, value_name = "N", default_value_t = 3)]
+    modes: usize,
+}
+
+#[derive(Args)]
+struct FuselageArgs {
+    #[command(flatten)]
+    common: Common,
+    /// Bending modes to compute.
+    #[arg(long, value_name = "N", default_value_t = 3)]
+    modes: usize,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum RotorName {
+    Front,
+    Rear,
+}
+
+/// Most component modes asked for at once.
+const MAX_COMPONENT_MODES: usize = 20;
+
+fn check_mode_count(modes: usize) -> Result<(), String> {
+    if (1..=MAX_COMPONENT_MODES).contains(&modes) {
+        Ok(())
+    } else {
+        Err(format!(
+            "--modes: must be within [1, {MAX_COMPONENT_MODES}], got {modes}"
+        ))
+    }
 }
 
 #[derive(Args)]
@@ -169,6 +216,39 @@ struct MarginsArgs {
     /// Rotor speeds sampled across the band.
     #[arg(long, value_name = "N", default_value_t = ranges::MARGIN_POINTS)]
     points: usize,
+}
+
+fn blade(args: &BladeArgs) -> Result<String, String> {
+    check_mode_count(args.modes)?;
+    let (helicopter, parameters) = args.common.load()?;
+    let (name, rotor) = match args.rotor {
+        RotorName::Front => ("front", &helicopter.model.rotor.front),
+        RotorName::Rear => ("rear", &helicopter.model.rotor.rear),
+    };
+    let modes = solver::structure::blade_modes(rotor, parameters.rotor_speed, args.modes)
+        .map_err(|e| format!("rotor.{name}: {e}"))?;
+    let stations: Vec<f64> = rotor.stations.iter().map(|s| s.r).collect();
+    Ok(report::blade_report(
+        name,
+        &modes,
+        &stations,
+        args.common.format.into(),
+    ))
+}
+
+fn fuselage(args: &FuselageArgs) -> Result<String, String> {
+    check_mode_count(args.modes)?;
+    let (helicopter, _) = args.common.load()?;
+    let fuselage = &helicopter.model.fuselage;
+    let modes =
+        solver::structure::fuselage_modes(fuselage, helicopter.fuselage.hub_distance, args.modes)
+            .map_err(|e| format!("fuselage: {e}"))?;
+    let stations: Vec<f64> = fuselage.stations.iter().map(|s| s.s_over_l).collect();
+    Ok(report::fuselage_report(
+        &modes,
+        &stations,
+        args.common.format.into(),
+    ))
 }
 
 fn parse_case(text: &str) -> Result<LoadCase, String> {
@@ -369,6 +449,8 @@ fn run(command: &Command) -> Result<String, String> {
                 args.common.format.into(),
             ))
         }
+        Command::Blade(args) => blade(args),
+        Command::Fuselage(args) => fuselage(args),
         Command::Margins(args) => {
             let (helicopter, parameters) = args.common.load()?;
             let half = args.band / 100.0;

@@ -45,6 +45,81 @@ pub struct Rotor {
     pub southwell: f64,
     /// Radial stations, element mid-points from the hinge outward.
     pub stations: Vec<BladeStation>,
+    /// The blade's structural properties, from which its modes can be computed
+    /// ([`crate::solver::structure`]); the given mode above stays what the coupled model uses.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub structure: Option<BladeStructure>,
+}
+
+/// How a blade is held at its root.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Hinge {
+    /// Hinged: flaps freely about the hinge (the paper's blades).
+    #[default]
+    Articulated,
+    /// Clamped at the root.
+    Hingeless,
+}
+
+/// A blade's mass and stiffness distributions.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct BladeStructure {
+    pub hinge: Hinge,
+    /// Distance e of the hinge (or the clamp) from the shaft axis, in; the blade runs from it
+    /// to the tip at R. Default 0.
+    #[serde(default)]
+    pub hinge_offset: f64,
+    /// Sections from the hinge outward (r from the hinge), piecewise linear between them.
+    pub stations: Vec<BladeSection>,
+}
+
+/// A blade section.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct BladeSection {
+    /// Radial location r from the hinge, in.
+    pub r: f64,
+    /// Mass per unit length, lb-sec²/in².
+    pub mass: f64,
+    /// Flapwise bending stiffness EI, lb-in².
+    pub stiffness: f64,
+}
+
+/// The fuselage's mass and stiffness distributions, a free beam.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FuselageStructure {
+    /// Sections from front to rear (s/l aft of the front hub; the beam spans the first to the
+    /// last), piecewise linear between them.
+    pub stations: Vec<FuselageSection>,
+    /// Lumped masses on the fuselage itself (the engine and the rotors are coupled to it by
+    /// the coupled model, not here).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub masses: Vec<LumpedMass>,
+}
+
+/// A fuselage section.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FuselageSection {
+    /// Location s/l aft of the front hub.
+    pub s_over_l: f64,
+    /// Mass per unit length, lb-sec²/in².
+    pub mass: f64,
+    /// Bending stiffness EI, lb-in².
+    pub stiffness: f64,
+}
+
+/// A point mass on the fuselage.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct LumpedMass {
+    /// Location s/l.
+    pub s_over_l: f64,
+    /// Mass, lb-sec²/in.
+    pub mass: f64,
 }
 
 /// One blade element.
@@ -80,6 +155,9 @@ pub struct Fuselage {
     pub gyration_over_l: Option<f64>,
     /// Lumped stations from front to rear.
     pub stations: Vec<FuselageStation>,
+    /// The fuselage's structural properties, from which its free-free modes can be computed.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub structure: Option<FuselageStructure>,
 }
 
 /// One fuselage element, lumped at its station.
@@ -340,6 +418,58 @@ fn check_rotor(rotor: &Rotor, path: &str, errors: &mut Vec<FieldError>) {
     }
     let modes: Vec<f64> = rotor.stations.iter().map(|s| s.mode).collect();
     check_mode_not_zero(errors, format!("{path}.stations[].mode"), &modes);
+    if let Some(structure) = &rotor.structure {
+        let at = format!("{path}.structure");
+        let offset = structure.hinge_offset;
+        let length = rotor.radius - offset;
+        check(
+            errors,
+            &format!("{at}.hinge_offset"),
+            offset,
+            offset >= 0.0 && (!radius_ok || length > 0.0),
+            "within [0, radius)",
+        );
+        let sections: Vec<(f64, f64, f64)> = structure
+            .stations
+            .iter()
+            .map(|s| (s.r, s.mass, s.stiffness))
+            .collect();
+        let limit = if radius_ok {
+            length.max(0.0)
+        } else {
+            f64::INFINITY
+        };
+        check_sections(
+            errors,
+            &format!("{at}.stations"),
+            "r",
+            &sections,
+            (0.0, limit),
+        );
+    }
+}
+
+/// A structure's sections: 1 to [`MAX_STATIONS`], strictly increasing within `range`, mass and
+/// stiffness > 0.
+fn check_sections(
+    errors: &mut Vec<FieldError>,
+    path: &str,
+    position: &str,
+    sections: &[(f64, f64, f64)],
+    range: (f64, f64),
+) {
+    if sections.is_empty() {
+        push(errors, path, "needs at least 1 section".into());
+    }
+    check_station_count(errors, path, sections.len());
+    let mut previous = None;
+    for (i, &(x, mass, stiffness)) in sections.iter().enumerate() {
+        let at = format!("{path}[{i}]");
+        check_station_position(errors, &format!("{at}.{position}"), x, range, previous);
+        previous = Some(x);
+        check_positive(errors, &format!("{at}.mass"), mass);
+        check_positive(errors, &format!("{at}.stiffness"), stiffness);
+    }
 }
 
 fn check_fuselage(fuselage: &Fuselage, errors: &mut Vec<FieldError>) {
@@ -388,6 +518,44 @@ fn check_fuselage(fuselage: &Fuselage, errors: &mut Vec<FieldError>) {
     }
     let modes: Vec<f64> = fuselage.stations.iter().map(|s| s.mode).collect();
     check_mode_not_zero(errors, "fuselage.stations[].mode".into(), &modes);
+    if let Some(structure) = &fuselage.structure {
+        let sections: Vec<(f64, f64, f64)> = structure
+            .stations
+            .iter()
+            .map(|s| (s.s_over_l, s.mass, s.stiffness))
+            .collect();
+        let path = "fuselage.structure.stations";
+        check_sections(
+            errors,
+            path,
+            "s_over_l",
+            &sections,
+            (f64::NEG_INFINITY, f64::INFINITY),
+        );
+        if sections.len() < 2 {
+            push(
+                errors,
+                path,
+                "needs at least 2 sections (a free beam has a length)".into(),
+            );
+        }
+        check_station_count(errors, "fuselage.structure.masses", structure.masses.len());
+        let span = (
+            sections.first().map_or(0.0, |s| s.0),
+            sections.last().map_or(0.0, |s| s.0),
+        );
+        for (i, m) in structure.masses.iter().enumerate() {
+            let at = format!("fuselage.structure.masses[{i}]");
+            check(
+                errors,
+                &format!("{at}.s_over_l"),
+                m.s_over_l,
+                (span.0..=span.1).contains(&m.s_over_l),
+                "on the beam (within the first and last sections)",
+            );
+            check_positive(errors, &format!("{at}.mass"), m.mass);
+        }
+    }
 }
 
 fn check_engine(engine: &Engine, errors: &mut Vec<FieldError>) {

@@ -214,3 +214,94 @@ fn modes_are_mass_orthogonal_to_each_other_and_to_the_rigid_modes() {
         }
     }
 }
+
+/// The paper's blade (Table I's stations and its given mode x1): the Southwell coefficient by
+/// the Rayleigh quotient of the mode, against the paper's K = 6.2 (which came from its ref. 4).
+#[test]
+fn the_papers_blade_southwell_coefficient_by_the_rayleigh_quotient() {
+    let h = tandem::Helicopter::from_toml(tandem::presets::TN3849.toml).expect("preset");
+    let k = tandem::solver::structure::given_mode_southwell(&h.model.rotor.front);
+    // 5.24 (PHYSICS.md §18): 15 % under the paper's 6.2.
+    assert!((k / 6.2 - 1.0).abs() < 0.2, "K = {k}");
+}
+
+fn example() -> tandem::model::ModelFile {
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/assets/examples/tn3849-structure.toml"
+    ))
+    .expect("the example");
+    tandem::model::ModelFile::from_toml(&text).expect("parses")
+}
+
+/// The two Southwell coefficients of a computed mode agree where they must: (ω² − ω₀²)/Ω²
+/// tends to the Rayleigh quotient of the mode at rest as Ω → 0 (first-order perturbation),
+/// and the station-sum Rayleigh quotient of the given-mode model, fed the computed mode's
+/// ordinates, is the finite elements' one to the lumping of the paper's sums.
+#[test]
+fn the_southwell_coefficient_two_ways() {
+    use tandem::solver::structure::{blade_modes, given_mode_southwell};
+    let model = example();
+    let rotor = &model.rotor.front;
+    let slow = blade_modes(rotor, 0.5, 2).expect("modes");
+    for mode in &slow.modes {
+        let from_frequencies = mode.southwell_from_frequencies.expect("rotating");
+        assert!(
+            close(from_frequencies, mode.southwell_rayleigh, 1e-4),
+            "mode {}: {from_frequencies} against {}",
+            mode.number,
+            mode.southwell_rayleigh
+        );
+    }
+    // At the operating speed the Southwell form is no longer exact, but close for mode 1.
+    let operating = blade_modes(rotor, 30.0, 1).expect("modes");
+    let k = operating.modes[0]
+        .southwell_from_frequencies
+        .expect("rotating");
+    assert!(close(k, operating.modes[0].southwell_rayleigh, 0.02), "{k}");
+    // The computed mode at rest as the model's given mode.
+    let at_rest = blade_modes(rotor, 0.0, 1).expect("modes");
+    let mut given = rotor.clone();
+    for (station, x) in given.stations.iter_mut().zip(&at_rest.modes[0].ordinates) {
+        station.mode = *x;
+    }
+    let lumped = given_mode_southwell(&given);
+    assert!(
+        close(lumped, at_rest.modes[0].southwell_rayleigh, 0.03),
+        "{lumped} against {}",
+        at_rest.modes[0].southwell_rayleigh
+    );
+    assert_eq!(at_rest.flapping, Some(0.0), "no flapping stiffness at rest");
+}
+
+/// Structural tables are checked like the rest of the model, each value named by its path,
+/// and survive a TOML round trip.
+#[test]
+fn structural_tables_are_validated_and_round_trip() {
+    let model = example();
+    model.validate().expect("the example is valid");
+    let text = model.to_toml().expect("export");
+    assert_eq!(
+        tandem::model::ModelFile::from_toml(&text).expect("import"),
+        model
+    );
+    let mut bad = model.clone();
+    if let Some(s) = bad.rotor.front.structure.as_mut() {
+        s.stations[2].stiffness = -1.0;
+        s.hinge_offset = 300.0;
+    }
+    if let Some(s) = bad.fuselage.structure.as_mut() {
+        s.masses.push(tandem::model::LumpedMass {
+            s_over_l: 2.0,
+            mass: 1.0,
+        });
+    }
+    let message = bad.validate().expect_err("refused").to_string();
+    for field in [
+        "rotor.front.structure.stations[2].stiffness",
+        "rotor.front.structure.hinge_offset",
+        "fuselage.structure.masses[0].s_over_l",
+    ] {
+        assert!(message.contains(field), "{field} in {message}");
+    }
+}

@@ -291,3 +291,45 @@ fn campbell_sweep_and_margins_json() {
     assert_eq!(modes[4]["closest_harmonic"], 3);
     assert_eq!(modes[4]["smallest_margin"], 0.0);
 }
+
+#[test]
+fn blade_and_fuselage_modes_from_the_structural_tables() {
+    let example = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/assets/examples/tn3849-structure.toml"
+    );
+    let blade = json(&[
+        "blade", "--config", example, "--omega", "30", "--modes", "3", "--format", "json",
+    ]);
+    assert!(
+        (blade["flapping"].as_f64().unwrap() - 30.0).abs() < 1e-9,
+        "1P"
+    );
+    let modes = blade["modes"].as_array().unwrap();
+    assert_eq!(modes.len(), 3);
+    let frequencies: Vec<f64> = modes
+        .iter()
+        .map(|m| m["frequency"].as_f64().unwrap())
+        .collect();
+    assert!(
+        frequencies.windows(2).all(|w| w[0] < w[1]),
+        "{frequencies:?}"
+    );
+    assert_eq!(
+        modes[0]["ordinates"].as_array().unwrap().len(),
+        10,
+        "at the model's stations"
+    );
+    let table = tandem(&[
+        "blade", "--config", example, "--rotor", "rear", "--modes", "2",
+    ]);
+    assert!(
+        table.contains("K_rayleigh") && table.contains("rear blade"),
+        "{table}"
+    );
+    let fuselage = json(&[
+        "fuselage", "--config", example, "--modes", "2", "--format", "json",
+    ]);
+    assert_eq!(fuselage.as_array().unwrap().len(), 2);
+    assert_eq!(fuselage[0]["ordinates"].as_array().unwrap().len(), 9);
+}

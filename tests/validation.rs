@@ -337,6 +337,14 @@ fn cli_refuses_bad_flags_and_files() {
         "needs --from, --to and --points",
     );
     assert_refused(
+        &tandem(&["blade", "--rotor", "rear"]),
+        "rotor.rear: beam: the rotor has no [structure] table",
+    );
+    assert_refused(
+        &tandem(&["fuselage", "--modes", "0"]),
+        "--modes: must be within [1, 20]",
+    );
+    assert_refused(
         &tandem(&[
             "response", "--case", "VI", "--from", "0", "--to", "1", "--points", "2",
         ]),

@@ -77,9 +77,17 @@ pub struct BeamMode {
 }
 
 impl BeamMode {
-    /// The deflection at each node.
-    pub fn deflections(&self) -> Vec<f64> {
-        self.dofs.iter().step_by(2).copied().collect()
+    /// The deflection at `x` on a beam of `length` (the element's Hermite interpolation; `x`
+    /// clamped to the beam).
+    pub fn deflection_at(&self, length: f64, x: f64) -> f64 {
+        let elements = (self.dofs.len() / 2).saturating_sub(1).max(1);
+        let h = length / elements as f64;
+        let x = x.clamp(0.0, length);
+        let e = ((x / h).floor() as usize).min(elements - 1);
+        let (shape, _, _) = hermite(x / h - e as f64, h);
+        (0..4)
+            .map(|i| shape[i] * self.dofs.get(2 * e + i).copied().unwrap_or(0.0))
+            .sum()
     }
 }
 

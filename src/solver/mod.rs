@@ -14,6 +14,7 @@ mod modes;
 mod reduced;
 pub mod response;
 pub mod shape;
+pub mod structure;
 pub mod sweep;
 pub mod system;
 pub mod trends;

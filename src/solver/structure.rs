@@ -1,0 +1,216 @@
+//! Component modes from a model's structural data (PHYSICS.md §18): a blade's bending modes at
+//! any rotor speed with their Southwell coefficients, the fuselage's free-free modes, and each
+//! mode's ordinates at the model's stations (what the given-mode model takes).
+
+use serde::Serialize;
+
+use super::SolveError;
+use super::beam::{Beam, BeamMode, Root, Section};
+use crate::model::{Fuselage, Hinge, Rotor};
+
+/// Elements a component is cut into: 1e-6 on the frequencies of the first three modes of a
+/// uniform beam (`tests/beam.rs`), and under a millisecond per solve.
+pub const ELEMENTS: usize = 40;
+
+/// The blade of `rotor` as a beam from its hinge, if the model gives its structure.
+pub fn blade_beam(rotor: &Rotor) -> Option<Beam> {
+    let structure = rotor.structure.as_ref()?;
+    Some(Beam {
+        length: rotor.radius - structure.hinge_offset,
+        sections: structure
+            .stations
+            .iter()
+            .map(|s| Section {
+                x: s.r,
+                mass: s.mass,
+                stiffness: s.stiffness,
+            })
+            .collect(),
+        lumped: Vec::new(),
+        root: match structure.hinge {
+            Hinge::Articulated => Root::Hinged,
+            Hinge::Hingeless => Root::Clamped,
+        },
+        root_offset: structure.hinge_offset,
+    })
+}
+
+/// The fuselage as a free beam from its first structural section to its last, `l` inches
+/// between the hubs; its root (x = 0) at the first section's s/l.
+pub fn fuselage_beam(fuselage: &Fuselage, l: f64) -> Option<Beam> {
+    let structure = fuselage.structure.as_ref()?;
+    let start = structure.stations.first()?.s_over_l;
+    let end = structure.stations.last()?.s_over_l;
+    Some(Beam {
+        length: (end - start) * l,
+        sections: structure
+            .stations
+            .iter()
+            .map(|s| Section {
+                x: (s.s_over_l - start) * l,
+                mass: s.mass,
+                stiffness: s.stiffness,
+            })
+            .collect(),
+        lumped: structure
+            .masses
+            .iter()
+            .map(|m| ((m.s_over_l - start) * l, m.mass))
+            .collect(),
+        root: Root::Free,
+        root_offset: 0.0,
+    })
+}
+
+/// One bending mode of a blade at one rotor speed.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct BladeBendingMode {
+    /// 1 for the first bending mode.
+    pub number: usize,
+    /// Frequency at rest ω₀, rad/s.
+    pub frequency_at_rest: f64,
+    /// Frequency at the rotor speed, rad/s.
+    pub frequency: f64,
+    /// K from the two frequencies, (ω² − ω₀²)/Ω² (none at rest).
+    pub southwell_from_frequencies: Option<f64>,
+    /// K from the Rayleigh quotient of the mode at rest, ∫ T̄ x′² dr / ∫ m x² dr.
+    pub southwell_rayleigh: f64,
+    /// The rotating mode's ordinates at the model's stations (r of `rotor.stations`), scaled
+    /// to 1 at the tip.
+    pub ordinates: Vec<f64>,
+}
+
+/// A blade's modes at one rotor speed.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct BladeModes {
+    /// Rotor speed Ω, rad/s.
+    pub rotor_speed: f64,
+    /// The articulated blade's rigid flapping frequency (Ω with the hinge on the shaft).
+    pub flapping: Option<f64>,
+    pub modes: Vec<BladeBendingMode>,
+}
+
+/// The `count` lowest bending modes of `rotor`'s blade at `rotor_speed`, from its structure.
+pub fn blade_modes(
+    rotor: &Rotor,
+    rotor_speed: f64,
+    count: usize,
+) -> Result<BladeModes, SolveError> {
+    let beam = blade_beam(rotor)
+        .ok_or_else(|| SolveError::Beam("the rotor has no [structure] table".into()))?;
+    if !(rotor_speed.is_finite() && rotor_speed >= 0.0) {
+        return Err(SolveError::Beam(format!(
+            "rotor speed must be >= 0, got {rotor_speed}"
+        )));
+    }
+    let at_rest = beam.modes(0.0, ELEMENTS, count)?;
+    let rotating = beam.modes(rotor_speed, ELEMENTS, count)?;
+    let (mass, _, geometric) = beam.matrices(ELEMENTS);
+    let rayleigh = |mode: &BeamMode| {
+        let v = nalgebra::DVector::from_column_slice(&mode.dofs);
+        v.dot(&(&geometric * &v)) / v.dot(&(&mass * &v))
+    };
+    let stations: Vec<f64> = rotor.stations.iter().map(|s| s.r).collect();
+    let modes = at_rest
+        .elastic
+        .iter()
+        .zip(&rotating.elastic)
+        .enumerate()
+        .map(|(i, (rest, turning))| BladeBendingMode {
+            number: i + 1,
+            frequency_at_rest: rest.frequency,
+            frequency: turning.frequency,
+            southwell_from_frequencies: (rotor_speed > 0.0).then(|| {
+                (turning.frequency.powi(2) - rest.frequency.powi(2)) / rotor_speed.powi(2)
+            }),
+            southwell_rayleigh: rayleigh(rest),
+            ordinates: ordinates_at(&beam, turning, &stations),
+        })
+        .collect();
+    Ok(BladeModes {
+        rotor_speed,
+        flapping: rotating.rigid.first().copied(),
+        modes,
+    })
+}
+
+/// One free-free bending mode of the fuselage.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct FuselageBendingMode {
+    pub number: usize,
+    /// ω, rad/s.
+    pub frequency: f64,
+    /// Ordinates at the model's fuselage stations (`fuselage.stations`' s/l), largest 1.
+    pub ordinates: Vec<f64>,
+}
+
+/// The `count` lowest free-free bending modes of the fuselage, `l` inches between the hubs.
+pub fn fuselage_modes(
+    fuselage: &Fuselage,
+    l: f64,
+    count: usize,
+) -> Result<Vec<FuselageBendingMode>, SolveError> {
+    let beam = fuselage_beam(fuselage, l)
+        .ok_or_else(|| SolveError::Beam("the fuselage has no [structure] table".into()))?;
+    let start = fuselage
+        .structure
+        .as_ref()
+        .and_then(|s| s.stations.first())
+        .map_or(0.0, |s| s.s_over_l);
+    let stations: Vec<f64> = fuselage
+        .stations
+        .iter()
+        .map(|s| (s.s_over_l - start) * l)
+        .collect();
+    let modes = beam.modes(0.0, ELEMENTS, count)?;
+    Ok(modes
+        .elastic
+        .iter()
+        .enumerate()
+        .map(|(i, mode)| FuselageBendingMode {
+            number: i + 1,
+            frequency: mode.frequency,
+            ordinates: ordinates_at(&beam, mode, &stations),
+        })
+        .collect())
+}
+
+/// The mode's deflection at each of `positions` (x from the beam's root).
+fn ordinates_at(beam: &Beam, mode: &BeamMode, positions: &[f64]) -> Vec<f64> {
+    positions
+        .iter()
+        .map(|&x| mode.deflection_at(beam.length, x))
+        .collect()
+}
+
+/// The Southwell coefficient of a blade's given mode by the Rayleigh quotient,
+/// K = ∫ T̄ x₁′² dr / ∫ m x₁² dr with T̄(r) = ∫ᵣᴿ m ρ dρ, from the model's stations: each an
+/// element of its Δr (as in the paper's sums), the mode piecewise linear from 0 at the hinge
+/// through the stations.
+pub fn given_mode_southwell(rotor: &Rotor) -> f64 {
+    let lengths = super::components::blade_element_lengths(rotor);
+    let stations = &rotor.stations;
+    // T̄ at each element boundary between consecutive points (hinge, stations).
+    let mut numerator = 0.0;
+    let (mut r0, mut x0) = (0.0, 0.0);
+    for s in stations {
+        let slope = (s.mode - x0) / (s.r - r0);
+        // Tension at the middle of the segment: the stations beyond it, and half of the
+        // distributed mass between the middle and this station.
+        let middle = 0.5 * (r0 + s.r);
+        let tension: f64 = stations
+            .iter()
+            .zip(&lengths)
+            .filter(|(t, _)| t.r > middle)
+            .map(|(t, dr)| t.mass * dr * t.r)
+            .sum();
+        numerator += tension * slope * slope * (s.r - r0);
+        (r0, x0) = (s.r, s.mode);
+    }
+    let denominator: f64 = stations
+        .iter()
+        .zip(&lengths)
+        .map(|(s, dr)| s.mass * dr * s.mode * s.mode)
+        .sum();
+    numerator / denominator
+}
