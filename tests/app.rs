@@ -816,7 +816,7 @@ fn clicking_the_response_shows_the_forced_motion_there() {
         .get_by_label("Forced at ω = 90.00 rad/s (3P), case I (unit force at the front hub)");
     harness.get_by_label("mode").click();
     harness.run();
-    harness.get_by_label("uncoupled").click();
+    harness.get_by_label("show uncoupled").click();
     harness.run();
     // Mode 1 is the flapping of the blades, uncoupled at Ω.
     assert!(

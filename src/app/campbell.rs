@@ -141,16 +141,13 @@ fn campbell_key(ink: Ink) -> [(Sample, &'static str); 7] {
         shape,
     };
     [
-        (
-            line(mode_color(1), 2.0, false),
-            "coupled (colour of the mode at Ω)",
-        ),
-        (line(ink.text, 1.0, true), "uncoupled components"),
+        (line(mode_color(1), 2.0, false), "coupled (mode colours)"),
+        (line(ink.text, 1.0, true), "uncoupled"),
         (line(ink.weak, 0.8, false), "n per rev"),
         (line(HARMONIC, 2.0, false), "blade passage"),
         (marker(MarkerShape::Cross), "crossing"),
         (marker(MarkerShape::Diamond), "veering"),
-        (marker(MarkerShape::Circle), "resonance nΩ = ω"),
+        (marker(MarkerShape::Circle), "nΩ = ω"),
     ]
 }
 

@@ -350,7 +350,7 @@ impl ModeShapeView {
                     .data_aspect(1.0)
                     .include_y(-1.2 * amplitude)
                     .include_y(REAR_MAST + 1.2 * amplitude)
-                    .x_axis_label("σ (in), rearward; deflections exaggerated")
+                    .x_axis_label("σ, rearward (in)")
                     .show(ui, |plot| {
                         machine_items(plot, neutral, rest, "at rest", ink.width(1.0));
                         for d in shapes {
@@ -388,7 +388,7 @@ impl ModeShapeView {
         if self.motion == Motion::Mode {
             ui.checkbox(&mut self.superpose, "all modes")
                 .on_hover_text("Superpose every mode, each moving at its true relative frequency");
-            ui.checkbox(&mut self.uncoupled, "uncoupled")
+            ui.checkbox(&mut self.uncoupled, "show uncoupled")
                 .on_hover_text(UNCOUPLED_HOVER);
         }
         let (low, high) = AMPLITUDE_RANGE;
@@ -397,7 +397,9 @@ impl ModeShapeView {
             ui.end_row();
         }
         ui.add(egui::Slider::new(&mut self.amplitude, low..=high).text("scale (in)"))
-            .on_hover_text("Largest deflection drawn, inches");
+            .on_hover_text(
+                "Largest deflection drawn, inches: the motion is exaggerated to be seen",
+            );
     }
 
     /// The mode's coefficients scaled so that its largest is the drawn amplitude, times the
