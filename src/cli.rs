@@ -33,7 +33,7 @@ enum Command {
     /// Elastic natural frequencies (rad/s, Hz, per-rev), modal coefficients, generalized masses
     /// and S/A labels.
     #[command(allow_negative_numbers = true)]
-    Modes(Common),
+    Modes(ModesArgs),
     /// The paper's reduced matrix A13 (printed as A16 at Omega = 30, A17 at Omega = 0).
     #[command(allow_negative_numbers = true)]
     Matrix(Common),
@@ -58,6 +58,30 @@ enum Command {
     /// The fuselage's free-free bending modes from its structure, and their ordinates.
     #[command(allow_negative_numbers = true)]
     Fuselage(FuselageArgs),
+    /// The coupled frequencies against the number of bending modes per component (1 to
+    /// --max-modes), from the structural tables: is one mode per component enough?
+    #[command(allow_negative_numbers = true)]
+    Convergence(ConvergenceArgs),
+}
+
+#[derive(Args)]
+struct ModesArgs {
+    #[command(flatten)]
+    common: Common,
+    /// Bending modes per component, from the structural tables (PHYSICS.md §19): the
+    /// frequencies with the blades by the Southwell form and exact [default: the model's own
+    /// one mode each].
+    #[arg(long, value_name = "N")]
+    bending_modes: Option<usize>,
+}
+
+#[derive(Args)]
+struct ConvergenceArgs {
+    #[command(flatten)]
+    common: Common,
+    /// Largest number of bending modes per component.
+    #[arg(long, value_name = "N", default_value_t = 4)]
+    max_modes: usize,
 }
 
 #[derive(Args)]
@@ -189,6 +213,10 @@ impl ResponseArgs {
 struct CampbellArgs {
     #[command(flatten)]
     common: Common,
+    /// Bending modes per component from the structural tables: each coupled frequency
+    /// (sorted, not tracked) with the blades by the Southwell form and exact.
+    #[arg(long, value_name = "N")]
+    bending_modes: Option<usize>,
     /// Rotor speeds, rad/s [default: --from 0 --to 40 --points 401].
     #[command(flatten)]
     range: Range,
@@ -216,6 +244,113 @@ struct MarginsArgs {
     /// Rotor speeds sampled across the band.
     #[arg(long, value_name = "N", default_value_t = ranges::MARGIN_POINTS)]
     points: usize,
+}
+
+/// The N-mode synthesis at --omega: each coupled frequency by the Southwell form and exact.
+fn synthesis_modes(common: &Common, n: usize) -> Result<String, String> {
+    check_mode_count(n).map_err(|e| e.replace("--modes", "--bending-modes"))?;
+    let (helicopter, parameters) = common.load()?;
+    let omega = parameters.rotor_speed;
+    let [southwell, exact] = solver::synthesis::southwell_and_exact(&helicopter, n, omega)
+        .map_err(|e| format!("--bending-modes: {e}"))?;
+    let rows: Vec<(f64, Vec<f64>)> = southwell
+        .iter()
+        .zip(&exact)
+        .enumerate()
+        .map(|(i, (s, x))| ((i + 1) as f64, vec![*s, *x, 100.0 * (s / x - 1.0)]))
+        .collect();
+    let header = [
+        "mode",
+        "southwell_rad_s",
+        "exact_rad_s",
+        "southwell_error_percent",
+    ];
+    let title = format!(
+        "{n} bending mode(s) per component from the structural tables, {} coordinates, \
+         Omega = {omega} rad/s; blades by the Southwell form and recomputed at Omega (exact)",
+        5 + 3 * n
+    );
+    Ok(report::frequency_table(
+        &title,
+        &header.map(str::to_owned),
+        &rows,
+        common.format.into(),
+    ))
+}
+
+/// The coupled frequencies against rotor speed with N modes per component, both ways.
+fn synthesis_campbell(common: &Common, range: &Range, n: usize) -> Result<String, String> {
+    check_mode_count(n).map_err(|e| e.replace("--modes", "--bending-modes"))?;
+    let (helicopter, _) = common.load()?;
+    let (from, to) = ranges::ROTOR_SPEED;
+    let speeds = range.values((from, to, 41))?;
+    let shown = 6;
+    let mut rows = Vec::with_capacity(speeds.len());
+    for omega in speeds {
+        let [southwell, exact] = solver::synthesis::southwell_and_exact(&helicopter, n, omega)
+            .map_err(|e| format!("--bending-modes: {e}"))?;
+        let pick = |v: &[f64]| {
+            (0..shown)
+                .map(|i| v.get(i).copied().unwrap_or(f64::NAN))
+                .collect()
+        };
+        let mut values: Vec<f64> = pick(&southwell);
+        values.extend(pick(&exact) as Vec<f64>);
+        rows.push((omega, values));
+    }
+    let header: Vec<String> = std::iter::once("omega".to_owned())
+        .chain((1..=shown).map(|i| format!("southwell{i}")))
+        .chain((1..=shown).map(|i| format!("exact{i}")))
+        .collect();
+    let title = format!(
+        "Coupled frequencies (rad/s, ascending; the lowest {shown}) against rotor speed, {n} \
+         bending mode(s) per component: blades by the Southwell form and exact"
+    );
+    Ok(report::frequency_table(
+        &title,
+        &header,
+        &rows,
+        common.format.into(),
+    ))
+}
+
+/// The coupled frequencies (Southwell form) for 1 to --max-modes modes per component.
+fn convergence(args: &ConvergenceArgs) -> Result<String, String> {
+    check_mode_count(args.max_modes).map_err(|e| e.replace("--modes", "--max-modes"))?;
+    let (helicopter, parameters) = args.common.load()?;
+    let omega = parameters.rotor_speed;
+    let shown = 6;
+    let mut rows = Vec::new();
+    for n in 1..=args.max_modes {
+        let modes = solver::synthesis::ComponentModes::from_structure(
+            &helicopter,
+            n,
+            solver::synthesis::BladeModes::Southwell,
+            omega,
+        )
+        .map_err(|e| format!("convergence: {e}"))?;
+        let f = solver::synthesis::frequencies(&helicopter, &modes, omega)
+            .map_err(|e| e.to_string())?;
+        rows.push((
+            n as f64,
+            (0..shown)
+                .map(|i| f.get(i).copied().unwrap_or(f64::NAN))
+                .collect(),
+        ));
+    }
+    let header: Vec<String> = std::iter::once("modes_per_component".to_owned())
+        .chain((1..=shown).map(|i| format!("mode{i}_rad_s")))
+        .collect();
+    let title = format!(
+        "Coupled frequencies against the bending modes per component (from the structural \
+         tables, Southwell form), Omega = {omega} rad/s"
+    );
+    Ok(report::frequency_table(
+        &title,
+        &header,
+        &rows,
+        args.common.format.into(),
+    ))
 }
 
 fn blade(args: &BladeArgs) -> Result<String, String> {
@@ -377,7 +512,12 @@ fn flag_name(error: &tandem::FieldError) -> String {
 fn run(command: &Command) -> Result<String, String> {
     let fail = |e: solver::SolveError| e.to_string();
     match command {
-        Command::Modes(common) => {
+        Command::Modes(ModesArgs {
+            common,
+            bending_modes: Some(n),
+        }) => synthesis_modes(common, *n),
+        Command::Convergence(args) => convergence(args),
+        Command::Modes(ModesArgs { common, .. }) => {
             let (helicopter, parameters) = common.load()?;
             let modes = solver::solve(&helicopter, &parameters).map_err(fail)?;
             Ok(report::modes_report(
@@ -425,6 +565,11 @@ fn run(command: &Command) -> Result<String, String> {
                 args.common.format.into(),
             ))
         }
+        Command::Campbell(CampbellArgs {
+            common,
+            range,
+            bending_modes: Some(n),
+        }) => synthesis_campbell(common, range, *n),
         Command::Campbell(args) => {
             let (helicopter, parameters) = args.common.load()?;
             let (from, to) = ranges::ROTOR_SPEED;
@@ -451,28 +596,30 @@ fn run(command: &Command) -> Result<String, String> {
         }
         Command::Blade(args) => blade(args),
         Command::Fuselage(args) => fuselage(args),
-        Command::Margins(args) => {
-            let (helicopter, parameters) = args.common.load()?;
-            let half = args.band / 100.0;
-            if !(half.is_finite() && half > 0.0 && half < 1.0) {
-                return Err(format!(
-                    "--band: must be within (0, 100) percent, got {}",
-                    args.band
-                ));
-            }
-            if !(2..=MAX_POINTS).contains(&args.points) {
-                return Err(format!(
-                    "--points: must be within [2, {MAX_POINTS}], got {}",
-                    args.points
-                ));
-            }
-            let omega = parameters.rotor_speed;
-            let band = (omega * (1.0 - half), omega * (1.0 + half));
-            let report = margins(&helicopter, &parameters, band, args.points)
-                .map_err(|e| format!("{e} (margins need --omega > 0)"))?;
-            Ok(report::margins_report(&report, args.common.format.into()))
-        }
+        Command::Margins(args) => margins_command(args),
     }
+}
+
+fn margins_command(args: &MarginsArgs) -> Result<String, String> {
+    let (helicopter, parameters) = args.common.load()?;
+    let half = args.band / 100.0;
+    if !(half.is_finite() && half > 0.0 && half < 1.0) {
+        return Err(format!(
+            "--band: must be within (0, 100) percent, got {}",
+            args.band
+        ));
+    }
+    if !(2..=MAX_POINTS).contains(&args.points) {
+        return Err(format!(
+            "--points: must be within [2, {MAX_POINTS}], got {}",
+            args.points
+        ));
+    }
+    let omega = parameters.rotor_speed;
+    let band = (omega * (1.0 - half), omega * (1.0 + half));
+    let report = margins(&helicopter, &parameters, band, args.points)
+        .map_err(|e| format!("{e} (margins need --omega > 0)"))?;
+    Ok(report::margins_report(&report, args.common.format.into()))
 }
 
 pub fn main() -> ExitCode {

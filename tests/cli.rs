@@ -333,3 +333,56 @@ fn blade_and_fuselage_modes_from_the_structural_tables() {
     assert_eq!(fuselage.as_array().unwrap().len(), 2);
     assert_eq!(fuselage[0]["ordinates"].as_array().unwrap().len(), 9);
 }
+
+#[test]
+fn bending_modes_and_convergence_tables() {
+    let example = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/assets/examples/tn3849-structure.toml"
+    );
+    let table = json(&[
+        "convergence",
+        "--config",
+        example,
+        "--max-modes",
+        "3",
+        "--format",
+        "json",
+    ]);
+    let rows = table["rows"].as_array().unwrap();
+    assert_eq!(rows.len(), 3);
+    let first = |n: usize| rows[n]["mode1_rad_s"].as_f64().unwrap();
+    assert!(first(2) <= first(1) && first(1) <= first(0), "{rows:?}");
+    let modes = json(&[
+        "modes",
+        "--config",
+        example,
+        "--bending-modes",
+        "2",
+        "--format",
+        "json",
+    ]);
+    let rows = modes["rows"].as_array().unwrap();
+    assert_eq!(
+        rows.len(),
+        9,
+        "5 + 3·2 coordinates less the two rigid-body modes"
+    );
+    let campbell = tandem(&[
+        "campbell",
+        "--config",
+        example,
+        "--bending-modes",
+        "1",
+        "--from",
+        "0",
+        "--to",
+        "30",
+        "--points",
+        "4",
+        "--format",
+        "csv",
+    ]);
+    assert_eq!(campbell.lines().count(), 5);
+    assert!(campbell.starts_with("omega,southwell1"), "{campbell}");
+}

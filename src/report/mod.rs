@@ -8,7 +8,7 @@ use std::fmt::Write as _;
 
 use serde::Serialize;
 
-pub use self::structure::{blade_report, fuselage_report};
+pub use self::structure::{blade_report, frequency_table, fuselage_report};
 pub use self::sweeps::{campbell_report, margins_report, response_report, sweep_report};
 use crate::solver::{Coordinate, ElasticMode, Modes, ReducedMatrix};
 

@@ -369,7 +369,7 @@ fn complement(mass: &DMatrix<f64>, rigid: &[DVector<f64>]) -> Result<DMatrix<f64
 }
 
 /// K v = λ M v for symmetric K and positive definite M: λ and the vectors (columns).
-fn generalized_eigen(
+pub(crate) fn generalized_eigen(
     stiffness: &DMatrix<f64>,
     mass: &DMatrix<f64>,
 ) -> Result<(Vec<f64>, DMatrix<f64>), SolveError> {

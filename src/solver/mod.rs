@@ -16,6 +16,7 @@ pub mod response;
 pub mod shape;
 pub mod structure;
 pub mod sweep;
+pub mod synthesis;
 pub mod system;
 pub mod trends;
 

@@ -1,0 +1,339 @@
+//! The coupled system with any number of bending modes per component (PHYSICS.md §19): the
+//! paper's eight coordinates with b1, a1 and c1 each becoming a list, 5 + N_f + N_F + N_R
+//! coordinates in all. Each mode's entries are the paper's (§6, §7) with that mode's
+//! ordinates; two modes of one component are orthogonal, as the paper assumes of its given
+//! modes (§8). With one mode each and the model's own mode data this is the 8-coordinate
+//! system entry for entry.
+
+use nalgebra::DMatrix;
+use serde::Serialize;
+
+use super::components::{FuselageProperties, RotorProperties};
+use super::structure::{ELEMENTS, blade_beam};
+use super::{Helicopter, Parameters, SolveError};
+use crate::model::{Fuselage, Rotor};
+
+/// One bending mode of a component: its frequency, its Southwell coefficient (0 for the
+/// fuselage, and for a blade mode computed at the rotor speed itself) and its ordinates at the
+/// model's stations.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ComponentMode {
+    /// ω at rest (or at the rotor speed, for exact rotating modes), rad/s.
+    pub frequency: f64,
+    /// K of ω² = ω₀² + K Ω².
+    pub southwell: f64,
+    /// At the model's blade or fuselage stations.
+    pub ordinates: Vec<f64>,
+}
+
+/// The bending modes of every component.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ComponentModes {
+    pub fuselage: Vec<ComponentMode>,
+    pub front: Vec<ComponentMode>,
+    pub rear: Vec<ComponentMode>,
+}
+
+/// Where blade modes come from when computed from the structure.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum BladeModes {
+    /// The modes at rest with their Rayleigh Southwell coefficients: ω² = ω₀² + K Ω².
+    Southwell,
+    /// The modes recomputed at the rotor speed (frequencies and shapes): exact.
+    Exact,
+}
+
+impl ComponentModes {
+    /// The model's own given modes, one per component, with the parameters' ω_f1 and K.
+    pub fn given(helicopter: &Helicopter, parameters: &Parameters) -> Self {
+        let model = &helicopter.model;
+        let blade = |rotor: &Rotor, southwell: f64| ComponentMode {
+            frequency: rotor.bending_frequency,
+            southwell,
+            ordinates: rotor.stations.iter().map(|s| s.mode).collect(),
+        };
+        Self {
+            fuselage: vec![ComponentMode {
+                frequency: parameters.fuselage_bending_frequency,
+                southwell: 0.0,
+                ordinates: model.fuselage.stations.iter().map(|s| s.mode).collect(),
+            }],
+            front: vec![blade(&model.rotor.front, parameters.southwell_front)],
+            rear: vec![blade(&model.rotor.rear, parameters.southwell_rear)],
+        }
+    }
+
+    /// `count` modes of each component computed from its structural table (finite elements,
+    /// PHYSICS.md §18); the blades' as `blades` says at `rotor_speed`.
+    pub fn from_structure(
+        helicopter: &Helicopter,
+        count: usize,
+        blades: BladeModes,
+        rotor_speed: f64,
+    ) -> Result<Self, SolveError> {
+        let model = &helicopter.model;
+        let l = helicopter.fuselage.hub_distance;
+        Ok(Self {
+            fuselage: fuselage_component_modes(&model.fuselage, l, count)?,
+            front: blade_component_modes(&model.rotor.front, count, blades, rotor_speed)?,
+            rear: blade_component_modes(&model.rotor.rear, count, blades, rotor_speed)?,
+        })
+    }
+
+    /// The number of coordinates, 5 + N_f + N_F + N_R.
+    pub fn coordinates(&self) -> usize {
+        5 + self.fuselage.len() + self.front.len() + self.rear.len()
+    }
+}
+
+fn blade_component_modes(
+    rotor: &Rotor,
+    count: usize,
+    blades: BladeModes,
+    rotor_speed: f64,
+) -> Result<Vec<ComponentMode>, SolveError> {
+    let beam = blade_beam(rotor)
+        .ok_or_else(|| SolveError::Beam("a rotor has no [structure] table".into()))?;
+    let stations: Vec<f64> = rotor.stations.iter().map(|s| s.r).collect();
+    let speed = match blades {
+        BladeModes::Southwell => 0.0,
+        BladeModes::Exact => rotor_speed,
+    };
+    let modes = beam.modes(speed, ELEMENTS, count)?;
+    let (mass, _, geometric) = beam.matrices(ELEMENTS);
+    Ok(modes
+        .elastic
+        .iter()
+        .map(|mode| {
+            let v = nalgebra::DVector::from_column_slice(&mode.dofs);
+            let southwell = match blades {
+                BladeModes::Southwell => v.dot(&(&geometric * &v)) / v.dot(&(&mass * &v)),
+                BladeModes::Exact => 0.0,
+            };
+            ComponentMode {
+                frequency: mode.frequency,
+                southwell,
+                ordinates: stations
+                    .iter()
+                    .map(|&r| mode.deflection_at(beam.length, r))
+                    .collect(),
+            }
+        })
+        .collect())
+}
+
+fn fuselage_component_modes(
+    fuselage: &Fuselage,
+    l: f64,
+    count: usize,
+) -> Result<Vec<ComponentMode>, SolveError> {
+    let modes = super::structure::fuselage_modes(fuselage, l, count)?;
+    Ok(modes
+        .into_iter()
+        .map(|m| ComponentMode {
+            frequency: m.frequency,
+            southwell: 0.0,
+            ordinates: m.ordinates,
+        })
+        .collect())
+}
+
+/// Each mode's integrals by the 8-coordinate code, the station ordinates swapped in.
+struct Integrals {
+    fuselage: Vec<FuselageProperties>,
+    front: Vec<RotorProperties>,
+    rear: Vec<RotorProperties>,
+}
+
+fn integrals(helicopter: &Helicopter, modes: &ComponentModes) -> Integrals {
+    let model = &helicopter.model;
+    let e = helicopter.engine.position_over_l;
+    let fuselage: Vec<FuselageProperties> = modes
+        .fuselage
+        .iter()
+        .map(|mode| {
+            let mut f = model.fuselage.clone();
+            for (station, y) in f.stations.iter_mut().zip(&mode.ordinates) {
+                station.mode = *y;
+            }
+            FuselageProperties::from_fuselage(&f, e)
+        })
+        .collect();
+    let blade = |rotor: &Rotor, mode: &ComponentMode| {
+        let mut r = rotor.clone();
+        for (station, x) in r.stations.iter_mut().zip(&mode.ordinates) {
+            station.mode = *x;
+        }
+        RotorProperties::from_rotor(&r)
+    };
+    let front: Vec<RotorProperties> = modes
+        .front
+        .iter()
+        .map(|m| blade(&model.rotor.front, m))
+        .collect();
+    let rear: Vec<RotorProperties> = modes
+        .rear
+        .iter()
+        .map(|m| blade(&model.rotor.rear, m))
+        .collect();
+    Integrals {
+        fuselage,
+        front,
+        rear,
+    }
+}
+
+/// M and K(Ω) of the synthesis, in the order b0, b̄0, a0, c0, b1…, a1…, c1…, w_f.
+pub fn matrices(
+    helicopter: &Helicopter,
+    modes: &ComponentModes,
+    rotor_speed: f64,
+) -> (DMatrix<f64>, DMatrix<f64>) {
+    let Integrals {
+        fuselage,
+        front,
+        rear,
+    } = integrals(helicopter, modes);
+    let e = helicopter.engine.position_over_l;
+    let (f0, r0) = (&helicopter.front, &helicopter.rear);
+    let body = &helicopter.fuselage;
+    let (mf, me) = (body.mass, helicopter.engine.mass);
+    let (front_hub, rear_hub) = (f0.hub_mass(), r0.hub_mass());
+    let n = modes.coordinates();
+    let (b1, a1) = (4, 4 + fuselage.len());
+    let c1 = a1 + front.len();
+    let wf = n - 1;
+    let mut m = DMatrix::zeros(n, n);
+    let mut set = |i: usize, j: usize, value: f64| {
+        m[(i, j)] = value;
+        m[(j, i)] = value;
+    };
+    // The rigid and flapping coordinates, as in the 8-coordinate M.
+    set(0, 0, mf + me + front_hub + rear_hub);
+    set(0, 1, mf * body.cg_over_l + me * e + rear_hub);
+    set(1, 1, mf * body.gyration_sq + me * e * e + rear_hub);
+    set(0, 2, f0.flapping_moment);
+    set(0, 3, r0.flapping_moment);
+    set(1, 3, r0.flapping_moment);
+    set(0, wf, me);
+    set(1, wf, me * e);
+    set(2, 2, f0.flapping_mass);
+    set(3, 3, r0.flapping_mass);
+    set(wf, wf, me);
+    for (k, fk) in fuselage.iter().enumerate() {
+        let (y0, yl, ye) = (fk.mode_front, fk.mode_rear, fk.mode_engine);
+        let i = b1 + k;
+        set(0, i, me * ye + front_hub * y0 + rear_hub * yl);
+        set(1, i, me * e * ye + rear_hub * yl);
+        set(2, i, y0 * f0.flapping_moment);
+        set(3, i, yl * r0.flapping_moment);
+        set(i, wf, me * ye);
+        for (q, fq) in fuselage.iter().enumerate().skip(k) {
+            // Two fuselage modes are orthogonal in the fuselage's own mass; the hubs and the
+            // engine couple them.
+            let own = if q == k { fk.bending_mass } else { 0.0 };
+            let (z0, zl, ze) = (fq.mode_front, fq.mode_rear, fq.mode_engine);
+            set(
+                i,
+                b1 + q,
+                own + me * ye * ze + front_hub * y0 * z0 + rear_hub * yl * zl,
+            );
+        }
+        for (j, x) in front.iter().enumerate() {
+            set(i, a1 + j, y0 * x.bending_moment);
+        }
+        for (j, z) in rear.iter().enumerate() {
+            set(i, c1 + j, yl * z.bending_moment);
+        }
+    }
+    for (j, x) in front.iter().enumerate() {
+        set(0, a1 + j, x.bending_moment);
+        set(a1 + j, a1 + j, x.bending_mass);
+    }
+    for (j, z) in rear.iter().enumerate() {
+        set(0, c1 + j, z.bending_moment);
+        set(1, c1 + j, z.bending_moment);
+        set(c1 + j, c1 + j, z.bending_mass);
+    }
+    let k = stiffness(
+        helicopter,
+        modes,
+        &Integrals {
+            fuselage,
+            front,
+            rear,
+        },
+        rotor_speed,
+    );
+    (m, k)
+}
+
+/// K(Ω): diagonal, each bending mode's generalized mass times its ω², the blades' with KΩ².
+fn stiffness(
+    helicopter: &Helicopter,
+    modes: &ComponentModes,
+    integrals: &Integrals,
+    rotor_speed: f64,
+) -> DMatrix<f64> {
+    let Integrals {
+        fuselage,
+        front,
+        rear,
+    } = integrals;
+    let (f0, r0) = (&helicopter.front, &helicopter.rear);
+    let n = modes.coordinates();
+    let (b1, a1) = (4, 4 + fuselage.len());
+    let c1 = a1 + front.len();
+    let me = helicopter.engine.mass;
+    let omega_sq = rotor_speed * rotor_speed;
+    let mut k = DMatrix::zeros(n, n);
+    k[(2, 2)] = f0.flapping_mass * omega_sq;
+    k[(3, 3)] = r0.flapping_mass * omega_sq;
+    for (i, (p, mode)) in fuselage.iter().zip(&modes.fuselage).enumerate() {
+        k[(b1 + i, b1 + i)] = mode.frequency.powi(2) * p.bending_mass;
+    }
+    let rotating = |p: &RotorProperties, mode: &ComponentMode| {
+        p.bending_mass * (mode.frequency.powi(2) + mode.southwell * omega_sq)
+    };
+    for (j, (p, mode)) in front.iter().zip(&modes.front).enumerate() {
+        k[(a1 + j, a1 + j)] = rotating(p, mode);
+    }
+    for (j, (p, mode)) in rear.iter().zip(&modes.rear).enumerate() {
+        k[(c1 + j, c1 + j)] = rotating(p, mode);
+    }
+    k[(n - 1, n - 1)] = me * helicopter.engine.mount_frequency.powi(2);
+    k
+}
+
+/// The coupled frequencies at `rotor_speed` with `count` modes per component from the
+/// structure, blades by the Southwell form and exact (recomputed at Ω): both, ascending.
+pub fn southwell_and_exact(
+    helicopter: &Helicopter,
+    count: usize,
+    rotor_speed: f64,
+) -> Result<[Vec<f64>; 2], SolveError> {
+    let solve = |blades| {
+        let modes = ComponentModes::from_structure(helicopter, count, blades, rotor_speed)?;
+        frequencies(helicopter, &modes, rotor_speed)
+    };
+    Ok([solve(BladeModes::Southwell)?, solve(BladeModes::Exact)?])
+}
+
+/// The coupled elastic natural frequencies (rad/s, ascending) of the synthesis at `rotor_speed`:
+/// the zero-frequency modes (the free helicopter's two, and the flapping at rest) left out.
+pub fn frequencies(
+    helicopter: &Helicopter,
+    modes: &ComponentModes,
+    rotor_speed: f64,
+) -> Result<Vec<f64>, SolveError> {
+    let (m, k) = matrices(helicopter, modes, rotor_speed);
+    let (values, _) = super::beam::generalized_eigen(&k, &m)?;
+    let largest = values.iter().fold(0.0_f64, |a, v| a.max(v.abs()));
+    let mut elastic: Vec<f64> = values
+        .into_iter()
+        .filter(|v| *v > 1e-10 * largest)
+        .map(f64::sqrt)
+        .collect();
+    elastic.sort_by(f64::total_cmp);
+    Ok(elastic)
+}

@@ -1,0 +1,107 @@
+//! The coupled system with N bending modes per component (PHYSICS.md §19).
+// A failed expectation is the test failing; pedantic lints are for the library and binary.
+#![allow(clippy::expect_used, clippy::unwrap_used, clippy::pedantic)]
+
+use tandem::solver::synthesis::{BladeModes, ComponentModes, frequencies, matrices};
+use tandem::solver::{self, Parameters};
+use tandem::{Helicopter, presets};
+
+fn example() -> Helicopter {
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/assets/examples/tn3849-structure.toml"
+    ))
+    .expect("the example");
+    Helicopter::from_toml(&text).expect("valid")
+}
+
+/// With one mode per component and the model's own mode data, the synthesis is the paper's
+/// eight-coordinate system: M and K entry for entry, the frequencies to 1e-12, at rest and
+/// turning, for both presets.
+#[test]
+fn one_mode_each_is_the_eight_coordinate_system() {
+    for preset in [presets::TN3849, presets::TN3849_AUTHORS] {
+        let h = Helicopter::from_toml(preset.toml).expect("preset");
+        for omega in [0.0, 20.0, 30.0] {
+            let p = Parameters::of(&h)
+                .with_rotor_speed(omega)
+                .with_fuselage_bending_frequency(95.0);
+            let given = ComponentModes::given(&h, &p);
+            assert_eq!(given.coordinates(), 8);
+            let (m, k) = matrices(&h, &given, omega);
+            let k8 = solver::stiffness_matrix(&h, &p);
+            for i in 0..8 {
+                for j in 0..8 {
+                    let scale = h.mass[(i, i)].abs().max(h.mass[(j, j)].abs());
+                    assert!(
+                        (m[(i, j)] - h.mass[(i, j)]).abs() <= 1e-14 * scale,
+                        "M[{i},{j}]"
+                    );
+                    assert!((k[(i, j)] - k8[(i, j)]).abs() <= 1e-12 * k8[(i, i)].abs().max(1.0));
+                }
+            }
+            let got = frequencies(&h, &given, omega).expect("frequencies");
+            let paper = solver::solve(&h, &p).expect("modes");
+            let expected: Vec<f64> = paper.elastic.iter().map(|m| m.frequency).collect();
+            assert_eq!(got.len(), expected.len(), "Ω = {omega}");
+            for (a, b) in got.iter().zip(&expected) {
+                assert!((a - b).abs() <= 1e-12 * b, "Ω = {omega}: {a} against {b}");
+            }
+        }
+    }
+}
+
+/// More modes per component: 5 + 3N coordinates, and the coupled frequencies converge from
+/// above as N grows (each added mode relaxes a constraint: Rayleigh–Ritz); the lowest ones
+/// settle first.
+#[test]
+fn more_modes_lower_the_frequencies_and_converge() {
+    let h = example();
+    let omega = 30.0;
+    let runs: Vec<Vec<f64>> = (1..=4)
+        .map(|n| {
+            let modes = ComponentModes::from_structure(&h, n, BladeModes::Southwell, omega)
+                .expect("component modes");
+            assert_eq!(modes.coordinates(), 5 + 3 * n);
+            frequencies(&h, &modes, omega).expect("frequencies")
+        })
+        .collect();
+    for pair in runs.windows(2) {
+        for (coarse, fine) in pair[0].iter().zip(&pair[1]) {
+            assert!(fine <= &(coarse * (1.0 + 1e-12)), "{coarse} -> {fine}");
+        }
+    }
+    // The first six move less from N = 3 to 4 than from N = 1 to 2.
+    let steps =
+        |a: &[f64], b: &[f64]| -> Vec<f64> { a.iter().zip(b).map(|(x, y)| x - y).collect() };
+    let (early, late) = (steps(&runs[0], &runs[1]), steps(&runs[2], &runs[3]));
+    for (i, (early, late)) in early.iter().zip(&late).take(6).enumerate() {
+        assert!(
+            late <= &(early + 1e-9),
+            "mode {}: {early} then {late}",
+            i + 1
+        );
+    }
+}
+
+/// The exact rotating blades against the Southwell form: the same at rest, within 1 % at the
+/// operating speed for the example (its Southwell coefficients are the Rayleigh quotients).
+#[test]
+fn exact_rotating_blades_against_the_southwell_form() {
+    let h = example();
+    let [southwell, exact] =
+        tandem::solver::synthesis::southwell_and_exact(&h, 2, 0.0).expect("at rest");
+    assert_eq!(southwell, exact);
+    let [southwell, exact] =
+        tandem::solver::synthesis::southwell_and_exact(&h, 2, 30.0).expect("turning");
+    for (s, x) in southwell.iter().zip(&exact).take(6) {
+        assert!((s / x - 1.0).abs() < 0.01, "{s} against {x}");
+    }
+    // The error of the Southwell form is not zero where the blades bend.
+    assert!(
+        southwell
+            .iter()
+            .zip(&exact)
+            .any(|(s, x)| (s / x - 1.0).abs() > 1e-3)
+    );
+}
