@@ -97,3 +97,26 @@ fn link(bencher: divan::Bencher) {
     let state = edited_state();
     bencher.bench(|| tandem::app::session::to_fragment(divan::black_box(&state)));
 }
+
+fn structure_example() -> Helicopter {
+    let text = include_str!("../assets/examples/tn3849-structure.toml");
+    Helicopter::from_toml(text).unwrap_or_else(|e| panic!("the example must load: {e}"))
+}
+
+/// One blade's bending modes from its structure at Ω = 30 (finite elements, at rest and at Ω).
+#[divan::bench(args = [20, 40])]
+fn blade_from_structure(bencher: divan::Bencher, elements: usize) {
+    let h = structure_example();
+    let beam = tandem::solver::structure::blade_beam(&h.model.rotor.front).expect("structure");
+    bencher.bench(|| beam.modes(30.0, elements, 3));
+}
+
+/// The coupled frequencies with N modes per component from the structure (Southwell form):
+/// the component modes at rest are computed once; a frame re-solves the synthesis.
+#[divan::bench(args = [1, 3])]
+fn synthesis_solve(bencher: divan::Bencher, n: usize) {
+    use tandem::solver::synthesis::{BladeModes, ComponentModes, frequencies};
+    let h = structure_example();
+    let modes = ComponentModes::from_structure(&h, n, BladeModes::Southwell, 30.0).expect("modes");
+    bencher.bench(|| frequencies(&h, divan::black_box(&modes), 30.0));
+}

@@ -235,8 +235,8 @@ impl Beam {
         count: usize,
     ) -> Result<BeamModes, SolveError> {
         self.check(elements)?;
-        let (mass, stiffness, geometric) = self.matrices(elements);
-        let stiffness = stiffness + geometric * rotor_speed.powi(2);
+        let (mass, elastic, geometric) = self.matrices(elements);
+        let stiffness = elastic + &geometric * rotor_speed.powi(2);
         // The root's conditions: the held degrees of freedom are dropped.
         let held: &[usize] = match self.root {
             Root::Clamped => &[0, 1],
@@ -245,16 +245,18 @@ impl Beam {
         };
         let free: Vec<usize> = (0..mass.nrows()).filter(|i| !held.contains(i)).collect();
         let pick = |a: &DMatrix<f64>| a.select_rows(&free).select_columns(&free);
-        let (mass_f, stiffness_f) = (pick(&mass), pick(&stiffness));
+        let (mass_f, stiffness_f, geometric_f) = (pick(&mass), pick(&stiffness), pick(&geometric));
         let rigid: Vec<DVector<f64>> = self
             .rigid_vectors(elements)
             .iter()
             .map(|r| r.select_rows(&free))
             .collect();
+        // A rigid mode does not bend: only the tension does work on it (the elastic part is
+        // zero exactly, not to rounding).
         let rigid_frequencies = rigid
             .iter()
             .map(|r| {
-                let k = r.dot(&(&stiffness_f * r));
+                let k = r.dot(&(&geometric_f * r)) * rotor_speed.powi(2);
                 let m = r.dot(&(&mass_f * r));
                 (k / m).max(0.0).sqrt()
             })
