@@ -10,7 +10,12 @@ use serde::{Deserialize, Serialize};
 use crate::ranges;
 use crate::solver::campbell::{Campbell, Margins, campbell, margins};
 use crate::solver::response::{Method, ResponseCurve, ResponseSettings, response_curve};
+use crate::solver::structure::{BladeModes, FuselageBendingMode, blade_modes, fuselage_modes};
 use crate::solver::sweep::{Swept, TrackedSweep, sweep};
+use crate::solver::synthesis::{
+    BladeModes as SynthesisBlades, ComponentModes, StructureCampbell,
+    frequencies as synthesis_frequencies, structure_campbell,
+};
 use crate::solver::trends::{RotorSpeedTrends, rotor_speed_trends};
 use crate::solver::{
     Condition, Helicopter, Modes, Parameters, ReducedMatrix, SolveError, linspace, reduced_matrix,
@@ -90,6 +95,111 @@ pub struct Analysis {
     pub rotor_speed_trends: RotorSpeedTrends,
     /// Resonance margins around the operating speed (none at Ω = 0).
     pub margins: Option<Margins>,
+    /// What the structural tables give, if the model has them (PHYSICS.md §18–§19).
+    pub structure: Option<StructureAnalysis>,
+}
+
+/// Bending modes shown per component, and the most used in the convergence.
+pub const STRUCTURE_MODES: usize = 3;
+pub const CONVERGENCE_MODES: usize = 4;
+/// Rotor speeds of the Campbell diagram's structural overlay.
+pub const STRUCTURE_CAMPBELL_POINTS: usize = 21;
+
+/// The component modes computed from the model's structural tables, and what the coupled
+/// model makes of them.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct StructureAnalysis {
+    /// Each rotor's blade modes at Ω, if it has a structure.
+    pub front: Option<BladeModes>,
+    pub rear: Option<BladeModes>,
+    /// The fuselage's free-free modes, if it has a structure.
+    pub fuselage: Option<Vec<FuselageBendingMode>>,
+    /// With every component's structure: its [`CONVERGENCE_MODES`] modes at rest, with their
+    /// ordinates at the model's stations and the blades' Rayleigh Southwell coefficients.
+    pub component_modes: Option<ComponentModes>,
+    /// With every component's structure: the coupled frequencies at Ω for 1 …
+    /// [`CONVERGENCE_MODES`] modes per component (Southwell form), `convergence[n - 1]`.
+    pub convergence: Option<Vec<Vec<f64>>>,
+    /// With every component's structure: Southwell form against exact blades over Ω.
+    pub campbell: Option<StructureCampbell>,
+}
+
+impl StructureAnalysis {
+    /// `None` if no component has a structure; parts of `previous` that do not depend on Ω
+    /// are reused.
+    fn new(
+        helicopter: &Helicopter,
+        omega: f64,
+        rotor_speed_range: (f64, f64),
+        previous: Option<&Self>,
+    ) -> Result<Option<Self>, SolveError> {
+        let model = &helicopter.model;
+        let rotors = [&model.rotor.front, &model.rotor.rear];
+        let any =
+            rotors.iter().any(|r| r.structure.is_some()) || model.fuselage.structure.is_some();
+        if !any {
+            return Ok(None);
+        }
+        let blade = |rotor: &crate::model::Rotor| {
+            rotor
+                .structure
+                .as_ref()
+                .map(|_| blade_modes(rotor, omega, STRUCTURE_MODES))
+                .transpose()
+        };
+        let fuselage = match previous {
+            Some(p) => p.fuselage.clone(),
+            None => model
+                .fuselage
+                .structure
+                .as_ref()
+                .map(|_| {
+                    fuselage_modes(
+                        &model.fuselage,
+                        helicopter.fuselage.hub_distance,
+                        STRUCTURE_MODES,
+                    )
+                })
+                .transpose()?,
+        };
+        let complete = rotors.iter().all(|r| r.structure.is_some()) && fuselage.is_some();
+        let (component_modes, convergence, campbell) = if complete {
+            let modes = match previous.and_then(|p| p.component_modes.clone()) {
+                Some(m) => m,
+                None => ComponentModes::from_structure(
+                    helicopter,
+                    CONVERGENCE_MODES,
+                    SynthesisBlades::Southwell,
+                    0.0,
+                )?,
+            };
+            let convergence = (1..=CONVERGENCE_MODES)
+                .map(|n| synthesis_frequencies(helicopter, &modes.truncated(n), omega))
+                .collect::<Result<Vec<_>, _>>()?;
+            let campbell = match previous.and_then(|p| p.campbell.clone()) {
+                Some(c) => c,
+                None => structure_campbell(
+                    helicopter,
+                    &linspace(
+                        rotor_speed_range.0,
+                        rotor_speed_range.1,
+                        STRUCTURE_CAMPBELL_POINTS,
+                    ),
+                )?,
+            };
+            (Some(modes), Some(convergence), Some(campbell))
+        } else {
+            (None, None, None)
+        };
+        Ok(Some(Self {
+            front: blade(&model.rotor.front)?,
+            rear: blade(&model.rotor.rear)?,
+            fuselage,
+            component_modes,
+            convergence,
+            campbell,
+        }))
+    }
 }
 
 /// Computes everything the app shows.
@@ -173,6 +283,12 @@ pub fn analyse_from(
         }
         None => None,
     };
+    let structure = StructureAnalysis::new(
+        helicopter,
+        omega,
+        settings.rotor_speed_range,
+        previous.and_then(|a| a.structure.as_ref()),
+    )?;
     Ok(Analysis {
         parameters: *parameters,
         settings: *settings,
@@ -184,5 +300,6 @@ pub fn analyse_from(
         southwell_trend,
         rotor_speed_trends,
         margins,
+        structure,
     })
 }

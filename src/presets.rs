@@ -25,6 +25,10 @@ pub const TN3849_AUTHORS: Preset = Preset {
 /// Every preset, the default first.
 pub const ALL: [Preset; 2] = [TN3849, TN3849_AUTHORS];
 
+/// An example model with structural tables (the blades' and fuselage's mass and EI), from
+/// which the component modes are computed (PHYSICS.md §18): Table I's model with EI assumed.
+pub const STRUCTURE_EXAMPLE: &str = include_str!("../assets/examples/tn3849-structure.toml");
+
 /// Looks a preset up by name.
 pub fn find(name: &str) -> Option<Preset> {
     ALL.into_iter().find(|p| p.name == name)

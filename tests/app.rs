@@ -827,6 +827,36 @@ fn clicking_the_response_shows_the_forced_motion_there() {
 }
 
 #[test]
+fn the_structure_tab_opens_the_example_and_shows_its_modes() {
+    let mut harness = harness();
+    harness.get_by_label("Structure").click();
+    harness.run();
+    harness
+        .get_by_label("Open the example with structural tables")
+        .click();
+    harness.run_steps(2);
+    let app = harness.state();
+    assert!(app.state.model.rotor.front.structure.is_some(), "imported");
+    let structure = app
+        .analysis()
+        .and_then(|a| a.structure.as_ref())
+        .expect("analysed");
+    assert!(structure.convergence.is_some());
+    let rects = tandem::app::layout::rects(&harness.ctx);
+    for name in ["structure.convergence", "structure.component_modes"] {
+        assert!(rects.get(name).is_some(), "{name} drawn");
+    }
+    // The Campbell diagram overlays the Southwell form against the exact blades.
+    let _ = harness.get_by_label("exact blades");
+    let _ = harness.get_by_label("from structure, Southwell");
+    // The flapping row: 1P exactly.
+    let _ = harness
+        .get_all_by_label("flapping")
+        .next()
+        .expect("flapping rows");
+}
+
+#[test]
 fn the_lesson_can_be_followed_to_the_end_with_the_keyboard_alone() {
     use egui::Key;
     use tandem::lessons::Lesson;

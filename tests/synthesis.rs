@@ -105,3 +105,44 @@ fn exact_rotating_blades_against_the_southwell_form() {
             .any(|(s, x)| (s / x - 1.0).abs() > 1e-3)
     );
 }
+
+/// The app's bundle with a structural model: the component modes, the convergence in N and
+/// the Campbell overlay, and an incremental analysis (Ω dragged) equal to a full one.
+#[test]
+fn the_analysis_of_a_model_with_structure() {
+    use tandem::analysis::{
+        AnalysisSettings, CONVERGENCE_MODES, STRUCTURE_CAMPBELL_POINTS, analyse, analyse_from,
+    };
+    let h = example();
+    let settings = AnalysisSettings {
+        campbell_points: 41,
+        response_points: 50,
+        trend_points: 7,
+        ..AnalysisSettings::default()
+    };
+    let p = Parameters::of(&h);
+    let full = analyse(&h, &p, &settings).expect("analysis");
+    let structure = full.structure.as_ref().expect("the example has structure");
+    let convergence = structure
+        .convergence
+        .as_ref()
+        .expect("all three components");
+    assert_eq!(convergence.len(), CONVERGENCE_MODES);
+    let campbell = structure.campbell.as_ref().expect("overlay");
+    assert_eq!(campbell.rotor_speeds.len(), STRUCTURE_CAMPBELL_POINTS);
+    // One mode each from the structure is what the overlay's Southwell form shows at Ω = 30.
+    let k = campbell
+        .rotor_speeds
+        .iter()
+        .position(|w| *w == 30.0)
+        .expect("Ω = 30 sampled");
+    assert_eq!(campbell.southwell[k], convergence[0]);
+    assert_eq!(structure.front.as_ref().expect("front").modes.len(), 3);
+    let dragged = p.with_rotor_speed(25.0);
+    let incremental = analyse_from(&h, &dragged, &settings, Some(&full)).expect("incremental");
+    assert_eq!(incremental, analyse(&h, &dragged, &settings).expect("full"));
+    // The shipped preset has none.
+    let preset = Helicopter::from_toml(presets::TN3849.toml).expect("preset");
+    let plain = analyse(&preset, &Parameters::of(&preset), &settings).expect("analysis");
+    assert!(plain.structure.is_none());
+}

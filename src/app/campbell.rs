@@ -88,7 +88,15 @@ impl View for CampbellView {
             .inner;
         let forcing_top = analysis.settings.forcing_range.1;
         let ink = Ink::of(ui);
-        key_ui(ui, &campbell_key(ink));
+        let mut key = campbell_key(ink).to_vec();
+        if analysis
+            .structure
+            .as_ref()
+            .is_some_and(|s| s.campbell.is_some())
+        {
+            key.extend(structure_key(ink));
+        }
+        key_ui(ui, &key);
         let (plot, area) = layout::region(ui, |ui| {
             Plot::new("campbell")
                 .x_axis_label(format!(
@@ -111,6 +119,7 @@ impl View for CampbellView {
                     uncoupled_items(plot, fan, axes, ink);
                     coupled_items(plot, fan, axes, analysis.parameters.rotor_speed, ink);
                     marker_items(plot, fan, axes, ink);
+                    structure_items(plot, analysis, axes, ink);
                     plot.vline(
                         VLine::new("", axes.x(analysis.parameters.rotor_speed))
                             .stroke(Stroke::new(ink.width(2.0), ink.strong)),
@@ -149,6 +158,60 @@ fn campbell_key(ink: Ink) -> [(Sample, &'static str); 7] {
         (marker(MarkerShape::Diamond), "veering"),
         (marker(MarkerShape::Circle), "nΩ = ω"),
     ]
+}
+
+/// The structural overlay's key: the Southwell form against the exact blades.
+fn structure_key(ink: Ink) -> [(Sample, &'static str); 2] {
+    [
+        (
+            Sample::Marker {
+                color: ink.text,
+                shape: MarkerShape::Square,
+            },
+            "from structure, Southwell",
+        ),
+        (
+            Sample::Marker {
+                color: ink.strong,
+                shape: MarkerShape::Plus,
+            },
+            "exact blades",
+        ),
+    ]
+}
+
+/// From the structural tables, one mode per component (PHYSICS.md §19): the coupled
+/// frequencies with the blades by the Southwell form (hollow squares) and recomputed at each Ω
+/// (plus signs); where they part, the Southwell form is in error.
+fn structure_items(plot: &mut PlotUi<'_>, analysis: &Analysis, axes: Axes, ink: Ink) {
+    let Some(overlay) = analysis
+        .structure
+        .as_ref()
+        .and_then(|s| s.campbell.as_ref())
+    else {
+        return;
+    };
+    let points = |values: &[Vec<f64>]| -> Vec<[f64; 2]> {
+        overlay
+            .rotor_speeds
+            .iter()
+            .zip(values)
+            .flat_map(|(w, f)| f.iter().take(6).filter_map(|f| axes.point(*w, *f)))
+            .collect()
+    };
+    plot.points(
+        Points::new("from structure, Southwell", points(&overlay.southwell))
+            .shape(MarkerShape::Square)
+            .filled(false)
+            .radius(4.0)
+            .color(ink.text),
+    );
+    plot.points(
+        Points::new("exact blades", points(&overlay.exact))
+            .shape(MarkerShape::Plus)
+            .radius(4.0)
+            .color(ink.strong),
+    );
 }
 
 /// Screen points of the plot for the tests: the ends of the rotor-speed axis

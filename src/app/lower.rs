@@ -4,7 +4,7 @@ use egui::Ui;
 use serde::{Deserialize, Serialize};
 
 use super::view::{Action, Inputs, View};
-use super::{tables, trends};
+use super::{structure, tables, trends};
 
 /// Which view the lower right panel shows.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
@@ -17,6 +17,8 @@ pub enum LowerTab {
     Modes,
     /// The reduced matrix A13.
     Matrix,
+    /// The component modes from the structural tables, and the convergence in N.
+    Structure,
 }
 
 /// The lower right panel's own state.
@@ -26,7 +28,7 @@ pub struct LowerView {
     pub tab: LowerTab,
 }
 
-const TABS: [(LowerTab, &str, &str); 3] = [
+const TABS: [(LowerTab, &str, &str); 4] = [
     (
         LowerTab::Trends,
         "Trends",
@@ -42,6 +44,12 @@ const TABS: [(LowerTab, &str, &str); 3] = [
         LowerTab::Matrix,
         "Matrix A13",
         "The paper's reduced matrix, printed as A16 at Ω > 0 and A17 at Ω = 0",
+    ),
+    (
+        LowerTab::Structure,
+        "Structure",
+        "Component modes computed from the blades' and the fuselage's mass and stiffness, \
+         and whether one mode per component is enough",
     ),
 ];
 
@@ -60,6 +68,7 @@ impl View for LowerView {
                 tables::matrix_ui(ui, inputs.analysis);
                 Vec::new()
             }
+            LowerTab::Structure => structure::structure_ui(ui, inputs),
         }
     }
 }

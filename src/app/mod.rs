@@ -29,6 +29,7 @@ pub mod platform;
 mod response;
 pub mod session;
 pub mod state;
+mod structure;
 mod style;
 mod tables;
 mod trends;
@@ -728,6 +729,10 @@ impl TandemApp {
     fn apply_with_context(&mut self, action: Action, ctx: &egui::Context) {
         match action {
             Action::CopyLink => self.copy_link(ctx),
+            Action::ImportStructureExample => self.import_model(
+                "tn3849-structure.toml",
+                presets::STRUCTURE_EXAMPLE.as_bytes(),
+            ),
             Action::ImportModel => {
                 if let Err(message) = platform::pick_model_file(&self.inbox, ctx) {
                     self.notice = Some(format!("Not imported: {message}"));

@@ -187,6 +187,14 @@ pub fn key_ui<S: AsRef<str>>(ui: &mut egui::Ui, entries: &[(Sample, S)]) {
                             painter.line_segment([c - v(r, r), c + v(r, r)], stroke);
                             painter.line_segment([c + v(-r, r), c + v(r, -r)], stroke);
                         }
+                        MarkerShape::Plus => {
+                            painter.line_segment([c - v(r, 0.0), c + v(r, 0.0)], stroke);
+                            painter.line_segment([c - v(0.0, r), c + v(0.0, r)], stroke);
+                        }
+                        MarkerShape::Square => {
+                            let square = egui::Rect::from_center_size(c, v(1.4 * r, 1.4 * r));
+                            painter.rect_stroke(square, 0.0, stroke, egui::StrokeKind::Middle);
+                        }
                         MarkerShape::Diamond => {
                             let points =
                                 vec![c - v(0.0, r), c + v(r, 0.0), c + v(0.0, r), c - v(r, 0.0)];

@@ -60,6 +60,8 @@ pub enum Action {
     EditModel(Box<ModelFile>),
     /// Ask for a model file to import.
     ImportModel,
+    /// Import the example model with structural tables.
+    ImportStructureExample,
     /// Save the edited model as TOML.
     ExportModel,
     /// Back to the preset's own model.

@@ -80,6 +80,17 @@ impl ComponentModes {
         })
     }
 
+    /// The first `count` modes of each component.
+    #[must_use]
+    pub fn truncated(&self, count: usize) -> Self {
+        let first = |modes: &[ComponentMode]| modes.iter().take(count).cloned().collect();
+        Self {
+            fuselage: first(&self.fuselage),
+            front: first(&self.front),
+            rear: first(&self.rear),
+        }
+    }
+
     /// The number of coordinates, 5 + N_f + N_F + N_R.
     pub fn coordinates(&self) -> usize {
         5 + self.fuselage.len() + self.front.len() + self.rear.len()
@@ -336,4 +347,35 @@ pub fn frequencies(
         .collect();
     elastic.sort_by(f64::total_cmp);
     Ok(elastic)
+}
+
+/// The coupled frequencies against rotor speed from the structural tables, one mode per
+/// component, the blades by the Southwell form and exact: the Southwell form's error seen on
+/// the Campbell diagram.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct StructureCampbell {
+    pub rotor_speeds: Vec<f64>,
+    /// `southwell[k]`: the elastic frequencies at `rotor_speeds[k]`, ascending.
+    pub southwell: Vec<Vec<f64>>,
+    pub exact: Vec<Vec<f64>>,
+}
+
+/// [`StructureCampbell`] at `rotor_speeds`.
+pub fn structure_campbell(
+    helicopter: &Helicopter,
+    rotor_speeds: &[f64],
+) -> Result<StructureCampbell, SolveError> {
+    let at_rest = ComponentModes::from_structure(helicopter, 1, BladeModes::Southwell, 0.0)?;
+    let mut southwell = Vec::with_capacity(rotor_speeds.len());
+    let mut exact = Vec::with_capacity(rotor_speeds.len());
+    for &omega in rotor_speeds {
+        southwell.push(frequencies(helicopter, &at_rest, omega)?);
+        let turning = ComponentModes::from_structure(helicopter, 1, BladeModes::Exact, omega)?;
+        exact.push(frequencies(helicopter, &turning, omega)?);
+    }
+    Ok(StructureCampbell {
+        rotor_speeds: rotor_speeds.to_vec(),
+        southwell,
+        exact,
+    })
 }

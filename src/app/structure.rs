@@ -1,0 +1,199 @@
+//! The structural tab (PHYSICS.md §18–§19): the blades' and the fuselage's modes computed from
+//! their mass and stiffness, the two Southwell coefficients, each component's own modes drawn,
+//! and the coupled frequencies against the number of modes per component.
+
+use egui::{Grid, RichText, Ui};
+use egui_plot::{Line, Plot, Points};
+
+use super::layout;
+use super::style::{Ink, mode_color, mode_style};
+use super::view::{Action, Inputs};
+use crate::analysis::StructureAnalysis;
+use crate::report::significant;
+use crate::solver::structure::BladeModes;
+use crate::solver::synthesis::ComponentMode;
+
+const NO_STRUCTURE: &str = "This model gives each component's mode, not its structure. A \
+    model with structural tables (mass and bending stiffness EI along each blade and the \
+    fuselage, docs/MODEL_FORMAT.md) has its component modes computed here by finite elements, \
+    with more than one mode per component.";
+
+pub fn structure_ui(ui: &mut Ui, inputs: Inputs<'_>) -> Vec<Action> {
+    let Some(structure) = &inputs.analysis.structure else {
+        ui.label(NO_STRUCTURE);
+        let open = ui
+            .button("Open the example with structural tables")
+            .on_hover_text(
+                "Table I's model with assumed EI (assets/examples/tn3849-structure.toml)",
+            );
+        return if open.clicked() {
+            vec![Action::ImportStructureExample]
+        } else {
+            Vec::new()
+        };
+    };
+    egui::ScrollArea::vertical()
+        .id_salt("structure")
+        .show(ui, |ui| {
+            tables_ui(ui, structure);
+            let height = (ui.available_height() - 20.0).clamp(120.0, 220.0);
+            ui.columns(2, |columns| {
+                convergence_plot_ui(&mut columns[0], structure, height);
+                component_modes_plot_ui(&mut columns[1], inputs, structure, height);
+            });
+        });
+    Vec::new()
+}
+
+fn tables_ui(ui: &mut Ui, structure: &StructureAnalysis) {
+    let blades = [
+        ("front blade", &structure.front),
+        ("rear blade", &structure.rear),
+    ];
+    Grid::new("structure_blades").striped(true).show(ui, |ui| {
+        for header in [
+            "",
+            "mode",
+            "ω at rest (rad/s)",
+            "ω at Ω",
+            "K from ω",
+            "K Rayleigh",
+        ] {
+            ui.label(RichText::new(header).strong());
+        }
+        ui.end_row();
+        for (name, modes) in blades {
+            let Some(modes) = modes else { continue };
+            blade_rows_ui(ui, name, modes);
+        }
+        if let Some(fuselage) = &structure.fuselage {
+            for mode in fuselage {
+                ui.label("fuselage");
+                ui.label(mode.number.to_string());
+                ui.label(significant(mode.frequency, 5));
+                ui.end_row();
+            }
+        }
+    });
+}
+
+fn blade_rows_ui(ui: &mut Ui, name: &str, modes: &BladeModes) {
+    if let Some(flapping) = modes.flapping {
+        ui.label(name);
+        ui.label("flapping");
+        ui.label("0");
+        ui.label(significant(flapping, 5));
+        ui.end_row();
+    }
+    for mode in &modes.modes {
+        ui.label(name);
+        ui.label(mode.number.to_string());
+        ui.label(significant(mode.frequency_at_rest, 5));
+        ui.label(significant(mode.frequency, 5));
+        ui.label(
+            mode.southwell_from_frequencies
+                .map_or_else(|| "–".to_owned(), |k| significant(k, 4)),
+        );
+        ui.label(significant(mode.southwell_rayleigh, 4));
+        ui.end_row();
+    }
+}
+
+/// The coupled frequencies against the modes per component: flat lines mean one is enough.
+fn convergence_plot_ui(ui: &mut Ui, structure: &StructureAnalysis, height: f32) {
+    ui.label("coupled frequencies against modes per component")
+        .on_hover_text(
+            "Each component's N lowest modes from its structure (Southwell form), N = 1 to 4; \
+             the frequencies can only fall as N grows",
+        );
+    let Some(convergence) = &structure.convergence else {
+        ui.label("(needs the structure of both blades and the fuselage)");
+        return;
+    };
+    let ink = Ink::of(ui);
+    let response = Plot::new("convergence")
+        .height(height)
+        .x_axis_label("modes per component N")
+        .y_axis_label("rad/s")
+        .allow_drag(false)
+        .allow_scroll(false)
+        .show(ui, |plot| {
+            for mode in 0..6 {
+                let points: Vec<[f64; 2]> = convergence
+                    .iter()
+                    .enumerate()
+                    .filter_map(|(n, f)| f.get(mode).map(|w| [(n + 1) as f64, *w]))
+                    .collect();
+                let number = mode + 1;
+                plot.line(
+                    Line::new(format!("mode {number}"), points.clone())
+                        .color(mode_color(number))
+                        .style(mode_style(number))
+                        .width(ink.width(1.5)),
+                );
+                plot.points(
+                    Points::new(format!("mode {number}"), points)
+                        .color(mode_color(number))
+                        .radius(3.0),
+                );
+            }
+        })
+        .response;
+    layout::record(ui.ctx(), "structure.convergence", response.rect);
+}
+
+/// Each component's own modes at rest, at the model's stations: front blade against r/R,
+/// fuselage against s/l.
+fn component_modes_plot_ui(
+    ui: &mut Ui,
+    inputs: Inputs<'_>,
+    structure: &StructureAnalysis,
+    height: f32,
+) {
+    ui.label("component modes (blade: r/R, fuselage: s/l)")
+        .on_hover_text("The modes the coupled model is built from, at the model's stations");
+    let Some(modes) = &structure.component_modes else {
+        ui.label("(needs the structure of both blades and the fuselage)");
+        return;
+    };
+    let model = &inputs.helicopter.model;
+    let radius = model.rotor.front.radius;
+    let blade_at: Vec<f64> = model
+        .rotor
+        .front
+        .stations
+        .iter()
+        .map(|s| s.r / radius)
+        .collect();
+    let fuselage_at: Vec<f64> = model.fuselage.stations.iter().map(|s| s.s_over_l).collect();
+    let ink = Ink::of(ui);
+    let response = Plot::new("component_modes")
+        .height(height)
+        .allow_drag(false)
+        .allow_scroll(false)
+        .show(ui, |plot| {
+            let mut draw = |name: &str, at: &[f64], mode: &ComponentMode, k: usize, dashed| {
+                let points: Vec<[f64; 2]> = at
+                    .iter()
+                    .zip(&mode.ordinates)
+                    .map(|(x, y)| [*x, *y])
+                    .collect();
+                let line = Line::new(format!("{name} {}", k + 1), points)
+                    .color(mode_color(k + 1))
+                    .width(ink.width(1.5));
+                plot.line(if dashed {
+                    line.style(egui_plot::LineStyle::Dashed { length: 6.0 })
+                } else {
+                    line
+                });
+            };
+            for (k, mode) in modes.front.iter().enumerate() {
+                draw("blade", &blade_at, mode, k, false);
+            }
+            for (k, mode) in modes.fuselage.iter().enumerate() {
+                draw("fuselage", &fuselage_at, mode, k, true);
+            }
+        })
+        .response;
+    layout::record(ui.ctx(), "structure.component_modes", response.rect);
+}
