@@ -146,3 +146,33 @@ fn the_analysis_of_a_model_with_structure() {
     let plain = analyse(&preset, &Parameters::of(&preset), &settings).expect("analysis");
     assert!(plain.structure.is_none());
 }
+
+/// The given modes filled in from the structure: the paper's eight-coordinate model then gives
+/// the synthesis's one-mode-each frequencies from the structure, to 1e-12.
+#[test]
+fn given_modes_filled_from_the_structure_give_the_synthesis_frequencies() {
+    use tandem::solver::structure::{fuselage_with_computed_mode, rotor_with_computed_mode};
+    let h = example();
+    let mut model = h.model.clone();
+    model.rotor.front = rotor_with_computed_mode(&model.rotor.front).expect("front");
+    model.rotor.rear = rotor_with_computed_mode(&model.rotor.rear).expect("rear");
+    model.fuselage =
+        fuselage_with_computed_mode(&model.fuselage, h.fuselage.hub_distance).expect("fuselage");
+    let filled = Helicopter::new(&model).expect("still valid");
+    for omega in [0.0, 30.0] {
+        let p = Parameters::of(&filled).with_rotor_speed(omega);
+        let eight: Vec<f64> = solver::solve(&filled, &p)
+            .expect("modes")
+            .elastic
+            .iter()
+            .map(|m| m.frequency)
+            .collect();
+        let modes = ComponentModes::from_structure(&h, 1, BladeModes::Southwell, omega)
+            .expect("component modes");
+        let synthesis = frequencies(&h, &modes, omega).expect("frequencies");
+        assert_eq!(eight.len(), synthesis.len());
+        for (a, b) in eight.iter().zip(&synthesis) {
+            assert!((a - b).abs() <= 1e-12 * b, "Ω = {omega}: {a} against {b}");
+        }
+    }
+}

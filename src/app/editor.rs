@@ -6,7 +6,8 @@ use egui::{DragValue, Grid, RichText, Stroke, Ui};
 use super::state::AppState;
 use super::view::Action;
 use crate::model::{
-    BladeStation, Engine, FieldError, Fuselage, FuselageStation, MAX_BLADES, Rotor,
+    BladeSection, BladeStation, BladeStructure, Engine, FieldError, Fuselage, FuselageSection,
+    FuselageStation, FuselageStructure, Hinge, LumpedMass, MAX_BLADES, Rotor,
 };
 use crate::solver::Helicopter;
 
@@ -54,6 +55,20 @@ pub fn editor_window(
                     .clicked()
                 {
                     actions.push(Action::ExportModel);
+                }
+                let structural = model.rotor.front.structure.is_some()
+                    || model.rotor.rear.structure.is_some()
+                    || model.fuselage.structure.is_some();
+                if ui
+                    .add_enabled(structural, egui::Button::new("Use the computed modes"))
+                    .on_hover_text(
+                        "Replace each given mode (frequency, ordinates, K) by the first mode \
+                         computed from the component's structural table",
+                    )
+                    .on_disabled_hover_text("No component has a structural table")
+                    .clicked()
+                {
+                    actions.push(Action::UseComputedModes);
                 }
                 if ui
                     .button("Revert to preset")
@@ -155,6 +170,7 @@ fn fuselage_ui(ui: &mut Ui, fields: &Fields<'_>, f: &mut Fuselage, valid: &Helic
         &mut f.stations,
         |s: &mut FuselageStation| [&mut s.s_over_l, &mut s.length, &mut s.mass, &mut s.mode],
     );
+    fuselage_structure_ui(ui, fields, f, derived.hub_distance);
 }
 
 fn engine_ui(ui: &mut Ui, fields: &Fields<'_>, e: &mut Engine) {
@@ -251,6 +267,99 @@ fn rotor_ui(ui: &mut Ui, fields: &Fields<'_>, rotor: &mut Rotor, path: &str) {
         "r (in) · m (lb-sec²/in²) · x_1 or z_1 (in)",
         &mut rotor.stations,
         |s: &mut BladeStation| [&mut s.r, &mut s.mass, &mut s.mode],
+    );
+    blade_structure_ui(ui, fields, rotor, path);
+}
+
+/// EI assumed when a structural table is started: the user enters the real one.
+const STARTING_STIFFNESS: f64 = 1e6;
+
+/// The blade's optional structural table: hinge, offset, r · mass · EI.
+fn blade_structure_ui(ui: &mut Ui, fields: &Fields<'_>, rotor: &mut Rotor, path: &str) {
+    let mut on = rotor.structure.is_some();
+    if ui
+        .checkbox(&mut on, "Structural table (mass and EI)")
+        .on_hover_text("Compute this blade's modes from its mass and bending stiffness")
+        .changed()
+    {
+        rotor.structure = on.then(|| BladeStructure {
+            hinge: Hinge::Articulated,
+            hinge_offset: 0.0,
+            stations: rotor
+                .stations
+                .iter()
+                .map(|s| BladeSection {
+                    r: s.r,
+                    mass: s.mass,
+                    stiffness: STARTING_STIFFNESS,
+                })
+                .collect(),
+        });
+    }
+    let Some(structure) = rotor.structure.as_mut() else {
+        return;
+    };
+    ui.horizontal(|ui| {
+        ui.radio_value(&mut structure.hinge, Hinge::Articulated, "articulated");
+        ui.radio_value(&mut structure.hinge, Hinge::Hingeless, "hingeless");
+    });
+    let at = format!("{path}.structure");
+    fields.number(
+        ui,
+        &format!("{at}.hinge_offset"),
+        "e (in)",
+        "Hinge offset from the shaft axis",
+        &mut structure.hinge_offset,
+    );
+    fields.stations(
+        ui,
+        &format!("{at}.stations"),
+        ["r", "mass", "stiffness"],
+        "r (in) · m (lb-sec²/in²) · EI (lb-in²)",
+        &mut structure.stations,
+        |s: &mut BladeSection| [&mut s.r, &mut s.mass, &mut s.stiffness],
+    );
+}
+
+/// The fuselage's optional structural table: s/l · mass · EI, and point masses.
+fn fuselage_structure_ui(ui: &mut Ui, fields: &Fields<'_>, f: &mut Fuselage, l: f64) {
+    let mut on = f.structure.is_some();
+    if ui
+        .checkbox(&mut on, "Structural table (mass and EI)")
+        .on_hover_text("Compute the fuselage's free-free modes from its mass and stiffness")
+        .changed()
+    {
+        let mass: f64 = f.stations.iter().map(|s| s.mass).sum();
+        let per_length = mass / l.max(f64::MIN_POSITIVE);
+        f.structure = on.then(|| FuselageStructure {
+            stations: [0.0, 1.0]
+                .map(|s_over_l| FuselageSection {
+                    s_over_l,
+                    mass: per_length,
+                    stiffness: STARTING_STIFFNESS,
+                })
+                .to_vec(),
+            masses: Vec::new(),
+        });
+    }
+    let Some(structure) = f.structure.as_mut() else {
+        return;
+    };
+    fields.stations(
+        ui,
+        "fuselage.structure.stations",
+        ["s_over_l", "mass", "stiffness"],
+        "s/l · m (lb-sec²/in²) · EI (lb-in²)",
+        &mut structure.stations,
+        |s: &mut FuselageSection| [&mut s.s_over_l, &mut s.mass, &mut s.stiffness],
+    );
+    fields.stations(
+        ui,
+        "fuselage.structure.masses",
+        ["s_over_l", "mass"],
+        "point masses: s/l · mass (lb-sec²/in)",
+        &mut structure.masses,
+        |m: &mut LumpedMass| [&mut m.s_over_l, &mut m.mass],
     );
 }
 

@@ -215,3 +215,35 @@ pub fn given_mode_southwell(rotor: &Rotor) -> f64 {
         .sum();
     numerator / denominator
 }
+
+/// `rotor` with its given mode replaced by the first bending mode of its structure: ω₁ and
+/// x₁ at the stations from the mode at rest, K₁ its Rayleigh Southwell coefficient. The
+/// coupled model then runs on the computed mode.
+pub fn rotor_with_computed_mode(rotor: &Rotor) -> Result<Rotor, SolveError> {
+    let modes = blade_modes(rotor, 0.0, 1)?;
+    let first = modes
+        .modes
+        .first()
+        .ok_or_else(|| SolveError::Beam("the blade has no elastic mode".into()))?;
+    let mut out = rotor.clone();
+    out.bending_frequency = first.frequency_at_rest;
+    out.southwell = first.southwell_rayleigh;
+    for (station, x) in out.stations.iter_mut().zip(&first.ordinates) {
+        station.mode = *x;
+    }
+    Ok(out)
+}
+
+/// `fuselage` with its given mode replaced by the first free-free mode of its structure.
+pub fn fuselage_with_computed_mode(fuselage: &Fuselage, l: f64) -> Result<Fuselage, SolveError> {
+    let modes = fuselage_modes(fuselage, l, 1)?;
+    let first = modes
+        .first()
+        .ok_or_else(|| SolveError::Beam("the fuselage has no elastic mode".into()))?;
+    let mut out = fuselage.clone();
+    out.bending_frequency = first.frequency;
+    for (station, y) in out.stations.iter_mut().zip(&first.ordinates) {
+        station.mode = *y;
+    }
+    Ok(out)
+}
