@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Tandem's Campbell sweep against the same sweep in numpy/scipy, in one run.
+# Tandem's Campbell sweep against the same sweep in numpy/scipy, in one run; then the N-mode
+# synthesis's sweep (N = 1 and 3) against numpy on Tandem's own matrices.
 #   bash benches/compare.sh
 # Installs numpy and scipy into target/bench-venv (once) from PyPI.
 set -euo pipefail
@@ -15,3 +16,11 @@ cargo bench --locked --bench solve -- campbell_400 2>&1 | grep -E "campbell_400|
 echo "== numpy/scipy (benches/campbell_numpy.py)"
 # Unset the OpenBLAS overrides some machines here carry, for numpy's fastest kernels.
 env -u OPENBLAS_CORETYPE -u OPENBLAS_L2_SIZE "$venv/bin/python" benches/campbell_numpy.py
+echo "== Tandem, N-mode synthesis (cargo bench --bench solve synthesis_sweep_400)"
+cargo bench --locked --bench solve -- synthesis_sweep_400 2>&1 | grep -E "synthesis_sweep_400|^ *[├╰]"
+for n in 1 3; do
+  matrices="target/synthesis-$n.json"
+  cargo run --locked --release --quiet -- matrix --config assets/examples/tn3849-structure.toml \
+    --bending-modes "$n" > "$matrices"
+  env -u OPENBLAS_CORETYPE -u OPENBLAS_L2_SIZE "$venv/bin/python" benches/synthesis_numpy.py "$matrices"
+done

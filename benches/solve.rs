@@ -120,3 +120,20 @@ fn synthesis_solve(bencher: divan::Bencher, n: usize) {
     let modes = ComponentModes::from_structure(&h, n, BladeModes::Southwell, 30.0).expect("modes");
     bencher.bench(|| frequencies(&h, divan::black_box(&modes), 30.0));
 }
+
+/// The N-mode synthesis's coupled frequencies at 400 rotor speeds (no tracking), the
+/// component modes computed once: what `benches/synthesis_numpy.py` times in numpy.
+#[divan::bench(args = [1, 3])]
+fn synthesis_sweep_400(bencher: divan::Bencher, n: usize) {
+    use tandem::solver::synthesis::{BladeModes, ComponentModes, Synthesis};
+    let h = structure_example();
+    let modes = ComponentModes::from_structure(&h, n, BladeModes::Southwell, 0.0).expect("modes");
+    let speeds = linspace(0.0, 40.0, 400);
+    bencher.bench(|| {
+        let synthesis = Synthesis::new(&h, divan::black_box(&modes)).expect("synthesis");
+        speeds
+            .iter()
+            .map(|w| synthesis.frequencies(*w))
+            .collect::<Vec<_>>()
+    });
+}

@@ -35,8 +35,10 @@ enum Command {
     #[command(allow_negative_numbers = true)]
     Modes(ModesArgs),
     /// The paper's reduced matrix A13 (printed as A16 at Omega = 30, A17 at Omega = 0).
+    /// With --bending-modes N: the synthesis's M and K(Ω) = K₀ + Ω² K₂ instead (JSON: the
+    /// matrices as rows), for another tool to solve.
     #[command(allow_negative_numbers = true)]
-    Matrix(Common),
+    Matrix(ModesArgs),
     /// Response at a fuselage station to a unit harmonic force, over forcing frequencies.
     #[command(allow_negative_numbers = true)]
     Response(ResponseArgs),
@@ -276,6 +278,29 @@ fn synthesis_modes(common: &Common, n: usize) -> Result<String, String> {
         &rows,
         common.format.into(),
     ))
+}
+
+/// The synthesis's M, K₀ and K₂ (K(Ω) = K₀ + Ω² K₂) with N modes per component from the
+/// structure, the blades by the Southwell form.
+fn synthesis_matrices(common: &Common, n: usize) -> Result<String, String> {
+    use solver::synthesis::{BladeModes, ComponentModes, matrices};
+    check_mode_count(n).map_err(|e| e.replace("--modes", "--bending-modes"))?;
+    let (helicopter, _) = common.load()?;
+    let modes = ComponentModes::from_structure(&helicopter, n, BladeModes::Southwell, 0.0)
+        .map_err(|e| format!("--bending-modes: {e}"))?;
+    let (mass, at_rest) = matrices(&helicopter, &modes, 0.0);
+    let (_, at_one) = matrices(&helicopter, &modes, 1.0);
+    let rows = |m: &nalgebra::DMatrix<f64>| -> Vec<Vec<f64>> {
+        m.row_iter().map(|r| r.iter().copied().collect()).collect()
+    };
+    let document = serde_json::json!({
+        "bending_modes": n,
+        "coordinates": modes.coordinates(),
+        "mass": rows(&mass),
+        "stiffness_at_rest": rows(&at_rest),
+        "stiffness_per_omega_squared": rows(&(at_one - &at_rest)),
+    });
+    serde_json::to_string_pretty(&document).map_err(|e| e.to_string())
 }
 
 /// The coupled frequencies against rotor speed with N modes per component, both ways.
@@ -526,7 +551,11 @@ fn run(command: &Command) -> Result<String, String> {
                 common.format.into(),
             ))
         }
-        Command::Matrix(common) => {
+        Command::Matrix(ModesArgs {
+            common,
+            bending_modes: Some(n),
+        }) => synthesis_matrices(common, *n),
+        Command::Matrix(ModesArgs { common, .. }) => {
             let (helicopter, parameters) = common.load()?;
             let matrix = solver::reduced_matrix(&helicopter, &parameters).map_err(fail)?;
             Ok(report::matrix_report(

@@ -330,23 +330,91 @@ pub fn southwell_and_exact(
     Ok([solve(BladeModes::Southwell)?, solve(BladeModes::Exact)?])
 }
 
-/// The coupled elastic natural frequencies (rad/s, ascending) of the synthesis at `rotor_speed`:
-/// the zero-frequency modes (the free helicopter's two, and the flapping at rest) left out.
+/// The synthesis prepared for solving at any rotor speed: M does not depend on Ω, and K(Ω) =
+/// K₀ + Ω² K₂ is diagonal, so each solve is one product with M's inverse Cholesky factor and
+/// one symmetric eigenproblem.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Synthesis {
+    /// L⁻¹ with M = L Lᵀ.
+    inverse_factor: DMatrix<f64>,
+    /// The diagonals of K₀ and K₂.
+    at_rest: Vec<f64>,
+    per_omega_squared: Vec<f64>,
+}
+
+impl Synthesis {
+    /// Refused if M is not positive definite or any entry is not finite.
+    pub fn new(helicopter: &Helicopter, modes: &ComponentModes) -> Result<Self, SolveError> {
+        let (mass, at_rest) = matrices(helicopter, modes, 0.0);
+        let (_, at_one) = matrices(helicopter, modes, 1.0);
+        if mass.iter().chain(at_one.iter()).any(|x| !x.is_finite()) {
+            return Err(SolveError::NonFinite("synthesis matrices"));
+        }
+        let factor = mass
+            .cholesky()
+            .ok_or(SolveError::NotPositiveDefinite("synthesis mass matrix"))?
+            .l();
+        let inverse_factor = factor
+            .try_inverse()
+            .ok_or(SolveError::Singular("synthesis mass matrix"))?;
+        let at_rest: Vec<f64> = at_rest.diagonal().iter().copied().collect();
+        let per_omega_squared = at_one
+            .diagonal()
+            .iter()
+            .zip(&at_rest)
+            .map(|(one, rest)| one - rest)
+            .collect();
+        Ok(Self {
+            inverse_factor,
+            at_rest,
+            per_omega_squared,
+        })
+    }
+
+    /// The coupled elastic natural frequencies (rad/s, ascending) at `rotor_speed`: the
+    /// zero-frequency modes (the free helicopter's two, and the flapping at rest) left out.
+    pub fn frequencies(&self, rotor_speed: f64) -> Result<Vec<f64>, SolveError> {
+        let w2 = rotor_speed * rotor_speed;
+        let l = &self.inverse_factor;
+        let n = l.nrows();
+        // L⁻¹ diag(k) L⁻ᵀ, lower triangle (L⁻¹ is lower triangular).
+        let k: Vec<f64> = self
+            .at_rest
+            .iter()
+            .zip(&self.per_omega_squared)
+            .map(|(k0, k2)| k0 + w2 * k2)
+            .collect();
+        let a = DMatrix::<f64>::from_fn(n, n, |i, j| {
+            (0..=i.min(j)).map(|m| l[(i, m)] * k[m] * l[(j, m)]).sum()
+        });
+        if a.iter().any(|x| !x.is_finite()) {
+            return Err(SolveError::NonFinite("synthesis eigenproblem"));
+        }
+        let eigen =
+            nalgebra::SymmetricEigen::try_new(a, 1e-14, 10_000).ok_or(SolveError::NoConvergence)?;
+        let largest = eigen
+            .eigenvalues
+            .iter()
+            .fold(0.0_f64, |a, v| a.max(v.abs()));
+        let mut elastic: Vec<f64> = eigen
+            .eigenvalues
+            .iter()
+            .filter(|v| **v > 1e-10 * largest)
+            .map(|v| v.sqrt())
+            .collect();
+        elastic.sort_by(f64::total_cmp);
+        Ok(elastic)
+    }
+}
+
+/// The coupled elastic natural frequencies (rad/s, ascending) of the synthesis at `rotor_speed`
+/// (see [`Synthesis::frequencies`]).
 pub fn frequencies(
     helicopter: &Helicopter,
     modes: &ComponentModes,
     rotor_speed: f64,
 ) -> Result<Vec<f64>, SolveError> {
-    let (m, k) = matrices(helicopter, modes, rotor_speed);
-    let (values, _) = super::beam::generalized_eigen(&k, &m)?;
-    let largest = values.iter().fold(0.0_f64, |a, v| a.max(v.abs()));
-    let mut elastic: Vec<f64> = values
-        .into_iter()
-        .filter(|v| *v > 1e-10 * largest)
-        .map(f64::sqrt)
-        .collect();
-    elastic.sort_by(f64::total_cmp);
-    Ok(elastic)
+    Synthesis::new(helicopter, modes)?.frequencies(rotor_speed)
 }
 
 /// The coupled frequencies against rotor speed from the structural tables, one mode per
@@ -365,11 +433,14 @@ pub fn structure_campbell(
     helicopter: &Helicopter,
     rotor_speeds: &[f64],
 ) -> Result<StructureCampbell, SolveError> {
-    let at_rest = ComponentModes::from_structure(helicopter, 1, BladeModes::Southwell, 0.0)?;
+    let at_rest = Synthesis::new(
+        helicopter,
+        &ComponentModes::from_structure(helicopter, 1, BladeModes::Southwell, 0.0)?,
+    )?;
     let mut southwell = Vec::with_capacity(rotor_speeds.len());
     let mut exact = Vec::with_capacity(rotor_speeds.len());
     for &omega in rotor_speeds {
-        southwell.push(frequencies(helicopter, &at_rest, omega)?);
+        southwell.push(at_rest.frequencies(omega)?);
         let turning = ComponentModes::from_structure(helicopter, 1, BladeModes::Exact, omega)?;
         exact.push(frequencies(helicopter, &turning, omega)?);
     }
