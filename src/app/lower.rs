@@ -4,7 +4,7 @@ use egui::Ui;
 use serde::{Deserialize, Serialize};
 
 use super::view::{Action, Inputs, View};
-use super::{structure, tables, trends};
+use super::{layout, structure, tables, trends};
 
 /// Which view the lower right panel shows.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
@@ -57,8 +57,10 @@ impl View for LowerView {
     fn ui(&mut self, ui: &mut Ui, inputs: Inputs<'_>) -> Vec<Action> {
         ui.horizontal(|ui| {
             for (tab, name, hover) in TABS {
-                ui.selectable_value(&mut self.tab, tab, name)
+                let button = ui
+                    .selectable_value(&mut self.tab, tab, name)
                     .on_hover_text(hover);
+                layout::record(ui.ctx(), &format!("lower.{name}"), button.rect);
             }
         });
         match self.tab {

@@ -26,6 +26,7 @@ pub fn structure_ui(ui: &mut Ui, inputs: Inputs<'_>) -> Vec<Action> {
             .on_hover_text(
                 "Table I's model with assumed EI (assets/examples/tn3849-structure.toml)",
             );
+        layout::record(ui.ctx(), "structure.open_example", open.rect);
         return if open.clicked() {
             vec![Action::ImportStructureExample]
         } else {

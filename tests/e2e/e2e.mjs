@@ -416,6 +416,24 @@ try {
     await lessonContext.close();
   }
 
+  // The structural tab: the example with structural tables opens in one click, and its
+  // component modes, the convergence in N and the Campbell overlay are drawn, with no error.
+  {
+    const structureContext = await launch();
+    const structurePage = structureContext.pages()[0] ?? (await structureContext.newPage());
+    const structureErrors = [];
+    watch(structurePage, structureErrors);
+    await loadedReadout(structurePage, url);
+    await click(structurePage, 'lower.Structure');
+    await click(structurePage, 'structure.open_example');
+    await sleep(2000);
+    const said = await notice(structurePage);
+    const layout = JSON.parse((await structurePage.textContent('#layout')) || '{}');
+    await structurePage.screenshot({ path: join(out, 'structure.png') });
+    check('the structure tab opens the example and draws its modes and convergence', said.startsWith('Imported tn3849-structure.toml') && layout['structure.convergence'] && layout['structure.component_modes'] && structureErrors.length === 0, `${said} | ${structureErrors.join(' | ')}`);
+    await structureContext.close();
+  }
+
   // Whatever still stops the app shows a message and a way back, never a blank page.
   const crashContext = await launch();
   const crashPage = crashContext.pages()[0] ?? (await crashContext.newPage());
