@@ -36,12 +36,13 @@ pub fn structure_ui(ui: &mut Ui, inputs: Inputs<'_>) -> Vec<Action> {
     egui::ScrollArea::vertical()
         .id_salt("structure")
         .show(ui, |ui| {
-            tables_ui(ui, structure);
-            let height = (ui.available_height() - 20.0).clamp(120.0, 220.0);
+            // The plots first (what the tab answers), the numbers below them.
+            let height = (0.55 * ui.available_height() - 30.0).clamp(100.0, 260.0);
             ui.columns(2, |columns| {
                 convergence_plot_ui(&mut columns[0], structure, height);
                 component_modes_plot_ui(&mut columns[1], inputs, structure, height);
             });
+            tables_ui(ui, structure);
         });
     Vec::new()
 }
