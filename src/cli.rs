@@ -186,6 +186,10 @@ struct ResponseArgs {
     /// Forcing frequencies, rad/s (--from, --to and --points are required).
     #[command(flatten)]
     range: Range,
+    /// Bending modes per component from the structural tables, the blades recomputed at
+    /// --omega: the response by the direct solve of that synthesis (rigid-body motion included).
+    #[arg(long, value_name = "N")]
+    bending_modes: Option<usize>,
 }
 
 impl ResponseArgs {
@@ -234,6 +238,10 @@ struct SweepArgs {
     /// Swept values [default: fuselage-frequency 40..160, southwell 0..12, 61 points].
     #[command(flatten)]
     range: Range,
+    /// Bending modes per component from the structural tables (Southwell form): the swept
+    /// value is the first fuselage mode's frequency or the blades' first-mode K.
+    #[arg(long, value_name = "N")]
+    bending_modes: Option<usize>,
 }
 
 #[derive(Args)]
@@ -301,6 +309,94 @@ fn synthesis_matrices(common: &Common, n: usize) -> Result<String, String> {
         "stiffness_per_omega_squared": rows(&(at_one - &at_rest)),
     });
     serde_json::to_string_pretty(&document).map_err(|e| e.to_string())
+}
+
+/// The response by the direct solve of the N-mode synthesis, the blades exact at --omega.
+fn synthesis_response(
+    args: &ResponseArgs,
+    helicopter: &Helicopter,
+    parameters: &Parameters,
+    frequencies: &[f64],
+    n: usize,
+) -> Result<String, String> {
+    use solver::synthesis::{BladeModes, ComponentModes, Synthesis};
+    check_mode_count(n).map_err(|e| e.replace("--modes", "--bending-modes"))?;
+    let omega = parameters.rotor_speed;
+    let synthesis = ComponentModes::from_structure(helicopter, n, BladeModes::Exact, omega)
+        .and_then(|modes| Synthesis::new(helicopter, &modes))
+        .map_err(|e| format!("--bending-modes: {e}"))?;
+    let settings = ResponseSettings {
+        case: args.case,
+        hub_forces: args.hub_forces()?,
+        station: args.station,
+        method: Method::Full,
+    };
+    let rows = frequencies
+        .iter()
+        .map(|&w| {
+            let p = synthesis
+                .response(&settings, omega, parameters.structural_damping, w)
+                .map_err(|e| format!("--bending-modes: {e}"))?;
+            Ok((w, vec![p.in_phase, p.out_of_phase, p.amplitude]))
+        })
+        .collect::<Result<Vec<_>, String>>()?;
+    let header = ["frequency", "in_phase", "out_of_phase", "amplitude"].map(str::to_owned);
+    let title = format!(
+        "Response at s/l = {} to {}, {n} bending mode(s) per component from the structural \
+         tables (blades recomputed at Omega = {omega} rad/s), direct solve, g = {}; in/lb",
+        settings.station,
+        settings.case_label(),
+        parameters.structural_damping
+    );
+    Ok(report::frequency_table(
+        &title,
+        &header,
+        &rows,
+        args.common.format.into(),
+    ))
+}
+
+/// Figs. 4 and 5 with N modes per component: the first fuselage mode's frequency or the
+/// blades' first-mode K swept, the coupled frequencies (ascending, the lowest six).
+fn synthesis_sweep(args: &SweepArgs, n: usize) -> Result<String, String> {
+    use solver::synthesis::{BladeModes, ComponentModes};
+    check_mode_count(n).map_err(|e| e.replace("--modes", "--bending-modes"))?;
+    let (helicopter, parameters) = args.common.load()?;
+    let omega = parameters.rotor_speed;
+    let base = ComponentModes::from_structure(&helicopter, n, BladeModes::Southwell, omega)
+        .map_err(|e| format!("--bending-modes: {e}"))?;
+    let (name, (from, to)) = match args.parameter {
+        SweptName::FuselageFrequency => ("fuselage_frequency", ranges::FUSELAGE_BENDING_FREQUENCY),
+        SweptName::Southwell => ("southwell", ranges::SOUTHWELL),
+    };
+    let values = args.range.values((from, to, ranges::TREND_POINTS))?;
+    let swept = match args.parameter {
+        SweptName::FuselageFrequency => Swept::FuselageFrequency,
+        SweptName::Southwell => Swept::Southwell,
+    };
+    let shown = 6;
+    let rows = solver::synthesis::sweep_first_modes(&helicopter, &base, swept, &values, omega)
+        .map_err(|e| format!("--bending-modes: {e}"))?
+        .into_iter()
+        .zip(values)
+        .map(|(f, value)| {
+            let lowest = (0..shown).map(|i| f.get(i).copied().unwrap_or(f64::NAN));
+            (value, lowest.collect())
+        })
+        .collect::<Vec<_>>();
+    let header: Vec<String> = std::iter::once(name.to_owned())
+        .chain((1..=shown).map(|i| format!("mode{i}_rad_s")))
+        .collect();
+    let title = format!(
+        "Coupled frequencies against {name} (the first mode's), {n} bending mode(s) per \
+         component from the structural tables, Omega = {omega} rad/s"
+    );
+    Ok(report::frequency_table(
+        &title,
+        &header,
+        &rows,
+        args.common.format.into(),
+    ))
 }
 
 /// The coupled frequencies against rotor speed with N modes per component, both ways.
@@ -578,6 +674,9 @@ fn run(command: &Command) -> Result<String, String> {
                 return Err("response needs --from, --to and --points".into());
             };
             let frequencies = args.range.values((0.0, 0.0, 1))?;
+            if let Some(n) = args.bending_modes {
+                return synthesis_response(args, &helicopter, &parameters, &frequencies, n);
+            }
             let modes = solver::solve(&helicopter, &parameters).map_err(fail)?;
             let hub_forces = args.hub_forces()?;
             let settings = ResponseSettings {
@@ -606,27 +705,35 @@ fn run(command: &Command) -> Result<String, String> {
             let fan = campbell(&helicopter, &parameters, &speeds).map_err(fail)?;
             Ok(report::campbell_report(&fan, args.common.format.into()))
         }
-        Command::Sweep(args) => {
-            let (helicopter, parameters) = args.common.load()?;
-            let (swept, (from, to)) = match args.parameter {
-                SweptName::FuselageFrequency => {
-                    (Swept::FuselageFrequency, ranges::FUSELAGE_BENDING_FREQUENCY)
-                }
-                SweptName::Southwell => (Swept::Southwell, ranges::SOUTHWELL),
-            };
-            let values = args.range.values((from, to, ranges::TREND_POINTS))?;
-            let trend = sweep(&helicopter, &parameters, swept, &values).map_err(fail)?;
-            Ok(report::sweep_report(
-                swept.name(),
-                parameters.rotor_speed,
-                &trend,
-                args.common.format.into(),
-            ))
-        }
+        Command::Sweep(
+            args @ SweepArgs {
+                bending_modes: Some(n),
+                ..
+            },
+        ) => synthesis_sweep(args, *n),
+        Command::Sweep(args) => sweep_command(args),
         Command::Blade(args) => blade(args),
         Command::Fuselage(args) => fuselage(args),
         Command::Margins(args) => margins_command(args),
     }
+}
+
+fn sweep_command(args: &SweepArgs) -> Result<String, String> {
+    let (helicopter, parameters) = args.common.load()?;
+    let (swept, (from, to)) = match args.parameter {
+        SweptName::FuselageFrequency => {
+            (Swept::FuselageFrequency, ranges::FUSELAGE_BENDING_FREQUENCY)
+        }
+        SweptName::Southwell => (Swept::Southwell, ranges::SOUTHWELL),
+    };
+    let values = args.range.values((from, to, ranges::TREND_POINTS))?;
+    let trend = sweep(&helicopter, &parameters, swept, &values).map_err(|e| e.to_string())?;
+    Ok(report::sweep_report(
+        swept.name(),
+        parameters.rotor_speed,
+        &trend,
+        args.common.format.into(),
+    ))
 }
 
 fn margins_command(args: &MarginsArgs) -> Result<String, String> {

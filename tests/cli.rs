@@ -385,4 +385,38 @@ fn bending_modes_and_convergence_tables() {
     ]);
     assert_eq!(campbell.lines().count(), 5);
     assert!(campbell.starts_with("omega,southwell1"), "{campbell}");
+    let response = json(&[
+        "response",
+        "--config",
+        example,
+        "--case",
+        "III",
+        "--from",
+        "80",
+        "--to",
+        "100",
+        "--points",
+        "3",
+        "--bending-modes",
+        "2",
+        "--format",
+        "json",
+    ]);
+    let rows = response["rows"].as_array().unwrap();
+    assert_eq!(rows.len(), 3);
+    assert!(rows.iter().all(|r| r["amplitude"].as_f64().unwrap() > 0.0));
+    let sweep = tandem(&[
+        "sweep",
+        "southwell",
+        "--config",
+        example,
+        "--bending-modes",
+        "2",
+        "--points",
+        "3",
+        "--format",
+        "csv",
+    ]);
+    assert!(sweep.starts_with("southwell,mode1_rad_s"), "{sweep}");
+    assert_eq!(sweep.lines().count(), 4);
 }

@@ -176,3 +176,69 @@ fn given_modes_filled_from_the_structure_give_the_synthesis_frequencies() {
         }
     }
 }
+
+/// The synthesis's response (direct solve) with one given mode each is the 8-coordinate direct
+/// solve, for every load case and a few stations and frequencies.
+#[test]
+fn the_synthesis_response_is_the_eight_coordinate_direct_solve() {
+    use tandem::solver::response::{
+        HubForce, HubForces, LoadCase, Method, ResponseSettings, direct_response,
+    };
+    use tandem::solver::synthesis::Synthesis;
+    let h = Helicopter::from_toml(presets::TN3849.toml).expect("preset");
+    let p = Parameters::of(&h);
+    let synthesis = Synthesis::new(&h, &ComponentModes::given(&h, &p)).expect("synthesis");
+    for case in LoadCase::ALL {
+        for station in [0.0, 0.45, 1.0] {
+            let settings = ResponseSettings {
+                case,
+                hub_forces: HubForces {
+                    front: HubForce::new(0.3, 40.0),
+                    rear: HubForce::new(0.9, -75.0),
+                },
+                station,
+                method: Method::Full,
+            };
+            for w in [5.0, 31.3, 90.0, 170.0] {
+                let got = synthesis
+                    .response(&settings, p.rotor_speed, p.structural_damping, w)
+                    .expect("synthesis response");
+                let expected = direct_response(&h, &p, &settings, w).expect("direct");
+                let scale = expected.amplitude;
+                assert!(
+                    (got.in_phase - expected.in_phase).abs() <= 1e-10 * scale
+                        && (got.out_of_phase - expected.out_of_phase).abs() <= 1e-10 * scale,
+                    "case {case:?}, s = {station}, ω = {w}: {got:?} against {expected:?}"
+                );
+            }
+        }
+    }
+}
+
+/// Figs. 4 and 5 (and fig. 2) from the synthesis with one given mode each: the 8-coordinate
+/// sweeps' sorted frequencies.
+#[test]
+fn synthesis_sweeps_with_one_given_mode_are_the_papers() {
+    use tandem::solver::sweep::{Swept, sweep};
+    use tandem::solver::synthesis::sweep_first_modes;
+    let h = Helicopter::from_toml(presets::TN3849.toml).expect("preset");
+    let p = Parameters::of(&h);
+    let given = ComponentModes::given(&h, &p);
+    for (swept, values) in [
+        (Swept::FuselageFrequency, vec![50.0, 89.2, 140.0]),
+        (Swept::Southwell, vec![0.0, 6.2, 11.0]),
+        (Swept::RotorSpeed, vec![5.0, 20.0, 40.0]),
+    ] {
+        let ours = sweep_first_modes(&h, &given, swept, &values, p.rotor_speed).expect("ours");
+        let paper = sweep(&h, &p, swept, &values).expect("paper");
+        for (k, frequencies) in ours.iter().enumerate() {
+            for (i, f) in frequencies.iter().enumerate() {
+                let expected = paper.sorted[i][k];
+                assert!(
+                    (f - expected).abs() <= 1e-11 * expected,
+                    "{swept:?} {k} {i}: {f}"
+                );
+            }
+        }
+    }
+}

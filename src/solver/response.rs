@@ -188,6 +188,18 @@ pub struct ResponsePoint {
     pub amplitude: f64,
 }
 
+impl ResponsePoint {
+    /// The point of complex response z = X − iY at forcing frequency `frequency`.
+    pub fn of(frequency: f64, z: Complex<f64>) -> Self {
+        Self {
+            frequency,
+            in_phase: z.re,
+            out_of_phase: -z.im,
+            amplitude: z.norm(),
+        }
+    }
+}
+
 /// One elastic mode's share of one point: the paper's P_r, Q_r and their products with the
 /// mode's deflection at the station (which sum to X and Y).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -362,12 +374,7 @@ impl ModalSum {
             z += Complex::new(modal.in_phase, -modal.out_of_phase);
             terms.push(modal);
         }
-        ResponsePoint {
-            frequency,
-            in_phase: z.re,
-            out_of_phase: -z.im,
-            amplitude: z.norm(),
-        }
+        ResponsePoint::of(frequency, z)
     }
 
     fn coordinates(&self, frequency: f64, damping: f64) -> SVector<Complex<f64>, DOF> {
@@ -539,12 +546,7 @@ pub fn direct_response(
     let z = station_row(helicopter, settings.station)
         .map(Complex::from)
         .dot(&solution);
-    Ok(ResponsePoint {
-        frequency,
-        in_phase: z.re,
-        out_of_phase: -z.im,
-        amplitude: z.norm(),
-    })
+    Ok(ResponsePoint::of(frequency, z))
 }
 
 /// A local maximum of the amplitude, with the elastic mode that resonates there.

@@ -5,13 +5,15 @@
 //! modes (§8). With one mode each and the model's own mode data this is the 8-coordinate
 //! system entry for entry.
 
-use nalgebra::DMatrix;
+use nalgebra::{Complex, DMatrix, DVector};
 use serde::Serialize;
 
-use super::components::{FuselageProperties, RotorProperties};
+use super::components::{FuselageProperties, RotorProperties, interpolate_mode};
+use super::response::{ResponsePoint, ResponseSettings};
 use super::structure::{ELEMENTS, blade_beam};
+use super::sweep::Swept;
 use super::{Helicopter, Parameters, SolveError};
-use crate::model::{Fuselage, Rotor};
+use crate::model::{Fuselage, FuselageStation, Rotor};
 
 /// One bending mode of a component: its frequency, its Southwell coefficient (0 for the
 /// fuselage, and for a blade mode computed at the rotor speed itself) and its ordinates at the
@@ -335,8 +337,11 @@ pub fn southwell_and_exact(
 /// one symmetric eigenproblem.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Synthesis {
+    mass: DMatrix<f64>,
     /// L⁻¹ with M = L Lᵀ.
     inverse_factor: DMatrix<f64>,
+    /// Each fuselage mode's ordinates at the model's stations, to read a station's deflection.
+    fuselage: Vec<Vec<FuselageStation>>,
     /// The diagonals of K₀ and K₂.
     at_rest: Vec<f64>,
     per_omega_squared: Vec<f64>,
@@ -351,6 +356,7 @@ impl Synthesis {
             return Err(SolveError::NonFinite("synthesis matrices"));
         }
         let factor = mass
+            .clone()
             .cholesky()
             .ok_or(SolveError::NotPositiveDefinite("synthesis mass matrix"))?
             .l();
@@ -364,11 +370,82 @@ impl Synthesis {
             .zip(&at_rest)
             .map(|(one, rest)| one - rest)
             .collect();
+        let fuselage = modes
+            .fuselage
+            .iter()
+            .map(|mode| {
+                let mut stations = helicopter.model.fuselage.stations.clone();
+                for (station, y) in stations.iter_mut().zip(&mode.ordinates) {
+                    station.mode = *y;
+                }
+                stations
+            })
+            .collect();
         Ok(Self {
+            mass,
             inverse_factor,
+            fuselage,
             at_rest,
             per_omega_squared,
         })
+    }
+
+    /// The deflection row of fuselage station s/l: [1, s/l, 0, 0, y_k(s)…, 0…, 0…, 0] (the
+    /// modes interpolated linearly, PHYSICS.md §3).
+    fn station_row(&self, s_over_l: f64) -> DVector<f64> {
+        let mut row = DVector::zeros(self.at_rest.len());
+        row[0] = 1.0;
+        row[1] = s_over_l;
+        for (k, stations) in self.fuselage.iter().enumerate() {
+            row[4 + k] = interpolate_mode(stations, s_over_l);
+        }
+        row
+    }
+
+    /// The response at fuselage station s/l to the hub forces of `case` at forcing frequency
+    /// ω, by the direct solve c_s [K(1 + ig) − ω²M]⁻¹ f (rigid-body motion included, as the
+    /// full method): X − iY. PHYSICS.md §12 with the synthesis's coordinates.
+    pub fn response(
+        &self,
+        settings: &ResponseSettings,
+        rotor_speed: f64,
+        damping: f64,
+        frequency: f64,
+    ) -> Result<ResponsePoint, SolveError> {
+        settings
+            .hub_forces
+            .validate()
+            .map_err(SolveError::Parameter)?;
+        if !(frequency.is_finite() && frequency > 0.0 && damping.is_finite()) {
+            return Err(SolveError::Beam(format!(
+                "the forcing frequency must be > 0 and the damping finite, got {frequency} and \
+                 {damping}"
+            )));
+        }
+        let forces = settings.case.hub_forces(settings.hub_forces);
+        let (front, rear) = (self.station_row(0.0), self.station_row(1.0));
+        let force: DVector<Complex<f64>> =
+            front.map(|x| x * forces.front.complex()) + rear.map(|x| x * forces.rear.complex());
+        let w2 = rotor_speed * rotor_speed;
+        let n = self.at_rest.len();
+        let dynamic = DMatrix::from_fn(n, n, |i, j| {
+            let k = if i == j {
+                let k = self.at_rest[i] + w2 * self.per_omega_squared[i];
+                Complex::new(k, k * damping)
+            } else {
+                Complex::new(0.0, 0.0)
+            };
+            k - Complex::new(frequency * frequency * self.mass[(i, j)], 0.0)
+        });
+        let solution = dynamic
+            .lu()
+            .solve(&force)
+            .ok_or(SolveError::Singular("dynamic stiffness K(1 + ig) − ω²M"))?;
+        let z = self
+            .station_row(settings.station)
+            .map(Complex::from)
+            .dot(&solution);
+        Ok(ResponsePoint::of(frequency, z))
     }
 
     /// The coupled elastic natural frequencies (rad/s, ascending) at `rotor_speed`: the
@@ -449,4 +526,45 @@ pub fn structure_campbell(
         southwell,
         exact,
     })
+}
+
+/// Figs. 4 and 5 with N modes per component: at each of `values`, the first fuselage mode's
+/// frequency ([`Swept::FuselageFrequency`]) or both blades' first-mode K ([`Swept::Southwell`])
+/// set to it, the coupled frequencies at `rotor_speed` (ascending, untracked).
+pub fn sweep_first_modes(
+    helicopter: &Helicopter,
+    base: &ComponentModes,
+    swept: Swept,
+    values: &[f64],
+    rotor_speed: f64,
+) -> Result<Vec<Vec<f64>>, SolveError> {
+    values
+        .iter()
+        .map(|&value| {
+            if !(value.is_finite() && value >= 0.0) {
+                return Err(SolveError::Beam(format!(
+                    "the swept value must be >= 0, got {value}"
+                )));
+            }
+            let mut modes = base.clone();
+            match swept {
+                Swept::FuselageFrequency => {
+                    if let Some(first) = modes.fuselage.first_mut() {
+                        first.frequency = value;
+                    }
+                }
+                Swept::Southwell => {
+                    for blade in [&mut modes.front, &mut modes.rear] {
+                        if let Some(first) = blade.first_mut() {
+                            first.southwell = value;
+                        }
+                    }
+                }
+                Swept::RotorSpeed => {
+                    return Synthesis::new(helicopter, &modes)?.frequencies(value);
+                }
+            }
+            frequencies(helicopter, &modes, rotor_speed)
+        })
+        .collect()
 }
