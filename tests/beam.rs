@@ -305,3 +305,33 @@ fn structural_tables_are_validated_and_round_trip() {
         assert!(message.contains(field), "{field} in {message}");
     }
 }
+
+/// A uniform beam given by 1000 equal sections, and carrying 1000 point masses of no mass at
+/// all, is the one-section beam: the tension's prepared sums over many pieces add up.
+#[test]
+fn many_sections_and_point_masses_describe_the_same_beam() {
+    let one = uniform(Root::Clamped, 0.3, 1.0);
+    let many = Beam {
+        sections: (0..1000)
+            .map(|i| Section {
+                x: i as f64 / 999.0,
+                mass: 1.0,
+                stiffness: 1.0,
+            })
+            .collect(),
+        lumped: (0..1000).map(|i| (i as f64 / 1000.0, 0.0)).collect(),
+        ..one.clone()
+    };
+    let (a, b) = (
+        one.modes(3.0, 20, 3).expect("one"),
+        many.modes(3.0, 20, 3).expect("many"),
+    );
+    for (x, y) in a.elastic.iter().zip(&b.elastic) {
+        assert!(
+            close(y.frequency, x.frequency, 1e-12),
+            "{} against {}",
+            y.frequency,
+            x.frequency
+        );
+    }
+}

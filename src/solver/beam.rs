@@ -146,35 +146,51 @@ impl Beam {
         )
     }
 
-    /// T(x)/Ω² = ∫ₓᴸ m(ξ)(e + ξ) dξ + Σ lumped beyond x of M (e + x_M), lb-sec² … per Ω².
-    pub fn tension_per_omega_squared(&self, x: f64) -> f64 {
-        // m is linear between breakpoints, so m(ξ)(e + ξ) is quadratic there: Simpson's rule
-        // on each piece is exact.
+    /// The centrifugal tension per Ω², prepared for evaluation anywhere on the beam.
+    fn tension(&self) -> Tension<'_> {
         let mut breaks: Vec<f64> = self
             .sections
             .iter()
             .map(|s| s.x)
-            .filter(|&b| b > x && b < self.length)
+            .filter(|&b| b > 0.0 && b < self.length)
             .collect();
-        breaks.insert(0, x);
         breaks.push(self.length);
-        let f = |xi: f64| self.section_at(xi).0 * (self.root_offset + xi);
-        let distributed: f64 = breaks
-            .windows(2)
-            .map(|w| (w[1] - w[0]) / 6.0 * (f(w[0]) + 4.0 * f(0.5 * (w[0] + w[1])) + f(w[1])))
-            .sum();
-        let lumped: f64 = self
+        // ∫ from each breakpoint to the tip, summed from the tip inward.
+        let mut tail = vec![0.0; breaks.len()];
+        for k in (0..breaks.len().saturating_sub(1)).rev() {
+            tail[k] = tail[k + 1] + self.simpson(breaks[k], breaks[k + 1]);
+        }
+        let mut lumped: Vec<(f64, f64)> = self
             .lumped
             .iter()
-            .filter(|(at, _)| *at > x)
-            .map(|(at, mass)| mass * (self.root_offset + at))
-            .sum();
-        distributed + lumped
+            .map(|&(at, mass)| (at, mass * (self.root_offset + at)))
+            .collect();
+        lumped.sort_by(|a, b| a.0.total_cmp(&b.0));
+        // Σ of M (e + x_M) beyond each lumped mass, from the tip inward.
+        let mut lumped_tail = vec![0.0; lumped.len() + 1];
+        for k in (0..lumped.len()).rev() {
+            lumped_tail[k] = lumped_tail[k + 1] + lumped[k].1;
+        }
+        Tension {
+            beam: self,
+            breaks,
+            tail,
+            lumped,
+            lumped_tail,
+        }
+    }
+
+    /// ∫ₐᵇ m(ξ)(e + ξ) dξ on a piece where m is linear: Simpson's rule is exact there
+    /// (the integrand is quadratic).
+    fn simpson(&self, a: f64, b: f64) -> f64 {
+        let f = |xi: f64| self.section_at(xi).0 * (self.root_offset + xi);
+        (b - a) / 6.0 * (f(a) + 4.0 * f(0.5 * (a + b)) + f(b))
     }
 
     /// The global mass, elastic stiffness and geometric stiffness per Ω² of `elements` equal
-    /// elements (2 (n + 1) degrees of freedom, before the root is held).
+    /// elements (2 (n + 1) degrees of freedom, before the root is held; at least one element).
     pub fn matrices(&self, elements: usize) -> (DMatrix<f64>, DMatrix<f64>, DMatrix<f64>) {
+        let elements = elements.max(1);
         let n = 2 * (elements + 1);
         let h = self.length / elements as f64;
         let (mut mass, mut stiffness, mut geometric) = (
@@ -182,12 +198,13 @@ impl Beam {
             DMatrix::zeros(n, n),
             DMatrix::zeros(n, n),
         );
+        let tension = self.tension();
         for e in 0..elements {
             let x0 = e as f64 * h;
             for (xi, weight) in GAUSS {
                 let x = x0 + xi * h;
                 let (m, ei) = self.section_at(x);
-                let t = self.tension_per_omega_squared(x);
+                let t = tension.at(x);
                 let (shape, slope, curvature) = hermite(xi, h);
                 for i in 0..4 {
                     for j in 0..4 {
@@ -323,6 +340,38 @@ impl Beam {
             ));
         }
         Ok(())
+    }
+}
+
+/// T(x)/Ω² = ∫ₓᴸ m(ξ)(e + ξ) dξ + Σ of M (e + x_M) over the lumped masses beyond x, from
+/// sums prepared once: each evaluation is two binary searches and one Simpson piece, however
+/// many sections and masses the beam has.
+struct Tension<'a> {
+    beam: &'a Beam,
+    /// The sections' positions inside the beam, and its tip.
+    breaks: Vec<f64>,
+    /// `tail[k]`: the integral from `breaks[k]` to the tip.
+    tail: Vec<f64>,
+    /// (x, M (e + x)), ascending in x.
+    lumped: Vec<(f64, f64)>,
+    /// `lumped_tail[k]`: the sum over `lumped[k..]`.
+    lumped_tail: Vec<f64>,
+}
+
+impl Tension<'_> {
+    fn at(&self, x: f64) -> f64 {
+        let k = self
+            .breaks
+            .partition_point(|&b| b <= x)
+            .min(self.breaks.len() - 1);
+        let next = self.breaks[k];
+        let distributed = if next > x {
+            self.beam.simpson(x, next) + self.tail[k]
+        } else {
+            0.0
+        };
+        let beyond = self.lumped.partition_point(|&(at, _)| at <= x);
+        distributed + self.lumped_tail[beyond]
     }
 }
 
