@@ -10,7 +10,7 @@ use serde::{Deserialize, Serialize};
 use crate::ranges;
 use crate::solver::campbell::{Campbell, Margins, campbell, margins};
 use crate::solver::response::{Method, ResponseCurve, ResponseSettings, response_curve};
-use crate::solver::structure::{BladeModes, FuselageBendingMode, blade_modes, fuselage_modes};
+use crate::solver::structure::{BladeModes, FuselageBendingMode, PreparedBlade, fuselage_modes};
 use crate::solver::sweep::{Swept, TrackedSweep, sweep};
 use crate::solver::synthesis::{
     BladeModes as SynthesisBlades, ComponentModes, StructureCampbell,
@@ -112,6 +112,9 @@ pub struct StructureAnalysis {
     /// Each rotor's blade modes at Ω, if it has a structure.
     pub front: Option<BladeModes>,
     pub rear: Option<BladeModes>,
+    /// The blades at rest, kept for the next Ω.
+    #[serde(skip)]
+    prepared: [Option<PreparedBlade>; 2],
     /// The fuselage's free-free modes, if it has a structure.
     pub fuselage: Option<Vec<FuselageBendingMode>>,
     /// With every component's structure: its [`CONVERGENCE_MODES`] modes at rest, with their
@@ -122,6 +125,15 @@ pub struct StructureAnalysis {
     pub convergence: Option<Vec<Vec<f64>>>,
     /// With every component's structure: Southwell form against exact blades over Ω.
     pub campbell: Option<StructureCampbell>,
+}
+
+/// A rotor's blade prepared at rest, if it has a structure.
+fn prepare(rotor: &crate::model::Rotor) -> Result<Option<PreparedBlade>, SolveError> {
+    rotor
+        .structure
+        .as_ref()
+        .map(|_| PreparedBlade::new(rotor, STRUCTURE_MODES))
+        .transpose()
 }
 
 impl StructureAnalysis {
@@ -140,13 +152,12 @@ impl StructureAnalysis {
         if !any {
             return Ok(None);
         }
-        let blade = |rotor: &crate::model::Rotor| {
-            rotor
-                .structure
-                .as_ref()
-                .map(|_| blade_modes(rotor, omega, STRUCTURE_MODES))
-                .transpose()
+        let prepared = match previous {
+            Some(p) => p.prepared.clone(),
+            None => [prepare(&model.rotor.front)?, prepare(&model.rotor.rear)?],
         };
+        let at_omega =
+            |blade: &Option<PreparedBlade>| blade.as_ref().map(|b| b.at(omega)).transpose();
         let fuselage = match previous {
             Some(p) => p.fuselage.clone(),
             None => model
@@ -192,8 +203,9 @@ impl StructureAnalysis {
             (None, None, None)
         };
         Ok(Some(Self {
-            front: blade(&model.rotor.front)?,
-            rear: blade(&model.rotor.rear)?,
+            front: at_omega(&prepared[0])?,
+            rear: at_omega(&prepared[1])?,
+            prepared,
             fuselage,
             component_modes,
             convergence,

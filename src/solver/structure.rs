@@ -5,7 +5,7 @@
 use serde::Serialize;
 
 use super::SolveError;
-use super::beam::{Beam, BeamMode, Root, Section};
+use super::beam::{Beam, BeamMode, BeamModes, Root, Section};
 use crate::model::{Fuselage, Hinge, Rotor};
 
 /// Elements a component is cut into: under 1e-4 on the frequencies of the first three modes of
@@ -97,42 +97,77 @@ pub fn blade_modes(
     rotor_speed: f64,
     count: usize,
 ) -> Result<BladeModes, SolveError> {
-    let beam = blade_beam(rotor)
-        .ok_or_else(|| SolveError::Beam("the rotor has no [structure] table".into()))?;
-    if !(rotor_speed.is_finite() && rotor_speed >= 0.0) {
-        return Err(SolveError::Beam(format!(
-            "rotor speed must be >= 0, got {rotor_speed}"
-        )));
-    }
-    let at_rest = beam.modes(0.0, ELEMENTS, count)?;
-    let rotating = beam.modes(rotor_speed, ELEMENTS, count)?;
-    let (mass, _, geometric) = beam.matrices(ELEMENTS);
-    let rayleigh = |mode: &BeamMode| {
-        let v = nalgebra::DVector::from_column_slice(&mode.dofs);
-        v.dot(&(&geometric * &v)) / v.dot(&(&mass * &v))
-    };
-    let stations: Vec<f64> = rotor.stations.iter().map(|s| s.r).collect();
-    let modes = at_rest
-        .elastic
-        .iter()
-        .zip(&rotating.elastic)
-        .enumerate()
-        .map(|(i, (rest, turning))| BladeBendingMode {
-            number: i + 1,
-            frequency_at_rest: rest.frequency,
-            frequency: turning.frequency,
-            southwell_from_frequencies: (rotor_speed > 0.0).then(|| {
-                (turning.frequency.powi(2) - rest.frequency.powi(2)) / rotor_speed.powi(2)
-            }),
-            southwell_rayleigh: rayleigh(rest),
-            ordinates: ordinates_at(&beam, turning, &stations),
+    PreparedBlade::new(rotor, count)?.at(rotor_speed)
+}
+
+/// A blade's beam with its modes at rest and their Rayleigh Southwell coefficients, which no
+/// rotor speed changes: [`PreparedBlade::at`] then solves only the turning blade.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PreparedBlade {
+    beam: Beam,
+    count: usize,
+    at_rest: BeamModes,
+    rayleigh: Vec<f64>,
+    /// The model's stations r, where the ordinates are read.
+    stations: Vec<f64>,
+}
+
+impl PreparedBlade {
+    /// The blade of `rotor` (its structure) at rest, `count` bending modes.
+    pub fn new(rotor: &Rotor, count: usize) -> Result<Self, SolveError> {
+        let beam = blade_beam(rotor)
+            .ok_or_else(|| SolveError::Beam("the rotor has no [structure] table".into()))?;
+        let at_rest = beam.modes(0.0, ELEMENTS, count)?;
+        let (mass, _, geometric) = beam.matrices(ELEMENTS);
+        let rayleigh = at_rest
+            .elastic
+            .iter()
+            .map(|mode| {
+                let v = nalgebra::DVector::from_column_slice(&mode.dofs);
+                v.dot(&(&geometric * &v)) / v.dot(&(&mass * &v))
+            })
+            .collect();
+        Ok(Self {
+            beam,
+            count,
+            at_rest,
+            rayleigh,
+            stations: rotor.stations.iter().map(|s| s.r).collect(),
         })
-        .collect();
-    Ok(BladeModes {
-        rotor_speed,
-        flapping: rotating.rigid.first().copied(),
-        modes,
-    })
+    }
+
+    /// The modes at `rotor_speed`.
+    pub fn at(&self, rotor_speed: f64) -> Result<BladeModes, SolveError> {
+        if !(rotor_speed.is_finite() && rotor_speed >= 0.0) {
+            return Err(SolveError::Beam(format!(
+                "rotor speed must be >= 0, got {rotor_speed}"
+            )));
+        }
+        let rotating = self.beam.modes(rotor_speed, ELEMENTS, self.count)?;
+        let modes = self
+            .at_rest
+            .elastic
+            .iter()
+            .zip(&rotating.elastic)
+            .zip(&self.rayleigh)
+            .enumerate()
+            .map(|(i, ((rest, turning), rayleigh))| BladeBendingMode {
+                number: i + 1,
+                frequency_at_rest: rest.frequency,
+                frequency: turning.frequency,
+                southwell_from_frequencies: (rotor_speed > 0.0).then(|| {
+                    (turning.frequency.powi(2) - rest.frequency.powi(2)) / rotor_speed.powi(2)
+                }),
+                southwell_rayleigh: *rayleigh,
+                ordinates: ordinates_at(&self.beam, turning, &self.stations),
+            })
+            .collect();
+        Ok(BladeModes {
+            rotor_speed,
+            flapping: rotating.rigid.first().copied(),
+            modes,
+        })
+    }
 }
 
 /// One free-free bending mode of the fuselage.
