@@ -43,13 +43,23 @@ pub struct AnalysisSettings {
     pub response: ResponseSettings,
     /// Half-width of the operating band for the margins, as a fraction of Ω.
     pub band: f64,
+    /// Bending modes per component of the structural Campbell overlay (1 …
+    /// [`CONVERGENCE_MODES`]).
+    #[serde(default = "one")]
+    pub structure_modes: usize,
+}
+
+const fn one() -> usize {
+    1
 }
 
 impl AnalysisSettings {
-    /// The same ranges and resolutions (everything but the response settings).
+    /// The same ranges and resolutions (everything but the response settings and the
+    /// structural overlay's modes).
     pub fn same_grids(&self, other: &Self) -> bool {
         Self {
             response: other.response,
+            structure_modes: other.structure_modes,
             ..*self
         } == *other
     }
@@ -67,6 +77,7 @@ impl Default for AnalysisSettings {
             southwell_range: ranges::SOUTHWELL,
             response: ResponseSettings::PAPER,
             band: ranges::MARGIN_BAND,
+            structure_modes: 1,
         }
     }
 }
@@ -142,9 +153,17 @@ impl StructureAnalysis {
     fn new(
         helicopter: &Helicopter,
         omega: f64,
-        rotor_speed_range: (f64, f64),
+        settings: &AnalysisSettings,
         previous: Option<&Self>,
     ) -> Result<Option<Self>, SolveError> {
+        let (rotor_speed_range, bending_modes) =
+            (settings.rotor_speed_range, settings.structure_modes);
+        if !(1..=CONVERGENCE_MODES).contains(&bending_modes) {
+            return Err(SolveError::Beam(format!(
+                "the overlay's modes per component must be within [1, {CONVERGENCE_MODES}], got \
+                 {bending_modes}"
+            )));
+        }
         let model = &helicopter.model;
         let rotors = [&model.rotor.front, &model.rotor.rear];
         let any =
@@ -187,10 +206,14 @@ impl StructureAnalysis {
             let convergence = (1..=CONVERGENCE_MODES)
                 .map(|n| synthesis_frequencies(helicopter, &modes.truncated(n), omega))
                 .collect::<Result<Vec<_>, _>>()?;
-            let campbell = match previous.and_then(|p| p.campbell.clone()) {
+            let kept = previous
+                .and_then(|p| p.campbell.clone())
+                .filter(|c| c.bending_modes == bending_modes);
+            let campbell = match kept {
                 Some(c) => c,
                 None => structure_campbell(
                     helicopter,
+                    bending_modes,
                     &linspace(
                         rotor_speed_range.0,
                         rotor_speed_range.1,
@@ -298,7 +321,7 @@ pub fn analyse_from(
     let structure = StructureAnalysis::new(
         helicopter,
         omega,
-        settings.rotor_speed_range,
+        settings,
         previous.and_then(|a| a.structure.as_ref()),
     )?;
     Ok(Analysis {

@@ -854,6 +854,19 @@ fn the_structure_tab_opens_the_example_and_shows_its_modes() {
         .get_all_by_label("flapping")
         .next()
         .expect("flapping rows");
+    // Two modes per component on the Campbell overlay.
+    harness
+        .get_by_role_and_label(Role::Slider, "N")
+        .set_value_accesskit(2.0);
+    harness.run_steps(2);
+    let overlay = harness
+        .state()
+        .analysis()
+        .and_then(|a| a.structure.as_ref())
+        .and_then(|s| s.campbell.as_ref())
+        .expect("overlay");
+    assert_eq!(overlay.bending_modes, 2);
+    assert_eq!(harness.state().state.bending_modes, 2);
 }
 
 #[test]

@@ -180,7 +180,7 @@ fn structure_key(ink: Ink) -> [(Sample, &'static str); 2] {
     ]
 }
 
-/// From the structural tables, one mode per component (PHYSICS.md §19): the coupled
+/// From the structural tables, N modes per component (PHYSICS.md §19): the coupled
 /// frequencies with the blades by the Southwell form (hollow squares) and recomputed at each Ω
 /// (plus signs); where they part, the Southwell form is in error.
 fn structure_items(plot: &mut PlotUi<'_>, analysis: &Analysis, axes: Axes, ink: Ink) {

@@ -64,6 +64,7 @@ struct Solved {
     case: LoadCase,
     hub_forces: HubForces,
     method: Method,
+    bending_modes: usize,
 }
 
 /// The app: state, the current model and the analysis of the current state.
@@ -407,6 +408,7 @@ impl TandemApp {
             parameters: self.state.parameters,
             case: self.state.case,
             hub_forces: self.state.hub_forces,
+            bending_modes: self.state.bending_modes,
             method: self.state.method,
         };
         if self.computed == Some(inputs) {
@@ -419,6 +421,7 @@ impl TandemApp {
                 station: 0.0,
                 method: inputs.method,
             },
+            structure_modes: inputs.bending_modes,
             ..AnalysisSettings::default()
         };
         let start = web_time::Instant::now();
@@ -698,6 +701,7 @@ impl TandemApp {
             Action::SetCase(case) => self.state.case = case,
             Action::SetHubForces(forces) => self.state.hub_forces = forces,
             Action::ShowMotion(motion) => self.views.mode_shape.motion = motion,
+            Action::SetBendingModes(n) => self.state.bending_modes = n,
             Action::SetForcingFrequency(frequency) => {
                 self.state.forcing_frequency = frequency;
                 // Picking ω is asking to see the motion there.

@@ -34,12 +34,19 @@ pub struct AppState {
     /// Forcing frequency of the forced motion, rad/s; none: the front rotor's blade passage.
     #[serde(default)]
     pub forcing_frequency: Option<f64>,
+    /// Bending modes per component of the structural overlay (a model with structural tables).
+    #[serde(default = "one_mode")]
+    pub bending_modes: usize,
     /// Index of the selected elastic mode at the current Ω.
     pub selected_mode: usize,
     /// Display units.
     pub units: Units,
     /// The component data editor is open.
     pub editor_open: bool,
+}
+
+const fn one_mode() -> usize {
+    1
 }
 
 impl AppState {
@@ -54,6 +61,7 @@ impl AppState {
             hub_forces: HubForces::DEFAULT,
             method: Method::Paper,
             forcing_frequency: None,
+            bending_modes: 1,
             selected_mode: 0,
             units: Units::default(),
             editor_open: false,

@@ -8,7 +8,7 @@ use egui_plot::{Line, Plot, Points};
 use super::layout;
 use super::style::{Ink, mode_color, mode_style};
 use super::view::{Action, Inputs};
-use crate::analysis::StructureAnalysis;
+use crate::analysis::{CONVERGENCE_MODES, StructureAnalysis};
 use crate::report::significant;
 use crate::solver::structure::BladeModes;
 use crate::solver::synthesis::ComponentMode;
@@ -33,6 +33,19 @@ pub fn structure_ui(ui: &mut Ui, inputs: Inputs<'_>) -> Vec<Action> {
             Vec::new()
         };
     };
+    let mut actions = Vec::new();
+    let mut n = inputs.state.bending_modes;
+    ui.horizontal(|ui| {
+        ui.label("modes per component on the Campbell diagram");
+        ui.add(egui::Slider::new(&mut n, 1..=CONVERGENCE_MODES).text("N"))
+            .on_hover_text(
+                "The structural overlay's synthesis: N bending modes of each blade and of the \
+                 fuselage, 5 + 3N coordinates",
+            );
+    });
+    if n != inputs.state.bending_modes {
+        actions.push(Action::SetBendingModes(n));
+    }
     egui::ScrollArea::vertical()
         .id_salt("structure")
         .show(ui, |ui| {
@@ -44,7 +57,7 @@ pub fn structure_ui(ui: &mut Ui, inputs: Inputs<'_>) -> Vec<Action> {
             });
             tables_ui(ui, structure);
         });
-    Vec::new()
+    actions
 }
 
 fn tables_ui(ui: &mut Ui, structure: &StructureAnalysis) {

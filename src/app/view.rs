@@ -45,6 +45,8 @@ pub enum Action {
     SetHubForces(HubForces),
     /// The forced motion's frequency, rad/s (none: the blade passage).
     SetForcingFrequency(Option<f64>),
+    /// Bending modes per component of the structural overlay.
+    SetBendingModes(usize),
     /// The mode shape shows a mode or the forced motion.
     ShowMotion(super::mode_shape::Motion),
     SetMethod(Method),

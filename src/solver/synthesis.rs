@@ -494,34 +494,39 @@ pub fn frequencies(
     Synthesis::new(helicopter, modes)?.frequencies(rotor_speed)
 }
 
-/// The coupled frequencies against rotor speed from the structural tables, one mode per
+/// The coupled frequencies against rotor speed from the structural tables, N modes per
 /// component, the blades by the Southwell form and exact: the Southwell form's error seen on
 /// the Campbell diagram.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct StructureCampbell {
+    /// N, the bending modes per component.
+    pub bending_modes: usize,
     pub rotor_speeds: Vec<f64>,
     /// `southwell[k]`: the elastic frequencies at `rotor_speeds[k]`, ascending.
     pub southwell: Vec<Vec<f64>>,
     pub exact: Vec<Vec<f64>>,
 }
 
-/// [`StructureCampbell`] at `rotor_speeds`.
+/// [`StructureCampbell`] with `bending_modes` modes per component at `rotor_speeds`.
 pub fn structure_campbell(
     helicopter: &Helicopter,
+    bending_modes: usize,
     rotor_speeds: &[f64],
 ) -> Result<StructureCampbell, SolveError> {
+    let n = bending_modes;
     let at_rest = Synthesis::new(
         helicopter,
-        &ComponentModes::from_structure(helicopter, 1, BladeModes::Southwell, 0.0)?,
+        &ComponentModes::from_structure(helicopter, n, BladeModes::Southwell, 0.0)?,
     )?;
     let mut southwell = Vec::with_capacity(rotor_speeds.len());
     let mut exact = Vec::with_capacity(rotor_speeds.len());
     for &omega in rotor_speeds {
         southwell.push(at_rest.frequencies(omega)?);
-        let turning = ComponentModes::from_structure(helicopter, 1, BladeModes::Exact, omega)?;
+        let turning = ComponentModes::from_structure(helicopter, n, BladeModes::Exact, omega)?;
         exact.push(frequencies(helicopter, &turning, omega)?);
     }
     Ok(StructureCampbell {
+        bending_modes: n,
         rotor_speeds: rotor_speeds.to_vec(),
         southwell,
         exact,
