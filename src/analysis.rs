@@ -13,8 +13,7 @@ use crate::solver::response::{Method, ResponseCurve, ResponseSettings, response_
 use crate::solver::structure::{BladeModes, FuselageBendingMode, PreparedBlade, fuselage_modes};
 use crate::solver::sweep::{Swept, TrackedSweep, sweep};
 use crate::solver::synthesis::{
-    BladeModes as SynthesisBlades, ComponentModes, StructureCampbell,
-    frequencies as synthesis_frequencies, structure_campbell,
+    BladeModes as SynthesisBlades, ComponentModes, StructureCampbell, Synthesis, structure_campbell,
 };
 use crate::solver::trends::{RotorSpeedTrends, rotor_speed_trends};
 use crate::solver::{
@@ -131,6 +130,9 @@ pub struct StructureAnalysis {
     /// With every component's structure: its [`CONVERGENCE_MODES`] modes at rest, with their
     /// ordinates at the model's stations and the blades' Rayleigh Southwell coefficients.
     pub component_modes: Option<ComponentModes>,
+    /// The syntheses of [`Self::convergence`], kept for the next Ω.
+    #[serde(skip)]
+    syntheses: Vec<Synthesis>,
     /// With every component's structure: the coupled frequencies at Ω for 1 …
     /// [`CONVERGENCE_MODES`] modes per component (Southwell form), `convergence[n - 1]`.
     pub convergence: Option<Vec<Vec<f64>>>,
@@ -203,8 +205,16 @@ impl StructureAnalysis {
                     0.0,
                 )?,
             };
-            let convergence = (1..=CONVERGENCE_MODES)
-                .map(|n| synthesis_frequencies(helicopter, &modes.truncated(n), omega))
+            // The syntheses for N = 1 … do not depend on Ω: prepared once per model.
+            let syntheses = match previous.filter(|p| !p.syntheses.is_empty()) {
+                Some(p) => p.syntheses.clone(),
+                None => (1..=CONVERGENCE_MODES)
+                    .map(|n| Synthesis::new(helicopter, &modes.truncated(n)))
+                    .collect::<Result<Vec<_>, _>>()?,
+            };
+            let convergence = syntheses
+                .iter()
+                .map(|s| s.frequencies(omega))
                 .collect::<Result<Vec<_>, _>>()?;
             let kept = previous
                 .and_then(|p| p.campbell.clone())
@@ -221,16 +231,18 @@ impl StructureAnalysis {
                     ),
                 )?,
             };
-            (Some(modes), Some(convergence), Some(campbell))
+            (Some((modes, syntheses)), Some(convergence), Some(campbell))
         } else {
             (None, None, None)
         };
+        let (component_modes, syntheses) = component_modes.unzip();
         Ok(Some(Self {
             front: at_omega(&prepared[0])?,
             rear: at_omega(&prepared[1])?,
             prepared,
             fuselage,
             component_modes,
+            syntheses: syntheses.unwrap_or_default(),
             convergence,
             campbell,
         }))

@@ -376,14 +376,18 @@ fn forced_at_a_natural_frequency_the_motion_is_that_mode() {
             },
             ..settings(LoadCase::V, 0.0, Method::Paper)
         };
-        let shares = response::modal_shares(&h, &m, &s, mode.frequency).expect("shares");
+        let motion = response::forced_motion(&h, &m, &s, mode.frequency).expect("motion");
+        let shares = &motion.shares;
         let total: f64 = shares.iter().map(|(_, x)| x).sum();
         assert!((total - 1.0).abs() < 1e-12);
-        let (number, share) = shares
-            .iter()
-            .copied()
-            .max_by(|a, b| a.1.total_cmp(&b.1))
-            .expect("a mode");
+        let (number, share) = shares[0];
+        // The one modal sum gives the response and the coordinates the separate calls give.
+        assert_eq!(
+            motion.station,
+            response_at(&h, &m, &s, mode.frequency).expect("point")
+        );
+        let q = forced_coordinates(&h, &m, &s, mode.frequency).expect("coordinates");
+        assert_eq!(motion.coordinates, q);
         assert_eq!(number, mode.number, "{shares:?}");
         assert!(share > 0.5, "mode {}: {share}", mode.number);
     }

@@ -8,7 +8,7 @@ use super::export::ExportButtons;
 use super::layout;
 use super::style::{Ink, mode_color};
 use super::view::{Action, Inputs, View};
-use crate::solver::response::{forced_coordinates, modal_shares, station_row};
+use crate::solver::response::{ForcedMotion, forced_motion};
 use crate::solver::shape::{
     Component, EnergyShares, ModeShape, energy_shares, fuselage_nodes, mode_shape,
 };
@@ -261,25 +261,22 @@ impl ModeShapeView {
             ..
         } = inputs;
         let w = inputs.forcing_frequency();
+        if w <= 0.0 {
+            ui.label("At rest there is no blade passage: click the response plot to pick ω.");
+            return Vec::new();
+        }
         let settings = &analysis.settings.response;
-        let solved = forced_coordinates(helicopter, &analysis.modes, settings, w)
-            .and_then(|q| Ok((q, modal_shares(helicopter, &analysis.modes, settings, w)?)));
-        let (q, shares) = match solved {
-            Ok(found) if w > 0.0 => found,
-            Ok(_) => {
-                ui.label("At rest there is no blade passage: click the response plot to pick ω.");
-                return Vec::new();
-            }
+        let ForcedMotion {
+            coordinates: q,
+            station: cockpit,
+            shares,
+        } = match forced_motion(helicopter, &analysis.modes, settings, w) {
+            Ok(motion) => motion,
             Err(e) => {
                 ui.label(format!("No forced motion: {e}"));
                 return Vec::new();
             }
         };
-        let cockpit = station_row(helicopter, settings.station)
-            .map(nalgebra::Complex::from)
-            .dot(&q);
-        let mut shares = shares;
-        shares.sort_by(|a, b| b.1.total_cmp(&a.1));
         let leading: Vec<String> = shares
             .iter()
             .take(2)
@@ -288,7 +285,7 @@ impl ModeShapeView {
             .collect();
         ui.label(format!(
             "cockpit {:.3e} in/lb; modal energy: {}",
-            cockpit.norm(),
+            cockpit.amplitude,
             leading.join(", ")
         ))
         .on_hover_text(FORCED_HOVER);

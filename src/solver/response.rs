@@ -475,14 +475,26 @@ pub fn forced_coordinates(
     Ok(sum.coordinates(frequency, modes.parameters.structural_damping))
 }
 
-/// Each elastic mode's share of the forced motion at one frequency: |η_r|² M_r over the sum,
-/// η_r = A_r / (1 − β_r² + ig) being its complex modal amplitude; ascending mode numbers.
-pub fn modal_shares(
+/// The forced motion at one frequency, from one modal sum: every coordinate, the response at
+/// the station, and each elastic mode's share.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ForcedMotion {
+    /// Every coordinate's complex amplitude q: the motion is Re[q e^{iωt}].
+    pub coordinates: SVector<Complex<f64>, DOF>,
+    /// The response at `settings.station` ([`response_at`]'s point).
+    pub station: ResponsePoint,
+    /// (mode number, share) with the share |η_r|² M_r over the sum, η_r = A_r / (1 − β_r² + ig)
+    /// its complex modal amplitude; the largest share first.
+    pub shares: Vec<(usize, f64)>,
+}
+
+/// [`ForcedMotion`] at `frequency`.
+pub fn forced_motion(
     helicopter: &Helicopter,
     modes: &Modes,
     settings: &ResponseSettings,
     frequency: f64,
-) -> Result<Vec<(usize, f64)>, SolveError> {
+) -> Result<ForcedMotion, SolveError> {
     check_inputs(settings, &[frequency])?;
     let sum = ModalSum::new(helicopter, modes, settings);
     let damping = modes.parameters.structural_damping;
@@ -493,12 +505,18 @@ pub fn modal_shares(
         .map(|(term, mode)| term.factor(frequency, damping).norm_sqr() * mode.generalized_mass)
         .collect();
     let total: f64 = energies.iter().sum();
-    Ok(modes
+    let mut shares: Vec<(usize, f64)> = modes
         .elastic
         .iter()
         .zip(energies)
         .map(|(mode, e)| (mode.number, if total > 0.0 { e / total } else { 0.0 }))
-        .collect())
+        .collect();
+    shares.sort_by(|a, b| b.1.total_cmp(&a.1));
+    Ok(ForcedMotion {
+        coordinates: sum.coordinates(frequency, damping),
+        station: sum.point(frequency, damping, &mut Vec::new()),
+        shares,
+    })
 }
 
 /// The direct solve's coordinates q = (K(1 + ig) − ω²M)⁻¹ f (the cross-check of
