@@ -44,13 +44,22 @@ fn every_sweep_point_equals_a_single_solve() {
         for (k, p) in points.iter().enumerate() {
             let direct = single_solve(&h, p);
             let column: Vec<f64> = sorted.iter().map(|s| s[k]).collect();
-            assert_eq!(column, direct, "point {k}");
             let mut tracked: Vec<f64> = curves.iter().map(|c| c.frequencies[k]).collect();
             tracked.sort_by(f64::total_cmp);
-            assert_eq!(
-                tracked, direct,
-                "tracked curves are a permutation at point {k}"
-            );
+            // Warm-started points (each from the previous point's modes) agree with a cold
+            // solve to rounding.
+            for (i, expected) in direct.iter().enumerate() {
+                let tolerance = 1e-13 * expected;
+                assert!(
+                    (column[i] - expected).abs() <= tolerance,
+                    "point {k} mode {i}: {} against {expected}",
+                    column[i]
+                );
+                assert_eq!(
+                    tracked[i], column[i],
+                    "tracked curves are a permutation at point {k}"
+                );
+            }
         }
     };
     check(
@@ -467,5 +476,32 @@ fn incremental_analysis_equals_a_full_one() {
             "{p:?}, {s:?}"
         );
         previous = incremental;
+    }
+}
+
+#[test]
+fn warm_started_sweeps_stay_on_the_cold_solves_over_a_fine_grid() {
+    // 800 rotor speeds through the preset's veerings, and the fore-aft symmetric helicopter's
+    // exact crossings: most points start from the previous one's modes, so an error would
+    // accumulate along the grid. Both solvers are backward stable: they agree on ω² to
+    // rounding of the largest, which is what a cold solve itself guarantees.
+    for h in [preset(), fore_aft_symmetric()] {
+        let base = Parameters::of(&h);
+        let speeds = linspace(0.0, 80.0, 800);
+        let fan = campbell(&h, &base, &speeds).expect("campbell");
+        let mut worst = 0.0_f64;
+        for (k, &w) in speeds.iter().enumerate() {
+            let direct = single_solve(&h, &base.with_rotor_speed(w));
+            let largest = direct.iter().fold(0.0_f64, |m, f| m.max(f * f));
+            for (i, expected) in direct.iter().enumerate() {
+                let difference = (fan.sorted[i][k].powi(2) - expected.powi(2)).abs();
+                worst = worst.max(difference / largest);
+            }
+        }
+        eprintln!("worst {worst:e}");
+        assert!(
+            worst <= 1e-13,
+            "largest difference in ω², relative: {worst:e}"
+        );
     }
 }

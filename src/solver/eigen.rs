@@ -345,3 +345,137 @@ fn back_transform<const N: usize>(eigen: Eigen<N>, l_inv: &SMatrix<f64, N, N>) -
         vectors: l_inv.tr_mul(&eigen.vectors),
     }
 }
+
+/// Jacobi sweeps allowed before a warm start gives up (two or three are typical).
+const MAX_JACOBI_SWEEPS: usize = 12;
+
+/// A warm-started solve: the modes of a nearby problem rotated into this one's.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Refined<const N: usize> {
+    /// Eigenvalues in the rows' order (not sorted).
+    pub values: [f64; N],
+    /// The modes, one per row, M-orthonormal: `rows[j] = Σ_i rotation[j][i] · previous[i]`.
+    pub rows: [[f64; N]; N],
+    /// The accumulated rotation; `rotation[j][i]²` is the MAC of previous mode i with mode j.
+    pub rotation: [[f64; N]; N],
+}
+
+/// Solves K q = λ M q for a diagonal K from an M-orthonormal basis that nearly diagonalizes it
+/// (the previous point of a sweep). The modal stiffness Q K Qᵀ is then nearly diagonal, and
+/// cyclic Jacobi rotations converge on it quadratically, where a cold solve would
+/// tridiagonalize and iterate from scratch; the rotations keep each mode's identity, so the
+/// tracking's MAC comes with them. Pairs are rotated until [`settled`]. `None` if the sweeps
+/// do not converge or an entry is not finite; the caller then solves cold.
+pub(crate) fn refine_modes<const N: usize>(
+    previous: &[[f64; N]; N],
+    stiffness: &[f64; N],
+) -> Option<Refined<N>> {
+    let mut rows = *previous;
+    let mut rotation = [[0.0; N]; N];
+    for (i, row) in rotation.iter_mut().enumerate() {
+        row[i] = 1.0;
+    }
+    let mut b = [[0.0; N]; N];
+    for i in 0..N {
+        for j in 0..=i {
+            let mut sum = 0.0;
+            for m in 0..N {
+                sum += rows[i][m] * stiffness[m] * rows[j][m];
+            }
+            b[i][j] = sum;
+            b[j][i] = sum;
+        }
+    }
+    if b.iter().flatten().any(|x| !x.is_finite()) {
+        return None;
+    }
+    for _ in 0..MAX_JACOBI_SWEEPS {
+        let mut rotated = false;
+        for p in 0..N {
+            for q in p + 1..N {
+                let (bpp, bqq, bpq) = (b[p][p], b[q][q], b[p][q]);
+                if settled(bpp, bqq, bpq) {
+                    continue;
+                }
+                rotated = true;
+                rotate(&mut b, &mut rows, &mut rotation, p, q);
+            }
+        }
+        if !rotated {
+            // What is left of each coupling shifts the eigenvalues by b_pq² / (b_pp − b_qq) to
+            // within rounding (see `settled`).
+            let mut values: [f64; N] = std::array::from_fn(|i| b[i][i]);
+            for p in 0..N {
+                for q in p + 1..N {
+                    let gap = b[p][p] - b[q][q];
+                    let shift = b[p][q] * b[p][q];
+                    if gap != 0.0 && shift != 0.0 {
+                        values[p] += shift / gap;
+                        values[q] -= shift / gap;
+                    }
+                }
+            }
+            return Some(Refined {
+                values,
+                rows,
+                rotation,
+            });
+        }
+    }
+    None
+}
+
+/// Relative accuracy a warm start's eigenvalues are brought to.
+const JACOBI_TOLERANCE: f64 = f64::EPSILON;
+
+/// Whether the coupling b_pq no longer needs a rotation: it moves the eigenvalues by less than
+/// a rounding error (|b_pq| ≤ ε √|b_pp b_qq|), or its second-order shift b_pq² / (b_pp − b_qq),
+/// added at the end, is exact to within one (|b_pq|³ ≤ ε (b_pp − b_qq)² min |b|).
+fn settled(bpp: f64, bqq: f64, bpq: f64) -> bool {
+    let small = bpq * bpq;
+    let gap = bpp - bqq;
+    small <= JACOBI_TOLERANCE * JACOBI_TOLERANCE * (bpp * bqq).abs()
+        || small * bpq.abs() <= JACOBI_TOLERANCE * gap * gap * bpp.abs().min(bqq.abs())
+}
+
+/// One Jacobi rotation zeroing b_pq; the rows of `rows` and `rotation` turn with it.
+fn rotate<const N: usize>(
+    b: &mut [[f64; N]; N],
+    rows: &mut [[f64; N]; N],
+    rotation: &mut [[f64; N]; N],
+    p: usize,
+    q: usize,
+) {
+    let (bpp, bqq, bpq) = (b[p][p], b[q][q], b[p][q]);
+    let theta = (bqq - bpp) / (2.0 * bpq);
+    // The smaller rotation angle: each mode stays the one nearest its old self.
+    let t = if theta.abs() < 1e100 {
+        theta.signum() / (theta.abs() + (theta * theta + 1.0).sqrt())
+    } else {
+        0.5 / theta
+    };
+    let c = 1.0 / (t * t + 1.0).sqrt();
+    let s = t * c;
+    b[p][p] = bpp - t * bpq;
+    b[q][q] = bqq + t * bpq;
+    b[p][q] = 0.0;
+    b[q][p] = 0.0;
+    for r in 0..N {
+        if r != p && r != q {
+            let (brp, brq) = (b[r][p], b[r][q]);
+            b[r][p] = c * brp - s * brq;
+            b[r][q] = s * brp + c * brq;
+            b[p][r] = b[r][p];
+            b[q][r] = b[r][q];
+        }
+    }
+    for matrix in [rows, rotation] {
+        let (upper, lower) = matrix.split_at_mut(q);
+        let (xp, xq) = (&mut upper[p], &mut lower[0]);
+        for (x, y) in xp.iter_mut().zip(xq.iter_mut()) {
+            let (u, v) = (*x, *y);
+            *x = c * u - s * v;
+            *y = s * u + c * v;
+        }
+    }
+}

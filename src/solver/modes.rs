@@ -5,7 +5,7 @@ use serde::ser::SerializeMap;
 use serde::{Serialize, Serializer};
 
 use super::condensed::Condensed;
-use super::eigen::generalized_eigen_diagonal;
+use super::eigen::{generalized_eigen_diagonal, refine_modes};
 use super::{Condition, Coordinate, DOF, Parameters, SolveError, stiffness_diagonal};
 use crate::solver::Helicopter;
 
@@ -138,6 +138,18 @@ pub(crate) fn symmetry(helicopter: &Helicopter, q: &SVector<f64, DOF>) -> Symmet
 /// Elastic coordinates when rotating (a0, c0, b1, a1, c1, w_f).
 const CONDENSED_ROTATING: usize = 6;
 
+/// A condensed square array, rotating: one row per mode.
+pub(crate) type Basis = [[f64; CONDENSED_ROTATING]; CONDENSED_ROTATING];
+
+/// What a rotating point of a sweep hands the next one.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct WarmStart {
+    /// The condensed modes, one per row, M_E-orthonormal, in ascending frequency.
+    pub rows: Basis,
+    /// Warm-started: the rotation from the previous point's modes to these.
+    pub step: Option<Basis>,
+}
+
 /// The elastic modes before any normalization: what sweeps need, without the allocations.
 pub(crate) struct Orthonormal {
     /// Number of elastic modes (6 rotating, 4 at rest); the arrays hold them first.
@@ -146,6 +158,9 @@ pub(crate) struct Orthonormal {
     pub frequencies: [f64; CONDENSED_ROTATING],
     /// M-orthonormal modal vectors.
     pub shapes: [SVector<f64, DOF>; CONDENSED_ROTATING],
+    /// Rotating: the start of the next point; its `step[j][i]²` is the MAC of the previous
+    /// point's mode i with mode j.
+    pub warm: Option<WarmStart>,
 }
 
 /// The elastic modes, M-orthonormal: the unstiffened coordinates are eliminated exactly
@@ -154,13 +169,61 @@ pub(crate) fn orthonormal_modes(
     helicopter: &Helicopter,
     parameters: &Parameters,
 ) -> Result<Orthonormal, SolveError> {
+    orthonormal_modes_from(helicopter, parameters, None)
+}
+
+/// The same, turned from `previous` (a nearby rotating point's [`Orthonormal::warm`]) by
+/// Jacobi rotations when given ([`refine_modes`]), or solved cold.
+pub(crate) fn orthonormal_modes_from(
+    helicopter: &Helicopter,
+    parameters: &Parameters,
+    previous: Option<&WarmStart>,
+) -> Result<Orthonormal, SolveError> {
     parameters.validate().map_err(SolveError::Parameter)?;
     let stiffness = stiffness_diagonal(helicopter, parameters);
     let condensed = &helicopter.condensed;
     match Condition::of(parameters.rotor_speed) {
-        Condition::Rotating => orthonormal_of(&condensed.rotating, &stiffness),
+        Condition::Rotating => {
+            let rotating = &condensed.rotating;
+            let elastic = rotating.stiffness(&stiffness);
+            if elastic.iter().any(|k| !k.is_finite() || *k < 0.0) {
+                return Err(SolveError::NonFinite("stiffness matrix K"));
+            }
+            let refined = previous.and_then(|warm| refine_modes(&warm.rows, &elastic));
+            let (values, rows, step) = if let Some(refined) = refined {
+                let order = ascending(&refined.values);
+                (
+                    order.map(|j| refined.values[j]),
+                    order.map(|j| refined.rows[j]),
+                    Some(order.map(|j| refined.rotation[j])),
+                )
+            } else {
+                let eigen = generalized_eigen_diagonal(&elastic, &rotating.mass)?;
+                let rows = std::array::from_fn(|j| std::array::from_fn(|i| eigen.vectors[(i, j)]));
+                (eigen.values.into(), rows, None)
+            };
+            Ok(Orthonormal {
+                count: CONDENSED_ROTATING,
+                frequencies: values.map(|v| v.max(0.0).sqrt()),
+                shapes: rows.map(|row| rotating.recovery * SVector::from(row)),
+                warm: Some(WarmStart { rows, step }),
+            })
+        }
         Condition::AtRest => orthonormal_of(&condensed.at_rest, &stiffness),
     }
+}
+
+/// The indices of `values` in ascending order (insertion sort: six entries).
+fn ascending<const N: usize>(values: &[f64; N]) -> [usize; N] {
+    let mut order: [usize; N] = std::array::from_fn(|i| i);
+    for i in 1..N {
+        let mut j = i;
+        while j > 0 && values[order[j - 1]] > values[order[j]] {
+            order.swap(j - 1, j);
+            j -= 1;
+        }
+    }
+    order
 }
 
 fn orthonormal_of<const E: usize>(
@@ -172,6 +235,7 @@ fn orthonormal_of<const E: usize>(
         count: E.min(CONDENSED_ROTATING),
         frequencies: [0.0; CONDENSED_ROTATING],
         shapes: [SVector::zeros(); CONDENSED_ROTATING],
+        warm: None,
     };
     for j in 0..raw.count {
         raw.frequencies[j] = eigen.values[j].max(0.0).sqrt();

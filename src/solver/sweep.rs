@@ -12,7 +12,7 @@ use pathfinding::matrix::Matrix;
 use serde::Serialize;
 
 use super::eigen::symmetric_eigen;
-use super::modes::{self, Orthonormal, Symmetry, orthonormal_modes};
+use super::modes::{self, Orthonormal, Symmetry, orthonormal_modes_from};
 use super::{Coordinate, DOF, Parameters, SolveError};
 use crate::solver::Helicopter;
 
@@ -22,6 +22,9 @@ pub const CURVES: usize = DOF - 2;
 
 /// Weight of the relative frequency distance against 1 − MAC in the matching cost.
 const FREQUENCY_WEIGHT: f64 = 0.2;
+
+/// Sweep points solved from their predecessor's modes between two cold solves.
+const WARM_POINTS: usize = 32;
 
 /// A veering needs the shapes to have exchanged at least this much (mean cross-MAC).
 const VEERING_EXCHANGE: f64 = 0.5;
@@ -103,48 +106,46 @@ pub fn track(
     values: Vec<f64>,
 ) -> Result<TrackedSweep, SolveError> {
     let flapping = flapping_limit(helicopter)?;
-    let points = parameters
-        .iter()
-        .map(|p| {
-            Ok(point_modes(
-                helicopter,
-                &orthonormal_modes(helicopter, p)?,
-                &flapping,
-            ))
-        })
-        .collect::<Result<Vec<_>, SolveError>>()?;
-    track_points(helicopter, &points, values)
-}
-
-fn track_points(
-    helicopter: &Helicopter,
-    points: &[PointModes],
-    values: Vec<f64>,
-) -> Result<TrackedSweep, SolveError> {
-    let n = points.len();
+    let n = parameters.len();
     let m = &helicopter.mass;
+    let mut points: Vec<PointModes> = Vec::with_capacity(n);
     // position[k][c]: sorted index of curve c at point k.
     let mut position: Vec<[usize; CURVES]> = Vec::with_capacity(n);
     let mut confidence: Vec<[f64; CURVES]> = Vec::with_capacity(n);
-    if n > 0 {
-        position.push(std::array::from_fn(|c| c));
-        confidence.push([1.0; CURVES]);
-    }
-    let mut weighted: [SVector<f64, DOF>; CURVES] = match points.first() {
-        Some(p) => p.shapes.map(|s| m * s),
-        None => [SVector::zeros(); CURVES],
-    };
-    for k in 1..n {
-        let (previous, next) = (&points[k - 1], &points[k]);
-        let mac = std::array::from_fn::<[f64; CURVES], CURVES, _>(|i| {
-            std::array::from_fn(|j| weighted[i].dot(&next.shapes[j]).powi(2))
-        });
-        let assignment = assign(&mac, &previous.frequencies, &next.frequencies)
-            .map_err(|why| SolveError::Tracking(format!("at {}: {why}", values[k])))?;
-        let before = position[k - 1];
-        position.push(before.map(|i| assignment[i]));
-        confidence.push(before.map(|i| mac[i][assignment[i]]));
-        weighted = next.shapes.map(|s| m * s);
+    // Each rotating point starts from the previous one's modes, which also gives the MAC; a
+    // cold solve every WARM_POINTS keeps the rotations' rounding from accumulating.
+    let mut warm = None;
+    for (k, p) in parameters.iter().enumerate() {
+        let start = warm.as_ref().filter(|_| k % WARM_POINTS != 0);
+        let modes = orthonormal_modes_from(helicopter, p, start)?;
+        let next = point_modes(helicopter, &modes, &flapping);
+        match points.last() {
+            None => {
+                position.push(std::array::from_fn(|c| c));
+                confidence.push([1.0; CURVES]);
+            }
+            Some(previous) => {
+                let mac = modes.warm.and_then(|w| w.step).map_or_else(
+                    || {
+                        let weighted = previous.shapes.map(|s| m * s);
+                        std::array::from_fn(|i| {
+                            std::array::from_fn(|j| weighted[i].dot(&next.shapes[j]).powi(2))
+                        })
+                    },
+                    |step| std::array::from_fn(|i| std::array::from_fn(|j| step[j][i].powi(2))),
+                );
+                let assignment =
+                    assign(&mac, &previous.frequencies, &next.frequencies).map_err(|why| {
+                        let at = values.get(k).copied().unwrap_or(f64::NAN);
+                        SolveError::Tracking(format!("at {at}: {why}"))
+                    })?;
+                let before = position.last().copied().unwrap_or([0; CURVES]);
+                position.push(before.map(|i| assignment[i]));
+                confidence.push(before.map(|i| mac[i][assignment[i]]));
+            }
+        }
+        warm = modes.warm;
+        points.push(next);
     }
     let curves: Vec<TrackedCurve> = (0..CURVES)
         .map(|c| TrackedCurve {
@@ -161,7 +162,7 @@ fn track_points(
         .map(|i| points.iter().map(|p| p.frequencies[i]).collect())
         .collect();
     let crossings = crossings(&curves, &values);
-    let veerings = veerings(helicopter, &curves, points, &position, &values);
+    let veerings = veerings(helicopter, &curves, &points, &position, &values);
     Ok(TrackedSweep {
         values,
         curves,
