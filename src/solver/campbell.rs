@@ -127,10 +127,22 @@ fn intersections(sweep: &TrackedSweep, lines: &[PerRevLine]) -> Vec<Intersection
     let speeds = &sweep.values;
     let mut found = Vec::new();
     for (c, curve) in sweep.curves.iter().enumerate() {
-        for line in lines {
-            let n = f64::from(line.harmonic);
-            let excess = |k: usize| curve.frequencies[k] - n * speeds[k];
-            for k in 1..speeds.len() {
+        // f/Ω crosses n where the curve crosses nP: only the lines within (one either side
+        // of) a step's range of f/Ω are tested, not every line at every step.
+        let ratio = |k: usize| curve.frequencies[k] / speeds[k];
+        for k in 1..speeds.len() {
+            let (r0, r1) = (ratio(k - 1), ratio(k));
+            let (low, high) = if r0.is_finite() && r1.is_finite() {
+                (r0.min(r1) - 1.0, r0.max(r1) + 1.0)
+            } else {
+                (f64::NEG_INFINITY, f64::INFINITY)
+            };
+            for line in lines {
+                let n = f64::from(line.harmonic);
+                if n < low || n > high {
+                    continue;
+                }
+                let excess = |k: usize| curve.frequencies[k] - n * speeds[k];
                 let (d0, d1) = (excess(k - 1), excess(k));
                 // A sign change, or landing exactly on the line away from Ω = 0.
                 if d0 * d1 < 0.0 || (d1 == 0.0 && d0 != 0.0 && speeds[k] > 0.0) {
@@ -146,7 +158,12 @@ fn intersections(sweep: &TrackedSweep, lines: &[PerRevLine]) -> Vec<Intersection
             }
         }
     }
-    found.sort_by(|a, b| a.rotor_speed.total_cmp(&b.rotor_speed));
+    found.sort_by(|a, b| {
+        a.rotor_speed
+            .total_cmp(&b.rotor_speed)
+            .then(a.curve.cmp(&b.curve))
+            .then(a.harmonic.cmp(&b.harmonic))
+    });
     found
 }
 

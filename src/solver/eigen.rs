@@ -364,7 +364,9 @@ pub(crate) struct Refined<const N: usize> {
 /// (the previous point of a sweep). The modal stiffness Q K Qᵀ is then nearly diagonal, and
 /// cyclic Jacobi rotations converge on it quadratically, where a cold solve would
 /// tridiagonalize and iterate from scratch; the rotations keep each mode's identity, so the
-/// tracking's MAC comes with them. Pairs are rotated until [`settled`]. `None` if the sweeps
+/// tracking's MAC comes with them. Pairs are rotated until [`settled`]: the eigenvalues are
+/// then exact to rounding, the modes to about ε^(1/3) ≈ 1e-5 — enough to track and label them,
+/// not for a response, which takes its modes from a cold solve. `None` if the sweeps
 /// do not converge or an entry is not finite; the caller then solves cold.
 pub(crate) fn refine_modes<const N: usize>(
     previous: &[[f64; N]; N],

@@ -90,9 +90,9 @@ pub struct Modes {
     pub elastic: Vec<ElasticMode>,
 }
 
-/// Solves the coupled 8-mode system (see `orthonormal_modes`) and normalizes as Table II.
+/// Solves the coupled 8-mode system (see `orthonormal_modes_from`) and normalizes as Table II.
 pub fn solve(helicopter: &Helicopter, parameters: &Parameters) -> Result<Modes, SolveError> {
-    let raw = orthonormal_modes(helicopter, parameters)?;
+    let raw = orthonormal_modes_from(helicopter, parameters, &mut None)?;
     let condition = Condition::of(parameters.rotor_speed);
     let first_number = condition.first_mode_number();
     let elastic = (0..raw.count)
@@ -158,26 +158,17 @@ pub(crate) struct Orthonormal {
     pub frequencies: [f64; CONDENSED_ROTATING],
     /// M-orthonormal modal vectors.
     pub shapes: [SVector<f64, DOF>; CONDENSED_ROTATING],
-    /// Rotating: the start of the next point; its `step[j][i]²` is the MAC of the previous
-    /// point's mode i with mode j.
-    pub warm: Option<WarmStart>,
 }
 
 /// The elastic modes, M-orthonormal: the unstiffened coordinates are eliminated exactly
-/// ([`Condensed`]) and the elastic rest is a small generalized eigenproblem.
-pub(crate) fn orthonormal_modes(
-    helicopter: &Helicopter,
-    parameters: &Parameters,
-) -> Result<Orthonormal, SolveError> {
-    orthonormal_modes_from(helicopter, parameters, None)
-}
-
-/// The same, turned from `previous` (a nearby rotating point's [`Orthonormal::warm`]) by
-/// Jacobi rotations when given ([`refine_modes`]), or solved cold.
+/// ([`Condensed`]) and the elastic rest is a small generalized eigenproblem, turned from
+/// `warm` (a nearby rotating point's modes) by Jacobi rotations when it holds them
+/// ([`refine_modes`]), or solved cold. `warm` is left holding this point's modes (none at
+/// rest) for the next point.
 pub(crate) fn orthonormal_modes_from(
     helicopter: &Helicopter,
     parameters: &Parameters,
-    previous: Option<&WarmStart>,
+    warm: &mut Option<WarmStart>,
 ) -> Result<Orthonormal, SolveError> {
     parameters.validate().map_err(SolveError::Parameter)?;
     let stiffness = stiffness_diagonal(helicopter, parameters);
@@ -189,7 +180,9 @@ pub(crate) fn orthonormal_modes_from(
             if elastic.iter().any(|k| !k.is_finite() || *k < 0.0) {
                 return Err(SolveError::NonFinite("stiffness matrix K"));
             }
-            let refined = previous.and_then(|warm| refine_modes(&warm.rows, &elastic));
+            let refined = warm
+                .as_ref()
+                .and_then(|start| refine_modes(&start.rows, &elastic));
             let (values, rows, step) = if let Some(refined) = refined {
                 let order = ascending(&refined.values);
                 (
@@ -202,14 +195,18 @@ pub(crate) fn orthonormal_modes_from(
                 let rows = std::array::from_fn(|j| std::array::from_fn(|i| eigen.vectors[(i, j)]));
                 (eigen.values.into(), rows, None)
             };
-            Ok(Orthonormal {
+            let modes = Orthonormal {
                 count: CONDENSED_ROTATING,
                 frequencies: values.map(|v| v.max(0.0).sqrt()),
                 shapes: rows.map(|row| rotating.recovery * SVector::from(row)),
-                warm: Some(WarmStart { rows, step }),
-            })
+            };
+            *warm = Some(WarmStart { rows, step });
+            Ok(modes)
         }
-        Condition::AtRest => orthonormal_of(&condensed.at_rest, &stiffness),
+        Condition::AtRest => {
+            *warm = None;
+            orthonormal_of(&condensed.at_rest, &stiffness)
+        }
     }
 }
 
@@ -235,7 +232,6 @@ fn orthonormal_of<const E: usize>(
         count: E.min(CONDENSED_ROTATING),
         frequencies: [0.0; CONDENSED_ROTATING],
         shapes: [SVector::zeros(); CONDENSED_ROTATING],
-        warm: None,
     };
     for j in 0..raw.count {
         raw.frequencies[j] = eigen.values[j].max(0.0).sqrt();

@@ -116,8 +116,10 @@ pub fn track(
     // cold solve every WARM_POINTS keeps the rotations' rounding from accumulating.
     let mut warm = None;
     for (k, p) in parameters.iter().enumerate() {
-        let start = warm.as_ref().filter(|_| k % WARM_POINTS != 0);
-        let modes = orthonormal_modes_from(helicopter, p, start)?;
+        if k % WARM_POINTS == 0 {
+            warm = None;
+        }
+        let modes = orthonormal_modes_from(helicopter, p, &mut warm)?;
         let next = point_modes(helicopter, &modes, &flapping);
         match points.last() {
             None => {
@@ -125,7 +127,8 @@ pub fn track(
                 confidence.push([1.0; CURVES]);
             }
             Some(previous) => {
-                let mac = modes.warm.and_then(|w| w.step).map_or_else(
+                let step = warm.as_ref().and_then(|w| w.step.as_ref());
+                let mac = step.map_or_else(
                     || {
                         let weighted = previous.shapes.map(|s| m * s);
                         std::array::from_fn(|i| {
@@ -144,7 +147,6 @@ pub fn track(
                 confidence.push(before.map(|i| mac[i][assignment[i]]));
             }
         }
-        warm = modes.warm;
         points.push(next);
     }
     let curves: Vec<TrackedCurve> = (0..CURVES)
