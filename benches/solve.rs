@@ -137,3 +137,22 @@ fn synthesis_sweep_400(bencher: divan::Bencher, n: usize) {
             .collect::<Vec<_>>()
     });
 }
+
+/// The whole bundle for the example with structural tables, the Campbell overlay on N = 3
+/// modes per component (Southwell form and exact blades at 21 speeds), and a frame dragging
+/// Ω there (the turning blades and the convergence's syntheses re-solved).
+#[divan::bench(args = ["bundle", "rotor_speed_drag"])]
+fn frame_structure(bencher: divan::Bencher, frame: &str) {
+    let h = structure_example();
+    let p = tandem::solver::Parameters::of(&h);
+    let settings = AnalysisSettings {
+        structure_modes: 3,
+        ..AnalysisSettings::default()
+    };
+    let previous = (frame == "rotor_speed_drag").then(|| {
+        analyse(&h, &p.with_rotor_speed(29.9), &settings).unwrap_or_else(|e| panic!("{e}"))
+    });
+    bencher.bench(|| {
+        tandem::analysis::analyse_from(divan::black_box(&h), &p, &settings, previous.as_ref())
+    });
+}

@@ -137,6 +137,9 @@ fn the_analysis_of_a_model_with_structure() {
         .position(|w| *w == 30.0)
         .expect("Ω = 30 sampled");
     assert_eq!(campbell.southwell[k], convergence[0]);
+    // The exact blades, recomputed there with the fuselage's modes kept from rest.
+    let [_, exact] = tandem::solver::synthesis::southwell_and_exact(&h, 1, 30.0).expect("Ω = 30");
+    assert_eq!(campbell.exact[k], exact);
     assert_eq!(structure.front.as_ref().expect("front").modes.len(), 3);
     let dragged = p.with_rotor_speed(25.0);
     let incremental = analyse_from(&h, &dragged, &settings, Some(&full)).expect("incremental");

@@ -82,6 +82,23 @@ impl ComponentModes {
         })
     }
 
+    /// The same fuselage modes with each blade's `count` modes recomputed from its structure
+    /// as `blades` says at `rotor_speed`: the fuselage's do not depend on Ω.
+    pub fn with_blades(
+        &self,
+        helicopter: &Helicopter,
+        count: usize,
+        blades: BladeModes,
+        rotor_speed: f64,
+    ) -> Result<Self, SolveError> {
+        let rotors = &helicopter.model.rotor;
+        Ok(Self {
+            fuselage: self.fuselage.clone(),
+            front: blade_component_modes(&rotors.front, count, blades, rotor_speed)?,
+            rear: blade_component_modes(&rotors.rear, count, blades, rotor_speed)?,
+        })
+    }
+
     /// The first `count` modes of each component.
     #[must_use]
     pub fn truncated(&self, count: usize) -> Self {
@@ -514,15 +531,13 @@ pub fn structure_campbell(
     rotor_speeds: &[f64],
 ) -> Result<StructureCampbell, SolveError> {
     let n = bending_modes;
-    let at_rest = Synthesis::new(
-        helicopter,
-        &ComponentModes::from_structure(helicopter, n, BladeModes::Southwell, 0.0)?,
-    )?;
+    let modes = ComponentModes::from_structure(helicopter, n, BladeModes::Southwell, 0.0)?;
+    let at_rest = Synthesis::new(helicopter, &modes)?;
     let mut southwell = Vec::with_capacity(rotor_speeds.len());
     let mut exact = Vec::with_capacity(rotor_speeds.len());
     for &omega in rotor_speeds {
         southwell.push(at_rest.frequencies(omega)?);
-        let turning = ComponentModes::from_structure(helicopter, n, BladeModes::Exact, omega)?;
+        let turning = modes.with_blades(helicopter, n, BladeModes::Exact, omega)?;
         exact.push(frequencies(helicopter, &turning, omega)?);
     }
     Ok(StructureCampbell {
