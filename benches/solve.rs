@@ -146,7 +146,7 @@ fn frame_structure(bencher: divan::Bencher, frame: &str) {
     let h = structure_example();
     let p = tandem::solver::Parameters::of(&h);
     let settings = AnalysisSettings {
-        structure_modes: 3,
+        structure_modes: tandem::solver::synthesis::BendingModes::all(3),
         ..AnalysisSettings::default()
     };
     let previous = (frame == "rotor_speed_drag").then(|| {

@@ -13,7 +13,8 @@ use crate::solver::response::{Method, ResponseCurve, ResponseSettings, response_
 use crate::solver::structure::{BladeModes, FuselageBendingMode, PreparedBlade, fuselage_modes};
 use crate::solver::sweep::{Swept, TrackedSweep, sweep};
 use crate::solver::synthesis::{
-    BladeModes as SynthesisBlades, ComponentModes, StructureCampbell, Synthesis, structure_campbell,
+    BendingModes, BladeModes as SynthesisBlades, ComponentModes, StructureCampbell, Synthesis,
+    structure_campbell,
 };
 use crate::solver::trends::{RotorSpeedTrends, rotor_speed_trends};
 use crate::solver::{
@@ -42,14 +43,14 @@ pub struct AnalysisSettings {
     pub response: ResponseSettings,
     /// Half-width of the operating band for the margins, as a fraction of Ω.
     pub band: f64,
-    /// Bending modes per component of the structural Campbell overlay (1 …
-    /// [`CONVERGENCE_MODES`]).
-    #[serde(default = "one")]
-    pub structure_modes: usize,
+    /// Bending modes of each component on the structural Campbell overlay (1 …
+    /// [`CONVERGENCE_MODES`] each).
+    #[serde(default = "one_each")]
+    pub structure_modes: BendingModes,
 }
 
-const fn one() -> usize {
-    1
+const fn one_each() -> BendingModes {
+    BendingModes::all(1)
 }
 
 impl AnalysisSettings {
@@ -76,7 +77,7 @@ impl Default for AnalysisSettings {
             southwell_range: ranges::SOUTHWELL,
             response: ResponseSettings::PAPER,
             band: ranges::MARGIN_BAND,
-            structure_modes: 1,
+            structure_modes: BendingModes::all(1),
         }
     }
 }
@@ -160,12 +161,9 @@ impl StructureAnalysis {
     ) -> Result<Option<Self>, SolveError> {
         let (rotor_speed_range, bending_modes) =
             (settings.rotor_speed_range, settings.structure_modes);
-        if !(1..=CONVERGENCE_MODES).contains(&bending_modes) {
-            return Err(SolveError::Beam(format!(
-                "the overlay's modes per component must be within [1, {CONVERGENCE_MODES}], got \
-                 {bending_modes}"
-            )));
-        }
+        bending_modes
+            .validate(CONVERGENCE_MODES)
+            .map_err(SolveError::Beam)?;
         let model = &helicopter.model;
         let rotors = [&model.rotor.front, &model.rotor.rear];
         let any =

@@ -12,6 +12,7 @@ use tandem::solver::response::{
     HubForce, HubForces, LoadCase, Method, ResponseSettings, response_curve,
 };
 use tandem::solver::sweep::{Swept, sweep};
+use tandem::solver::synthesis::BendingModes;
 use tandem::solver::{self, Parameters, linspace};
 use tandem::{Helicopter, presets};
 
@@ -73,8 +74,8 @@ struct ModesArgs {
     /// Bending modes per component, from the structural tables (PHYSICS.md §19): the
     /// frequencies with the blades by the Southwell form and exact [default: the model's own
     /// one mode each].
-    #[arg(long, value_name = "N")]
-    bending_modes: Option<usize>,
+    #[arg(long, value_name = "N|Nf,NF,NR", value_parser = parse_bending_modes)]
+    bending_modes: Option<BendingModes>,
 }
 
 #[derive(Args)]
@@ -115,6 +116,25 @@ enum RotorName {
 
 /// Most component modes asked for at once.
 const MAX_COMPONENT_MODES: usize = 20;
+
+/// `--bending-modes`: N for every component, or N_f,N_F,N_R (fuselage, front, rear).
+fn parse_bending_modes(text: &str) -> Result<BendingModes, String> {
+    let counts = text
+        .split(',')
+        .map(|n| n.trim().parse::<usize>().map_err(|e| format!("{n:?}: {e}")))
+        .collect::<Result<Vec<_>, _>>()?;
+    let modes = match counts.as_slice() {
+        [n] => BendingModes::all(*n),
+        [fuselage, front, rear] => BendingModes {
+            fuselage: *fuselage,
+            front: *front,
+            rear: *rear,
+        },
+        _ => return Err("one count (every component) or three (fuselage,front,rear)".into()),
+    };
+    modes.validate(MAX_COMPONENT_MODES)?;
+    Ok(modes)
+}
 
 fn check_mode_count(modes: usize) -> Result<(), String> {
     if (1..=MAX_COMPONENT_MODES).contains(&modes) {
@@ -188,8 +208,8 @@ struct ResponseArgs {
     range: Range,
     /// Bending modes per component from the structural tables, the blades recomputed at
     /// --omega: the response by the direct solve of that synthesis (rigid-body motion included).
-    #[arg(long, value_name = "N")]
-    bending_modes: Option<usize>,
+    #[arg(long, value_name = "N|Nf,NF,NR", value_parser = parse_bending_modes)]
+    bending_modes: Option<BendingModes>,
 }
 
 impl ResponseArgs {
@@ -221,8 +241,8 @@ struct CampbellArgs {
     common: Common,
     /// Bending modes per component from the structural tables: each coupled frequency
     /// (sorted, not tracked) with the blades by the Southwell form and exact.
-    #[arg(long, value_name = "N")]
-    bending_modes: Option<usize>,
+    #[arg(long, value_name = "N|Nf,NF,NR", value_parser = parse_bending_modes)]
+    bending_modes: Option<BendingModes>,
     /// Rotor speeds, rad/s [default: --from 0 --to 40 --points 401].
     #[command(flatten)]
     range: Range,
@@ -240,8 +260,8 @@ struct SweepArgs {
     range: Range,
     /// Bending modes per component from the structural tables (Southwell form): the swept
     /// value is the first fuselage mode's frequency or the blades' first-mode K.
-    #[arg(long, value_name = "N")]
-    bending_modes: Option<usize>,
+    #[arg(long, value_name = "N|Nf,NF,NR", value_parser = parse_bending_modes)]
+    bending_modes: Option<BendingModes>,
 }
 
 #[derive(Args)]
@@ -257,8 +277,7 @@ struct MarginsArgs {
 }
 
 /// The N-mode synthesis at --omega: each coupled frequency by the Southwell form and exact.
-fn synthesis_modes(common: &Common, n: usize) -> Result<String, String> {
-    check_mode_count(n).map_err(|e| e.replace("--modes", "--bending-modes"))?;
+fn synthesis_modes(common: &Common, n: BendingModes) -> Result<String, String> {
     let (helicopter, parameters) = common.load()?;
     let omega = parameters.rotor_speed;
     let [southwell, exact] = solver::synthesis::southwell_and_exact(&helicopter, n, omega)
@@ -278,7 +297,7 @@ fn synthesis_modes(common: &Common, n: usize) -> Result<String, String> {
     let title = format!(
         "{n} bending mode(s) per component from the structural tables, {} coordinates, \
          Omega = {omega} rad/s; blades by the Southwell form and recomputed at Omega (exact)",
-        5 + 3 * n
+        5 + n.fuselage + n.front + n.rear
     );
     Ok(report::frequency_table(
         &title,
@@ -290,11 +309,10 @@ fn synthesis_modes(common: &Common, n: usize) -> Result<String, String> {
 
 /// The synthesis's M, K₀ and K₂ (K(Ω) = K₀ + Ω² K₂) with N modes per component from the
 /// structure, the blades by the Southwell form.
-fn synthesis_matrices(common: &Common, n: usize) -> Result<String, String> {
+fn synthesis_matrices(common: &Common, n: BendingModes) -> Result<String, String> {
     use solver::synthesis::{BladeModes, ComponentModes, matrices};
-    check_mode_count(n).map_err(|e| e.replace("--modes", "--bending-modes"))?;
     let (helicopter, _) = common.load()?;
-    let modes = ComponentModes::from_structure(&helicopter, n, BladeModes::Southwell, 0.0)
+    let modes = ComponentModes::from_structure_each(&helicopter, n, BladeModes::Southwell, 0.0)
         .map_err(|e| format!("--bending-modes: {e}"))?;
     let (mass, at_rest) = matrices(&helicopter, &modes, 0.0);
     let (_, at_one) = matrices(&helicopter, &modes, 1.0);
@@ -317,12 +335,11 @@ fn synthesis_response(
     helicopter: &Helicopter,
     parameters: &Parameters,
     frequencies: &[f64],
-    n: usize,
+    n: BendingModes,
 ) -> Result<String, String> {
     use solver::synthesis::{BladeModes, ComponentModes, Synthesis};
-    check_mode_count(n).map_err(|e| e.replace("--modes", "--bending-modes"))?;
     let omega = parameters.rotor_speed;
-    let synthesis = ComponentModes::from_structure(helicopter, n, BladeModes::Exact, omega)
+    let synthesis = ComponentModes::from_structure_each(helicopter, n, BladeModes::Exact, omega)
         .and_then(|modes| Synthesis::new(helicopter, &modes))
         .map_err(|e| format!("--bending-modes: {e}"))?;
     let settings = ResponseSettings {
@@ -358,12 +375,11 @@ fn synthesis_response(
 
 /// Figs. 4 and 5 with N modes per component: the first fuselage mode's frequency or the
 /// blades' first-mode K swept, the coupled frequencies (ascending, the lowest six).
-fn synthesis_sweep(args: &SweepArgs, n: usize) -> Result<String, String> {
+fn synthesis_sweep(args: &SweepArgs, n: BendingModes) -> Result<String, String> {
     use solver::synthesis::{BladeModes, ComponentModes};
-    check_mode_count(n).map_err(|e| e.replace("--modes", "--bending-modes"))?;
     let (helicopter, parameters) = args.common.load()?;
     let omega = parameters.rotor_speed;
-    let base = ComponentModes::from_structure(&helicopter, n, BladeModes::Southwell, omega)
+    let base = ComponentModes::from_structure_each(&helicopter, n, BladeModes::Southwell, omega)
         .map_err(|e| format!("--bending-modes: {e}"))?;
     let (name, (from, to)) = match args.parameter {
         SweptName::FuselageFrequency => ("fuselage_frequency", ranges::FUSELAGE_BENDING_FREQUENCY),
@@ -400,8 +416,7 @@ fn synthesis_sweep(args: &SweepArgs, n: usize) -> Result<String, String> {
 }
 
 /// The coupled frequencies against rotor speed with N modes per component, both ways.
-fn synthesis_campbell(common: &Common, range: &Range, n: usize) -> Result<String, String> {
-    check_mode_count(n).map_err(|e| e.replace("--modes", "--bending-modes"))?;
+fn synthesis_campbell(common: &Common, range: &Range, n: BendingModes) -> Result<String, String> {
     let (helicopter, _) = common.load()?;
     let (from, to) = ranges::ROTOR_SPEED;
     let speeds = range.values((from, to, 41))?;

@@ -854,19 +854,34 @@ fn the_structure_tab_opens_the_example_and_shows_its_modes() {
         .get_all_by_label("flapping")
         .next()
         .expect("flapping rows");
-    // Two modes per component on the Campbell overlay.
-    harness
-        .get_by_role_and_label(Role::Slider, "N")
-        .set_value_accesskit(2.0);
-    harness.run_steps(2);
+    // Two fuselage modes and three of each blade on the Campbell overlay: 5 + 2 + 3 + 3
+    // coordinates, 11 elastic frequencies at Ω = 30.
+    for (label, n) in [("fuselage", 2.0), ("front blade", 3.0), ("rear blade", 3.0)] {
+        harness
+            .get_by_role_and_label(Role::Slider, label)
+            .set_value_accesskit(n);
+        harness.run_steps(2);
+    }
+    let counts = tandem::solver::synthesis::BendingModes {
+        fuselage: 2,
+        front: 3,
+        rear: 3,
+    };
     let overlay = harness
         .state()
         .analysis()
         .and_then(|a| a.structure.as_ref())
         .and_then(|s| s.campbell.as_ref())
-        .expect("overlay");
-    assert_eq!(overlay.bending_modes, 2);
-    assert_eq!(harness.state().state.bending_modes, 2);
+        .expect("overlay")
+        .clone();
+    assert_eq!(overlay.bending_modes, counts);
+    assert_eq!(harness.state().state.bending_modes, counts);
+    let k = overlay
+        .rotor_speeds
+        .iter()
+        .position(|w| *w == 30.0)
+        .expect("Ω = 30 sampled");
+    assert_eq!(overlay.southwell[k].len(), 11);
 }
 
 #[test]

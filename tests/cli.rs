@@ -19,6 +19,16 @@ fn tandem(args: &[&str]) -> String {
     String::from_utf8(output.stdout).expect("utf-8")
 }
 
+/// The message of a run that must fail.
+fn tandem_fails(args: &[&str]) -> String {
+    let output = Command::new(env!("CARGO_BIN_EXE_tandem"))
+        .args(args)
+        .output()
+        .expect("the binary runs");
+    assert!(!output.status.success(), "{args:?} succeeded");
+    String::from_utf8_lossy(&output.stderr).into_owned()
+}
+
 fn json(args: &[&str]) -> Value {
     serde_json::from_str(&tandem(args)).expect("valid JSON")
 }
@@ -368,6 +378,25 @@ fn bending_modes_and_convergence_tables() {
         9,
         "5 + 3·2 coordinates less the two rigid-body modes"
     );
+    // Per component: one fuselage mode, three of each blade.
+    let each = json(&[
+        "modes",
+        "--config",
+        example,
+        "--bending-modes",
+        "1,3,3",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(
+        each["rows"].as_array().unwrap().len(),
+        10,
+        "5 + 1 + 3 + 3 − 2"
+    );
+    for (bad, says) in [("1,3", "three"), ("0", "fuselage"), ("2,x,2", "\"x\"")] {
+        let message = tandem_fails(&["modes", "--config", example, "--bending-modes", bad]);
+        assert!(message.contains(says), "{bad}: {message}");
+    }
     let campbell = tandem(&[
         "campbell",
         "--config",

@@ -10,6 +10,7 @@ use tandem::app::session::{self, MAX_FRAGMENT_LEN};
 use tandem::app::{AppState, LowerTab, TandemApp, Views};
 use tandem::model::{BladeStation, ModelFile};
 use tandem::solver::response::{HubForce, HubForces, LoadCase, Method};
+use tandem::solver::synthesis::BendingModes;
 use tandem::units::{FrequencyUnit, RotorSpeedUnit, Units};
 use tandem::{Helicopter, presets};
 
@@ -175,9 +176,23 @@ fn the_saved_state_returns_whole() {
     views.mode_shape.amplitude = 17.5;
     views.response.log_amplitude = true;
     views.lower.tab = LowerTab::Matrix;
+    state.bending_modes = BendingModes {
+        fuselage: 2,
+        front: 3,
+        rear: 1,
+    };
     let saved = session::to_saved(&state, &views).expect("saved");
     let loaded = session::from_saved(&saved).expect("loads");
     assert_eq!((&loaded.state, &loaded.views), (&state, &views));
+    // A state saved when N was one number for all components reads as that number each.
+    let each = r#""bending_modes":{"fuselage":2,"front":3,"rear":1}"#;
+    assert!(saved.contains(each), "{saved:.300}");
+    let older = session::from_saved(&saved.replace(each, r#""bending_modes":2"#)).expect("loads");
+    assert_eq!(older.state.bending_modes, BendingModes::all(2));
+    let Err(message) = session::from_saved(&saved.replace(each, r#""bending_modes":9"#)) else {
+        panic!("9 modes accepted");
+    };
+    assert!(message.contains("bending_modes.fuselage"), "{message}");
     let app = TandemApp::restore(None, Some(&saved)).expect("starts");
     assert_eq!((&app.state, &app.views), (&state, &views));
     assert_eq!(app.notice(), None);

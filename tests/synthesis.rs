@@ -2,7 +2,7 @@
 // A failed expectation is the test failing; pedantic lints are for the library and binary.
 #![allow(clippy::expect_used, clippy::unwrap_used, clippy::pedantic)]
 
-use tandem::solver::synthesis::{BladeModes, ComponentModes, frequencies, matrices};
+use tandem::solver::synthesis::{BendingModes, BladeModes, ComponentModes, frequencies, matrices};
 use tandem::solver::{self, Parameters};
 use tandem::{Helicopter, presets};
 
@@ -90,10 +90,12 @@ fn more_modes_lower_the_frequencies_and_converge() {
 fn exact_rotating_blades_against_the_southwell_form() {
     let h = example();
     let [southwell, exact] =
-        tandem::solver::synthesis::southwell_and_exact(&h, 2, 0.0).expect("at rest");
+        tandem::solver::synthesis::southwell_and_exact(&h, BendingModes::all(2), 0.0)
+            .expect("at rest");
     assert_eq!(southwell, exact);
     let [southwell, exact] =
-        tandem::solver::synthesis::southwell_and_exact(&h, 2, 30.0).expect("turning");
+        tandem::solver::synthesis::southwell_and_exact(&h, BendingModes::all(2), 30.0)
+            .expect("turning");
     for (s, x) in southwell.iter().zip(&exact).take(6) {
         assert!((s / x - 1.0).abs() < 0.01, "{s} against {x}");
     }
@@ -138,7 +140,8 @@ fn the_analysis_of_a_model_with_structure() {
         .expect("Ω = 30 sampled");
     assert_eq!(campbell.southwell[k], convergence[0]);
     // The exact blades, recomputed there with the fuselage's modes kept from rest.
-    let [_, exact] = tandem::solver::synthesis::southwell_and_exact(&h, 1, 30.0).expect("Ω = 30");
+    let [_, exact] = tandem::solver::synthesis::southwell_and_exact(&h, BendingModes::all(1), 30.0)
+        .expect("Ω = 30");
     assert_eq!(campbell.exact[k], exact);
     assert_eq!(structure.front.as_ref().expect("front").modes.len(), 3);
     let dragged = p.with_rotor_speed(25.0);

@@ -64,7 +64,7 @@ struct Solved {
     case: LoadCase,
     hub_forces: HubForces,
     method: Method,
-    bending_modes: usize,
+    bending_modes: crate::solver::synthesis::BendingModes,
 }
 
 /// The app: state, the current model and the analysis of the current state.

@@ -43,13 +43,9 @@ pub fn restore(state: AppState, views: Views) -> Result<Restored, String> {
     }
     state.parameters.validate().map_err(|e| e.to_string())?;
     state.hub_forces.validate().map_err(|e| e.to_string())?;
-    let most = crate::analysis::CONVERGENCE_MODES;
-    if !(1..=most).contains(&state.bending_modes) {
-        return Err(format!(
-            "bending_modes: must be within [1, {most}], got {}",
-            state.bending_modes
-        ));
-    }
+    state
+        .bending_modes
+        .validate(crate::analysis::CONVERGENCE_MODES)?;
     if let Some(w) = state.forcing_frequency
         && !(w.is_finite() && w > 0.0)
     {

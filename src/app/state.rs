@@ -10,6 +10,7 @@ use super::response::ResponseView;
 use crate::model::ModelFile;
 use crate::presets::Preset;
 use crate::solver::response::{HubForces, LoadCase, Method};
+use crate::solver::synthesis::BendingModes;
 use crate::solver::{Helicopter, Parameters};
 use crate::units::Units;
 
@@ -34,9 +35,10 @@ pub struct AppState {
     /// Forcing frequency of the forced motion, rad/s; none: the front rotor's blade passage.
     #[serde(default)]
     pub forcing_frequency: Option<f64>,
-    /// Bending modes per component of the structural overlay (a model with structural tables).
+    /// Bending modes of each component on the structural overlay (a model with structural
+    /// tables).
     #[serde(default = "one_mode")]
-    pub bending_modes: usize,
+    pub bending_modes: BendingModes,
     /// Index of the selected elastic mode at the current Ω.
     pub selected_mode: usize,
     /// Display units.
@@ -45,8 +47,8 @@ pub struct AppState {
     pub editor_open: bool,
 }
 
-const fn one_mode() -> usize {
-    1
+const fn one_mode() -> BendingModes {
+    BendingModes::all(1)
 }
 
 impl AppState {
@@ -61,7 +63,7 @@ impl AppState {
             hub_forces: HubForces::DEFAULT,
             method: Method::Paper,
             forcing_frequency: None,
-            bending_modes: 1,
+            bending_modes: BendingModes::all(1),
             selected_mode: 0,
             units: Units::default(),
             editor_open: false,

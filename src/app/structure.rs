@@ -35,13 +35,36 @@ pub fn structure_ui(ui: &mut Ui, inputs: Inputs<'_>) -> Vec<Action> {
     };
     let mut actions = Vec::new();
     let mut n = inputs.state.bending_modes;
-    ui.horizontal(|ui| {
-        ui.label("modes per component on the Campbell diagram");
-        ui.add(egui::Slider::new(&mut n, 1..=CONVERGENCE_MODES).text("N"))
-            .on_hover_text(
-                "The structural overlay's synthesis: N bending modes of each blade and of the \
-                 fuselage, 5 + 3N coordinates",
-            );
+    ui.horizontal_wrapped(|ui| {
+        ui.label("bending modes on the Campbell diagram:");
+        for (count, label, name, what) in [
+            (
+                &mut n.fuselage,
+                "fuselage",
+                "structure.fuselage_modes",
+                "of the fuselage",
+            ),
+            (
+                &mut n.front,
+                "front blade",
+                "structure.front_modes",
+                "of each front blade",
+            ),
+            (
+                &mut n.rear,
+                "rear blade",
+                "structure.rear_modes",
+                "of each rear blade",
+            ),
+        ] {
+            let slider = ui
+                .add(egui::Slider::new(count, 1..=CONVERGENCE_MODES).text(label))
+                .on_hover_text(format!(
+                    "The structural overlay's synthesis: this many bending modes {what}; \
+                     5 + N_f + N_F + N_R coordinates in all"
+                ));
+            super::controls::record_slider(ui, name, &slider);
+        }
     });
     if n != inputs.state.bending_modes {
         actions.push(Action::SetBendingModes(n));

@@ -46,7 +46,7 @@ pub enum Action {
     /// The forced motion's frequency, rad/s (none: the blade passage).
     SetForcingFrequency(Option<f64>),
     /// Bending modes per component of the structural overlay.
-    SetBendingModes(usize),
+    SetBendingModes(crate::solver::synthesis::BendingModes),
     /// The mode shape shows a mode or the forced motion.
     ShowMotion(super::mode_shape::Motion),
     SetMethod(Method),

@@ -6,7 +6,7 @@
 //! system entry for entry.
 
 use nalgebra::{Complex, DMatrix, DVector};
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use super::components::{FuselageProperties, RotorProperties, interpolate_mode};
 use super::response::{ResponsePoint, ResponseSettings};
@@ -34,6 +34,86 @@ pub struct ComponentModes {
     pub fuselage: Vec<ComponentMode>,
     pub front: Vec<ComponentMode>,
     pub rear: Vec<ComponentMode>,
+}
+
+/// Bending modes per component, N_f, N_F and N_R. Read from a bare number (the same N for
+/// all three, as older saved states hold it) or from the three.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(from = "BendingModesForm")]
+pub struct BendingModes {
+    pub fuselage: usize,
+    pub front: usize,
+    pub rear: usize,
+}
+
+#[derive(Deserialize)]
+#[serde(untagged)]
+enum BendingModesForm {
+    Each {
+        fuselage: usize,
+        front: usize,
+        rear: usize,
+    },
+    All(usize),
+}
+
+impl From<BendingModesForm> for BendingModes {
+    fn from(form: BendingModesForm) -> Self {
+        match form {
+            BendingModesForm::Each {
+                fuselage,
+                front,
+                rear,
+            } => Self {
+                fuselage,
+                front,
+                rear,
+            },
+            BendingModesForm::All(n) => Self::all(n),
+        }
+    }
+}
+
+impl BendingModes {
+    /// N modes of every component.
+    pub const fn all(n: usize) -> Self {
+        Self {
+            fuselage: n,
+            front: n,
+            rear: n,
+        }
+    }
+
+    /// The most of the three.
+    pub fn largest(self) -> usize {
+        self.fuselage.max(self.front).max(self.rear)
+    }
+
+    /// `Err` naming the first count outside [1, `most`].
+    pub fn validate(self, most: usize) -> Result<(), String> {
+        for (name, n) in [
+            ("fuselage", self.fuselage),
+            ("front", self.front),
+            ("rear", self.rear),
+        ] {
+            if !(1..=most).contains(&n) {
+                return Err(format!(
+                    "bending_modes.{name}: must be within [1, {most}], got {n}"
+                ));
+            }
+        }
+        Ok(())
+    }
+}
+
+impl std::fmt::Display for BendingModes {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        if self.fuselage == self.front && self.front == self.rear {
+            write!(f, "{}", self.front)
+        } else {
+            write!(f, "{}/{}/{}", self.fuselage, self.front, self.rear)
+        }
+    }
 }
 
 /// Where blade modes come from when computed from the structure.
@@ -99,14 +179,33 @@ impl ComponentModes {
         })
     }
 
+    /// [`Self::from_structure`] with `counts.fuselage` fuselage modes, and so on.
+    pub fn from_structure_each(
+        helicopter: &Helicopter,
+        counts: BendingModes,
+        blades: BladeModes,
+        rotor_speed: f64,
+    ) -> Result<Self, SolveError> {
+        Ok(
+            Self::from_structure(helicopter, counts.largest(), blades, rotor_speed)?
+                .truncated_each(counts),
+        )
+    }
+
     /// The first `count` modes of each component.
     #[must_use]
     pub fn truncated(&self, count: usize) -> Self {
-        let first = |modes: &[ComponentMode]| modes.iter().take(count).cloned().collect();
+        self.truncated_each(BendingModes::all(count))
+    }
+
+    /// The first `counts.fuselage` fuselage modes, and so on.
+    #[must_use]
+    pub fn truncated_each(&self, counts: BendingModes) -> Self {
+        let first = |modes: &[ComponentMode], n: usize| modes.iter().take(n).cloned().collect();
         Self {
-            fuselage: first(&self.fuselage),
-            front: first(&self.front),
-            rear: first(&self.rear),
+            fuselage: first(&self.fuselage, counts.fuselage),
+            front: first(&self.front, counts.front),
+            rear: first(&self.rear, counts.rear),
         }
     }
 
@@ -335,15 +434,15 @@ fn stiffness(
     k
 }
 
-/// The coupled frequencies at `rotor_speed` with `count` modes per component from the
+/// The coupled frequencies at `rotor_speed` with `counts` modes of each component from the
 /// structure, blades by the Southwell form and exact (recomputed at Ω): both, ascending.
 pub fn southwell_and_exact(
     helicopter: &Helicopter,
-    count: usize,
+    counts: BendingModes,
     rotor_speed: f64,
 ) -> Result<[Vec<f64>; 2], SolveError> {
     let solve = |blades| {
-        let modes = ComponentModes::from_structure(helicopter, count, blades, rotor_speed)?;
+        let modes = ComponentModes::from_structure_each(helicopter, counts, blades, rotor_speed)?;
         frequencies(helicopter, &modes, rotor_speed)
     };
     Ok([solve(BladeModes::Southwell)?, solve(BladeModes::Exact)?])
@@ -516,32 +615,39 @@ pub fn frequencies(
 /// the Campbell diagram.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct StructureCampbell {
-    /// N, the bending modes per component.
-    pub bending_modes: usize,
+    /// The bending modes of each component.
+    pub bending_modes: BendingModes,
     pub rotor_speeds: Vec<f64>,
     /// `southwell[k]`: the elastic frequencies at `rotor_speeds[k]`, ascending.
     pub southwell: Vec<Vec<f64>>,
     pub exact: Vec<Vec<f64>>,
 }
 
-/// [`StructureCampbell`] with `bending_modes` modes per component at `rotor_speeds`.
+/// [`StructureCampbell`] with `bending_modes` modes of each component at `rotor_speeds`.
 pub fn structure_campbell(
     helicopter: &Helicopter,
-    bending_modes: usize,
+    bending_modes: BendingModes,
     rotor_speeds: &[f64],
 ) -> Result<StructureCampbell, SolveError> {
-    let n = bending_modes;
-    let modes = ComponentModes::from_structure(helicopter, n, BladeModes::Southwell, 0.0)?;
+    let modes =
+        ComponentModes::from_structure_each(helicopter, bending_modes, BladeModes::Southwell, 0.0)?;
     let at_rest = Synthesis::new(helicopter, &modes)?;
     let mut southwell = Vec::with_capacity(rotor_speeds.len());
     let mut exact = Vec::with_capacity(rotor_speeds.len());
     for &omega in rotor_speeds {
         southwell.push(at_rest.frequencies(omega)?);
-        let turning = modes.with_blades(helicopter, n, BladeModes::Exact, omega)?;
+        let turning = modes
+            .with_blades(
+                helicopter,
+                bending_modes.front.max(bending_modes.rear),
+                BladeModes::Exact,
+                omega,
+            )?
+            .truncated_each(bending_modes);
         exact.push(frequencies(helicopter, &turning, omega)?);
     }
     Ok(StructureCampbell {
-        bending_modes: n,
+        bending_modes,
         rotor_speeds: rotor_speeds.to_vec(),
         southwell,
         exact,

@@ -431,6 +431,34 @@ try {
     const layout = JSON.parse((await structurePage.textContent('#layout')) || '{}');
     await structurePage.screenshot({ path: join(out, 'structure.png') });
     check('the structure tab opens the example and draws its modes and convergence', said.startsWith('Imported tn3849-structure.toml') && layout['structure.convergence'] && layout['structure.component_modes'] && structureErrors.length === 0, `${said} | ${structureErrors.join(' | ')}`);
+    // N = 3 modes per component on the overlay, then Ω dragged: the per-frame recompute of a
+    // structural model (the turning blades and the convergence's syntheses), reported.
+    const structureRecomputes = [];
+    structurePage.on('console', (message) => {
+      const match = /tandem recompute: omega=([\d.]+) ms=([\d.]+)/.exec(message.text());
+      if (match) structureRecomputes.push({ omega: Number(match[1]), ms: Number(match[2]) });
+    });
+    for (const name of ['structure.fuselage_modes', 'structure.front_modes', 'structure.rear_modes']) {
+      const [nX, nY, nW, nH] = await rect(structurePage, `${name}.rail`);
+      await structurePage.mouse.click(nX + nW * 0.7, nY + nH / 2);
+      await sleep(1200);
+    }
+    await structurePage.screenshot({ path: join(out, 'structure-n3.png') });
+    const atN = structureRecomputes.length;
+    const [sX, sY, sW, sH] = await rect(structurePage, 'Rotor speed Ω.rail');
+    await structurePage.mouse.move(sX + sW * 0.75, sY + sH / 2);
+    await structurePage.mouse.down();
+    for (let x = sX + sW * 0.75; x >= sX + sW * 0.5; x -= 10) {
+      await structurePage.mouse.move(x, sY + sH / 2);
+      await sleep(60);
+    }
+    await structurePage.mouse.up();
+    await sleep(1000);
+    const dragTimes = structureRecomputes.slice(atN).map((r) => r.ms).sort((a, b) => a - b);
+    const structureSummary = { overlay_ms: structureRecomputes[atN - 1]?.ms, recomputes: dragTimes.length, median_ms: dragTimes[Math.floor(dragTimes.length / 2)], max_ms: dragTimes.at(-1) };
+    writeFileSync(join(out, 'recompute-structure.json'), JSON.stringify(structureSummary, null, 2));
+    console.log(`per-frame recompute in wasm, structural model, N = 3 overlay: ${JSON.stringify(structureSummary)}`);
+    check('dragging Ω with a structural model re-solves without error', dragTimes.length > 0 && structureErrors.length === 0, structureErrors.join(' | '));
     await structureContext.close();
   }
 
