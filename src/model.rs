@@ -73,6 +73,16 @@ pub struct BladeStructure {
     pub hinge_offset: f64,
     /// Sections from the hinge outward (r from the hinge), piecewise linear between them.
     pub stations: Vec<BladeSection>,
+    /// The rotor's given mode (ω_1, K_1 and the ordinates at its stations) is this structure's
+    /// first computed mode, recomputed whenever the model changes. Default false: the given
+    /// mode is as written.
+    #[serde(default, skip_serializing_if = "is_false")]
+    pub use_computed_mode: bool,
+}
+
+#[allow(clippy::trivially_copy_pass_by_ref)] // serde's skip_serializing_if passes a reference
+const fn is_false(value: &bool) -> bool {
+    !*value
 }
 
 /// A blade section.
@@ -98,6 +108,10 @@ pub struct FuselageStructure {
     /// the coupled model, not here).
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub masses: Vec<LumpedMass>,
+    /// The fuselage's given mode (ω_f1 and the ordinates at its stations) is this
+    /// structure's first free-free mode, recomputed whenever the model changes.
+    #[serde(default, skip_serializing_if = "is_false")]
+    pub use_computed_mode: bool,
 }
 
 /// A fuselage section.

@@ -324,6 +324,41 @@ fn assert_readouts_of(harness: &Harness<'_, TandemApp>, modes: &tandem::Modes) {
 }
 
 #[test]
+fn a_blade_s_given_mode_can_come_from_its_structure() {
+    use tandem::solver::structure::rotor_with_computed_mode;
+    let mut harness = harness();
+    let text = include_str!("../assets/examples/tn3849-structure.toml");
+    harness
+        .state_mut()
+        .import_model("tn3849-structure.toml", text.as_bytes());
+    harness.run();
+    open_editor(&mut harness, "Front rotor (hub at s = 0)");
+    let written = harness.state().state.model.rotor.front.clone();
+    harness
+        .get_by_label("given mode from this structure")
+        .click();
+    harness.run_steps(2);
+    let app = harness.state();
+    let mut switched = written.clone();
+    if let Some(structure) = switched.structure.as_mut() {
+        structure.use_computed_mode = true;
+    }
+    let computed = rotor_with_computed_mode(&switched).expect("computed");
+    // The editor, the solved model and the K slider (to its step, 0.05) take the computed
+    // mode.
+    assert_eq!(app.state.model.rotor.front, computed);
+    assert_eq!(app.helicopter().model.rotor.front, computed);
+    let k = app.state.parameters.southwell_front;
+    assert!((k - computed.southwell).abs() <= 0.025, "{k}");
+    assert_ne!(computed.bending_frequency, written.bending_frequency);
+    assert!(app.model_errors().is_empty());
+    let _ = harness.get_by_label(
+        "The given mode (frequency, K, the stations' ordinates) is the structure's first \
+         computed mode: edit the structural table below.",
+    );
+}
+
+#[test]
 fn stations_are_added_and_removed() {
     let mut harness = harness();
     open_editor(&mut harness, "Front rotor (hub at s = 0)");
@@ -745,6 +780,40 @@ fn a_large_screen_gets_larger_type_and_keeps_the_users_zoom_apart() {
     }
 }
 
+#[test]
+fn the_structure_tab_fits_its_panel_at_every_size() {
+    for size in [
+        [1024.0, 768.0],
+        [1280.0, 800.0],
+        [1366.0, 768.0],
+        [1920.0, 1080.0],
+    ] {
+        let mut harness = harness_of_size(size);
+        let text = include_str!("../assets/examples/tn3849-structure.toml");
+        harness
+            .state_mut()
+            .import_model("tn3849-structure.toml", text.as_bytes());
+        harness.run();
+        harness.get_by_label("Structure").click();
+        harness.run_steps(3);
+        let rects = tandem::app::layout::rects(&harness.ctx);
+        let lower = rects.get("lower").expect("lower panel");
+        for name in [
+            "structure.convergence",
+            "structure.component_modes",
+            "structure.fuselage_modes.field",
+            "structure.front_modes.field",
+            "structure.rear_modes.field",
+        ] {
+            let rect = rects.get(name).unwrap_or_else(|| panic!("{name} drawn"));
+            assert!(
+                lower.expand(0.5).contains_rect(rect),
+                "{size:?}: {name}: {rect:?} in {lower:?}"
+            );
+        }
+    }
+}
+
 /// Every panel inside the screen, and each plot inside its panel: a header row that overflows
 /// would push the plot out.
 fn assert_panels_and_plots_fit(harness: &Harness<'_, TandemApp>) {
@@ -856,9 +925,9 @@ fn the_structure_tab_opens_the_example_and_shows_its_modes() {
         .expect("flapping rows");
     // Two fuselage modes and three of each blade on the Campbell overlay: 5 + 2 + 3 + 3
     // coordinates, 11 elastic frequencies at Ω = 30.
-    for (label, n) in [("fuselage", 2.0), ("front blade", 3.0), ("rear blade", 3.0)] {
+    for (label, n) in [("fuselage", 2.0), ("front", 3.0), ("rear", 3.0)] {
         harness
-            .get_by_role_and_label(Role::Slider, label)
+            .get_by_role_and_label(Role::SpinButton, label)
             .set_value_accesskit(n);
         harness.run_steps(2);
     }

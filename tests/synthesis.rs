@@ -248,3 +248,54 @@ fn synthesis_sweeps_with_one_given_mode_are_the_papers() {
         }
     }
 }
+
+/// A structure can drive its component's given mode: the coupled model then uses the first
+/// computed mode (frequency, Rayleigh K, ordinates), recomputed from the table on every load,
+/// and the switch survives a TOML round trip.
+#[test]
+fn a_structure_can_be_the_given_mode() {
+    use tandem::solver::structure::{fuselage_with_computed_mode, rotor_with_computed_mode};
+    let mut model = example().model;
+    for structure in [
+        &mut model.rotor.front.structure,
+        &mut model.rotor.rear.structure,
+    ] {
+        structure.as_mut().expect("blade table").use_computed_mode = true;
+    }
+    model
+        .fuselage
+        .structure
+        .as_mut()
+        .expect("fuselage table")
+        .use_computed_mode = true;
+    let text = model.to_toml().expect("export");
+    assert!(text.contains("use_computed_mode = true"), "{text}");
+    let h = Helicopter::from_toml(&text).expect("valid");
+    let front = rotor_with_computed_mode(&model.rotor.front).expect("computed");
+    assert_eq!(h.model.rotor.front, front);
+    assert_ne!(front.bending_frequency, model.rotor.front.bending_frequency);
+    let l = example().fuselage.hub_distance;
+    let fuselage = fuselage_with_computed_mode(&model.fuselage, l).expect("computed");
+    assert_eq!(h.model.fuselage, fuselage);
+    let p = Parameters::of(&h);
+    assert_eq!(p.southwell_front, front.southwell);
+    assert_eq!(p.fuselage_bending_frequency, fuselage.bending_frequency);
+    // The 8-coordinate model on the computed modes is the one-mode synthesis from the
+    // structure.
+    let direct = solver::solve(&h, &p).expect("solve").frequencies();
+    let synthesis = frequencies(
+        &h,
+        &ComponentModes::from_structure(&h, 1, BladeModes::Southwell, p.rotor_speed)
+            .expect("modes"),
+        p.rotor_speed,
+    )
+    .expect("synthesis");
+    for (a, b) in direct.iter().zip(&synthesis) {
+        assert!((a - b).abs() <= 1e-12 * b, "{a} against {b}");
+    }
+    // Off, the given mode is as written.
+    assert_eq!(
+        example().model.rotor.front.bending_frequency,
+        model.rotor.front.bending_frequency
+    );
+}

@@ -75,7 +75,7 @@ fn scaled_slider(
 /// Records a slider's rail and number field (`{label}.rail`, `{label}.field`) for the page.
 /// The field follows the rail after the item spacing and is at least the interaction width
 /// wide: that much of it is recorded, all inside the field.
-pub(crate) fn record_slider(ui: &Ui, label: &str, response: &egui::Response) {
+fn record_slider(ui: &Ui, label: &str, response: &egui::Response) {
     let spacing = ui.spacing();
     let rect = response.rect;
     let rail = egui::Rect::from_min_size(rect.min, egui::vec2(spacing.slider_width, rect.height()));

@@ -56,20 +56,6 @@ pub fn editor_window(
                 {
                     actions.push(Action::ExportModel);
                 }
-                let structural = model.rotor.front.structure.is_some()
-                    || model.rotor.rear.structure.is_some()
-                    || model.fuselage.structure.is_some();
-                if ui
-                    .add_enabled(structural, egui::Button::new("Use the computed modes"))
-                    .on_hover_text(
-                        "Replace each given mode (frequency, ordinates, K) by the first mode \
-                         computed from the component's structural table",
-                    )
-                    .on_disabled_hover_text("No component has a structural table")
-                    .clicked()
-                {
-                    actions.push(Action::UseComputedModes);
-                }
                 if ui
                     .button("Revert to preset")
                     .on_hover_text("Discard the edits: the preset's own data")
@@ -123,13 +109,19 @@ pub fn editor_window(
 /// the valid model) and station table.
 fn fuselage_ui(ui: &mut Ui, fields: &Fields<'_>, f: &mut Fuselage, valid: &Helicopter) {
     let derived = &valid.fuselage;
-    fields.number(
-        ui,
-        "fuselage.bending_frequency",
-        "ω_f1 (rad/s)",
-        "First free-free bending frequency of the fuselage",
-        &mut f.bending_frequency,
-    );
+    let computed = f.structure.as_ref().is_some_and(|s| s.use_computed_mode);
+    ui.add_enabled_ui(!computed, |ui| {
+        fields.number(
+            ui,
+            "fuselage.bending_frequency",
+            "ω_f1 (rad/s)",
+            "First free-free bending frequency of the fuselage",
+            &mut f.bending_frequency,
+        );
+    });
+    if computed {
+        ui.weak(COMPUTED_NOTE);
+    }
     fields.optional(
         ui,
         "fuselage.hub_distance",
@@ -246,20 +238,29 @@ fn rotor_ui(ui: &mut Ui, fields: &Fields<'_>, rotor: &mut Rotor, path: &str) {
         "Mass of one blade (hub-mass terms)",
         &mut rotor.blade_mass,
     );
-    fields.number(
-        ui,
-        &format!("{path}.bending_frequency"),
-        "ω_1 (rad/s)",
-        "Non-rotating first flapwise bending frequency",
-        &mut rotor.bending_frequency,
-    );
-    fields.number(
-        ui,
-        &format!("{path}.southwell"),
-        "K_1",
-        "Southwell coefficient of the first bending mode",
-        &mut rotor.southwell,
-    );
+    let computed = rotor
+        .structure
+        .as_ref()
+        .is_some_and(|s| s.use_computed_mode);
+    ui.add_enabled_ui(!computed, |ui| {
+        fields.number(
+            ui,
+            &format!("{path}.bending_frequency"),
+            "ω_1 (rad/s)",
+            "Non-rotating first flapwise bending frequency",
+            &mut rotor.bending_frequency,
+        );
+        fields.number(
+            ui,
+            &format!("{path}.southwell"),
+            "K_1",
+            "Southwell coefficient of the first bending mode",
+            &mut rotor.southwell,
+        );
+    });
+    if computed {
+        ui.weak(COMPUTED_NOTE);
+    }
     fields.stations(
         ui,
         &format!("{path}.stations"),
@@ -269,6 +270,19 @@ fn rotor_ui(ui: &mut Ui, fields: &Fields<'_>, rotor: &mut Rotor, path: &str) {
         |s: &mut BladeStation| [&mut s.r, &mut s.mass, &mut s.mode],
     );
     blade_structure_ui(ui, fields, rotor, path);
+}
+
+/// Under a given mode that its structure computes.
+const COMPUTED_NOTE: &str = "The given mode (frequency, K, the stations' ordinates) is the \
+    structure's first computed mode: edit the structural table below.";
+
+/// The switch between the given mode as written and the structure's first computed mode.
+fn use_computed_mode_ui(ui: &mut Ui, on: &mut bool, what: &str) {
+    ui.checkbox(on, "given mode from this structure")
+        .on_hover_text(format!(
+            "On: the coupled model's given mode ({what}) is this structure's first computed \
+             mode, recomputed as you edit the table. Off: the given mode as written."
+        ));
 }
 
 /// EI assumed when a structural table is started: the user enters the real one.
@@ -285,6 +299,7 @@ fn blade_structure_ui(ui: &mut Ui, fields: &Fields<'_>, rotor: &mut Rotor, path:
         rotor.structure = on.then(|| BladeStructure {
             hinge: Hinge::Articulated,
             hinge_offset: 0.0,
+            use_computed_mode: false,
             stations: rotor
                 .stations
                 .iter()
@@ -299,6 +314,11 @@ fn blade_structure_ui(ui: &mut Ui, fields: &Fields<'_>, rotor: &mut Rotor, path:
     let Some(structure) = rotor.structure.as_mut() else {
         return;
     };
+    use_computed_mode_ui(
+        ui,
+        &mut structure.use_computed_mode,
+        "ω_1, K_1 (Rayleigh) and x_1",
+    );
     ui.horizontal(|ui| {
         ui.radio_value(&mut structure.hinge, Hinge::Articulated, "articulated");
         ui.radio_value(&mut structure.hinge, Hinge::Hingeless, "hingeless");
@@ -340,11 +360,13 @@ fn fuselage_structure_ui(ui: &mut Ui, fields: &Fields<'_>, f: &mut Fuselage, l: 
                 })
                 .to_vec(),
             masses: Vec::new(),
+            use_computed_mode: false,
         });
     }
     let Some(structure) = f.structure.as_mut() else {
         return;
     };
+    use_computed_mode_ui(ui, &mut structure.use_computed_mode, "ω_f1 and y_1");
     fields.stations(
         ui,
         "fuselage.structure.stations",

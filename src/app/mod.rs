@@ -236,39 +236,6 @@ impl TandemApp {
         }
     }
 
-    /// Replaces each given mode by the first mode computed from its component's structural
-    /// table, and says which (or why not).
-    fn use_computed_modes(&mut self) {
-        use crate::solver::structure::{fuselage_with_computed_mode, rotor_with_computed_mode};
-        let mut model = self.state.model.clone();
-        let l = self.helicopter.fuselage.hub_distance;
-        let mut done = Vec::new();
-        let mut result = Ok(());
-        for (name, rotor) in [
-            ("front blade", &mut model.rotor.front),
-            ("rear blade", &mut model.rotor.rear),
-        ] {
-            if rotor.structure.is_some() && result.is_ok() {
-                result = rotor_with_computed_mode(rotor).map(|r| *rotor = r);
-                done.push(name);
-            }
-        }
-        if model.fuselage.structure.is_some() && result.is_ok() {
-            result = fuselage_with_computed_mode(&model.fuselage, l).map(|f| model.fuselage = f);
-            done.push("fuselage");
-        }
-        self.notice = Some(match result {
-            Ok(()) => {
-                self.state.model = model;
-                format!(
-                    "The given modes of the {} are now their first computed modes.",
-                    done.join(", ")
-                )
-            }
-            Err(e) => format!("The computed modes were not used: {e}"),
-        });
-    }
-
     /// The lesson being followed: its name and current step (1-based).
     pub fn lesson_step(&self) -> Option<(&str, usize)> {
         self.lesson
@@ -340,7 +307,10 @@ impl TandemApp {
         }
         match Helicopter::new(&self.state.model) {
             Ok(helicopter) => {
-                let (old, new) = (&self.helicopter.model, &self.state.model);
+                // The helicopter's model has the given modes its structures compute: the
+                // editor shows those.
+                self.state.model = helicopter.model.clone();
+                let (old, new) = (&self.helicopter.model, &helicopter.model);
                 let p = &mut self.state.parameters;
                 if new.fuselage.bending_frequency != old.fuselage.bending_frequency {
                     p.fuselage_bending_frequency = new.fuselage.bending_frequency;
@@ -723,7 +693,6 @@ impl TandemApp {
             Action::DismissNotice => self.notice = None,
             Action::ShowEditor(open) => self.state.editor_open = open,
             Action::EditModel(model) => self.state.model = *model,
-            Action::UseComputedModes => self.use_computed_modes(),
             Action::RevertModel => match presets::find(&self.state.preset)
                 .ok_or_else(|| format!("no preset named {:?}", self.state.preset))
                 .and_then(|p| ModelFile::from_toml(p.toml).map_err(|e| e.to_string()))

@@ -18,6 +18,12 @@ const NO_STRUCTURE: &str = "This model gives each component's mode, not its stru
     fuselage, docs/MODEL_FORMAT.md) has its component modes computed here by finite elements, \
     with more than one mode per component.";
 
+/// The narrowest tab with the modes' title and fields on one row, pt.
+const ONE_ROW_WIDTH: f32 = 560.0;
+
+/// The narrowest tab with the two plots side by side, pt.
+const SIDE_BY_SIDE_WIDTH: f32 = 560.0;
+
 pub fn structure_ui(ui: &mut Ui, inputs: Inputs<'_>) -> Vec<Action> {
     let Some(structure) = &inputs.analysis.structure else {
         ui.label(NO_STRUCTURE);
@@ -35,8 +41,17 @@ pub fn structure_ui(ui: &mut Ui, inputs: Inputs<'_>) -> Vec<Action> {
     };
     let mut actions = Vec::new();
     let mut n = inputs.state.bending_modes;
-    ui.horizontal_wrapped(|ui| {
-        ui.label("bending modes on the Campbell diagram:");
+    // Number fields, not sliders, under their title where the panel is narrow: the row
+    // then fits the narrowest panel (about 340 pt).
+    let title = "bending modes on the Campbell diagram:";
+    let one_row = ui.available_width() >= ONE_ROW_WIDTH;
+    if !one_row {
+        ui.label(title);
+    }
+    ui.horizontal(|ui| {
+        if one_row {
+            ui.label(title);
+        }
         for (count, label, name, what) in [
             (
                 &mut n.fuselage,
@@ -46,38 +61,47 @@ pub fn structure_ui(ui: &mut Ui, inputs: Inputs<'_>) -> Vec<Action> {
             ),
             (
                 &mut n.front,
-                "front blade",
+                "front",
                 "structure.front_modes",
                 "of each front blade",
             ),
             (
                 &mut n.rear,
-                "rear blade",
+                "rear",
                 "structure.rear_modes",
                 "of each rear blade",
             ),
         ] {
-            let slider = ui
-                .add(egui::Slider::new(count, 1..=CONVERGENCE_MODES).text(label))
+            let label = ui.label(label);
+            let field = ui
+                .add(egui::DragValue::new(count).range(1..=CONVERGENCE_MODES))
+                .labelled_by(label.id)
                 .on_hover_text(format!(
-                    "The structural overlay's synthesis: this many bending modes {what}; \
-                     5 + N_f + N_F + N_R coordinates in all"
+                    "The structural overlay's synthesis: this many bending modes {what} \
+                     (1 to {CONVERGENCE_MODES}); 5 + N_f + N_F + N_R coordinates in all"
                 ));
-            super::controls::record_slider(ui, name, &slider);
+            layout::record(ui.ctx(), &format!("{name}.field"), field.rect);
         }
     });
     if n != inputs.state.bending_modes {
         actions.push(Action::SetBendingModes(n));
     }
-    egui::ScrollArea::vertical()
+    // Both ways: the table may be wider than a narrow panel; the plots never are.
+    egui::ScrollArea::both()
         .id_salt("structure")
         .show(ui, |ui| {
-            // The plots first (what the tab answers), the numbers below them.
+            // The plots first (what the tab answers), the numbers below them; side by side
+            // where there is room for both.
             let height = (0.55 * ui.available_height() - 30.0).clamp(100.0, 260.0);
-            ui.columns(2, |columns| {
-                convergence_plot_ui(&mut columns[0], structure, height);
-                component_modes_plot_ui(&mut columns[1], inputs, structure, height);
-            });
+            if ui.available_width() >= SIDE_BY_SIDE_WIDTH {
+                ui.columns(2, |columns| {
+                    convergence_plot_ui(&mut columns[0], structure, height);
+                    component_modes_plot_ui(&mut columns[1], inputs, structure, height);
+                });
+            } else {
+                convergence_plot_ui(ui, structure, height);
+                component_modes_plot_ui(ui, inputs, structure, height);
+            }
             tables_ui(ui, structure);
         });
     actions

@@ -68,8 +68,6 @@ pub enum Action {
     ExportModel,
     /// Back to the preset's own model.
     RevertModel,
-    /// Each component with a structural table takes its first computed mode as its given one.
-    UseComputedModes,
     /// Write a file.
     Export(Export),
     /// Play or pause the mode shape.

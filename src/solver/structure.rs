@@ -6,7 +6,7 @@ use serde::Serialize;
 
 use super::SolveError;
 use super::beam::{Beam, BeamMode, BeamModes, Root, Section};
-use crate::model::{Fuselage, Hinge, Rotor};
+use crate::model::{FieldError, Fuselage, Hinge, ModelFile, Rotor};
 
 /// Elements a component is cut into: under 1e-4 on the frequencies of the first three modes of
 /// a uniform beam (the error falls as h⁴ from 1e-5 at 40, `tests/beam.rs`), and 0.4 ms a
@@ -279,6 +279,41 @@ pub fn fuselage_with_computed_mode(fuselage: &Fuselage, l: f64) -> Result<Fusela
     out.bending_frequency = first.frequency;
     for (station, y) in out.stations.iter_mut().zip(&first.ordinates) {
         station.mode = *y;
+    }
+    Ok(out)
+}
+
+/// `model` with the given mode of each component whose structural table says
+/// `use_computed_mode` replaced by that structure's first computed mode
+/// ([`rotor_with_computed_mode`], [`fuselage_with_computed_mode`]). `model` must be valid.
+pub fn with_computed_modes(model: &ModelFile) -> Result<ModelFile, FieldError> {
+    let mut out = model.clone();
+    let failed = |path: &str, e: SolveError| FieldError {
+        field: format!("{path}.structure.use_computed_mode"),
+        message: format!("the first computed mode cannot be had: {e}"),
+    };
+    for (rotor, path) in [
+        (&mut out.rotor.front, "rotor.front"),
+        (&mut out.rotor.rear, "rotor.rear"),
+    ] {
+        if rotor
+            .structure
+            .as_ref()
+            .is_some_and(|s| s.use_computed_mode)
+        {
+            *rotor = rotor_with_computed_mode(rotor).map_err(|e| failed(path, e))?;
+        }
+    }
+    if out
+        .fuselage
+        .structure
+        .as_ref()
+        .is_some_and(|s| s.use_computed_mode)
+    {
+        let l = super::FuselageProperties::from_fuselage(&out.fuselage, out.engine.position_over_l)
+            .hub_distance;
+        out.fuselage =
+            fuselage_with_computed_mode(&out.fuselage, l).map_err(|e| failed("fuselage", e))?;
     }
     Ok(out)
 }

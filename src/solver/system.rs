@@ -33,6 +33,12 @@ impl Helicopter {
     /// factors M. A model whose M is not positive definite is refused as invalid.
     pub fn new(model: &ModelFile) -> Result<Self, ModelError> {
         model.validate()?;
+        // Components whose given mode is their structure's first: computed, then checked as
+        // any given mode.
+        let derived = super::structure::with_computed_modes(model)
+            .map_err(|e| ModelError::Invalid(vec![e]))?;
+        let model = &derived;
+        model.validate()?;
         let front = RotorProperties::from_rotor(&model.rotor.front);
         let rear = RotorProperties::from_rotor(&model.rotor.rear);
         let engine = model.engine;

@@ -439,9 +439,8 @@ try {
       if (match) structureRecomputes.push({ omega: Number(match[1]), ms: Number(match[2]) });
     });
     for (const name of ['structure.fuselage_modes', 'structure.front_modes', 'structure.rear_modes']) {
-      const [nX, nY, nW, nH] = await rect(structurePage, `${name}.rail`);
-      await structurePage.mouse.click(nX + nW * 0.7, nY + nH / 2);
-      await sleep(1200);
+      await typeInto(structurePage, name, '3');
+      await sleep(800);
     }
     await structurePage.screenshot({ path: join(out, 'structure-n3.png') });
     const atN = structureRecomputes.length;
