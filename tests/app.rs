@@ -344,12 +344,10 @@ fn a_blade_s_given_mode_can_come_from_its_structure() {
         structure.use_computed_mode = true;
     }
     let computed = rotor_with_computed_mode(&switched).expect("computed");
-    // The editor, the solved model and the K slider (to its step, 0.05) take the computed
-    // mode.
+    // The editor, the solved model and the K slider take the computed mode.
     assert_eq!(app.state.model.rotor.front, computed);
     assert_eq!(app.helicopter().model.rotor.front, computed);
-    let k = app.state.parameters.southwell_front;
-    assert!((k - computed.southwell).abs() <= 0.025, "{k}");
+    assert_eq!(app.state.parameters.southwell_front, computed.southwell);
     assert_ne!(computed.bending_frequency, written.bending_frequency);
     assert!(app.model_errors().is_empty());
     let _ = harness.get_by_label(
@@ -1026,4 +1024,21 @@ fn a_lesson_link_opens_the_app_at_its_step() {
     let app = TandemApp::restore(Some("lesson=nope"), None).expect("starts");
     assert_eq!(app.lesson_step(), None);
     assert!(app.notice().is_some_and(|n| n.contains("nope")));
+}
+
+/// A slider shows the value it is given without moving it: a computed K of 5.198, a rear K
+/// unlike the front's, an ω_f1 and a damping between steps stay as they are.
+#[test]
+fn sliders_do_not_move_values_nobody_touched() {
+    let mut harness = harness();
+    {
+        let p = &mut harness.state_mut().state.parameters;
+        p.southwell_front = 5.198;
+        p.southwell_rear = 5.31;
+        p.fuselage_bending_frequency = 89.07;
+        p.structural_damping = 0.1234;
+    }
+    let before = harness.state().state.parameters;
+    harness.run_steps(3);
+    assert_eq!(harness.state().state.parameters, before);
 }

@@ -268,6 +268,9 @@ fn southwell_ui(ui: &mut Ui, p: &mut Parameters) {
     let response = ui.add(
         Slider::new(&mut southwell, low..=high)
             .text(SOUTHWELL)
+            // Never clamped: a clamping slider also rounds the shown value to its step,
+            // which would move a K (and the rear rotor's with it) that nobody touched.
+            .clamping(egui::SliderClamping::Never)
             .step_by(0.05),
     );
     record_slider(ui, SOUTHWELL, &response);
@@ -281,6 +284,7 @@ fn damping_ui(ui: &mut Ui, p: &mut Parameters) {
     let response = ui.add(
         Slider::new(&mut p.structural_damping, low..=high)
             .text(DAMPING)
+            .clamping(egui::SliderClamping::Never)
             .step_by(0.005),
     );
     record_slider(ui, DAMPING, &response);
