@@ -177,12 +177,16 @@ pub fn track(
 /// The one-to-one matching of sorted modes at one point to the next with the least total cost
 /// (1 − MAC + a relative frequency distance). When every row's cheapest column is different
 /// that is already optimal (the sum of row minima bounds every assignment from below), which
-/// spares the Hungarian method in smooth stretches.
+/// spares the Hungarian method in smooth stretches. Smoother still, every mode keeping its
+/// place: see [`keeps_places`].
 fn assign(
     mac: &[[f64; CURVES]; CURVES],
     before: &[f64; CURVES],
     after: &[f64; CURVES],
 ) -> Result<[usize; CURVES], String> {
+    if keeps_places(mac) && before.iter().chain(after).all(|f| f.is_finite()) {
+        return Ok(std::array::from_fn(|i| i));
+    }
     let cost: [[f64; CURVES]; CURVES] = std::array::from_fn(|i| {
         std::array::from_fn(|j| {
             let scale = before[i].max(after[j]);
@@ -227,6 +231,18 @@ fn assign(
         }
     }
     Ok(assignment)
+}
+
+/// Whether matching each mode to the one in its own place is the least cost, without the
+/// costs: each MAC on the diagonal above 0.9 and each off it below 0.1 make every diagonal cost
+/// under 0.1 + 0.2 (the frequency distance is at most 1) and every other over 0.9, so any
+/// other matching costs more.
+fn keeps_places(mac: &[[f64; CURVES]; CURVES]) -> bool {
+    mac.iter().enumerate().all(|(i, row)| {
+        row.iter()
+            .enumerate()
+            .all(|(j, m)| if i == j { *m > 0.9 } else { *m < 0.1 })
+    })
 }
 
 fn point_modes(
