@@ -779,8 +779,9 @@ fn a_large_screen_gets_larger_type_and_keeps_the_users_zoom_apart() {
 }
 
 #[test]
-fn the_structure_tab_fits_its_panel_at_every_size() {
+fn the_structure_tab_fits_its_panel_at_every_size_and_on_a_phone() {
     for size in [
+        [390.0, 844.0],
         [1024.0, 768.0],
         [1280.0, 800.0],
         [1366.0, 768.0],
@@ -792,6 +793,11 @@ fn the_structure_tab_fits_its_panel_at_every_size() {
             .state_mut()
             .import_model("tn3849-structure.toml", text.as_bytes());
         harness.run();
+        if size[0] < 500.0 {
+            // A phone: one panel at a time, under tabs.
+            harness.get_by_label("Trends & tables").click();
+            harness.run();
+        }
         harness.get_by_label("Structure").click();
         harness.run_steps(3);
         let rects = tandem::app::layout::rects(&harness.ctx);

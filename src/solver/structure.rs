@@ -283,6 +283,19 @@ pub fn fuselage_with_computed_mode(fuselage: &Fuselage, l: f64) -> Result<Fusela
     Ok(out)
 }
 
+/// Whether any structural table of `model` says `use_computed_mode`.
+pub fn uses_computed_modes(model: &ModelFile) -> bool {
+    let rotors = [&model.rotor.front, &model.rotor.rear];
+    rotors
+        .iter()
+        .any(|r| r.structure.as_ref().is_some_and(|s| s.use_computed_mode))
+        || model
+            .fuselage
+            .structure
+            .as_ref()
+            .is_some_and(|s| s.use_computed_mode)
+}
+
 /// `model` with the given mode of each component whose structural table says
 /// `use_computed_mode` replaced by that structure's first computed mode
 /// ([`rotor_with_computed_mode`], [`fuselage_with_computed_mode`]). `model` must be valid.

@@ -35,10 +35,15 @@ impl Helicopter {
         model.validate()?;
         // Components whose given mode is their structure's first: computed, then checked as
         // any given mode.
-        let derived = super::structure::with_computed_modes(model)
-            .map_err(|e| ModelError::Invalid(vec![e]))?;
-        let model = &derived;
-        model.validate()?;
+        let derived;
+        let model = if super::structure::uses_computed_modes(model) {
+            derived = super::structure::with_computed_modes(model)
+                .map_err(|e| ModelError::Invalid(vec![e]))?;
+            derived.validate()?;
+            &derived
+        } else {
+            model
+        };
         let front = RotorProperties::from_rotor(&model.rotor.front);
         let rear = RotorProperties::from_rotor(&model.rotor.rear);
         let engine = model.engine;
