@@ -299,3 +299,152 @@ fn a_structure_can_be_the_given_mode() {
         model.rotor.front.bending_frequency
     );
 }
+
+/// The synthesis's coupled modes with three modes per component from the structure: each
+/// solves K q = ω² M q, they are M-orthonormal (rigid and elastic together), and their
+/// frequencies are [`Synthesis::frequencies`]; two zero-frequency modes turning, four at rest.
+#[test]
+fn the_synthesis_modes_are_m_orthonormal_eigenvectors() {
+    use tandem::solver::synthesis::Synthesis;
+    let h = example();
+    let modes = ComponentModes::from_structure(&h, 3, BladeModes::Southwell, 0.0).expect("modes");
+    let synthesis = Synthesis::new(&h, &modes).expect("synthesis");
+    for (omega, rigid) in [(30.0, 2), (0.0, 4)] {
+        let (m, k) = matrices(&h, &modes, omega);
+        let solved = synthesis.modes(omega).expect("modes");
+        assert_eq!(solved.rigid_body.len(), rigid, "Ω = {omega}");
+        assert_eq!(solved.rigid_body.len() + solved.elastic.len(), 14);
+        let expected = synthesis.frequencies(omega).expect("frequencies");
+        let got: Vec<f64> = solved.elastic.iter().map(|m| m.frequency).collect();
+        assert_eq!(got, expected);
+        let all: Vec<_> = solved.rigid_body.iter().chain(&solved.elastic).collect();
+        let scale = k.diagonal().amax();
+        for (i, a) in all.iter().enumerate() {
+            let qa = nalgebra::DVector::from_column_slice(&a.coefficients);
+            let residual = &k * &qa - &m * &qa * a.frequency.powi(2);
+            assert!(
+                residual.amax() <= 1e-9 * scale,
+                "Ω = {omega}, mode {i}: {residual}"
+            );
+            for (j, b) in all.iter().enumerate() {
+                let qb = nalgebra::DVector::from_column_slice(&b.coefficients);
+                let product = qa.dot(&(&m * &qb));
+                let expected = if i == j { 1.0 } else { 0.0 };
+                assert!(
+                    (product - expected).abs() <= 1e-10,
+                    "Ω = {omega}: q{i}ᵀ M q{j} = {product}"
+                );
+            }
+        }
+    }
+}
+
+/// The modal sum over every synthesis mode (the zero-frequency ones as ω_r = 0) is the direct
+/// solve, with three modes per component and phased hub forces.
+#[test]
+fn the_synthesis_modal_sum_is_its_direct_solve() {
+    use tandem::solver::response::{HubForce, HubForces, LoadCase, Method, ResponseSettings};
+    use tandem::solver::synthesis::Synthesis;
+    let h = example();
+    let omega = 30.0;
+    let modes = ComponentModes::from_structure(&h, 3, BladeModes::Exact, omega).expect("modes");
+    let synthesis = Synthesis::new(&h, &modes).expect("synthesis");
+    let solved = synthesis.modes(omega).expect("modes");
+    let settings = ResponseSettings {
+        case: LoadCase::V,
+        hub_forces: HubForces {
+            front: HubForce::new(0.7, 25.0),
+            rear: HubForce::new(0.4, -110.0),
+        },
+        station: 0.3,
+        method: Method::Full,
+    };
+    let forcing = [4.0, 29.0, 61.0, 95.0, 180.0];
+    let modal = synthesis
+        .response_curve(&solved, &settings, 0.05, &forcing)
+        .expect("modal");
+    for (point, &w) in modal.iter().zip(&forcing) {
+        let direct = synthesis
+            .response(&settings, omega, 0.05, w)
+            .expect("direct");
+        let scale = direct.amplitude;
+        assert!(
+            (point.in_phase - direct.in_phase).abs() <= 1e-9 * scale
+                && (point.out_of_phase - direct.out_of_phase).abs() <= 1e-9 * scale,
+            "ω = {w}: {point:?} against {direct:?}"
+        );
+    }
+}
+
+/// With one given mode each, the synthesis's modes are the paper's: frequencies, S/A labels,
+/// kinetic-energy shares and drawn shapes (the 8-coordinate vector scaled to unit generalized
+/// mass, up to sign); and its modal response is the 8-coordinate one for both methods.
+#[test]
+fn one_given_mode_each_gives_the_papers_modes_shapes_and_response() {
+    use tandem::solver::Coefficients;
+    use tandem::solver::response::{LoadCase, Method, ResponseSettings, response_curve};
+    use tandem::solver::shape::{energy_shares, energy_shares_of, mode_shape, shape_of};
+    use tandem::solver::synthesis::Synthesis;
+    let h = Helicopter::from_toml(presets::TN3849.toml).expect("preset");
+    for omega in [0.0, 30.0] {
+        let p = Parameters::of(&h).with_rotor_speed(omega);
+        let synthesis = Synthesis::new(&h, &ComponentModes::given(&h, &p)).expect("synthesis");
+        let ours = synthesis.modes(omega).expect("modes");
+        let paper = solver::solve(&h, &p).expect("paper");
+        assert_eq!(ours.elastic.len(), paper.elastic.len());
+        for (a, b) in ours.elastic.iter().zip(&paper.elastic) {
+            assert!((a.frequency - b.frequency).abs() <= 1e-12 * b.frequency);
+            assert_eq!(a.symmetry, b.symmetry, "mode {}", b.number);
+            let d = synthesis.deflections(&a.coefficients);
+            let (e1, e2) = (energy_shares_of(&h, &d), energy_shares(&h, &b.coefficients));
+            for (x, y) in [
+                (e1.fuselage, e2.fuselage),
+                (e1.rotors, e2.rotors),
+                (e1.engine, e2.engine),
+            ] {
+                assert!((x - y).abs() <= 1e-10, "mode {}: {x} against {y}", b.number);
+            }
+            let unit = b.coefficients.0.map(|x| x / b.generalized_mass.sqrt());
+            let sign = if unit[4] * a.coefficients[4] < 0.0 {
+                -1.0
+            } else {
+                1.0
+            };
+            let expected = mode_shape(&h, &Coefficients(unit.map(|x| sign * x)));
+            let got = shape_of(&h, &d);
+            let lines = |s: &tandem::solver::shape::ModeShape| {
+                let mut all = s.fuselage.clone();
+                all.extend(&s.front_blade);
+                all.extend(&s.rear_blade);
+                all.extend([s.engine, s.engine_mount]);
+                all
+            };
+            for (x, y) in lines(&got).iter().zip(lines(&expected)) {
+                assert!(
+                    (x[0] - y[0]).abs() <= 1e-9 && (x[1] - y[1]).abs() <= 1e-9,
+                    "{x:?} {y:?}"
+                );
+            }
+        }
+        for method in [Method::Paper, Method::Full] {
+            let settings = ResponseSettings {
+                case: LoadCase::IV,
+                method,
+                ..ResponseSettings::PAPER
+            };
+            let forcing = [3.0, 31.0, 88.0, 150.0];
+            let expected = response_curve(&h, &paper, &settings, &forcing).expect("paper");
+            let got = synthesis
+                .response_curve(&ours, &settings, p.structural_damping, &forcing)
+                .expect("ours");
+            for (a, b) in got.iter().zip(&expected.points) {
+                let scale = b.amplitude;
+                assert!(
+                    (a.in_phase - b.in_phase).abs() <= 1e-10 * scale
+                        && (a.out_of_phase - b.out_of_phase).abs() <= 1e-10 * scale,
+                    "Ω = {omega}, {method:?}: {a:?} against {b:?}"
+                );
+            }
+        }
+    }
+}

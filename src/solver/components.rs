@@ -154,19 +154,28 @@ impl FuselageProperties {
 /// Piecewise-linear y1(s/l) through the stations, extrapolated linearly past the end stations.
 /// A single station gives a constant.
 pub fn interpolate_mode(stations: &[FuselageStation], s_over_l: f64) -> f64 {
-    match stations {
-        [] => 0.0,
-        [only] => only.mode,
-        _ => {
+    interpolate_along(stations, |i| stations[i].mode, s_over_l)
+}
+
+/// Any field `value(i)` given at the stations, read at s/l as [`interpolate_mode`] reads y1.
+pub fn interpolate_along(
+    stations: &[FuselageStation],
+    value: impl Fn(usize) -> f64,
+    s_over_l: f64,
+) -> f64 {
+    match stations.len() {
+        0 => 0.0,
+        1 => value(0),
+        n => {
             // The segment whose right end is the first station past s (clamped to the ends).
             let right = stations
                 .iter()
                 .position(|s| s.s_over_l >= s_over_l)
-                .unwrap_or(stations.len() - 1)
+                .unwrap_or(n - 1)
                 .max(1);
-            let (a, b) = (&stations[right - 1], &stations[right]);
-            let t = (s_over_l - a.s_over_l) / (b.s_over_l - a.s_over_l);
-            a.mode + t * (b.mode - a.mode)
+            let (a, b) = (stations[right - 1].s_over_l, stations[right].s_over_l);
+            let t = (s_over_l - a) / (b - a);
+            value(right - 1) + t * (value(right) - value(right - 1))
         }
     }
 }

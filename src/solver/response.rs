@@ -391,7 +391,10 @@ impl ModalSum {
     }
 }
 
-fn check_inputs(settings: &ResponseSettings, frequencies: &[f64]) -> Result<(), SolveError> {
+pub(crate) fn check_inputs(
+    settings: &ResponseSettings,
+    frequencies: &[f64],
+) -> Result<(), SolveError> {
     settings
         .hub_forces
         .validate()

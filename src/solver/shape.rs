@@ -8,6 +8,7 @@
 use serde::Serialize;
 
 use super::Coordinate::{A0, A1, B0, B0bar, B1, C0, C1, Wf};
+use super::components::interpolate_along;
 use super::modes::Coefficients;
 use crate::model::Rotor;
 use crate::solver::Helicopter;
@@ -35,64 +36,122 @@ pub struct EnergyShares {
     pub engine: f64,
 }
 
-/// The blade's bending mode through the hinge (x1 = 0 at r = 0), its stations, and linearly
-/// extrapolated to the tip: (r, x1) pairs.
-fn blade_mode_points(rotor: &Rotor) -> Vec<(f64, f64)> {
-    let mut points = vec![(0.0, 0.0)];
-    points.extend(rotor.stations.iter().map(|s| (s.r, s.mode)));
-    if let [.., (r0, x0), (r1, x1)] = points[..]
-        && r1 < rotor.radius
-        && r1 > r0
-    {
-        let slope = (x1 - x0) / (r1 - r0);
-        points.push((rotor.radius, x1 + slope * (rotor.radius - r1)));
+/// A motion's deflection fields (eqs. 3–6) with any number of bending modes per component:
+/// the rigid and flapping amplitudes, and each component's bending deflection at the model's
+/// own stations (b1 y1(s) with the paper's one mode, Σ b_k y_k(s) with N, PHYSICS.md §19).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Deflections {
+    /// b0: rigid translation (at the front hub).
+    pub translation: f64,
+    /// b̄0: rigid pitch, as the rear hub's extra deflection.
+    pub pitch: f64,
+    /// a0, c0: each rotor's rigid flapping (blade-tip deflection).
+    pub flapping: [f64; 2],
+    /// The fuselage's bending deflection at each of its stations.
+    pub fuselage: Vec<f64>,
+    /// A front blade's and a rear blade's bending deflection at their stations.
+    pub front: Vec<f64>,
+    pub rear: Vec<f64>,
+    /// w_f: the engine relative to its mount.
+    pub engine: f64,
+}
+
+impl Deflections {
+    /// The fields of the paper's eight coordinates.
+    pub fn of(helicopter: &Helicopter, q: &Coefficients) -> Self {
+        let model = &helicopter.model;
+        let bending = |stations: &[crate::model::BladeStation], amplitude: f64| {
+            stations.iter().map(|s| amplitude * s.mode).collect()
+        };
+        Self {
+            translation: q.get(B0),
+            pitch: q.get(B0bar),
+            flapping: [q.get(A0), q.get(C0)],
+            fuselage: helicopter
+                .fuselage
+                .stations
+                .iter()
+                .map(|s| q.get(B1) * s.mode)
+                .collect(),
+            front: bending(&model.rotor.front.stations, q.get(A1)),
+            rear: bending(&model.rotor.rear.stations, q.get(C1)),
+            engine: q.get(Wf),
+        }
     }
-    points
+
+    /// The fuselage's deflection at station s/l, rigid motion included.
+    pub fn fuselage_at(&self, helicopter: &Helicopter, s_over_l: f64) -> f64 {
+        let bending = interpolate_along(
+            &helicopter.fuselage.stations,
+            |i| self.fuselage.get(i).copied().unwrap_or(0.0),
+            s_over_l,
+        );
+        self.translation + self.pitch * s_over_l + bending
+    }
+
+    /// The deflection at each of a blade's points (r, w): the hinge, its stations and the tip
+    /// (the bending extrapolated linearly), on a hub deflecting by `hub`.
+    fn blade(rotor: &Rotor, hub: f64, flapping: f64, bending: &[f64]) -> Vec<(f64, f64)> {
+        let mut points = vec![(0.0, 0.0)];
+        points.extend(rotor.stations.iter().zip(bending).map(|(s, x)| (s.r, *x)));
+        if let [.., (r0, x0), (r1, x1)] = points[..]
+            && r1 < rotor.radius
+            && r1 > r0
+        {
+            let slope = (x1 - x0) / (r1 - r0);
+            points.push((rotor.radius, x1 + slope * (rotor.radius - r1)));
+        }
+        points
+            .into_iter()
+            .map(|(r, x)| (r, hub + flapping * r / rotor.radius + x))
+            .collect()
+    }
 }
 
 /// The side view of modal vector `q`.
 pub fn mode_shape(helicopter: &Helicopter, q: &Coefficients) -> ModeShape {
+    shape_of(helicopter, &Deflections::of(helicopter, q))
+}
+
+/// The side view of any deflection fields.
+pub fn shape_of(helicopter: &Helicopter, d: &Deflections) -> ModeShape {
     let model = &helicopter.model;
-    let fuselage = &helicopter.fuselage;
     let (front, rear) = (&model.rotor.front, &model.rotor.rear);
-    let l = fuselage.hub_distance;
-    let rigid = |s_over_l: f64| q.get(B0) + q.get(B0bar) * s_over_l;
-    let fuselage_line = fuselage
+    let l = helicopter.fuselage.hub_distance;
+    let fuselage_line = helicopter
+        .fuselage
         .stations
         .iter()
-        .map(|s| {
+        .zip(&d.fuselage)
+        .map(|(s, bending)| {
             [
                 front.radius + s.s_over_l * l,
-                rigid(s.s_over_l) + q.get(B1) * s.mode,
+                d.translation + d.pitch * s.s_over_l + bending,
             ]
         })
         .collect();
-    let front_hub = q.front_hub(helicopter);
-    let rear_hub = q.rear_hub(helicopter);
-    let blade = |rotor: &Rotor, hub: f64, flap: f64, bend: f64| -> Vec<(f64, f64)> {
-        let radius = rotor.radius;
-        blade_mode_points(rotor)
+    let (front_hub, rear_hub) = (
+        d.fuselage_at(helicopter, 0.0),
+        d.fuselage_at(helicopter, 1.0),
+    );
+    let mut front_blade: Vec<[f64; 2]> =
+        Deflections::blade(front, front_hub, d.flapping[0], &d.front)
             .into_iter()
-            .map(|(r, x)| (r, hub + flap * r / radius + bend * x))
-            .collect()
-    };
-    let mut front_blade: Vec<[f64; 2]> = blade(front, front_hub, q.get(A0), q.get(A1))
-        .into_iter()
-        .map(|(r, w)| [front.radius - r, w])
-        .collect();
+            .map(|(r, w)| [front.radius - r, w])
+            .collect();
     front_blade.reverse();
-    let rear_blade = blade(rear, rear_hub, q.get(C0), q.get(C1))
+    let rear_blade = Deflections::blade(rear, rear_hub, d.flapping[1], &d.rear)
         .into_iter()
         .map(|(r, w)| [front.radius + l + r, w])
         .collect();
     let e = helicopter.engine.position_over_l;
-    let mount = rigid(e) + q.get(B1) * fuselage.mode_engine;
+    let mount = d.fuselage_at(helicopter, e);
     let sigma = front.radius + e * l;
     ModeShape {
         fuselage: fuselage_line,
         front_blade,
         rear_blade,
-        engine: [sigma, mount + q.get(Wf)],
+        engine: [sigma, mount + d.engine],
         engine_mount: [sigma, mount],
     }
 }
@@ -114,18 +173,22 @@ pub fn fuselage_nodes(shape: &ModeShape) -> Vec<f64> {
 /// fuselage stations, the engine mass, and each rotor's blades with the blade mass not in the
 /// station table at the hinge (PHYSICS.md §3).
 pub fn energy_shares(helicopter: &Helicopter, q: &Coefficients) -> EnergyShares {
+    energy_shares_of(helicopter, &Deflections::of(helicopter, q))
+}
+
+/// [`energy_shares`] of any deflection fields.
+pub fn energy_shares_of(helicopter: &Helicopter, d: &Deflections) -> EnergyShares {
     let model = &helicopter.model;
-    let fuselage: f64 = model
+    let fuselage: f64 = helicopter
         .fuselage
         .stations
         .iter()
-        .map(|s| s.mass * (q.get(B0) + q.get(B0bar) * s.s_over_l + q.get(B1) * s.mode).powi(2))
+        .zip(&d.fuselage)
+        .map(|(s, bending)| s.mass * (d.translation + d.pitch * s.s_over_l + bending).powi(2))
         .sum();
     let e = helicopter.engine.position_over_l;
-    let engine = helicopter.engine.mass
-        * (q.get(B0) + q.get(B0bar) * e + q.get(B1) * helicopter.fuselage.mode_engine + q.get(Wf))
-            .powi(2);
-    let rotor = |rotor: &Rotor, hub: f64, flap: f64, bend: f64| {
+    let engine = helicopter.engine.mass * (d.fuselage_at(helicopter, e) + d.engine).powi(2);
+    let rotor = |rotor: &Rotor, hub: f64, flap: f64, bending: &[f64]| {
         let lengths = super::components::blade_element_lengths(rotor);
         let blades = f64::from(rotor.blades);
         let distributed: f64 = rotor
@@ -138,20 +201,21 @@ pub fn energy_shares(helicopter: &Helicopter, q: &Coefficients) -> EnergyShares 
             .stations
             .iter()
             .zip(&lengths)
-            .map(|(s, dr)| s.mass * dr * (hub + flap * s.r / rotor.radius + bend * s.mode).powi(2))
+            .zip(bending)
+            .map(|((s, dr), x)| s.mass * dr * (hub + flap * s.r / rotor.radius + x).powi(2))
             .sum();
         blades * ((rotor.blade_mass - distributed).max(0.0) * hub * hub + stations)
     };
     let rotors = rotor(
         &model.rotor.front,
-        q.front_hub(helicopter),
-        q.get(A0),
-        q.get(A1),
+        d.fuselage_at(helicopter, 0.0),
+        d.flapping[0],
+        &d.front,
     ) + rotor(
         &model.rotor.rear,
-        q.rear_hub(helicopter),
-        q.get(C0),
-        q.get(C1),
+        d.fuselage_at(helicopter, 1.0),
+        d.flapping[1],
+        &d.rear,
     );
     let total = fuselage + engine + rotors;
     if total > 0.0 {

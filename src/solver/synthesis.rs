@@ -8,8 +8,10 @@
 use nalgebra::{Complex, DMatrix, DVector};
 use serde::{Deserialize, Serialize};
 
-use super::components::{FuselageProperties, RotorProperties, interpolate_mode};
-use super::response::{ResponsePoint, ResponseSettings};
+use super::components::{FuselageProperties, RotorProperties, interpolate_along};
+use super::modes::Symmetry;
+use super::response::{Method, ResponsePoint, ResponseSettings, check_inputs};
+use super::shape::Deflections;
 use super::structure::{ELEMENTS, blade_beam};
 use super::sweep::Swept;
 use super::{Helicopter, Parameters, SolveError};
@@ -456,8 +458,10 @@ pub struct Synthesis {
     mass: DMatrix<f64>,
     /// L⁻¹ with M = L Lᵀ.
     inverse_factor: DMatrix<f64>,
-    /// Each fuselage mode's ordinates at the model's stations, to read a station's deflection.
-    fuselage: Vec<Vec<FuselageStation>>,
+    /// The fuselage's stations, where its modes' ordinates are given.
+    stations: Vec<FuselageStation>,
+    /// The component modes, to read the deflections of a coupled mode.
+    modes: ComponentModes,
     /// The diagonals of K₀ and K₂.
     at_rest: Vec<f64>,
     per_omega_squared: Vec<f64>,
@@ -486,21 +490,11 @@ impl Synthesis {
             .zip(&at_rest)
             .map(|(one, rest)| one - rest)
             .collect();
-        let fuselage = modes
-            .fuselage
-            .iter()
-            .map(|mode| {
-                let mut stations = helicopter.model.fuselage.stations.clone();
-                for (station, y) in stations.iter_mut().zip(&mode.ordinates) {
-                    station.mode = *y;
-                }
-                stations
-            })
-            .collect();
         Ok(Self {
             mass,
             inverse_factor,
-            fuselage,
+            stations: helicopter.fuselage.stations.clone(),
+            modes: modes.clone(),
             at_rest,
             per_omega_squared,
         })
@@ -512,8 +506,8 @@ impl Synthesis {
         let mut row = DVector::zeros(self.at_rest.len());
         row[0] = 1.0;
         row[1] = s_over_l;
-        for (k, stations) in self.fuselage.iter().enumerate() {
-            row[4 + k] = interpolate_mode(stations, s_over_l);
+        for (k, mode) in self.modes.fuselage.iter().enumerate() {
+            row[4 + k] = interpolate_along(&self.stations, |i| ordinate(mode, i), s_over_l);
         }
         row
     }
@@ -567,6 +561,24 @@ impl Synthesis {
     /// The coupled elastic natural frequencies (rad/s, ascending) at `rotor_speed`: the
     /// zero-frequency modes (the free helicopter's two, and the flapping at rest) left out.
     pub fn frequencies(&self, rotor_speed: f64) -> Result<Vec<f64>, SolveError> {
+        let eigen = self.eigen(rotor_speed)?;
+        let zero = zero_eigenvalue(&eigen.eigenvalues);
+        let mut elastic: Vec<f64> = eigen
+            .eigenvalues
+            .iter()
+            .filter(|v| **v > zero)
+            .map(|v| v.sqrt())
+            .collect();
+        elastic.sort_by(f64::total_cmp);
+        Ok(elastic)
+    }
+
+    /// L⁻¹ K(Ω) L⁻ᵀ's eigen-decomposition: its eigenvalues are ω², its eigenvectors v give
+    /// the M-orthonormal modes L⁻ᵀ v.
+    fn eigen(
+        &self,
+        rotor_speed: f64,
+    ) -> Result<nalgebra::SymmetricEigen<f64, nalgebra::Dyn>, SolveError> {
         let w2 = rotor_speed * rotor_speed;
         let l = &self.inverse_factor;
         let n = l.nrows();
@@ -583,21 +595,192 @@ impl Synthesis {
         if a.iter().any(|x| !x.is_finite()) {
             return Err(SolveError::NonFinite("synthesis eigenproblem"));
         }
-        let eigen =
-            nalgebra::SymmetricEigen::try_new(a, 1e-14, 10_000).ok_or(SolveError::NoConvergence)?;
-        let largest = eigen
-            .eigenvalues
-            .iter()
-            .fold(0.0_f64, |a, v| a.max(v.abs()));
-        let mut elastic: Vec<f64> = eigen
-            .eigenvalues
-            .iter()
-            .filter(|v| **v > 1e-10 * largest)
-            .map(|v| v.sqrt())
-            .collect();
-        elastic.sort_by(f64::total_cmp);
-        Ok(elastic)
+        nalgebra::SymmetricEigen::try_new(a, 1e-14, 10_000).ok_or(SolveError::NoConvergence)
     }
+
+    /// The coupled modes at `rotor_speed`, M-orthonormal, each with its largest coefficient
+    /// positive; elastic ones ascending.
+    pub fn modes(&self, rotor_speed: f64) -> Result<SynthesisModes, SolveError> {
+        let eigen = self.eigen(rotor_speed)?;
+        let zero = zero_eigenvalue(&eigen.eigenvalues);
+        let back = self.inverse_factor.transpose();
+        let (front, rear) = (self.station_row(0.0), self.station_row(1.0));
+        let mut all: Vec<(f64, SynthesisMode)> = eigen
+            .eigenvalues
+            .iter()
+            .zip(eigen.eigenvectors.column_iter())
+            .map(|(&value, v)| {
+                let mut q = &back * v;
+                let largest = q
+                    .iter()
+                    .fold(0.0_f64, |a, x| if x.abs() > a.abs() { *x } else { a });
+                if largest < 0.0 {
+                    q.neg_mut();
+                }
+                let symmetry = if front.dot(&q) * rear.dot(&q) > 0.0 {
+                    Symmetry::S
+                } else {
+                    Symmetry::A
+                };
+                let dominant = (0..q.len())
+                    .map(|i| (i, self.mass[(i, i)] * q[i] * q[i]))
+                    .fold(
+                        (0, f64::NEG_INFINITY),
+                        |best, c| if c.1 > best.1 { c } else { best },
+                    )
+                    .0;
+                let mode = SynthesisMode {
+                    frequency: if value > zero { value.sqrt() } else { 0.0 },
+                    symmetry,
+                    dominant,
+                    coefficients: q.iter().copied().collect(),
+                };
+                (value, mode)
+            })
+            .collect();
+        all.sort_by(|a, b| a.0.total_cmp(&b.0));
+        let (rigid_body, elastic): (Vec<_>, Vec<_>) =
+            all.into_iter().partition(|(v, _)| *v <= zero);
+        Ok(SynthesisModes {
+            rotor_speed,
+            rigid_body: rigid_body.into_iter().map(|(_, m)| m).collect(),
+            elastic: elastic.into_iter().map(|(_, m)| m).collect(),
+        })
+    }
+
+    /// The name of coordinate `index`: b0, b0bar, a0, c0, then b1…, a1…, c1… (the k-th mode
+    /// of the fuselage, the front and the rear blades), w_f.
+    pub fn coordinate_name(&self, index: usize) -> String {
+        let counts = [
+            self.modes.fuselage.len(),
+            self.modes.front.len(),
+            self.modes.rear.len(),
+        ];
+        let mut first = 4;
+        for (letter, count) in ["b", "a", "c"].into_iter().zip(counts) {
+            if (first..first + count).contains(&index) {
+                return format!("{letter}{}", index - first + 1);
+            }
+            first += count;
+        }
+        match index {
+            0 => "b0".into(),
+            1 => "b0bar".into(),
+            2 => "a0".into(),
+            3 => "c0".into(),
+            _ => "wf".into(),
+        }
+    }
+
+    /// The deflection fields of coefficients `q` (in this synthesis's coordinates): each
+    /// component's bending the sum of its modes' ordinates times their amplitudes.
+    pub fn deflections(&self, q: &[f64]) -> Deflections {
+        let at = |i: usize| q.get(i).copied().unwrap_or(0.0);
+        let (b1, a1) = (4, 4 + self.modes.fuselage.len());
+        let c1 = a1 + self.modes.front.len();
+        let field = |modes: &[ComponentMode], first: usize| -> Vec<f64> {
+            let stations = modes.first().map_or(0, |m| m.ordinates.len());
+            (0..stations)
+                .map(|i| {
+                    modes
+                        .iter()
+                        .enumerate()
+                        .map(|(k, mode)| at(first + k) * ordinate(mode, i))
+                        .sum()
+                })
+                .collect()
+        };
+        Deflections {
+            translation: at(0),
+            pitch: at(1),
+            flapping: [at(2), at(3)],
+            fuselage: field(&self.modes.fuselage, b1),
+            front: field(&self.modes.front, a1),
+            rear: field(&self.modes.rear, c1),
+            engine: at(self.at_rest.len().saturating_sub(1)),
+        }
+    }
+
+    /// The response at fuselage station s/l by the modal sum over `modes` (this synthesis's,
+    /// at its rotor speed): Σ φ_r(C) φ_rᵀ f / (ω_r²(1 + ig) − ω²), over the elastic modes
+    /// ([`Method::Paper`]) or all, the zero-frequency ones with ω_r = 0 ([`Method::Full`]):
+    /// then it is the direct solve [`Self::response`].
+    pub fn response_curve(
+        &self,
+        modes: &SynthesisModes,
+        settings: &ResponseSettings,
+        damping: f64,
+        frequencies: &[f64],
+    ) -> Result<Vec<ResponsePoint>, SolveError> {
+        check_inputs(settings, frequencies)?;
+        if !damping.is_finite() {
+            return Err(SolveError::Beam(format!(
+                "the damping must be finite, got {damping}"
+            )));
+        }
+        let forces = settings.case.hub_forces(settings.hub_forces);
+        let (front, rear) = (self.station_row(0.0), self.station_row(1.0));
+        let station = self.station_row(settings.station);
+        let rigid: &[SynthesisMode] = match settings.method {
+            Method::Paper => &[],
+            Method::Full => &modes.rigid_body,
+        };
+        // Each mode's φᵀf φ(C) and ω_r².
+        let terms: Vec<(Complex<f64>, f64)> = rigid
+            .iter()
+            .chain(&modes.elastic)
+            .map(|mode| {
+                let q = DVector::from_column_slice(&mode.coefficients);
+                let force =
+                    forces.front.complex() * front.dot(&q) + forces.rear.complex() * rear.dot(&q);
+                (force * station.dot(&q), mode.frequency.powi(2))
+            })
+            .collect();
+        Ok(frequencies
+            .iter()
+            .map(|&w| {
+                let z = terms
+                    .iter()
+                    .map(|&(numerator, w2)| numerator / Complex::new(w2 - w * w, w2 * damping))
+                    .sum();
+                ResponsePoint::of(w, z)
+            })
+            .collect())
+    }
+}
+
+/// Eigenvalues at or below this are zero frequencies: 1e-10 of the largest.
+fn zero_eigenvalue(values: &DVector<f64>) -> f64 {
+    1e-10 * values.iter().fold(0.0_f64, |a, v| a.max(v.abs()))
+}
+
+/// Ordinate `i` of a component mode (0 past its table).
+fn ordinate(mode: &ComponentMode, i: usize) -> f64 {
+    mode.ordinates.get(i).copied().unwrap_or(0.0)
+}
+
+/// One coupled mode of a synthesis.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SynthesisMode {
+    /// ω_r, rad/s (0 for the zero-frequency modes).
+    pub frequency: f64,
+    /// S if both hubs move the same way.
+    pub symmetry: Symmetry,
+    /// The coordinate with the largest share M_ii q_i² ([`Synthesis::coordinate_name`]).
+    pub dominant: usize,
+    /// q, M-orthonormal (qᵀ M q = 1), its largest entry positive.
+    pub coefficients: Vec<f64>,
+}
+
+/// All coupled modes of a synthesis at one rotor speed.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SynthesisModes {
+    /// Ω, rad/s.
+    pub rotor_speed: f64,
+    /// An M-orthonormal basis of the zero-frequency modes (rigid body; flapping at rest).
+    pub rigid_body: Vec<SynthesisMode>,
+    /// The elastic modes, ascending.
+    pub elastic: Vec<SynthesisMode>,
 }
 
 /// The coupled elastic natural frequencies (rad/s, ascending) of the synthesis at `rotor_speed`
