@@ -9,12 +9,14 @@ use serde::{Deserialize, Serialize};
 
 use crate::ranges;
 use crate::solver::campbell::{Campbell, Margins, campbell, margins};
-use crate::solver::response::{Method, ResponseCurve, ResponseSettings, response_curve};
+use crate::solver::response::{
+    Method, ResponseCurve, ResponsePoint, ResponseSettings, response_curve,
+};
 use crate::solver::structure::{BladeModes, FuselageBendingMode, PreparedBlade, fuselage_modes};
 use crate::solver::sweep::{Swept, TrackedSweep, sweep};
 use crate::solver::synthesis::{
     BendingModes, BladeModes as SynthesisBlades, ComponentModes, StructureCampbell, Synthesis,
-    structure_campbell,
+    SynthesisModes, structure_campbell,
 };
 use crate::solver::trends::{RotorSpeedTrends, rotor_speed_trends};
 use crate::solver::{
@@ -139,6 +141,29 @@ pub struct StructureAnalysis {
     pub convergence: Option<Vec<Vec<f64>>>,
     /// With every component's structure: Southwell form against exact blades over Ω.
     pub campbell: Option<StructureCampbell>,
+    /// The Southwell-form synthesis of `campbell`'s modes per component, kept for the next Ω.
+    #[serde(skip)]
+    southwell: Option<Synthesis>,
+    /// With every component's structure: the coupled modes at Ω with
+    /// [`AnalysisSettings::structure_modes`] per component.
+    pub coupled: Option<CoupledModes>,
+}
+
+/// The coupled modes at Ω with N modes per component from the structure, the blades'
+/// recomputed at Ω (exact), and what they give.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct CoupledModes {
+    /// The modes per component.
+    pub bending_modes: BendingModes,
+    /// The modes at Ω.
+    pub modes: SynthesisModes,
+    /// The same elastic frequencies with the blades by the Southwell form, ascending.
+    pub southwell: Vec<f64>,
+    /// The response of [`AnalysisSettings::response`] at the analysis's forcing frequencies.
+    pub response: Vec<ResponsePoint>,
+    /// The synthesis solved, to draw its modes.
+    #[serde(skip)]
+    pub synthesis: Synthesis,
 }
 
 /// A rotor's blade prepared at rest, if it has a structure.
@@ -155,13 +180,14 @@ impl StructureAnalysis {
     /// are reused.
     fn new(
         helicopter: &Helicopter,
-        omega: f64,
+        parameters: &Parameters,
         settings: &AnalysisSettings,
+        forcing: &[f64],
         previous: Option<&Self>,
     ) -> Result<Option<Self>, SolveError> {
-        let (rotor_speed_range, bending_modes) =
-            (settings.rotor_speed_range, settings.structure_modes);
-        bending_modes
+        let omega = parameters.rotor_speed;
+        settings
+            .structure_modes
             .validate(CONVERGENCE_MODES)
             .map_err(SolveError::Beam)?;
         let model = &helicopter.model;
@@ -193,57 +219,148 @@ impl StructureAnalysis {
                 .transpose()?,
         };
         let complete = rotors.iter().all(|r| r.structure.is_some()) && fuselage.is_some();
-        let (component_modes, convergence, campbell) = if complete {
-            let modes = match previous.and_then(|p| p.component_modes.clone()) {
-                Some(m) => m,
-                None => ComponentModes::from_structure(
-                    helicopter,
-                    CONVERGENCE_MODES,
-                    SynthesisBlades::Southwell,
-                    0.0,
-                )?,
-            };
-            // The syntheses for N = 1 … do not depend on Ω: prepared once per model.
-            let syntheses = match previous.filter(|p| !p.syntheses.is_empty()) {
-                Some(p) => p.syntheses.clone(),
-                None => (1..=CONVERGENCE_MODES)
-                    .map(|n| Synthesis::new(helicopter, &modes.truncated(n)))
-                    .collect::<Result<Vec<_>, _>>()?,
-            };
-            let convergence = syntheses
-                .iter()
-                .map(|s| s.frequencies(omega))
-                .collect::<Result<Vec<_>, _>>()?;
-            let kept = previous
-                .and_then(|p| p.campbell.clone())
-                .filter(|c| c.bending_modes == bending_modes);
-            let campbell = match kept {
-                Some(c) => c,
-                None => structure_campbell(
-                    helicopter,
-                    bending_modes,
-                    &linspace(
-                        rotor_speed_range.0,
-                        rotor_speed_range.1,
-                        STRUCTURE_CAMPBELL_POINTS,
-                    ),
-                )?,
-            };
-            (Some((modes, syntheses)), Some(convergence), Some(campbell))
+        let parts = if complete {
+            Some(Synthesized::new(
+                helicopter, parameters, settings, forcing, previous,
+            )?)
         } else {
-            (None, None, None)
+            None
         };
-        let (component_modes, syntheses) = component_modes.unzip();
+        let (component_modes, syntheses, convergence, campbell, southwell, coupled) = match parts {
+            Some(p) => (
+                Some(p.modes),
+                p.syntheses,
+                Some(p.convergence),
+                Some(p.campbell),
+                Some(p.southwell),
+                Some(p.coupled),
+            ),
+            None => (None, Vec::new(), None, None, None, None),
+        };
         Ok(Some(Self {
             front: at_omega(&prepared[0])?,
             rear: at_omega(&prepared[1])?,
             prepared,
             fuselage,
             component_modes,
-            syntheses: syntheses.unwrap_or_default(),
+            syntheses,
             convergence,
             campbell,
+            southwell,
+            coupled,
         }))
+    }
+}
+
+/// What a model with every component's structure adds: the parts of [`StructureAnalysis`]
+/// that need all three.
+struct Synthesized {
+    modes: ComponentModes,
+    syntheses: Vec<Synthesis>,
+    convergence: Vec<Vec<f64>>,
+    campbell: StructureCampbell,
+    southwell: Synthesis,
+    coupled: CoupledModes,
+}
+
+impl Synthesized {
+    /// At the parameters' Ω, what does not depend on it taken from `previous`.
+    fn new(
+        helicopter: &Helicopter,
+        parameters: &Parameters,
+        settings: &AnalysisSettings,
+        forcing: &[f64],
+        previous: Option<&StructureAnalysis>,
+    ) -> Result<Self, SolveError> {
+        let omega = parameters.rotor_speed;
+        let (rotor_speed_range, bending_modes) =
+            (settings.rotor_speed_range, settings.structure_modes);
+        let modes = match previous.and_then(|p| p.component_modes.clone()) {
+            Some(m) => m,
+            None => ComponentModes::from_structure(
+                helicopter,
+                CONVERGENCE_MODES,
+                SynthesisBlades::Southwell,
+                0.0,
+            )?,
+        };
+        // The syntheses for N = 1 … do not depend on Ω: prepared once per model.
+        let syntheses = match previous.filter(|p| !p.syntheses.is_empty()) {
+            Some(p) => p.syntheses.clone(),
+            None => (1..=CONVERGENCE_MODES)
+                .map(|n| Synthesis::new(helicopter, &modes.truncated(n)))
+                .collect::<Result<Vec<_>, _>>()?,
+        };
+        let convergence = syntheses
+            .iter()
+            .map(|s| s.frequencies(omega))
+            .collect::<Result<Vec<_>, _>>()?;
+        let kept = previous.filter(|p| {
+            p.campbell
+                .as_ref()
+                .is_some_and(|c| c.bending_modes == bending_modes)
+        });
+        let (campbell, southwell) =
+            match kept.and_then(|p| p.campbell.clone().zip(p.southwell.clone())) {
+                Some(kept) => kept,
+                None => (
+                    structure_campbell(
+                        helicopter,
+                        bending_modes,
+                        &linspace(
+                            rotor_speed_range.0,
+                            rotor_speed_range.1,
+                            STRUCTURE_CAMPBELL_POINTS,
+                        ),
+                    )?,
+                    Synthesis::new(helicopter, &modes.truncated_each(bending_modes))?,
+                ),
+            };
+        let coupled = CoupledModes::new(
+            helicopter,
+            &modes,
+            bending_modes,
+            &southwell,
+            parameters,
+            &settings.response,
+            forcing,
+        )?;
+        Ok(Self {
+            modes,
+            syntheses,
+            convergence,
+            campbell,
+            southwell,
+            coupled,
+        })
+    }
+}
+
+impl CoupledModes {
+    /// The modes at the parameters' Ω from the component modes at rest (`at_rest`, the
+    /// Southwell form's, whose synthesis is `southwell`), the blades' recomputed at Ω.
+    fn new(
+        helicopter: &Helicopter,
+        at_rest: &ComponentModes,
+        bending_modes: BendingModes,
+        southwell: &Synthesis,
+        parameters: &Parameters,
+        response: &ResponseSettings,
+        forcing: &[f64],
+    ) -> Result<Self, SolveError> {
+        let omega = parameters.rotor_speed;
+        let turning = at_rest.turning(helicopter, bending_modes, omega)?;
+        let synthesis = Synthesis::new(helicopter, &turning)?;
+        let modes = synthesis.modes(omega)?;
+        let response =
+            synthesis.response_curve(&modes, response, parameters.structural_damping, forcing)?;
+        Ok(Self {
+            bending_modes,
+            southwell: southwell.frequencies(omega)?,
+            modes,
+            response,
+            synthesis,
+        })
     }
 }
 
@@ -330,8 +447,9 @@ pub fn analyse_from(
     };
     let structure = StructureAnalysis::new(
         helicopter,
-        omega,
+        parameters,
         settings,
+        &forcing,
         previous.and_then(|a| a.structure.as_ref()),
     )?;
     Ok(Analysis {

@@ -955,6 +955,34 @@ fn the_structure_tab_opens_the_example_and_shows_its_modes() {
         .position(|w| *w == 30.0)
         .expect("Ω = 30 sampled");
     assert_eq!(overlay.southwell[k].len(), 11);
+    // The coupled modes at Ω with those counts: click one and it is drawn, with the response
+    // of the synthesis beside the paper's; a mode of the paper's list takes over again.
+    let coupled = harness
+        .state()
+        .analysis()
+        .and_then(|a| a.structure.as_ref())
+        .and_then(|s| s.coupled.as_ref())
+        .expect("coupled modes")
+        .clone();
+    assert_eq!(coupled.modes.elastic.len(), 11);
+    assert_eq!(coupled.southwell, overlay.southwell[k]);
+    // The table is under the plots, out of the panel's view: an accessibility click (a
+    // screen reader's) reaches it there.
+    harness.get_by_label("mode 9").click_accesskit();
+    harness.run_steps(2);
+    assert_eq!(harness.state().state.structural_mode, Some(8));
+    let mode = &coupled.modes.elastic[8];
+    let _ = harness.get_by_label(&format!(
+        "Mode 9 ({:?}) at {:.2} rad/s, 2/3/3 modes per component",
+        mode.symmetry, mode.frequency
+    ));
+    let (name, what) = coupled.synthesis.coordinate_name(mode.dominant);
+    let _ = harness.get_by_label(&format!("mostly {name}: {what}"));
+    let _ = harness.get_by_label("|φ|, 2/3/3 modes each");
+    harness.get_by_label_contains("Mode 2  A").click();
+    harness.run();
+    assert_eq!(harness.state().state.structural_mode, None);
+    assert_eq!(harness.state().state.selected_mode, 1);
 }
 
 #[test]

@@ -445,7 +445,7 @@ fn modes_ui(ui: &mut Ui, state: &AppState, analysis: &Analysis, actions: &mut Ve
                 .rect_filled(swatch, 2.0, mode_color(mode.number));
             if ui
                 .selectable_label(
-                    state.selected_mode == i,
+                    state.structural_mode.is_none() && state.selected_mode == i,
                     mode_label(mode, omega, state.units),
                 )
                 .clicked()

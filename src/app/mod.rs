@@ -408,6 +408,13 @@ impl TandemApp {
             Ok(analysis) => {
                 let modes = analysis.modes.elastic.len();
                 self.state.selected_mode = self.state.selected_mode.min(modes.saturating_sub(1));
+                // A structural mode stays drawn while the synthesis has one at that index.
+                let structural = analysis
+                    .structure
+                    .as_ref()
+                    .and_then(|s| s.coupled.as_ref())
+                    .map_or(0, |c| c.modes.elastic.len());
+                self.state.structural_mode = self.state.structural_mode.filter(|i| *i < structural);
                 self.analysis = Some(analysis);
                 self.error = None;
             }
@@ -656,7 +663,14 @@ impl TandemApp {
         match action {
             Action::SetParameters(parameters) => self.state.parameters = parameters,
             Action::SetRotorSpeed(speed) => self.state.parameters.rotor_speed = speed,
-            Action::SelectMode(index) => self.state.selected_mode = index,
+            Action::SelectMode(index) => {
+                self.state.selected_mode = index;
+                self.state.structural_mode = None;
+            }
+            Action::SelectStructuralMode(index) => {
+                self.state.structural_mode = Some(index);
+                self.views.mode_shape.motion = Motion::Mode;
+            }
             Action::SelectModeNumber(number) => {
                 // The mode numbers of the analysis about to be made for these parameters.
                 self.recompute_if_needed();
@@ -666,6 +680,7 @@ impl TandemApp {
                     .and_then(|a| a.modes.elastic.iter().position(|m| m.number == number))
                 {
                     self.state.selected_mode = index;
+                    self.state.structural_mode = None;
                 }
             }
             Action::SetCase(case) => self.state.case = case,

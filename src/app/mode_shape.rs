@@ -8,11 +8,14 @@ use super::export::ExportButtons;
 use super::layout;
 use super::style::{Ink, mode_color};
 use super::view::{Action, Inputs, View};
+use crate::analysis::CoupledModes;
 use crate::solver::response::{ForcedMotion, forced_motion};
 use crate::solver::shape::{
-    Component, EnergyShares, ModeShape, energy_shares, fuselage_nodes, mode_shape,
+    Component, EnergyShares, ModeShape, energy_shares, energy_shares_of, fuselage_nodes,
+    mode_shape, shape_of,
 };
-use crate::solver::{Coefficients, DOF, ElasticMode};
+use crate::solver::synthesis::SynthesisMode;
+use crate::solver::{Coefficients, Condition, DOF, ElasticMode};
 
 /// The mode-shape panel's own state.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -102,9 +105,15 @@ impl View for ModeShapeView {
             ui.label("No elastic mode");
             return Vec::new();
         };
-        let title = match self.motion {
-            Motion::Mode => mode_title(inputs, selected),
-            Motion::Forced => forced_title(inputs),
+        // A coupled mode of the N-mode synthesis, if one is chosen on the Structure tab.
+        let structural = inputs.state.structural_mode.and_then(|i| {
+            let coupled = inputs.analysis.structure.as_ref()?.coupled.as_ref()?;
+            coupled.modes.elastic.get(i).map(|mode| (coupled, i, mode))
+        });
+        let title = match (self.motion, structural) {
+            (Motion::Mode, Some((coupled, i, mode))) => structural_title(inputs, coupled, i, mode),
+            (Motion::Mode, None) => mode_title(inputs, selected),
+            (Motion::Forced, _) => forced_title(inputs),
         };
         let buttons = ui
             .horizontal_wrapped(|ui| {
@@ -126,9 +135,12 @@ impl View for ModeShapeView {
             }
         });
         let time = ui.input(|i| i.time);
-        let shapes = match self.motion {
-            Motion::Mode => self.mode_shapes_ui(ui, inputs, selected, time),
-            Motion::Forced => self.forced_shapes_ui(ui, inputs, time),
+        let shapes = match (self.motion, structural) {
+            (Motion::Mode, Some((coupled, i, _))) => {
+                self.structural_shapes_ui(ui, inputs, coupled, i, time)
+            }
+            (Motion::Mode, None) => self.mode_shapes_ui(ui, inputs, selected, time),
+            (Motion::Forced, _) => self.forced_shapes_ui(ui, inputs, time),
         };
         if self.playing {
             ui.ctx().request_repaint();
@@ -164,6 +176,42 @@ fn mode_title(inputs: Inputs<'_>, mode: &ElasticMode) -> String {
     )
 }
 
+fn structural_title(
+    inputs: Inputs<'_>,
+    coupled: &CoupledModes,
+    index: usize,
+    mode: &SynthesisMode,
+) -> String {
+    let omega = inputs.analysis.parameters.rotor_speed;
+    format!(
+        "Mode {} ({:?}) at {}, {} modes per component",
+        Condition::of(omega).first_mode_number() + index,
+        mode.symmetry,
+        inputs
+            .state
+            .units
+            .frequency
+            .format(mode.frequency, omega, 2),
+        coupled.bending_modes
+    )
+}
+
+/// "kinetic energy: fuselage 2 %, rotors 96 %, engine 1 %".
+fn energy_ui(ui: &mut Ui, shares: EnergyShares) {
+    let EnergyShares {
+        fuselage,
+        rotors,
+        engine,
+    } = shares;
+    ui.label(format!(
+        "kinetic energy: fuselage {:.0} %, rotors {:.0} %, engine {:.0} %",
+        100.0 * fuselage,
+        100.0 * rotors,
+        100.0 * engine
+    ))
+    .on_hover_text(ENERGY_HOVER);
+}
+
 fn forced_title(inputs: Inputs<'_>) -> String {
     let omega = inputs.analysis.parameters.rotor_speed;
     let w = inputs.forcing_frequency();
@@ -194,18 +242,7 @@ impl ModeShapeView {
             ..
         } = inputs;
         let modes = &analysis.modes.elastic;
-        let EnergyShares {
-            fuselage,
-            rotors,
-            engine,
-        } = energy_shares(helicopter, &selected.coefficients);
-        ui.label(format!(
-            "kinetic energy: fuselage {:.0} %, rotors {:.0} %, engine {:.0} %",
-            100.0 * fuselage,
-            100.0 * rotors,
-            100.0 * engine
-        ))
-        .on_hover_text(ENERGY_HOVER);
+        energy_ui(ui, energy_shares(helicopter, &selected.coefficients));
         let component = Component::dominant(helicopter, &selected.coefficients);
         if self.uncoupled && !self.superpose {
             let omega = analysis.parameters.rotor_speed;
@@ -251,6 +288,61 @@ impl ModeShapeView {
             });
         }
         shapes
+    }
+
+    /// The chosen coupled mode of the N-mode synthesis (or all of them), drawn from its
+    /// deflection fields, and its energy shares.
+    fn structural_shapes_ui(
+        &self,
+        ui: &mut Ui,
+        inputs: Inputs<'_>,
+        coupled: &CoupledModes,
+        index: usize,
+        time: f64,
+    ) -> Vec<Drawn> {
+        let helicopter = inputs.helicopter;
+        let synthesis = &coupled.synthesis;
+        let modes = &coupled.modes.elastic;
+        let first = Condition::of(inputs.analysis.parameters.rotor_speed).first_mode_number();
+        let drawn: Vec<(usize, &SynthesisMode)> = if self.superpose {
+            modes.iter().enumerate().collect()
+        } else {
+            modes.get(index).map(|m| (index, m)).into_iter().collect()
+        };
+        if let Some(selected) = modes.get(index) {
+            energy_ui(
+                ui,
+                energy_shares_of(helicopter, &synthesis.deflections(&selected.coefficients)),
+            );
+            let (name, what) = synthesis.coordinate_name(selected.dominant);
+            ui.label(format!("mostly {name}: {what}"));
+        }
+        let slowest = drawn
+            .iter()
+            .map(|(_, m)| m.frequency)
+            .fold(f64::INFINITY, f64::min);
+        if self.playing
+            && let Some((i, m)) = drawn.first()
+        {
+            slowed_ui(ui, &format!("mode {}", first + i), m.frequency);
+        }
+        drawn
+            .iter()
+            .map(|&(i, mode)| {
+                let largest = mode
+                    .coefficients
+                    .iter()
+                    .fold(0.0_f64, |a, x| a.max(x.abs()));
+                let factor = self.factor(mode.frequency, slowest, largest, time);
+                let q: Vec<f64> = mode.coefficients.iter().map(|x| x * factor).collect();
+                Drawn {
+                    name: format!("mode {}", first + i),
+                    color: mode_color(first + i),
+                    shape: shape_of(helicopter, &synthesis.deflections(&q)),
+                    overlay: false,
+                }
+            })
+            .collect()
     }
 
     /// The forced motion Re[q e^{iωt}] of every coordinate, with the modes' shares.
@@ -407,22 +499,29 @@ impl ModeShapeView {
             .iter()
             .map(|m| m.frequency)
             .fold(f64::INFINITY, f64::min);
-        let phase = if self.playing && slowest.is_finite() && slowest > 0.0 {
-            (std::f64::consts::TAU * time / PERIOD_SECONDS * mode.frequency / slowest).cos()
-        } else {
-            1.0
-        };
         let largest = mode
             .coefficients
             .0
             .iter()
             .fold(0.0_f64, |a, x| a.max(x.abs()));
-        let scale = if largest > 0.0 {
+        let factor = self.factor(mode.frequency, slowest, largest, time);
+        Coefficients(mode.coefficients.0.map(|x| x * factor))
+    }
+
+    /// What a mode's coefficients are multiplied by to draw it: its largest (`largest`) at
+    /// the drawn amplitude, times the animation's phase at `frequency` (the slowest drawn
+    /// taking 2 s a cycle).
+    fn factor(&self, frequency: f64, slowest: f64, largest: f64, time: f64) -> f64 {
+        let phase = if self.playing && slowest.is_finite() && slowest > 0.0 {
+            (std::f64::consts::TAU * time / PERIOD_SECONDS * frequency / slowest).cos()
+        } else {
+            1.0
+        };
+        if largest > 0.0 {
             self.amplitude * phase / largest
         } else {
             0.0
-        };
-        Coefficients(mode.coefficients.0.map(|x| x * scale))
+        }
     }
 }
 

@@ -91,6 +91,7 @@ impl View for ResponseView {
                 .show(ui, |plot| {
                     marker_items(plot, inputs, axes, ink);
                     curve_items(plot, curve, axes, ink);
+                    structural_items(plot, inputs, axes, ink);
                     if let Some(mode) = selected {
                         let index = state.selected_mode;
                         plot.line(
@@ -167,6 +168,12 @@ impl ResponseView {
             ));
             key.push((line(color, 1.5, true), "natural frequencies".into()));
         }
+        if let Some(coupled) = coupled(inputs) {
+            key.push((
+                line(ink.text, 2.5, true),
+                format!("|φ|, {} modes each", coupled.bending_modes),
+            ));
+        }
         key.push((line(HARMONIC, 2.0, false), "2P, blade passage".into()));
         if inputs.state.forcing_frequency.is_some() {
             key.push((line(ink.strong, 2.0, true), "forced motion ω".into()));
@@ -207,6 +214,30 @@ fn marker_items(plot: &mut PlotUi<'_>, inputs: Inputs<'_>, axes: Axes, ink: Ink)
                 .stroke(Stroke::new(ink.width(2.0), ink.strong)),
         );
     }
+}
+
+/// The model's structural tables' N-mode synthesis, if it has them all.
+fn coupled(inputs: Inputs<'_>) -> Option<&crate::analysis::CoupledModes> {
+    inputs.analysis.structure.as_ref()?.coupled.as_ref()
+}
+
+/// The amplitude by the N-mode synthesis from the structural tables (exact blades), dashed:
+/// where it parts from the paper's one-mode curve, one mode per component is not enough.
+fn structural_items(plot: &mut PlotUi<'_>, inputs: Inputs<'_>, axes: Axes, ink: Ink) {
+    let Some(coupled) = coupled(inputs) else {
+        return;
+    };
+    let points: PlotPoints<'static> = coupled
+        .response
+        .iter()
+        .map(|p| [p.frequency * axes.x_scale, axes.y(p.amplitude)])
+        .collect();
+    plot.line(
+        Line::new(format!("|φ|, {} modes each", coupled.bending_modes), points)
+            .color(ink.text)
+            .width(ink.width(2.5))
+            .style(LineStyle::Dashed { length: 10.0 }),
+    );
 }
 
 /// Amplitude, and on a linear scale the in-phase and out-of-phase parts.

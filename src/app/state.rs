@@ -41,6 +41,10 @@ pub struct AppState {
     pub bending_modes: BendingModes,
     /// Index of the selected elastic mode at the current Ω.
     pub selected_mode: usize,
+    /// Index of the coupled mode of the N-mode synthesis drawn instead (a model with
+    /// structural tables), chosen on the Structure tab; none: the paper's model's.
+    #[serde(default)]
+    pub structural_mode: Option<usize>,
     /// Display units.
     pub units: Units,
     /// The component data editor is open.
@@ -65,6 +69,7 @@ impl AppState {
             forcing_frequency: None,
             bending_modes: BendingModes::all(1),
             selected_mode: 0,
+            structural_mode: None,
             units: Units::default(),
             editor_open: false,
         }

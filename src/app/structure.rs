@@ -8,8 +8,9 @@ use egui_plot::{Line, Plot, Points};
 use super::layout;
 use super::style::{Ink, mode_color, mode_style};
 use super::view::{Action, Inputs};
-use crate::analysis::{CONVERGENCE_MODES, StructureAnalysis};
+use crate::analysis::{CONVERGENCE_MODES, CoupledModes, StructureAnalysis};
 use crate::report::significant;
+use crate::solver::Condition;
 use crate::solver::structure::BladeModes;
 use crate::solver::synthesis::ComponentMode;
 
@@ -43,7 +44,7 @@ pub fn structure_ui(ui: &mut Ui, inputs: Inputs<'_>) -> Vec<Action> {
     let mut n = inputs.state.bending_modes;
     // Number fields, not sliders, under their title where the panel is narrow: the row
     // then fits the narrowest panel (about 340 pt).
-    let title = "bending modes on the Campbell diagram:";
+    let title = "bending modes per component:";
     let one_row = ui.available_width() >= ONE_ROW_WIDTH;
     if !one_row {
         ui.label(title);
@@ -77,8 +78,9 @@ pub fn structure_ui(ui: &mut Ui, inputs: Inputs<'_>) -> Vec<Action> {
                 .add(egui::DragValue::new(count).range(1..=CONVERGENCE_MODES))
                 .labelled_by(label.id)
                 .on_hover_text(format!(
-                    "The structural overlay's synthesis: this many bending modes {what} \
-                     (1 to {CONVERGENCE_MODES}); 5 + N_f + N_F + N_R coordinates in all"
+                    "The coupled modes below and the Campbell diagram's structural overlay: \
+                     this many bending modes {what} (1 to {CONVERGENCE_MODES}); 5 + N_f + N_F \
+                     + N_R coordinates in all"
                 ));
             layout::record(ui.ctx(), &format!("{name}.field"), field.rect);
         }
@@ -102,8 +104,65 @@ pub fn structure_ui(ui: &mut Ui, inputs: Inputs<'_>) -> Vec<Action> {
                 convergence_plot_ui(ui, structure, height);
                 component_modes_plot_ui(ui, inputs, structure, height);
             }
+            if let Some(coupled) = &structure.coupled {
+                actions.extend(coupled_modes_ui(ui, inputs, coupled));
+            }
             tables_ui(ui, structure);
         });
+    actions
+}
+
+const COUPLED_HOVER: &str = "The coupled system with N bending modes of each component from \
+    its structure, the blades' recomputed at Ω (exact); beside it the same with the blades by \
+    the Southwell form ω² = ω₀² + KΩ². Click a mode to draw it";
+
+/// The N-mode synthesis's coupled modes at Ω: frequency exact and by the Southwell form, S/A,
+/// and the coordinate that carries most of the mode; a click draws one.
+fn coupled_modes_ui(ui: &mut Ui, inputs: Inputs<'_>, coupled: &CoupledModes) -> Vec<Action> {
+    let omega = inputs.analysis.parameters.rotor_speed;
+    let units = inputs.state.units;
+    let unit = units.frequency;
+    let first = Condition::of(omega).first_mode_number();
+    ui.label(format!(
+        "coupled modes with {} modes per component ({} coordinates) at Ω = {:.1} {}",
+        coupled.bending_modes,
+        coupled.synthesis.coordinates(),
+        omega * units.rotor_speed.scale(),
+        units.rotor_speed.symbol()
+    ))
+    .on_hover_text(COUPLED_HOVER);
+    let mut actions = Vec::new();
+    Grid::new("structure_coupled").striped(true).show(ui, |ui| {
+        for header in ["mode", "", "exact", "Southwell", "mostly"] {
+            ui.label(RichText::new(header).strong());
+        }
+        ui.end_row();
+        for (i, mode) in coupled.modes.elastic.iter().enumerate() {
+            let number = first + i;
+            let chosen = inputs.state.structural_mode == Some(i);
+            let label = RichText::new(format!("mode {number}")).color(mode_color(number));
+            let cell = ui.selectable_label(chosen, label);
+            layout::record(
+                ui.ctx(),
+                &format!("structure.coupled_mode_{number}"),
+                cell.rect,
+            );
+            if cell.clicked() {
+                actions.push(Action::SelectStructuralMode(i));
+            }
+            ui.label(format!("{:?}", mode.symmetry));
+            ui.label(unit.format(mode.frequency, omega, 2));
+            ui.label(
+                coupled
+                    .southwell
+                    .get(i)
+                    .map_or_else(|| "–".to_owned(), |w| unit.format(*w, omega, 2)),
+            );
+            let (name, what) = coupled.synthesis.coordinate_name(mode.dominant);
+            ui.label(format!("{name}: {what}"));
+            ui.end_row();
+        }
+    });
     actions
 }
 

@@ -40,6 +40,8 @@ pub enum Action {
     SetRotorSpeed(f64),
     /// Select the elastic mode with this index (ascending frequency).
     SelectMode(usize),
+    /// Draw the N-mode synthesis's elastic mode with this index instead.
+    SelectStructuralMode(usize),
     SetCase(LoadCase),
     /// Case V's forces at the hubs.
     SetHubForces(HubForces),

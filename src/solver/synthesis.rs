@@ -181,6 +181,24 @@ impl ComponentModes {
         })
     }
 
+    /// The first `counts` modes of each component, the blades' recomputed at `rotor_speed`
+    /// (exact).
+    pub fn turning(
+        &self,
+        helicopter: &Helicopter,
+        counts: BendingModes,
+        rotor_speed: f64,
+    ) -> Result<Self, SolveError> {
+        Ok(self
+            .with_blades(
+                helicopter,
+                counts.front.max(counts.rear),
+                BladeModes::Exact,
+                rotor_speed,
+            )?
+            .truncated_each(counts))
+    }
+
     /// [`Self::from_structure`] with `counts.fuselage` fuselage modes, and so on.
     pub fn from_structure_each(
         helicopter: &Helicopter,
@@ -231,16 +249,16 @@ fn blade_component_modes(
         BladeModes::Exact => rotor_speed,
     };
     let modes = beam.modes(speed, ELEMENTS, count)?;
-    let (mass, _, geometric) = beam.matrices(ELEMENTS);
+    // The Rayleigh quotient's matrices only for the Southwell form (not per frame).
+    let matrices = (blades == BladeModes::Southwell).then(|| beam.matrices(ELEMENTS));
     Ok(modes
         .elastic
         .iter()
         .map(|mode| {
             let v = nalgebra::DVector::from_column_slice(&mode.dofs);
-            let southwell = match blades {
-                BladeModes::Southwell => v.dot(&(&geometric * &v)) / v.dot(&(&mass * &v)),
-                BladeModes::Exact => 0.0,
-            };
+            let southwell = matrices.as_ref().map_or(0.0, |(mass, _, geometric)| {
+                v.dot(&(geometric * &v)) / v.dot(&(mass * &v))
+            });
             ComponentMode {
                 frequency: mode.frequency,
                 southwell,
@@ -500,6 +518,11 @@ impl Synthesis {
         })
     }
 
+    /// The number of coordinates, 5 + N_f + N_F + N_R.
+    pub fn coordinates(&self) -> usize {
+        self.at_rest.len()
+    }
+
     /// The deflection row of fuselage station s/l: [1, s/l, 0, 0, y_k(s)…, 0…, 0…, 0] (the
     /// modes interpolated linearly, PHYSICS.md §3).
     fn station_row(&self, s_over_l: f64) -> DVector<f64> {
@@ -648,28 +671,34 @@ impl Synthesis {
         })
     }
 
-    /// The name of coordinate `index`: b0, b0bar, a0, c0, then b1…, a1…, c1… (the k-th mode
-    /// of the fuselage, the front and the rear blades), w_f.
-    pub fn coordinate_name(&self, index: usize) -> String {
+    /// The name of coordinate `index` and what it moves: b0, b0bar, a0, c0, then b1…, a1…,
+    /// c1… (the k-th bending mode of the fuselage, a front and a rear blade), w_f.
+    pub fn coordinate_name(&self, index: usize) -> (String, String) {
         let counts = [
             self.modes.fuselage.len(),
             self.modes.front.len(),
             self.modes.rear.len(),
         ];
         let mut first = 4;
-        for (letter, count) in ["b", "a", "c"].into_iter().zip(counts) {
+        for ((letter, what), count) in
+            [("b", "fuselage"), ("a", "front blade"), ("c", "rear blade")]
+                .into_iter()
+                .zip(counts)
+        {
             if (first..first + count).contains(&index) {
-                return format!("{letter}{}", index - first + 1);
+                let k = index - first + 1;
+                return (format!("{letter}{k}"), format!("{what} bending {k}"));
             }
             first += count;
         }
-        match index {
-            0 => "b0".into(),
-            1 => "b0bar".into(),
-            2 => "a0".into(),
-            3 => "c0".into(),
-            _ => "wf".into(),
-        }
+        let (name, what) = match index {
+            0 => ("b0", "rigid translation"),
+            1 => ("b0bar", "rigid pitch"),
+            2 => ("a0", "front flapping"),
+            3 => ("c0", "rear flapping"),
+            _ => ("wf", "engine on its mount"),
+        };
+        (name.into(), what.into())
     }
 
     /// The deflection fields of coefficients `q` (in this synthesis's coordinates): each
@@ -819,14 +848,7 @@ pub fn structure_campbell(
     let mut exact = Vec::with_capacity(rotor_speeds.len());
     for &omega in rotor_speeds {
         southwell.push(at_rest.frequencies(omega)?);
-        let turning = modes
-            .with_blades(
-                helicopter,
-                bending_modes.front.max(bending_modes.rear),
-                BladeModes::Exact,
-                omega,
-            )?
-            .truncated_each(bending_modes);
+        let turning = modes.turning(helicopter, bending_modes, omega)?;
         exact.push(frequencies(helicopter, &turning, omega)?);
     }
     Ok(StructureCampbell {
