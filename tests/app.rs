@@ -354,6 +354,26 @@ fn a_blade_s_given_mode_can_come_from_its_structure() {
         "The given mode (frequency, K, the stations' ordinates) is the structure's first \
          computed mode: edit the structural table below.",
     );
+    // The blade's N beside its table: the synthesis's coupled modes follow.
+    harness
+        .get_by_role_and_label(Role::SpinButton, "front blade modes N")
+        .set_value_accesskit(3.0);
+    harness.run_steps(2);
+    let app = harness.state();
+    assert_eq!(app.state.bending_modes.front, 3);
+    assert_eq!(
+        (
+            app.state.bending_modes.fuselage,
+            app.state.bending_modes.rear
+        ),
+        (1, 1)
+    );
+    let coupled = app
+        .analysis()
+        .and_then(|a| a.structure.as_ref())
+        .and_then(|s| s.coupled.as_ref())
+        .expect("coupled modes");
+    assert_eq!(coupled.synthesis.coordinates(), 10);
 }
 
 #[test]

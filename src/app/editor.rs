@@ -5,6 +5,7 @@ use egui::{DragValue, Grid, RichText, Stroke, Ui};
 
 use super::state::AppState;
 use super::view::Action;
+use crate::analysis::CONVERGENCE_MODES;
 use crate::model::{
     BladeSection, BladeStation, BladeStructure, Engine, FieldError, Fuselage, FuselageSection,
     FuselageStation, FuselageStructure, Hinge, LumpedMass, MAX_BLADES, Rotor,
@@ -30,6 +31,9 @@ pub fn editor_window(
     // A copy to edit (only while the window is open): a change is asked for, not made.
     let mut edited = state.model.clone();
     let model = &mut edited;
+    // The modes per component are the analysis's, not the model's: set here beside the
+    // structural tables, kept in the app's state.
+    let mut counts = state.bending_modes;
     egui::Window::new(TITLE)
         .open(&mut open)
         // Over the right-hand column: the controls, the Campbell diagram and the response
@@ -71,26 +75,34 @@ pub fn editor_window(
                     .labelled_by(label.id);
             });
             let fields = Fields { errors };
-            for (name, rotor, path) in [
+            for (name, rotor, path, modes) in [
                 (
                     "Front rotor (hub at s = 0)",
                     &mut model.rotor.front,
                     "rotor.front",
+                    &mut counts.front,
                 ),
                 (
                     "Rear rotor (hub at s = l)",
                     &mut model.rotor.rear,
                     "rotor.rear",
+                    &mut counts.rear,
                 ),
             ] {
                 egui::CollapsingHeader::new(name)
                     .default_open(false)
-                    .show(ui, |ui| rotor_ui(ui, &fields, rotor, path));
+                    .show(ui, |ui| rotor_ui(ui, &fields, rotor, path, modes));
             }
             egui::CollapsingHeader::new("Fuselage")
                 .default_open(false)
                 .show(ui, |ui| {
-                    fuselage_ui(ui, &fields, &mut model.fuselage, valid);
+                    fuselage_ui(
+                        ui,
+                        &fields,
+                        &mut model.fuselage,
+                        valid,
+                        &mut counts.fuselage,
+                    );
                 });
             egui::CollapsingHeader::new("Engine")
                 .default_open(false)
@@ -102,12 +114,21 @@ pub fn editor_window(
     if edited != state.model {
         actions.push(Action::EditModel(Box::new(edited)));
     }
+    if counts != state.bending_modes {
+        actions.push(Action::SetBendingModes(counts));
+    }
     actions
 }
 
 /// The fuselage's frequency, optional overrides (off: the value derived from the stations of
 /// the valid model) and station table.
-fn fuselage_ui(ui: &mut Ui, fields: &Fields<'_>, f: &mut Fuselage, valid: &Helicopter) {
+fn fuselage_ui(
+    ui: &mut Ui,
+    fields: &Fields<'_>,
+    f: &mut Fuselage,
+    valid: &Helicopter,
+    modes: &mut usize,
+) {
     let derived = &valid.fuselage;
     let computed = f.structure.as_ref().is_some_and(|s| s.use_computed_mode);
     ui.add_enabled_ui(!computed, |ui| {
@@ -162,7 +183,7 @@ fn fuselage_ui(ui: &mut Ui, fields: &Fields<'_>, f: &mut Fuselage, valid: &Helic
         &mut f.stations,
         |s: &mut FuselageStation| [&mut s.s_over_l, &mut s.length, &mut s.mass, &mut s.mode],
     );
-    fuselage_structure_ui(ui, fields, f, derived.hub_distance);
+    fuselage_structure_ui(ui, fields, f, derived.hub_distance, modes);
 }
 
 fn engine_ui(ui: &mut Ui, fields: &Fields<'_>, e: &mut Engine) {
@@ -211,7 +232,7 @@ fn status_ui(ui: &mut Ui, errors: &[FieldError]) {
     }
 }
 
-fn rotor_ui(ui: &mut Ui, fields: &Fields<'_>, rotor: &mut Rotor, path: &str) {
+fn rotor_ui(ui: &mut Ui, fields: &Fields<'_>, rotor: &mut Rotor, path: &str, modes: &mut usize) {
     ui.horizontal(|ui| {
         let label = ui.label("blades p, q");
         // The model's own bound; a value outside it (an import) is shown and marked, not
@@ -269,7 +290,7 @@ fn rotor_ui(ui: &mut Ui, fields: &Fields<'_>, rotor: &mut Rotor, path: &str) {
         &mut rotor.stations,
         |s: &mut BladeStation| [&mut s.r, &mut s.mass, &mut s.mode],
     );
-    blade_structure_ui(ui, fields, rotor, path);
+    blade_structure_ui(ui, fields, rotor, path, modes);
 }
 
 /// Under a given mode that its structure computes.
@@ -285,11 +306,30 @@ fn use_computed_mode_ui(ui: &mut Ui, on: &mut bool, what: &str) {
         ));
 }
 
+/// The component's bending modes N in the coupled synthesis (the Structure tab's field too).
+fn modes_ui(ui: &mut Ui, modes: &mut usize, component: &str) {
+    ui.horizontal(|ui| {
+        let label = ui.label(format!("{component} modes N"));
+        ui.add(DragValue::new(modes).range(1..=CONVERGENCE_MODES))
+            .labelled_by(label.id)
+            .on_hover_text(format!(
+                "Bending modes of the {component} from this table in the coupled modes with N \
+                 per component (Structure tab) and the Campbell diagram's structural overlay"
+            ));
+    });
+}
+
 /// EI assumed when a structural table is started: the user enters the real one.
 const STARTING_STIFFNESS: f64 = 1e6;
 
 /// The blade's optional structural table: hinge, offset, r · mass · EI.
-fn blade_structure_ui(ui: &mut Ui, fields: &Fields<'_>, rotor: &mut Rotor, path: &str) {
+fn blade_structure_ui(
+    ui: &mut Ui,
+    fields: &Fields<'_>,
+    rotor: &mut Rotor,
+    path: &str,
+    modes: &mut usize,
+) {
     let mut on = rotor.structure.is_some();
     if ui
         .checkbox(&mut on, "Structural table (mass and EI)")
@@ -319,6 +359,12 @@ fn blade_structure_ui(ui: &mut Ui, fields: &Fields<'_>, rotor: &mut Rotor, path:
         &mut structure.use_computed_mode,
         "ω_1, K_1 (Rayleigh) and x_1",
     );
+    let blade = if path.ends_with("front") {
+        "front blade"
+    } else {
+        "rear blade"
+    };
+    modes_ui(ui, modes, blade);
     ui.horizontal(|ui| {
         ui.radio_value(&mut structure.hinge, Hinge::Articulated, "articulated");
         ui.radio_value(&mut structure.hinge, Hinge::Hingeless, "hingeless");
@@ -342,7 +388,13 @@ fn blade_structure_ui(ui: &mut Ui, fields: &Fields<'_>, rotor: &mut Rotor, path:
 }
 
 /// The fuselage's optional structural table: s/l · mass · EI, and point masses.
-fn fuselage_structure_ui(ui: &mut Ui, fields: &Fields<'_>, f: &mut Fuselage, l: f64) {
+fn fuselage_structure_ui(
+    ui: &mut Ui,
+    fields: &Fields<'_>,
+    f: &mut Fuselage,
+    l: f64,
+    modes: &mut usize,
+) {
     let mut on = f.structure.is_some();
     if ui
         .checkbox(&mut on, "Structural table (mass and EI)")
@@ -367,6 +419,7 @@ fn fuselage_structure_ui(ui: &mut Ui, fields: &Fields<'_>, f: &mut Fuselage, l: 
         return;
     };
     use_computed_mode_ui(ui, &mut structure.use_computed_mode, "ω_f1 and y_1");
+    modes_ui(ui, modes, "fuselage");
     fields.stations(
         ui,
         "fuselage.structure.stations",
