@@ -998,7 +998,7 @@ fn the_structure_tab_opens_the_example_and_shows_its_modes() {
     ));
     let (name, what) = coupled.synthesis.coordinate_name(mode.dominant);
     let _ = harness.get_by_label(&format!("mostly {name}: {what}"));
-    let _ = harness.get_by_label("|φ|, 2/3/3 modes each");
+    let _ = harness.get_by_label("|φ| from structure, N = 2/3/3");
     harness.get_by_label_contains("Mode 2  A").click();
     harness.run();
     assert_eq!(harness.state().state.structural_mode, None);

@@ -169,10 +169,7 @@ impl ResponseView {
             key.push((line(color, 1.5, true), "natural frequencies".into()));
         }
         if let Some(coupled) = coupled(inputs) {
-            key.push((
-                line(ink.text, 2.5, true),
-                format!("|φ|, {} modes each", coupled.bending_modes),
-            ));
+            key.push((line(ink.text, 2.5, true), structural_name(coupled)));
         }
         key.push((line(HARMONIC, 2.0, false), "2P, blade passage".into()));
         if inputs.state.forcing_frequency.is_some() {
@@ -221,6 +218,12 @@ fn coupled(inputs: Inputs<'_>) -> Option<&crate::analysis::CoupledModes> {
     inputs.analysis.structure.as_ref()?.coupled.as_ref()
 }
 
+/// The N-mode curve's name: its modes come from the structural tables, so it differs from the
+/// paper's curve by N and by those modes unless the given ones are the tables' own.
+fn structural_name(coupled: &crate::analysis::CoupledModes) -> String {
+    format!("|φ| from structure, N = {}", coupled.bending_modes)
+}
+
 /// The amplitude by the N-mode synthesis from the structural tables (exact blades), dashed:
 /// where it parts from the paper's one-mode curve, one mode per component is not enough.
 fn structural_items(plot: &mut PlotUi<'_>, inputs: Inputs<'_>, axes: Axes, ink: Ink) {
@@ -233,7 +236,7 @@ fn structural_items(plot: &mut PlotUi<'_>, inputs: Inputs<'_>, axes: Axes, ink: 
         .map(|p| [p.frequency * axes.x_scale, axes.y(p.amplitude)])
         .collect();
     plot.line(
-        Line::new(format!("|φ|, {} modes each", coupled.bending_modes), points)
+        Line::new(structural_name(coupled), points)
             .color(ink.text)
             .width(ink.width(2.5))
             .style(LineStyle::Dashed { length: 10.0 }),

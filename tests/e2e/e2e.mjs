@@ -447,7 +447,7 @@ try {
     const [sX, sY, sW, sH] = await rect(structurePage, 'Rotor speed Ω.rail');
     await structurePage.mouse.move(sX + sW * 0.75, sY + sH / 2);
     await structurePage.mouse.down();
-    for (let x = sX + sW * 0.75; x >= sX + sW * 0.5; x -= 10) {
+    for (let x = sX + sW * 0.75; x >= sX + sW * 0.5; x -= 2) {
       await structurePage.mouse.move(x, sY + sH / 2);
       await sleep(60);
     }
