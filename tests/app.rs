@@ -998,6 +998,16 @@ fn the_structure_tab_opens_the_example_and_shows_its_modes() {
     ));
     let (name, what) = coupled.synthesis.coordinate_name(mode.dominant);
     let _ = harness.get_by_label(&format!("mostly {name}: {what}"));
+    // Beside it, faint, the component mode it is mostly made of, moving alone.
+    harness.get_by_label("show uncoupled").click();
+    harness.run();
+    let alone = coupled.synthesis.uncoupled(&mode.coefficients, 30.0);
+    let _ = harness.get_by_label(&format!(
+        "faint: {} alone, uncoupled at {:.2} rad/s (coupled {:.2} rad/s)",
+        alone.name(),
+        alone.frequency,
+        mode.frequency
+    ));
     let _ = harness.get_by_label("|φ| from structure, N = 2/3/3");
     harness.get_by_label_contains("Mode 2  A").click();
     harness.run();

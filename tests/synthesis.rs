@@ -383,7 +383,7 @@ fn the_synthesis_modal_sum_is_its_direct_solve() {
 fn one_given_mode_each_gives_the_papers_modes_shapes_and_response() {
     use tandem::solver::Coefficients;
     use tandem::solver::response::{LoadCase, Method, ResponseSettings, response_curve};
-    use tandem::solver::shape::{energy_shares, energy_shares_of, mode_shape, shape_of};
+    use tandem::solver::shape::{Component, energy_shares, energy_shares_of, mode_shape, shape_of};
     use tandem::solver::synthesis::Synthesis;
     let h = Helicopter::from_toml(presets::TN3849.toml).expect("preset");
     for omega in [0.0, 30.0] {
@@ -395,6 +395,14 @@ fn one_given_mode_each_gives_the_papers_modes_shapes_and_response() {
         for (a, b) in ours.elastic.iter().zip(&paper.elastic) {
             assert!((a.frequency - b.frequency).abs() <= 1e-12 * b.frequency);
             assert_eq!(a.symmetry, b.symmetry, "mode {}", b.number);
+            // The uncoupled component mode it is mostly made of, and that mode's frequency.
+            let alone = synthesis.uncoupled(&a.coefficients, omega);
+            let component = Component::dominant(&h, &b.coefficients);
+            assert_eq!(alone.component, component, "mode {}", b.number);
+            let expected = component.frequency(&h, &p);
+            assert!((alone.frequency - expected).abs() <= 1e-12 * expected.max(1.0));
+            let kept: Vec<usize> = component.coordinates().iter().map(|c| c.index()).collect();
+            assert_eq!(alone.coordinates, kept);
             let d = synthesis.deflections(&a.coefficients);
             let (e1, e2) = (energy_shares_of(&h, &d), energy_shares(&h, &b.coefficients));
             for (x, y) in [

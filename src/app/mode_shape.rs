@@ -317,6 +317,22 @@ impl ModeShapeView {
             let (name, what) = synthesis.coordinate_name(selected.dominant);
             ui.label(format!("mostly {name}: {what}"));
         }
+        let omega = inputs.analysis.parameters.rotor_speed;
+        let uncoupled = modes
+            .get(index)
+            .filter(|_| self.uncoupled && !self.superpose)
+            .map(|selected| {
+                let alone = synthesis.uncoupled(&selected.coefficients, omega);
+                let unit = inputs.state.units.frequency;
+                ui.label(format!(
+                    "faint: {} alone, uncoupled at {} (coupled {})",
+                    alone.name(),
+                    unit.format(alone.frequency, omega, 2),
+                    unit.format(selected.frequency, omega, 2)
+                ))
+                .on_hover_text(UNCOUPLED_HOVER);
+                alone
+            });
         let slowest = drawn
             .iter()
             .map(|(_, m)| m.frequency)
@@ -326,23 +342,30 @@ impl ModeShapeView {
         {
             slowed_ui(ui, &format!("mode {}", first + i), m.frequency);
         }
-        drawn
-            .iter()
-            .map(|&(i, mode)| {
-                let largest = mode
-                    .coefficients
-                    .iter()
-                    .fold(0.0_f64, |a, x| a.max(x.abs()));
-                let factor = self.factor(mode.frequency, slowest, largest, time);
-                let q: Vec<f64> = mode.coefficients.iter().map(|x| x * factor).collect();
-                Drawn {
-                    name: format!("mode {}", first + i),
-                    color: mode_color(first + i),
-                    shape: shape_of(helicopter, &synthesis.deflections(&q)),
-                    overlay: false,
-                }
-            })
-            .collect()
+        let mut shapes = Vec::new();
+        for &(i, mode) in &drawn {
+            let largest = mode
+                .coefficients
+                .iter()
+                .fold(0.0_f64, |a, x| a.max(x.abs()));
+            let factor = self.factor(mode.frequency, slowest, largest, time);
+            let q: Vec<f64> = mode.coefficients.iter().map(|x| x * factor).collect();
+            if let Some(alone) = &uncoupled {
+                shapes.push(Drawn {
+                    name: format!("{} alone", alone.name()),
+                    color: mode_color(first + i).gamma_multiply(0.45),
+                    shape: shape_of(helicopter, &synthesis.deflections(&alone.part(&q))),
+                    overlay: true,
+                });
+            }
+            shapes.push(Drawn {
+                name: format!("mode {}", first + i),
+                color: mode_color(first + i),
+                shape: shape_of(helicopter, &synthesis.deflections(&q)),
+                overlay: false,
+            });
+        }
+        shapes
     }
 
     /// The forced motion Re[q e^{iωt}] of every coordinate, with the modes' shares.

@@ -11,7 +11,7 @@ use serde::{Deserialize, Serialize};
 use super::components::{FuselageProperties, RotorProperties, interpolate_along};
 use super::modes::Symmetry;
 use super::response::{Method, ResponsePoint, ResponseSettings, check_inputs};
-use super::shape::Deflections;
+use super::shape::{Component, Deflections};
 use super::structure::{ELEMENTS, blade_beam};
 use super::sweep::Swept;
 use super::{Helicopter, Parameters, SolveError};
@@ -701,6 +701,73 @@ impl Synthesis {
         (name.into(), what.into())
     }
 
+    /// The uncoupled component mode a modal vector `q` is mostly made of, as
+    /// [`Component::dominant`] with N modes: of both blades' flapping (a0, c0), their k-th
+    /// bending (a_k, c_k), the fuselage's k-th bending (b_k) and the engine (w_f), the one
+    /// with the largest Σ M_ii q_i², ties to the first; its own frequency at `rotor_speed`.
+    pub fn uncoupled(&self, q: &[f64], rotor_speed: f64) -> UncoupledMode {
+        let (nf, nb) = (self.modes.fuselage.len(), self.modes.front.len());
+        let (a1, c1) = (4 + nf, 4 + nf + nb);
+        let blade = |modes: &[ComponentMode], k: usize| {
+            modes
+                .get(k)
+                .map(|m| (m.frequency.powi(2) + m.southwell * rotor_speed.powi(2)).sqrt())
+        };
+        let energy = |u: &UncoupledMode| -> f64 {
+            u.coordinates
+                .iter()
+                .map(|&i| self.mass[(i, i)] * q.get(i).copied().unwrap_or(0.0).powi(2))
+                .sum()
+        };
+        let mut candidates = Vec::new();
+        for k in 0..nb.max(self.modes.rear.len()) {
+            let coordinates = [(a1 + k, k < nb), (c1 + k, k < self.modes.rear.len())]
+                .into_iter()
+                .filter_map(|(i, exists)| exists.then_some(i))
+                .collect();
+            candidates.push(UncoupledMode {
+                component: Component::BladeBending,
+                number: k + 1,
+                coordinates,
+                frequency: blade(&self.modes.front, k)
+                    .or_else(|| blade(&self.modes.rear, k))
+                    .unwrap_or(0.0),
+            });
+        }
+        for (k, mode) in self.modes.fuselage.iter().enumerate() {
+            candidates.push(UncoupledMode {
+                component: Component::FuselageBending,
+                number: k + 1,
+                coordinates: vec![4 + k],
+                frequency: mode.frequency,
+            });
+        }
+        let wf = self.coordinates().saturating_sub(1);
+        candidates.push(UncoupledMode {
+            component: Component::Engine,
+            number: 1,
+            coordinates: vec![wf],
+            // M's and K's w_f entries are M_e and M_e ω_e².
+            frequency: (self.at_rest.get(wf).copied().unwrap_or(0.0)
+                / self.mass.get((wf, wf)).copied().unwrap_or(1.0))
+            .sqrt(),
+        });
+        let flapping = UncoupledMode {
+            component: Component::Flapping,
+            number: 1,
+            coordinates: vec![2, 3],
+            frequency: rotor_speed,
+        };
+        let mut best = (energy(&flapping), flapping);
+        for candidate in candidates {
+            let own = energy(&candidate);
+            if own > best.0 {
+                best = (own, candidate);
+            }
+        }
+        best.1
+    }
+
     /// The deflection fields of coefficients `q` (in this synthesis's coordinates): each
     /// component's bending the sum of its modes' ordinates times their amplitudes.
     pub fn deflections(&self, q: &[f64]) -> Deflections {
@@ -799,6 +866,41 @@ pub struct SynthesisMode {
     pub dominant: usize,
     /// q, M-orthonormal (qᵀ M q = 1), its largest entry positive.
     pub coefficients: Vec<f64>,
+}
+
+/// An uncoupled component mode of the synthesis: a component's k-th mode alone.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct UncoupledMode {
+    pub component: Component,
+    /// k (1 for the flapping and the engine).
+    pub number: usize,
+    /// The coordinates it moves.
+    pub coordinates: Vec<usize>,
+    /// Its own frequency, rad/s.
+    pub frequency: f64,
+}
+
+impl UncoupledMode {
+    /// "fuselage bending 2", "blade flapping".
+    pub fn name(&self) -> String {
+        match self.component {
+            Component::BladeBending | Component::FuselageBending => {
+                format!("{} {}", self.component.name(), self.number)
+            }
+            Component::Flapping | Component::Engine => self.component.name().to_owned(),
+        }
+    }
+
+    /// The part of `q` in this mode's coordinates, the others zero.
+    pub fn part(&self, q: &[f64]) -> Vec<f64> {
+        let mut part = vec![0.0; q.len()];
+        for &i in &self.coordinates {
+            if let (Some(p), Some(x)) = (part.get_mut(i), q.get(i)) {
+                *p = *x;
+            }
+        }
+        part
+    }
 }
 
 /// All coupled modes of a synthesis at one rotor speed.
