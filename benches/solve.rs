@@ -140,8 +140,9 @@ fn synthesis_sweep_400(bencher: divan::Bencher, n: usize) {
 
 /// The whole bundle for the example with structural tables, the Campbell overlay on N = 3
 /// modes per component (Southwell form and exact blades at 21 speeds), and a frame dragging
-/// Ω there (the turning blades and the convergence's syntheses re-solved).
-#[divan::bench(args = ["bundle", "rotor_speed_drag"])]
+/// Ω there (the turning blades, the convergence's syntheses and the N = 3 coupled modes
+/// re-solved) or K (that and the paper's Campbell diagram, fig. 4 and the rotor-speed trends).
+#[divan::bench(args = ["bundle", "rotor_speed_drag", "southwell_drag"])]
 fn frame_structure(bencher: divan::Bencher, frame: &str) {
     let h = structure_example();
     let p = tandem::solver::Parameters::of(&h);
@@ -149,9 +150,12 @@ fn frame_structure(bencher: divan::Bencher, frame: &str) {
         structure_modes: tandem::solver::synthesis::BendingModes::all(3),
         ..AnalysisSettings::default()
     };
-    let previous = (frame == "rotor_speed_drag").then(|| {
-        analyse(&h, &p.with_rotor_speed(29.9), &settings).unwrap_or_else(|e| panic!("{e}"))
-    });
+    let before = match frame {
+        "rotor_speed_drag" => Some(p.with_rotor_speed(29.9)),
+        "southwell_drag" => Some(p.with_southwell(p.southwell_front - 0.05)),
+        _ => None,
+    };
+    let previous = before.map(|q| analyse(&h, &q, &settings).unwrap_or_else(|e| panic!("{e}")));
     bencher.bench(|| {
         tandem::analysis::analyse_from(divan::black_box(&h), &p, &settings, previous.as_ref())
     });
