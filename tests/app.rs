@@ -835,6 +835,22 @@ fn the_structure_tab_fits_its_panel_at_every_size_and_on_a_phone() {
                 "{size:?}: {name}: {rect:?} in {lower:?}"
             );
         }
+        // With the coupled modes' table open (wider than a phone), the plots still fit the
+        // panel's width.
+        let header = "coupled modes with N = 1 per component (8 coordinates)";
+        if harness.query_by_label("mode 1").is_none() {
+            harness.get_by_label_contains(header).click();
+            harness.run_steps(2);
+        }
+        let _ = harness.get_by_label("mode 1");
+        let rects = tandem::app::layout::rects(&harness.ctx);
+        for name in ["structure.convergence", "structure.component_modes"] {
+            let rect = rects.get(name).unwrap_or_else(|| panic!("{name} drawn"));
+            assert!(
+                rect.min.x >= lower.min.x - 0.5 && rect.max.x <= lower.max.x + 0.5,
+                "{size:?}, table open: {name}: {rect:?} in {lower:?}"
+            );
+        }
     }
 }
 
@@ -986,14 +1002,17 @@ fn the_structure_tab_opens_the_example_and_shows_its_modes() {
         .clone();
     assert_eq!(coupled.modes.elastic.len(), 11);
     assert_eq!(coupled.southwell, overlay.southwell[k]);
-    // The table is under the plots, out of the panel's view: an accessibility click (a
-    // screen reader's) reaches it there.
-    harness.get_by_label("mode 9").click_accesskit();
+    // Under a one-line header, closed in a panel this short.
+    harness
+        .get_by_label_contains("coupled modes with N = 2/3/3 per component (13 coordinates)")
+        .click();
+    harness.run();
+    harness.get_by_label("mode 9").click();
     harness.run_steps(2);
     assert_eq!(harness.state().state.structural_mode, Some(8));
     let mode = &coupled.modes.elastic[8];
     let _ = harness.get_by_label(&format!(
-        "Mode 9 ({:?}) at {:.2} rad/s, 2/3/3 modes per component",
+        "Mode 9 ({:?}) at {:.2} rad/s, N = 2/3/3 per component",
         mode.symmetry, mode.frequency
     ));
     let (name, what) = coupled.synthesis.coordinate_name(mode.dominant);

@@ -184,7 +184,7 @@ fn structural_title(
 ) -> String {
     let omega = inputs.analysis.parameters.rotor_speed;
     format!(
-        "Mode {} ({:?}) at {}, {} modes per component",
+        "Mode {} ({:?}) at {}, N = {} per component",
         Condition::of(omega).first_mode_number() + index,
         mode.symmetry,
         inputs

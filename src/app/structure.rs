@@ -92,21 +92,26 @@ pub fn structure_ui(ui: &mut Ui, inputs: Inputs<'_>) -> Vec<Action> {
     egui::ScrollArea::both()
         .id_salt("structure")
         .show(ui, |ui| {
-            // The plots first (what the tab answers), the numbers below them; side by side
-            // where there is room for both.
-            let height = (0.55 * ui.available_height() - 30.0).clamp(100.0, 260.0);
-            if ui.available_width() >= SIDE_BY_SIDE_WIDTH {
-                ui.columns(2, |columns| {
-                    convergence_plot_ui(&mut columns[0], structure, height);
-                    component_modes_plot_ui(&mut columns[1], inputs, structure, height);
-                });
-            } else {
-                convergence_plot_ui(ui, structure, height);
-                component_modes_plot_ui(ui, inputs, structure, height);
-            }
+            // The coupled modes of the chosen N first, one line when closed (open where the
+            // tab is tall and wide); then the plots (what the tab answers), side by side where
+            // there is room, within the panel however wide the table made the content; the
+            // numbers below them.
+            let width = ui.available_width();
             if let Some(coupled) = &structure.coupled {
                 actions.extend(coupled_modes_ui(ui, inputs, coupled));
             }
+            let height = (0.55 * ui.available_height() - 30.0).clamp(100.0, 260.0);
+            ui.allocate_ui(egui::vec2(width, 2.0 * height + 60.0), |ui| {
+                if width >= SIDE_BY_SIDE_WIDTH {
+                    ui.columns(2, |columns| {
+                        convergence_plot_ui(&mut columns[0], structure, height);
+                        component_modes_plot_ui(&mut columns[1], inputs, structure, height);
+                    });
+                } else {
+                    convergence_plot_ui(ui, structure, height);
+                    component_modes_plot_ui(ui, inputs, structure, height);
+                }
+            });
             tables_ui(ui, structure);
         });
     actions
@@ -121,17 +126,36 @@ const COUPLED_HOVER: &str = "The coupled system with N bending modes of each com
 fn coupled_modes_ui(ui: &mut Ui, inputs: Inputs<'_>, coupled: &CoupledModes) -> Vec<Action> {
     let omega = inputs.analysis.parameters.rotor_speed;
     let units = inputs.state.units;
-    let unit = units.frequency;
-    let first = Condition::of(omega).first_mode_number();
-    ui.label(format!(
-        "coupled modes with {} modes per component ({} coordinates) at Ω = {:.1} {}",
+    let title = format!(
+        "coupled modes with N = {} per component ({} coordinates) at Ω = {:.1} {}",
         coupled.bending_modes,
         coupled.synthesis.coordinates(),
         omega * units.rotor_speed.scale(),
         units.rotor_speed.symbol()
-    ))
-    .on_hover_text(COUPLED_HOVER);
+    );
     let mut actions = Vec::new();
+    let header = egui::CollapsingHeader::new(title)
+        .id_salt("structure.coupled")
+        .default_open(ui.available_height() >= OPEN_HEIGHT && ui.available_width() >= OPEN_WIDTH)
+        .show(ui, |ui| coupled_table_ui(ui, inputs, coupled, &mut actions));
+    header.header_response.on_hover_text(COUPLED_HOVER);
+    actions
+}
+
+/// The smallest tab that opens with the coupled modes shown, pt: in a smaller one the plots
+/// come first (the table is as wide as a phone).
+const OPEN_HEIGHT: f32 = 480.0;
+const OPEN_WIDTH: f32 = 440.0;
+
+fn coupled_table_ui(
+    ui: &mut Ui,
+    inputs: Inputs<'_>,
+    coupled: &CoupledModes,
+    actions: &mut Vec<Action>,
+) {
+    let omega = inputs.analysis.parameters.rotor_speed;
+    let unit = inputs.state.units.frequency;
+    let first = Condition::of(omega).first_mode_number();
     Grid::new("structure_coupled").striped(true).show(ui, |ui| {
         for header in ["mode", "", "exact", "Southwell", "mostly"] {
             ui.label(RichText::new(header).strong());
@@ -163,7 +187,6 @@ fn coupled_modes_ui(ui: &mut Ui, inputs: Inputs<'_>, coupled: &CoupledModes) -> 
             ui.end_row();
         }
     });
-    actions
 }
 
 fn tables_ui(ui: &mut Ui, structure: &StructureAnalysis) {
