@@ -500,8 +500,10 @@ impl ModeShapeView {
         if self.motion == Motion::Mode {
             ui.checkbox(&mut self.superpose, "all modes")
                 .on_hover_text("Superpose every mode, each moving at its true relative frequency");
-            ui.checkbox(&mut self.uncoupled, "show uncoupled")
+            let uncoupled = ui
+                .checkbox(&mut self.uncoupled, "show uncoupled")
                 .on_hover_text(UNCOUPLED_HOVER);
+            layout::record(ui.ctx(), "mode_shape.uncoupled", uncoupled.rect);
         }
         let (low, high) = AMPLITUDE_RANGE;
         // A slider is laid out as a row of its own, which does not wrap: make room first.

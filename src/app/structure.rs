@@ -138,6 +138,7 @@ fn coupled_modes_ui(ui: &mut Ui, inputs: Inputs<'_>, coupled: &CoupledModes) -> 
         .id_salt("structure.coupled")
         .default_open(ui.available_height() >= OPEN_HEIGHT && ui.available_width() >= OPEN_WIDTH)
         .show(ui, |ui| coupled_table_ui(ui, inputs, coupled, &mut actions));
+    layout::record(ui.ctx(), "structure.coupled", header.header_response.rect);
     header.header_response.on_hover_text(COUPLED_HOVER);
     actions
 }

@@ -458,6 +458,15 @@ try {
     writeFileSync(join(out, 'recompute-structure.json'), JSON.stringify(structureSummary, null, 2));
     console.log(`per-frame recompute in wasm, structural model, N = 3 overlay: ${JSON.stringify(structureSummary)}`);
     check('dragging Ω with a structural model re-solves without error', dragTimes.length > 0 && structureErrors.length === 0, structureErrors.join(' | '));
+    // The N = 3 coupled modes: open their table, draw one with its uncoupled component.
+    const opened = JSON.parse((await structurePage.textContent('#layout')) || '{}');
+    if (!opened['structure.coupled_mode_9']) await click(structurePage, 'structure.coupled');
+    await click(structurePage, 'structure.coupled_mode_9');
+    await click(structurePage, 'mode_shape.uncoupled');
+    await sleep(600);
+    await structurePage.screenshot({ path: join(out, 'structure-coupled-mode.png') });
+    const drawn = JSON.parse((await structurePage.textContent('#layout')) || '{}');
+    check('a coupled mode of the N = 3 model is drawn from the Structure tab', Boolean(drawn['structure.coupled_mode_9']) && structureErrors.length === 0, structureErrors.join(' | '));
     await structureContext.close();
   }
 
