@@ -1124,4 +1124,12 @@ fn sliders_do_not_move_values_nobody_touched() {
     let before = harness.state().state.parameters;
     harness.run_steps(3);
     assert_eq!(harness.state().state.parameters, before);
+    // The rotors' K differ: each has its slider, and setting one leaves the other.
+    harness
+        .get_by_role_and_label(Role::Slider, "Southwell K_R")
+        .set_value_accesskit(7.0);
+    harness.run_steps(2);
+    let p = harness.state().state.parameters;
+    assert_eq!((p.southwell_front, p.southwell_rear), (5.198, 7.0));
+    assert!(harness.query_by_label("Southwell K").is_none());
 }

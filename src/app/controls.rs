@@ -36,6 +36,8 @@ pub struct Status<'a> {
 pub const ROTOR_SPEED: &str = "Rotor speed Ω";
 pub const FUSELAGE_FREQUENCY: &str = "Fuselage ω_f1";
 pub const SOUTHWELL: &str = "Southwell K";
+pub const SOUTHWELL_FRONT: &str = "Southwell K_F";
+pub const SOUTHWELL_REAR: &str = "Southwell K_R";
 pub const DAMPING: &str = "Damping g_h";
 pub const FREQUENCY_UNIT: &str = "Frequency unit";
 pub const ROTOR_SPEED_UNIT: &str = "Rotor speed unit";
@@ -94,6 +96,9 @@ const FUSELAGE_HOVER: &str = "ω_f,1: first free-free bending frequency of the u
 const SOUTHWELL_HOVER: &str = "K_F,1 = K_R,1: Southwell coefficient of the blades' first \
     bending mode, both rotors (Table I: 6.2). Rotating blade frequency √(ω_1² + K Ω²). Fig. 5 \
     sweeps it.";
+const SOUTHWELL_EACH_HOVER: &str = "K_F,1 and K_R,1: the rotors' blades have their own \
+    Southwell coefficients here (e.g. each from its structure). Rotating blade frequency \
+    √(ω_1² + K Ω²). Fig. 5 sweeps one K for both.";
 const DAMPING_HOVER: &str = "g_h: structural damping, multiplying the whole stiffness \
     K(1 + i g). The paper's response curves use 0.1.";
 const PRESET_HOVER: &str = "tn3849: Table I as printed. tn3849-authors: with l_cg/l = 0.465, \
@@ -262,21 +267,43 @@ fn fuselage_ui(ui: &mut Ui, units: Units, p: &mut Parameters) {
     .on_hover_text(FUSELAGE_HOVER);
 }
 
+/// One K slider for both rotors, as in the paper; two where the rotors' K differ (a model
+/// whose blades' K come from their structures), so that neither is moved to the other's.
 fn southwell_ui(ui: &mut Ui, p: &mut Parameters) {
-    let mut southwell = p.southwell_front;
+    if p.southwell_front == p.southwell_rear {
+        let mut southwell = p.southwell_front;
+        if southwell_slider_ui(ui, &mut southwell, SOUTHWELL, SOUTHWELL_HOVER) {
+            *p = p.with_southwell(southwell);
+        }
+    } else {
+        southwell_slider_ui(
+            ui,
+            &mut p.southwell_front,
+            SOUTHWELL_FRONT,
+            SOUTHWELL_EACH_HOVER,
+        );
+        southwell_slider_ui(
+            ui,
+            &mut p.southwell_rear,
+            SOUTHWELL_REAR,
+            SOUTHWELL_EACH_HOVER,
+        );
+    }
+}
+
+/// Whether the slider `label` changed `southwell`.
+fn southwell_slider_ui(ui: &mut Ui, southwell: &mut f64, label: &str, hover: &str) -> bool {
     let (low, high) = ranges::SOUTHWELL;
     let response = ui.add(
-        Slider::new(&mut southwell, low..=high)
-            .text(SOUTHWELL)
+        Slider::new(southwell, low..=high)
+            .text(label)
             // Never clamped: a clamping slider also rounds the shown value to its step,
             // which would move a K (and the rear rotor's with it) that nobody touched.
             .clamping(egui::SliderClamping::Never)
             .step_by(0.05),
     );
-    record_slider(ui, SOUTHWELL, &response);
-    if response.on_hover_text(SOUTHWELL_HOVER).changed() {
-        *p = p.with_southwell(southwell);
-    }
+    record_slider(ui, label, &response);
+    response.on_hover_text(hover).changed()
 }
 
 fn damping_ui(ui: &mut Ui, p: &mut Parameters) {
