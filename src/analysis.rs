@@ -171,7 +171,7 @@ fn prepare(rotor: &crate::model::Rotor) -> Result<Option<PreparedBlade>, SolveEr
     rotor
         .structure
         .as_ref()
-        .map(|_| PreparedBlade::new(rotor, STRUCTURE_MODES))
+        .map(|_| PreparedBlade::new(rotor, CONVERGENCE_MODES))
         .transpose()
 }
 
@@ -218,10 +218,16 @@ impl StructureAnalysis {
                 })
                 .transpose()?,
         };
+        let (front, rear) = (at_omega(&prepared[0])?, at_omega(&prepared[1])?);
         let complete = rotors.iter().all(|r| r.structure.is_some()) && fuselage.is_some();
         let parts = if complete {
             Some(Synthesized::new(
-                helicopter, parameters, settings, forcing, previous,
+                helicopter,
+                parameters,
+                settings,
+                forcing,
+                previous,
+                front.as_ref().zip(rear.as_ref()),
             )?)
         } else {
             None
@@ -238,8 +244,8 @@ impl StructureAnalysis {
             None => (None, Vec::new(), None, None, None, None),
         };
         Ok(Some(Self {
-            front: at_omega(&prepared[0])?,
-            rear: at_omega(&prepared[1])?,
+            front,
+            rear,
             prepared,
             fuselage,
             component_modes,
@@ -264,13 +270,15 @@ struct Synthesized {
 }
 
 impl Synthesized {
-    /// At the parameters' Ω, what does not depend on it taken from `previous`.
+    /// At the parameters' Ω, what does not depend on it taken from `previous`; `blades`: the
+    /// blades' modes already solved at Ω, if any.
     fn new(
         helicopter: &Helicopter,
         parameters: &Parameters,
         settings: &AnalysisSettings,
         forcing: &[f64],
         previous: Option<&StructureAnalysis>,
+        blades: Option<(&BladeModes, &BladeModes)>,
     ) -> Result<Self, SolveError> {
         let omega = parameters.rotor_speed;
         let (rotor_speed_range, bending_modes) =
@@ -316,9 +324,16 @@ impl Synthesized {
                     Synthesis::new(helicopter, &modes.truncated_each(bending_modes))?,
                 ),
             };
+        // The blades at Ω are the Structure tab's, solved once for both.
+        let solved =
+            blades.and_then(|(front, rear)| modes.turning_from(front, rear, bending_modes));
+        let turning = match solved {
+            Some(turning) => turning,
+            None => modes.turning(helicopter, bending_modes, omega)?,
+        };
         let coupled = CoupledModes::new(
             helicopter,
-            &modes,
+            &turning,
             bending_modes,
             &southwell,
             parameters,
@@ -337,11 +352,11 @@ impl Synthesized {
 }
 
 impl CoupledModes {
-    /// The modes at the parameters' Ω from the component modes at rest (`at_rest`, the
-    /// Southwell form's, whose synthesis is `southwell`), the blades' recomputed at Ω.
+    /// The modes at the parameters' Ω from the component modes there (`turning`: the blades'
+    /// recomputed at Ω); `southwell` is the Southwell form's synthesis.
     fn new(
         helicopter: &Helicopter,
-        at_rest: &ComponentModes,
+        turning: &ComponentModes,
         bending_modes: BendingModes,
         southwell: &Synthesis,
         parameters: &Parameters,
@@ -349,8 +364,7 @@ impl CoupledModes {
         forcing: &[f64],
     ) -> Result<Self, SolveError> {
         let omega = parameters.rotor_speed;
-        let turning = at_rest.turning(helicopter, bending_modes, omega)?;
-        let synthesis = Synthesis::new(helicopter, &turning)?;
+        let synthesis = Synthesis::new(helicopter, turning)?;
         let modes = synthesis.modes(omega)?;
         let response =
             synthesis.response_curve(&modes, response, parameters.structural_damping, forcing)?;

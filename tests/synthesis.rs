@@ -143,7 +143,34 @@ fn the_analysis_of_a_model_with_structure() {
     let [_, exact] = tandem::solver::synthesis::southwell_and_exact(&h, BendingModes::all(1), 30.0)
         .expect("Ω = 30");
     assert_eq!(campbell.exact[k], exact);
-    assert_eq!(structure.front.as_ref().expect("front").modes.len(), 3);
+    assert_eq!(
+        structure.front.as_ref().expect("front").modes.len(),
+        CONVERGENCE_MODES
+    );
+    // The coupled modes at Ω with 2/3/3 modes, from the blades the tab solved at Ω: the same
+    // as solving the blades again.
+    let counts = BendingModes {
+        fuselage: 2,
+        front: 3,
+        rear: 3,
+    };
+    let with_counts = AnalysisSettings {
+        structure_modes: counts,
+        ..settings
+    };
+    let analysed = analyse(&h, &p, &with_counts).expect("analysis");
+    let coupled = analysed
+        .structure
+        .as_ref()
+        .and_then(|s| s.coupled.as_ref())
+        .expect("coupled modes");
+    let at_rest = ComponentModes::from_structure(&h, CONVERGENCE_MODES, BladeModes::Southwell, 0.0)
+        .expect("modes");
+    let turning = at_rest.turning(&h, counts, p.rotor_speed).expect("turning");
+    let cold = tandem::solver::synthesis::Synthesis::new(&h, &turning)
+        .and_then(|s| s.modes(p.rotor_speed))
+        .expect("cold");
+    assert_eq!(coupled.modes, cold);
     let dragged = p.with_rotor_speed(25.0);
     let incremental = analyse_from(&h, &dragged, &settings, Some(&full)).expect("incremental");
     assert_eq!(incremental, analyse(&h, &dragged, &settings).expect("full"));

@@ -11,6 +11,11 @@
 //!    own cell of [`layout::grid`] from that one result and return actions (the Campbell
 //!    cursor's [`Action::SetRotorSpeed`], a clicked mode), applied after them.
 //!
+//! A model with structural tables takes the same path: the analysis's
+//! [`analysis::StructureAnalysis`] then also holds the coupled modes at Ω with N modes per
+//! component ([`analysis::CoupledModes`]), which the Structure tab lists, the mode-shape panel
+//! draws when one is chosen there (`AppState::structural_mode`) and the response panel adds.
+//!
 //! No panel solves anything or writes the state; each keeps its own view state ([`Views`]).
 //! Nothing changes and nothing animates: no repaint is requested, the app idles. `session`
 //! turns the state into a saved state or a link and back; `platform` holds what differs between

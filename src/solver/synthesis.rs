@@ -199,6 +199,41 @@ impl ComponentModes {
             .truncated_each(counts))
     }
 
+    /// [`Self::turning`] from each blade's modes already solved at one rotor speed (as many as
+    /// `counts` asks at least, else `None`): the same modes, no finite elements solved again.
+    pub fn turning_from(
+        &self,
+        front: &super::structure::BladeModes,
+        rear: &super::structure::BladeModes,
+        counts: BendingModes,
+    ) -> Option<Self> {
+        let blade = |solved: &super::structure::BladeModes, n: usize| {
+            (solved.modes.len() >= n).then(|| {
+                solved
+                    .modes
+                    .iter()
+                    .take(n)
+                    .map(|m| ComponentMode {
+                        frequency: m.frequency,
+                        southwell: 0.0,
+                        ordinates: m.ordinates.clone(),
+                    })
+                    .collect()
+            })
+        };
+        let same_speed = front.rotor_speed == rear.rotor_speed;
+        Some(Self {
+            fuselage: self
+                .fuselage
+                .iter()
+                .take(counts.fuselage)
+                .cloned()
+                .collect(),
+            front: blade(front, counts.front).filter(|_| same_speed)?,
+            rear: blade(rear, counts.rear)?,
+        })
+    }
+
     /// [`Self::from_structure`] with `counts.fuselage` fuselage modes, and so on.
     pub fn from_structure_each(
         helicopter: &Helicopter,
