@@ -251,61 +251,7 @@ impl Beam {
         elements: usize,
         count: usize,
     ) -> Result<BeamModes, SolveError> {
-        self.check(elements)?;
-        let (mass, elastic, geometric) = self.matrices(elements);
-        let stiffness = elastic + &geometric * rotor_speed.powi(2);
-        // The root's conditions: the held degrees of freedom are dropped.
-        let held: &[usize] = match self.root {
-            Root::Clamped => &[0, 1],
-            Root::Hinged => &[0],
-            Root::Free => &[],
-        };
-        let free: Vec<usize> = (0..mass.nrows()).filter(|i| !held.contains(i)).collect();
-        let pick = |a: &DMatrix<f64>| a.select_rows(&free).select_columns(&free);
-        let (mass_f, stiffness_f, geometric_f) = (pick(&mass), pick(&stiffness), pick(&geometric));
-        let rigid: Vec<DVector<f64>> = self
-            .rigid_vectors(elements)
-            .iter()
-            .map(|r| r.select_rows(&free))
-            .collect();
-        // A rigid mode does not bend: only the tension does work on it (the elastic part is
-        // zero exactly, not to rounding).
-        let rigid_frequencies = rigid
-            .iter()
-            .map(|r| {
-                let k = r.dot(&(&geometric_f * r)) * rotor_speed.powi(2);
-                let m = r.dot(&(&mass_f * r));
-                (k / m).max(0.0).sqrt()
-            })
-            .collect();
-        // The subspace mass-orthogonal to the rigid modes: v = B u.
-        let basis = complement(&mass_f, &rigid)?;
-        let reduced_mass = basis.transpose() * &mass_f * &basis;
-        let reduced_stiffness = basis.transpose() * &stiffness_f * &basis;
-        let (values, vectors) = generalized_eigen(&reduced_stiffness, &reduced_mass)?;
-        let mut order: Vec<usize> = (0..values.len()).collect();
-        order.sort_by(|&a, &b| values[a].total_cmp(&values[b]));
-        let elastic = order
-            .into_iter()
-            .take(count)
-            .map(|k| {
-                let reduced = &basis * vectors.column(k);
-                let mut dofs = vec![0.0; mass.nrows()];
-                for (value, &i) in reduced.iter().zip(&free) {
-                    dofs[i] = *value;
-                }
-                BeamMode {
-                    frequency: values[k].max(0.0).sqrt(),
-                    dofs: normalized(dofs),
-                }
-            })
-            .collect();
-        let h = self.length / elements as f64;
-        Ok(BeamModes {
-            nodes: (0..=elements).map(|i| i as f64 * h).collect(),
-            rigid: rigid_frequencies,
-            elastic,
-        })
+        BeamSystem::new(self, elements)?.modes(rotor_speed, count)
     }
 
     fn check(&self, elements: usize) -> Result<(), SolveError> {
@@ -378,6 +324,117 @@ impl Tension<'_> {
 /// Most elements a beam is cut into.
 pub const MAX_ELEMENTS: usize = 400;
 
+/// A beam's finite-element system with all that does not depend on the rotor speed formed
+/// once: the held degrees of freedom dropped, the subspace v = B u mass-orthogonal to the rigid
+/// modes, and there, with Bᵀ M B = L Lᵀ, the elastic and geometric stiffness of the standard
+/// problem L⁻¹ Bᵀ (E + Ω² G) B L⁻ᵀ. A rotor speed then costs one symmetric eigenproblem.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BeamSystem {
+    /// Degrees of freedom of the whole mesh, and those not held at the root.
+    dofs: usize,
+    free: Vec<usize>,
+    /// L⁻ᵀ then B: from the standard problem's vectors to the free degrees of freedom.
+    back: DMatrix<f64>,
+    elastic: DMatrix<f64>,
+    geometric: DMatrix<f64>,
+    /// Each rigid mode's rᵀ G r / rᵀ M r: its frequency is Ω times the root of it.
+    rigid: Vec<f64>,
+    nodes: Vec<f64>,
+}
+
+impl BeamSystem {
+    /// `beam` meshed with `elements` elements.
+    pub fn new(beam: &Beam, elements: usize) -> Result<Self, SolveError> {
+        beam.check(elements)?;
+        let (mass, elastic, geometric) = beam.matrices(elements);
+        if [&mass, &elastic, &geometric]
+            .iter()
+            .any(|m| m.iter().any(|x| !x.is_finite()))
+        {
+            return Err(SolveError::NonFinite("beam matrices"));
+        }
+        // The root's conditions: the held degrees of freedom are dropped.
+        let held: &[usize] = match beam.root {
+            Root::Clamped => &[0, 1],
+            Root::Hinged => &[0],
+            Root::Free => &[],
+        };
+        let free: Vec<usize> = (0..mass.nrows()).filter(|i| !held.contains(i)).collect();
+        let pick = |a: &DMatrix<f64>| a.select_rows(&free).select_columns(&free);
+        let (mass_f, elastic_f, geometric_f) = (pick(&mass), pick(&elastic), pick(&geometric));
+        let rigid_vectors: Vec<DVector<f64>> = beam
+            .rigid_vectors(elements)
+            .iter()
+            .map(|r| r.select_rows(&free))
+            .collect();
+        // A rigid mode does not bend: only the tension does work on it (the elastic part is
+        // zero exactly, not to rounding).
+        let rigid = rigid_vectors
+            .iter()
+            .map(|r| r.dot(&(&geometric_f * r)) / r.dot(&(&mass_f * r)))
+            .collect();
+        let basis = complement(&mass_f, &rigid_vectors)?;
+        let reduced = |a: &DMatrix<f64>| basis.transpose() * a * &basis;
+        let l_inverse = reduced(&mass_f)
+            .cholesky()
+            .ok_or(SolveError::NotPositiveDefinite("beam mass matrix"))?
+            .l()
+            .try_inverse()
+            .ok_or(SolveError::Singular("beam mass matrix"))?;
+        let standard = |a: &DMatrix<f64>| {
+            let a = &l_inverse * reduced(a) * l_inverse.transpose();
+            (&a + a.transpose()) * 0.5
+        };
+        let h = beam.length / elements as f64;
+        Ok(Self {
+            dofs: mass.nrows(),
+            elastic: standard(&elastic_f),
+            geometric: standard(&geometric_f),
+            back: &basis * l_inverse.transpose(),
+            free,
+            rigid,
+            nodes: (0..=elements).map(|i| i as f64 * h).collect(),
+        })
+    }
+
+    /// The modes at rotor speed `rotor_speed`, the `count` lowest elastic ones.
+    pub fn modes(&self, rotor_speed: f64, count: usize) -> Result<BeamModes, SolveError> {
+        let w2 = rotor_speed * rotor_speed;
+        let a = &self.elastic + &self.geometric * w2;
+        if a.iter().any(|x| !x.is_finite()) {
+            return Err(SolveError::NonFinite("beam matrices"));
+        }
+        let eigen = SymmetricEigen::try_new(a, 1e-14, 10_000).ok_or(SolveError::NoConvergence)?;
+        let values = &eigen.eigenvalues;
+        let mut order: Vec<usize> = (0..values.len()).collect();
+        order.sort_by(|&a, &b| values[a].total_cmp(&values[b]));
+        let elastic = order
+            .into_iter()
+            .take(count)
+            .map(|k| {
+                let reduced = &self.back * eigen.eigenvectors.column(k);
+                let mut dofs = vec![0.0; self.dofs];
+                for (value, &i) in reduced.iter().zip(&self.free) {
+                    dofs[i] = *value;
+                }
+                BeamMode {
+                    frequency: values[k].max(0.0).sqrt(),
+                    dofs: normalized(dofs),
+                }
+            })
+            .collect();
+        Ok(BeamModes {
+            nodes: self.nodes.clone(),
+            rigid: self
+                .rigid
+                .iter()
+                .map(|q| (q * w2).max(0.0).sqrt())
+                .collect(),
+            elastic,
+        })
+    }
+}
+
 /// A basis (columns) of the vectors v with rᵀ M v = 0 for every r in `rigid`: the identity with
 /// the rows of one pivot degree of freedom per constraint eliminated.
 fn complement(mass: &DMatrix<f64>, rigid: &[DVector<f64>]) -> Result<DMatrix<f64>, SolveError> {
@@ -417,30 +474,6 @@ fn complement(mass: &DMatrix<f64>, rigid: &[DVector<f64>]) -> Result<DMatrix<f64
         }
     }
     Ok(basis)
-}
-
-/// K v = λ M v for symmetric K and positive definite M: λ and the vectors (columns).
-pub(crate) fn generalized_eigen(
-    stiffness: &DMatrix<f64>,
-    mass: &DMatrix<f64>,
-) -> Result<(Vec<f64>, DMatrix<f64>), SolveError> {
-    if stiffness.iter().chain(mass.iter()).any(|x| !x.is_finite()) {
-        return Err(SolveError::NonFinite("beam matrices"));
-    }
-    let cholesky = mass
-        .clone()
-        .cholesky()
-        .ok_or(SolveError::NotPositiveDefinite("beam mass matrix"))?;
-    let l = cholesky.l();
-    let l_inverse = l
-        .clone()
-        .try_inverse()
-        .ok_or(SolveError::Singular("beam mass matrix"))?;
-    let a = &l_inverse * stiffness * l_inverse.transpose();
-    let a = (&a + a.transpose()) * 0.5;
-    let eigen = SymmetricEigen::try_new(a, 1e-14, 10_000).ok_or(SolveError::NoConvergence)?;
-    let vectors = l_inverse.transpose() * eigen.eigenvectors;
-    Ok((eigen.eigenvalues.iter().copied().collect(), vectors))
 }
 
 /// Scaled so that the largest |w| is 1, positive at the tip.

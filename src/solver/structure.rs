@@ -5,7 +5,7 @@
 use serde::Serialize;
 
 use super::SolveError;
-use super::beam::{Beam, BeamMode, BeamModes, Root, Section};
+use super::beam::{Beam, BeamMode, BeamModes, BeamSystem, Root, Section};
 use crate::model::{FieldError, Fuselage, Hinge, ModelFile, Rotor};
 
 /// Elements a component is cut into: under 1e-4 on the frequencies of the first three modes of
@@ -105,6 +105,8 @@ pub fn blade_modes(
 #[derive(Debug, Clone, PartialEq)]
 pub struct PreparedBlade {
     beam: Beam,
+    /// Its finite elements with what does not depend on Ω formed once.
+    system: BeamSystem,
     count: usize,
     at_rest: BeamModes,
     rayleigh: Vec<f64>,
@@ -117,7 +119,8 @@ impl PreparedBlade {
     pub fn new(rotor: &Rotor, count: usize) -> Result<Self, SolveError> {
         let beam = blade_beam(rotor)
             .ok_or_else(|| SolveError::Beam("the rotor has no [structure] table".into()))?;
-        let at_rest = beam.modes(0.0, ELEMENTS, count)?;
+        let system = BeamSystem::new(&beam, ELEMENTS)?;
+        let at_rest = system.modes(0.0, count)?;
         let (mass, _, geometric) = beam.matrices(ELEMENTS);
         let rayleigh = at_rest
             .elastic
@@ -129,6 +132,7 @@ impl PreparedBlade {
             .collect();
         Ok(Self {
             beam,
+            system,
             count,
             at_rest,
             rayleigh,
@@ -143,7 +147,7 @@ impl PreparedBlade {
                 "rotor speed must be >= 0, got {rotor_speed}"
             )));
         }
-        let rotating = self.beam.modes(rotor_speed, ELEMENTS, self.count)?;
+        let rotating = self.system.modes(rotor_speed, self.count)?;
         let modes = self
             .at_rest
             .elastic
