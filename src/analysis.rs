@@ -326,16 +326,22 @@ impl Synthesized {
             };
         // The blades at Ω are the Structure tab's, solved once for both.
         let solved =
-            blades.and_then(|(front, rear)| modes.turning_from(front, rear, bending_modes));
+            blades.and_then(|(front, rear)| modes.turning_from(front, rear, bending_modes, omega));
         let turning = match solved {
             Some(turning) => turning,
             None => modes.turning(helicopter, bending_modes, omega)?,
+        };
+        // With the same N for all three, the convergence has the Southwell form's frequencies.
+        let same = bending_modes.largest();
+        let southwell_frequencies = match same.checked_sub(1).and_then(|i| convergence.get(i)) {
+            Some(f) if bending_modes == BendingModes::all(same) => f.clone(),
+            _ => southwell.frequencies(omega)?,
         };
         let coupled = CoupledModes::new(
             helicopter,
             &turning,
             bending_modes,
-            &southwell,
+            southwell_frequencies,
             parameters,
             &settings.response,
             forcing,
@@ -353,12 +359,12 @@ impl Synthesized {
 
 impl CoupledModes {
     /// The modes at the parameters' Ω from the component modes there (`turning`: the blades'
-    /// recomputed at Ω); `southwell` is the Southwell form's synthesis.
+    /// recomputed at Ω); `southwell`: the Southwell form's frequencies there.
     fn new(
         helicopter: &Helicopter,
         turning: &ComponentModes,
         bending_modes: BendingModes,
-        southwell: &Synthesis,
+        southwell: Vec<f64>,
         parameters: &Parameters,
         response: &ResponseSettings,
         forcing: &[f64],
@@ -370,8 +376,8 @@ impl CoupledModes {
             synthesis.response_curve(&modes, response, parameters.structural_damping, forcing)?;
         Ok(Self {
             bending_modes,
-            southwell: southwell.frequencies(omega)?,
             modes,
+            southwell,
             response,
             synthesis,
         })

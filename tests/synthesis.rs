@@ -483,3 +483,48 @@ fn one_given_mode_each_gives_the_papers_modes_shapes_and_response() {
         }
     }
 }
+
+/// With 2/3/3 modes: the coordinates' names in order (b0, b0bar, a0, c0, b1–b2, a1–a3, c1–c3,
+/// wf), and a vector on a_3 alone is the blades' third bending mode, uncoupled at the front
+/// blade's own third frequency at Ω (the blade solved by itself).
+#[test]
+fn the_coordinates_are_named_and_a_blade_mode_alone_is_its_own() {
+    use tandem::solver::shape::Component;
+    use tandem::solver::structure::blade_modes;
+    use tandem::solver::synthesis::Synthesis;
+    let h = example();
+    let omega = 30.0;
+    let counts = BendingModes {
+        fuselage: 2,
+        front: 3,
+        rear: 3,
+    };
+    let at_rest = ComponentModes::from_structure(&h, 4, BladeModes::Southwell, 0.0).expect("modes");
+    let synthesis = Synthesis::new(&h, &at_rest.turning(&h, counts, omega).expect("turning"))
+        .expect("synthesis");
+    let names: Vec<String> = (0..synthesis.coordinates())
+        .map(|i| synthesis.coordinate_name(i).0)
+        .collect();
+    let expected = [
+        "b0", "b0bar", "a0", "c0", "b1", "b2", "a1", "a2", "a3", "c1", "c2", "c3", "wf",
+    ];
+    assert_eq!(names, expected);
+    assert_eq!(synthesis.coordinate_name(8).1, "front blade bending 3");
+    let mut q = vec![0.0; 13];
+    q[8] = 1.0;
+    let alone = synthesis.uncoupled(&q, omega);
+    assert_eq!(
+        (alone.component, alone.number),
+        (Component::BladeBending, 3)
+    );
+    assert_eq!(alone.coordinates, vec![8, 11]);
+    assert_eq!(alone.name(), "blade bending 3");
+    let own = blade_modes(&h.model.rotor.front, omega, 3).expect("blade");
+    assert!((alone.frequency - own.modes[2].frequency).abs() <= 1e-9 * alone.frequency);
+    let mut engine = vec![0.0; 13];
+    engine[12] = 1.0;
+    let alone = synthesis.uncoupled(&engine, omega);
+    assert_eq!(alone.component, Component::Engine);
+    let mount = h.engine.mount_frequency;
+    assert!((alone.frequency - mount).abs() <= 1e-12 * mount);
+}

@@ -199,14 +199,18 @@ impl ComponentModes {
             .truncated_each(counts))
     }
 
-    /// [`Self::turning`] from each blade's modes already solved at one rotor speed (as many as
+    /// [`Self::turning`] from each blade's modes already solved at `rotor_speed` (as many as
     /// `counts` asks at least, else `None`): the same modes, no finite elements solved again.
     pub fn turning_from(
         &self,
         front: &super::structure::BladeModes,
         rear: &super::structure::BladeModes,
         counts: BendingModes,
+        rotor_speed: f64,
     ) -> Option<Self> {
+        if front.rotor_speed != rotor_speed || rear.rotor_speed != rotor_speed {
+            return None;
+        }
         let blade = |solved: &super::structure::BladeModes, n: usize| {
             (solved.modes.len() >= n).then(|| {
                 solved
@@ -221,7 +225,6 @@ impl ComponentModes {
                     .collect()
             })
         };
-        let same_speed = front.rotor_speed == rear.rotor_speed;
         Some(Self {
             fuselage: self
                 .fuselage
@@ -229,7 +232,7 @@ impl ComponentModes {
                 .take(counts.fuselage)
                 .cloned()
                 .collect(),
-            front: blade(front, counts.front).filter(|_| same_speed)?,
+            front: blade(front, counts.front)?,
             rear: blade(rear, counts.rear)?,
         })
     }
