@@ -115,9 +115,10 @@ fn blade_from_structure(bencher: divan::Bencher, elements: usize) {
 /// the component modes at rest are computed once; a frame re-solves the synthesis.
 #[divan::bench(args = [1, 3])]
 fn synthesis_solve(bencher: divan::Bencher, n: usize) {
-    use tandem::solver::synthesis::{BladeModes, ComponentModes, frequencies};
+    use tandem::solver::synthesis::{BladeModeSource, ComponentModes, frequencies};
     let h = structure_example();
-    let modes = ComponentModes::from_structure(&h, n, BladeModes::Southwell, 30.0).expect("modes");
+    let modes =
+        ComponentModes::from_structure(&h, n, BladeModeSource::Southwell, 30.0).expect("modes");
     bencher.bench(|| frequencies(&h, divan::black_box(&modes), 30.0));
 }
 
@@ -125,9 +126,10 @@ fn synthesis_solve(bencher: divan::Bencher, n: usize) {
 /// component modes computed once: what `benches/synthesis_numpy.py` times in numpy.
 #[divan::bench(args = [1, 3])]
 fn synthesis_sweep_400(bencher: divan::Bencher, n: usize) {
-    use tandem::solver::synthesis::{BladeModes, ComponentModes, Synthesis};
+    use tandem::solver::synthesis::{BladeModeSource, ComponentModes, Synthesis};
     let h = structure_example();
-    let modes = ComponentModes::from_structure(&h, n, BladeModes::Southwell, 0.0).expect("modes");
+    let modes =
+        ComponentModes::from_structure(&h, n, BladeModeSource::Southwell, 0.0).expect("modes");
     let speeds = linspace(0.0, 40.0, 400);
     bencher.bench(|| {
         let synthesis = Synthesis::new(&h, divan::black_box(&modes)).expect("synthesis");

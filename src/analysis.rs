@@ -15,8 +15,8 @@ use crate::solver::response::{
 use crate::solver::structure::{BladeModes, FuselageBendingMode, PreparedBlade, fuselage_modes};
 use crate::solver::sweep::{Swept, TrackedSweep, sweep};
 use crate::solver::synthesis::{
-    BendingModes, BladeModes as SynthesisBlades, ComponentModes, StructureCampbell, Synthesis,
-    SynthesisModes, structure_campbell,
+    BendingModes, BladeModeSource, ComponentModes, StructureCampbell, Synthesis, SynthesisModes,
+    structure_campbell,
 };
 use crate::solver::trends::{RotorSpeedTrends, rotor_speed_trends};
 use crate::solver::{
@@ -189,7 +189,7 @@ impl StructureAnalysis {
         settings
             .structure_modes
             .validate(CONVERGENCE_MODES)
-            .map_err(SolveError::Beam)?;
+            .map_err(SolveError::Parameter)?;
         let model = &helicopter.model;
         let rotors = [&model.rotor.front, &model.rotor.rear];
         let any =
@@ -288,7 +288,7 @@ impl Synthesized {
             None => ComponentModes::from_structure(
                 helicopter,
                 CONVERGENCE_MODES,
-                SynthesisBlades::Southwell,
+                BladeModeSource::Southwell,
                 0.0,
             )?,
         };

@@ -132,7 +132,9 @@ fn parse_bending_modes(text: &str) -> Result<BendingModes, String> {
         },
         _ => return Err("one count (every component) or three (fuselage,front,rear)".into()),
     };
-    modes.validate(MAX_COMPONENT_MODES)?;
+    modes
+        .validate(MAX_COMPONENT_MODES)
+        .map_err(|e| e.to_string())?;
     Ok(modes)
 }
 
@@ -297,7 +299,7 @@ fn synthesis_modes(common: &Common, n: BendingModes) -> Result<String, String> {
     let title = format!(
         "{n} bending mode(s) per component from the structural tables, {} coordinates, \
          Omega = {omega} rad/s; blades by the Southwell form and recomputed at Omega (exact)",
-        5 + n.fuselage + n.front + n.rear
+        solver::Layout::from(n).count()
     );
     Ok(report::frequency_table(
         &title,
@@ -310,10 +312,11 @@ fn synthesis_modes(common: &Common, n: BendingModes) -> Result<String, String> {
 /// The synthesis's M, K₀ and K₂ (K(Ω) = K₀ + Ω² K₂) with N modes per component from the
 /// structure, the blades by the Southwell form.
 fn synthesis_matrices(common: &Common, n: BendingModes) -> Result<String, String> {
-    use solver::synthesis::{BladeModes, ComponentModes, matrices};
+    use solver::synthesis::{BladeModeSource, ComponentModes, matrices};
     let (helicopter, _) = common.load()?;
-    let modes = ComponentModes::from_structure_each(&helicopter, n, BladeModes::Southwell, 0.0)
-        .map_err(|e| format!("--bending-modes: {e}"))?;
+    let modes =
+        ComponentModes::from_structure_each(&helicopter, n, BladeModeSource::Southwell, 0.0)
+            .map_err(|e| format!("--bending-modes: {e}"))?;
     let (mass, at_rest) = matrices(&helicopter, &modes, 0.0);
     let (_, at_one) = matrices(&helicopter, &modes, 1.0);
     let rows = |m: &nalgebra::DMatrix<f64>| -> Vec<Vec<f64>> {
@@ -321,7 +324,7 @@ fn synthesis_matrices(common: &Common, n: BendingModes) -> Result<String, String
     };
     let document = serde_json::json!({
         "bending_modes": n,
-        "coordinates": modes.coordinates(),
+        "coordinates": modes.layout().count(),
         "mass": rows(&mass),
         "stiffness_at_rest": rows(&at_rest),
         "stiffness_per_omega_squared": rows(&(at_one - &at_rest)),
@@ -337,11 +340,12 @@ fn synthesis_response(
     frequencies: &[f64],
     n: BendingModes,
 ) -> Result<String, String> {
-    use solver::synthesis::{BladeModes, ComponentModes, Synthesis};
+    use solver::synthesis::{BladeModeSource, ComponentModes, Synthesis};
     let omega = parameters.rotor_speed;
-    let synthesis = ComponentModes::from_structure_each(helicopter, n, BladeModes::Exact, omega)
-        .and_then(|modes| Synthesis::new(helicopter, &modes))
-        .map_err(|e| format!("--bending-modes: {e}"))?;
+    let synthesis =
+        ComponentModes::from_structure_each(helicopter, n, BladeModeSource::Exact, omega)
+            .and_then(|modes| Synthesis::new(helicopter, &modes))
+            .map_err(|e| format!("--bending-modes: {e}"))?;
     let settings = ResponseSettings {
         case: args.case,
         hub_forces: args.hub_forces()?,
@@ -376,11 +380,12 @@ fn synthesis_response(
 /// Figs. 4 and 5 with N modes per component: the first fuselage mode's frequency or the
 /// blades' first-mode K swept, the coupled frequencies (ascending, the lowest six).
 fn synthesis_sweep(args: &SweepArgs, n: BendingModes) -> Result<String, String> {
-    use solver::synthesis::{BladeModes, ComponentModes};
+    use solver::synthesis::{BladeModeSource, ComponentModes};
     let (helicopter, parameters) = args.common.load()?;
     let omega = parameters.rotor_speed;
-    let base = ComponentModes::from_structure_each(&helicopter, n, BladeModes::Southwell, omega)
-        .map_err(|e| format!("--bending-modes: {e}"))?;
+    let base =
+        ComponentModes::from_structure_each(&helicopter, n, BladeModeSource::Southwell, omega)
+            .map_err(|e| format!("--bending-modes: {e}"))?;
     let (name, (from, to)) = match args.parameter {
         SweptName::FuselageFrequency => ("fuselage_frequency", ranges::FUSELAGE_BENDING_FREQUENCY),
         SweptName::Southwell => ("southwell", ranges::SOUTHWELL),
@@ -461,7 +466,7 @@ fn convergence(args: &ConvergenceArgs) -> Result<String, String> {
         let modes = solver::synthesis::ComponentModes::from_structure(
             &helicopter,
             n,
-            solver::synthesis::BladeModes::Southwell,
+            solver::synthesis::BladeModeSource::Southwell,
             omega,
         )
         .map_err(|e| format!("convergence: {e}"))?;

@@ -373,7 +373,7 @@ fn a_blade_s_given_mode_can_come_from_its_structure() {
         .and_then(|a| a.structure.as_ref())
         .and_then(|s| s.coupled.as_ref())
         .expect("coupled modes");
-    assert_eq!(coupled.synthesis.coordinates(), 10);
+    assert_eq!(coupled.synthesis.layout().count(), 10);
 }
 
 #[test]
@@ -1015,7 +1015,7 @@ fn the_structure_tab_opens_the_example_and_shows_its_modes() {
         "Mode 9 ({:?}) at {:.2} rad/s, N = 2/3/3 per component",
         mode.symmetry, mode.frequency
     ));
-    let (name, what) = coupled.synthesis.coordinate_name(mode.dominant);
+    let (name, what) = coupled.synthesis.layout().name(mode.dominant);
     let _ = harness.get_by_label(&format!("mostly {name}: {what}"));
     // Beside it, faint, the component mode it is mostly made of, moving alone.
     harness.get_by_label("show uncoupled").click();

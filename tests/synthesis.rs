@@ -2,7 +2,9 @@
 // A failed expectation is the test failing; pedantic lints are for the library and binary.
 #![allow(clippy::expect_used, clippy::unwrap_used, clippy::pedantic)]
 
-use tandem::solver::synthesis::{BendingModes, BladeModes, ComponentModes, frequencies, matrices};
+use tandem::solver::synthesis::{
+    BendingModes, BladeModeSource, ComponentModes, frequencies, matrices,
+};
 use tandem::solver::{self, Parameters};
 use tandem::{Helicopter, presets};
 
@@ -27,7 +29,7 @@ fn one_mode_each_is_the_eight_coordinate_system() {
                 .with_rotor_speed(omega)
                 .with_fuselage_bending_frequency(95.0);
             let given = ComponentModes::given(&h, &p);
-            assert_eq!(given.coordinates(), 8);
+            assert_eq!(given.layout().count(), 8);
             let (m, k) = matrices(&h, &given, omega);
             let k8 = solver::stiffness_matrix(&h, &p);
             for i in 0..8 {
@@ -60,9 +62,9 @@ fn more_modes_lower_the_frequencies_and_converge() {
     let omega = 30.0;
     let runs: Vec<Vec<f64>> = (1..=4)
         .map(|n| {
-            let modes = ComponentModes::from_structure(&h, n, BladeModes::Southwell, omega)
+            let modes = ComponentModes::from_structure(&h, n, BladeModeSource::Southwell, omega)
                 .expect("component modes");
-            assert_eq!(modes.coordinates(), 5 + 3 * n);
+            assert_eq!(modes.layout().count(), 5 + 3 * n);
             frequencies(&h, &modes, omega).expect("frequencies")
         })
         .collect();
@@ -164,8 +166,9 @@ fn the_analysis_of_a_model_with_structure() {
         .as_ref()
         .and_then(|s| s.coupled.as_ref())
         .expect("coupled modes");
-    let at_rest = ComponentModes::from_structure(&h, CONVERGENCE_MODES, BladeModes::Southwell, 0.0)
-        .expect("modes");
+    let at_rest =
+        ComponentModes::from_structure(&h, CONVERGENCE_MODES, BladeModeSource::Southwell, 0.0)
+            .expect("modes");
     let turning = at_rest.turning(&h, counts, p.rotor_speed).expect("turning");
     let cold = tandem::solver::synthesis::Synthesis::new(&h, &turning)
         .and_then(|s| s.modes(p.rotor_speed))
@@ -200,7 +203,7 @@ fn given_modes_filled_from_the_structure_give_the_synthesis_frequencies() {
             .iter()
             .map(|m| m.frequency)
             .collect();
-        let modes = ComponentModes::from_structure(&h, 1, BladeModes::Southwell, omega)
+        let modes = ComponentModes::from_structure(&h, 1, BladeModeSource::Southwell, omega)
             .expect("component modes");
         let synthesis = frequencies(&h, &modes, omega).expect("frequencies");
         assert_eq!(eight.len(), synthesis.len());
@@ -312,7 +315,7 @@ fn a_structure_can_be_the_given_mode() {
     let direct = solver::solve(&h, &p).expect("solve").frequencies();
     let synthesis = frequencies(
         &h,
-        &ComponentModes::from_structure(&h, 1, BladeModes::Southwell, p.rotor_speed)
+        &ComponentModes::from_structure(&h, 1, BladeModeSource::Southwell, p.rotor_speed)
             .expect("modes"),
         p.rotor_speed,
     )
@@ -334,7 +337,8 @@ fn a_structure_can_be_the_given_mode() {
 fn the_synthesis_modes_are_m_orthonormal_eigenvectors() {
     use tandem::solver::synthesis::Synthesis;
     let h = example();
-    let modes = ComponentModes::from_structure(&h, 3, BladeModes::Southwell, 0.0).expect("modes");
+    let modes =
+        ComponentModes::from_structure(&h, 3, BladeModeSource::Southwell, 0.0).expect("modes");
     let synthesis = Synthesis::new(&h, &modes).expect("synthesis");
     for (omega, rigid) in [(30.0, 2), (0.0, 4)] {
         let (m, k) = matrices(&h, &modes, omega);
@@ -374,7 +378,8 @@ fn the_synthesis_modal_sum_is_its_direct_solve() {
     use tandem::solver::synthesis::Synthesis;
     let h = example();
     let omega = 30.0;
-    let modes = ComponentModes::from_structure(&h, 3, BladeModes::Exact, omega).expect("modes");
+    let modes =
+        ComponentModes::from_structure(&h, 3, BladeModeSource::Exact, omega).expect("modes");
     let synthesis = Synthesis::new(&h, &modes).expect("synthesis");
     let solved = synthesis.modes(omega).expect("modes");
     let settings = ResponseSettings {
@@ -499,17 +504,18 @@ fn the_coordinates_are_named_and_a_blade_mode_alone_is_its_own() {
         front: 3,
         rear: 3,
     };
-    let at_rest = ComponentModes::from_structure(&h, 4, BladeModes::Southwell, 0.0).expect("modes");
+    let at_rest =
+        ComponentModes::from_structure(&h, 4, BladeModeSource::Southwell, 0.0).expect("modes");
     let synthesis = Synthesis::new(&h, &at_rest.turning(&h, counts, omega).expect("turning"))
         .expect("synthesis");
-    let names: Vec<String> = (0..synthesis.coordinates())
-        .map(|i| synthesis.coordinate_name(i).0)
+    let names: Vec<String> = (0..synthesis.layout().count())
+        .map(|i| synthesis.layout().name(i).0)
         .collect();
     let expected = [
         "b0", "b0bar", "a0", "c0", "b1", "b2", "a1", "a2", "a3", "c1", "c2", "c3", "wf",
     ];
     assert_eq!(names, expected);
-    assert_eq!(synthesis.coordinate_name(8).1, "front blade bending 3");
+    assert_eq!(synthesis.layout().name(8).1, "front blade bending 3");
     let mut q = vec![0.0; 13];
     q[8] = 1.0;
     let alone = synthesis.uncoupled(&q, omega);
@@ -527,4 +533,78 @@ fn the_coordinates_are_named_and_a_blade_mode_alone_is_its_own() {
     assert_eq!(alone.component, Component::Engine);
     let mount = h.engine.mount_frequency;
     assert!((alone.frequency - mount).abs() <= 1e-12 * mount);
+}
+
+/// The layout numbers every coordinate once, in the paper's order for one mode each: the
+/// eight-coordinate enum's indices are the layout's, and any counts give contiguous groups
+/// b0, b̄0, a0, c0, b…, a…, c…, w_f.
+#[test]
+fn the_layout_numbers_each_coordinate_once() {
+    use tandem::solver::{Coordinate, Layout};
+    let indices: Vec<usize> = Coordinate::ALL.iter().map(|c| c.index()).collect();
+    assert_eq!(indices, (0..8).collect::<Vec<_>>());
+    let names: Vec<String> = (0..8).map(|i| Layout::PAPER.name(i).0).collect();
+    let expected: Vec<String> = Coordinate::ALL
+        .iter()
+        .map(|c| c.name().to_owned())
+        .collect();
+    assert_eq!(names, expected);
+    let layout = Layout {
+        fuselage: 2,
+        front: 3,
+        rear: 1,
+    };
+    let mut all = vec![
+        Layout::TRANSLATION,
+        Layout::PITCH,
+        Layout::FRONT_FLAPPING,
+        Layout::REAR_FLAPPING,
+    ];
+    all.extend((0..2).map(|k| layout.fuselage_bending(k)));
+    all.extend((0..3).map(|k| layout.front_bending(k)));
+    all.extend((0..1).map(|k| layout.rear_bending(k)));
+    all.push(layout.engine());
+    assert_eq!(all, (0..layout.count()).collect::<Vec<_>>());
+    assert_eq!(layout.count(), 11);
+    assert_eq!(
+        layout.name(layout.front_bending(2)).1,
+        "front blade bending 3"
+    );
+}
+
+/// Two fuselage modes are coupled only through the hubs and the engine (PHYSICS.md §19): the
+/// assembler's M[b1, b2] by hand from the modes' ordinates there.
+#[test]
+fn two_fuselage_modes_couple_through_the_hubs_and_the_engine() {
+    let h = example();
+    let modes = ComponentModes::from_structure_each(
+        &h,
+        BendingModes {
+            fuselage: 2,
+            front: 1,
+            rear: 1,
+        },
+        BladeModeSource::Southwell,
+        0.0,
+    )
+    .expect("modes");
+    let (m, _) = matrices(&h, &modes, 0.0);
+    let at = |k: usize, s: f64| {
+        let stations = &h.fuselage.stations;
+        tandem::solver::components::interpolate_along(
+            stations,
+            |i| modes.fuselage[k].ordinates[i],
+            s,
+        )
+    };
+    let e = h.engine.position_over_l;
+    let expected = h.engine.mass * at(0, e) * at(1, e)
+        + h.front.hub_mass() * at(0, 0.0) * at(1, 0.0)
+        + h.rear.hub_mass() * at(0, 1.0) * at(1, 1.0);
+    assert!(
+        expected.abs() > 1e-6,
+        "the hubs and engine must couple them"
+    );
+    assert!((m[(4, 5)] - expected).abs() <= 1e-12 * expected.abs());
+    assert_eq!(m[(4, 5)], m[(5, 4)]);
 }

@@ -338,7 +338,7 @@ fn cli_refuses_bad_flags_and_files() {
     );
     assert_refused(
         &tandem(&["blade", "--rotor", "rear"]),
-        "rotor.rear: beam: the rotor has no [structure] table",
+        "rotor.rear: the rotor has no [structure] table",
     );
     assert_refused(
         &tandem(&["fuselage", "--modes", "0"]),

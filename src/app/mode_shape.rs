@@ -314,7 +314,7 @@ impl ModeShapeView {
                 ui,
                 energy_shares_of(helicopter, &synthesis.deflections(&selected.coefficients)),
             );
-            let (name, what) = synthesis.coordinate_name(selected.dominant);
+            let (name, what) = synthesis.layout().name(selected.dominant);
             ui.label(format!("mostly {name}: {what}"));
         }
         let omega = inputs.analysis.parameters.rotor_speed;

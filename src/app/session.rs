@@ -45,7 +45,8 @@ pub fn restore(state: AppState, views: Views) -> Result<Restored, String> {
     state.hub_forces.validate().map_err(|e| e.to_string())?;
     state
         .bending_modes
-        .validate(crate::analysis::CONVERGENCE_MODES)?;
+        .validate(crate::analysis::CONVERGENCE_MODES)
+        .map_err(|e| e.to_string())?;
     if let Some(w) = state.forcing_frequency
         && !(w.is_finite() && w > 0.0)
     {

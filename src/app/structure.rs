@@ -129,7 +129,7 @@ fn coupled_modes_ui(ui: &mut Ui, inputs: Inputs<'_>, coupled: &CoupledModes) -> 
     let title = format!(
         "coupled modes with N = {} per component ({} coordinates) at Ω = {:.1} {}",
         coupled.bending_modes,
-        coupled.synthesis.coordinates(),
+        coupled.synthesis.layout().count(),
         omega * units.rotor_speed.scale(),
         units.rotor_speed.symbol()
     );
@@ -183,7 +183,7 @@ fn coupled_table_ui(
                     .get(i)
                     .map_or_else(|| "–".to_owned(), |w| unit.format(*w, omega, 2)),
             );
-            let (name, what) = coupled.synthesis.coordinate_name(mode.dominant);
+            let (name, what) = coupled.synthesis.layout().name(mode.dominant);
             ui.label(format!("{name}: {what}"));
             ui.end_row();
         }

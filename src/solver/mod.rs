@@ -5,11 +5,13 @@
 //! [`Parameters`]; the mass matrix does not depend on the sliders and is condensed and factored
 //! once per model.
 
+pub mod assembly;
 pub mod beam;
 pub mod campbell;
 pub mod components;
 pub mod condensed;
 pub mod eigen;
+pub mod layout;
 mod modes;
 mod reduced;
 pub mod response;
@@ -25,21 +27,23 @@ use std::fmt;
 use nalgebra::SMatrix;
 use serde::{Deserialize, Serialize};
 
+pub use self::assembly::{assemble_mass_matrix, stiffness_diagonal, stiffness_matrix};
 pub use self::components::{FuselageProperties, RotorProperties};
 pub use self::condensed::{Condensations, Condensed};
 pub use self::eigen::{
     Eigen, Factored, generalized_eigen, generalized_eigen_diagonal, symmetric_eigen,
 };
+pub use self::layout::Layout;
 pub use self::modes::{
     Coefficients, ElasticMode, Modes, Symmetry, THREE_MODE, ThreeModeResult, solve,
     solve_three_mode,
 };
 pub use self::reduced::{ReducedMatrix, reduced_matrix};
 pub use self::system::Helicopter;
-use crate::model::{Engine, FieldError};
+use crate::model::FieldError;
 
 /// Number of generalized coordinates.
-pub const DOF: usize = 8;
+pub const DOF: usize = Layout::PAPER.count();
 
 /// An 8×8 matrix in the coordinate order of [`Coordinate::ALL`].
 pub type Matrix8 = SMatrix<f64, DOF, DOF>;
@@ -79,9 +83,19 @@ impl Coordinate {
         Self::Wf,
     ];
 
-    /// Row/column of this coordinate in M and K.
+    /// Row/column of this coordinate in M and K: its place in [`Layout::PAPER`].
     pub const fn index(self) -> usize {
-        self as usize
+        let paper = Layout::PAPER;
+        match self {
+            Self::B0 => Layout::TRANSLATION,
+            Self::B0bar => Layout::PITCH,
+            Self::A0 => Layout::FRONT_FLAPPING,
+            Self::C0 => Layout::REAR_FLAPPING,
+            Self::B1 => paper.fuselage_bending(0),
+            Self::A1 => paper.front_bending(0),
+            Self::C1 => paper.rear_bending(0),
+            Self::Wf => paper.engine(),
+        }
     }
 
     /// The name used in files, JSON and tables.
@@ -277,6 +291,8 @@ pub enum SolveError {
     Tracking(String),
     /// A beam's data cannot be solved (what is wrong).
     Beam(String),
+    /// Modes from the structure were asked of a component (named) without a structural table.
+    NoStructure(&'static str),
 }
 
 impl fmt::Display for SolveError {
@@ -289,92 +305,12 @@ impl fmt::Display for SolveError {
             Self::Singular(what) => write!(f, "{what} is singular"),
             Self::Tracking(why) => write!(f, "mode tracking failed {why}"),
             Self::Beam(why) => write!(f, "beam: {why}"),
+            Self::NoStructure(what) => write!(f, "{what} has no [structure] table"),
         }
     }
 }
 
 impl std::error::Error for SolveError {}
-
-/// Assembles M (PHYSICS.md §6) under the paper's orthogonality assumptions (§8).
-pub fn assemble_mass_matrix(
-    front: &RotorProperties,
-    rear: &RotorProperties,
-    fuselage: &FuselageProperties,
-    engine: &Engine,
-) -> Matrix8 {
-    use Coordinate::{A0, A1, B0, B0bar, B1, C0, C1, Wf};
-    let (mf, me, e) = (fuselage.mass, engine.mass, engine.position_over_l);
-    let (y0, yl, ye) = (
-        fuselage.mode_front,
-        fuselage.mode_rear,
-        fuselage.mode_engine,
-    );
-    let (front_hub, rear_hub) = (front.hub_mass(), rear.hub_mass());
-    let upper = [
-        (B0, B0, mf + me + front_hub + rear_hub),
-        (B0, B0bar, mf * fuselage.cg_over_l + me * e + rear_hub),
-        (
-            B0bar,
-            B0bar,
-            mf * fuselage.gyration_sq + me * e * e + rear_hub,
-        ),
-        (B0, A0, front.flapping_moment),
-        (B0, C0, rear.flapping_moment),
-        (B0bar, C0, rear.flapping_moment),
-        (B0, B1, me * ye + front_hub * y0 + rear_hub * yl),
-        (B0bar, B1, me * e * ye + rear_hub * yl),
-        (B0, A1, front.bending_moment),
-        (B0, C1, rear.bending_moment),
-        (B0bar, C1, rear.bending_moment),
-        (B0, Wf, me),
-        (B0bar, Wf, me * e),
-        (A0, A0, front.flapping_mass),
-        (A0, B1, y0 * front.flapping_moment),
-        (C0, C0, rear.flapping_mass),
-        (C0, B1, yl * rear.flapping_moment),
-        (
-            B1,
-            B1,
-            fuselage.bending_mass + me * ye * ye + front_hub * y0 * y0 + rear_hub * yl * yl,
-        ),
-        (B1, A1, y0 * front.bending_moment),
-        (B1, C1, yl * rear.bending_moment),
-        (B1, Wf, me * ye),
-        (A1, A1, front.bending_mass),
-        (C1, C1, rear.bending_mass),
-        (Wf, Wf, me),
-    ];
-    let mut m = Matrix8::zeros();
-    for (row, col, value) in upper {
-        m[(row.index(), col.index())] = value;
-        m[(col.index(), row.index())] = value;
-    }
-    m
-}
-
-/// The diagonal of K(Ω) (PHYSICS.md §7); b0 and b̄0 have no stiffness, nor do a0 and c0 at Ω = 0.
-pub fn stiffness_diagonal(helicopter: &Helicopter, parameters: &Parameters) -> [f64; DOF] {
-    let (front, rear) = (&helicopter.front, &helicopter.rear);
-    let omega_sq = parameters.rotor_speed * parameters.rotor_speed;
-    let rotating = |rotor: &RotorProperties, southwell: f64| {
-        rotor.bending_mass * (rotor.bending_frequency.powi(2) + southwell * omega_sq)
-    };
-    [
-        0.0,
-        0.0,
-        front.flapping_mass * omega_sq,
-        rear.flapping_mass * omega_sq,
-        parameters.fuselage_bending_frequency.powi(2) * helicopter.fuselage.bending_mass,
-        rotating(front, parameters.southwell_front),
-        rotating(rear, parameters.southwell_rear),
-        helicopter.engine.mass * helicopter.engine.mount_frequency.powi(2),
-    ]
-}
-
-/// K(Ω) as a full matrix.
-pub fn stiffness_matrix(helicopter: &Helicopter, parameters: &Parameters) -> Matrix8 {
-    Matrix8::from_diagonal(&stiffness_diagonal(helicopter, parameters).into())
-}
 
 /// `count` equally spaced values from `from` to `to` inclusive (one value: `from`).
 pub fn linspace(from: f64, to: f64, count: usize) -> Vec<f64> {

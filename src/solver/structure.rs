@@ -117,8 +117,7 @@ pub struct PreparedBlade {
 impl PreparedBlade {
     /// The blade of `rotor` (its structure) at rest, `count` bending modes.
     pub fn new(rotor: &Rotor, count: usize) -> Result<Self, SolveError> {
-        let beam = blade_beam(rotor)
-            .ok_or_else(|| SolveError::Beam("the rotor has no [structure] table".into()))?;
+        let beam = blade_beam(rotor).ok_or(SolveError::NoStructure("the rotor"))?;
         let system = BeamSystem::new(&beam, ELEMENTS)?;
         let at_rest = system.modes(0.0, count)?;
         let (mass, _, geometric) = beam.matrices(ELEMENTS);
@@ -143,9 +142,10 @@ impl PreparedBlade {
     /// The modes at `rotor_speed`.
     pub fn at(&self, rotor_speed: f64) -> Result<BladeModes, SolveError> {
         if !(rotor_speed.is_finite() && rotor_speed >= 0.0) {
-            return Err(SolveError::Beam(format!(
-                "rotor speed must be >= 0, got {rotor_speed}"
-            )));
+            return Err(SolveError::Parameter(crate::model::FieldError {
+                field: "rotor_speed".into(),
+                message: format!("must be >= 0, got {rotor_speed}"),
+            }));
         }
         let rotating = self.system.modes(rotor_speed, self.count)?;
         let modes = self
@@ -190,8 +190,7 @@ pub fn fuselage_modes(
     l: f64,
     count: usize,
 ) -> Result<Vec<FuselageBendingMode>, SolveError> {
-    let beam = fuselage_beam(fuselage, l)
-        .ok_or_else(|| SolveError::Beam("the fuselage has no [structure] table".into()))?;
+    let beam = fuselage_beam(fuselage, l).ok_or(SolveError::NoStructure("the fuselage"))?;
     let start = fuselage
         .structure
         .as_ref()

@@ -1,0 +1,534 @@
+//! The coupled system with any number of bending modes per component (PHYSICS.md §19): the
+//! paper's eight coordinates with b1, a1 and c1 each becoming a list, 5 + N_f + N_F + N_R
+//! coordinates in all ([`Layout`]). M and K(Ω) come from the one assembler
+//! ([`super::assembly`]), each mode's integrals from the component code (§4) with that mode's
+//! ordinates: with one given mode each this is the paper's system entry for entry.
+
+mod component_modes;
+mod sweeps;
+
+use nalgebra::{Complex, DMatrix, DVector};
+use serde::Serialize;
+
+pub use self::component_modes::{BendingModes, BladeModeSource, ComponentMode, ComponentModes};
+pub use self::sweeps::{
+    StructureCampbell, southwell_and_exact, structure_campbell, sweep_first_modes,
+};
+use super::assembly::{BladeModeIntegrals, Components, FuselageModeIntegrals};
+use super::components::{FuselageProperties, RotorProperties, interpolate_along};
+use super::layout::Layout;
+use super::modes::Symmetry;
+use super::response::{Method, ResponsePoint, ResponseSettings, check_inputs};
+use super::shape::{Component, Deflections};
+use super::{Helicopter, SolveError};
+use crate::model::{FieldError, FuselageStation, Rotor};
+
+/// Each component mode's integrals by the component code (§4), its ordinates swapped in for
+/// the given mode's.
+struct Integrals {
+    fuselage: Vec<FuselageModeIntegrals>,
+    front: Vec<BladeModeIntegrals>,
+    rear: Vec<BladeModeIntegrals>,
+}
+
+impl Integrals {
+    fn new(helicopter: &Helicopter, modes: &ComponentModes) -> Self {
+        let model = &helicopter.model;
+        let e = helicopter.engine.position_over_l;
+        let fuselage = modes
+            .fuselage
+            .iter()
+            .map(|mode| {
+                let mut f = model.fuselage.clone();
+                for (station, y) in f.stations.iter_mut().zip(&mode.ordinates) {
+                    station.mode = *y;
+                }
+                FuselageProperties::from_fuselage(&f, e).given_mode(mode.frequency)
+            })
+            .collect();
+        let blades = |rotor: &Rotor, modes: &[ComponentMode]| {
+            modes
+                .iter()
+                .map(|mode| {
+                    let mut r = rotor.clone();
+                    for (station, x) in r.stations.iter_mut().zip(&mode.ordinates) {
+                        station.mode = *x;
+                    }
+                    let mut integrals = RotorProperties::from_rotor(&r).given_mode(mode.southwell);
+                    integrals.frequency = mode.frequency;
+                    integrals
+                })
+                .collect()
+        };
+        Self {
+            fuselage,
+            front: blades(&model.rotor.front, &modes.front),
+            rear: blades(&model.rotor.rear, &modes.rear),
+        }
+    }
+
+    fn components<'a>(&'a self, helicopter: &'a Helicopter) -> Components<'a> {
+        Components {
+            front: &helicopter.front,
+            rear: &helicopter.rear,
+            fuselage: &helicopter.fuselage,
+            engine: &helicopter.engine,
+            fuselage_modes: &self.fuselage,
+            front_modes: &self.front,
+            rear_modes: &self.rear,
+        }
+    }
+}
+
+/// M and K(Ω) of the synthesis, in the order of its [`Layout`].
+pub fn matrices(
+    helicopter: &Helicopter,
+    modes: &ComponentModes,
+    rotor_speed: f64,
+) -> (DMatrix<f64>, DMatrix<f64>) {
+    let integrals = Integrals::new(helicopter, modes);
+    let components = integrals.components(helicopter);
+    let stiffness = components.stiffness_diagonal(rotor_speed);
+    (
+        components.mass(),
+        DMatrix::from_diagonal(&DVector::from_vec(stiffness)),
+    )
+}
+
+/// The synthesis prepared for solving at any rotor speed: M does not depend on Ω, and K(Ω) =
+/// K₀ + Ω² K₂ is diagonal, so each solve is one product with M's inverse Cholesky factor and
+/// one symmetric eigenproblem.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Synthesis {
+    /// Where each coordinate sits.
+    layout: Layout,
+    mass: DMatrix<f64>,
+    /// L⁻¹ with M = L Lᵀ.
+    inverse_factor: DMatrix<f64>,
+    /// The fuselage's stations, where its modes' ordinates are given.
+    stations: Vec<FuselageStation>,
+    /// The component modes, to read the deflections of a coupled mode.
+    modes: ComponentModes,
+    /// The diagonals of K₀ and K₂.
+    at_rest: Vec<f64>,
+    per_omega_squared: Vec<f64>,
+}
+
+impl Synthesis {
+    /// Refused if M is not positive definite or any entry is not finite.
+    pub fn new(helicopter: &Helicopter, modes: &ComponentModes) -> Result<Self, SolveError> {
+        let integrals = Integrals::new(helicopter, modes);
+        let components = integrals.components(helicopter);
+        let mass = components.mass();
+        let at_rest = components.stiffness_diagonal(0.0);
+        let at_one = components.stiffness_diagonal(1.0);
+        if mass.iter().chain(&at_one).any(|x| !x.is_finite()) {
+            return Err(SolveError::NonFinite("synthesis matrices"));
+        }
+        let factor = mass
+            .clone()
+            .cholesky()
+            .ok_or(SolveError::NotPositiveDefinite("synthesis mass matrix"))?
+            .l();
+        let inverse_factor = factor
+            .try_inverse()
+            .ok_or(SolveError::Singular("synthesis mass matrix"))?;
+        let per_omega_squared = at_one
+            .iter()
+            .zip(&at_rest)
+            .map(|(one, rest)| one - rest)
+            .collect();
+        Ok(Self {
+            layout: components.layout(),
+            mass,
+            inverse_factor,
+            stations: helicopter.fuselage.stations.clone(),
+            modes: modes.clone(),
+            at_rest,
+            per_omega_squared,
+        })
+    }
+
+    /// Where each coordinate sits.
+    pub fn layout(&self) -> Layout {
+        self.layout
+    }
+
+    /// The deflection row of fuselage station s/l: [1, s/l, 0, 0, y_k(s)…, 0…, 0…, 0] (the
+    /// modes interpolated linearly, PHYSICS.md §3).
+    fn station_row(&self, s_over_l: f64) -> DVector<f64> {
+        let mut row = DVector::zeros(self.layout.count());
+        row[Layout::TRANSLATION] = 1.0;
+        row[Layout::PITCH] = s_over_l;
+        for (k, mode) in self.modes.fuselage.iter().enumerate() {
+            row[self.layout.fuselage_bending(k)] =
+                interpolate_along(&self.stations, |i| ordinate(mode, i), s_over_l);
+        }
+        row
+    }
+
+    /// The response at fuselage station s/l to the hub forces of `case` at forcing frequency
+    /// ω, by the direct solve c_s [K(1 + ig) − ω²M]⁻¹ f (rigid-body motion included, as the
+    /// full method): X − iY. PHYSICS.md §12 with the synthesis's coordinates.
+    pub fn response(
+        &self,
+        settings: &ResponseSettings,
+        rotor_speed: f64,
+        damping: f64,
+        frequency: f64,
+    ) -> Result<ResponsePoint, SolveError> {
+        // The direct solve includes the rigid-body motion, as the full method does.
+        let full = ResponseSettings {
+            method: Method::Full,
+            ..*settings
+        };
+        check_inputs(&full, &[frequency])?;
+        check_damping(damping)?;
+        let forces = settings.case.hub_forces(settings.hub_forces);
+        let (front, rear) = (self.station_row(0.0), self.station_row(1.0));
+        let force: DVector<Complex<f64>> =
+            front.map(|x| x * forces.front.complex()) + rear.map(|x| x * forces.rear.complex());
+        let w2 = rotor_speed * rotor_speed;
+        let n = self.layout.count();
+        let dynamic = DMatrix::from_fn(n, n, |i, j| {
+            let k = if i == j {
+                let k = self.at_rest[i] + w2 * self.per_omega_squared[i];
+                Complex::new(k, k * damping)
+            } else {
+                Complex::new(0.0, 0.0)
+            };
+            k - Complex::new(frequency * frequency * self.mass[(i, j)], 0.0)
+        });
+        let solution = dynamic
+            .lu()
+            .solve(&force)
+            .ok_or(SolveError::Singular("dynamic stiffness K(1 + ig) − ω²M"))?;
+        let z = self
+            .station_row(settings.station)
+            .map(Complex::from)
+            .dot(&solution);
+        Ok(ResponsePoint::of(frequency, z))
+    }
+
+    /// The coupled elastic natural frequencies (rad/s, ascending) at `rotor_speed`: the
+    /// zero-frequency modes (the free helicopter's two, and the flapping at rest) left out.
+    pub fn frequencies(&self, rotor_speed: f64) -> Result<Vec<f64>, SolveError> {
+        let eigen = self.eigen(rotor_speed)?;
+        let zero = zero_eigenvalue(&eigen.eigenvalues);
+        let mut elastic: Vec<f64> = eigen
+            .eigenvalues
+            .iter()
+            .filter(|v| **v > zero)
+            .map(|v| v.sqrt())
+            .collect();
+        elastic.sort_by(f64::total_cmp);
+        Ok(elastic)
+    }
+
+    /// L⁻¹ K(Ω) L⁻ᵀ's eigen-decomposition: its eigenvalues are ω², its eigenvectors v give
+    /// the M-orthonormal modes L⁻ᵀ v.
+    fn eigen(
+        &self,
+        rotor_speed: f64,
+    ) -> Result<nalgebra::SymmetricEigen<f64, nalgebra::Dyn>, SolveError> {
+        let w2 = rotor_speed * rotor_speed;
+        let l = &self.inverse_factor;
+        let n = l.nrows();
+        // L⁻¹ diag(k) L⁻ᵀ, lower triangle (L⁻¹ is lower triangular).
+        let k: Vec<f64> = self
+            .at_rest
+            .iter()
+            .zip(&self.per_omega_squared)
+            .map(|(k0, k2)| k0 + w2 * k2)
+            .collect();
+        let a = DMatrix::<f64>::from_fn(n, n, |i, j| {
+            (0..=i.min(j)).map(|m| l[(i, m)] * k[m] * l[(j, m)]).sum()
+        });
+        if a.iter().any(|x| !x.is_finite()) {
+            return Err(SolveError::NonFinite("synthesis eigenproblem"));
+        }
+        nalgebra::SymmetricEigen::try_new(a, 1e-14, 10_000).ok_or(SolveError::NoConvergence)
+    }
+
+    /// The coupled modes at `rotor_speed`, M-orthonormal, each with its largest coefficient
+    /// positive; elastic ones ascending.
+    pub fn modes(&self, rotor_speed: f64) -> Result<SynthesisModes, SolveError> {
+        let eigen = self.eigen(rotor_speed)?;
+        let zero = zero_eigenvalue(&eigen.eigenvalues);
+        let back = self.inverse_factor.transpose();
+        let (front, rear) = (self.station_row(0.0), self.station_row(1.0));
+        let mut all: Vec<(f64, SynthesisMode)> = eigen
+            .eigenvalues
+            .iter()
+            .zip(eigen.eigenvectors.column_iter())
+            .map(|(&value, v)| {
+                let mut q = &back * v;
+                let largest = q
+                    .iter()
+                    .fold(0.0_f64, |a, x| if x.abs() > a.abs() { *x } else { a });
+                if largest < 0.0 {
+                    q.neg_mut();
+                }
+                let symmetry = if front.dot(&q) * rear.dot(&q) > 0.0 {
+                    Symmetry::S
+                } else {
+                    Symmetry::A
+                };
+                let dominant = (0..q.len())
+                    .map(|i| (i, self.mass[(i, i)] * q[i] * q[i]))
+                    .fold(
+                        (0, f64::NEG_INFINITY),
+                        |best, c| if c.1 > best.1 { c } else { best },
+                    )
+                    .0;
+                let mode = SynthesisMode {
+                    frequency: if value > zero { value.sqrt() } else { 0.0 },
+                    symmetry,
+                    dominant,
+                    coefficients: q.iter().copied().collect(),
+                };
+                (value, mode)
+            })
+            .collect();
+        all.sort_by(|a, b| a.0.total_cmp(&b.0));
+        let (rigid_body, elastic): (Vec<_>, Vec<_>) =
+            all.into_iter().partition(|(v, _)| *v <= zero);
+        Ok(SynthesisModes {
+            rotor_speed,
+            rigid_body: rigid_body.into_iter().map(|(_, m)| m).collect(),
+            elastic: elastic.into_iter().map(|(_, m)| m).collect(),
+        })
+    }
+
+    /// The uncoupled component mode a modal vector `q` is mostly made of, as
+    /// [`Component::dominant`] with N modes: of both blades' flapping (a0, c0), their k-th
+    /// bending (a_k, c_k), the fuselage's k-th bending (b_k) and the engine (w_f), the one
+    /// with the largest Σ M_ii q_i², ties to the first; its own frequency at `rotor_speed`.
+    pub fn uncoupled(&self, q: &[f64], rotor_speed: f64) -> UncoupledMode {
+        let layout = self.layout;
+        let (nb, nr) = (layout.front, layout.rear);
+        let blade = |modes: &[ComponentMode], k: usize| {
+            modes
+                .get(k)
+                .map(|m| (m.frequency.powi(2) + m.southwell * rotor_speed.powi(2)).sqrt())
+        };
+        let energy = |u: &UncoupledMode| -> f64 {
+            u.coordinates
+                .iter()
+                .map(|&i| self.mass[(i, i)] * q.get(i).copied().unwrap_or(0.0).powi(2))
+                .sum()
+        };
+        let mut candidates = Vec::new();
+        for k in 0..nb.max(nr) {
+            let coordinates = [
+                (layout.front_bending(k), k < nb),
+                (layout.rear_bending(k), k < nr),
+            ]
+            .into_iter()
+            .filter_map(|(i, exists)| exists.then_some(i))
+            .collect();
+            candidates.push(UncoupledMode {
+                component: Component::BladeBending,
+                number: k + 1,
+                coordinates,
+                frequency: blade(&self.modes.front, k)
+                    .or_else(|| blade(&self.modes.rear, k))
+                    .unwrap_or(0.0),
+            });
+        }
+        for (k, mode) in self.modes.fuselage.iter().enumerate() {
+            candidates.push(UncoupledMode {
+                component: Component::FuselageBending,
+                number: k + 1,
+                coordinates: vec![layout.fuselage_bending(k)],
+                frequency: mode.frequency,
+            });
+        }
+        let wf = layout.engine();
+        candidates.push(UncoupledMode {
+            component: Component::Engine,
+            number: 1,
+            coordinates: vec![wf],
+            // M's and K's w_f entries are M_e and M_e ω_e².
+            frequency: (self.at_rest.get(wf).copied().unwrap_or(0.0)
+                / self.mass.get((wf, wf)).copied().unwrap_or(1.0))
+            .sqrt(),
+        });
+        let flapping = UncoupledMode {
+            component: Component::Flapping,
+            number: 1,
+            coordinates: vec![Layout::FRONT_FLAPPING, Layout::REAR_FLAPPING],
+            frequency: rotor_speed,
+        };
+        let mut best = (energy(&flapping), flapping);
+        for candidate in candidates {
+            let own = energy(&candidate);
+            if own > best.0 {
+                best = (own, candidate);
+            }
+        }
+        best.1
+    }
+
+    /// The deflection fields of coefficients `q` (in this synthesis's coordinates): each
+    /// component's bending the sum of its modes' ordinates times their amplitudes.
+    pub fn deflections(&self, q: &[f64]) -> Deflections {
+        let at = |i: usize| q.get(i).copied().unwrap_or(0.0);
+        let layout = self.layout;
+        let field = |modes: &[ComponentMode], first: usize| -> Vec<f64> {
+            let stations = modes.first().map_or(0, |m| m.ordinates.len());
+            (0..stations)
+                .map(|i| {
+                    modes
+                        .iter()
+                        .enumerate()
+                        .map(|(k, mode)| at(first + k) * ordinate(mode, i))
+                        .sum()
+                })
+                .collect()
+        };
+        Deflections {
+            translation: at(Layout::TRANSLATION),
+            pitch: at(Layout::PITCH),
+            flapping: [at(Layout::FRONT_FLAPPING), at(Layout::REAR_FLAPPING)],
+            fuselage: field(&self.modes.fuselage, layout.fuselage_bending(0)),
+            front: field(&self.modes.front, layout.front_bending(0)),
+            rear: field(&self.modes.rear, layout.rear_bending(0)),
+            engine: at(layout.engine()),
+        }
+    }
+
+    /// The response at fuselage station s/l by the modal sum over `modes` (this synthesis's,
+    /// at its rotor speed): Σ φ_r(C) φ_rᵀ f / (ω_r²(1 + ig) − ω²), over the elastic modes
+    /// ([`Method::Paper`]) or all, the zero-frequency ones with ω_r = 0 ([`Method::Full`]):
+    /// then it is the direct solve [`Self::response`].
+    pub fn response_curve(
+        &self,
+        modes: &SynthesisModes,
+        settings: &ResponseSettings,
+        damping: f64,
+        frequencies: &[f64],
+    ) -> Result<Vec<ResponsePoint>, SolveError> {
+        check_inputs(settings, frequencies)?;
+        check_damping(damping)?;
+        let forces = settings.case.hub_forces(settings.hub_forces);
+        let (front, rear) = (self.station_row(0.0), self.station_row(1.0));
+        let station = self.station_row(settings.station);
+        let rigid: &[SynthesisMode] = match settings.method {
+            Method::Paper => &[],
+            Method::Full => &modes.rigid_body,
+        };
+        // Each mode's φᵀf φ(C) and ω_r².
+        let terms: Vec<(Complex<f64>, f64)> = rigid
+            .iter()
+            .chain(&modes.elastic)
+            .map(|mode| {
+                let q = DVector::from_column_slice(&mode.coefficients);
+                let force =
+                    forces.front.complex() * front.dot(&q) + forces.rear.complex() * rear.dot(&q);
+                (force * station.dot(&q), mode.frequency.powi(2))
+            })
+            .collect();
+        Ok(frequencies
+            .iter()
+            .map(|&w| {
+                let z = terms
+                    .iter()
+                    .map(|&(numerator, w2)| numerator / Complex::new(w2 - w * w, w2 * damping))
+                    .sum();
+                ResponsePoint::of(w, z)
+            })
+            .collect())
+    }
+}
+
+/// `Err` naming g_h unless it is finite.
+fn check_damping(damping: f64) -> Result<(), SolveError> {
+    if damping.is_finite() {
+        Ok(())
+    } else {
+        Err(SolveError::Parameter(FieldError {
+            field: "structural_damping".into(),
+            message: format!("must be a finite number, got {damping}"),
+        }))
+    }
+}
+
+/// Eigenvalues at or below this are zero frequencies: 1e-10 of the largest.
+fn zero_eigenvalue(values: &DVector<f64>) -> f64 {
+    1e-10 * values.iter().fold(0.0_f64, |a, v| a.max(v.abs()))
+}
+
+/// Ordinate `i` of a component mode (0 past its table).
+fn ordinate(mode: &ComponentMode, i: usize) -> f64 {
+    mode.ordinates.get(i).copied().unwrap_or(0.0)
+}
+
+/// One coupled mode of a synthesis.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SynthesisMode {
+    /// ω_r, rad/s (0 for the zero-frequency modes).
+    pub frequency: f64,
+    /// S if both hubs move the same way.
+    pub symmetry: Symmetry,
+    /// The coordinate with the largest share M_ii q_i² ([`Layout::name`]).
+    pub dominant: usize,
+    /// q, M-orthonormal (qᵀ M q = 1), its largest entry positive.
+    pub coefficients: Vec<f64>,
+}
+
+/// An uncoupled component mode of the synthesis: a component's k-th mode alone.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct UncoupledMode {
+    pub component: Component,
+    /// k (1 for the flapping and the engine).
+    pub number: usize,
+    /// The coordinates it moves.
+    pub coordinates: Vec<usize>,
+    /// Its own frequency, rad/s.
+    pub frequency: f64,
+}
+
+impl UncoupledMode {
+    /// "fuselage bending 2", "blade flapping".
+    pub fn name(&self) -> String {
+        match self.component {
+            Component::BladeBending | Component::FuselageBending => {
+                format!("{} {}", self.component.name(), self.number)
+            }
+            Component::Flapping | Component::Engine => self.component.name().to_owned(),
+        }
+    }
+
+    /// The part of `q` in this mode's coordinates, the others zero.
+    pub fn part(&self, q: &[f64]) -> Vec<f64> {
+        let mut part = vec![0.0; q.len()];
+        for &i in &self.coordinates {
+            if let (Some(p), Some(x)) = (part.get_mut(i), q.get(i)) {
+                *p = *x;
+            }
+        }
+        part
+    }
+}
+
+/// All coupled modes of a synthesis at one rotor speed.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SynthesisModes {
+    /// Ω, rad/s.
+    pub rotor_speed: f64,
+    /// An M-orthonormal basis of the zero-frequency modes (rigid body; flapping at rest).
+    pub rigid_body: Vec<SynthesisMode>,
+    /// The elastic modes, ascending.
+    pub elastic: Vec<SynthesisMode>,
+}
+
+/// The coupled elastic natural frequencies (rad/s, ascending) of the synthesis at `rotor_speed`
+/// (see [`Synthesis::frequencies`]).
+pub fn frequencies(
+    helicopter: &Helicopter,
+    modes: &ComponentModes,
+    rotor_speed: f64,
+) -> Result<Vec<f64>, SolveError> {
+    Synthesis::new(helicopter, modes)?.frequencies(rotor_speed)
+}
