@@ -8,8 +8,7 @@
 use nalgebra::{DMatrix, SMatrix, SVector};
 
 use super::eigen::Factored;
-use super::modes::Coefficients;
-use super::{Coordinate, DOF, Matrix8};
+use super::{Coefficients, Coordinate, DOF, Matrix8};
 
 /// The elastic problem left after eliminating the coordinates not in `elastic`.
 #[derive(Debug, Clone, PartialEq)]

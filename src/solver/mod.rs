@@ -10,6 +10,7 @@ pub mod beam;
 pub mod campbell;
 pub mod components;
 pub mod condensed;
+mod coordinates;
 pub mod eigen;
 pub mod layout;
 mod modes;
@@ -24,100 +25,22 @@ pub mod trends;
 
 use std::fmt;
 
-use nalgebra::SMatrix;
 use serde::{Deserialize, Serialize};
 
 pub use self::assembly::{assemble_mass_matrix, stiffness_diagonal, stiffness_matrix};
 pub use self::components::{FuselageProperties, RotorProperties};
 pub use self::condensed::{Condensations, Condensed};
+pub use self::coordinates::{Coefficients, Coordinate, DOF, Matrix8};
 pub use self::eigen::{
     Eigen, Factored, generalized_eigen, generalized_eigen_diagonal, symmetric_eigen,
 };
 pub use self::layout::Layout;
 pub use self::modes::{
-    Coefficients, ElasticMode, Modes, Symmetry, THREE_MODE, ThreeModeResult, solve,
-    solve_three_mode,
+    ElasticMode, Modes, Symmetry, THREE_MODE, ThreeModeResult, solve, solve_three_mode,
 };
 pub use self::reduced::{ReducedMatrix, reduced_matrix};
 pub use self::system::Helicopter;
 use crate::model::FieldError;
-
-/// Number of generalized coordinates.
-pub const DOF: usize = Layout::PAPER.count();
-
-/// An 8×8 matrix in the coordinate order of [`Coordinate::ALL`].
-pub type Matrix8 = SMatrix<f64, DOF, DOF>;
-
-/// The generalized coordinates q (PHYSICS.md §2), all deflections in inches.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum Coordinate {
-    /// b0: fuselage rigid translation (deflection at the front hub).
-    B0,
-    /// b̄0: fuselage rigid pitch, as the extra deflection of the rear hub.
-    B0bar,
-    /// a0: front-rotor flapping (rigid blade tip deflection).
-    A0,
-    /// c0: rear-rotor flapping.
-    C0,
-    /// b1: amplitude of the fuselage bending mode y1.
-    B1,
-    /// a1: amplitude of the front-blade bending mode x1.
-    A1,
-    /// c1: amplitude of the rear-blade bending mode z1.
-    C1,
-    /// w_f: engine deflection relative to its mount point.
-    Wf,
-}
-
-impl Coordinate {
-    /// All coordinates in the matrix order b0, b̄0, a0, c0, b1, a1, c1, w_f.
-    pub const ALL: [Self; DOF] = [
-        Self::B0,
-        Self::B0bar,
-        Self::A0,
-        Self::C0,
-        Self::B1,
-        Self::A1,
-        Self::C1,
-        Self::Wf,
-    ];
-
-    /// Row/column of this coordinate in M and K: its place in [`Layout::PAPER`].
-    pub const fn index(self) -> usize {
-        let paper = Layout::PAPER;
-        match self {
-            Self::B0 => Layout::TRANSLATION,
-            Self::B0bar => Layout::PITCH,
-            Self::A0 => Layout::FRONT_FLAPPING,
-            Self::C0 => Layout::REAR_FLAPPING,
-            Self::B1 => paper.fuselage_bending(0),
-            Self::A1 => paper.front_bending(0),
-            Self::C1 => paper.rear_bending(0),
-            Self::Wf => paper.engine(),
-        }
-    }
-
-    /// The name used in files, JSON and tables.
-    pub const fn name(self) -> &'static str {
-        match self {
-            Self::B0 => "b0",
-            Self::B0bar => "b0bar",
-            Self::A0 => "a0",
-            Self::C0 => "c0",
-            Self::B1 => "b1",
-            Self::A1 => "a1",
-            Self::C1 => "c1",
-            Self::Wf => "wf",
-        }
-    }
-}
-
-impl fmt::Display for Coordinate {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(self.name())
-    }
-}
 
 /// The quantities the app's sliders change. They override a validated model cheaply: only
 /// K(Ω) depends on them.

@@ -1,10 +1,10 @@
 //! Natural modes of the coupled system (PHYSICS.md §9) and the three-mode variant (§13).
 
 use nalgebra::SVector;
-use serde::ser::SerializeMap;
-use serde::{Serialize, Serializer};
+use serde::Serialize;
 
 use super::condensed::Condensed;
+use super::coordinates::Coefficients;
 use super::eigen::{generalized_eigen_diagonal, refine_modes};
 use super::{Condition, Coordinate, DOF, Parameters, SolveError, stiffness_diagonal};
 use crate::solver::Helicopter;
@@ -12,43 +12,6 @@ use crate::solver::Helicopter;
 /// Below this fraction of the largest coefficient, b1 is too small to normalize by
 /// (e.g. it is exactly zero in the antisymmetric modes of a fore-aft symmetric helicopter).
 const NEGLIGIBLE_FRACTION: f64 = 1e-8;
-
-/// Modal coefficients in the order of [`Coordinate::ALL`]; serialized as a map by name.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Coefficients(pub [f64; DOF]);
-
-impl Coefficients {
-    /// The coefficient of one coordinate.
-    pub fn get(&self, coordinate: Coordinate) -> f64 {
-        self.0[coordinate.index()]
-    }
-
-    /// Deflection of the front hub, b0 + y1(0) b1.
-    pub fn front_hub(&self, helicopter: &Helicopter) -> f64 {
-        self.get(Coordinate::B0) + helicopter.fuselage.mode_front * self.get(Coordinate::B1)
-    }
-
-    /// Deflection of the rear hub, b0 + b̄0 + y1(l) b1.
-    pub fn rear_hub(&self, helicopter: &Helicopter) -> f64 {
-        self.get(Coordinate::B0)
-            + self.get(Coordinate::B0bar)
-            + helicopter.fuselage.mode_rear * self.get(Coordinate::B1)
-    }
-
-    fn vector(&self) -> SVector<f64, DOF> {
-        SVector::from(self.0)
-    }
-}
-
-impl Serialize for Coefficients {
-    fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
-        let mut map = serializer.serialize_map(Some(DOF))?;
-        for c in Coordinate::ALL {
-            map.serialize_entry(c.name(), &self.get(c))?;
-        }
-        map.end()
-    }
-}
 
 /// The paper's label: symmetrical if both hubs move in the same sense.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]

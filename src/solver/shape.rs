@@ -9,9 +9,8 @@ use serde::Serialize;
 
 use super::Coordinate::{A0, A1, B0, B0bar, B1, C0, C1, Wf};
 use super::components::interpolate_along;
-use super::modes::Coefficients;
 use crate::model::Rotor;
-use crate::solver::Helicopter;
+use crate::solver::{Coefficients, Helicopter};
 
 /// Polylines of one modal vector, (σ, deflection) in inches.
 #[derive(Debug, Clone, PartialEq, Serialize)]
