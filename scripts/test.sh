@@ -23,8 +23,8 @@ if grep -Eq 'egui|eframe' <<<"$tree"; then
 fi
 cargo test --locked --no-default-features 2>&1 | tee -a "$log"
 
-step "tests of the app (egui_kittest; links and saved state)"
-cargo test --locked --test app --test session 2>&1 | tee -a "$log"
+step "tests of the app (egui_kittest; links and saved state; property tests of every reader)"
+cargo test --locked --test app --test session --test properties 2>&1 | tee -a "$log"
 
 step "native window under Xvfb"
 bash scripts/native-smoke.sh target/debug/tandem | tee -a "$log"
