@@ -84,7 +84,7 @@ const EDITS: usize = 22;
 
 /// Applies edit `kind` (at station `index`, with value `x` and count `n`) to `model`.
 fn edit(model: &mut ModelFile, kind: usize, index: usize, x: f64, n: u32) {
-    let rotor = if index % 2 == 0 {
+    let rotor = if index.is_multiple_of(2) {
         &mut model.rotor.front
     } else {
         &mut model.rotor.rear
