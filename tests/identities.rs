@@ -400,8 +400,12 @@ fn check_against_nalgebra<const N: usize>(a: SMatrix<f64, N, N>) {
     let mut reference: Vec<f64> = dynamic.symmetric_eigenvalues().iter().copied().collect();
     reference.sort_by(f64::total_cmp);
     let scale = a.norm().max(1e-300);
-    for (x, y) in ours.values.iter().zip(&reference) {
+    // The values alone, as the N-mode synthesis's sweeps solve them, at any size.
+    let alone = solver::symmetric_eigenvalues(dynamic).expect("converges");
+    assert_eq!(alone.len(), N);
+    for ((x, z), y) in ours.values.iter().zip(&alone).zip(&reference) {
         assert!((x - y).abs() <= 1e-13 * scale, "{x} vs {y}");
+        assert!((z - y).abs() <= 1e-13 * scale, "values alone: {z} vs {y}");
     }
     let v = ours.vectors;
     let orthogonality = (v.transpose() * v - SMatrix::<f64, N, N>::identity()).norm();
@@ -429,7 +433,18 @@ fn symmetric_eigen_agrees_with_nalgebra() {
         10f64.powi(-(i as i32 + j as i32)) * if i == j { 2.0 } else { 0.5 }
     }));
     check_against_nalgebra(SMatrix::<f64, 1, 1>::new(-2.5));
+    for _ in 0..20 {
+        let d = SMatrix::<f64, 12, 12>::from_fn(|_, _| pseudo_random(&mut seed));
+        check_against_nalgebra(d + d.transpose());
+        let e = SMatrix::<f64, 15, 15>::from_fn(|_, _| pseudo_random(&mut seed));
+        check_against_nalgebra(e * e.transpose() * 1e6);
+    }
     assert!(solver::symmetric_eigen(&SMatrix::<f64, 3, 3>::from_element(f64::NAN)).is_err());
+    let nan = nalgebra::DMatrix::from_element(4, 4, f64::NAN);
+    assert!(solver::symmetric_eigenvalues(nan).is_err());
+    assert!(
+        solver::symmetric_eigenvalues(nalgebra::DMatrix::zeros(0, 0)).is_ok_and(|v| v.is_empty())
+    );
 }
 
 #[test]

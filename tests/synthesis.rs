@@ -347,7 +347,11 @@ fn the_synthesis_modes_are_m_orthonormal_eigenvectors() {
         assert_eq!(solved.rigid_body.len() + solved.elastic.len(), 14);
         let expected = synthesis.frequencies(omega).expect("frequencies");
         let got: Vec<f64> = solved.elastic.iter().map(|m| m.frequency).collect();
-        assert_eq!(got, expected);
+        // The frequencies alone come from the condensed problem: the same to round-off.
+        assert_eq!(got.len(), expected.len());
+        for (a, b) in got.iter().zip(&expected) {
+            assert!((a - b).abs() <= 1e-12 * b, "Ω = {omega}: {a} against {b}");
+        }
         let all: Vec<_> = solved.rigid_body.iter().chain(&solved.elastic).collect();
         let scale = k.diagonal().amax();
         for (i, a) in all.iter().enumerate() {

@@ -1,4 +1,5 @@
-//! Small dense symmetric eigenproblems, standard and generalized, for a fixed size N.
+//! Small dense symmetric eigenproblems, standard and generalized, for a fixed size N, and the
+//! eigenvalues alone for any size.
 //!
 //! The standard solver is Householder tridiagonalization followed by the implicit QL method
 //! with shifts (EISPACK tred2/tql2, after the public-domain JAMA version), on plain arrays.
@@ -11,7 +12,7 @@
 // The index loops follow the published algorithm line by line, which keeps it checkable.
 #![allow(clippy::needless_range_loop)]
 
-use nalgebra::{Const, SMatrix, SVector};
+use nalgebra::{Const, DMatrix, SMatrix, SVector, SymmetricTridiagonal};
 
 use super::SolveError;
 
@@ -180,7 +181,57 @@ fn diagonalize<const N: usize>(
     d: &mut [f64; N],
     e: &mut [f64; N],
 ) -> Result<(), SolveError> {
-    let n = N;
+    ql(d, e, |i, c, s| {
+        // Rows of the transposed vectors: contiguous, so this vectorizes.
+        let (upper, lower) = vt.split_at_mut(i + 1);
+        let (vi, vi1) = (&mut upper[i], &mut lower[0]);
+        for (x, y) in vi.iter_mut().zip(vi1.iter_mut()) {
+            let h = *y;
+            *y = s * *x + c * h;
+            *x = c * *x - s * h;
+        }
+    })
+}
+
+/// The eigenvalues of a symmetric matrix of any size (only its lower triangle is read), in
+/// ascending order, without eigenvectors: Householder reduction to tridiagonal form
+/// (nalgebra's) and the implicit QL of [`symmetric_eigen`] with its iteration cap.
+pub fn symmetric_eigenvalues(a: DMatrix<f64>) -> Result<Vec<f64>, SolveError> {
+    if a.iter().any(|x| !x.is_finite()) {
+        return Err(SolveError::NonFinite("matrix of the eigenproblem"));
+    }
+    let n = a.nrows();
+    if n == 0 || a.ncols() != n {
+        return Ok(Vec::new());
+    }
+    // Scaled to a largest entry of 1, as in `eigen_rows`.
+    let largest = a.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+    let scale = if largest > 0.0 { largest } else { 1.0 };
+    let (diagonal, off_diagonal) = SymmetricTridiagonal::new(a / scale).unpack_tridiagonal();
+    let mut d: Vec<f64> = diagonal.iter().copied().collect();
+    // `ql` reads the subdiagonal from e[1..], as `tridiagonalize` leaves it.
+    let mut e = vec![0.0; n];
+    for (x, y) in e.iter_mut().skip(1).zip(off_diagonal.iter()) {
+        *x = *y;
+    }
+    ql(&mut d, &mut e, |_, _, _| {})?;
+    let mut values: Vec<f64> = d.iter().map(|x| x * scale).collect();
+    values.sort_by(f64::total_cmp);
+    Ok(values)
+}
+
+/// Implicit QL with shifts on the tridiagonal (d, e[1..]), d and e of one length:
+/// `rotate(i, c, s)` is told each plane rotation of rows i and i + 1, to accumulate
+/// eigenvectors (or not).
+fn ql(
+    d: &mut [f64],
+    e: &mut [f64],
+    mut rotate: impl FnMut(usize, f64, f64),
+) -> Result<(), SolveError> {
+    let n = d.len().min(e.len());
+    if n == 0 {
+        return Ok(());
+    }
     for i in 1..n {
         e[i - 1] = e[i];
     }
@@ -239,14 +290,7 @@ fn diagonalize<const N: usize>(
                     c = p * inverse;
                     p = c * d[i] - s * g;
                     d[i + 1] = h + s * (c * g + s * d[i]);
-                    // Rows of the transposed vectors: contiguous, so this vectorizes.
-                    let (upper, lower) = vt.split_at_mut(i + 1);
-                    let (vi, vi1) = (&mut upper[i], &mut lower[0]);
-                    for (x, y) in vi.iter_mut().zip(vi1.iter_mut()) {
-                        let h = *y;
-                        *y = s * *x + c * h;
-                        *x = c * *x - s * h;
-                    }
+                    rotate(i, c, s);
                 }
                 p = -s * s2 * c3 * el1 * e[l] / dl1;
                 e[l] = s * p;

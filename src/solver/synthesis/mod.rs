@@ -20,7 +20,7 @@ use super::layout::Layout;
 use super::modes::Symmetry;
 use super::response::{Method, ResponsePoint, ResponseSettings, check_inputs};
 use super::shape::{Component, Deflections};
-use super::{Helicopter, SolveError};
+use super::{Helicopter, SolveError, symmetric_eigenvalues};
 use crate::model::{FieldError, FuselageStation, Rotor};
 
 /// Each component mode's integrals by the component code (§4), its ordinates swapped in for
@@ -112,6 +112,8 @@ pub struct Synthesis {
     /// The diagonals of K₀ and K₂.
     at_rest: Vec<f64>,
     per_omega_squared: Vec<f64>,
+    /// The frequencies' standard problem A(Ω) = A₀ + Ω² A₂ on the stiffened coordinates.
+    elastic: [DMatrix<f64>; 2],
 }
 
 impl Synthesis {
@@ -133,11 +135,12 @@ impl Synthesis {
         let inverse_factor = factor
             .try_inverse()
             .ok_or(SolveError::Singular("synthesis mass matrix"))?;
-        let per_omega_squared = at_one
+        let per_omega_squared: Vec<f64> = at_one
             .iter()
             .zip(&at_rest)
             .map(|(one, rest)| one - rest)
             .collect();
+        let elastic = elastic_problem(&mass, [&at_rest, &per_omega_squared])?;
         Ok(Self {
             layout: components.layout(),
             mass,
@@ -146,6 +149,7 @@ impl Synthesis {
             modes: modes.clone(),
             at_rest,
             per_omega_squared,
+            elastic,
         })
     }
 
@@ -213,16 +217,14 @@ impl Synthesis {
     /// The coupled elastic natural frequencies (rad/s, ascending) at `rotor_speed`: the
     /// zero-frequency modes (the free helicopter's two, and the flapping at rest) left out.
     pub fn frequencies(&self, rotor_speed: f64) -> Result<Vec<f64>, SolveError> {
-        let eigen = self.eigen(rotor_speed)?;
-        let zero = zero_eigenvalue(&eigen.eigenvalues);
-        let mut elastic: Vec<f64> = eigen
-            .eigenvalues
-            .iter()
-            .filter(|v| **v > zero)
-            .map(|v| v.sqrt())
-            .collect();
-        elastic.sort_by(f64::total_cmp);
-        Ok(elastic)
+        let [at_rest, per_omega_squared] = &self.elastic;
+        let values = symmetric_eigenvalues(at_rest + per_omega_squared * rotor_speed.powi(2))?;
+        let zero = zero_eigenvalue(values.iter());
+        Ok(values
+            .into_iter()
+            .filter(|v| *v > zero)
+            .map(f64::sqrt)
+            .collect())
     }
 
     /// L⁻¹ K(Ω) L⁻ᵀ's eigen-decomposition: its eigenvalues are ω², its eigenvectors v give
@@ -254,7 +256,7 @@ impl Synthesis {
     /// positive; elastic ones ascending.
     pub fn modes(&self, rotor_speed: f64) -> Result<SynthesisModes, SolveError> {
         let eigen = self.eigen(rotor_speed)?;
-        let zero = zero_eigenvalue(&eigen.eigenvalues);
+        let zero = zero_eigenvalue(eigen.eigenvalues.iter());
         let back = self.inverse_factor.transpose();
         let (front, rear) = (self.station_row(0.0), self.station_row(1.0));
         let mut all: Vec<(f64, SynthesisMode)> = eigen
@@ -455,8 +457,40 @@ fn check_damping(damping: f64) -> Result<(), SolveError> {
 }
 
 /// Eigenvalues at or below this are zero frequencies: 1e-10 of the largest.
-fn zero_eigenvalue(values: &DVector<f64>) -> f64 {
-    1e-10 * values.iter().fold(0.0_f64, |a, v| a.max(v.abs()))
+fn zero_eigenvalue<'a>(values: impl Iterator<Item = &'a f64>) -> f64 {
+    1e-10 * values.fold(0.0_f64, |a, v| a.max(v.abs()))
+}
+
+/// The frequencies' standard problem on the stiffened coordinates: the rigid translation and
+/// pitch (no stiffness at any Ω, the layout's first two) eliminated exactly, their inertia
+/// condensed onto the rest, M_s = M_ee − M_er M_rr⁻¹ M_re = L_s L_sᵀ (PHYSICS.md §10 with the
+/// synthesis's coordinates); then ω² are the eigenvalues of L_s⁻¹ K_e(Ω) L_s⁻ᵀ = A₀ + Ω² A₂,
+/// both formed once. The flapping at rest stays as two zero eigenvalues.
+fn elastic_problem(
+    mass: &DMatrix<f64>,
+    stiffness: [&[f64]; 2],
+) -> Result<[DMatrix<f64>; 2], SolveError> {
+    let rigid = Layout::PITCH + 1;
+    let n = mass.nrows();
+    let elastic = n.saturating_sub(rigid);
+    let m_rr = mass.view((0, 0), (rigid, rigid)).into_owned();
+    let m_re = mass.view((0, rigid), (rigid, elastic)).into_owned();
+    let coupling = m_rr
+        .cholesky()
+        .ok_or(SolveError::NotPositiveDefinite("synthesis rigid-body mass"))?
+        .solve(&m_re);
+    let condensed = mass.view((rigid, rigid), (elastic, elastic)) - m_re.transpose() * coupling;
+    let inverse_factor = condensed
+        .cholesky()
+        .ok_or(SolveError::NotPositiveDefinite("synthesis condensed mass"))?
+        .l()
+        .try_inverse()
+        .ok_or(SolveError::Singular("synthesis condensed mass"))?;
+    Ok(stiffness.map(|k| {
+        let k = DVector::from_iterator(elastic, k.iter().skip(rigid).copied());
+        let scaled = &inverse_factor * DMatrix::from_diagonal(&k);
+        &scaled * inverse_factor.transpose()
+    }))
 }
 
 /// Ordinate `i` of a component mode (0 past its table).
