@@ -1,4 +1,4 @@
-//! The `tandem` binary: the command-line tool and the native window (`src/cli.rs`), or the
+//! The `tandem` binary: the command-line tool and the native window (`src/cli/`), or the
 //! web app's entry point on wasm32 (`src/web.rs`).
 
 #[cfg(not(target_arch = "wasm32"))]

@@ -2,6 +2,7 @@
 
 mod structure;
 mod sweeps;
+pub mod synthesis;
 mod table;
 
 use std::fmt::Write as _;

@@ -1,0 +1,192 @@
+//! The N-mode synthesis's tables (PHYSICS.md §19): its coupled frequencies with the blades by
+//! the Southwell form and exact, its matrices, response, figs. 4–5 and Campbell diagram, and
+//! the convergence in N. Each solves what it prints; the CLI only chooses one.
+
+use super::{Format, frequency_table, to_json};
+use crate::solver::response::{Method, ResponseSettings};
+use crate::solver::sweep::Swept;
+use crate::solver::synthesis::{
+    self, BendingModes, BladeModeSource, ComponentModes, Synthesis, matrices,
+};
+use crate::solver::{Helicopter, Layout, Parameters, SolveError};
+
+/// The lowest frequencies a table shows.
+const SHOWN: usize = 6;
+
+/// The first [`SHOWN`] of `frequencies`, NaN where there are fewer.
+fn lowest(frequencies: &[f64]) -> impl Iterator<Item = f64> + '_ {
+    (0..SHOWN).map(|i| frequencies.get(i).copied().unwrap_or(f64::NAN))
+}
+
+/// `first`, then one column per shown mode named by `name(i)`.
+fn columns(first: &str, name: impl Fn(usize) -> String) -> Vec<String> {
+    std::iter::once(first.to_owned())
+        .chain((1..=SHOWN).map(name))
+        .collect()
+}
+
+/// Each coupled frequency at Ω = `rotor_speed` by the Southwell form and exact, and the
+/// Southwell form's error.
+pub fn modes_table(
+    helicopter: &Helicopter,
+    counts: BendingModes,
+    rotor_speed: f64,
+    format: Format,
+) -> Result<String, SolveError> {
+    let [southwell, exact] = synthesis::southwell_and_exact(helicopter, counts, rotor_speed)?;
+    let rows: Vec<(f64, Vec<f64>)> = southwell
+        .iter()
+        .zip(&exact)
+        .enumerate()
+        .map(|(i, (s, x))| ((i + 1) as f64, vec![*s, *x, 100.0 * (s / x - 1.0)]))
+        .collect();
+    let header = [
+        "mode",
+        "southwell_rad_s",
+        "exact_rad_s",
+        "southwell_error_percent",
+    ]
+    .map(str::to_owned);
+    let title = format!(
+        "{counts} bending mode(s) per component from the structural tables, {} coordinates, \
+         Omega = {rotor_speed} rad/s; blades by the Southwell form and recomputed at Omega \
+         (exact)",
+        Layout::from(counts).count()
+    );
+    Ok(frequency_table(&title, &header, &rows, format))
+}
+
+/// M, K₀ and K₂ (K(Ω) = K₀ + Ω² K₂) with the blades by the Southwell form, as JSON rows.
+pub fn matrices_json(helicopter: &Helicopter, counts: BendingModes) -> Result<String, SolveError> {
+    let modes =
+        ComponentModes::from_structure_each(helicopter, counts, BladeModeSource::Southwell, 0.0)?;
+    let (mass, at_rest) = matrices(helicopter, &modes, 0.0);
+    let (_, at_one) = matrices(helicopter, &modes, 1.0);
+    let rows = |m: &nalgebra::DMatrix<f64>| -> Vec<Vec<f64>> {
+        m.row_iter().map(|r| r.iter().copied().collect()).collect()
+    };
+    Ok(to_json(&serde_json::json!({
+        "bending_modes": counts,
+        "coordinates": modes.layout().count(),
+        "mass": rows(&mass),
+        "stiffness_at_rest": rows(&at_rest),
+        "stiffness_per_omega_squared": rows(&(at_one - &at_rest)),
+    })))
+}
+
+/// The response by the direct solve, the blades recomputed at the parameters' Ω.
+pub fn response_table(
+    helicopter: &Helicopter,
+    counts: BendingModes,
+    parameters: &Parameters,
+    settings: &ResponseSettings,
+    frequencies: &[f64],
+    format: Format,
+) -> Result<String, SolveError> {
+    let omega = parameters.rotor_speed;
+    let modes =
+        ComponentModes::from_structure_each(helicopter, counts, BladeModeSource::Exact, omega)?;
+    let synthesis = Synthesis::new(helicopter, &modes)?;
+    let settings = ResponseSettings {
+        method: Method::Full,
+        ..*settings
+    };
+    let damping = parameters.structural_damping;
+    let rows = frequencies
+        .iter()
+        .map(|&w| {
+            let p = synthesis.response(&settings, omega, damping, w)?;
+            Ok((w, vec![p.in_phase, p.out_of_phase, p.amplitude]))
+        })
+        .collect::<Result<Vec<_>, SolveError>>()?;
+    let header = ["frequency", "in_phase", "out_of_phase", "amplitude"].map(str::to_owned);
+    let title = format!(
+        "Response at s/l = {} to {}, {counts} bending mode(s) per component from the structural \
+         tables (blades recomputed at Omega = {omega} rad/s), direct solve, g = {damping}; in/lb",
+        settings.station,
+        settings.case_label(),
+    );
+    Ok(frequency_table(&title, &header, &rows, format))
+}
+
+/// Figs. 4 and 5: the first fuselage mode's frequency or the blades' first-mode K swept, the
+/// lowest coupled frequencies (ascending) at `rotor_speed`.
+pub fn sweep_table(
+    helicopter: &Helicopter,
+    counts: BendingModes,
+    swept: Swept,
+    values: &[f64],
+    rotor_speed: f64,
+    format: Format,
+) -> Result<String, SolveError> {
+    let base = ComponentModes::from_structure_each(
+        helicopter,
+        counts,
+        BladeModeSource::Southwell,
+        rotor_speed,
+    )?;
+    let rows: Vec<(f64, Vec<f64>)> =
+        synthesis::sweep_first_modes(helicopter, &base, swept, values, rotor_speed)?
+            .into_iter()
+            .zip(values)
+            .map(|(f, &value)| (value, lowest(&f).collect()))
+            .collect();
+    let name = swept.name();
+    let title = format!(
+        "Coupled frequencies against {name} (the first mode's), {counts} bending mode(s) per \
+         component from the structural tables, Omega = {rotor_speed} rad/s"
+    );
+    let header = columns(name, |i| format!("mode{i}_rad_s"));
+    Ok(frequency_table(&title, &header, &rows, format))
+}
+
+/// The lowest coupled frequencies against rotor speed, the blades by the Southwell form and
+/// exact.
+pub fn campbell_table(
+    helicopter: &Helicopter,
+    counts: BendingModes,
+    rotor_speeds: &[f64],
+    format: Format,
+) -> Result<String, SolveError> {
+    let rows = rotor_speeds
+        .iter()
+        .map(|&omega| {
+            let [southwell, exact] = synthesis::southwell_and_exact(helicopter, counts, omega)?;
+            Ok((omega, lowest(&southwell).chain(lowest(&exact)).collect()))
+        })
+        .collect::<Result<Vec<_>, SolveError>>()?;
+    let mut header = columns("omega", |i| format!("southwell{i}"));
+    header.extend((1..=SHOWN).map(|i| format!("exact{i}")));
+    let title = format!(
+        "Coupled frequencies (rad/s, ascending; the lowest {SHOWN}) against rotor speed, \
+         {counts} bending mode(s) per component: blades by the Southwell form and exact"
+    );
+    Ok(frequency_table(&title, &header, &rows, format))
+}
+
+/// The lowest coupled frequencies (Southwell form) with 1 to `most` modes per component.
+pub fn convergence_table(
+    helicopter: &Helicopter,
+    most: usize,
+    rotor_speed: f64,
+    format: Format,
+) -> Result<String, SolveError> {
+    let rows = (1..=most)
+        .map(|n| {
+            let modes = ComponentModes::from_structure(
+                helicopter,
+                n,
+                BladeModeSource::Southwell,
+                rotor_speed,
+            )?;
+            let f = synthesis::frequencies(helicopter, &modes, rotor_speed)?;
+            Ok((n as f64, lowest(&f).collect()))
+        })
+        .collect::<Result<Vec<_>, SolveError>>()?;
+    let header = columns("modes_per_component", |i| format!("mode{i}_rad_s"));
+    let title = format!(
+        "Coupled frequencies against the bending modes per component (from the structural \
+         tables, Southwell form), Omega = {rotor_speed} rad/s"
+    );
+    Ok(frequency_table(&title, &header, &rows, format))
+}
