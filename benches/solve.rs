@@ -122,22 +122,34 @@ fn synthesis_solve(bencher: divan::Bencher, n: usize) {
     bencher.bench(|| frequencies(&h, divan::black_box(&modes), 30.0));
 }
 
-/// The N-mode synthesis's coupled frequencies at 400 rotor speeds (no tracking), the
-/// component modes computed once: what `benches/synthesis_numpy.py` times in numpy.
+/// The N-mode synthesis's coupled frequencies (eigenvalues alone) at 400 rotor speeds, no
+/// tracking, the synthesis prepared once: the work `benches/synthesis_numpy.py` times in numpy
+/// (which also forms M's factor outside its timing).
 #[divan::bench(args = [1, 3])]
 fn synthesis_sweep_400(bencher: divan::Bencher, n: usize) {
     use tandem::solver::synthesis::{BladeModeSource, ComponentModes, Synthesis};
     let h = structure_example();
     let modes =
         ComponentModes::from_structure(&h, n, BladeModeSource::Southwell, 0.0).expect("modes");
+    let synthesis = Synthesis::new(&h, &modes).expect("synthesis");
     let speeds = linspace(0.0, 40.0, 400);
     bencher.bench(|| {
-        let synthesis = Synthesis::new(&h, divan::black_box(&modes)).expect("synthesis");
-        speeds
+        divan::black_box(&speeds)
             .iter()
             .map(|w| synthesis.frequencies(*w))
             .collect::<Vec<_>>()
     });
+}
+
+/// Preparing that synthesis (the integrals, M, its factor and the condensed A₀, A₂): once per
+/// model, N or blade modes.
+#[divan::bench(args = [1, 3])]
+fn synthesis_prepare(bencher: divan::Bencher, n: usize) {
+    use tandem::solver::synthesis::{BladeModeSource, ComponentModes, Synthesis};
+    let h = structure_example();
+    let modes =
+        ComponentModes::from_structure(&h, n, BladeModeSource::Southwell, 0.0).expect("modes");
+    bencher.bench(|| Synthesis::new(&h, divan::black_box(&modes)));
 }
 
 /// The whole bundle for the example with structural tables, the Campbell overlay on N = 3

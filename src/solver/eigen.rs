@@ -12,7 +12,7 @@
 // The index loops follow the published algorithm line by line, which keeps it checkable.
 #![allow(clippy::needless_range_loop)]
 
-use nalgebra::{Const, DMatrix, SMatrix, SVector, SymmetricTridiagonal};
+use nalgebra::{Const, DMatrix, SMatrix, SVector};
 
 use super::SolveError;
 
@@ -193,31 +193,94 @@ fn diagonalize<const N: usize>(
     })
 }
 
-/// The eigenvalues of a symmetric matrix of any size (only its lower triangle is read), in
-/// ascending order, without eigenvectors: Householder reduction to tridiagonal form
-/// (nalgebra's) and the implicit QL of [`symmetric_eigen`] with its iteration cap.
-pub fn symmetric_eigenvalues(a: DMatrix<f64>) -> Result<Vec<f64>, SolveError> {
+/// The eigenvalues of a symmetric matrix of any size, in ascending order, without
+/// eigenvectors (the N-mode synthesis's sweeps): see [`symmetric_eigenvalues_of`].
+pub fn symmetric_eigenvalues(mut a: DMatrix<f64>) -> Result<Vec<f64>, SolveError> {
+    let n = a.nrows();
+    if a.ncols() != n {
+        return Err(SolveError::NonFinite("a non-square eigenproblem"));
+    }
+    symmetric_eigenvalues_of(a.as_mut_slice(), n)
+}
+
+/// The eigenvalues of the symmetric n×n matrix `a` (row-major, both triangles given; it is
+/// overwritten), ascending: Householder reduction to tridiagonal form without accumulating the
+/// transformations (tred2 of Numerical Recipes with its eigenvector branch left out), then the
+/// implicit QL of [`symmetric_eigen`] with its iteration cap. No allocation but the result.
+pub fn symmetric_eigenvalues_of(a: &mut [f64], n: usize) -> Result<Vec<f64>, SolveError> {
+    if a.len() != n * n {
+        return Err(SolveError::NonFinite("an eigenproblem of the wrong size"));
+    }
     if a.iter().any(|x| !x.is_finite()) {
         return Err(SolveError::NonFinite("matrix of the eigenproblem"));
-    }
-    let n = a.nrows();
-    if n == 0 || a.ncols() != n {
-        return Ok(Vec::new());
     }
     // Scaled to a largest entry of 1, as in `eigen_rows`.
     let largest = a.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
     let scale = if largest > 0.0 { largest } else { 1.0 };
-    let (diagonal, off_diagonal) = SymmetricTridiagonal::new(a / scale).unpack_tridiagonal();
-    let mut d: Vec<f64> = diagonal.iter().copied().collect();
-    // `ql` reads the subdiagonal from e[1..], as `tridiagonalize` leaves it.
+    let inverse_scale = 1.0 / scale;
+    for x in a.iter_mut() {
+        *x *= inverse_scale;
+    }
+    let mut d = vec![0.0; n];
     let mut e = vec![0.0; n];
-    for (x, y) in e.iter_mut().skip(1).zip(off_diagonal.iter()) {
-        *x = *y;
+    reduce_to_tridiagonal(a, n, &mut e);
+    for (i, x) in d.iter_mut().enumerate() {
+        *x = a[i * n + i];
     }
     ql(&mut d, &mut e, |_, _, _| {})?;
-    let mut values: Vec<f64> = d.iter().map(|x| x * scale).collect();
-    values.sort_by(f64::total_cmp);
-    Ok(values)
+    for x in &mut d {
+        *x *= scale;
+    }
+    d.sort_by(f64::total_cmp);
+    Ok(d)
+}
+
+/// Householder reduction of the row-major symmetric `a` (n×n): on return its diagonal is the
+/// tridiagonal's and `e[1..]` the subdiagonal (e[0] = 0).
+fn reduce_to_tridiagonal(a: &mut [f64], n: usize, e: &mut [f64]) {
+    for i in (1..n).rev() {
+        let l = i - 1;
+        let row = i * n;
+        let scale: f64 = a[row..=row + l].iter().map(|x| x.abs()).sum();
+        if l == 0 || scale == 0.0 {
+            e[i] = a[row + l];
+            continue;
+        }
+        let mut h = 0.0;
+        for x in &mut a[row..=row + l] {
+            *x /= scale;
+            h += *x * *x;
+        }
+        let f = a[row + l];
+        let g = if f >= 0.0 { -h.sqrt() } else { h.sqrt() };
+        e[i] = scale * g;
+        h -= f * g;
+        a[row + l] = f - g;
+        let mut f = 0.0;
+        for j in 0..=l {
+            let mut g = 0.0;
+            for k in 0..=j {
+                g += a[j * n + k] * a[row + k];
+            }
+            for k in j + 1..=l {
+                g += a[k * n + j] * a[row + k];
+            }
+            e[j] = g / h;
+            f += e[j] * a[row + j];
+        }
+        let hh = f / (h + h);
+        for j in 0..=l {
+            let f = a[row + j];
+            let g = e[j] - hh * f;
+            e[j] = g;
+            for k in 0..=j {
+                a[j * n + k] -= f * e[k] + g * a[row + k];
+            }
+        }
+    }
+    if let Some(first) = e.first_mut() {
+        *first = 0.0;
+    }
 }
 
 /// Implicit QL with shifts on the tridiagonal (d, e[1..]), d and e of one length:

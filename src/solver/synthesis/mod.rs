@@ -20,7 +20,7 @@ use super::layout::Layout;
 use super::modes::Symmetry;
 use super::response::{Method, ResponsePoint, ResponseSettings, check_inputs};
 use super::shape::{Component, Deflections};
-use super::{Helicopter, SolveError, symmetric_eigenvalues};
+use super::{Helicopter, SolveError, symmetric_eigenvalues_of};
 use crate::model::{FieldError, FuselageStation, Rotor};
 
 /// Each component mode's integrals by the component code (§4), its ordinates swapped in for
@@ -113,7 +113,7 @@ pub struct Synthesis {
     at_rest: Vec<f64>,
     per_omega_squared: Vec<f64>,
     /// The frequencies' standard problem A(Ω) = A₀ + Ω² A₂ on the stiffened coordinates.
-    elastic: [DMatrix<f64>; 2],
+    elastic: ElasticProblem,
 }
 
 impl Synthesis {
@@ -140,7 +140,7 @@ impl Synthesis {
             .zip(&at_rest)
             .map(|(one, rest)| one - rest)
             .collect();
-        let elastic = elastic_problem(&mass, [&at_rest, &per_omega_squared])?;
+        let elastic = ElasticProblem::new(&mass, [&at_rest, &per_omega_squared])?;
         Ok(Self {
             layout: components.layout(),
             mass,
@@ -217,8 +217,18 @@ impl Synthesis {
     /// The coupled elastic natural frequencies (rad/s, ascending) at `rotor_speed`: the
     /// zero-frequency modes (the free helicopter's two, and the flapping at rest) left out.
     pub fn frequencies(&self, rotor_speed: f64) -> Result<Vec<f64>, SolveError> {
-        let [at_rest, per_omega_squared] = &self.elastic;
-        let values = symmetric_eigenvalues(at_rest + per_omega_squared * rotor_speed.powi(2))?;
+        let ElasticProblem {
+            size,
+            at_rest,
+            per_omega_squared,
+        } = &self.elastic;
+        let w2 = rotor_speed * rotor_speed;
+        let mut a: Vec<f64> = at_rest
+            .iter()
+            .zip(per_omega_squared)
+            .map(|(a0, a2)| a0 + w2 * a2)
+            .collect();
+        let values = symmetric_eigenvalues_of(&mut a, *size)?;
         let zero = zero_eigenvalue(values.iter());
         Ok(values
             .into_iter()
@@ -466,31 +476,45 @@ fn zero_eigenvalue<'a>(values: impl Iterator<Item = &'a f64>) -> f64 {
 /// condensed onto the rest, M_s = M_ee − M_er M_rr⁻¹ M_re = L_s L_sᵀ (PHYSICS.md §10 with the
 /// synthesis's coordinates); then ω² are the eigenvalues of L_s⁻¹ K_e(Ω) L_s⁻ᵀ = A₀ + Ω² A₂,
 /// both formed once. The flapping at rest stays as two zero eigenvalues.
-fn elastic_problem(
-    mass: &DMatrix<f64>,
-    stiffness: [&[f64]; 2],
-) -> Result<[DMatrix<f64>; 2], SolveError> {
-    let rigid = Layout::PITCH + 1;
-    let n = mass.nrows();
-    let elastic = n.saturating_sub(rigid);
-    let m_rr = mass.view((0, 0), (rigid, rigid)).into_owned();
-    let m_re = mass.view((0, rigid), (rigid, elastic)).into_owned();
-    let coupling = m_rr
-        .cholesky()
-        .ok_or(SolveError::NotPositiveDefinite("synthesis rigid-body mass"))?
-        .solve(&m_re);
-    let condensed = mass.view((rigid, rigid), (elastic, elastic)) - m_re.transpose() * coupling;
-    let inverse_factor = condensed
-        .cholesky()
-        .ok_or(SolveError::NotPositiveDefinite("synthesis condensed mass"))?
-        .l()
-        .try_inverse()
-        .ok_or(SolveError::Singular("synthesis condensed mass"))?;
-    Ok(stiffness.map(|k| {
-        let k = DVector::from_iterator(elastic, k.iter().skip(rigid).copied());
-        let scaled = &inverse_factor * DMatrix::from_diagonal(&k);
-        &scaled * inverse_factor.transpose()
-    }))
+#[derive(Debug, Clone, PartialEq)]
+struct ElasticProblem {
+    /// The stiffened coordinates' count, n − 2.
+    size: usize,
+    /// A₀ and A₂, row-major.
+    at_rest: Vec<f64>,
+    per_omega_squared: Vec<f64>,
+}
+
+impl ElasticProblem {
+    fn new(mass: &DMatrix<f64>, stiffness: [&[f64]; 2]) -> Result<Self, SolveError> {
+        let rigid = Layout::PITCH + 1;
+        let n = mass.nrows();
+        let size = n.saturating_sub(rigid);
+        let m_rr = mass.view((0, 0), (rigid, rigid)).into_owned();
+        let m_re = mass.view((0, rigid), (rigid, size)).into_owned();
+        let coupling = m_rr
+            .cholesky()
+            .ok_or(SolveError::NotPositiveDefinite("synthesis rigid-body mass"))?
+            .solve(&m_re);
+        let condensed = mass.view((rigid, rigid), (size, size)) - m_re.transpose() * coupling;
+        let inverse_factor = condensed
+            .cholesky()
+            .ok_or(SolveError::NotPositiveDefinite("synthesis condensed mass"))?
+            .l()
+            .try_inverse()
+            .ok_or(SolveError::Singular("synthesis condensed mass"))?;
+        let [at_rest, per_omega_squared] = stiffness.map(|k| {
+            let k = DVector::from_iterator(size, k.iter().skip(rigid).copied());
+            let scaled = &inverse_factor * DMatrix::from_diagonal(&k);
+            // Symmetric: its column-major entries are its row-major ones.
+            (&scaled * inverse_factor.transpose()).as_slice().to_vec()
+        });
+        Ok(Self {
+            size,
+            at_rest,
+            per_omega_squared,
+        })
+    }
 }
 
 /// Ordinate `i` of a component mode (0 past its table).
