@@ -61,6 +61,17 @@ pub const NARROW_WIDTH: f32 = 900.0;
 /// Width of the controls at the left of a wide screen, points.
 const CONTROLS_WIDTH: f32 = 300.0;
 
+/// The actions that need the platform (files, the clipboard, full screen), handed on by
+/// `TandemApp::apply_state`.
+enum PlatformAction {
+    CopyLink,
+    ImportModel,
+    ImportStructureExample,
+    ExportModel,
+    Export(Export),
+    ToggleFullscreen,
+}
+
 /// What the last analysis was computed for.
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct Solved {
@@ -663,8 +674,9 @@ impl TandemApp {
         self.apply_model_edit();
     }
 
-    /// Carries out an action that changes only the app's state; returns the others.
-    fn apply_state(&mut self, action: Action) -> Option<Action> {
+    /// Carries out an action that changes only the app's state; hands on those the platform
+    /// carries out. Both matches list every variant: a new action cannot be ignored.
+    fn apply_state(&mut self, action: Action) -> Option<PlatformAction> {
         match action {
             Action::SetParameters(parameters) => self.state.parameters = parameters,
             Action::SetRotorSpeed(speed) => self.state.parameters.rotor_speed = speed,
@@ -676,18 +688,7 @@ impl TandemApp {
                 self.state.structural_mode = Some(index);
                 self.views.mode_shape.motion = Motion::Mode;
             }
-            Action::SelectModeNumber(number) => {
-                // The mode numbers of the analysis about to be made for these parameters.
-                self.recompute_if_needed();
-                if let Some(index) = self
-                    .analysis
-                    .as_ref()
-                    .and_then(|a| a.modes.elastic.iter().position(|m| m.number == number))
-                {
-                    self.state.selected_mode = index;
-                    self.state.structural_mode = None;
-                }
-            }
+            Action::SelectModeNumber(number) => self.select_mode_number(number),
             Action::SetCase(case) => self.state.case = case,
             Action::SetHubForces(forces) => self.state.hub_forces = forces,
             Action::ShowMotion(motion) => self.views.mode_shape.motion = motion,
@@ -702,24 +703,11 @@ impl TandemApp {
             Action::SetMethod(method) => self.state.method = method,
             Action::SetUnits(units) => self.state.units = units,
             Action::SelectPreset(index) => self.select_preset(index),
-            Action::Reset => {
-                let index = presets::ALL
-                    .iter()
-                    .position(|p| p.name == self.state.preset)
-                    .unwrap_or(0);
-                self.select_preset(index);
-                self.state.units = Units::default();
-            }
+            Action::Reset => self.reset(),
             Action::DismissNotice => self.notice = None,
             Action::ShowEditor(open) => self.state.editor_open = open,
             Action::EditModel(model) => self.state.model = *model,
-            Action::RevertModel => match presets::find(&self.state.preset)
-                .ok_or_else(|| format!("no preset named {:?}", self.state.preset))
-                .and_then(|p| ModelFile::from_toml(p.toml).map_err(|e| e.to_string()))
-            {
-                Ok(model) => self.state.model = model,
-                Err(message) => self.notice = Some(format!("Not reverted: {message}")),
-            },
+            Action::RevertModel => self.revert_model(),
             Action::TogglePlay => {
                 let view = &mut self.views.mode_shape;
                 view.playing = !view.playing;
@@ -731,41 +719,87 @@ impl TandemApp {
                 Ok(lesson) => self.enter_lesson(lesson),
                 Err(message) => self.notice = Some(message),
             },
-            Action::LessonStep(step) => {
-                if let Some(mut lesson) = self.lesson.take() {
-                    lesson.step = step.min(lesson.lesson.steps.len().saturating_sub(1));
-                    lesson.answer = None;
-                    self.enter_lesson(lesson);
-                }
-            }
-            Action::ShowAnswer => {
-                if let Some(lesson) = &self.lesson {
-                    let checks = lesson::check_step(lesson, &self.helicopter);
-                    if let Some(lesson) = &mut self.lesson {
-                        lesson.answer = Some(checks);
-                    }
-                }
-            }
+            Action::LessonStep(step) => self.go_to_lesson_step(step),
+            Action::ShowAnswer => self.show_answer(),
             Action::CloseLesson => self.lesson = None,
-            other => return Some(other),
+            Action::CopyLink => return Some(PlatformAction::CopyLink),
+            Action::ImportModel => return Some(PlatformAction::ImportModel),
+            Action::ImportStructureExample => return Some(PlatformAction::ImportStructureExample),
+            Action::ExportModel => return Some(PlatformAction::ExportModel),
+            Action::Export(export) => return Some(PlatformAction::Export(export)),
+            Action::ToggleFullscreen => return Some(PlatformAction::ToggleFullscreen),
         }
         None
     }
 
+    /// Selects the elastic mode numbered `number` (as in the paper), if there is one.
+    fn select_mode_number(&mut self, number: usize) {
+        // The mode numbers of the analysis about to be made for these parameters.
+        self.recompute_if_needed();
+        if let Some(index) = self
+            .analysis
+            .as_ref()
+            .and_then(|a| a.modes.elastic.iter().position(|m| m.number == number))
+        {
+            self.state.selected_mode = index;
+            self.state.structural_mode = None;
+        }
+    }
+
+    /// The preset's defaults and the paper's units.
+    fn reset(&mut self) {
+        let index = presets::ALL
+            .iter()
+            .position(|p| p.name == self.state.preset)
+            .unwrap_or(0);
+        self.select_preset(index);
+        self.state.units = Units::default();
+    }
+
+    /// Back to the preset's own model.
+    fn revert_model(&mut self) {
+        match presets::find(&self.state.preset)
+            .ok_or_else(|| format!("no preset named {:?}", self.state.preset))
+            .and_then(|p| ModelFile::from_toml(p.toml).map_err(|e| e.to_string()))
+        {
+            Ok(model) => self.state.model = model,
+            Err(message) => self.notice = Some(format!("Not reverted: {message}")),
+        }
+    }
+
+    /// To the lesson's step `step` (clamped to its last), the answer hidden.
+    fn go_to_lesson_step(&mut self, step: usize) {
+        if let Some(mut lesson) = self.lesson.take() {
+            lesson.step = step.min(lesson.lesson.steps.len().saturating_sub(1));
+            lesson.answer = None;
+            self.enter_lesson(lesson);
+        }
+    }
+
+    /// Reveals the step's answer with the model's check of its claims.
+    fn show_answer(&mut self) {
+        if let Some(lesson) = &self.lesson {
+            let checks = lesson::check_step(lesson, &self.helicopter);
+            if let Some(lesson) = &mut self.lesson {
+                lesson.answer = Some(checks);
+            }
+        }
+    }
+
     /// Carries out an action that needs the context: files, the clipboard, full screen.
-    fn apply_with_context(&mut self, action: Action, ctx: &egui::Context) {
+    fn apply_with_context(&mut self, action: PlatformAction, ctx: &egui::Context) {
         match action {
-            Action::CopyLink => self.copy_link(ctx),
-            Action::ImportStructureExample => self.import_model(
+            PlatformAction::CopyLink => self.copy_link(ctx),
+            PlatformAction::ImportStructureExample => self.import_model(
                 "tn3849-structure.toml",
                 presets::STRUCTURE_EXAMPLE.as_bytes(),
             ),
-            Action::ImportModel => {
+            PlatformAction::ImportModel => {
                 if let Err(message) = platform::pick_model_file(&self.inbox, ctx) {
                     self.notice = Some(format!("Not imported: {message}"));
                 }
             }
-            Action::ExportModel => match self.state.model.to_toml() {
+            PlatformAction::ExportModel => match self.state.model.to_toml() {
                 Ok(text) => self.export(
                     Export::Text {
                         name: "tandem-model.toml".into(),
@@ -776,14 +810,12 @@ impl TandemApp {
                 ),
                 Err(e) => self.notice = Some(format!("Not exported: {e}")),
             },
-            Action::Export(export) => self.export(export, ctx),
-            Action::ToggleFullscreen => {
+            PlatformAction::Export(export) => self.export(export, ctx),
+            PlatformAction::ToggleFullscreen => {
                 if let Err(message) = platform::toggle_fullscreen(ctx) {
                     self.notice = Some(format!("No full screen: {message}"));
                 }
             }
-            // The state's own actions are carried out by `apply_state`.
-            _ => {}
         }
     }
 
