@@ -5,9 +5,8 @@
 use egui::{RichText, Ui};
 
 use super::layout;
-use super::mode_shape::Motion;
 use super::state::Panel;
-use super::view::Action;
+use super::view::{Action, Motion};
 use crate::lessons::{self, Checked, Lesson, Look};
 use crate::solver::{Helicopter, Parameters};
 

@@ -39,16 +39,18 @@ mod style;
 mod tables;
 mod trends;
 mod view;
+mod views;
 
 use egui::Ui;
 
 pub use self::lower::{LowerTab, LowerView};
-pub use self::mode_shape::{ModeShapeView, Motion, ShapeView};
+pub use self::mode_shape::{ModeShapeView, ShapeView};
 pub use self::response::ResponseView;
-pub use self::state::{AppState, PRESENTATION_ZOOM, Panel, Theme, Views, ZOOM_RANGE};
+pub use self::state::{AppState, PRESENTATION_ZOOM, Panel, Theme};
 pub use self::style::line_thickness;
 pub use self::style::{curve_mode_number, install_fonts, mode_color};
-pub use self::view::{Action, Export, Inputs, View};
+pub use self::view::{Action, Export, Inputs, Motion, View};
+pub use self::views::{Views, ZOOM_RANGE};
 use crate::analysis::{self, Analysis, AnalysisSettings};
 use crate::model::{FieldError, ModelError, ModelFile};
 use crate::presets;
@@ -961,7 +963,7 @@ impl eframe::App for TandemApp {
     fn save(&mut self, storage: &mut dyn eframe::Storage) {
         if self.model_errors.is_empty() && self.error.is_none() {
             match self.saved_state() {
-                Ok(json) => storage.set_string(session::STORAGE_KEY, json),
+                Ok(json) => storage.set_string(platform::STORAGE_KEY, json),
                 // The window is closing: the log is the only place left to say it.
                 Err(message) => eprintln!("tandem: the state was not saved: {message}"),
             }

@@ -7,7 +7,7 @@ use serde::{Deserialize, Serialize};
 use super::export::ExportButtons;
 use super::layout;
 use super::style::{Ink, mode_color};
-use super::view::{Action, Inputs, View};
+use super::view::{Action, Inputs, Motion, View};
 use crate::analysis::CoupledModes;
 use crate::solver::response::{ForcedMotion, forced_motion};
 use crate::solver::shape::{
@@ -35,18 +35,6 @@ pub struct ModeShapeView {
     /// Overlay the mode's dominant uncoupled component mode.
     #[serde(default)]
     pub uncoupled: bool,
-}
-
-/// What moves.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum Motion {
-    /// The selected natural mode (or all of them).
-    #[default]
-    Mode,
-    /// The forced response to the load case at the forcing frequency: every mode with its
-    /// complex amplitude.
-    Forced,
 }
 
 /// How the mode is drawn.

@@ -4,6 +4,9 @@
 use std::cell::RefCell;
 use std::rc::Rc;
 
+/// Key of the saved state in browser storage and eframe's storage.
+pub const STORAGE_KEY: &str = "tandem.state";
+
 /// Largest file the app imports.
 pub const MAX_IMPORT_BYTES: usize = 1 << 20;
 
@@ -126,8 +129,8 @@ mod imp {
 mod imp {
     use wasm_bindgen::JsCast as _;
 
+    use super::STORAGE_KEY;
     use super::{Inbox, Picked};
-    use crate::app::session::STORAGE_KEY;
 
     fn document() -> Result<web_sys::Document, String> {
         web_sys::window()

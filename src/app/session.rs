@@ -6,8 +6,8 @@ use base64::Engine as _;
 use base64::engine::general_purpose::URL_SAFE_NO_PAD;
 use serde::{Deserialize, Serialize};
 
-use super::mode_shape::AMPLITUDE_RANGE;
-use super::state::{AppState, Views, ZOOM_RANGE};
+use super::state::AppState;
+use super::views::Views;
 use crate::model::ModelFile;
 use crate::presets;
 use crate::solver::Helicopter;
@@ -24,8 +24,6 @@ pub const LINK_VERSION: u32 = 1;
 pub const MAX_FRAGMENT_LEN: usize = 64 * 1024;
 /// Largest model a link may inflate to (a compression bomb stops here).
 const MAX_MODEL_BYTES: usize = 1 << 20;
-/// Key of the saved state in browser storage and eframe's storage.
-pub const STORAGE_KEY: &str = "tandem.state";
 
 /// A decoded state that passed every check, with the helicopter its model gives.
 #[derive(Debug, Clone)]
@@ -52,20 +50,7 @@ pub fn restore(state: AppState, views: Views) -> Result<Restored, String> {
     {
         return Err(format!("forcing_frequency: must be > 0 rad/s, got {w}"));
     }
-    let (low, high) = ZOOM_RANGE;
-    if !(low..=high).contains(&views.zoom) {
-        return Err(format!(
-            "views.zoom: must be within [{low}, {high}], got {}",
-            views.zoom
-        ));
-    }
-    let amplitude = views.mode_shape.amplitude;
-    let (low, high) = AMPLITUDE_RANGE;
-    if !(low..=high).contains(&amplitude) {
-        return Err(format!(
-            "mode_shape.amplitude: must be within [{low}, {high}], got {amplitude}"
-        ));
-    }
+    views.validate()?;
     let helicopter = Helicopter::new(&state.model)
         .map_err(|e| format!("model: {}", e.to_string().replace('\n', "; ")))?;
     solver::solve(&helicopter, &state.parameters).map_err(|e| e.to_string())?;

@@ -4,9 +4,6 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::lower::LowerView;
-use super::mode_shape::ModeShapeView;
-use super::response::ResponseView;
 use crate::model::ModelFile;
 use crate::presets::Preset;
 use crate::solver::response::{HubForces, LoadCase, Method};
@@ -76,40 +73,6 @@ impl AppState {
     }
 }
 
-/// The panels' own view state: what each shows and how, nothing the analysis depends on.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct Views {
-    pub mode_shape: ModeShapeView,
-    pub response: ResponseView,
-    pub lower: LowerView,
-    /// The panel shown on a narrow screen (a phone, a tablet upright), one at a time.
-    pub narrow: Panel,
-    /// Light or dark.
-    pub theme: Theme,
-    /// The user's zoom (egui's, Ctrl + / −), 1 = as designed.
-    pub zoom: f32,
-    /// The projector view: large type, two big plots, the sliders along the bottom.
-    pub presentation: bool,
-    /// The two plots of the projector view.
-    pub presented: [Panel; 2],
-}
-
-impl Default for Views {
-    fn default() -> Self {
-        Self {
-            mode_shape: ModeShapeView::default(),
-            response: ResponseView::default(),
-            lower: LowerView::default(),
-            narrow: Panel::default(),
-            theme: Theme::default(),
-            zoom: 1.0,
-            presentation: false,
-            presented: [Panel::Campbell, Panel::ModeShape],
-        }
-    }
-}
-
 /// The colour theme.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
@@ -118,9 +81,6 @@ pub enum Theme {
     Light,
     Dark,
 }
-
-/// The zooms a saved state may hold.
-pub const ZOOM_RANGE: (f32, f32) = (0.25, 4.0);
 
 /// How much larger the projector view draws everything: egui's 13-point text becomes 24.7 px.
 pub const PRESENTATION_ZOOM: f32 = 1.9;

@@ -3,6 +3,7 @@
 //! frame's panels are drawn.
 
 use egui::{Rect, Ui};
+use serde::{Deserialize, Serialize};
 
 use super::state::{AppState, Theme};
 use crate::analysis::Analysis;
@@ -50,7 +51,7 @@ pub enum Action {
     /// Bending modes per component of the structural overlay.
     SetBendingModes(crate::solver::synthesis::BendingModes),
     /// The mode shape shows a mode or the forced motion.
-    ShowMotion(super::mode_shape::Motion),
+    ShowMotion(Motion),
     SetMethod(Method),
     SetUnits(Units),
     SelectPreset(usize),
@@ -90,6 +91,18 @@ pub enum Action {
     ShowAnswer,
     CloseLesson,
     SetTheme(Theme),
+}
+
+/// What the mode-shape panel moves.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Motion {
+    /// The selected natural mode (or all of them).
+    #[default]
+    Mode,
+    /// The forced response to the load case at the forcing frequency: every mode with its
+    /// complex amplitude.
+    Forced,
 }
 
 /// A file a panel asked for.

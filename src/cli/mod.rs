@@ -115,7 +115,7 @@ fn open_window(link: Option<&str>) -> Result<(), CliError> {
             tandem::app::install_fonts(&cc.egui_ctx);
             let saved = cc
                 .storage
-                .and_then(|s| s.get_string(tandem::app::session::STORAGE_KEY));
+                .and_then(|s| s.get_string(tandem::app::platform::STORAGE_KEY));
             Ok(Box::new(tandem::app::TandemApp::restore(
                 fragment.as_deref(),
                 saved.as_deref(),

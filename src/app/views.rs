@@ -1,0 +1,69 @@
+//! The panels' own view state, kept in the saved state beside [`super::AppState`]: what each
+//! panel shows and how, the narrow screen's panel, the theme, the zoom and the projector view.
+//! Nothing the analysis depends on.
+
+use serde::{Deserialize, Serialize};
+
+use super::lower::LowerView;
+use super::mode_shape::{AMPLITUDE_RANGE, ModeShapeView};
+use super::response::ResponseView;
+use super::state::{Panel, Theme};
+
+/// The zooms a saved state may hold.
+pub const ZOOM_RANGE: (f32, f32) = (0.25, 4.0);
+
+/// The panels' own view state: what each shows and how, nothing the analysis depends on.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Views {
+    pub mode_shape: ModeShapeView,
+    pub response: ResponseView,
+    pub lower: LowerView,
+    /// The panel shown on a narrow screen (a phone, a tablet upright), one at a time.
+    pub narrow: Panel,
+    /// Light or dark.
+    pub theme: Theme,
+    /// The user's zoom (egui's, Ctrl + / −), 1 = as designed.
+    pub zoom: f32,
+    /// The projector view: large type, two big plots, the sliders along the bottom.
+    pub presentation: bool,
+    /// The two plots of the projector view.
+    pub presented: [Panel; 2],
+}
+
+impl Default for Views {
+    fn default() -> Self {
+        Self {
+            mode_shape: ModeShapeView::default(),
+            response: ResponseView::default(),
+            lower: LowerView::default(),
+            narrow: Panel::default(),
+            theme: Theme::default(),
+            zoom: 1.0,
+            presentation: false,
+            presented: [Panel::Campbell, Panel::ModeShape],
+        }
+    }
+}
+
+impl Views {
+    /// `Err` naming the first value outside its control's range (a saved state or a link
+    /// can hold anything).
+    pub fn validate(&self) -> Result<(), String> {
+        let (low, high) = ZOOM_RANGE;
+        if !(low..=high).contains(&self.zoom) {
+            return Err(format!(
+                "views.zoom: must be within [{low}, {high}], got {}",
+                self.zoom
+            ));
+        }
+        let amplitude = self.mode_shape.amplitude;
+        let (low, high) = AMPLITUDE_RANGE;
+        if !(low..=high).contains(&amplitude) {
+            return Err(format!(
+                "mode_shape.amplitude: must be within [{low}, {high}], got {amplitude}"
+            ));
+        }
+        Ok(())
+    }
+}
