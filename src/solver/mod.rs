@@ -13,6 +13,7 @@ pub mod condensed;
 mod coordinates;
 pub mod eigen;
 pub mod layout;
+pub mod loads;
 mod modes;
 mod reduced;
 pub mod response;
