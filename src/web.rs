@@ -107,11 +107,7 @@ fn page_state() -> (Option<String>, Option<String>) {
         return (None, None);
     };
     let fragment = window.location().hash().ok();
-    let saved = window.local_storage().ok().flatten().and_then(|s| {
-        s.get_item(tandem::app::platform::STORAGE_KEY)
-            .ok()
-            .flatten()
-    });
+    let saved = tandem::app::persistence::load_from_browser();
     (fragment, saved)
 }
 

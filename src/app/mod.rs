@@ -21,6 +21,7 @@
 //! turns the state into a saved state or a link and back; `platform` holds what differs between
 //! desktop and web; `export` writes files; `style` is the look.
 
+mod actions;
 mod campbell;
 mod controls;
 mod editor;
@@ -29,7 +30,9 @@ pub mod keys;
 pub mod layout;
 mod lesson;
 mod lower;
+mod machine;
 mod mode_shape;
+pub mod persistence;
 pub mod platform;
 mod response;
 pub mod session;
@@ -62,17 +65,6 @@ use crate::units::{FrequencyUnit, Units};
 pub const NARROW_WIDTH: f32 = 900.0;
 /// Width of the controls at the left of a wide screen, points.
 const CONTROLS_WIDTH: f32 = 300.0;
-
-/// The actions that need the platform (files, the clipboard, full screen), handed on by
-/// `TandemApp::apply_state`.
-enum PlatformAction {
-    CopyLink,
-    ImportModel,
-    ImportStructureExample,
-    ExportModel,
-    Export(Export),
-    ToggleFullscreen,
-}
 
 /// What the last analysis was computed for.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -284,11 +276,6 @@ impl TandemApp {
     /// The message shown to the user, if any.
     pub fn notice(&self) -> Option<&str> {
         self.notice.as_deref()
-    }
-
-    /// The state to save (JSON with its schema version).
-    pub fn saved_state(&self) -> Result<String, String> {
-        session::to_saved(&self.state, &self.views)
     }
 
     /// Replaces the state and the model, dropping the analysis of the old model.
@@ -666,178 +653,6 @@ impl TandemApp {
         actions
     }
 
-    /// Carries out what the controls and panels asked for.
-    pub fn apply(&mut self, actions: Vec<Action>, ctx: &egui::Context) {
-        for action in actions {
-            if let Some(action) = self.apply_state(action) {
-                self.apply_with_context(action, ctx);
-            }
-        }
-        self.apply_model_edit();
-    }
-
-    /// Carries out an action that changes only the app's state; hands on those the platform
-    /// carries out. Both matches list every variant: a new action cannot be ignored.
-    fn apply_state(&mut self, action: Action) -> Option<PlatformAction> {
-        match action {
-            Action::SetParameters(parameters) => self.state.parameters = parameters,
-            Action::SetRotorSpeed(speed) => self.state.parameters.rotor_speed = speed,
-            Action::SelectMode(index) => {
-                self.state.selected_mode = index;
-                self.state.structural_mode = None;
-            }
-            Action::SelectStructuralMode(index) => {
-                self.state.structural_mode = Some(index);
-                self.views.mode_shape.motion = Motion::Mode;
-            }
-            Action::SelectModeNumber(number) => self.select_mode_number(number),
-            Action::SetCase(case) => self.state.case = case,
-            Action::SetHubForces(forces) => self.state.hub_forces = forces,
-            Action::ShowMotion(motion) => self.views.mode_shape.motion = motion,
-            Action::SetBendingModes(n) => self.state.bending_modes = n,
-            Action::SetForcingFrequency(frequency) => {
-                self.state.forcing_frequency = frequency;
-                // Picking ω is asking to see the motion there.
-                if frequency.is_some() {
-                    self.views.mode_shape.motion = Motion::Forced;
-                }
-            }
-            Action::SetMethod(method) => self.state.method = method,
-            Action::SetUnits(units) => self.state.units = units,
-            Action::SelectPreset(index) => self.select_preset(index),
-            Action::Reset => self.reset(),
-            Action::DismissNotice => self.notice = None,
-            Action::ShowEditor(open) => self.state.editor_open = open,
-            Action::EditModel(model) => self.state.model = *model,
-            Action::RevertModel => self.revert_model(),
-            Action::TogglePlay => {
-                let view = &mut self.views.mode_shape;
-                view.playing = !view.playing;
-            }
-            Action::ToggleKeys => self.keys_open = !self.keys_open,
-            Action::TogglePresentation => self.views.presentation = !self.views.presentation,
-            Action::SetTheme(theme) => self.views.theme = theme,
-            Action::OpenLesson(name) => match lesson::LessonState::open(name, 1) {
-                Ok(lesson) => self.enter_lesson(lesson),
-                Err(message) => self.notice = Some(message),
-            },
-            Action::LessonStep(step) => self.go_to_lesson_step(step),
-            Action::ShowAnswer => self.show_answer(),
-            Action::CloseLesson => self.lesson = None,
-            Action::CopyLink => return Some(PlatformAction::CopyLink),
-            Action::ImportModel => return Some(PlatformAction::ImportModel),
-            Action::ImportStructureExample => return Some(PlatformAction::ImportStructureExample),
-            Action::ExportModel => return Some(PlatformAction::ExportModel),
-            Action::Export(export) => return Some(PlatformAction::Export(export)),
-            Action::ToggleFullscreen => return Some(PlatformAction::ToggleFullscreen),
-        }
-        None
-    }
-
-    /// Selects the elastic mode numbered `number` (as in the paper), if there is one.
-    fn select_mode_number(&mut self, number: usize) {
-        // The mode numbers of the analysis about to be made for these parameters.
-        self.recompute_if_needed();
-        if let Some(index) = self
-            .analysis
-            .as_ref()
-            .and_then(|a| a.modes.elastic.iter().position(|m| m.number == number))
-        {
-            self.state.selected_mode = index;
-            self.state.structural_mode = None;
-        }
-    }
-
-    /// The preset's defaults and the paper's units.
-    fn reset(&mut self) {
-        let index = presets::ALL
-            .iter()
-            .position(|p| p.name == self.state.preset)
-            .unwrap_or(0);
-        self.select_preset(index);
-        self.state.units = Units::default();
-    }
-
-    /// Back to the preset's own model.
-    fn revert_model(&mut self) {
-        match presets::find(&self.state.preset)
-            .ok_or_else(|| format!("no preset named {:?}", self.state.preset))
-            .and_then(|p| ModelFile::from_toml(p.toml).map_err(|e| e.to_string()))
-        {
-            Ok(model) => self.state.model = model,
-            Err(message) => self.notice = Some(format!("Not reverted: {message}")),
-        }
-    }
-
-    /// To the lesson's step `step` (clamped to its last), the answer hidden.
-    fn go_to_lesson_step(&mut self, step: usize) {
-        if let Some(mut lesson) = self.lesson.take() {
-            lesson.step = step.min(lesson.lesson.steps.len().saturating_sub(1));
-            lesson.answer = None;
-            self.enter_lesson(lesson);
-        }
-    }
-
-    /// Reveals the step's answer with the model's check of its claims.
-    fn show_answer(&mut self) {
-        if let Some(lesson) = &self.lesson {
-            let checks = lesson::check_step(lesson, &self.helicopter);
-            if let Some(lesson) = &mut self.lesson {
-                lesson.answer = Some(checks);
-            }
-        }
-    }
-
-    /// Carries out an action that needs the context: files, the clipboard, full screen.
-    fn apply_with_context(&mut self, action: PlatformAction, ctx: &egui::Context) {
-        match action {
-            PlatformAction::CopyLink => self.copy_link(ctx),
-            PlatformAction::ImportStructureExample => self.import_model(
-                "tn3849-structure.toml",
-                presets::STRUCTURE_EXAMPLE.as_bytes(),
-            ),
-            PlatformAction::ImportModel => {
-                if let Err(message) = platform::pick_model_file(&self.inbox, ctx) {
-                    self.notice = Some(format!("Not imported: {message}"));
-                }
-            }
-            PlatformAction::ExportModel => match self.state.model.to_toml() {
-                Ok(text) => self.export(
-                    Export::Text {
-                        name: "tandem-model.toml".into(),
-                        mime: "application/toml",
-                        text,
-                    },
-                    ctx,
-                ),
-                Err(e) => self.notice = Some(format!("Not exported: {e}")),
-            },
-            PlatformAction::Export(export) => self.export(export, ctx),
-            PlatformAction::ToggleFullscreen => {
-                if let Err(message) = platform::toggle_fullscreen(ctx) {
-                    self.notice = Some(format!("No full screen: {message}"));
-                }
-            }
-        }
-    }
-
-    fn export(&mut self, export: Export, ctx: &egui::Context) {
-        if let Some(message) = self.exporter.export(export, ctx) {
-            self.notice = Some(message);
-        }
-    }
-
-    fn copy_link(&mut self, ctx: &egui::Context) {
-        match session::to_fragment(&self.state) {
-            Ok(fragment) => {
-                let link = platform::share(&fragment).unwrap_or_else(|| format!("#{fragment}"));
-                ctx.copy_text(link.clone());
-                self.link = Some(link);
-            }
-            Err(message) => self.notice = Some(format!("No link: {message}")),
-        }
-    }
-
     /// Files dropped on the window or picked become imports.
     fn receive_files(&mut self, ctx: &egui::Context) {
         for file in ctx.input(|i| i.raw.dropped_files.clone()) {
@@ -848,29 +663,6 @@ impl TandemApp {
         let files: Vec<platform::Picked> = self.inbox.borrow_mut().drain(..).collect();
         for file in files {
             self.import_model(&file.name, &file.bytes);
-        }
-    }
-
-    /// Saves the state when it changed and was solved (an invalid model or value is not worth
-    /// returning to after a reload: it would be refused, so the last good save stays).
-    fn persist(&mut self) {
-        let solved = self.model_errors.is_empty() && self.error.is_none();
-        let current = (&self.state, &self.views);
-        if !solved || self.saved.as_ref().is_some_and(|(s, v)| (s, v) == current) {
-            return;
-        }
-        match self.saved_state().and_then(|json| platform::store(&json)) {
-            Ok(()) => {
-                self.saved = Some((self.state.clone(), self.views.clone()));
-                self.save_failed = None;
-            }
-            // Said once: the state stays unsaved, and is tried again when it changes.
-            Err(message) => {
-                if self.save_failed.as_deref() != Some(message.as_str()) {
-                    self.notice = Some(format!("Not saved in the browser: {message}"));
-                    self.save_failed = Some(message);
-                }
-            }
         }
     }
 
@@ -961,12 +753,6 @@ impl eframe::App for TandemApp {
 
     /// The desktop's saved state (the web saves on change, see `persist`).
     fn save(&mut self, storage: &mut dyn eframe::Storage) {
-        if self.model_errors.is_empty() && self.error.is_none() {
-            match self.saved_state() {
-                Ok(json) => storage.set_string(platform::STORAGE_KEY, json),
-                // The window is closing: the log is the only place left to say it.
-                Err(message) => eprintln!("tandem: the state was not saved: {message}"),
-            }
-        }
+        self.save_to(storage);
     }
 }

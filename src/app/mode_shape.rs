@@ -1,18 +1,18 @@
 //! Fig. 3: the selected mode as an animated side view of the helicopter.
 
 use egui::{Color32, Ui};
-use egui_plot::{Line, MarkerShape, Plot, PlotPoint, PlotUi, Points, Text};
+use egui_plot::Plot;
 use serde::{Deserialize, Serialize};
 
 use super::export::ExportButtons;
 use super::layout;
+use super::machine::{Drawn, REAR_MAST, machine_items, marks_items, shape_items};
 use super::style::{Ink, mode_color};
 use super::view::{Action, Inputs, Motion, View};
 use crate::analysis::CoupledModes;
 use crate::solver::response::{ForcedMotion, forced_motion};
 use crate::solver::shape::{
-    Component, EnergyShares, ModeShape, energy_shares, energy_shares_of, fuselage_nodes,
-    mode_shape, shape_of,
+    Component, EnergyShares, ModeShape, energy_shares, energy_shares_of, mode_shape, shape_of,
 };
 use crate::solver::synthesis::SynthesisMode;
 use crate::solver::{Coefficients, Condition, DOF, ElasticMode};
@@ -48,12 +48,6 @@ pub enum ShapeView {
     /// As in fig. 3: front blade, fuselage, rear blade unfolded along σ.
     Sigma,
 }
-
-/// Heights at rest of the machine view, in: the masts (the rear rotor higher, as on tandem
-/// helicopters, so that the overlapping discs clear) and the engine above its mount.
-const FRONT_MAST: f64 = 40.0;
-const REAR_MAST: f64 = 80.0;
-const ENGINE_HEIGHT: f64 = 30.0;
 
 /// Seconds one period of the slowest drawn mode takes when playing.
 const PERIOD_SECONDS: f64 = 2.0;
@@ -140,14 +134,6 @@ impl View for ModeShapeView {
         actions.extend(buttons.actions("tandem-mode-shape", area, None));
         actions
     }
-}
-
-/// One drawn shape: its legend name, colour and lines; an overlay is drawn thin and faint.
-struct Drawn {
-    name: String,
-    color: Color32,
-    shape: ModeShape,
-    overlay: bool,
 }
 
 fn mode_title(inputs: Inputs<'_>, mode: &ElasticMode) -> String {
@@ -558,127 +544,4 @@ fn modes_drawn_slowest<'a>(
     } else {
         Some(selected)
     }
-}
-
-/// The machine from the side, deflected by `shape` (σ-line data, see
-/// [`crate::solver::shape`]): the fuselage beam; each rotor's mast on its hub and its two
-/// blades seen edge-on, both halves of the disc deflecting alike (all blades move together);
-/// the engine as a block on a spring above its mount.
-fn machine_items(
-    plot: &mut PlotUi<'_>,
-    shape: &ModeShape,
-    color: Color32,
-    name: &str,
-    thickness: f32,
-) {
-    let line = |plot: &mut PlotUi<'_>, points: Vec<[f64; 2]>, width: f32| {
-        plot.line(
-            Line::new(name.to_owned(), points)
-                .color(color)
-                .width(width * thickness),
-        );
-    };
-    line(plot, shape.fuselage.clone(), 5.0);
-    // The front blade runs tip to hinge, the rear one hinge to tip.
-    let rotors = [
-        (
-            shape.front_blade.last().copied(),
-            &shape.front_blade,
-            FRONT_MAST,
-        ),
-        (
-            shape.rear_blade.first().copied(),
-            &shape.rear_blade,
-            REAR_MAST,
-        ),
-    ];
-    for (hub, blade, mast) in rotors {
-        let Some([hub_sigma, hub_deflection]) = hub else {
-            continue;
-        };
-        line(
-            plot,
-            vec![
-                [hub_sigma, hub_deflection],
-                [hub_sigma, hub_deflection + mast],
-            ],
-            3.0,
-        );
-        let half: Vec<[f64; 2]> = blade.iter().map(|&[s, w]| [s, w + mast]).collect();
-        let other: Vec<[f64; 2]> = half
-            .iter()
-            .map(|&[s, w]| [2.0 * hub_sigma - s, w])
-            .collect();
-        line(plot, half, 2.0);
-        line(plot, other, 2.0);
-    }
-    let [sigma, mount] = shape.engine_mount;
-    let top = shape.engine[1] + ENGINE_HEIGHT;
-    let spring: Vec<[f64; 2]> = (0..=8)
-        .map(|i| {
-            let t = f64::from(i) / 8.0;
-            let wiggle = match i % 4 {
-                1 => 6.0,
-                3 => -6.0,
-                _ => 0.0,
-            };
-            [sigma + wiggle, mount + t * (top - mount)]
-        })
-        .collect();
-    line(plot, spring, 1.0);
-    plot.points(
-        Points::new(name.to_owned(), vec![[sigma, top]])
-            .shape(MarkerShape::Square)
-            .radius(8.0)
-            .color(color),
-    );
-}
-
-/// The cockpit (at the front hub, where the response is read) and the nodes of each drawn
-/// fuselage line.
-fn marks_items(plot: &mut PlotUi<'_>, shapes: &[Drawn], rest: &ModeShape, ink: Ink) {
-    if let Some(&[sigma, _]) = rest.fuselage.first() {
-        plot.points(
-            Points::new("cockpit", vec![[sigma, -12.0]])
-                .shape(MarkerShape::Up)
-                .radius(6.0)
-                .color(ink.strong),
-        );
-        plot.text(Text::new("", PlotPoint::new(sigma, -24.0), "cockpit"));
-    }
-    let nodes: Vec<[f64; 2]> = shapes
-        .iter()
-        .filter(|d| !d.overlay)
-        .flat_map(|d| fuselage_nodes(&d.shape))
-        .map(|sigma| [sigma, 0.0])
-        .collect();
-    plot.points(
-        Points::new("fuselage nodes", nodes)
-            .shape(MarkerShape::Circle)
-            .radius(4.0)
-            .filled(false)
-            .color(ink.strong),
-    );
-}
-
-/// The lines of one deflected shape: blades and fuselage, the engine on its mount.
-fn shape_items(plot: &mut PlotUi<'_>, shape: &ModeShape, color: Color32, name: &str) {
-    for part in [&shape.front_blade, &shape.fuselage, &shape.rear_blade] {
-        plot.line(
-            Line::new(name.to_owned(), part.clone())
-                .color(color)
-                .width(2.5),
-        );
-    }
-    plot.line(
-        Line::new(name.to_owned(), vec![shape.engine_mount, shape.engine])
-            .color(color)
-            .width(1.0),
-    );
-    plot.points(
-        Points::new(name.to_owned(), vec![shape.engine])
-            .shape(MarkerShape::Square)
-            .radius(6.0)
-            .color(color),
-    );
 }

@@ -4,9 +4,6 @@
 use std::cell::RefCell;
 use std::rc::Rc;
 
-/// Key of the saved state in browser storage and eframe's storage.
-pub const STORAGE_KEY: &str = "tandem.state";
-
 /// Largest file the app imports.
 pub const MAX_IMPORT_BYTES: usize = 1 << 20;
 
@@ -118,18 +115,12 @@ mod imp {
         ctx.send_viewport_cmd(egui::ViewportCommand::Fullscreen(!fullscreen));
         Ok(())
     }
-
-    /// The desktop saves through eframe's storage when the window closes (`TandemApp::save`).
-    pub fn store(_json: &str) -> Result<(), String> {
-        Ok(())
-    }
 }
 
 #[cfg(target_arch = "wasm32")]
 mod imp {
     use wasm_bindgen::JsCast as _;
 
-    use super::STORAGE_KEY;
     use super::{Inbox, Picked};
 
     fn document() -> Result<web_sys::Document, String> {
@@ -238,16 +229,6 @@ mod imp {
             element.set_text_content(Some(text));
         }
     }
-
-    /// Saves the state in the browser's storage; says why not where storage is off or full.
-    pub fn store(json: &str) -> Result<(), String> {
-        let storage = web_sys::window()
-            .ok_or("no window")?
-            .local_storage()
-            .map_err(js_error)?
-            .ok_or("the browser offers no storage here")?;
-        storage.set_item(STORAGE_KEY, json).map_err(js_error)
-    }
 }
 
-pub use imp::{pick_model_file, publish, read_dropped, save_file, share, store, toggle_fullscreen};
+pub use imp::{pick_model_file, publish, read_dropped, save_file, share, toggle_fullscreen};
