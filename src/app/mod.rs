@@ -24,6 +24,7 @@
 mod actions;
 mod campbell;
 mod controls;
+mod document;
 mod editor;
 mod export;
 pub mod keys;
@@ -34,12 +35,14 @@ mod machine;
 mod mode_shape;
 pub mod persistence;
 pub mod platform;
+mod readout;
 mod response;
 pub mod session;
 pub mod state;
 mod structure;
 mod style;
 mod tables;
+mod teaching;
 mod trends;
 mod view;
 mod views;
@@ -48,6 +51,7 @@ use egui::Ui;
 
 pub use self::lower::{LowerTab, LowerView};
 pub use self::mode_shape::{ModeShapeView, ShapeView};
+pub use self::readout::{mode_label, readout};
 pub use self::response::ResponseView;
 pub use self::state::{AppState, PRESENTATION_ZOOM, Panel, Theme};
 pub use self::style::line_thickness;
@@ -55,16 +59,25 @@ pub use self::style::{curve_mode_number, install_fonts, mode_color};
 pub use self::view::{Action, Export, Inputs, Motion, View};
 pub use self::views::{Views, ZOOM_RANGE};
 use crate::analysis::{self, Analysis, AnalysisSettings};
-use crate::model::{FieldError, ModelError, ModelFile};
-use crate::presets;
+use crate::model::FieldError;
 use crate::solver::response::{HubForces, LoadCase, Method, ResponseSettings};
-use crate::solver::{ElasticMode, Helicopter, Parameters};
-use crate::units::{FrequencyUnit, Units};
+use crate::solver::{Helicopter, Parameters};
 
 /// Below this width (points) the panels are shown one at a time: a phone, a tablet upright.
 pub const NARROW_WIDTH: f32 = 900.0;
 /// Width of the controls at the left of a wide screen, points.
 const CONTROLS_WIDTH: f32 = 300.0;
+
+/// How the screen is arranged this frame.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Arrangement {
+    /// The controls at the left, the four panels in a grid.
+    Wide,
+    /// Tabs, one panel at a time (a phone, a tablet upright).
+    Narrow,
+    /// The projector view: a bar, two large plots, the sliders along the bottom.
+    Projector,
+}
 
 /// What the last analysis was computed for.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -117,17 +130,10 @@ pub struct TandemApp {
     lesson: Option<lesson::LessonState>,
 }
 
-fn load_preset(index: usize) -> Result<(presets::Preset, Helicopter), String> {
-    let preset = presets::ALL.get(index).copied().ok_or("no such preset")?;
-    let helicopter =
-        Helicopter::from_toml(preset.toml).map_err(|e| format!("preset {}: {e}", preset.name))?;
-    Ok((preset, helicopter))
-}
-
 impl TandemApp {
     /// The app on the literal Table I preset, the paper's units and operating point.
     pub fn new() -> Result<Self, String> {
-        let (preset, helicopter) = load_preset(0)?;
+        let (preset, helicopter) = document::load_preset(0)?;
         let mut app = Self {
             state: AppState::for_preset(&preset, &helicopter),
             views: Views::default(),
@@ -181,71 +187,6 @@ impl TandemApp {
         Ok(app)
     }
 
-    /// Opens a lesson's link, `lesson=NAME&step=N` (N from 1; the first step without it).
-    fn open_lesson_link(&mut self, fragment: &str) {
-        #[derive(serde::Deserialize)]
-        #[serde(deny_unknown_fields)]
-        struct LessonLink {
-            lesson: String,
-            step: Option<usize>,
-        }
-        let opened = serde_urlencoded::from_str::<LessonLink>(fragment)
-            .map_err(|e| e.to_string())
-            .and_then(|link| lesson::LessonState::open(&link.lesson, link.step.unwrap_or(1)));
-        match opened {
-            Ok(lesson) => self.enter_lesson(lesson),
-            Err(message) => {
-                self.notice = Some(format!("The lesson link was not used ({message})."));
-            }
-        }
-    }
-
-    /// Follows `lesson` from its current step: its preset's model, then the step's settings.
-    fn enter_lesson(&mut self, lesson: lesson::LessonState) {
-        if let Some(index) = presets::ALL
-            .iter()
-            .position(|p| p.name == lesson.lesson.preset)
-            && (self.state.preset != lesson.lesson.preset
-                || self.state.model != self.helicopter.model)
-        {
-            self.select_preset(index);
-        }
-        let actions = lesson.enter(&self.helicopter);
-        self.show_panels(&lesson.highlighted());
-        self.lesson = Some(lesson);
-        for action in actions {
-            // A step sets only the state: nothing is left over for the context.
-            let _ = self.apply_state(action);
-        }
-        self.recompute_if_needed();
-    }
-
-    /// Brings the plots among `panels` into view on a narrow screen (the first) and in the
-    /// projector view (the first two, or the first beside one already shown).
-    fn show_panels(&mut self, panels: &[Panel]) {
-        let plots: Vec<Panel> = panels
-            .iter()
-            .copied()
-            .filter(|p| *p != Panel::Controls)
-            .collect();
-        let Some(&first) = plots.first() else {
-            return;
-        };
-        self.views.narrow = first;
-        let second = plots.get(1).copied().unwrap_or_else(|| {
-            let [a, b] = self.views.presented;
-            if a == first { b } else { a }
-        });
-        self.views.presented = [first, second];
-    }
-
-    /// The frames around what the lesson's step points at.
-    fn lesson_highlight_ui(&self, ui: &Ui) {
-        if let Some(lesson) = &self.lesson {
-            lesson::highlight_ui(ui, &lesson.highlighted());
-        }
-    }
-
     /// The lesson being followed: its name and current step (1-based).
     pub fn lesson_step(&self) -> Option<(&str, usize)> {
         self.lesson
@@ -276,103 +217,6 @@ impl TandemApp {
     /// The message shown to the user, if any.
     pub fn notice(&self) -> Option<&str> {
         self.notice.as_deref()
-    }
-
-    /// Replaces the state and the model, dropping the analysis of the old model.
-    fn replace(&mut self, state: AppState, helicopter: Helicopter) {
-        self.state = state;
-        self.helicopter = helicopter;
-        self.model_errors.clear();
-        self.model_revision += 1;
-        self.analysis = None;
-        self.recompute_if_needed();
-    }
-
-    /// Switches to a preset's defaults (model, parameters, view), keeping the units.
-    fn select_preset(&mut self, index: usize) {
-        match load_preset(index) {
-            Ok((preset, helicopter)) => {
-                let units = self.state.units;
-                let state = AppState {
-                    units,
-                    ..AppState::for_preset(&preset, &helicopter)
-                };
-                self.replace(state, helicopter);
-            }
-            Err(e) => self.notice = Some(e),
-        }
-    }
-
-    /// Takes an edited model once it validates; keeps the last valid one otherwise and lists
-    /// why. A changed ω_f1 or K in the data moves its slider too.
-    fn apply_model_edit(&mut self) {
-        if self.state.model == self.helicopter.model {
-            self.model_errors.clear();
-            return;
-        }
-        match Helicopter::new(&self.state.model) {
-            Ok(helicopter) => {
-                // The helicopter's model has the given modes its structures compute: the
-                // editor shows those.
-                self.state.model = helicopter.model.clone();
-                let (old, new) = (&self.helicopter.model, &helicopter.model);
-                let p = &mut self.state.parameters;
-                if new.fuselage.bending_frequency != old.fuselage.bending_frequency {
-                    p.fuselage_bending_frequency = new.fuselage.bending_frequency;
-                }
-                if new.rotor.front.southwell != old.rotor.front.southwell {
-                    p.southwell_front = new.rotor.front.southwell;
-                }
-                if new.rotor.rear.southwell != old.rotor.rear.southwell {
-                    p.southwell_rear = new.rotor.rear.southwell;
-                }
-                self.helicopter = helicopter;
-                self.model_revision += 1;
-                self.model_errors.clear();
-            }
-            Err(ModelError::Invalid(errors)) => self.model_errors = errors,
-            Err(ModelError::Parse(message)) => {
-                self.model_errors = vec![FieldError {
-                    field: "model".into(),
-                    message,
-                }];
-            }
-        }
-    }
-
-    /// Reads a model file (picked or dropped) into the editor. A file that does not parse
-    /// changes nothing; one that parses but has invalid values opens in the editor, marked.
-    pub fn import_model(&mut self, name: &str, bytes: &[u8]) {
-        let max = platform::MAX_IMPORT_BYTES;
-        let parsed = if bytes.len() > max {
-            Err(format!(
-                "{} bytes, more than the {max} an import may have",
-                bytes.len()
-            ))
-        } else {
-            std::str::from_utf8(bytes)
-                .map_err(|e| format!("not UTF-8 text ({e})"))
-                .and_then(|text| ModelFile::from_toml(text).map_err(|e| e.to_string()))
-        };
-        match parsed {
-            Ok(model) => {
-                self.state.model = model;
-                self.apply_model_edit();
-                self.notice = Some(if self.model_errors.is_empty() {
-                    format!("Imported {name}.")
-                } else {
-                    self.state.editor_open = true;
-                    let first = self.model_errors.first().map(ToString::to_string);
-                    format!(
-                        "Imported {name}: {} invalid value(s), marked in the editor ({}); the \
-                         plots keep the last valid model.",
-                        self.model_errors.len(),
-                        first.unwrap_or_default()
-                    )
-                });
-            }
-            Err(message) => self.notice = Some(format!("Not imported {name}: {message}")),
-        }
     }
 
     /// Recomputes the analysis when the inputs changed since the last one; on failure keeps
@@ -428,8 +272,10 @@ impl TandemApp {
         report_recompute(inputs.parameters.rotor_speed, self.recompute_ms);
     }
 
-    /// The whole screen: on a wide one the controls at the left and the four panels in a
-    /// grid; on a narrow one (under [`NARROW_WIDTH`]) one panel at a time, chosen by tabs.
+    /// The whole screen, one frame: the chrome of the arrangement (on a wide screen the
+    /// controls at the left; on a narrow one, under [`NARROW_WIDTH`], tabs and one panel at a
+    /// time; in the projector view a bar, the sliders along the bottom and two plots), its
+    /// actions carried out, one analysis, then the panels and theirs.
     pub fn ui(&mut self, ui: &mut Ui) {
         let ctx = ui.ctx().clone();
         layout::begin(&ctx);
@@ -438,42 +284,44 @@ impl TandemApp {
             self.notice = Some(message);
         }
         self.apply_look(&ctx);
-        if self.views.presentation {
-            return self.presentation_ui(ui);
-        }
-        let narrow = ctx.content_rect().width() < NARROW_WIDTH;
-        let mut actions = if narrow {
-            self.tabs_ui(ui);
-            if self.views.narrow == Panel::Controls {
-                egui::CentralPanel::default()
-                    .show(ui, |ui| self.controls_panel_ui(ui, true))
-                    .inner
-            } else {
-                Vec::new()
-            }
+        let arrangement = if self.views.presentation {
+            Arrangement::Projector
+        } else if ctx.content_rect().width() < NARROW_WIDTH {
+            Arrangement::Narrow
         } else {
-            egui::Panel::left("controls")
-                .exact_size(CONTROLS_WIDTH)
-                .show(ui, |ui| self.controls_panel_ui(ui, false))
-                .inner
+            Arrangement::Wide
         };
-        actions.extend(editor::editor_window(
-            &ctx,
-            &self.state,
-            &self.model_errors,
-            &self.helicopter,
-        ));
+        let mut actions = match arrangement {
+            Arrangement::Projector => self.presentation_chrome_ui(ui),
+            Arrangement::Narrow => {
+                self.tabs_ui(ui);
+                if self.views.narrow == Panel::Controls {
+                    egui::CentralPanel::default()
+                        .show(ui, |ui| self.controls_panel_ui(ui, true))
+                        .inner
+                } else {
+                    Vec::new()
+                }
+            }
+            Arrangement::Wide => {
+                egui::Panel::left("controls")
+                    .exact_size(CONTROLS_WIDTH)
+                    .show(ui, |ui| self.controls_panel_ui(ui, false))
+                    .inner
+            }
+        };
+        if arrangement != Arrangement::Projector {
+            actions.extend(editor::editor_window(
+                &ctx,
+                &self.state,
+                &self.model_errors,
+                &self.helicopter,
+            ));
+        }
         actions.extend(self.keys_and_lesson_ui(&ctx));
         self.apply(actions, &ctx);
         self.recompute_if_needed();
-        let shown: &[Panel] = if !narrow {
-            &Panel::ALL[1..]
-        } else if self.views.narrow == Panel::Controls {
-            &[]
-        } else {
-            std::slice::from_ref(&self.views.narrow)
-        };
-        let shown = shown.to_vec();
+        let shown = self.shown_panels(arrangement);
         let actions = if shown.is_empty() {
             Vec::new()
         } else {
@@ -489,6 +337,23 @@ impl TandemApp {
         self.lesson_highlight_ui(ui);
         self.publish(&ctx);
         self.persist();
+    }
+
+    /// The plots an arrangement shows (none: the narrow screen's controls tab).
+    fn shown_panels(&self, arrangement: Arrangement) -> Vec<Panel> {
+        match arrangement {
+            Arrangement::Wide => Panel::ALL[1..].to_vec(),
+            Arrangement::Narrow if self.views.narrow == Panel::Controls => Vec::new(),
+            Arrangement::Narrow => vec![self.views.narrow],
+            Arrangement::Projector => {
+                let [first, second] = self.views.presented;
+                if first == second {
+                    vec![first]
+                } else {
+                    vec![first, second]
+                }
+            }
+        }
     }
 
     /// The theme, and the zoom: the user's (kept when they zoom with Ctrl + / −), times the
@@ -524,9 +389,10 @@ impl TandemApp {
         }
     }
 
-    /// The projector view: a bar to choose the two plots (or leave), the two plots side by
-    /// side (stacked on an upright screen), the sliders along the bottom.
-    fn presentation_ui(&mut self, ui: &mut Ui) {
+    /// The projector view's chrome: a bar to choose the two plots (or leave) and the sliders
+    /// along the bottom; `ui` draws the plots between them, side by side (stacked on an upright
+    /// screen).
+    fn presentation_chrome_ui(&mut self, ui: &mut Ui) -> Vec<Action> {
         let ctx = ui.ctx().clone();
         let mut actions = Vec::new();
         let bar = egui::Panel::top("presentation_bar").show(ui, |ui| {
@@ -554,25 +420,7 @@ impl TandemApp {
             .show(ui, |ui| controls::compact_sliders_ui(ui, &self.state));
         layout::record(&ctx, "controls", bottom.response.rect);
         actions.extend(bottom.inner);
-        actions.extend(self.keys_and_lesson_ui(&ctx));
-        self.apply(actions, &ctx);
-        self.recompute_if_needed();
-        let [first, second] = self.views.presented;
-        let shown: Vec<Panel> = if first == second {
-            vec![first]
-        } else {
-            vec![first, second]
-        };
-        let actions = egui::CentralPanel::default()
-            .show(ui, |ui| self.panels_ui(ui, &shown))
-            .inner;
-        if !actions.is_empty() {
-            ctx.request_repaint();
-            self.apply(actions, &ctx);
-        }
-        self.lesson_highlight_ui(ui);
-        self.publish(&ctx);
-        self.persist();
+        actions
     }
 
     /// The keys pressed, the list of keys and the lesson window.
@@ -700,42 +548,6 @@ fn screen_zoom(ctx: &egui::Context) -> f32 {
 
 /// The width (pt at zoom 1) above which the type grows with the screen.
 const SCREEN_ZOOM_FROM: f32 = 1440.0;
-
-/// The current result as text: the parameters and each mode's label.
-pub fn readout(analysis: &Analysis, units: Units) -> String {
-    let p = &analysis.parameters;
-    let s = &analysis.settings.response;
-    let mut text = format!(
-        "Ω = {} rad/s, ω_f1 = {} rad/s, K = {} / {}, g_h = {}, {}, {:?}",
-        p.rotor_speed,
-        p.fuselage_bending_frequency,
-        p.southwell_front,
-        p.southwell_rear,
-        p.structural_damping,
-        s.case_label(),
-        s.method
-    );
-    for mode in &analysis.modes.elastic {
-        text.push('\n');
-        text.push_str(&mode_label(mode, p.rotor_speed, units));
-    }
-    text
-}
-
-/// The text of a mode in the mode list: number, S/A, frequency in the chosen unit and, unless
-/// that is per-rev already, per-rev.
-pub fn mode_label(mode: &ElasticMode, rotor_speed: f64, units: Units) -> String {
-    let unit = units.frequency.at(rotor_speed);
-    let per_rev = crate::report::per_rev(mode.frequency, rotor_speed)
-        .filter(|_| unit != FrequencyUnit::PerRev)
-        .map_or_else(String::new, |p| format!("  {p:.2}P"));
-    format!(
-        "Mode {}  {:?}  {}{per_rev}",
-        mode.number,
-        mode.symmetry,
-        unit.format(mode.frequency, rotor_speed, 3)
-    )
-}
 
 /// Tells the page how long the last recompute took (the browser test reads it).
 #[cfg(target_arch = "wasm32")]

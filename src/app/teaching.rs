@@ -1,0 +1,75 @@
+//! Following a lesson: its link, entering a step (its preset, its settings, the panels it
+//! points at brought into view) and the frames around what it points at.
+
+use egui::Ui;
+
+use super::state::Panel;
+use super::{TandemApp, lesson};
+use crate::presets;
+
+impl TandemApp {
+    /// Opens a lesson's link, `lesson=NAME&step=N` (N from 1; the first step without it).
+    pub(super) fn open_lesson_link(&mut self, fragment: &str) {
+        #[derive(serde::Deserialize)]
+        #[serde(deny_unknown_fields)]
+        struct LessonLink {
+            lesson: String,
+            step: Option<usize>,
+        }
+        let opened = serde_urlencoded::from_str::<LessonLink>(fragment)
+            .map_err(|e| e.to_string())
+            .and_then(|link| lesson::LessonState::open(&link.lesson, link.step.unwrap_or(1)));
+        match opened {
+            Ok(lesson) => self.enter_lesson(lesson),
+            Err(message) => {
+                self.notice = Some(format!("The lesson link was not used ({message})."));
+            }
+        }
+    }
+
+    /// Follows `lesson` from its current step: its preset's model, then the step's settings.
+    pub(super) fn enter_lesson(&mut self, lesson: lesson::LessonState) {
+        if let Some(index) = presets::ALL
+            .iter()
+            .position(|p| p.name == lesson.lesson.preset)
+            && (self.state.preset != lesson.lesson.preset
+                || self.state.model != self.helicopter.model)
+        {
+            self.select_preset(index);
+        }
+        let actions = lesson.enter(&self.helicopter);
+        self.show_panels(&lesson.highlighted());
+        self.lesson = Some(lesson);
+        for action in actions {
+            // A step sets only the state: nothing is left over for the context.
+            let _ = self.apply_state(action);
+        }
+        self.recompute_if_needed();
+    }
+
+    /// Brings the plots among `panels` into view on a narrow screen (the first) and in the
+    /// projector view (the first two, or the first beside one already shown).
+    fn show_panels(&mut self, panels: &[Panel]) {
+        let plots: Vec<Panel> = panels
+            .iter()
+            .copied()
+            .filter(|p| *p != Panel::Controls)
+            .collect();
+        let Some(&first) = plots.first() else {
+            return;
+        };
+        self.views.narrow = first;
+        let second = plots.get(1).copied().unwrap_or_else(|| {
+            let [a, b] = self.views.presented;
+            if a == first { b } else { a }
+        });
+        self.views.presented = [first, second];
+    }
+
+    /// The frames around what the lesson's step points at.
+    pub(super) fn lesson_highlight_ui(&self, ui: &Ui) {
+        if let Some(lesson) = &self.lesson {
+            lesson::highlight_ui(ui, &lesson.highlighted());
+        }
+    }
+}
