@@ -200,12 +200,20 @@ pub const SHIPPED: [&str; 1] = [include_str!("../assets/lessons/tn3849.toml")];
 /// Their names, in the same order (the app's buttons; a test checks they match).
 pub const NAMES: [&str; 1] = ["tn3849"];
 
-/// A shipped lesson by name.
-pub fn find(name: &str) -> Option<Lesson> {
-    SHIPPED
+/// A shipped lesson by name; one that does not parse says so (it is never skipped).
+pub fn find(name: &str) -> Result<Lesson, String> {
+    let text = NAMES
         .iter()
-        .filter_map(|text| Lesson::from_toml(text).ok())
-        .find(|lesson| lesson.name == name)
+        .zip(SHIPPED)
+        .find_map(|(n, text)| (*n == name).then_some(text))
+        .ok_or_else(|| format!("no lesson named {name:?}"))?;
+    let lesson =
+        Lesson::from_toml(text).map_err(|e| format!("lesson {name:?} does not read: {e}"))?;
+    if lesson.name == name {
+        Ok(lesson)
+    } else {
+        Err(format!("lesson {name:?} calls itself {:?}", lesson.name))
+    }
 }
 
 /// Evaluates `claim` for a step whose settings are `step` on the model `helicopter`.

@@ -26,7 +26,7 @@ pub struct LessonState {
 impl LessonState {
     /// The shipped lesson `name` at step `step` (1-based, clamped to the lesson's steps).
     pub fn open(name: &str, step: usize) -> Result<Self, String> {
-        let lesson = lessons::find(name).ok_or_else(|| format!("no lesson named {name:?}"))?;
+        let lesson = lessons::find(name)?;
         let step = step.clamp(1, lesson.steps.len()) - 1;
         Ok(Self {
             lesson,
