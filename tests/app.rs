@@ -1133,3 +1133,54 @@ fn sliders_do_not_move_values_nobody_touched() {
     assert_eq!((p.southwell_front, p.southwell_rear), (5.198, 7.0));
     assert!(harness.query_by_label("Southwell K").is_none());
 }
+
+/// Messages are kept, each with its own "OK", in the order they came: a second import's message
+/// does not replace the first's; "OK" on one removes only it; a message goes once it has been
+/// shown for its time.
+#[test]
+fn every_message_stays_until_dismissed_or_timed_out() {
+    let mut harness = harness();
+    let text = preset().model.to_toml().expect("export");
+    harness
+        .state_mut()
+        .import_model("first.toml", text.as_bytes());
+    harness.state_mut().import_model("second.toml", b"\xff");
+    harness.run();
+    let texts: Vec<String> = harness
+        .state()
+        .notices()
+        .iter()
+        .map(|n| n.text.clone())
+        .collect();
+    assert_eq!(texts.len(), 2, "{texts:?}");
+    assert!(texts[0].contains("first.toml") && texts[1].contains("second.toml"));
+    // Each has its "OK"; the first one's dismisses the first message alone.
+    harness
+        .get_all_by_label("OK")
+        .next()
+        .expect("an OK")
+        .click();
+    harness.run();
+    let left: Vec<String> = harness
+        .state()
+        .notices()
+        .iter()
+        .map(|n| n.text.clone())
+        .collect();
+    assert_eq!(left.len(), 1, "{left:?}");
+    assert!(left[0].contains("second.toml"));
+
+    let mut notices = tandem::app::Notices::default();
+    notices.push("one");
+    notices.push("two");
+    notices.push("two");
+    assert_eq!(notices.all().len(), 2, "a repeat is not added twice");
+    let left = notices.expire(100.0).expect("both wait");
+    assert!((left - tandem::app::NOTICE_SECONDS).abs() < 1e-9);
+    assert_eq!(
+        notices.expire(100.0 + left - 1.0).map(|s| s.round()),
+        Some(1.0)
+    );
+    assert_eq!(notices.expire(100.0 + left + 0.1), None);
+    assert!(notices.all().is_empty());
+}

@@ -60,7 +60,7 @@ impl TandemApp {
             Action::SetUnits(units) => self.state.units = units,
             Action::SelectPreset(index) => self.select_preset(index),
             Action::Reset => self.reset(),
-            Action::DismissNotice => self.notice = None,
+            Action::DismissNotice(id) => self.notices.dismiss(id),
             Action::ShowEditor(open) => self.state.editor_open = open,
             Action::EditModel(model) => self.state.model = *model,
             Action::RevertModel => self.revert_model(),
@@ -73,7 +73,7 @@ impl TandemApp {
             Action::SetTheme(theme) => self.views.theme = theme,
             Action::OpenLesson(name) => match lesson::LessonState::open(name, 1) {
                 Ok(lesson) => self.enter_lesson(lesson),
-                Err(message) => self.notice = Some(message),
+                Err(message) => self.notices.push(message),
             },
             Action::LessonStep(step) => self.go_to_lesson_step(step),
             Action::ShowAnswer => self.show_answer(),
@@ -119,7 +119,7 @@ impl TandemApp {
             .and_then(|p| ModelFile::from_toml(p.toml).map_err(|e| e.to_string()))
         {
             Ok(model) => self.state.model = model,
-            Err(message) => self.notice = Some(format!("Not reverted: {message}")),
+            Err(message) => self.notices.push(format!("Not reverted: {message}")),
         }
     }
 
@@ -152,7 +152,7 @@ impl TandemApp {
             ),
             PlatformAction::ImportModel => {
                 if let Err(message) = platform::pick_model_file(&self.inbox, ctx) {
-                    self.notice = Some(format!("Not imported: {message}"));
+                    self.notices.push(format!("Not imported: {message}"));
                 }
             }
             PlatformAction::ExportModel => match self.state.model.to_toml() {
@@ -164,12 +164,12 @@ impl TandemApp {
                     },
                     ctx,
                 ),
-                Err(e) => self.notice = Some(format!("Not exported: {e}")),
+                Err(e) => self.notices.push(format!("Not exported: {e}")),
             },
             PlatformAction::Export(export) => self.export(export, ctx),
             PlatformAction::ToggleFullscreen => {
                 if let Err(message) = platform::toggle_fullscreen(ctx) {
-                    self.notice = Some(format!("No full screen: {message}"));
+                    self.notices.push(format!("No full screen: {message}"));
                 }
             }
         }
@@ -177,7 +177,7 @@ impl TandemApp {
 
     fn export(&mut self, export: Export, ctx: &egui::Context) {
         if let Some(message) = self.exporter.export(export, ctx) {
-            self.notice = Some(message);
+            self.notices.push(message);
         }
     }
 
@@ -188,7 +188,7 @@ impl TandemApp {
                 ctx.copy_text(link.clone());
                 self.link = Some(link);
             }
-            Err(message) => self.notice = Some(format!("No link: {message}")),
+            Err(message) => self.notices.push(format!("No link: {message}")),
         }
     }
 }

@@ -5,6 +5,7 @@ use egui::{RichText, Slider, Ui};
 
 use super::layout;
 use super::mode_label;
+use super::notices::Notice;
 use super::state::{AppState, Theme};
 use super::style::mode_color;
 use super::view::Action;
@@ -22,8 +23,8 @@ pub struct Status<'a> {
     /// Number of invalid values in the edited model.
     pub model_errors: usize,
     pub recompute_ms: f64,
-    /// A message for the user, until dismissed.
-    pub notice: Option<&'a str>,
+    /// The messages for the user, oldest first.
+    pub notices: &'a [Notice],
     /// The last link made with "Copy link".
     pub link: Option<&'a str>,
     /// A narrow screen: sliders as wide as it allows, and taller, for a thumb.
@@ -117,11 +118,11 @@ pub fn controls_ui(ui: &mut Ui, state: &AppState, status: &Status<'_>) -> Vec<Ac
     let mut actions = Vec::new();
     ui.heading("Tandem");
     ui.label("Coupled vibrations of a tandem helicopter (NACA TN 3849)");
-    if let Some(message) = status.notice {
+    for notice in status.notices {
         ui.horizontal_wrapped(|ui| {
-            ui.label(RichText::new(message).color(ui.visuals().warn_fg_color));
+            ui.label(RichText::new(&notice.text).color(ui.visuals().warn_fg_color));
             if ui.small_button("OK").clicked() {
-                actions.push(Action::DismissNotice);
+                actions.push(Action::DismissNotice(notice.id));
             }
         });
     }

@@ -35,7 +35,7 @@ impl TandemApp {
                 };
                 self.replace(state, helicopter);
             }
-            Err(e) => self.notice = Some(e),
+            Err(e) => self.notices.push(e),
         }
     }
 
@@ -94,7 +94,7 @@ impl TandemApp {
             Ok(model) => {
                 self.state.model = model;
                 self.apply_model_edit();
-                self.notice = Some(if self.model_errors.is_empty() {
+                self.notices.push(if self.model_errors.is_empty() {
                     format!("Imported {name}.")
                 } else {
                     self.state.editor_open = true;
@@ -107,7 +107,7 @@ impl TandemApp {
                     )
                 });
             }
-            Err(message) => self.notice = Some(format!("Not imported {name}: {message}")),
+            Err(message) => self.notices.push(format!("Not imported {name}: {message}")),
         }
     }
 }

@@ -33,6 +33,7 @@ mod lesson;
 mod lower;
 mod machine;
 mod mode_shape;
+mod notices;
 pub mod persistence;
 pub mod platform;
 mod readout;
@@ -51,6 +52,7 @@ use egui::Ui;
 
 pub use self::lower::{LowerTab, LowerView};
 pub use self::mode_shape::{ModeShapeView, ShapeView};
+pub use self::notices::{Notice, Notices, SHOWN_SECONDS as NOTICE_SECONDS};
 pub use self::readout::{mode_label, readout};
 pub use self::response::ResponseView;
 pub use self::state::{AppState, PRESENTATION_ZOOM, Panel, Theme};
@@ -109,8 +111,8 @@ pub struct TandemApp {
     error: Option<String>,
     /// Wall time of the last recompute, ms.
     recompute_ms: f64,
-    /// A message for the user (a refused link, an import, a saved file), until dismissed.
-    notice: Option<String>,
+    /// The messages for the user (a refused link, an import, a saved file).
+    notices: Notices,
     /// The last link made with "Copy link", shown for copying by hand.
     link: Option<String>,
     /// Files picked in the browser, arriving after the frame that asked.
@@ -145,7 +147,7 @@ impl TandemApp {
             computed: None,
             error: None,
             recompute_ms: 0.0,
-            notice: None,
+            notices: Notices::default(),
             link: None,
             inbox: platform::Inbox::default(),
             exporter: export::Exporter::default(),
@@ -182,7 +184,7 @@ impl TandemApp {
                 app.views = restored.views;
                 app.replace(restored.state, restored.helicopter);
             }
-            Err(message) => app.notice = Some(message),
+            Err(message) => app.notices.push(message),
         }
         Ok(app)
     }
@@ -214,9 +216,14 @@ impl TandemApp {
         &self.model_errors
     }
 
-    /// The message shown to the user, if any.
+    /// The newest message shown to the user, if any.
     pub fn notice(&self) -> Option<&str> {
-        self.notice.as_deref()
+        self.notices.latest()
+    }
+
+    /// Every message shown to the user, oldest first.
+    pub fn notices(&self) -> &[Notice] {
+        self.notices.all()
     }
 
     /// Recomputes the analysis when the inputs changed since the last one; on failure keeps
@@ -280,8 +287,11 @@ impl TandemApp {
         let ctx = ui.ctx().clone();
         layout::begin(&ctx);
         self.receive_files(&ctx);
-        if let Some(message) = self.exporter.receive().pop() {
-            self.notice = Some(message);
+        for message in self.exporter.receive() {
+            self.notices.push(message);
+        }
+        if let Some(seconds) = self.notices.expire(ctx.input(|i| i.time)) {
+            ctx.request_repaint_after_secs(seconds as f32);
         }
         self.apply_look(&ctx);
         let arrangement = if self.views.presentation {
@@ -455,7 +465,7 @@ impl TandemApp {
             error: self.error.as_deref(),
             model_errors: self.model_errors.len(),
             recompute_ms: self.recompute_ms,
-            notice: self.notice.as_deref(),
+            notices: self.notices.all(),
             link: self.link.as_deref(),
             narrow,
             theme: self.views.theme,
@@ -505,7 +515,7 @@ impl TandemApp {
     fn receive_files(&mut self, ctx: &egui::Context) {
         for file in ctx.input(|i| i.raw.dropped_files.clone()) {
             if let Err(message) = platform::read_dropped(file, &self.inbox, ctx) {
-                self.notice = Some(format!("Not imported: {message}"));
+                self.notices.push(format!("Not imported: {message}"));
             }
         }
         let files: Vec<platform::Picked> = self.inbox.borrow_mut().drain(..).collect();
@@ -522,7 +532,7 @@ impl TandemApp {
                 .as_ref()
                 .map(|a| readout(a, self.state.units))
                 .unwrap_or_default(),
-            self.notice.clone().unwrap_or_default(),
+            self.notices.text(),
             layout::rects(ctx).to_json(ctx.zoom_factor()),
         ];
         for ((id, text), published) in platform::PAGE_ELEMENTS

@@ -30,7 +30,8 @@ impl TandemApp {
             // Said once: the state stays unsaved, and is tried again when it changes.
             Err(message) => {
                 if self.save_failed.as_deref() != Some(message.as_str()) {
-                    self.notice = Some(format!("Not saved in the browser: {message}"));
+                    self.notices
+                        .push(format!("Not saved in the browser: {message}"));
                     self.save_failed = Some(message);
                 }
             }

@@ -22,7 +22,8 @@ impl TandemApp {
         match opened {
             Ok(lesson) => self.enter_lesson(lesson),
             Err(message) => {
-                self.notice = Some(format!("The lesson link was not used ({message})."));
+                self.notices
+                    .push(format!("The lesson link was not used ({message})."));
             }
         }
     }

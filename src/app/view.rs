@@ -58,7 +58,8 @@ pub enum Action {
     /// The preset's defaults and the paper's units.
     Reset,
     CopyLink,
-    DismissNotice,
+    /// The user's "OK" on the message with this id.
+    DismissNotice(u64),
     /// Open or close the component data editor.
     ShowEditor(bool),
     /// The editor's changed model (perhaps invalid).

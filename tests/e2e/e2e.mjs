@@ -147,7 +147,8 @@ async function typeInto(page, slider, text) {
   await page.keyboard.press('Enter');
   await sleep(400);
 }
-const notice = (page) => page.textContent('#notice');
+// #notice holds every message shown, one a line, oldest first: the newest is the last.
+const notice = async (page) => ((await page.textContent('#notice')) ?? '').split('\n').at(-1);
 
 // Link models: JSON, raw deflate, base64url, as the app writes them.
 const decodeModel = (text) => JSON.parse(inflateRawSync(Buffer.from(text, 'base64url')).toString());
