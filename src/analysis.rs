@@ -384,6 +384,51 @@ impl CoupledModes {
     }
 }
 
+/// An input of the analysis besides the helicopter and the grids: what each output kept from
+/// one analysis to the next declares it depends on, once, in the constants below.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Input {
+    RotorSpeed,
+    FuselageFrequency,
+    /// Both rotors' K.
+    Southwell,
+    StructuralDamping,
+    /// Load case, hub forces, station and method.
+    Response,
+}
+
+impl Input {
+    /// The Campbell diagram: everything but Ω (it sweeps Ω), g_h and the response.
+    const CAMPBELL: &[Self] = &[Self::FuselageFrequency, Self::Southwell];
+    /// Fig. 4 sweeps ω_f1.
+    const FUSELAGE_TREND: &[Self] = &[Self::RotorSpeed, Self::Southwell];
+    /// Fig. 5 sweeps K.
+    const SOUTHWELL_TREND: &[Self] = &[Self::RotorSpeed, Self::FuselageFrequency];
+    /// The blade-passage response against Ω.
+    const ROTOR_SPEED_TRENDS: &[Self] = &[
+        Self::FuselageFrequency,
+        Self::Southwell,
+        Self::StructuralDamping,
+        Self::Response,
+    ];
+    /// The band around Ω.
+    const MARGINS: &[Self] = &[Self::RotorSpeed, Self::FuselageFrequency, Self::Southwell];
+
+    /// Whether this input is the same now as for `before`.
+    fn same(self, before: &Analysis, parameters: &Parameters, settings: &AnalysisSettings) -> bool {
+        let (p, q) = (&before.parameters, parameters);
+        match self {
+            Self::RotorSpeed => p.rotor_speed == q.rotor_speed,
+            Self::FuselageFrequency => p.fuselage_bending_frequency == q.fuselage_bending_frequency,
+            Self::Southwell => {
+                [p.southwell_front, p.southwell_rear] == [q.southwell_front, q.southwell_rear]
+            }
+            Self::StructuralDamping => p.structural_damping == q.structural_damping,
+            Self::Response => before.settings.response == settings.response,
+        }
+    }
+}
+
 /// Computes everything the app shows.
 pub fn analyse(
     helicopter: &Helicopter,
@@ -404,19 +449,14 @@ pub fn analyse_from(
 ) -> Result<Analysis, SolveError> {
     // A changed load case or method only recomputes what depends on them.
     let previous = previous.filter(|a| a.settings.same_grids(settings));
-    let same_response = previous.is_some_and(|a| a.settings.response == settings.response);
-    let before = previous.map(|a| a.parameters);
-    let same = |f: fn(&Parameters) -> [f64; 2]| before.is_some_and(|q| f(&q) == f(parameters));
+    let reuse = |depends: &[Input]| {
+        previous.filter(|a| depends.iter().all(|i| i.same(a, parameters, settings)))
+    };
     let omega = parameters.rotor_speed;
-    let same_rotor_speed = before.is_some_and(|q| q.rotor_speed == omega);
-    let same_fuselage = same(|p| [p.fuselage_bending_frequency, 0.0]);
-    let same_southwell = same(|p| [p.southwell_front, p.southwell_rear]);
-    let same_damping = same(|p| [p.structural_damping, 0.0]);
-    let reuse = |unchanged: bool| previous.filter(|_| unchanged);
 
     let modes = solve(helicopter, parameters)?;
     let (lo, hi) = settings.rotor_speed_range;
-    let campbell = match reuse(same_fuselage && same_southwell) {
+    let campbell = match reuse(Input::CAMPBELL) {
         Some(a) => a.campbell.clone(),
         None => campbell(
             helicopter,
@@ -433,26 +473,25 @@ pub fn analyse_from(
     let response = response_curve(helicopter, &modes, &settings.response, &forcing)?;
     let n = settings.trend_points;
     let trend = |swept, (from, to)| sweep(helicopter, parameters, swept, &linspace(from, to, n));
-    let fuselage_trend = match reuse(same_rotor_speed && same_southwell) {
+    let fuselage_trend = match reuse(Input::FUSELAGE_TREND) {
         Some(a) => a.fuselage_trend.clone(),
         None => trend(Swept::FuselageFrequency, settings.fuselage_range)?,
     };
-    let southwell_trend = match reuse(same_rotor_speed && same_fuselage) {
+    let southwell_trend = match reuse(Input::SOUTHWELL_TREND) {
         Some(a) => a.southwell_trend.clone(),
         None => trend(Swept::Southwell, settings.southwell_range)?,
     };
-    let rotor_speed_trends =
-        match reuse(same_fuselage && same_southwell && same_damping && same_response) {
-            Some(a) => a.rotor_speed_trends.clone(),
-            None => rotor_speed_trends(
-                helicopter,
-                parameters,
-                &settings.response,
-                helicopter.model.rotor.front.blades,
-                &linspace(lo, hi, n),
-            )?,
-        };
-    let margins = match reuse(same_rotor_speed && same_fuselage && same_southwell) {
+    let rotor_speed_trends = match reuse(Input::ROTOR_SPEED_TRENDS) {
+        Some(a) => a.rotor_speed_trends.clone(),
+        None => rotor_speed_trends(
+            helicopter,
+            parameters,
+            &settings.response,
+            helicopter.model.rotor.front.blades,
+            &linspace(lo, hi, n),
+        )?,
+    };
+    let margins = match reuse(Input::MARGINS) {
         Some(a) => a.margins.clone(),
         None if Condition::of(omega) == Condition::Rotating => {
             let band = (omega * (1.0 - settings.band), omega * (1.0 + settings.band));
