@@ -56,6 +56,17 @@ const fn one_each() -> BendingModes {
 }
 
 impl AnalysisSettings {
+    /// The response curves' forcing frequencies (without 0 in the full method: a free body has
+    /// no steady response to a static force).
+    pub fn forcing_frequencies(&self) -> Vec<f64> {
+        let (from, to) = self.forcing_range;
+        let mut forcing = linspace(from, to, self.response_points);
+        if self.response.method == Method::Full {
+            forcing.retain(|w| *w > 0.0);
+        }
+        forcing
+    }
+
     /// The same ranges and resolutions (everything but the response settings and the
     /// structural overlay's modes).
     pub fn same_grids(&self, other: &Self) -> bool {
@@ -205,18 +216,7 @@ impl StructureAnalysis {
             |blade: &Option<PreparedBlade>| blade.as_ref().map(|b| b.at(omega)).transpose();
         let fuselage = match previous {
             Some(p) => p.fuselage.clone(),
-            None => model
-                .fuselage
-                .structure
-                .as_ref()
-                .map(|_| {
-                    fuselage_modes(
-                        &model.fuselage,
-                        helicopter.fuselage.hub_distance,
-                        STRUCTURE_MODES,
-                    )
-                })
-                .transpose()?,
+            None => structural_fuselage_modes(helicopter)?,
         };
         let (front, rear) = (at_omega(&prepared[0])?, at_omega(&prepared[1])?);
         let complete = rotors.iter().all(|r| r.structure.is_some()) && fuselage.is_some();
@@ -256,6 +256,18 @@ impl StructureAnalysis {
             coupled,
         }))
     }
+}
+
+/// The fuselage's free-free modes from its structure, if it has one.
+fn structural_fuselage_modes(
+    helicopter: &Helicopter,
+) -> Result<Option<Vec<FuselageBendingMode>>, SolveError> {
+    let fuselage = &helicopter.model.fuselage;
+    fuselage
+        .structure
+        .as_ref()
+        .map(|_| fuselage_modes(fuselage, helicopter.fuselage.hub_distance, STRUCTURE_MODES))
+        .transpose()
 }
 
 /// What a model with every component's structure adds: the parts of [`StructureAnalysis`]
@@ -429,6 +441,20 @@ impl Input {
     }
 }
 
+/// The margins over the band ±`band` Ω around Ω (none at rest: there is no band).
+fn margins_around(
+    helicopter: &Helicopter,
+    parameters: &Parameters,
+    band: f64,
+) -> Result<Option<Margins>, SolveError> {
+    let omega = parameters.rotor_speed;
+    if Condition::of(omega) != Condition::Rotating {
+        return Ok(None);
+    }
+    let band = (omega * (1.0 - band), omega * (1.0 + band));
+    margins(helicopter, parameters, band, ranges::MARGIN_POINTS).map(Some)
+}
+
 /// Computes everything the app shows.
 pub fn analyse(
     helicopter: &Helicopter,
@@ -452,8 +478,6 @@ pub fn analyse_from(
     let reuse = |depends: &[Input]| {
         previous.filter(|a| depends.iter().all(|i| i.same(a, parameters, settings)))
     };
-    let omega = parameters.rotor_speed;
-
     let modes = solve(helicopter, parameters)?;
     let (lo, hi) = settings.rotor_speed_range;
     let campbell = match reuse(Input::CAMPBELL) {
@@ -464,12 +488,7 @@ pub fn analyse_from(
             &linspace(lo, hi, settings.campbell_points),
         )?,
     };
-    let (f0, f1) = settings.forcing_range;
-    let mut forcing = linspace(f0, f1, settings.response_points);
-    if settings.response.method == Method::Full {
-        // A free body has no steady response to a static force.
-        forcing.retain(|w| *w > 0.0);
-    }
+    let forcing = settings.forcing_frequencies();
     let response = response_curve(helicopter, &modes, &settings.response, &forcing)?;
     let n = settings.trend_points;
     let trend = |swept, (from, to)| sweep(helicopter, parameters, swept, &linspace(from, to, n));
@@ -493,16 +512,7 @@ pub fn analyse_from(
     };
     let margins = match reuse(Input::MARGINS) {
         Some(a) => a.margins.clone(),
-        None if Condition::of(omega) == Condition::Rotating => {
-            let band = (omega * (1.0 - settings.band), omega * (1.0 + settings.band));
-            Some(margins(
-                helicopter,
-                parameters,
-                band,
-                ranges::MARGIN_POINTS,
-            )?)
-        }
-        None => None,
+        None => margins_around(helicopter, parameters, settings.band)?,
     };
     let structure = StructureAnalysis::new(
         helicopter,

@@ -533,42 +533,47 @@ fn check_fuselage(fuselage: &Fuselage, errors: &mut Vec<FieldError>) {
     let modes: Vec<f64> = fuselage.stations.iter().map(|s| s.mode).collect();
     check_mode_not_zero(errors, "fuselage.stations[].mode".into(), &modes);
     if let Some(structure) = &fuselage.structure {
-        let sections: Vec<(f64, f64, f64)> = structure
-            .stations
-            .iter()
-            .map(|s| (s.s_over_l, s.mass, s.stiffness))
-            .collect();
-        let path = "fuselage.structure.stations";
-        check_sections(
+        check_fuselage_structure(structure, errors);
+    }
+}
+
+/// The fuselage's structural table: its sections and point masses.
+fn check_fuselage_structure(structure: &FuselageStructure, errors: &mut Vec<FieldError>) {
+    let sections: Vec<(f64, f64, f64)> = structure
+        .stations
+        .iter()
+        .map(|s| (s.s_over_l, s.mass, s.stiffness))
+        .collect();
+    let path = "fuselage.structure.stations";
+    check_sections(
+        errors,
+        path,
+        "s_over_l",
+        &sections,
+        (f64::NEG_INFINITY, f64::INFINITY),
+    );
+    if sections.len() < 2 {
+        push(
             errors,
             path,
-            "s_over_l",
-            &sections,
-            (f64::NEG_INFINITY, f64::INFINITY),
+            "needs at least 2 sections (a free beam has a length)".into(),
         );
-        if sections.len() < 2 {
-            push(
-                errors,
-                path,
-                "needs at least 2 sections (a free beam has a length)".into(),
-            );
-        }
-        check_station_count(errors, "fuselage.structure.masses", structure.masses.len());
-        let span = (
-            sections.first().map_or(0.0, |s| s.0),
-            sections.last().map_or(0.0, |s| s.0),
+    }
+    check_station_count(errors, "fuselage.structure.masses", structure.masses.len());
+    let span = (
+        sections.first().map_or(0.0, |s| s.0),
+        sections.last().map_or(0.0, |s| s.0),
+    );
+    for (i, m) in structure.masses.iter().enumerate() {
+        let at = format!("fuselage.structure.masses[{i}]");
+        check(
+            errors,
+            &format!("{at}.s_over_l"),
+            m.s_over_l,
+            (span.0..=span.1).contains(&m.s_over_l),
+            "on the beam (within the first and last sections)",
         );
-        for (i, m) in structure.masses.iter().enumerate() {
-            let at = format!("fuselage.structure.masses[{i}]");
-            check(
-                errors,
-                &format!("{at}.s_over_l"),
-                m.s_over_l,
-                (span.0..=span.1).contains(&m.s_over_l),
-                "on the beam (within the first and last sections)",
-            );
-            check_positive(errors, &format!("{at}.mass"), m.mass);
-        }
+        check_positive(errors, &format!("{at}.mass"), m.mass);
     }
 }
 

@@ -34,6 +34,39 @@ struct ResponseJson<'a> {
     peaks: Vec<Peak>,
 }
 
+/// The response's rows: ω, X, Y, amplitude, and with `csv` each mode's X and Y.
+fn response_table(curve: &ResponseCurve, csv: bool) -> Table {
+    let mut header = vec![
+        "frequency".to_owned(),
+        "in_phase".to_owned(),
+        "out_of_phase".to_owned(),
+        "amplitude".to_owned(),
+    ];
+    if csv {
+        for n in &curve.mode_numbers {
+            header.push(format!("mode{n}_in_phase"));
+            header.push(format!("mode{n}_out_of_phase"));
+        }
+    }
+    let mut table = Table::new(header);
+    for (i, p) in curve.points.iter().enumerate() {
+        let mut row: Vec<Cell> = vec![
+            p.frequency.into(),
+            p.in_phase.into(),
+            p.out_of_phase.into(),
+            p.amplitude.into(),
+        ];
+        if csv {
+            for t in curve.terms_at(i) {
+                row.push(t.in_phase.into());
+                row.push(t.out_of_phase.into());
+            }
+        }
+        table.row(row);
+    }
+    table
+}
+
 /// A response curve; `omega` is the rotor speed it was solved at.
 pub fn response_report(omega: f64, curve: &ResponseCurve, format: Format) -> String {
     let found = peaks(curve);
@@ -60,36 +93,8 @@ pub fn response_report(omega: f64, curve: &ResponseCurve, format: Format) -> Str
             peaks: found,
         }),
         Format::Csv | Format::Table => {
-            let mut header = vec![
-                "frequency".to_owned(),
-                "in_phase".to_owned(),
-                "out_of_phase".to_owned(),
-                "amplitude".to_owned(),
-            ];
-            let csv = format == Format::Csv;
-            if csv {
-                for n in &curve.mode_numbers {
-                    header.push(format!("mode{n}_in_phase"));
-                    header.push(format!("mode{n}_out_of_phase"));
-                }
-            }
-            let mut table = Table::new(header);
-            for (i, p) in curve.points.iter().enumerate() {
-                let mut row: Vec<Cell> = vec![
-                    p.frequency.into(),
-                    p.in_phase.into(),
-                    p.out_of_phase.into(),
-                    p.amplitude.into(),
-                ];
-                if csv {
-                    for t in curve.terms_at(i) {
-                        row.push(t.in_phase.into());
-                        row.push(t.out_of_phase.into());
-                    }
-                }
-                table.row(row);
-            }
-            if csv {
+            let table = response_table(curve, format == Format::Csv);
+            if format == Format::Csv {
                 return table.render(format);
             }
             let mut out = format!(
