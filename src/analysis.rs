@@ -187,6 +187,15 @@ fn prepare(rotor: &crate::model::Rotor) -> Result<Option<PreparedBlade>, SolveEr
 }
 
 impl StructureAnalysis {
+    /// Its Campbell overlay and Southwell-form synthesis, if made for these counts.
+    fn campbell_of(&self, counts: BendingModes) -> Option<(StructureCampbell, Synthesis)> {
+        let campbell = self
+            .campbell
+            .as_ref()
+            .filter(|c| c.bending_modes == counts)?;
+        Some((campbell.clone(), self.southwell.clone()?))
+    }
+
     /// `None` if no component has a structure; parts of `previous` that do not depend on Ω
     /// are reused.
     fn new(
@@ -315,26 +324,16 @@ impl Synthesized {
             .iter()
             .map(|s| s.frequencies(omega))
             .collect::<Result<Vec<_>, _>>()?;
-        let kept = previous.filter(|p| {
-            p.campbell
-                .as_ref()
-                .is_some_and(|c| c.bending_modes == bending_modes)
-        });
         let (campbell, southwell) =
-            match kept.and_then(|p| p.campbell.clone().zip(p.southwell.clone())) {
-                Some(kept) => kept,
-                None => (
-                    structure_campbell(
-                        helicopter,
-                        bending_modes,
-                        &linspace(
-                            rotor_speed_range.0,
-                            rotor_speed_range.1,
-                            STRUCTURE_CAMPBELL_POINTS,
-                        ),
-                    )?,
+            if let Some(kept) = previous.and_then(|p| p.campbell_of(bending_modes)) {
+                kept
+            } else {
+                let (low, high) = rotor_speed_range;
+                let speeds = linspace(low, high, STRUCTURE_CAMPBELL_POINTS);
+                (
+                    structure_campbell(helicopter, bending_modes, &speeds)?,
                     Synthesis::new(helicopter, &modes.truncated_each(bending_modes))?,
-                ),
+                )
             };
         // The blades at Ω are the Structure tab's, solved once for both.
         let solved =

@@ -1146,14 +1146,13 @@ fn every_message_stays_until_dismissed_or_timed_out() {
         .import_model("first.toml", text.as_bytes());
     harness.state_mut().import_model("second.toml", b"\xff");
     harness.run();
-    let texts: Vec<String> = harness
-        .state()
-        .notices()
-        .iter()
-        .map(|n| n.text.clone())
-        .collect();
-    assert_eq!(texts.len(), 2, "{texts:?}");
-    assert!(texts[0].contains("first.toml") && texts[1].contains("second.toml"));
+    let texts = |harness: &Harness<'_, TandemApp>| -> Vec<String> {
+        let notices = harness.state().notices();
+        notices.iter().map(|n| n.text.clone()).collect()
+    };
+    let shown = texts(&harness);
+    assert_eq!(shown.len(), 2, "{shown:?}");
+    assert!(shown[0].contains("first.toml") && shown[1].contains("second.toml"));
     // Each has its "OK"; the first one's dismisses the first message alone.
     harness
         .get_all_by_label("OK")
@@ -1161,12 +1160,7 @@ fn every_message_stays_until_dismissed_or_timed_out() {
         .expect("an OK")
         .click();
     harness.run();
-    let left: Vec<String> = harness
-        .state()
-        .notices()
-        .iter()
-        .map(|n| n.text.clone())
-        .collect();
+    let left = texts(&harness);
     assert_eq!(left.len(), 1, "{left:?}");
     assert!(left[0].contains("second.toml"));
 

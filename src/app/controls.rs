@@ -159,43 +159,46 @@ pub fn controls_ui(ui: &mut Ui, state: &AppState, status: &Status<'_>) -> Vec<Ac
         modes_ui(ui, state, analysis, &mut actions);
     }
     ui.label(RichText::new(format!("recompute {:.2} ms", status.recompute_ms)).weak());
-    ui.horizontal_wrapped(|ui| {
-        if ui
-            .small_button("Keys (?)")
-            .on_hover_text("The keyboard: Ω, modes, play, full screen, projector view")
-            .clicked()
-        {
-            actions.push(Action::ToggleKeys);
-        }
-        for name in crate::lessons::NAMES {
-            if ui
-                .small_button("Lesson: what the paper found")
-                .on_hover_text("A guided walk through NACA TN 3849's findings, step by step")
-                .clicked()
-            {
-                actions.push(Action::OpenLesson(name));
-            }
-        }
-        if ui
-            .small_button("Projector view (P)")
-            .on_hover_text("Large type and two big plots, for a lecture hall")
-            .clicked()
-        {
-            actions.push(Action::TogglePresentation);
-        }
-        let (other, name) = match status.theme {
-            Theme::Light => (Theme::Dark, "Dark"),
-            Theme::Dark => (Theme::Light, "Light"),
-        };
-        if ui
-            .small_button(name)
-            .on_hover_text("Switch the colour theme")
-            .clicked()
-        {
-            actions.push(Action::SetTheme(other));
-        }
-    });
+    ui.horizontal_wrapped(|ui| teaching_buttons_ui(ui, status.theme, &mut actions));
     actions
+}
+
+/// Keys, the lessons, the projector view and the theme.
+fn teaching_buttons_ui(ui: &mut Ui, theme: Theme, actions: &mut Vec<Action>) {
+    if ui
+        .small_button("Keys (?)")
+        .on_hover_text("The keyboard: Ω, modes, play, full screen, projector view")
+        .clicked()
+    {
+        actions.push(Action::ToggleKeys);
+    }
+    for name in crate::lessons::NAMES {
+        if ui
+            .small_button("Lesson: what the paper found")
+            .on_hover_text("A guided walk through NACA TN 3849's findings, step by step")
+            .clicked()
+        {
+            actions.push(Action::OpenLesson(name));
+        }
+    }
+    if ui
+        .small_button("Projector view (P)")
+        .on_hover_text("Large type and two big plots, for a lecture hall")
+        .clicked()
+    {
+        actions.push(Action::TogglePresentation);
+    }
+    let (other, name) = match theme {
+        Theme::Light => (Theme::Dark, "Dark"),
+        Theme::Dark => (Theme::Light, "Light"),
+    };
+    if ui
+        .small_button(name)
+        .on_hover_text("Switch the colour theme")
+        .clicked()
+    {
+        actions.push(Action::SetTheme(other));
+    }
 }
 
 /// The projector view's bar: the four sliders in two columns.

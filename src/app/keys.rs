@@ -47,42 +47,7 @@ pub fn key_actions(
     let mut actions = Vec::new();
     let pressed = |key: Key| ctx.input_mut(|i| i.consume_key(egui::Modifiers::NONE, key));
     if let Some(analysis) = analysis {
-        let omega = analysis.parameters.rotor_speed;
-        let (low, high) = ranges::ROTOR_SPEED;
-        for (key, step) in [
-            (Key::ArrowLeft, -FINE_STEP),
-            (Key::ArrowRight, FINE_STEP),
-            (Key::PageDown, -COARSE_STEP),
-            (Key::PageUp, COARSE_STEP),
-        ] {
-            if pressed(key) {
-                // Rounded to the step, so that repeated presses land on round values.
-                let speed = ((omega + step) / FINE_STEP).round() * FINE_STEP;
-                actions.push(Action::SetRotorSpeed(speed.clamp(low, high)));
-            }
-        }
-        let modes = &analysis.modes.elastic;
-        if pressed(Key::ArrowUp) && selected > 0 {
-            actions.push(Action::SelectMode(selected - 1));
-        }
-        if pressed(Key::ArrowDown) && selected + 1 < modes.len() {
-            actions.push(Action::SelectMode(selected + 1));
-        }
-        let digits = [
-            Key::Num1,
-            Key::Num2,
-            Key::Num3,
-            Key::Num4,
-            Key::Num5,
-            Key::Num6,
-        ];
-        for (number, key) in (1..).zip(digits) {
-            if pressed(key)
-                && let Some(index) = modes.iter().position(|m| m.number == number)
-            {
-                actions.push(Action::SelectMode(index));
-            }
-        }
+        actions.extend(rotor_speed_and_mode_keys(&pressed, analysis, selected));
     }
     if pressed(Key::Space) {
         actions.push(Action::TogglePlay);
@@ -135,4 +100,50 @@ pub fn keys_window(ctx: &egui::Context, open: &mut bool) {
             });
             ui.label("Keys act when no field is being typed into (press Esc or click elsewhere).");
         });
+}
+
+/// The arrows and Page Up/Down move Ω; Up/Down and 1–6 choose the mode.
+fn rotor_speed_and_mode_keys(
+    pressed: &impl Fn(Key) -> bool,
+    analysis: &Analysis,
+    selected: usize,
+) -> Vec<Action> {
+    let mut actions = Vec::new();
+    let omega = analysis.parameters.rotor_speed;
+    let (low, high) = ranges::ROTOR_SPEED;
+    for (key, step) in [
+        (Key::ArrowLeft, -FINE_STEP),
+        (Key::ArrowRight, FINE_STEP),
+        (Key::PageDown, -COARSE_STEP),
+        (Key::PageUp, COARSE_STEP),
+    ] {
+        if pressed(key) {
+            // Rounded to the step, so that repeated presses land on round values.
+            let speed = ((omega + step) / FINE_STEP).round() * FINE_STEP;
+            actions.push(Action::SetRotorSpeed(speed.clamp(low, high)));
+        }
+    }
+    let modes = &analysis.modes.elastic;
+    if pressed(Key::ArrowUp) && selected > 0 {
+        actions.push(Action::SelectMode(selected - 1));
+    }
+    if pressed(Key::ArrowDown) && selected + 1 < modes.len() {
+        actions.push(Action::SelectMode(selected + 1));
+    }
+    let digits = [
+        Key::Num1,
+        Key::Num2,
+        Key::Num3,
+        Key::Num4,
+        Key::Num5,
+        Key::Num6,
+    ];
+    for (number, key) in (1..).zip(digits) {
+        if pressed(key)
+            && let Some(index) = modes.iter().position(|m| m.number == number)
+        {
+            actions.push(Action::SelectMode(index));
+        }
+    }
+    actions
 }

@@ -93,36 +93,13 @@ impl View for ResponseView {
                     curve_items(plot, curve, axes, ink);
                     structural_items(plot, inputs, axes, ink);
                     if let Some(mode) = selected {
-                        let index = state.selected_mode;
-                        plot.line(
-                            Line::new(
-                                format!("mode {} alone", mode.number),
-                                axes.series(curve, |i| {
-                                    curve
-                                        .terms_at(i)
-                                        .get(index)
-                                        .map_or(0.0, crate::solver::response::ModalTerm::amplitude)
-                                }),
-                            )
-                            .color(mode_color(mode.number))
-                            .style(LineStyle::Dotted { spacing: 4.0 })
-                            .width(ink.width(2.0)),
-                        );
+                        selected_mode_item(plot, curve, axes, ink, (state.selected_mode, mode));
                     }
                     plot.pointer_coordinate()
                 })
         });
         layout::record(ui.ctx(), "response.plot", area);
-        // Where the ends of the forcing range are, for the tests' clicks.
-        let mid = plot.transform.frame().center().y;
-        let (low, high) = analysis.settings.forcing_range;
-        for (name, w) in [
-            ("response.forcing_min", low),
-            ("response.forcing_max", high),
-        ] {
-            let x = plot.transform.position_from_point_x(w * axes.x_scale);
-            layout::record_point(ui.ctx(), name, x, mid);
-        }
+        record_forcing_range(ui, &plot.transform, analysis.settings.forcing_range, axes);
         let picked = plot
             .inner
             .filter(|_| plot.response.clicked())
@@ -139,6 +116,47 @@ impl View for ResponseView {
             actions.push(Action::SetForcingFrequency(Some((w * 10.0).round() / 10.0)));
         }
         actions
+    }
+}
+
+/// The selected mode's own contribution, dotted (its `index` among the elastic modes).
+fn selected_mode_item(
+    plot: &mut egui_plot::PlotUi<'_>,
+    curve: &crate::solver::response::ResponseCurve,
+    axes: Axes,
+    ink: Ink,
+    (index, mode): (usize, &crate::solver::ElasticMode),
+) {
+    plot.line(
+        Line::new(
+            format!("mode {} alone", mode.number),
+            axes.series(curve, |i| {
+                curve
+                    .terms_at(i)
+                    .get(index)
+                    .map_or(0.0, crate::solver::response::ModalTerm::amplitude)
+            }),
+        )
+        .color(mode_color(mode.number))
+        .style(LineStyle::Dotted { spacing: 4.0 })
+        .width(ink.width(2.0)),
+    );
+}
+
+/// Where the ends of the forcing range are on the screen, for the tests' clicks.
+fn record_forcing_range(
+    ui: &Ui,
+    transform: &egui_plot::PlotTransform,
+    (low, high): (f64, f64),
+    axes: Axes,
+) {
+    let mid = transform.frame().center().y;
+    for (name, w) in [
+        ("response.forcing_min", low),
+        ("response.forcing_max", high),
+    ] {
+        let x = transform.position_from_point_x(w * axes.x_scale);
+        layout::record_point(ui.ctx(), name, x, mid);
     }
 }
 

@@ -12,7 +12,7 @@ use crate::analysis::{CONVERGENCE_MODES, CoupledModes, StructureAnalysis};
 use crate::report::significant;
 use crate::solver::Condition;
 use crate::solver::structure::BladeModes;
-use crate::solver::synthesis::ComponentMode;
+use crate::solver::synthesis::{BendingModes, ComponentMode};
 
 const NO_STRUCTURE: &str = "This model gives each component's mode, not its structure. A \
     model with structural tables (mass and bending stiffness EI along each blade and the \
@@ -42,8 +42,42 @@ pub fn structure_ui(ui: &mut Ui, inputs: Inputs<'_>) -> Vec<Action> {
     };
     let mut actions = Vec::new();
     let mut n = inputs.state.bending_modes;
-    // Number fields, not sliders, under their title where the panel is narrow: the row
-    // then fits the narrowest panel (about 340 pt).
+    bending_modes_ui(ui, &mut n);
+    if n != inputs.state.bending_modes {
+        actions.push(Action::SetBendingModes(n));
+    }
+    // Both ways: the table may be wider than a narrow panel; the plots never are.
+    egui::ScrollArea::both()
+        .id_salt("structure")
+        .show(ui, |ui| {
+            // The coupled modes of the chosen N first, one line when closed (open where the
+            // tab is tall and wide); then the plots (what the tab answers), side by side where
+            // there is room, within the panel however wide the table made the content; the
+            // numbers below them.
+            let width = ui.available_width();
+            if let Some(coupled) = &structure.coupled {
+                actions.extend(coupled_modes_ui(ui, inputs, coupled));
+            }
+            let height = (0.55 * ui.available_height() - 30.0).clamp(100.0, 260.0);
+            ui.allocate_ui(egui::vec2(width, 2.0 * height + 60.0), |ui| {
+                if width >= SIDE_BY_SIDE_WIDTH {
+                    ui.columns(2, |columns| {
+                        convergence_plot_ui(&mut columns[0], structure, height);
+                        component_modes_plot_ui(&mut columns[1], inputs, structure, height);
+                    });
+                } else {
+                    convergence_plot_ui(ui, structure, height);
+                    component_modes_plot_ui(ui, inputs, structure, height);
+                }
+            });
+            tables_ui(ui, structure);
+        });
+    actions
+}
+
+/// The bending modes per component: number fields, not sliders, under their title where the
+/// panel is narrow, so that the row fits the narrowest panel (about 340 pt).
+fn bending_modes_ui(ui: &mut Ui, n: &mut BendingModes) {
     let title = "bending modes per component:";
     let one_row = ui.available_width() >= ONE_ROW_WIDTH;
     if !one_row {
@@ -85,36 +119,6 @@ pub fn structure_ui(ui: &mut Ui, inputs: Inputs<'_>) -> Vec<Action> {
             layout::record(ui.ctx(), &format!("{name}.field"), field.rect);
         }
     });
-    if n != inputs.state.bending_modes {
-        actions.push(Action::SetBendingModes(n));
-    }
-    // Both ways: the table may be wider than a narrow panel; the plots never are.
-    egui::ScrollArea::both()
-        .id_salt("structure")
-        .show(ui, |ui| {
-            // The coupled modes of the chosen N first, one line when closed (open where the
-            // tab is tall and wide); then the plots (what the tab answers), side by side where
-            // there is room, within the panel however wide the table made the content; the
-            // numbers below them.
-            let width = ui.available_width();
-            if let Some(coupled) = &structure.coupled {
-                actions.extend(coupled_modes_ui(ui, inputs, coupled));
-            }
-            let height = (0.55 * ui.available_height() - 30.0).clamp(100.0, 260.0);
-            ui.allocate_ui(egui::vec2(width, 2.0 * height + 60.0), |ui| {
-                if width >= SIDE_BY_SIDE_WIDTH {
-                    ui.columns(2, |columns| {
-                        convergence_plot_ui(&mut columns[0], structure, height);
-                        component_modes_plot_ui(&mut columns[1], inputs, structure, height);
-                    });
-                } else {
-                    convergence_plot_ui(ui, structure, height);
-                    component_modes_plot_ui(ui, inputs, structure, height);
-                }
-            });
-            tables_ui(ui, structure);
-        });
-    actions
 }
 
 const COUPLED_HOVER: &str = "The coupled system with N bending modes of each component from \

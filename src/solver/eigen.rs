@@ -9,7 +9,9 @@
 //! 2 µs per-solve target (docs/PERFORMANCE.md). `tests/identities.rs` checks this solver
 //! against nalgebra's on random, degenerate and graded matrices.
 
-// The index loops follow the published algorithm line by line, which keeps it checkable.
+// The index loops follow the published algorithm line by line, which keeps it checkable; for
+// the same reason its two kernels, `tridiagonalize` and `ql`, are the project's only functions
+// over 80 lines.
 #![allow(clippy::needless_range_loop)]
 
 use nalgebra::{Const, DMatrix, SMatrix, SVector};
