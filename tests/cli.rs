@@ -393,6 +393,17 @@ fn bending_modes_and_convergence_tables() {
         10,
         "5 + 1 + 3 + 3 − 2"
     );
+    // The margins of the N-mode model: one row per elastic mode of 5 + 3·2 coordinates.
+    let margins = json(&[
+        "margins",
+        "--config",
+        example,
+        "--bending-modes",
+        "2",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(margins["modes"].as_array().unwrap().len(), 9, "{margins}");
     for (bad, says) in [("1,3", "three"), ("0", "fuselage"), ("2,x,2", "\"x\"")] {
         let message = tandem_fails(&["modes", "--config", example, "--bending-modes", bad]);
         assert!(message.contains(says), "{bad}: {message}");

@@ -612,3 +612,51 @@ fn two_fuselage_modes_couple_through_the_hubs_and_the_engine() {
     assert!((m[(4, 5)] - expected).abs() <= 1e-12 * expected.abs());
     assert_eq!(m[(4, 5)], m[(5, 4)]);
 }
+
+/// The N-mode model's resonance margins are its own frequencies' distances from the nP lines:
+/// each mode's margin at each harmonic, evaluated independently from the exact-blade
+/// frequencies at every speed of the band (0 where it crosses the line there).
+#[test]
+fn the_n_mode_margins_are_its_frequencies_distance_from_the_harmonics() {
+    use tandem::solver::campbell::BandSpeeds;
+    use tandem::solver::synthesis::{southwell_and_exact, synthesis_margins};
+    let h = example();
+    let counts = BendingModes::all(2);
+    let p = Parameters::of(&h).with_rotor_speed(30.0);
+    let band = (28.5, 31.5);
+    let margins = synthesis_margins(&h, counts, &p, band, 11).expect("margins");
+    let speeds = BandSpeeds::new(30.0, band, 11).expect("band").speeds;
+    let exact: Vec<Vec<f64>> = speeds
+        .iter()
+        .map(|&w| southwell_and_exact(&h, counts, w).expect("frequencies")[1].clone())
+        .collect();
+    assert_eq!(margins.modes.len(), 5 + 3 * 2 - 2);
+    let mut crossings = 0;
+    for mode in &margins.modes {
+        let curve: Vec<f64> = exact.iter().map(|f| f[mode.number - 1]).collect();
+        for (line, margin) in margins.per_rev.iter().zip(&mode.margins) {
+            let n = f64::from(line.harmonic);
+            let excess: Vec<f64> = curve.iter().zip(&speeds).map(|(f, w)| f - n * w).collect();
+            let expected = if excess.windows(2).any(|d| d[0] * d[1] <= 0.0) {
+                crossings += 1;
+                0.0
+            } else {
+                excess
+                    .iter()
+                    .zip(&speeds)
+                    .map(|(d, w)| 100.0 * d.abs() / (n * w))
+                    .fold(f64::INFINITY, f64::min)
+            };
+            assert!(
+                (margin - expected).abs() <= 1e-9 * expected.max(1.0),
+                "mode {} at {}P: {margin} against {expected}",
+                mode.number,
+                line.harmonic
+            );
+        }
+    }
+    assert!(
+        crossings > 0,
+        "the example has a mode on an nP line in this band"
+    );
+}

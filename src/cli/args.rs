@@ -228,6 +228,10 @@ pub struct MarginsArgs {
     /// Rotor speeds sampled across the band.
     #[arg(long, value_name = "N", default_value_t = ranges::MARGIN_POINTS)]
     pub points: usize,
+    /// Bending modes per component from the structural tables, the blades recomputed at each
+    /// speed: the margins of that model (its modes in ascending frequency, not tracked).
+    #[arg(long, value_name = "N|Nf,NF,NR", value_parser = parse_bending_modes)]
+    pub bending_modes: Option<BendingModes>,
 }
 
 pub fn parse_case(text: &str) -> Result<LoadCase, String> {

@@ -150,7 +150,17 @@ pub fn margins(args: &MarginsArgs) -> Result<String, CliError> {
         ));
     }
     let band = (omega * (1.0 - half), omega * (1.0 + half));
-    let report = solver::campbell::margins(&helicopter, &parameters, band, args.points)?;
+    let report = match args.bending_modes {
+        Some(n) => tandem::solver::synthesis::synthesis_margins(
+            &helicopter,
+            n,
+            &parameters,
+            band,
+            args.points,
+        )
+        .map_err(CliError::bending_modes)?,
+        None => solver::campbell::margins(&helicopter, &parameters, band, args.points)?,
+    };
     Ok(report::margins_report(&report, args.common.format()))
 }
 

@@ -196,65 +196,104 @@ pub struct Margins {
     pub modes: Vec<ModeMargins>,
 }
 
-/// Margins over `band` sampled at `points` speeds (the operating speed among them).
+/// Margins over `band` sampled at `points` speeds (the operating speed among them), of the
+/// tracked modes.
 pub fn margins(
     helicopter: &Helicopter,
     parameters: &Parameters,
     band: (f64, f64),
     points: usize,
 ) -> Result<Margins, SolveError> {
-    let omega = parameters.rotor_speed;
-    let (low, high) = band;
-    if !(low.is_finite() && high.is_finite() && low > 0.0 && low <= omega && omega <= high) {
-        return Err(SolveError::Parameter(FieldError {
-            field: "band".into(),
-            message: format!(
-                "must satisfy 0 < low <= rotor speed <= high, got [{low}, {high}] around {omega}"
-            ),
-        }));
-    }
-    // The operating point joins the grid so that the modes can be named there.
-    let mut speeds = linspace(low, high, points.max(2));
-    speeds.push(omega);
-    speeds.sort_by(f64::total_cmp);
-    speeds.dedup();
-    let at = speeds.iter().position(|&w| w == omega).unwrap_or(0);
-    let sweep = sweep(helicopter, parameters, Swept::RotorSpeed, &speeds)?;
-    let per_rev = per_rev_lines(helicopter);
-    let mut modes: Vec<ModeMargins> = sweep
+    let speeds = BandSpeeds::new(parameters.rotor_speed, band, points)?;
+    let sweep = sweep(helicopter, parameters, Swept::RotorSpeed, &speeds.speeds)?;
+    let at = speeds.operating;
+    let curves = sweep
         .curves
         .iter()
-        .filter(|c| c.frequencies[at] > 0.0)
-        .map(|curve| {
-            let margins: Vec<f64> = per_rev
-                .iter()
-                .map(|line| band_margin(curve, &speeds, f64::from(line.harmonic)))
-                .collect();
-            let closest = (0..margins.len())
-                .min_by(|&a, &b| margins[a].total_cmp(&margins[b]))
-                .unwrap_or(0);
-            ModeMargins {
-                number: curve.sorted_index[at] + 1,
-                frequency: curve.frequencies[at],
-                closest_harmonic: per_rev.get(closest).map_or(1, |l| l.harmonic),
-                smallest_margin: margins.get(closest).copied().unwrap_or(f64::INFINITY),
-                margins,
-            }
-        })
+        .map(|c| (c.sorted_index[at] + 1, c.frequencies.clone()))
         .collect();
-    modes.sort_by_key(|m| m.number);
-    Ok(Margins {
-        rotor_speed: omega,
-        band,
-        per_rev,
-        modes,
-    })
+    Ok(speeds.margins(per_rev_lines(helicopter), curves))
 }
 
-fn band_margin(curve: &TrackedCurve, speeds: &[f64], n: f64) -> f64 {
+/// The rotor speeds a band is sampled at, the operating speed among them.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BandSpeeds {
+    /// The operating rotor speed Ω and the band around it, rad/s.
+    pub rotor_speed: f64,
+    pub band: (f64, f64),
+    /// Ascending.
+    pub speeds: Vec<f64>,
+    /// Where Ω is among them.
+    pub operating: usize,
+}
+
+impl BandSpeeds {
+    /// `points` speeds across `band` and Ω itself; refused unless 0 < low ≤ Ω ≤ high.
+    pub fn new(rotor_speed: f64, band: (f64, f64), points: usize) -> Result<Self, SolveError> {
+        let omega = rotor_speed;
+        let (low, high) = band;
+        if !(low.is_finite() && high.is_finite() && low > 0.0 && low <= omega && omega <= high) {
+            return Err(SolveError::Parameter(FieldError {
+                field: "band".into(),
+                message: format!(
+                    "must satisfy 0 < low <= rotor speed <= high, got [{low}, {high}] around \
+                     {omega}"
+                ),
+            }));
+        }
+        // The operating point joins the grid so that the modes can be named there.
+        let mut speeds = linspace(low, high, points.max(2));
+        speeds.push(omega);
+        speeds.sort_by(f64::total_cmp);
+        speeds.dedup();
+        let operating = speeds.iter().position(|&w| w == omega).unwrap_or(0);
+        Ok(Self {
+            rotor_speed,
+            band,
+            speeds,
+            operating,
+        })
+    }
+
+    /// The margins of `curves` (each: its mode number at Ω and its frequency at every speed)
+    /// from the nP lines `per_rev`; the modes without a frequency at Ω left out.
+    pub fn margins(&self, per_rev: Vec<PerRevLine>, curves: Vec<(usize, Vec<f64>)>) -> Margins {
+        let at = self.operating;
+        let mut modes: Vec<ModeMargins> = curves
+            .into_iter()
+            .filter(|(_, f)| f.get(at).is_some_and(|f| *f > 0.0))
+            .map(|(number, frequencies)| {
+                let margins: Vec<f64> = per_rev
+                    .iter()
+                    .map(|line| band_margin(&frequencies, &self.speeds, f64::from(line.harmonic)))
+                    .collect();
+                let closest = (0..margins.len())
+                    .min_by(|&a, &b| margins[a].total_cmp(&margins[b]))
+                    .unwrap_or(0);
+                ModeMargins {
+                    number,
+                    frequency: frequencies.get(at).copied().unwrap_or(0.0),
+                    closest_harmonic: per_rev.get(closest).map_or(1, |l| l.harmonic),
+                    smallest_margin: margins.get(closest).copied().unwrap_or(f64::INFINITY),
+                    margins,
+                }
+            })
+            .collect();
+        modes.sort_by_key(|m| m.number);
+        Margins {
+            rotor_speed: self.rotor_speed,
+            band: self.band,
+            per_rev,
+            modes,
+        }
+    }
+}
+
+/// The smallest |ω − nΩ| / (nΩ) over the speeds, %; 0 where ω crosses nΩ among them.
+fn band_margin(frequencies: &[f64], speeds: &[f64], n: f64) -> f64 {
     let excess: Vec<f64> = speeds
         .iter()
-        .zip(&curve.frequencies)
+        .zip(frequencies)
         .map(|(w, f)| f - n * w)
         .collect();
     if excess.windows(2).any(|d| d[0] * d[1] <= 0.0) {

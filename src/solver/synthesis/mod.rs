@@ -13,6 +13,7 @@ use serde::Serialize;
 pub use self::component_modes::{BendingModes, BladeModeSource, ComponentMode, ComponentModes};
 pub use self::sweeps::{
     StructureCampbell, southwell_and_exact, structure_campbell, sweep_first_modes,
+    synthesis_margins,
 };
 use super::assembly::{BladeModeIntegrals, Components, FuselageModeIntegrals};
 use super::components::{FuselageProperties, RotorProperties, interpolate_along};

@@ -5,8 +5,9 @@ use serde::Serialize;
 
 use super::{BendingModes, BladeModeSource, ComponentModes, Synthesis, frequencies};
 use crate::model::FieldError;
+use crate::solver::campbell::{BandSpeeds, Margins, per_rev_lines};
 use crate::solver::sweep::Swept;
-use crate::solver::{Helicopter, SolveError};
+use crate::solver::{Helicopter, Parameters, SolveError};
 
 /// The coupled frequencies at `rotor_speed` with `counts` modes of each component from the
 /// structure, blades by the Southwell form and exact (recomputed at Ω): both, ascending.
@@ -106,4 +107,31 @@ pub fn sweep_first_modes(
             frequencies(helicopter, &modes, rotor_speed)
         })
         .collect()
+}
+
+/// The resonance margins of the N-mode model over `band` around the parameters' Ω, the blades
+/// recomputed at each speed (exact), each mode taken by its place in ascending frequency at
+/// each speed (not tracked: in a band of a few percent the smallest margin, and where a mode
+/// crosses an nP line, are the same either way; which of two crossing modes a margin is
+/// credited to may differ).
+pub fn synthesis_margins(
+    helicopter: &Helicopter,
+    counts: BendingModes,
+    parameters: &Parameters,
+    band: (f64, f64),
+    points: usize,
+) -> Result<Margins, SolveError> {
+    let speeds = BandSpeeds::new(parameters.rotor_speed, band, points)?;
+    let base =
+        ComponentModes::from_structure_each(helicopter, counts, BladeModeSource::Southwell, 0.0)?;
+    let at_speeds = speeds
+        .speeds
+        .iter()
+        .map(|&omega| frequencies(helicopter, &base.turning(helicopter, counts, omega)?, omega))
+        .collect::<Result<Vec<_>, SolveError>>()?;
+    let count = at_speeds.iter().map(Vec::len).min().unwrap_or(0);
+    let curves = (0..count)
+        .map(|i| (i + 1, at_speeds.iter().map(|f| f[i]).collect()))
+        .collect();
+    Ok(speeds.margins(per_rev_lines(helicopter), curves))
 }
