@@ -200,7 +200,7 @@ fn diagonalize<const N: usize>(
 pub fn symmetric_eigenvalues(mut a: DMatrix<f64>) -> Result<Vec<f64>, SolveError> {
     let n = a.nrows();
     if a.ncols() != n {
-        return Err(SolveError::NonFinite("a non-square eigenproblem"));
+        return Err(SolveError::WrongSize("the matrix of the eigenproblem"));
     }
     symmetric_eigenvalues_of(a.as_mut_slice(), n)
 }
@@ -211,7 +211,7 @@ pub fn symmetric_eigenvalues(mut a: DMatrix<f64>) -> Result<Vec<f64>, SolveError
 /// implicit QL of [`symmetric_eigen`] with its iteration cap. No allocation but the result.
 pub fn symmetric_eigenvalues_of(a: &mut [f64], n: usize) -> Result<Vec<f64>, SolveError> {
     if a.len() != n * n {
-        return Err(SolveError::NonFinite("an eigenproblem of the wrong size"));
+        return Err(SolveError::WrongSize("the matrix of the eigenproblem"));
     }
     if a.iter().any(|x| !x.is_finite()) {
         return Err(SolveError::NonFinite("matrix of the eigenproblem"));

@@ -218,6 +218,8 @@ pub enum SolveError {
     Beam(String),
     /// Modes from the structure were asked of a component (named) without a structural table.
     NoStructure(&'static str),
+    /// A matrix (named) does not have the size its problem needs.
+    WrongSize(&'static str),
 }
 
 impl fmt::Display for SolveError {
@@ -231,6 +233,7 @@ impl fmt::Display for SolveError {
             Self::Tracking(why) => write!(f, "mode tracking failed {why}"),
             Self::Beam(why) => write!(f, "beam: {why}"),
             Self::NoStructure(what) => write!(f, "{what} has no [structure] table"),
+            Self::WrongSize(what) => write!(f, "{what} has the wrong size"),
         }
     }
 }
