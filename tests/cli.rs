@@ -414,6 +414,7 @@ fn bending_modes_and_convergence_tables() {
         example,
         "--bending-modes",
         "1",
+        "--exact-blades",
         "--from",
         "0",
         "--to",
@@ -425,6 +426,26 @@ fn bending_modes_and_convergence_tables() {
     ]);
     assert_eq!(campbell.lines().count(), 5);
     assert!(campbell.starts_with("omega,southwell1"), "{campbell}");
+    // Tracked: one curve per elastic mode of 5 + 3·2 coordinates, each across every speed.
+    let tracked = json(&[
+        "campbell",
+        "--config",
+        example,
+        "--bending-modes",
+        "2",
+        "--points",
+        "9",
+        "--format",
+        "json",
+    ]);
+    let curves = tracked["curves"].as_array().unwrap();
+    assert_eq!(curves.len(), 9);
+    assert!(
+        curves
+            .iter()
+            .all(|c| c["frequencies"].as_array().unwrap().len() == 9)
+    );
+    assert!(tracked["crossings"].is_array());
     let response = json(&[
         "response",
         "--config",

@@ -660,3 +660,68 @@ fn the_n_mode_margins_are_its_frequencies_distance_from_the_harmonics() {
         "the example has a mode on an nP line in this band"
     );
 }
+
+/// The example made exactly fore-aft symmetric: both rotors alike, the fuselage's stations,
+/// masses and beam mirrored about mid-span, the engine there.
+fn fore_aft_symmetric_structure() -> Helicopter {
+    let mut model = example().model;
+    model.rotor.rear = model.rotor.front.clone();
+    let (masses, modes) = ([1.5, 1.0, 2.0, 1.0, 1.5], [1.0, -0.2, -0.6, -0.2, 1.0]);
+    model.fuselage.stations = (0..5)
+        .map(|i| tandem::model::FuselageStation {
+            s_over_l: i as f64 / 4.0,
+            length: 64.88,
+            mass: masses[i],
+            mode: modes[i],
+        })
+        .collect();
+    model.fuselage.cg_over_l = None;
+    model.fuselage.gyration_over_l = None;
+    model.fuselage.mass = None;
+    model.engine.position_over_l = 0.5;
+    Helicopter::new(&model).expect("valid")
+}
+
+/// The N-mode model's Campbell diagram is tracked by shape as the paper model's: on a fore-aft
+/// symmetric helicopter with three modes per component, symmetric and antisymmetric modes do
+/// not couple, so their curves cross, and each tracked curve keeps its S/A label at every
+/// speed, through the crossings. With one given mode per component (the paper's system) the
+/// tracked frequencies are the paper model's tracked curves.
+#[test]
+fn the_n_mode_campbell_diagram_keeps_each_mode_through_crossings() {
+    use tandem::solver::synthesis::tracked_campbell;
+    let h = fore_aft_symmetric_structure();
+    let speeds = solver::linspace(0.0, 40.0, 81);
+    let campbell = tracked_campbell(&h, BendingModes::all(3), &speeds).expect("tracked");
+    assert_eq!(campbell.curves.len(), 5 + 3 * 3 - 2);
+    for (c, curve) in campbell.curves.iter().enumerate() {
+        assert_eq!(curve.frequencies.len(), 81);
+        assert!(
+            curve.symmetry.iter().all(|s| *s == curve.symmetry[0]),
+            "curve {c} changes S/A: {:?}",
+            curve.symmetry
+        );
+    }
+    let mixed = campbell.crossings.iter().filter(|x| {
+        let (a, b) = x.curves;
+        campbell.curves[a].symmetry[0] != campbell.curves[b].symmetry[0]
+    });
+    assert!(mixed.count() > 0, "an S curve crosses an A curve");
+
+    // One given mode each: the paper's eight coordinates, tracked as the paper model tracks
+    // them (curve for curve, through the preset's veerings).
+    let h = Helicopter::from_toml(presets::TN3849.toml).expect("preset");
+    let p = Parameters::of(&h);
+    let speeds = solver::linspace(1.0, 40.0, 79);
+    let given = ComponentModes::given(&h, &p);
+    let ours = tandem::solver::synthesis::tracked_campbell_of(&h, &given, &speeds).expect("ours");
+    let paper = tandem::solver::campbell::campbell(&h, &p, &speeds).expect("paper");
+    assert_eq!(ours.curves.len(), paper.curves.len());
+    for (a, b) in ours.curves.iter().zip(&paper.curves) {
+        for (x, y) in a.frequencies.iter().zip(&b.frequencies) {
+            assert!((x - y).abs() <= 1e-9 * y, "{x} against {y}");
+        }
+        let labels: Vec<_> = b.symmetry.clone();
+        assert_eq!(a.symmetry, labels);
+    }
+}

@@ -193,10 +193,14 @@ impl ResponseArgs {
 pub struct CampbellArgs {
     #[command(flatten)]
     pub common: Common,
-    /// Bending modes per component from the structural tables: each coupled frequency
-    /// (sorted, not tracked) with the blades by the Southwell form and exact.
+    /// Bending modes per component from the structural tables: that model's Campbell diagram,
+    /// tracked by shape (blades by the Southwell form).
     #[arg(long, value_name = "N|Nf,NF,NR", value_parser = parse_bending_modes)]
     pub bending_modes: Option<BendingModes>,
+    /// With --bending-modes: each coupled frequency (sorted, not tracked) with the blades by the
+    /// Southwell form and recomputed exactly at each speed, side by side.
+    #[arg(long, requires = "bending_modes")]
+    pub exact_blades: bool,
     /// Rotor speeds, rad/s [default: --from 0 --to 40 --points 401].
     #[command(flatten)]
     pub range: Range,

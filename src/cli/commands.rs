@@ -94,8 +94,13 @@ pub fn campbell(args: &CampbellArgs) -> Result<String, CliError> {
     let format = args.common.format();
     if let Some(n) = args.bending_modes {
         let speeds = args.range.values((from, to, 41))?;
-        return synthesis::campbell_table(&helicopter, n, &speeds, format)
-            .map_err(CliError::bending_modes);
+        if args.exact_blades {
+            return synthesis::campbell_table(&helicopter, n, &speeds, format)
+                .map_err(CliError::bending_modes);
+        }
+        let tracked = tandem::solver::synthesis::tracked_campbell(&helicopter, n, &speeds)
+            .map_err(CliError::bending_modes)?;
+        return Ok(synthesis::tracked_campbell_report(&tracked, format));
     }
     let speeds = args.range.values((from, to, ranges::CAMPBELL_POINTS))?;
     let fan = campbell_diagram(&helicopter, &parameters, &speeds)?;

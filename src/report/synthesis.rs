@@ -2,11 +2,14 @@
 //! the Southwell form and exact, its matrices, response, figs. 4–5 and Campbell diagram, and
 //! the convergence in N. Each solves what it prints; the CLI only chooses one.
 
+use std::fmt::Write as _;
+
 use super::{Format, frequency_table, to_json};
+use crate::solver::Symmetry;
 use crate::solver::response::{Method, ResponseSettings};
 use crate::solver::sweep::Swept;
 use crate::solver::synthesis::{
-    self, BendingModes, BladeModeSource, ComponentModes, Synthesis, matrices,
+    self, BendingModes, BladeModeSource, ComponentModes, Synthesis, SynthesisCampbell, matrices,
 };
 use crate::solver::{Helicopter, Layout, Parameters, SolveError};
 
@@ -162,6 +165,52 @@ pub fn campbell_table(
          {counts} bending mode(s) per component: blades by the Southwell form and exact"
     );
     Ok(frequency_table(&title, &header, &rows, format))
+}
+
+/// The N-mode model's Campbell diagram tracked by shape: one column per tracked curve (named by
+/// its place at the first speed, with its S/A), then the crossings.
+pub fn tracked_campbell_report(campbell: &SynthesisCampbell, format: Format) -> String {
+    if format == Format::Json {
+        return to_json(campbell);
+    }
+    let header: Vec<String> = std::iter::once("omega".to_owned())
+        .chain(campbell.curves.iter().enumerate().map(|(c, curve)| {
+            let label = curve.symmetry.first().map_or("", |s| match s {
+                Symmetry::S => "S",
+                Symmetry::A => "A",
+            });
+            format!("curve{}_{label}", c + 1)
+        }))
+        .collect();
+    let rows: Vec<(f64, Vec<f64>)> = campbell
+        .rotor_speeds
+        .iter()
+        .enumerate()
+        .map(|(k, &omega)| {
+            let at = campbell.curves.iter().map(|c| c.frequencies[k]).collect();
+            (omega, at)
+        })
+        .collect();
+    let title = format!(
+        "Coupled frequencies (rad/s) against rotor speed, {} bending mode(s) per component \
+         (blades by the Southwell form), tracked by shape: one column per physical mode",
+        campbell.bending_modes
+    );
+    let mut out = frequency_table(&title, &header, &rows, format);
+    if format == Format::Table {
+        out.push_str("\ncrossings:\n");
+        for x in &campbell.crossings {
+            let _ = writeln!(
+                out,
+                "  curves {} and {} at Omega = {:.2} rad/s, {:.2} rad/s",
+                x.curves.0 + 1,
+                x.curves.1 + 1,
+                x.at,
+                x.frequency
+            );
+        }
+    }
+    out
 }
 
 /// The lowest coupled frequencies (Southwell form) with 1 to `most` modes per component.

@@ -187,26 +187,54 @@ fn assign(
     if keeps_places(mac) && before.iter().chain(after).all(|f| f.is_finite()) {
         return Ok(std::array::from_fn(|i| i));
     }
-    let cost: [[f64; CURVES]; CURVES] = std::array::from_fn(|i| {
-        std::array::from_fn(|j| {
-            let scale = before[i].max(after[j]);
-            let distance = if scale > 0.0 {
-                (before[i] - after[j]).abs() / scale
-            } else {
-                0.0
-            };
-            1.0 - mac[i][j] + FREQUENCY_WEIGHT * distance
+    let rows: Vec<Vec<f64>> = mac.iter().map(|row| row.to_vec()).collect();
+    let assignment = assign_modes(&rows, before, after)?;
+    let mut fixed = [0; CURVES];
+    for (slot, j) in fixed.iter_mut().zip(assignment) {
+        *slot = j;
+    }
+    Ok(fixed)
+}
+
+/// [`assign`] for any number of modes (the N-mode synthesis's tracking): `mac[i][j]` between
+/// mode i before and mode j after, their frequencies `before` and `after`; the column each row
+/// goes to.
+pub(crate) fn assign_modes(
+    mac: &[Vec<f64>],
+    before: &[f64],
+    after: &[f64],
+) -> Result<Vec<usize>, String> {
+    let n = mac.len();
+    if before.len() != n || after.len() != n || mac.iter().any(|row| row.len() != n) {
+        return Err("the modes before and after differ in number".into());
+    }
+    let cost: Vec<Vec<f64>> = (0..n)
+        .map(|i| {
+            (0..n)
+                .map(|j| {
+                    let scale = before[i].max(after[j]);
+                    let distance = if scale > 0.0 {
+                        (before[i] - after[j]).abs() / scale
+                    } else {
+                        0.0
+                    };
+                    1.0 - mac[i][j] + FREQUENCY_WEIGHT * distance
+                })
+                .collect()
         })
-    });
+        .collect();
     if cost.iter().flatten().any(|c| !c.is_finite()) {
         return Err("a mode's frequency or shape is not finite".into());
     }
-    let cheapest = cost.map(|row| {
-        (0..CURVES)
-            .min_by(|&a, &b| row[a].total_cmp(&row[b]))
-            .unwrap_or(0)
-    });
-    let mut used = [false; CURVES];
+    let cheapest: Vec<usize> = cost
+        .iter()
+        .map(|row| {
+            (0..n)
+                .min_by(|&a, &b| row[a].total_cmp(&row[b]))
+                .unwrap_or(0)
+        })
+        .collect();
+    let mut used = vec![false; n];
     if cheapest
         .iter()
         .all(|&j| !std::mem::replace(&mut used[j], true))
@@ -222,15 +250,20 @@ fn assign(
     );
     let weights = weights.map_err(|e| format!("the assignment's cost matrix: {e}"))?;
     let (_, columns) = kuhn_munkres_min(&weights);
-    let mut assignment = [0; CURVES];
-    let mut used = [false; CURVES];
-    for (i, slot) in assignment.iter_mut().enumerate() {
-        match columns.get(i) {
-            Some(&j) if j < CURVES && !std::mem::replace(&mut used[j], true) => *slot = j,
-            _ => return Err("the assignment is not one-to-one".into()),
+    let mut used = vec![false; n];
+    for &j in &columns {
+        let fresh = used
+            .get_mut(j)
+            .is_some_and(|seen| !std::mem::replace(seen, true));
+        if !fresh {
+            return Err("the assignment is not one-to-one".into());
         }
     }
-    Ok(assignment)
+    if columns.len() == n {
+        Ok(columns)
+    } else {
+        Err("the assignment is not one-to-one".into())
+    }
 }
 
 /// Whether matching each mode to the one in its own place is the least cost, without the
@@ -326,11 +359,18 @@ fn flapping_limit(helicopter: &Helicopter) -> Result<FlappingLimit, SolveError> 
 }
 
 fn crossings(curves: &[TrackedCurve], values: &[f64]) -> Vec<Crossing> {
+    let frequencies: Vec<&[f64]> = curves.iter().map(|c| c.frequencies.as_slice()).collect();
+    crossings_of(&frequencies, values)
+}
+
+/// Where any two of the tracked `curves` (frequencies at each of `values`) pass through each
+/// other, by linear interpolation; in order of the swept value.
+pub(crate) fn crossings_of(curves: &[&[f64]], values: &[f64]) -> Vec<Crossing> {
     let mut found = Vec::new();
     for a in 0..curves.len() {
         for b in a + 1..curves.len() {
-            let (fa, fb) = (&curves[a].frequencies, &curves[b].frequencies);
-            for k in 1..values.len() {
+            let (fa, fb) = (curves[a], curves[b]);
+            for k in 1..values.len().min(fa.len()).min(fb.len()) {
                 let (d0, d1) = (fa[k - 1] - fb[k - 1], fa[k] - fb[k]);
                 if d0 * d1 < 0.0 {
                     let t = d0 / (d0 - d1);

@@ -6,6 +6,7 @@
 
 mod component_modes;
 mod sweeps;
+mod tracking;
 
 use nalgebra::{Complex, DMatrix, DVector};
 use serde::Serialize;
@@ -15,13 +16,16 @@ pub use self::sweeps::{
     StructureCampbell, southwell_and_exact, structure_campbell, sweep_first_modes,
     synthesis_margins,
 };
+pub use self::tracking::{
+    SynthesisCampbell, SynthesisCurve, tracked_campbell, tracked_campbell_of,
+};
 use super::assembly::{BladeModeIntegrals, Components, FuselageModeIntegrals};
 use super::components::{FuselageProperties, RotorProperties, interpolate_along};
 use super::layout::Layout;
 use super::modes::Symmetry;
 use super::response::{Method, ResponsePoint, ResponseSettings, check_inputs};
 use super::shape::{Component, Deflections};
-use super::{Helicopter, SolveError, symmetric_eigenvalues_of};
+use super::{Condition, Helicopter, SolveError, symmetric_eigenvalues_of};
 use crate::model::{FieldError, FuselageStation, Rotor};
 
 /// Each component mode's integrals by the component code (§4), its ordinates swapped in for
@@ -159,6 +163,18 @@ impl Synthesis {
         self.layout
     }
 
+    /// The mass-weighted modal assurance criterion (aᵀ M b)² of two M-normalized modes.
+    pub fn mac(&self, a: &[f64], b: &[f64]) -> f64 {
+        let n = self.layout.count();
+        if a.len() != n || b.len() != n {
+            return 0.0;
+        }
+        let product: f64 = (0..n)
+            .map(|i| a[i] * (0..n).map(|j| self.mass[(i, j)] * b[j]).sum::<f64>())
+            .sum();
+        product * product
+    }
+
     /// The deflection row of fuselage station s/l: [1, s/l, 0, 0, y_k(s)…, 0…, 0…, 0] (the
     /// modes interpolated linearly, PHYSICS.md §3).
     fn station_row(&self, s_over_l: f64) -> DVector<f64> {
@@ -230,11 +246,14 @@ impl Synthesis {
             .map(|(a0, a2)| a0 + w2 * a2)
             .collect();
         let values = symmetric_eigenvalues_of(&mut a, *size)?;
-        let zero = zero_eigenvalue(values.iter());
+        // The condensed problem has no rigid translation or pitch; at rest the flapping pair
+        // is its two zero eigenvalues (PHYSICS.md §10).
+        let flapping_at_rest =
+            Condition::of(rotor_speed).rigid_body_count() - Condition::Rotating.rigid_body_count();
         Ok(values
             .into_iter()
-            .filter(|v| *v > zero)
-            .map(f64::sqrt)
+            .skip(flapping_at_rest)
+            .map(|v| v.max(0.0).sqrt())
             .collect())
     }
 
@@ -267,7 +286,6 @@ impl Synthesis {
     /// positive; elastic ones ascending.
     pub fn modes(&self, rotor_speed: f64) -> Result<SynthesisModes, SolveError> {
         let eigen = self.eigen(rotor_speed)?;
-        let zero = zero_eigenvalue(eigen.eigenvalues.iter());
         let back = self.inverse_factor.transpose();
         let (front, rear) = (self.station_row(0.0), self.station_row(1.0));
         let mut all: Vec<(f64, SynthesisMode)> = eigen
@@ -295,7 +313,7 @@ impl Synthesis {
                     )
                     .0;
                 let mode = SynthesisMode {
-                    frequency: if value > zero { value.sqrt() } else { 0.0 },
+                    frequency: value.max(0.0).sqrt(),
                     symmetry,
                     dominant,
                     coefficients: q.iter().copied().collect(),
@@ -304,12 +322,20 @@ impl Synthesis {
             })
             .collect();
         all.sort_by(|a, b| a.0.total_cmp(&b.0));
-        let (rigid_body, elastic): (Vec<_>, Vec<_>) =
-            all.into_iter().partition(|(v, _)| *v <= zero);
+        // The free helicopter's two (and at rest the flapping) are the lowest: which they are
+        // is the condition's, not a threshold's (PHYSICS.md §10).
+        let mut elastic: Vec<SynthesisMode> = all.into_iter().map(|(_, m)| m).collect();
+        let rigid = Condition::of(rotor_speed)
+            .rigid_body_count()
+            .min(elastic.len());
+        let mut rigid_body: Vec<SynthesisMode> = elastic.drain(..rigid).collect();
+        for mode in &mut rigid_body {
+            mode.frequency = 0.0;
+        }
         Ok(SynthesisModes {
             rotor_speed,
-            rigid_body: rigid_body.into_iter().map(|(_, m)| m).collect(),
-            elastic: elastic.into_iter().map(|(_, m)| m).collect(),
+            rigid_body,
+            elastic,
         })
     }
 
@@ -465,11 +491,6 @@ fn check_damping(damping: f64) -> Result<(), SolveError> {
             message: format!("must be a finite number, got {damping}"),
         }))
     }
-}
-
-/// Eigenvalues at or below this are zero frequencies: 1e-10 of the largest.
-fn zero_eigenvalue<'a>(values: impl Iterator<Item = &'a f64>) -> f64 {
-    1e-10 * values.fold(0.0_f64, |a, v| a.max(v.abs()))
 }
 
 /// The frequencies' standard problem on the stiffened coordinates: the rigid translation and
