@@ -149,7 +149,8 @@ fn curves_table(
     table
 }
 
-fn events_text(crossings: &[Crossing], veerings: &[Veering], axis: &str) -> String {
+/// The crossings and veerings, one a line.
+pub(super) fn events_text(crossings: &[Crossing], veerings: &[Veering], axis: &str) -> String {
     let mut out = String::new();
     for c in crossings {
         let _ = writeln!(

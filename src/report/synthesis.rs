@@ -2,8 +2,7 @@
 //! the Southwell form and exact, its matrices, response, figs. 4–5 and Campbell diagram, and
 //! the convergence in N. Each solves what it prints; the CLI only chooses one.
 
-use std::fmt::Write as _;
-
+use super::sweeps::events_text;
 use super::{Format, frequency_table, to_json};
 use crate::solver::Symmetry;
 use crate::solver::response::{Method, ResponseSettings};
@@ -198,17 +197,8 @@ pub fn tracked_campbell_report(campbell: &SynthesisCampbell, format: Format) -> 
     );
     let mut out = frequency_table(&title, &header, &rows, format);
     if format == Format::Table {
-        out.push_str("\ncrossings:\n");
-        for x in &campbell.crossings {
-            let _ = writeln!(
-                out,
-                "  curves {} and {} at Omega = {:.2} rad/s, {:.2} rad/s",
-                x.curves.0 + 1,
-                x.curves.1 + 1,
-                x.at,
-                x.frequency
-            );
-        }
+        out.push('\n');
+        out.push_str(&events_text(&campbell.crossings, &[], "Omega"));
     }
     out
 }

@@ -5,10 +5,11 @@
 //! ordinates: with one given mode each this is the paper's system entry for entry.
 
 mod component_modes;
+mod response;
 mod sweeps;
 mod tracking;
 
-use nalgebra::{Complex, DMatrix, DVector};
+use nalgebra::{DMatrix, DVector};
 use serde::Serialize;
 
 pub use self::component_modes::{BendingModes, BladeModeSource, ComponentMode, ComponentModes};
@@ -23,10 +24,9 @@ use super::assembly::{BladeModeIntegrals, Components, FuselageModeIntegrals};
 use super::components::{FuselageProperties, RotorProperties, interpolate_along};
 use super::layout::Layout;
 use super::modes::Symmetry;
-use super::response::{Method, ResponsePoint, ResponseSettings, check_inputs};
 use super::shape::{Component, Deflections};
 use super::{Condition, Helicopter, SolveError, symmetric_eigenvalues_of};
-use crate::model::{FieldError, FuselageStation, Rotor};
+use crate::model::{FuselageStation, Rotor};
 
 /// Each component mode's integrals by the component code (§4), its ordinates swapped in for
 /// the given mode's.
@@ -186,49 +186,6 @@ impl Synthesis {
                 interpolate_along(&self.stations, |i| ordinate(mode, i), s_over_l);
         }
         row
-    }
-
-    /// The response at fuselage station s/l to the hub forces of `case` at forcing frequency
-    /// ω, by the direct solve c_s [K(1 + ig) − ω²M]⁻¹ f (rigid-body motion included, as the
-    /// full method): X − iY. PHYSICS.md §12 with the synthesis's coordinates.
-    pub fn response(
-        &self,
-        settings: &ResponseSettings,
-        rotor_speed: f64,
-        damping: f64,
-        frequency: f64,
-    ) -> Result<ResponsePoint, SolveError> {
-        // The direct solve includes the rigid-body motion, as the full method does.
-        let full = ResponseSettings {
-            method: Method::Full,
-            ..*settings
-        };
-        check_inputs(&full, &[frequency])?;
-        check_damping(damping)?;
-        let forces = settings.case.hub_forces(settings.hub_forces);
-        let (front, rear) = (self.station_row(0.0), self.station_row(1.0));
-        let force: DVector<Complex<f64>> =
-            front.map(|x| x * forces.front.complex()) + rear.map(|x| x * forces.rear.complex());
-        let w2 = rotor_speed * rotor_speed;
-        let n = self.layout.count();
-        let dynamic = DMatrix::from_fn(n, n, |i, j| {
-            let k = if i == j {
-                let k = self.at_rest[i] + w2 * self.per_omega_squared[i];
-                Complex::new(k, k * damping)
-            } else {
-                Complex::new(0.0, 0.0)
-            };
-            k - Complex::new(frequency * frequency * self.mass[(i, j)], 0.0)
-        });
-        let solution = dynamic
-            .lu()
-            .solve(&force)
-            .ok_or(SolveError::Singular("dynamic stiffness K(1 + ig) − ω²M"))?;
-        let z = self
-            .station_row(settings.station)
-            .map(Complex::from)
-            .dot(&solution);
-        Ok(ResponsePoint::of(frequency, z))
     }
 
     /// The coupled elastic natural frequencies (rad/s, ascending) at `rotor_speed`: the
@@ -435,61 +392,6 @@ impl Synthesis {
             rear: field(&self.modes.rear, layout.rear_bending(0)),
             engine: at(layout.engine()),
         }
-    }
-
-    /// The response at fuselage station s/l by the modal sum over `modes` (this synthesis's,
-    /// at its rotor speed): Σ φ_r(C) φ_rᵀ f / (ω_r²(1 + ig) − ω²), over the elastic modes
-    /// ([`Method::Paper`]) or all, the zero-frequency ones with ω_r = 0 ([`Method::Full`]):
-    /// then it is the direct solve [`Self::response`].
-    pub fn response_curve(
-        &self,
-        modes: &SynthesisModes,
-        settings: &ResponseSettings,
-        damping: f64,
-        frequencies: &[f64],
-    ) -> Result<Vec<ResponsePoint>, SolveError> {
-        check_inputs(settings, frequencies)?;
-        check_damping(damping)?;
-        let forces = settings.case.hub_forces(settings.hub_forces);
-        let (front, rear) = (self.station_row(0.0), self.station_row(1.0));
-        let station = self.station_row(settings.station);
-        let rigid: &[SynthesisMode] = match settings.method {
-            Method::Paper => &[],
-            Method::Full => &modes.rigid_body,
-        };
-        // Each mode's φᵀf φ(C) and ω_r².
-        let terms: Vec<(Complex<f64>, f64)> = rigid
-            .iter()
-            .chain(&modes.elastic)
-            .map(|mode| {
-                let q = DVector::from_column_slice(&mode.coefficients);
-                let force =
-                    forces.front.complex() * front.dot(&q) + forces.rear.complex() * rear.dot(&q);
-                (force * station.dot(&q), mode.frequency.powi(2))
-            })
-            .collect();
-        Ok(frequencies
-            .iter()
-            .map(|&w| {
-                let z = terms
-                    .iter()
-                    .map(|&(numerator, w2)| numerator / Complex::new(w2 - w * w, w2 * damping))
-                    .sum();
-                ResponsePoint::of(w, z)
-            })
-            .collect())
-    }
-}
-
-/// `Err` naming g_h unless it is finite.
-fn check_damping(damping: f64) -> Result<(), SolveError> {
-    if damping.is_finite() {
-        Ok(())
-    } else {
-        Err(SolveError::Parameter(FieldError {
-            field: "structural_damping".into(),
-            message: format!("must be a finite number, got {damping}"),
-        }))
     }
 }
 
