@@ -60,7 +60,7 @@ impl TandemApp {
             Action::SetUnits(units) => self.state.units = units,
             Action::SelectPreset(index) => self.select_preset(index),
             Action::Reset => self.reset(),
-            Action::DismissNotice(id) => self.notices.dismiss(id),
+            Action::DismissNotice(id) => self.shell.notices.dismiss(id),
             Action::ShowEditor(open) => self.state.editor_open = open,
             Action::EditModel(model) => self.state.model = *model,
             Action::RevertModel => self.revert_model(),
@@ -68,16 +68,16 @@ impl TandemApp {
                 let view = &mut self.views.mode_shape;
                 view.playing = !view.playing;
             }
-            Action::ToggleKeys => self.keys_open = !self.keys_open,
+            Action::ToggleKeys => self.shell.keys_open = !self.shell.keys_open,
             Action::TogglePresentation => self.views.presentation = !self.views.presentation,
             Action::SetTheme(theme) => self.views.theme = theme,
             Action::OpenLesson(name) => match lesson::LessonState::open(name, 1) {
                 Ok(lesson) => self.enter_lesson(lesson),
-                Err(message) => self.notices.push(message),
+                Err(message) => self.shell.notices.push(message),
             },
             Action::LessonStep(step) => self.go_to_lesson_step(step),
             Action::ShowAnswer => self.show_answer(),
-            Action::CloseLesson => self.lesson = None,
+            Action::CloseLesson => self.shell.lesson = None,
             Action::CopyLink => return Some(PlatformAction::CopyLink),
             Action::ImportModel => return Some(PlatformAction::ImportModel),
             Action::ImportStructureExample => return Some(PlatformAction::ImportStructureExample),
@@ -93,6 +93,7 @@ impl TandemApp {
         // The mode numbers of the analysis about to be made for these parameters.
         self.recompute_if_needed();
         if let Some(index) = self
+            .compute
             .analysis
             .as_ref()
             .and_then(|a| a.modes.elastic.iter().position(|m| m.number == number))
@@ -119,13 +120,13 @@ impl TandemApp {
             .and_then(|p| ModelFile::from_toml(p.toml).map_err(|e| e.to_string()))
         {
             Ok(model) => self.state.model = model,
-            Err(message) => self.notices.push(format!("Not reverted: {message}")),
+            Err(message) => self.shell.notices.push(format!("Not reverted: {message}")),
         }
     }
 
     /// To the lesson's step `step` (clamped to its last), the answer hidden.
     fn go_to_lesson_step(&mut self, step: usize) {
-        if let Some(mut lesson) = self.lesson.take() {
+        if let Some(mut lesson) = self.shell.lesson.take() {
             lesson.step = step.min(lesson.lesson.steps.len().saturating_sub(1));
             lesson.answer = None;
             self.enter_lesson(lesson);
@@ -134,9 +135,9 @@ impl TandemApp {
 
     /// Reveals the step's answer with the model's check of its claims.
     fn show_answer(&mut self) {
-        if let Some(lesson) = &self.lesson {
-            let checks = lesson::check_step(lesson, &self.helicopter);
-            if let Some(lesson) = &mut self.lesson {
+        if let Some(lesson) = &self.shell.lesson {
+            let checks = lesson::check_step(lesson, &self.document.helicopter);
+            if let Some(lesson) = &mut self.shell.lesson {
                 lesson.answer = Some(checks);
             }
         }
@@ -151,8 +152,8 @@ impl TandemApp {
                 presets::STRUCTURE_EXAMPLE.as_bytes(),
             ),
             PlatformAction::ImportModel => {
-                if let Err(message) = platform::pick_model_file(&self.inbox, ctx) {
-                    self.notices.push(format!("Not imported: {message}"));
+                if let Err(message) = platform::pick_model_file(&self.io.inbox, ctx) {
+                    self.shell.notices.push(format!("Not imported: {message}"));
                 }
             }
             PlatformAction::ExportModel => match self.state.model.to_toml() {
@@ -164,20 +165,22 @@ impl TandemApp {
                     },
                     ctx,
                 ),
-                Err(e) => self.notices.push(format!("Not exported: {e}")),
+                Err(e) => self.shell.notices.push(format!("Not exported: {e}")),
             },
             PlatformAction::Export(export) => self.export(export, ctx),
             PlatformAction::ToggleFullscreen => {
                 if let Err(message) = platform::toggle_fullscreen(ctx) {
-                    self.notices.push(format!("No full screen: {message}"));
+                    self.shell
+                        .notices
+                        .push(format!("No full screen: {message}"));
                 }
             }
         }
     }
 
     fn export(&mut self, export: Export, ctx: &egui::Context) {
-        if let Some(message) = self.exporter.export(export, ctx) {
-            self.notices.push(message);
+        if let Some(message) = self.io.exporter.export(export, ctx) {
+            self.shell.notices.push(message);
         }
     }
 
@@ -186,9 +189,9 @@ impl TandemApp {
             Ok(fragment) => {
                 let link = platform::share(&fragment).unwrap_or_else(|| format!("#{fragment}"));
                 ctx.copy_text(link.clone());
-                self.link = Some(link);
+                self.shell.link = Some(link);
             }
-            Err(message) => self.notices.push(format!("No link: {message}")),
+            Err(message) => self.shell.notices.push(format!("No link: {message}")),
         }
     }
 }

@@ -6,6 +6,15 @@ use crate::model::{FieldError, ModelError, ModelFile};
 use crate::presets;
 use crate::solver::Helicopter;
 
+/// The valid model, which the plots show while the edited one (`AppState.model`) is invalid.
+pub(super) struct Document {
+    pub(super) helicopter: Helicopter,
+    /// Counts the models solved, so that an analysis is never reused across models.
+    pub(super) model_revision: u64,
+    /// Why the edited model is not the one solved (empty when it is).
+    pub(super) model_errors: Vec<FieldError>,
+}
+
 pub(super) fn load_preset(index: usize) -> Result<(presets::Preset, Helicopter), String> {
     let preset = presets::ALL.get(index).copied().ok_or("no such preset")?;
     let helicopter =
@@ -17,10 +26,10 @@ impl TandemApp {
     /// Replaces the state and the model, dropping the analysis of the old model.
     pub(super) fn replace(&mut self, state: AppState, helicopter: Helicopter) {
         self.state = state;
-        self.helicopter = helicopter;
-        self.model_errors.clear();
-        self.model_revision += 1;
-        self.analysis = None;
+        self.document.helicopter = helicopter;
+        self.document.model_errors.clear();
+        self.document.model_revision += 1;
+        self.compute.analysis = None;
         self.recompute_if_needed();
     }
 
@@ -35,15 +44,15 @@ impl TandemApp {
                 };
                 self.replace(state, helicopter);
             }
-            Err(e) => self.notices.push(e),
+            Err(e) => self.shell.notices.push(e),
         }
     }
 
     /// Takes an edited model once it validates; keeps the last valid one otherwise and lists
     /// why. A changed ω_f1 or K in the data moves its slider too.
     pub(super) fn apply_model_edit(&mut self) {
-        if self.state.model == self.helicopter.model {
-            self.model_errors.clear();
+        if self.state.model == self.document.helicopter.model {
+            self.document.model_errors.clear();
             return;
         }
         match Helicopter::new(&self.state.model) {
@@ -51,7 +60,7 @@ impl TandemApp {
                 // The helicopter's model has the given modes its structures compute: the
                 // editor shows those.
                 self.state.model = helicopter.model.clone();
-                let (old, new) = (&self.helicopter.model, &helicopter.model);
+                let (old, new) = (&self.document.helicopter.model, &helicopter.model);
                 let p = &mut self.state.parameters;
                 if new.fuselage.bending_frequency != old.fuselage.bending_frequency {
                     p.fuselage_bending_frequency = new.fuselage.bending_frequency;
@@ -62,13 +71,13 @@ impl TandemApp {
                 if new.rotor.rear.southwell != old.rotor.rear.southwell {
                     p.southwell_rear = new.rotor.rear.southwell;
                 }
-                self.helicopter = helicopter;
-                self.model_revision += 1;
-                self.model_errors.clear();
+                self.document.helicopter = helicopter;
+                self.document.model_revision += 1;
+                self.document.model_errors.clear();
             }
-            Err(ModelError::Invalid(errors)) => self.model_errors = errors,
+            Err(ModelError::Invalid(errors)) => self.document.model_errors = errors,
             Err(ModelError::Parse(message)) => {
-                self.model_errors = vec![FieldError {
+                self.document.model_errors = vec![FieldError {
                     field: "model".into(),
                     message,
                 }];
@@ -94,20 +103,25 @@ impl TandemApp {
             Ok(model) => {
                 self.state.model = model;
                 self.apply_model_edit();
-                self.notices.push(if self.model_errors.is_empty() {
-                    format!("Imported {name}.")
-                } else {
-                    self.state.editor_open = true;
-                    let first = self.model_errors.first().map(ToString::to_string);
-                    format!(
-                        "Imported {name}: {} invalid value(s), marked in the editor ({}); the \
+                self.shell
+                    .notices
+                    .push(if self.document.model_errors.is_empty() {
+                        format!("Imported {name}.")
+                    } else {
+                        self.state.editor_open = true;
+                        let first = self.document.model_errors.first().map(ToString::to_string);
+                        format!(
+                            "Imported {name}: {} invalid value(s), marked in the editor ({}); the \
                          plots keep the last valid model.",
-                        self.model_errors.len(),
-                        first.unwrap_or_default()
-                    )
-                });
+                            self.document.model_errors.len(),
+                            first.unwrap_or_default()
+                        )
+                    });
             }
-            Err(message) => self.notices.push(format!("Not imported {name}: {message}")),
+            Err(message) => self
+                .shell
+                .notices
+                .push(format!("Not imported {name}: {message}")),
         }
     }
 }

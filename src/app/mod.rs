@@ -50,6 +50,8 @@ mod views;
 
 use egui::Ui;
 
+use self::document::Document;
+
 pub use self::lower::{LowerTab, LowerView};
 pub use self::mode_shape::{ModeShapeView, ShapeView};
 pub use self::notices::{Notice, Notices, SHOWN_SECONDS as NOTICE_SECONDS};
@@ -99,22 +101,45 @@ pub struct TandemApp {
     /// The panels' own view state.
     pub views: Views,
     campbell: campbell::CampbellView,
-    /// The last valid model: what the plots show while the edited one is invalid.
-    helicopter: Helicopter,
-    /// Counts the models solved, so that an analysis is never reused across models.
-    model_revision: u64,
-    /// Why the edited model is not the one solved (empty when it is).
-    model_errors: Vec<FieldError>,
+    /// The model solved, beside the edited one in `state`.
+    document: Document,
+    /// The analysis drawn and what it was made from.
+    compute: Compute,
+    /// What surrounds the panels: messages, the keys' list, the lesson, the zoom.
+    shell: Shell,
+    /// What comes in and goes out: files, downloads, the saved state, the page's elements.
+    io: Io,
+}
+
+/// The analysis and what it was computed for.
+#[derive(Default)]
+struct Compute {
     analysis: Option<Analysis>,
     computed: Option<Solved>,
     /// Last solver error, shown instead of updating the plots.
     error: Option<String>,
     /// Wall time of the last recompute, ms.
     recompute_ms: f64,
+}
+
+/// The app's chrome.
+#[derive(Default)]
+struct Shell {
     /// The messages for the user (a refused link, an import, a saved file).
     notices: Notices,
     /// The last link made with "Copy link", shown for copying by hand.
     link: Option<String>,
+    /// The list of keys is shown.
+    keys_open: bool,
+    /// The zoom factor last set on the context (None before the first frame).
+    applied_zoom: Option<f32>,
+    /// The lesson being followed.
+    lesson: Option<lesson::LessonState>,
+}
+
+/// The platform's side: files in, files out, the saved state, the page.
+#[derive(Default)]
+struct Io {
     /// Files picked in the browser, arriving after the frame that asked.
     inbox: platform::Inbox,
     exporter: export::Exporter,
@@ -124,12 +149,6 @@ pub struct TandemApp {
     save_failed: Option<String>,
     /// What was last published to the page: readout, notice, layout.
     published: [String; 3],
-    /// The list of keys is shown.
-    keys_open: bool,
-    /// The zoom factor last set on the context (None before the first frame).
-    applied_zoom: Option<f32>,
-    /// The lesson being followed.
-    lesson: Option<lesson::LessonState>,
 }
 
 impl TandemApp {
@@ -140,23 +159,14 @@ impl TandemApp {
             state: AppState::for_preset(&preset, &helicopter),
             views: Views::default(),
             campbell: campbell::CampbellView,
-            helicopter,
-            model_revision: 0,
-            model_errors: Vec::new(),
-            analysis: None,
-            computed: None,
-            error: None,
-            recompute_ms: 0.0,
-            notices: Notices::default(),
-            link: None,
-            inbox: platform::Inbox::default(),
-            exporter: export::Exporter::default(),
-            saved: None,
-            save_failed: None,
-            published: Default::default(),
-            keys_open: false,
-            applied_zoom: None,
-            lesson: None,
+            document: Document {
+                helicopter,
+                model_revision: 0,
+                model_errors: Vec::new(),
+            },
+            compute: Compute::default(),
+            shell: Shell::default(),
+            io: Io::default(),
         };
         app.recompute_if_needed();
         Ok(app)
@@ -184,60 +194,61 @@ impl TandemApp {
                 app.views = restored.views;
                 app.replace(restored.state, restored.helicopter);
             }
-            Err(message) => app.notices.push(message),
+            Err(message) => app.shell.notices.push(message),
         }
         Ok(app)
     }
 
     /// The lesson being followed: its name and current step (1-based).
     pub fn lesson_step(&self) -> Option<(&str, usize)> {
-        self.lesson
+        self.shell
+            .lesson
             .as_ref()
             .map(|l| (l.lesson.name.as_str(), l.step + 1))
     }
 
     /// The analysis currently drawn.
     pub fn analysis(&self) -> Option<&Analysis> {
-        self.analysis.as_ref()
+        self.compute.analysis.as_ref()
     }
 
     /// The model currently solved (the last valid one).
     pub fn helicopter(&self) -> &Helicopter {
-        &self.helicopter
+        &self.document.helicopter
     }
 
     /// The message of the last failed recompute, if the plots show an older state.
     pub fn error(&self) -> Option<&str> {
-        self.error.as_deref()
+        self.compute.error.as_deref()
     }
 
     /// Why the edited model is not solved: empty when it is.
     pub fn model_errors(&self) -> &[FieldError] {
-        &self.model_errors
+        &self.document.model_errors
     }
 
     /// The newest message shown to the user, if any.
     pub fn notice(&self) -> Option<&str> {
-        self.notices.latest()
+        self.shell.notices.latest()
     }
 
     /// Every message shown to the user, oldest first.
     pub fn notices(&self) -> &[Notice] {
-        self.notices.all()
+        self.shell.notices.all()
     }
 
     /// Recomputes the analysis when the inputs changed since the last one; on failure keeps
     /// the last good analysis and records the message.
     fn recompute_if_needed(&mut self) {
         let inputs = Solved {
-            model_revision: self.model_revision,
+            model_revision: self.document.model_revision,
             parameters: self.state.parameters,
             case: self.state.case,
             hub_forces: self.state.hub_forces,
             bending_modes: self.state.bending_modes,
             method: self.state.method,
         };
-        if self.computed == Some(inputs) {
+        if self.compute.computed == Some(inputs) {
             return;
         }
         let settings = AnalysisSettings {
@@ -252,14 +263,17 @@ impl TandemApp {
         };
         let start = web_time::Instant::now();
         // Parts that do not depend on what changed are kept, never across models.
-        let previous = self
-            .analysis
-            .as_ref()
-            .filter(|_| self.computed.map(|c| c.model_revision) == Some(self.model_revision));
-        let result =
-            analysis::analyse_from(&self.helicopter, &inputs.parameters, &settings, previous);
-        self.recompute_ms = start.elapsed().as_secs_f64() * 1e3;
-        self.computed = Some(inputs);
+        let previous = self.compute.analysis.as_ref().filter(|_| {
+            self.compute.computed.map(|c| c.model_revision) == Some(self.document.model_revision)
+        });
+        let result = analysis::analyse_from(
+            &self.document.helicopter,
+            &inputs.parameters,
+            &settings,
+            previous,
+        );
+        self.compute.recompute_ms = start.elapsed().as_secs_f64() * 1e3;
+        self.compute.computed = Some(inputs);
         match result {
             Ok(analysis) => {
                 let modes = analysis.modes.elastic.len();
@@ -271,12 +285,12 @@ impl TandemApp {
                     .and_then(|s| s.coupled.as_ref())
                     .map_or(0, |c| c.modes.elastic.len());
                 self.state.structural_mode = self.state.structural_mode.filter(|i| *i < structural);
-                self.analysis = Some(analysis);
-                self.error = None;
+                self.compute.analysis = Some(analysis);
+                self.compute.error = None;
             }
-            Err(e) => self.error = Some(e.to_string()),
+            Err(e) => self.compute.error = Some(e.to_string()),
         }
-        report_recompute(inputs.parameters.rotor_speed, self.recompute_ms);
+        report_recompute(inputs.parameters.rotor_speed, self.compute.recompute_ms);
     }
 
     /// The whole screen, one frame: the chrome of the arrangement (on a wide screen the
@@ -287,10 +301,10 @@ impl TandemApp {
         let ctx = ui.ctx().clone();
         layout::begin(&ctx);
         self.receive_files(&ctx);
-        for message in self.exporter.receive() {
-            self.notices.push(message);
+        for message in self.io.exporter.receive() {
+            self.shell.notices.push(message);
         }
-        if let Some(seconds) = self.notices.expire(ctx.input(|i| i.time)) {
+        if let Some(seconds) = self.shell.notices.expire(ctx.input(|i| i.time)) {
             ctx.request_repaint_after_secs(seconds as f32);
         }
         self.apply_look(&ctx);
@@ -324,8 +338,8 @@ impl TandemApp {
             actions.extend(editor::editor_window(
                 &ctx,
                 &self.state,
-                &self.model_errors,
-                &self.helicopter,
+                &self.document.model_errors,
+                &self.document.helicopter,
             ));
         }
         actions.extend(self.keys_and_lesson_ui(&ctx));
@@ -379,22 +393,22 @@ impl TandemApp {
         let factor = if self.views.presentation {
             PRESENTATION_ZOOM
         } else {
-            screen_zoom(ctx)
+            style::screen_zoom(ctx)
         };
         // Lines thicker again than the zoom makes them: read from the back of a hall.
         style::set_line_thickness(ctx, if self.views.presentation { 1.5 } else { 1.0 });
-        match self.applied_zoom {
+        match self.shell.applied_zoom {
             // The user zoomed since: that is their zoom now.
             Some(applied) if ctx.zoom_factor() != applied => {
                 let (low, high) = ZOOM_RANGE;
                 self.views.zoom = (ctx.zoom_factor() / factor).clamp(low, high);
-                self.applied_zoom = Some(ctx.zoom_factor());
+                self.shell.applied_zoom = Some(ctx.zoom_factor());
             }
             Some(applied) if applied == self.views.zoom * factor => {}
             _ => {
                 let zoom = self.views.zoom * factor;
                 ctx.set_zoom_factor(zoom);
-                self.applied_zoom = Some(zoom);
+                self.shell.applied_zoom = Some(zoom);
             }
         }
     }
@@ -435,11 +449,19 @@ impl TandemApp {
 
     /// The keys pressed, the list of keys and the lesson window.
     fn keys_and_lesson_ui(&mut self, ctx: &egui::Context) -> Vec<Action> {
-        let steps = self.lesson.as_ref().map(|l| (l.step, l.lesson.steps.len()));
-        let mut actions =
-            keys::key_actions(ctx, self.analysis.as_ref(), self.state.selected_mode, steps);
-        keys::keys_window(ctx, &mut self.keys_open);
-        if let Some(lesson) = &self.lesson {
+        let steps = self
+            .shell
+            .lesson
+            .as_ref()
+            .map(|l| (l.step, l.lesson.steps.len()));
+        let mut actions = keys::key_actions(
+            ctx,
+            self.compute.analysis.as_ref(),
+            self.state.selected_mode,
+            steps,
+        );
+        keys::keys_window(ctx, &mut self.shell.keys_open);
+        if let Some(lesson) = &self.shell.lesson {
             actions.extend(lesson::lesson_window(ctx, lesson));
         }
         actions
@@ -461,12 +483,12 @@ impl TandemApp {
     fn controls_panel_ui(&mut self, ui: &mut Ui, narrow: bool) -> Vec<Action> {
         layout::record(ui.ctx(), "controls", ui.max_rect());
         let status = controls::Status {
-            analysis: self.analysis.as_ref(),
-            error: self.error.as_deref(),
-            model_errors: self.model_errors.len(),
-            recompute_ms: self.recompute_ms,
-            notices: self.notices.all(),
-            link: self.link.as_deref(),
+            analysis: self.compute.analysis.as_ref(),
+            error: self.compute.error.as_deref(),
+            model_errors: self.document.model_errors.len(),
+            recompute_ms: self.compute.recompute_ms,
+            notices: self.shell.notices.all(),
+            link: self.shell.link.as_deref(),
             narrow,
             theme: self.views.theme,
         };
@@ -479,14 +501,14 @@ impl TandemApp {
     /// response and the lower tabs below), two side by side (stacked on an upright screen),
     /// one filling the space.
     fn panels_ui(&mut self, ui: &mut Ui, shown: &[Panel]) -> Vec<Action> {
-        let Some(analysis) = self.analysis.as_ref() else {
-            ui.label(self.error.as_deref().unwrap_or("No analysis yet"));
+        let Some(analysis) = self.compute.analysis.as_ref() else {
+            ui.label(self.compute.error.as_deref().unwrap_or("No analysis yet"));
             return Vec::new();
         };
         let inputs = Inputs {
             state: &self.state,
             analysis,
-            helicopter: &self.helicopter,
+            helicopter: &self.document.helicopter,
         };
         let area = ui.available_rect_before_wrap();
         let (columns, rows) = match shown.len() {
@@ -514,11 +536,11 @@ impl TandemApp {
     /// Files dropped on the window or picked become imports.
     fn receive_files(&mut self, ctx: &egui::Context) {
         for file in ctx.input(|i| i.raw.dropped_files.clone()) {
-            if let Err(message) = platform::read_dropped(file, &self.inbox, ctx) {
-                self.notices.push(format!("Not imported: {message}"));
+            if let Err(message) = platform::read_dropped(file, &self.io.inbox, ctx) {
+                self.shell.notices.push(format!("Not imported: {message}"));
             }
         }
-        let files: Vec<platform::Picked> = self.inbox.borrow_mut().drain(..).collect();
+        let files: Vec<platform::Picked> = self.io.inbox.borrow_mut().drain(..).collect();
         for file in files {
             self.import_model(&file.name, &file.bytes);
         }
@@ -528,17 +550,18 @@ impl TandemApp {
     /// rectangles (for screen readers and the browser test).
     fn publish(&mut self, ctx: &egui::Context) {
         let texts = [
-            self.analysis
+            self.compute
+                .analysis
                 .as_ref()
                 .map(|a| readout(a, self.state.units))
                 .unwrap_or_default(),
-            self.notices.text(),
+            self.shell.notices.text(),
             layout::rects(ctx).to_json(ctx.zoom_factor()),
         ];
         for ((id, text), published) in platform::PAGE_ELEMENTS
             .iter()
             .zip(texts)
-            .zip(&mut self.published)
+            .zip(&mut self.io.published)
         {
             if text != *published {
                 platform::publish(id, &text);
@@ -547,17 +570,6 @@ impl TandemApp {
         }
     }
 }
-
-/// Screens wider than 1440 pt (at zoom 1) get larger type, up to 1.5× at 2160 pt: 17 px text
-/// on a 1920 px screen, 19.5 px on 2560, so that a large screen is readable from further away.
-/// In steps of 1/20 so that resizing the window does not re-lay every frame.
-fn screen_zoom(ctx: &egui::Context) -> f32 {
-    let unzoomed = ctx.content_rect().width() * ctx.zoom_factor();
-    ((unzoomed / SCREEN_ZOOM_FROM).clamp(1.0, 1.5) * 20.0).floor() / 20.0
-}
-
-/// The width (pt at zoom 1) above which the type grows with the screen.
-const SCREEN_ZOOM_FROM: f32 = 1440.0;
 
 /// Tells the page how long the last recompute took (the browser test reads it).
 #[cfg(target_arch = "wasm32")]

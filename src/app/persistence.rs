@@ -17,22 +17,29 @@ impl TandemApp {
     /// Saves the state when it changed and was solved (an invalid model or value is not worth
     /// returning to after a reload: it would be refused, so the last good save stays).
     pub(super) fn persist(&mut self) {
-        let solved = self.model_errors.is_empty() && self.error.is_none();
+        let solved = self.document.model_errors.is_empty() && self.compute.error.is_none();
         let current = (&self.state, &self.views);
-        if !solved || self.saved.as_ref().is_some_and(|(s, v)| (s, v) == current) {
+        if !solved
+            || self
+                .io
+                .saved
+                .as_ref()
+                .is_some_and(|(s, v)| (s, v) == current)
+        {
             return;
         }
         match self.saved_state().and_then(|json| store(&json)) {
             Ok(()) => {
-                self.saved = Some((self.state.clone(), self.views.clone()));
-                self.save_failed = None;
+                self.io.saved = Some((self.state.clone(), self.views.clone()));
+                self.io.save_failed = None;
             }
             // Said once: the state stays unsaved, and is tried again when it changes.
             Err(message) => {
-                if self.save_failed.as_deref() != Some(message.as_str()) {
-                    self.notices
+                if self.io.save_failed.as_deref() != Some(message.as_str()) {
+                    self.shell
+                        .notices
                         .push(format!("Not saved in the browser: {message}"));
-                    self.save_failed = Some(message);
+                    self.io.save_failed = Some(message);
                 }
             }
         }
@@ -41,7 +48,7 @@ impl TandemApp {
     /// Saves the state in eframe's storage (the desktop, when the window closes), if it was
     /// solved.
     pub(super) fn save_to(&self, storage: &mut dyn eframe::Storage) {
-        if self.model_errors.is_empty() && self.error.is_none() {
+        if self.document.model_errors.is_empty() && self.compute.error.is_none() {
             match self.saved_state() {
                 Ok(json) => storage.set_string(STORAGE_KEY, json),
                 // The window is closing: the log is the only place left to say it.

@@ -210,3 +210,14 @@ pub fn key_ui<S: AsRef<str>>(ui: &mut egui::Ui, entries: &[(Sample, S)]) {
         }
     });
 }
+
+/// Screens wider than 1440 pt (at zoom 1) get larger type, up to 1.5× at 2160 pt: 17 px text
+/// on a 1920 px screen, 19.5 px on 2560, so that a large screen is readable from further away.
+/// In steps of 1/20 so that resizing the window does not re-lay every frame.
+pub fn screen_zoom(ctx: &egui::Context) -> f32 {
+    let unzoomed = ctx.content_rect().width() * ctx.zoom_factor();
+    ((unzoomed / SCREEN_ZOOM_FROM).clamp(1.0, 1.5) * 20.0).floor() / 20.0
+}
+
+/// The width (pt at zoom 1) above which the type grows with the screen.
+const SCREEN_ZOOM_FROM: f32 = 1440.0;

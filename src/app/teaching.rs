@@ -22,7 +22,8 @@ impl TandemApp {
         match opened {
             Ok(lesson) => self.enter_lesson(lesson),
             Err(message) => {
-                self.notices
+                self.shell
+                    .notices
                     .push(format!("The lesson link was not used ({message})."));
             }
         }
@@ -34,13 +35,13 @@ impl TandemApp {
             .iter()
             .position(|p| p.name == lesson.lesson.preset)
             && (self.state.preset != lesson.lesson.preset
-                || self.state.model != self.helicopter.model)
+                || self.state.model != self.document.helicopter.model)
         {
             self.select_preset(index);
         }
-        let actions = lesson.enter(&self.helicopter);
+        let actions = lesson.enter(&self.document.helicopter);
         self.show_panels(&lesson.highlighted());
-        self.lesson = Some(lesson);
+        self.shell.lesson = Some(lesson);
         for action in actions {
             // A step sets only the state: nothing is left over for the context.
             let _ = self.apply_state(action);
@@ -69,7 +70,7 @@ impl TandemApp {
 
     /// The frames around what the lesson's step points at.
     pub(super) fn lesson_highlight_ui(&self, ui: &Ui) {
-        if let Some(lesson) = &self.lesson {
+        if let Some(lesson) = &self.shell.lesson {
             lesson::highlight_ui(ui, &lesson.highlighted());
         }
     }
