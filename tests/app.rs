@@ -573,8 +573,8 @@ fn each_physical_mode_has_one_colour_in_every_plot() {
     let p = analysis.parameters;
     for (values, curves, current, on_grid) in [
         (
-            &analysis.campbell.rotor_speeds,
-            &analysis.campbell.curves,
+            &analysis.campbell.tracked.values,
+            &analysis.campbell.tracked.curves,
             omega,
             true,
         ),

@@ -63,8 +63,8 @@ fn every_sweep_point_equals_a_single_solve() {
         }
     };
     check(
-        &fan.sorted,
-        &fan.curves,
+        &fan.tracked.sorted,
+        &fan.tracked.curves,
         speeds.iter().map(|&w| base.with_rotor_speed(w)).collect(),
     );
     check(
@@ -111,16 +111,24 @@ fn every_sweep_point_equals_a_single_solve() {
 fn exact_symmetry_gives_a_crossing_between_a_symmetric_and_an_antisymmetric_curve() {
     let h = fore_aft_symmetric();
     let fan = campbell(&h, &Parameters::of(&h), &linspace(0.0, 80.0, 161)).expect("campbell");
-    for curve in &fan.curves {
+    for curve in &fan.tracked.curves {
         assert!(
             curve.symmetry.iter().all(|s| *s == curve.symmetry[0]),
             "a curve keeps its symmetry when S and A decouple exactly"
         );
     }
-    assert_eq!(fan.crossings.len(), 1, "{:?}", fan.crossings);
-    let crossing = fan.crossings[0];
+    assert_eq!(
+        fan.tracked.crossings.len(),
+        1,
+        "{:?}",
+        fan.tracked.crossings
+    );
+    let crossing = fan.tracked.crossings[0];
     let (a, b) = crossing.curves;
-    assert_ne!(fan.curves[a].symmetry[0], fan.curves[b].symmetry[0]);
+    assert_ne!(
+        fan.tracked.curves[a].symmetry[0],
+        fan.tracked.curves[b].symmetry[0]
+    );
     // A direct solve at the interpolated speed finds the two modes nearly coincident.
     let p = Parameters::of(&h).with_rotor_speed(crossing.at);
     let f = single_solve(&h, &p);
@@ -132,13 +140,13 @@ fn exact_symmetry_gives_a_crossing_between_a_symmetric_and_an_antisymmetric_curv
     assert!((crossing.frequency - 170.0).abs() < 0.5, "{crossing:?}");
     // The frequency-sorted view swaps the two: before and after, the A mode changes rank.
     let k = fan
-        .rotor_speeds
+        .rotor_speeds()
         .iter()
         .position(|&w| w > crossing.at)
         .expect("after");
     assert_ne!(
-        fan.curves[a].sorted_index[k - 1],
-        fan.curves[a].sorted_index[k]
+        fan.tracked.curves[a].sorted_index[k - 1],
+        fan.tracked.curves[a].sorted_index[k]
     );
 }
 
@@ -147,31 +155,36 @@ fn paper_preset_veers_near_sixty_three_between_modes_five_and_six() {
     let h = preset();
     let fan = campbell(&h, &Parameters::of(&h), &linspace(0.0, 80.0, 161)).expect("campbell");
     assert!(
-        fan.crossings.is_empty(),
+        fan.tracked.crossings.is_empty(),
         "no exact crossings: {:?}",
-        fan.crossings
+        fan.tracked.crossings
     );
     let veering = fan
+        .tracked
         .veerings
         .iter()
         .find(|v| (v.at - 63.0).abs() < 2.0)
-        .unwrap_or_else(|| panic!("no veering near 63 rad/s: {:?}", fan.veerings));
+        .unwrap_or_else(|| panic!("no veering near 63 rad/s: {:?}", fan.tracked.veerings));
     let k = fan
-        .rotor_speeds
+        .rotor_speeds()
         .iter()
         .position(|&w| w == veering.at)
         .expect("grid point");
     let (a, b) = veering.curves;
-    let ranks = [fan.curves[a].sorted_index[k], fan.curves[b].sorted_index[k]];
+    let ranks = [
+        fan.tracked.curves[a].sorted_index[k],
+        fan.tracked.curves[b].sorted_index[k],
+    ];
     assert_eq!(ranks, [4, 5], "modes 5 and 6");
     assert!(veering.gap < 0.02 && veering.exchange > 0.5, "{veering:?}");
     // The broad veering of the symmetric blade and fuselage modes near the operating speed.
     assert!(
-        fan.veerings
+        fan.tracked
+            .veerings
             .iter()
             .any(|v| (v.at - 30.6).abs() < 1.0 && v.curves == (2, 4)),
         "{:?}",
-        fan.veerings
+        fan.tracked.veerings
     );
 }
 
@@ -181,14 +194,14 @@ fn near_degenerate_flapping_pair_keeps_its_identity() {
     let fan = campbell(&h, &Parameters::of(&h), &linspace(0.0, 40.0, 401)).expect("campbell");
     let labels = [Symmetry::S, Symmetry::A];
     for (c, label) in labels.iter().enumerate() {
-        let curve = &fan.curves[c];
+        let curve = &fan.tracked.curves[c];
         assert!(curve.symmetry.iter().all(|s| s == label), "curve {c}");
         assert!(curve.confidence.iter().all(|m| *m > 0.99), "curve {c}");
         // From rest the flapping frequencies rise like Ω: 1.01–1.05 per rev at Ω = 30.
         assert_eq!(curve.frequencies[0], 0.0);
         assert!((curve.frequencies[300] / 30.0 - [1.011, 1.050][c]).abs() < 1e-3);
     }
-    let gap: f64 = fan.curves[1].frequencies[300] - fan.curves[0].frequencies[300];
+    let gap: f64 = fan.tracked.curves[1].frequencies[300] - fan.tracked.curves[0].frequencies[300];
     assert!(
         gap > 0.0 && gap < 1.2,
         "the pair is 1.17 rad/s apart at Ω = 30"
@@ -494,7 +507,7 @@ fn warm_started_sweeps_stay_on_the_cold_solves_over_a_fine_grid() {
             let direct = single_solve(&h, &base.with_rotor_speed(w));
             let largest = direct.iter().fold(0.0_f64, |m, f| m.max(f * f));
             for (i, expected) in direct.iter().enumerate() {
-                let difference = (fan.sorted[i][k].powi(2) - expected.powi(2)).abs();
+                let difference = (fan.tracked.sorted[i][k].powi(2) - expected.powi(2)).abs();
                 worst = worst.max(difference / largest);
             }
         }

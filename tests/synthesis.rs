@@ -716,8 +716,8 @@ fn the_n_mode_campbell_diagram_keeps_each_mode_through_crossings() {
     let given = ComponentModes::given(&h, &p);
     let ours = tandem::solver::synthesis::tracked_campbell_of(&h, &given, &speeds).expect("ours");
     let paper = tandem::solver::campbell::campbell(&h, &p, &speeds).expect("paper");
-    assert_eq!(ours.curves.len(), paper.curves.len());
-    for (a, b) in ours.curves.iter().zip(&paper.curves) {
+    assert_eq!(ours.curves.len(), paper.tracked.curves.len());
+    for (a, b) in ours.curves.iter().zip(&paper.tracked.curves) {
         for (x, y) in a.frequencies.iter().zip(&b.frequencies) {
             assert!((x - y).abs() <= 1e-9 * y, "{x} against {y}");
         }

@@ -262,7 +262,7 @@ fn band_items(plot: &mut PlotUi<'_>, analysis: &Analysis, axes: Axes) {
 
 /// The n-per-rev rays, blade passage bold, each labelled where it leaves the plot.
 fn per_rev_items(plot: &mut PlotUi<'_>, fan: &Campbell, axes: Axes, ink: Ink) {
-    let speeds = &fan.rotor_speeds;
+    let speeds = fan.rotor_speeds();
     for line in &fan.per_rev {
         let n = f64::from(line.harmonic);
         let (width, color) = if line.blade_passage {
@@ -298,7 +298,7 @@ fn per_rev_items(plot: &mut PlotUi<'_>, fan: &Campbell, axes: Axes, ink: Ink) {
 
 /// The uncoupled components, dashed: flapping, blade bending, fuselage and engine.
 fn uncoupled_items(plot: &mut PlotUi<'_>, fan: &Campbell, axes: Axes, ink: Ink) {
-    let speeds = &fan.rotor_speeds;
+    let speeds = fan.rotor_speeds();
     let u = &fan.uncoupled;
     let dashed = |points| {
         Line::new("uncoupled (dashed)", points)
@@ -324,10 +324,10 @@ fn uncoupled_items(plot: &mut PlotUi<'_>, fan: &Campbell, axes: Axes, ink: Ink) 
 
 /// The coupled modes, each in the colour and style of the mode it is at the current Ω.
 fn coupled_items(plot: &mut PlotUi<'_>, fan: &Campbell, axes: Axes, omega: f64, ink: Ink) {
-    for (c, curve) in fan.curves.iter().enumerate() {
-        let number = curve_mode_number(curve, &fan.rotor_speeds, omega);
+    for (c, curve) in fan.tracked.curves.iter().enumerate() {
+        let number = curve_mode_number(curve, fan.rotor_speeds(), omega);
         let points: PlotPoints = fan
-            .rotor_speeds
+            .rotor_speeds()
             .iter()
             .zip(&curve.frequencies)
             .filter(|(_, f)| **f > 0.0)
@@ -358,7 +358,8 @@ fn marker_items(plot: &mut PlotUi<'_>, fan: &Campbell, axes: Axes, ink: Ink) {
     };
     plot.points(marks(
         "crossing",
-        fan.crossings
+        fan.tracked
+            .crossings
             .iter()
             .filter_map(|c| axes.point(c.at, c.frequency))
             .collect(),
@@ -366,7 +367,8 @@ fn marker_items(plot: &mut PlotUi<'_>, fan: &Campbell, axes: Axes, ink: Ink) {
     ));
     plot.points(marks(
         "veering",
-        fan.veerings
+        fan.tracked
+            .veerings
             .iter()
             .filter_map(|v| axes.point(v.at, v.frequency))
             .collect(),
@@ -408,7 +410,7 @@ fn pointer_actions(
         let missing = crate::solver::sweep::CURVES - analysis.modes.elastic.len();
         if response.clicked()
             && let Some((curve, k)) = nearest
-            && let Some(index) = fan.curves[curve].sorted_index[k].checked_sub(missing)
+            && let Some(index) = fan.tracked.curves[curve].sorted_index[k].checked_sub(missing)
         {
             actions.push(Action::SelectMode(index));
         }
@@ -421,8 +423,8 @@ fn pointer_actions(
 }
 
 fn hover_ui(response: &Response, fan: &Campbell, axes: Axes, (c, k): (usize, usize), y: f64) {
-    let curve = &fan.curves[c];
-    let (f, w) = (curve.frequencies[k], fan.rotor_speeds[k]);
+    let curve = &fan.tracked.curves[c];
+    let (f, w) = (curve.frequencies[k], fan.rotor_speeds()[k]);
     // Near the curve: 8 rad/s, or its equivalent in the plot's unit.
     let near = 8.0 * axes.units.frequency.scale(w).unwrap_or(1.0);
     if axes.y(w, f).is_some_and(|at| (at - y).abs() < near) {
@@ -445,16 +447,16 @@ fn hover_ui(response: &Response, fan: &Campbell, axes: Axes, (c, k): (usize, usi
 /// The tracked curve passing nearest (Ω, y) at the sweep point nearest Ω (rad/s), and that
 /// point; `y` is in the plot's unit.
 fn nearest_curve(fan: &Campbell, axes: Axes, speed: f64, y: f64) -> Option<(usize, usize)> {
-    let k = (0..fan.rotor_speeds.len()).min_by(|&a, &b| {
-        (fan.rotor_speeds[a] - speed)
+    let k = (0..fan.rotor_speeds().len()).min_by(|&a, &b| {
+        (fan.rotor_speeds()[a] - speed)
             .abs()
-            .total_cmp(&(fan.rotor_speeds[b] - speed).abs())
+            .total_cmp(&(fan.rotor_speeds()[b] - speed).abs())
     })?;
-    let w = fan.rotor_speeds[k];
+    let w = fan.rotor_speeds()[k];
     let distance = |c: usize| {
-        axes.y(w, fan.curves[c].frequencies[k])
+        axes.y(w, fan.tracked.curves[c].frequencies[k])
             .map_or(f64::INFINITY, |f| (f - y).abs())
     };
-    let c = (0..fan.curves.len()).min_by(|&a, &b| distance(a).total_cmp(&distance(b)))?;
+    let c = (0..fan.tracked.curves.len()).min_by(|&a, &b| distance(a).total_cmp(&distance(b)))?;
     Some((c, k))
 }

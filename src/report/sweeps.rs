@@ -186,8 +186,8 @@ pub fn campbell_report(campbell: &Campbell, format: Format) -> String {
     let u = &campbell.uncoupled;
     let table = curves_table(
         "omega",
-        &campbell.rotor_speeds,
-        &campbell.curves,
+        campbell.rotor_speeds(),
+        &campbell.tracked.curves,
         &[
             ("flapping", &u.flapping),
             ("front_bending", &u.front_bending),
@@ -205,8 +205,8 @@ pub fn campbell_report(campbell: &Campbell, format: Format) -> String {
     out.push_str(&table.render(format));
     out.push('\n');
     out.push_str(&events_text(
-        &campbell.crossings,
-        &campbell.veerings,
+        &campbell.tracked.crossings,
+        &campbell.tracked.veerings,
         "Omega",
     ));
     for x in &campbell.intersections {

@@ -4,7 +4,7 @@
 
 use serde::Serialize;
 
-use super::sweep::{Crossing, Swept, TrackedCurve, TrackedSweep, Veering, sweep};
+use super::sweep::{Swept, TrackedSweep, sweep};
 use super::{Parameters, SolveError, linspace};
 use crate::model::FieldError;
 use crate::solver::Helicopter;
@@ -47,24 +47,43 @@ pub struct Intersection {
 }
 
 /// Fig. 2 with everything a designer reads off it.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct Campbell {
-    /// Rotor speeds Ω, rad/s.
-    pub rotor_speeds: Vec<f64>,
-    /// One curve per physical mode.
-    pub curves: Vec<TrackedCurve>,
-    /// `sorted[i][k]`: the i-th lowest frequency at speed k.
-    pub sorted: Vec<Vec<f64>>,
-    /// Curves passing through each other.
-    pub crossings: Vec<Crossing>,
-    /// Curves veering away from each other.
-    pub veerings: Vec<Veering>,
+    /// The tracked modes against rotor speed: the speeds (its `values`), one curve per
+    /// physical mode, the sorted view, crossings and veerings.
+    pub tracked: TrackedSweep,
     /// The uncoupled components.
     pub uncoupled: UncoupledCurves,
     /// n = 1 … 2b, b the larger blade count.
     pub per_rev: Vec<PerRevLine>,
     /// Every crossing of a tracked curve with an nP line (Ω > 0).
     pub intersections: Vec<Intersection>,
+}
+
+impl Campbell {
+    /// Rotor speeds Ω, rad/s.
+    pub fn rotor_speeds(&self) -> &[f64] {
+        &self.tracked.values
+    }
+}
+
+/// The JSON the CLI prints: the tracked sweep's fields beside the rest, its values named
+/// `rotor_speeds`.
+impl Serialize for Campbell {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeStruct as _;
+        let t = &self.tracked;
+        let mut out = serializer.serialize_struct("Campbell", 8)?;
+        out.serialize_field("rotor_speeds", &t.values)?;
+        out.serialize_field("curves", &t.curves)?;
+        out.serialize_field("sorted", &t.sorted)?;
+        out.serialize_field("crossings", &t.crossings)?;
+        out.serialize_field("veerings", &t.veerings)?;
+        out.serialize_field("uncoupled", &self.uncoupled)?;
+        out.serialize_field("per_rev", &self.per_rev)?;
+        out.serialize_field("intersections", &self.intersections)?;
+        out.end()
+    }
 }
 
 /// The nP lines n = 1 … 2·max(p, q), blade-passage harmonics marked. The blade counts are
@@ -104,19 +123,8 @@ pub fn campbell(
         fuselage_bending: parameters.fuselage_bending_frequency,
         engine: helicopter.engine.mount_frequency,
     };
-    let TrackedSweep {
-        values,
-        curves,
-        sorted,
-        crossings,
-        veerings,
-    } = sweep;
     Ok(Campbell {
-        rotor_speeds: values,
-        curves,
-        sorted,
-        crossings,
-        veerings,
+        tracked: sweep,
         uncoupled,
         per_rev,
         intersections,
