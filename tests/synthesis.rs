@@ -712,13 +712,14 @@ fn the_n_mode_campbell_diagram_keeps_each_mode_through_crossings() {
     // them (curve for curve, through the preset's veerings).
     let h = Helicopter::from_toml(presets::TN3849.toml).expect("preset");
     let p = Parameters::of(&h);
-    let speeds = solver::linspace(1.0, 40.0, 79);
+    let speeds = solver::linspace(0.0, 40.0, 81);
     let given = ComponentModes::given(&h, &p);
     let ours = tandem::solver::synthesis::tracked_campbell_of(&h, &given, &speeds).expect("ours");
     let paper = tandem::solver::campbell::campbell(&h, &p, &speeds).expect("paper");
     assert_eq!(ours.curves.len(), paper.tracked.curves.len());
     for (a, b) in ours.curves.iter().zip(&paper.tracked.curves) {
         for (x, y) in a.frequencies.iter().zip(&b.frequencies) {
+            // At rest the flapping pair is 0 in both.
             assert!((x - y).abs() <= 1e-9 * y, "{x} against {y}");
         }
         let labels: Vec<_> = b.symmetry.clone();

@@ -8,7 +8,7 @@
 
 use serde::Serialize;
 
-use super::{BendingModes, BladeModeSource, ComponentModes, Synthesis};
+use super::{BendingModes, BladeModeSource, ComponentModes, Synthesis, SynthesisMode};
 use crate::solver::modes::Symmetry;
 use crate::solver::sweep::{Crossing, assign_modes, crossings_of};
 use crate::solver::{Condition, Helicopter, Layout, SolveError};
@@ -39,8 +39,8 @@ pub struct SynthesisCampbell {
 }
 
 /// The coupled modes with `counts` modes per component, tracked over `rotor_speeds`
-/// (ascending). Below [`Condition::MIN_ROTOR_SPEED`] the modes are solved there: the flapping
-/// pair then has ω ≈ Ω ≈ 0 and keeps its shape, as the paper model's flapping limit does.
+/// (ascending). At rest the flapping pair has zero frequency; its shapes, and so its curves,
+/// are those it tends to as Ω → 0, as the paper model's flapping limit.
 pub fn tracked_campbell(
     helicopter: &Helicopter,
     counts: BendingModes,
@@ -64,8 +64,7 @@ pub fn tracked_campbell_of(
     // The shapes of each curve at the previous speed, in curve order.
     let mut previous: Vec<Vec<f64>> = Vec::new();
     for (k, &omega) in rotor_speeds.iter().enumerate() {
-        let solved = synthesis.modes(omega.max(Condition::MIN_ROTOR_SPEED))?;
-        let next = &solved.elastic;
+        let next = &modes_at(&synthesis, omega)?;
         // Row c: curve c; column j: the j-th mode at this speed.
         let order: Vec<usize> = if k == 0 {
             curves = (0..next.len()).map(|_| SynthesisCurve::default()).collect();
@@ -136,4 +135,23 @@ impl SynthesisCurve {
         self.dominant.push(layout.name(dominant).0);
         self.confidence.push(confidence);
     }
+}
+
+/// The elastic modes at Ω, ascending, one per curve at every speed: at rest (below
+/// [`Condition::MIN_ROTOR_SPEED`]) the shapes of the slowest turning speed, the flapping pair's
+/// frequency 0 and the others' the frequencies at rest.
+fn modes_at(synthesis: &Synthesis, omega: f64) -> Result<Vec<SynthesisMode>, SolveError> {
+    if Condition::of(omega) == Condition::Rotating {
+        return Ok(synthesis.modes(omega)?.elastic);
+    }
+    let mut modes = synthesis.modes(Condition::MIN_ROTOR_SPEED)?.elastic;
+    let flapping = Condition::AtRest.rigid_body_count() - Condition::Rotating.rigid_body_count();
+    let at_rest = synthesis.frequencies(omega)?;
+    for (i, mode) in modes.iter_mut().enumerate() {
+        mode.frequency = match i.checked_sub(flapping) {
+            None => 0.0,
+            Some(j) => at_rest.get(j).copied().unwrap_or(mode.frequency),
+        };
+    }
+    Ok(modes)
 }
