@@ -177,12 +177,8 @@ pub fn blade(args: &BladeArgs) -> Result<String, CliError> {
         RotorName::Front => ("front", &helicopter.model.rotor.front, "rotor.front"),
         RotorName::Rear => ("rear", &helicopter.model.rotor.rear, "rotor.rear"),
     };
-    let modes = solver::structure::blade_modes(rotor, parameters.rotor_speed, args.modes).map_err(
-        |error| CliError::Solve {
-            flag: Some(field),
-            error,
-        },
-    )?;
+    let modes = solver::structure::blade_modes(rotor, parameters.rotor_speed, args.modes)
+        .map_err(CliError::solve_for(field))?;
     let stations: Vec<f64> = rotor.stations.iter().map(|s| s.r).collect();
     Ok(report::blade_report(
         name,
@@ -199,10 +195,7 @@ pub fn fuselage(args: &FuselageArgs) -> Result<String, CliError> {
     let fuselage = &helicopter.model.fuselage;
     let modes =
         solver::structure::fuselage_modes(fuselage, helicopter.fuselage.hub_distance, args.modes)
-            .map_err(|error| CliError::Solve {
-            flag: Some("fuselage"),
-            error,
-        })?;
+            .map_err(CliError::solve_for("fuselage"))?;
     let stations: Vec<f64> = fuselage.stations.iter().map(|s| s.s_over_l).collect();
     Ok(report::fuselage_report(
         &modes,
@@ -221,8 +214,5 @@ pub fn convergence(args: &ConvergenceArgs) -> Result<String, CliError> {
         parameters.rotor_speed,
         args.common.format(),
     )
-    .map_err(|error| CliError::Solve {
-        flag: Some("convergence"),
-        error,
-    })
+    .map_err(CliError::solve_for("convergence"))
 }

@@ -43,12 +43,17 @@ impl CliError {
         Self::flag(flag, error.message.clone())
     }
 
-    /// What `--bending-modes`' synthesis refused.
-    pub fn bending_modes(error: SolveError) -> Self {
-        Self::Solve {
-            flag: Some("--bending-modes"),
+    /// What the solver refused, named by the flag (or the model's part) it concerns.
+    pub fn solve_for(flag: &'static str) -> impl Fn(SolveError) -> Self {
+        move |error| Self::Solve {
+            flag: Some(flag),
             error,
         }
+    }
+
+    /// What `--bending-modes`' synthesis refused.
+    pub fn bending_modes(error: SolveError) -> Self {
+        Self::solve_for("--bending-modes")(error)
     }
 }
 
