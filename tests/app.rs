@@ -81,7 +81,7 @@ fn sliders_re_solve_and_the_readout_follows() {
         .set_value_accesskit(0.25);
     harness.run();
     let analysis = harness.state().analysis().expect("analysis");
-    assert_eq!(analysis.response.damping, 0.25);
+    assert_eq!(analysis.outputs.response.damping, 0.25);
     assert_eq!(harness.state().error(), None);
 }
 
@@ -125,6 +125,7 @@ fn the_load_case_switches_the_response_and_reset_restores_the_preset() {
         .state()
         .analysis()
         .expect("analysis")
+        .outputs
         .rotor_speed_trends;
     let h = preset();
     let settings = solver::response::ResponseSettings {
@@ -176,6 +177,7 @@ fn case_five_takes_each_hubs_amplitude_and_phase() {
     let modes = solver::solve(&h, &Parameters::of(&h)).expect("modes");
     let analysis = harness.state().analysis().expect("analysis");
     let frequencies: Vec<f64> = analysis
+        .outputs
         .response
         .points
         .iter()
@@ -183,7 +185,7 @@ fn case_five_takes_each_hubs_amplitude_and_phase() {
         .collect();
     let expected =
         solver::response::response_curve(&h, &modes, &settings, &frequencies).expect("curve");
-    assert_eq!(analysis.response, expected);
+    assert_eq!(analysis.outputs.response, expected);
     let _ = harness
         .get_by_label("Cockpit response, case V (front 0.5 at 0 deg, rear 0.5 at 60 deg), g = 0.1");
     // Another case and back: the forces are kept.
@@ -573,20 +575,20 @@ fn each_physical_mode_has_one_colour_in_every_plot() {
     let p = analysis.parameters;
     for (values, curves, current, on_grid) in [
         (
-            &analysis.campbell.tracked.values,
-            &analysis.campbell.tracked.curves,
+            &analysis.outputs.campbell.tracked.values,
+            &analysis.outputs.campbell.tracked.curves,
             omega,
             true,
         ),
         (
-            &analysis.fuselage_trend.values,
-            &analysis.fuselage_trend.curves,
+            &analysis.outputs.fuselage_trend.values,
+            &analysis.outputs.fuselage_trend.curves,
             p.fuselage_bending_frequency,
             false,
         ),
         (
-            &analysis.southwell_trend.values,
-            &analysis.southwell_trend.curves,
+            &analysis.outputs.southwell_trend.values,
+            &analysis.outputs.southwell_trend.curves,
             p.southwell_front,
             true,
         ),

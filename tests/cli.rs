@@ -463,9 +463,11 @@ fn bending_modes_and_convergence_tables() {
         "--format",
         "json",
     ]);
-    let rows = response["rows"].as_array().unwrap();
+    // The paper model's report, of the N-mode model: its points with each mode's term.
+    let rows = response["points"].as_array().unwrap();
     assert_eq!(rows.len(), 3);
     assert!(rows.iter().all(|r| r["amplitude"].as_f64().unwrap() > 0.0));
+    assert_eq!(rows[0]["modes"].as_array().unwrap().len(), 5 + 3 * 2 - 2);
     let sweep = tandem(&[
         "sweep",
         "southwell",
@@ -478,6 +480,6 @@ fn bending_modes_and_convergence_tables() {
         "--format",
         "csv",
     ]);
-    assert!(sweep.starts_with("southwell,mode1_rad_s"), "{sweep}");
+    assert!(sweep.starts_with("southwell,curve1S"), "{sweep}");
     assert_eq!(sweep.lines().count(), 4);
 }

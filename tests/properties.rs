@@ -231,7 +231,7 @@ fn analysis_is_finite_or_an_error(helicopter: Helicopter, rotor_speed: f64) {
         };
         analyse(&helicopter, &parameters, &settings).map(|a| {
             let mut frequencies: Vec<f64> = a.modes.elastic.iter().map(|m| m.frequency).collect();
-            frequencies.extend(a.campbell.tracked.sorted.iter().flatten());
+            frequencies.extend(a.outputs.campbell.tracked.sorted.iter().flatten());
             frequencies
         })
     });

@@ -409,16 +409,19 @@ fn the_per_frame_analysis_is_the_sum_of_its_parts() {
     assert_eq!(all.modes, solver::solve(&h, &base).expect("solve"));
     assert_eq!(all.reduced, solver::reduced_matrix(&h, &base).expect("A13"));
     assert_eq!(
-        all.campbell,
+        all.outputs.campbell,
         campbell(&h, &base, &linspace(0.0, 40.0, settings.campbell_points)).expect("campbell")
     );
     let points = settings.response_points;
-    assert_eq!(all.response.points.len(), points);
-    assert_eq!(all.response.settings, settings.response);
-    let margins = all.margins.expect("margins at Ω = 30");
+    assert_eq!(all.outputs.response.points.len(), points);
+    assert_eq!(all.outputs.response.settings, settings.response);
+    let margins = all.outputs.margins.expect("margins at Ω = 30");
     assert_eq!(margins.band, (28.5, 31.5));
-    assert_eq!(all.rotor_speed_trends.harmonic.harmonic, 3);
-    assert_eq!(all.fuselage_trend.values.len(), settings.trend_points);
+    assert_eq!(all.outputs.rotor_speed_trends.harmonic.harmonic, 3);
+    assert_eq!(
+        all.outputs.fuselage_trend.values.len(),
+        settings.trend_points
+    );
     // At rest there are no margins; the full method leaves out ω = 0.
     let at_rest = analyse(
         &h,
@@ -432,8 +435,8 @@ fn the_per_frame_analysis_is_the_sum_of_its_parts() {
         },
     )
     .expect("analysis at rest");
-    assert!(at_rest.margins.is_none());
-    assert_eq!(at_rest.response.points.len(), points - 1);
+    assert!(at_rest.outputs.margins.is_none());
+    assert_eq!(at_rest.outputs.response.points.len(), points - 1);
 }
 
 #[test]

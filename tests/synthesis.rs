@@ -399,7 +399,7 @@ fn the_synthesis_modal_sum_is_its_direct_solve() {
     let modal = synthesis
         .response_curve(&solved, &settings, 0.05, &forcing)
         .expect("modal");
-    for (point, &w) in modal.iter().zip(&forcing) {
+    for (point, &w) in modal.points.iter().zip(&forcing) {
         let direct = synthesis
             .response(&settings, omega, 0.05, w)
             .expect("direct");
@@ -481,7 +481,7 @@ fn one_given_mode_each_gives_the_papers_modes_shapes_and_response() {
             let got = synthesis
                 .response_curve(&ours, &settings, p.structural_damping, &forcing)
                 .expect("ours");
-            for (a, b) in got.iter().zip(&expected.points) {
+            for (a, b) in got.points.iter().zip(&expected.points) {
                 let scale = b.amplitude;
                 assert!(
                     (a.in_phase - b.in_phase).abs() <= 1e-10 * scale
@@ -614,21 +614,22 @@ fn two_fuselage_modes_couple_through_the_hubs_and_the_engine() {
 }
 
 /// The N-mode model's resonance margins are its own frequencies' distances from the nP lines:
-/// each mode's margin at each harmonic, evaluated independently from the exact-blade
-/// frequencies at every speed of the band (0 where it crosses the line there).
+/// each mode's margin at each harmonic, evaluated independently from its frequencies (blades
+/// by the Southwell form, as the app's) at every speed of the band (0 where it crosses the
+/// line there).
 #[test]
 fn the_n_mode_margins_are_its_frequencies_distance_from_the_harmonics() {
     use tandem::solver::campbell::BandSpeeds;
-    use tandem::solver::synthesis::{southwell_and_exact, synthesis_margins};
+    use tandem::solver::synthesis::{southwell_and_exact, structural_model, synthesis_margins};
     let h = example();
     let counts = BendingModes::all(2);
-    let p = Parameters::of(&h).with_rotor_speed(30.0);
     let band = (28.5, 31.5);
-    let margins = synthesis_margins(&h, counts, &p, band, 11).expect("margins");
+    let model = structural_model(&h, counts).expect("model");
+    let margins = synthesis_margins(&h, &model, 30.0, band, 11).expect("margins");
     let speeds = BandSpeeds::new(30.0, band, 11).expect("band").speeds;
     let exact: Vec<Vec<f64>> = speeds
         .iter()
-        .map(|&w| southwell_and_exact(&h, counts, w).expect("frequencies")[1].clone())
+        .map(|&w| southwell_and_exact(&h, counts, w).expect("frequencies")[0].clone())
         .collect();
     assert_eq!(margins.modes.len(), 5 + 3 * 2 - 2);
     let mut crossings = 0;
@@ -714,7 +715,8 @@ fn the_n_mode_campbell_diagram_keeps_each_mode_through_crossings() {
     let p = Parameters::of(&h);
     let speeds = solver::linspace(0.0, 40.0, 81);
     let given = ComponentModes::given(&h, &p);
-    let ours = tandem::solver::synthesis::tracked_campbell_of(&h, &given, &speeds).expect("ours");
+    let synthesis = tandem::solver::synthesis::Synthesis::new(&h, &given).expect("synthesis");
+    let ours = tandem::solver::synthesis::tracked_campbell_of(&synthesis, &speeds).expect("ours");
     let paper = tandem::solver::campbell::campbell(&h, &p, &speeds).expect("paper");
     assert_eq!(ours.curves.len(), paper.tracked.curves.len());
     for (a, b) in ours.curves.iter().zip(&paper.tracked.curves) {

@@ -73,7 +73,7 @@ impl View for CampbellView {
         let Inputs {
             state, analysis, ..
         } = inputs;
-        let fan = &analysis.campbell;
+        let fan = &analysis.outputs.campbell;
         let axes = Axes {
             units: state.units,
             ceiling: frequency_ceiling(state.units.frequency),
@@ -251,7 +251,7 @@ fn record_positions(
 
 /// The operating band of the margins, shaded.
 fn band_items(plot: &mut PlotUi<'_>, analysis: &Analysis, axes: Axes) {
-    if let Some(margins) = &analysis.margins {
+    if let Some(margins) = &analysis.outputs.margins {
         let (lo, hi) = margins.band;
         plot.span(
             Span::new("", axes.x(lo)..=axes.x(hi))
@@ -335,7 +335,11 @@ fn coupled_items(plot: &mut PlotUi<'_>, fan: &Campbell, axes: Axes, omega: f64, 
             .collect();
         let label = match (curve.symmetry.first(), curve.dominant.first()) {
             (Some(symmetry), Some(dominant)) => {
-                format!("curve {} ({symmetry:?}, {})", c + 1, dominant.name())
+                format!(
+                    "curve {} ({symmetry:?}, {})",
+                    c + 1,
+                    fan.tracked.layout.name(*dominant).0
+                )
             }
             _ => format!("curve {}", c + 1),
         };
@@ -395,7 +399,7 @@ fn pointer_actions(
     axes: Axes,
     pointer: PlotPoint,
 ) -> Vec<Action> {
-    let fan = &analysis.campbell;
+    let fan = &analysis.outputs.campbell;
     // The pointer back in rad/s.
     let speed = pointer.x / axes.units.rotor_speed.scale();
     let nearest = nearest_curve(fan, axes, speed, pointer.y);
@@ -439,7 +443,7 @@ fn hover_ui(response: &Response, fan: &Campbell, axes: Axes, (c, k): (usize, usi
             axes.units.rotor_speed.symbol(),
             unit.format(f, w, 2),
             curve.symmetry[k],
-            curve.dominant[k].name()
+            fan.tracked.layout.name(curve.dominant[k]).0
         ));
     }
 }

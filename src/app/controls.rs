@@ -490,7 +490,7 @@ fn modes_ui(ui: &mut Ui, state: &AppState, analysis: &Analysis, actions: &mut Ve
         "{rigid} zero-frequency modes (rigid body{})",
         if rigid > 2 { ", flapping at rest" } else { "" }
     ));
-    if let Some(margins) = &analysis.margins
+    if let Some(margins) = &analysis.outputs.margins
         && let Some(worst) = margins
             .modes
             .iter()

@@ -54,7 +54,7 @@ impl View for ResponseView {
         let Inputs {
             state, analysis, ..
         } = inputs;
-        let curve = &analysis.response;
+        let curve = &analysis.outputs.response;
         let buttons = ui
             .horizontal_wrapped(|ui| {
                 ui.label(format!(
@@ -209,6 +209,7 @@ fn marker_items(plot: &mut PlotUi<'_>, inputs: Inputs<'_>, axes: Axes, ink: Ink)
         );
     }
     let blade_passage = analysis
+        .outputs
         .campbell
         .per_rev
         .iter()
@@ -250,6 +251,7 @@ fn structural_items(plot: &mut PlotUi<'_>, inputs: Inputs<'_>, axes: Axes, ink: 
     };
     let points: PlotPoints<'static> = coupled
         .response
+        .points
         .iter()
         .map(|p| [p.frequency * axes.x_scale, axes.y(p.amplitude)])
         .collect();

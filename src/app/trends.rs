@@ -31,7 +31,7 @@ pub fn trends_ui(ui: &mut Ui, inputs: Inputs<'_>) -> Vec<Action> {
     let buttons = ExportButtons::ui(ui, "trends", "the trend plots", false);
     let area = ui.available_rect_before_wrap();
     let cells = layout::grid(area, 2, 2, layout::GAP);
-    let trends = &analysis.rotor_speed_trends;
+    let trends = &analysis.outputs.rotor_speed_trends;
     let fuselage_scale = units.frequency.absolute().scale(omega).unwrap_or(1.0);
     let plots: [Cell<'_>; 4] = [
         (
@@ -44,7 +44,7 @@ pub fn trends_ui(ui: &mut Ui, inputs: Inputs<'_>) -> Vec<Action> {
                 sweep_plot(
                     ui,
                     "fig4",
-                    &analysis.fuselage_trend,
+                    &analysis.outputs.fuselage_trend,
                     scales,
                     current,
                     unit.symbol(),
@@ -61,7 +61,7 @@ pub fn trends_ui(ui: &mut Ui, inputs: Inputs<'_>) -> Vec<Action> {
                 sweep_plot(
                     ui,
                     "fig5",
-                    &analysis.southwell_trend,
+                    &analysis.outputs.southwell_trend,
                     scales,
                     current,
                     unit.symbol(),

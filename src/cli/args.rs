@@ -6,7 +6,7 @@ use std::path::PathBuf;
 use clap::{Args, ValueEnum};
 use tandem::ranges::{self, MAX_POINTS};
 use tandem::report::Format;
-use tandem::solver::response::{HubForce, HubForces, LoadCase, Method};
+use tandem::solver::response::{HubForce, HubForces, LoadCase, Method, ResponseSettings};
 use tandem::solver::synthesis::BendingModes;
 use tandem::solver::{self, Parameters, linspace};
 use tandem::{Helicopter, presets};
@@ -130,10 +130,9 @@ impl Range {
     }
 }
 
+/// The hub forces, the station, the method and g_h of a response, and the model solved.
 #[derive(Args)]
-pub struct ResponseArgs {
-    #[command(flatten)]
-    pub common: Common,
+pub struct Loading {
     /// Load case: I front hub, II rear hub, III half at each in phase, IV half at each
     /// opposite, V a force at each hub with its own amplitude and phase (--front-force,
     /// --rear-force).
@@ -154,18 +153,25 @@ pub struct ResponseArgs {
     /// paper: elastic modes only (eqs. 22-28); full: with the rigid-body motion.
     #[arg(long, value_parser = parse_method, default_value = "paper")]
     pub method: Method,
-    /// Forcing frequencies, rad/s (--from, --to and --points are required).
-    #[command(flatten)]
-    pub range: Range,
-    /// Bending modes per component from the structural tables, the blades recomputed at
-    /// --omega: the response by the direct solve of that synthesis (rigid-body motion included).
+    /// Bending modes per component from the structural tables: the N-mode model (blades by
+    /// the Southwell form, as the app's), its modal sum by --method.
     #[arg(long, value_name = "N|Nf,NF,NR", value_parser = parse_bending_modes)]
     pub bending_modes: Option<BendingModes>,
 }
 
-impl ResponseArgs {
+impl Loading {
+    /// The response settings, refused with the flag that is wrong.
+    pub fn settings(&self) -> Result<ResponseSettings, CliError> {
+        Ok(ResponseSettings {
+            case: self.case,
+            hub_forces: self.hub_forces()?,
+            station: self.station,
+            method: self.method,
+        })
+    }
+
     /// Case V's forces: the defaults where not given; refused with another case.
-    pub fn hub_forces(&self) -> Result<HubForces, CliError> {
+    fn hub_forces(&self) -> Result<HubForces, CliError> {
         if self.case != LoadCase::V && (self.front_force, self.rear_force) != (None, None) {
             return Err(CliError::flag(
                 "--front-force/--rear-force",
@@ -187,6 +193,42 @@ impl ResponseArgs {
         })?;
         Ok(hub_forces)
     }
+}
+
+#[derive(Args)]
+pub struct ResponseArgs {
+    #[command(flatten)]
+    pub common: Common,
+    #[command(flatten)]
+    pub loading: Loading,
+    /// Forcing frequencies, rad/s (--from, --to and --points are required).
+    #[command(flatten)]
+    pub range: Range,
+}
+
+#[derive(Args)]
+pub struct ForcedArgs {
+    #[command(flatten)]
+    pub common: Common,
+    #[command(flatten)]
+    pub loading: Loading,
+    /// Forcing frequency, rad/s [default: the front rotor's blade passage, bΩ].
+    #[arg(long, value_name = "W")]
+    pub at: Option<f64>,
+}
+
+#[derive(Args)]
+pub struct HarmonicArgs {
+    #[command(flatten)]
+    pub common: Common,
+    #[command(flatten)]
+    pub loading: Loading,
+    /// The harmonic n of the forcing nΩ [default: the front rotor's blade count].
+    #[arg(long, value_name = "N")]
+    pub harmonic: Option<u32>,
+    /// Rotor speeds, rad/s [default: --from 0 --to 40 --points 61].
+    #[command(flatten)]
+    pub range: Range,
 }
 
 #[derive(Args)]
@@ -216,8 +258,9 @@ pub struct SweepArgs {
     /// Swept values [default: fuselage-frequency 40..160, southwell 0..12, 61 points].
     #[command(flatten)]
     pub range: Range,
-    /// Bending modes per component from the structural tables (Southwell form): the swept
-    /// value is the first fuselage mode's frequency or the blades' first-mode K.
+    /// Bending modes per component from the structural tables (Southwell form), tracked: the
+    /// fuselage frequency is its first mode's, its EI scaled uniformly; K the blades' first
+    /// mode's.
     #[arg(long, value_name = "N|Nf,NF,NR", value_parser = parse_bending_modes)]
     pub bending_modes: Option<BendingModes>,
 }
@@ -232,8 +275,8 @@ pub struct MarginsArgs {
     /// Rotor speeds sampled across the band.
     #[arg(long, value_name = "N", default_value_t = ranges::MARGIN_POINTS)]
     pub points: usize,
-    /// Bending modes per component from the structural tables, the blades recomputed at each
-    /// speed: the margins of that model (its modes in ascending frequency, not tracked).
+    /// Bending modes per component from the structural tables: the margins of the N-mode model
+    /// (blades by the Southwell form, as the app's; its modes in ascending frequency).
     #[arg(long, value_name = "N|Nf,NF,NR", value_parser = parse_bending_modes)]
     pub bending_modes: Option<BendingModes>,
 }

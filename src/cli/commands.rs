@@ -2,16 +2,20 @@
 //! `--bending-modes` a subcommand runs on the N-mode synthesis (`report::synthesis`), else on
 //! the paper's model.
 
+use tandem::Helicopter;
+use tandem::analysis::{Model, forced_motion};
 use tandem::ranges::{self, MAX_POINTS};
-use tandem::report::{self, synthesis};
+use tandem::report::{self, Format, synthesis};
 use tandem::solver::campbell::campbell as campbell_diagram;
-use tandem::solver::response::{ResponseSettings, response_curve};
+use tandem::solver::response::response_curve;
 use tandem::solver::sweep::{Swept, sweep as swept};
+use tandem::solver::synthesis::{self as synthesis_model, BendingModes, Synthesis};
+use tandem::solver::trends::rotor_speed_trends;
 use tandem::solver::{self, Parameters};
 
 use super::args::{
-    BladeArgs, CampbellArgs, ConvergenceArgs, FuselageArgs, MarginsArgs, ModesArgs, ResponseArgs,
-    RotorName, SweepArgs, SweptName, check_mode_count,
+    BladeArgs, CampbellArgs, ConvergenceArgs, ForcedArgs, FuselageArgs, HarmonicArgs, Loading,
+    MarginsArgs, ModesArgs, ResponseArgs, RotorName, SweepArgs, SweptName, check_mode_count,
 };
 use super::error::CliError;
 
@@ -45,14 +49,53 @@ pub fn matrix(args: &ModesArgs) -> Result<String, CliError> {
     ))
 }
 
-/// `tandem response`.
-pub fn response(args: &ResponseArgs) -> Result<String, CliError> {
-    let (helicopter, parameters) = args.common.load()?;
+/// The N-mode model of `--bending-modes`, if given (else the paper's model is solved).
+fn structural_model(
+    helicopter: &Helicopter,
+    counts: Option<BendingModes>,
+) -> Result<Option<Synthesis>, CliError> {
+    counts
+        .map(|n| synthesis_model::structural_model(helicopter, n))
+        .transpose()
+        .map_err(CliError::bending_modes)
+}
+
+/// The model's name in a table's first line.
+fn model_line(counts: Option<BendingModes>) -> String {
+    counts.map_or_else(
+        || "model: the given modes (the paper's eight coordinates)\n".to_owned(),
+        |n| {
+            format!(
+                "model: {n} bending mode(s) per component from the structural tables (blades by \
+                 the Southwell form)\n"
+            )
+        },
+    )
+}
+
+/// `report` with the model's line above it in a table.
+fn with_model(counts: Option<BendingModes>, format: Format, report: String) -> String {
+    if format == Format::Table && counts.is_some() {
+        model_line(counts) + &report
+    } else {
+        report
+    }
+}
+
+/// The parameters with `loading`'s g_h, validated.
+fn loaded(parameters: Parameters, loading: &Loading) -> Result<Parameters, CliError> {
     let parameters = Parameters {
-        structural_damping: args.damping,
+        structural_damping: loading.damping,
         ..parameters
     };
     parameters.validate().map_err(|e| CliError::parameter(&e))?;
+    Ok(parameters)
+}
+
+/// `tandem response`.
+pub fn response(args: &ResponseArgs) -> Result<String, CliError> {
+    let (helicopter, parameters) = args.common.load()?;
+    let parameters = loaded(parameters, &args.loading)?;
     let (Some(_), Some(_), Some(_)) = (args.range.from, args.range.to, args.range.points) else {
         return Err(CliError::flag(
             "response",
@@ -60,30 +103,68 @@ pub fn response(args: &ResponseArgs) -> Result<String, CliError> {
         ));
     };
     let frequencies = args.range.values((0.0, 0.0, 1))?;
-    let settings = ResponseSettings {
-        case: args.case,
-        hub_forces: args.hub_forces()?,
-        station: args.station,
-        method: args.method,
+    let settings = args.loading.settings()?;
+    let (format, counts) = (args.common.format(), args.loading.bending_modes);
+    let omega = parameters.rotor_speed;
+    let curve = if let Some(model) = structural_model(&helicopter, counts)? {
+        let modes = model.modes(omega).map_err(CliError::bending_modes)?;
+        let damping = parameters.structural_damping;
+        model
+            .response_curve(&modes, &settings, damping, &frequencies)
+            .map_err(CliError::bending_modes)?
+    } else {
+        let modes = solver::solve(&helicopter, &parameters)?;
+        response_curve(&helicopter, &modes, &settings, &frequencies)?
     };
-    let format = args.common.format();
-    if let Some(n) = args.bending_modes {
-        return synthesis::response_table(
-            &helicopter,
-            n,
-            &parameters,
+    let report = report::response_report(omega, &curve, format);
+    Ok(with_model(counts, format, report))
+}
+
+/// `tandem forced`.
+pub fn forced(args: &ForcedArgs) -> Result<String, CliError> {
+    let (helicopter, parameters) = args.common.load()?;
+    let parameters = loaded(parameters, &args.loading)?;
+    let omega = parameters.rotor_speed;
+    let blades = f64::from(helicopter.model.rotor.front.blades);
+    let frequency = args.at.unwrap_or(blades * omega);
+    let settings = args.loading.settings()?;
+    let (format, counts) = (args.common.format(), args.loading.bending_modes);
+    let model = structural_model(&helicopter, counts)?;
+    let chosen = model.as_ref().map_or(Model::Given, Model::Structure);
+    let motion = forced_motion(&helicopter, chosen, &parameters, &settings, frequency)
+        .map_err(CliError::solve_for("--at"))?;
+    let report = report::forced_report(&motion, frequency, omega, format);
+    Ok(with_model(counts, format, report))
+}
+
+/// `tandem harmonic`.
+pub fn harmonic(args: &HarmonicArgs) -> Result<String, CliError> {
+    let (helicopter, parameters) = args.common.load()?;
+    let parameters = loaded(parameters, &args.loading)?;
+    let (from, to) = ranges::ROTOR_SPEED;
+    let speeds = args.range.values((from, to, ranges::TREND_POINTS))?;
+    let harmonic = args.harmonic.unwrap_or(helicopter.model.rotor.front.blades);
+    let settings = args.loading.settings()?;
+    let (format, counts) = (args.common.format(), args.loading.bending_modes);
+    let response = match structural_model(&helicopter, counts)? {
+        Some(model) => synthesis_model::harmonic_response(
+            &model,
             &settings,
-            &frequencies,
-            format,
+            parameters.structural_damping,
+            harmonic,
+            &speeds,
         )
-        .map_err(CliError::bending_modes);
-    }
-    let modes = solver::solve(&helicopter, &parameters)?;
-    let curve = response_curve(&helicopter, &modes, &settings, &frequencies)?;
-    Ok(report::response_report(
-        parameters.rotor_speed,
-        &curve,
+        .map_err(CliError::bending_modes)?,
+        None => {
+            rotor_speed_trends(&helicopter, &parameters, &settings, harmonic, &speeds)
+                .map_err(CliError::solve_for("--harmonic"))?
+                .harmonic
+        }
+    };
+    Ok(with_model(
+        counts,
         format,
+        report::harmonic_report(&response, format),
     ))
 }
 
@@ -92,19 +173,19 @@ pub fn campbell(args: &CampbellArgs) -> Result<String, CliError> {
     let (helicopter, parameters) = args.common.load()?;
     let (from, to) = ranges::ROTOR_SPEED;
     let format = args.common.format();
-    if let Some(n) = args.bending_modes {
-        let speeds = args.range.values((from, to, 41))?;
-        if args.exact_blades {
+    let speeds = args.range.values((from, to, ranges::CAMPBELL_POINTS))?;
+    let fan = match structural_model(&helicopter, args.bending_modes)? {
+        Some(_) if args.exact_blades => {
+            let n = args.bending_modes.unwrap_or(BendingModes::all(1));
             return synthesis::campbell_table(&helicopter, n, &speeds, format)
                 .map_err(CliError::bending_modes);
         }
-        let tracked = tandem::solver::synthesis::tracked_campbell(&helicopter, n, &speeds)
-            .map_err(CliError::bending_modes)?;
-        return Ok(synthesis::tracked_campbell_report(&tracked, format));
-    }
-    let speeds = args.range.values((from, to, ranges::CAMPBELL_POINTS))?;
-    let fan = campbell_diagram(&helicopter, &parameters, &speeds)?;
-    Ok(report::campbell_report(&fan, format))
+        Some(model) => synthesis_model::synthesis_campbell(&helicopter, &model, &speeds)
+            .map_err(CliError::bending_modes)?,
+        None => campbell_diagram(&helicopter, &parameters, &speeds)?,
+    };
+    let report = report::campbell_report(&fan, format);
+    Ok(with_model(args.bending_modes, format, report))
 }
 
 /// `tandem sweep`.
@@ -118,17 +199,15 @@ pub fn sweep(args: &SweepArgs) -> Result<String, CliError> {
     };
     let values = args.range.values((from, to, ranges::TREND_POINTS))?;
     let (omega, format) = (parameters.rotor_speed, args.common.format());
-    if let Some(n) = args.bending_modes {
-        return synthesis::sweep_table(&helicopter, n, parameter, &values, omega, format)
-            .map_err(CliError::bending_modes);
-    }
-    let trend = swept(&helicopter, &parameters, parameter, &values)?;
-    Ok(report::sweep_report(
-        parameter.name(),
-        omega,
-        &trend,
-        format,
-    ))
+    let trend = match structural_model(&helicopter, args.bending_modes)? {
+        Some(model) => {
+            synthesis_model::synthesis_trend(&helicopter, &model, parameter, &values, omega)
+                .map_err(CliError::bending_modes)?
+        }
+        None => swept(&helicopter, &parameters, parameter, &values)?,
+    };
+    let report = report::sweep_report(parameter.name(), omega, &trend, format);
+    Ok(with_model(args.bending_modes, format, report))
 }
 
 /// `tandem margins`.
@@ -155,18 +234,16 @@ pub fn margins(args: &MarginsArgs) -> Result<String, CliError> {
         ));
     }
     let band = (omega * (1.0 - half), omega * (1.0 + half));
-    let report = match args.bending_modes {
-        Some(n) => tandem::solver::synthesis::synthesis_margins(
-            &helicopter,
-            n,
-            &parameters,
-            band,
-            args.points,
-        )
-        .map_err(CliError::bending_modes)?,
+    let format = args.common.format();
+    let found = match structural_model(&helicopter, args.bending_modes)? {
+        Some(model) => {
+            synthesis_model::synthesis_margins(&helicopter, &model, omega, band, args.points)
+                .map_err(CliError::bending_modes)?
+        }
         None => solver::campbell::margins(&helicopter, &parameters, band, args.points)?,
     };
-    Ok(report::margins_report(&report, args.common.format()))
+    let report = report::margins_report(&found, format);
+    Ok(with_model(args.bending_modes, format, report))
 }
 
 /// `tandem blade`.

@@ -11,8 +11,8 @@ use std::process::ExitCode;
 use clap::{Parser, Subcommand};
 
 use self::args::{
-    BladeArgs, CampbellArgs, ConvergenceArgs, FuselageArgs, MarginsArgs, ModesArgs, ResponseArgs,
-    SweepArgs,
+    BladeArgs, CampbellArgs, ConvergenceArgs, ForcedArgs, FuselageArgs, HarmonicArgs, MarginsArgs,
+    ModesArgs, ResponseArgs, SweepArgs,
 };
 use self::error::CliError;
 
@@ -43,6 +43,13 @@ enum Command {
     /// Response at a fuselage station to a unit harmonic force, over forcing frequencies.
     #[command(allow_negative_numbers = true)]
     Response(ResponseArgs),
+    /// The forced motion at one forcing frequency: every coordinate's amplitude and phase per
+    /// unit force, the response at the station and each mode's share of the motion.
+    #[command(allow_negative_numbers = true)]
+    Forced(ForcedArgs),
+    /// The response at the n-per-rev forcing nΩ (default: blade passage) against rotor speed.
+    #[command(allow_negative_numbers = true)]
+    Harmonic(HarmonicArgs),
     /// Campbell diagram: tracked coupled frequencies against rotor speed, uncoupled curves,
     /// crossings, veerings and nP resonances.
     #[command(allow_negative_numbers = true)]
@@ -73,6 +80,8 @@ fn run(command: &Command) -> Result<String, CliError> {
         Command::Modes(args) => commands::modes(args),
         Command::Matrix(args) => commands::matrix(args),
         Command::Response(args) => commands::response(args),
+        Command::Forced(args) => commands::forced(args),
+        Command::Harmonic(args) => commands::harmonic(args),
         Command::Campbell(args) => commands::campbell(args),
         Command::Sweep(args) => commands::sweep(args),
         Command::Margins(args) => commands::margins(args),

@@ -1,5 +1,6 @@
 //! Text forms of the results (the CLI prints them; the app can show or export them).
 
+mod forced;
 mod structure;
 mod sweeps;
 pub mod synthesis;
@@ -9,6 +10,7 @@ use std::fmt::Write as _;
 
 use serde::Serialize;
 
+pub use self::forced::{forced_report, harmonic_report};
 pub use self::structure::{blade_report, frequency_table, fuselage_report};
 pub use self::sweeps::{campbell_report, margins_report, response_report, sweep_report};
 use crate::solver::{Coordinate, ElasticMode, Modes, ReducedMatrix};

@@ -2,15 +2,9 @@
 //! the Southwell form and exact, its matrices, response, figs. 4–5 and Campbell diagram, and
 //! the convergence in N. Each solves what it prints; the CLI only chooses one.
 
-use super::sweeps::events_text;
 use super::{Format, frequency_table, to_json};
-use crate::solver::Symmetry;
-use crate::solver::response::{Method, ResponseSettings};
-use crate::solver::sweep::Swept;
-use crate::solver::synthesis::{
-    self, BendingModes, BladeModeSource, ComponentModes, Synthesis, SynthesisCampbell, matrices,
-};
-use crate::solver::{Helicopter, Layout, Parameters, SolveError};
+use crate::solver::synthesis::{self, BendingModes, BladeModeSource, ComponentModes, matrices};
+use crate::solver::{Helicopter, Layout, SolveError};
 
 /// The lowest frequencies a table shows.
 const SHOWN: usize = 6;
@@ -76,72 +70,6 @@ pub fn matrices_json(helicopter: &Helicopter, counts: BendingModes) -> Result<St
     })))
 }
 
-/// The response by the direct solve, the blades recomputed at the parameters' Ω.
-pub fn response_table(
-    helicopter: &Helicopter,
-    counts: BendingModes,
-    parameters: &Parameters,
-    settings: &ResponseSettings,
-    frequencies: &[f64],
-    format: Format,
-) -> Result<String, SolveError> {
-    let omega = parameters.rotor_speed;
-    let modes =
-        ComponentModes::from_structure_each(helicopter, counts, BladeModeSource::Exact, omega)?;
-    let synthesis = Synthesis::new(helicopter, &modes)?;
-    let settings = ResponseSettings {
-        method: Method::Full,
-        ..*settings
-    };
-    let damping = parameters.structural_damping;
-    let rows = frequencies
-        .iter()
-        .map(|&w| {
-            let p = synthesis.response(&settings, omega, damping, w)?;
-            Ok((w, vec![p.in_phase, p.out_of_phase, p.amplitude]))
-        })
-        .collect::<Result<Vec<_>, SolveError>>()?;
-    let header = ["frequency", "in_phase", "out_of_phase", "amplitude"].map(str::to_owned);
-    let title = format!(
-        "Response at s/l = {} to {}, {counts} bending mode(s) per component from the structural \
-         tables (blades recomputed at Omega = {omega} rad/s), direct solve, g = {damping}; in/lb",
-        settings.station,
-        settings.case_label(),
-    );
-    Ok(frequency_table(&title, &header, &rows, format))
-}
-
-/// Figs. 4 and 5: the first fuselage mode's frequency or the blades' first-mode K swept, the
-/// lowest coupled frequencies (ascending) at `rotor_speed`.
-pub fn sweep_table(
-    helicopter: &Helicopter,
-    counts: BendingModes,
-    swept: Swept,
-    values: &[f64],
-    rotor_speed: f64,
-    format: Format,
-) -> Result<String, SolveError> {
-    let base = ComponentModes::from_structure_each(
-        helicopter,
-        counts,
-        BladeModeSource::Southwell,
-        rotor_speed,
-    )?;
-    let rows: Vec<(f64, Vec<f64>)> =
-        synthesis::sweep_first_modes(helicopter, &base, swept, values, rotor_speed)?
-            .into_iter()
-            .zip(values)
-            .map(|(f, &value)| (value, lowest(&f).collect()))
-            .collect();
-    let name = swept.name();
-    let title = format!(
-        "Coupled frequencies against {name} (the first mode's), {counts} bending mode(s) per \
-         component from the structural tables, Omega = {rotor_speed} rad/s"
-    );
-    let header = columns(name, |i| format!("mode{i}_rad_s"));
-    Ok(frequency_table(&title, &header, &rows, format))
-}
-
 /// The lowest coupled frequencies against rotor speed, the blades by the Southwell form and
 /// exact.
 pub fn campbell_table(
@@ -164,43 +92,6 @@ pub fn campbell_table(
          {counts} bending mode(s) per component: blades by the Southwell form and exact"
     );
     Ok(frequency_table(&title, &header, &rows, format))
-}
-
-/// The N-mode model's Campbell diagram tracked by shape: one column per tracked curve (named by
-/// its place at the first speed, with its S/A), then the crossings.
-pub fn tracked_campbell_report(campbell: &SynthesisCampbell, format: Format) -> String {
-    if format == Format::Json {
-        return to_json(campbell);
-    }
-    let header: Vec<String> = std::iter::once("omega".to_owned())
-        .chain(campbell.curves.iter().enumerate().map(|(c, curve)| {
-            let label = curve.symmetry.first().map_or("", |s| match s {
-                Symmetry::S => "S",
-                Symmetry::A => "A",
-            });
-            format!("curve{}_{label}", c + 1)
-        }))
-        .collect();
-    let rows: Vec<(f64, Vec<f64>)> = campbell
-        .rotor_speeds
-        .iter()
-        .enumerate()
-        .map(|(k, &omega)| {
-            let at = campbell.curves.iter().map(|c| c.frequencies[k]).collect();
-            (omega, at)
-        })
-        .collect();
-    let title = format!(
-        "Coupled frequencies (rad/s) against rotor speed, {} bending mode(s) per component \
-         (blades by the Southwell form), tracked by shape: one column per physical mode",
-        campbell.bending_modes
-    );
-    let mut out = frequency_table(&title, &header, &rows, format);
-    if format == Format::Table {
-        out.push('\n');
-        out.push_str(&events_text(&campbell.crossings, &[], "Omega"));
-    }
-    out
 }
 
 /// The lowest coupled frequencies (Southwell form) with 1 to `most` modes per component.

@@ -131,7 +131,8 @@ pub fn campbell(
     })
 }
 
-fn intersections(sweep: &TrackedSweep, lines: &[PerRevLine]) -> Vec<Intersection> {
+/// Where each of `sweep`'s curves meets each of `lines`, in order of rotor speed.
+pub(crate) fn intersections(sweep: &TrackedSweep, lines: &[PerRevLine]) -> Vec<Intersection> {
     let speeds = &sweep.values;
     let mut found = Vec::new();
     for (c, curve) in sweep.curves.iter().enumerate() {

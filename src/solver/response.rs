@@ -172,15 +172,22 @@ struct ModalSum {
 }
 
 struct ElasticTerm {
-    force: Complex<f64>,
+    modal: ModalFactor,
     coordinates: SVector<f64, DOF>,
-    deflection: f64,
-    natural: f64,
 }
 
-impl ElasticTerm {
+/// One elastic mode's constants in a modal sum, of any model: its modal force factor A_r/F0
+/// (complex for phased hub forces), its deflection at the station φ_r(C) and ω_r.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct ModalFactor {
+    pub force: Complex<f64>,
+    pub deflection: f64,
+    pub natural: f64,
+}
+
+impl ModalFactor {
     /// The mode's response per unit modal deflection, A_r / (1 − β_r² + ig) = P_r − iQ_r.
-    fn factor(&self, frequency: f64, damping: f64) -> Complex<f64> {
+    pub fn factor(&self, frequency: f64, damping: f64) -> Complex<f64> {
         let detuning = 1.0 - (frequency / self.natural).powi(2);
         let denominator = detuning * detuning + damping * damping;
         if denominator > 0.0 {
@@ -191,6 +198,36 @@ impl ElasticTerm {
             Complex::new(0.0, -self.force.re.signum() * f64::INFINITY)
         }
     }
+}
+
+/// The response at the station, rigid/ω² + Σ φ_r(C) A_r / (1 − β_r² + ig), each mode's term
+/// pushed onto `terms` (`rigid`: the rigid modes' −Σ φ(A)φ(C), 0 in the paper's method).
+pub(crate) fn station_point(
+    rigid: Complex<f64>,
+    factors: impl Iterator<Item = ModalFactor>,
+    frequency: f64,
+    damping: f64,
+    terms: &mut Vec<ModalTerm>,
+) -> ResponsePoint {
+    // The paper's method has no rigid term, and ω = 0 is allowed there.
+    let mut z = if rigid == Complex::default() {
+        rigid
+    } else {
+        rigid / (frequency * frequency)
+    };
+    for modal in factors {
+        let factor = modal.factor(frequency, damping);
+        let (p, q) = (factor.re, -factor.im);
+        let term = ModalTerm {
+            p,
+            q,
+            in_phase: p * modal.deflection,
+            out_of_phase: q * modal.deflection,
+        };
+        z += Complex::new(term.in_phase, -term.out_of_phase);
+        terms.push(term);
+    }
+    ResponsePoint::of(frequency, z)
 }
 
 impl ModalSum {
@@ -204,11 +241,13 @@ impl ModalSum {
             .map(|mode| {
                 let coordinates = mode.vector();
                 ElasticTerm {
-                    force: modal_force(&coordinates)
-                        / (mode.frequency.powi(2) * mode.generalized_mass),
-                    deflection: station.dot(&coordinates),
+                    modal: ModalFactor {
+                        force: modal_force(&coordinates)
+                            / (mode.frequency.powi(2) * mode.generalized_mass),
+                        deflection: station.dot(&coordinates),
+                        natural: mode.frequency,
+                    },
                     coordinates,
-                    natural: mode.frequency,
                 }
             })
             .collect();
@@ -230,25 +269,8 @@ impl ModalSum {
     }
 
     fn point(&self, frequency: f64, damping: f64, terms: &mut Vec<ModalTerm>) -> ResponsePoint {
-        // The paper's method has no rigid term, and ω = 0 is allowed there.
-        let mut z = if self.rigid == Complex::default() {
-            self.rigid
-        } else {
-            self.rigid / (frequency * frequency)
-        };
-        for term in &self.elastic {
-            let factor = term.factor(frequency, damping);
-            let (p, q) = (factor.re, -factor.im);
-            let modal = ModalTerm {
-                p,
-                q,
-                in_phase: p * term.deflection,
-                out_of_phase: q * term.deflection,
-            };
-            z += Complex::new(modal.in_phase, -modal.out_of_phase);
-            terms.push(modal);
-        }
-        ResponsePoint::of(frequency, z)
+        let factors = self.elastic.iter().map(|term| term.modal);
+        station_point(self.rigid, factors, frequency, damping, terms)
     }
 
     fn coordinates(&self, frequency: f64, damping: f64) -> SVector<Complex<f64>, DOF> {
@@ -258,7 +280,7 @@ impl ModalSum {
             self.rigid_coordinates / Complex::from(frequency * frequency)
         };
         for term in &self.elastic {
-            let factor = term.factor(frequency, damping);
+            let factor = term.modal.factor(frequency, damping);
             z += term.coordinates.map(|x| factor * x);
         }
         z
@@ -379,7 +401,9 @@ pub fn forced_motion(
         .elastic
         .iter()
         .zip(&modes.elastic)
-        .map(|(term, mode)| term.factor(frequency, damping).norm_sqr() * mode.generalized_mass)
+        .map(|(term, mode)| {
+            term.modal.factor(frequency, damping).norm_sqr() * mode.generalized_mass
+        })
         .collect();
     let total: f64 = energies.iter().sum();
     let mut shares: Vec<(usize, f64)> = modes

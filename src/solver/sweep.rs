@@ -13,7 +13,7 @@ use serde::Serialize;
 
 use super::eigen::symmetric_eigen;
 use super::modes::{self, Orthonormal, Symmetry, orthonormal_modes_from};
-use super::{Coordinate, DOF, Parameters, SolveError};
+use super::{Coordinate, DOF, Layout, Parameters, SolveError};
 use crate::solver::Helicopter;
 
 /// Number of tracked curves: the elastic modes at Ω > 0 (at rest the two flapping curves have
@@ -39,7 +39,7 @@ struct PointModes {
     /// M-normalized shapes.
     shapes: [SVector<f64, DOF>; CURVES],
     symmetry: [Symmetry; CURVES],
-    dominant: [Coordinate; CURVES],
+    dominant: [usize; CURVES],
 }
 
 /// One tracked mode across a sweep.
@@ -49,8 +49,9 @@ pub struct TrackedCurve {
     pub frequencies: Vec<f64>,
     /// S/A label at each point.
     pub symmetry: Vec<Symmetry>,
-    /// The coordinate with the largest share qᵢ² Mᵢᵢ of the mode at each point.
-    pub dominant: Vec<Coordinate>,
+    /// The coordinate with the largest share qᵢ² Mᵢᵢ of the mode at each point: its index in
+    /// the sweep's [`TrackedSweep::layout`] ([`Layout::name`] names it).
+    pub dominant: Vec<usize>,
     /// MAC of the match that led into each point (1 at the first point).
     pub confidence: Vec<f64>,
     /// Position of this curve in ascending frequency at each point (0-based).
@@ -86,6 +87,8 @@ pub struct Veering {
 /// A swept parameter with its tracked curves, the frequency-sorted view and the events.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct TrackedSweep {
+    /// The coordinates of the modes tracked: the paper's eight, or the N-mode synthesis's.
+    pub layout: Layout,
     /// The swept values (rotor speed, fuselage frequency or Southwell coefficient).
     pub values: Vec<f64>,
     /// One curve per physical mode, numbered by ascending frequency at the first point.
@@ -164,8 +167,13 @@ pub fn track(
         .map(|i| points.iter().map(|p| p.frequencies[i]).collect())
         .collect();
     let crossings = crossings(&curves, &values);
-    let veerings = veerings(helicopter, &curves, &points, &position, &values);
+    let m = &helicopter.mass;
+    let shape = |c: usize, j: usize| &points[j].shapes[position[j][c]];
+    let exchange_mac =
+        |a: (usize, usize), b: (usize, usize)| shape(a.0, a.1).dot(&(m * shape(b.0, b.1))).powi(2);
+    let veerings = veerings(&curves, &values, exchange_mac);
     Ok(TrackedSweep {
+        layout: Layout::PAPER,
         values,
         curves,
         sorted,
@@ -306,7 +314,7 @@ fn point_modes(
                 best = (i, share);
             }
         }
-        Coordinate::ALL[best.0]
+        best.0
     });
     PointModes {
         frequencies,
@@ -387,17 +395,17 @@ pub(crate) fn crossings_of(curves: &[&[f64]], values: &[f64]) -> Vec<Crossing> {
     found
 }
 
-fn veerings(
-    helicopter: &Helicopter,
+/// Where two neighbouring curves approach and exchange their shapes; `mac((c, k), (d, j))`:
+/// the MAC of curve c's shape at point k with curve d's at point j.
+pub(crate) fn veerings(
     curves: &[TrackedCurve],
-    points: &[PointModes],
-    position: &[[usize; CURVES]],
     values: &[f64],
+    mac: impl Fn((usize, usize), (usize, usize)) -> f64,
 ) -> Vec<Veering> {
-    let m = &helicopter.mass;
+    let count = curves.len();
     let n = values.len();
     let mut found = Vec::new();
-    for (first, second) in (0..CURVES).flat_map(|a| (a + 1..CURVES).map(move |b| (a, b))) {
+    for (first, second) in (0..count).flat_map(|a| (a + 1..count).map(move |b| (a, b))) {
         // Signed relative gap, computed once per pair.
         let signed: Vec<f64> = (0..n)
             .map(|j| {
@@ -435,10 +443,7 @@ fn veerings(
             while k1 + 1 < n && gap(k1) < VEERING_WINDOW * g && gap(k1 + 1) > gap(k1) {
                 k1 += 1;
             }
-            let shape = |c: usize, j: usize| &points[j].shapes[position[j][c]];
-            let mac = |u: &SVector<f64, DOF>, v: &SVector<f64, DOF>| (u.dot(&(m * v))).powi(2);
-            let exchange =
-                0.5 * (mac(shape(a, k0), shape(b, k1)) + mac(shape(b, k0), shape(a, k1)));
+            let exchange = 0.5 * (mac((a, k0), (b, k1)) + mac((b, k0), (a, k1)));
             if exchange >= VEERING_EXCHANGE {
                 found.push(Veering {
                     curves: (a, b),

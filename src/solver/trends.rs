@@ -52,12 +52,7 @@ pub fn rotor_speed_trends(
     harmonic: u32,
     rotor_speeds: &[f64],
 ) -> Result<RotorSpeedTrends, SolveError> {
-    if harmonic == 0 {
-        return Err(SolveError::Parameter(FieldError {
-            field: "harmonic".into(),
-            message: "must be >= 1, got 0".into(),
-        }));
-    }
+    check_harmonic(harmonic)?;
     let n = f64::from(harmonic);
     let count = rotor_speeds.len();
     let mut three_mode = ThreeModeComparison {
@@ -98,4 +93,15 @@ pub fn rotor_speed_trends(
         three_mode,
         harmonic: response,
     })
+}
+
+/// `Err` naming the harmonic unless it is at least 1.
+pub(crate) fn check_harmonic(harmonic: u32) -> Result<(), SolveError> {
+    if harmonic == 0 {
+        return Err(SolveError::Parameter(FieldError {
+            field: "harmonic".into(),
+            message: "must be >= 1, got 0".into(),
+        }));
+    }
+    Ok(())
 }

@@ -6,6 +6,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::model::{FieldError, Fuselage, Rotor};
 use crate::solver::structure::{self, BladeModes, ELEMENTS, blade_beam};
+use crate::solver::sweep::Swept;
 use crate::solver::{Helicopter, Layout, Parameters, SolveError};
 
 /// One bending mode of a component: its frequency, its Southwell coefficient (0 for the
@@ -267,6 +268,43 @@ impl ComponentModes {
             front: first(&self.front, counts.front),
             rear: first(&self.rear, counts.rear),
         }
+    }
+
+    /// The same modes with one design value changed, as figs. 4 and 5 vary it:
+    /// [`Swept::FuselageFrequency`] scales the fuselage's EI uniformly so that its first mode
+    /// has frequency `value` (every fuselage frequency scales alike, the shapes stay);
+    /// [`Swept::Southwell`] sets both blades' first-mode K. Rotor speed is not a mode's.
+    pub fn varied(&self, swept: Swept, value: f64) -> Result<Self, SolveError> {
+        let refuse = |message: String| {
+            Err(SolveError::Parameter(FieldError {
+                field: swept.name().into(),
+                message,
+            }))
+        };
+        if !(value.is_finite() && value >= 0.0) {
+            return refuse(format!("must be >= 0, got {value}"));
+        }
+        let mut modes = self.clone();
+        match swept {
+            Swept::FuselageFrequency => {
+                let first = modes.fuselage.first().map_or(0.0, |m| m.frequency);
+                if first <= 0.0 {
+                    return refuse("the fuselage has no bending mode to scale".into());
+                }
+                for mode in &mut modes.fuselage {
+                    mode.frequency *= value / first;
+                }
+            }
+            Swept::Southwell => {
+                for blade in [&mut modes.front, &mut modes.rear] {
+                    if let Some(first) = blade.first_mut() {
+                        first.southwell = value;
+                    }
+                }
+            }
+            Swept::RotorSpeed => return refuse("is not a component mode's".into()),
+        }
+        Ok(modes)
     }
 
     /// The coordinates these modes make.

@@ -13,12 +13,13 @@ use nalgebra::{DMatrix, DVector};
 use serde::Serialize;
 
 pub use self::component_modes::{BendingModes, BladeModeSource, ComponentMode, ComponentModes};
+pub use self::response::SynthesisForcedMotion;
 pub use self::sweeps::{
-    StructureCampbell, southwell_and_exact, structure_campbell, sweep_first_modes,
-    synthesis_margins,
+    StructureCampbell, harmonic_response, southwell_and_exact, structure_campbell,
+    sweep_first_modes, synthesis_margins,
 };
 pub use self::tracking::{
-    SynthesisCampbell, SynthesisCurve, tracked_campbell, tracked_campbell_of,
+    synthesis_campbell, synthesis_trend, tracked_campbell, tracked_campbell_of,
 };
 use super::assembly::{BladeModeIntegrals, Components, FuselageModeIntegrals};
 use super::components::{FuselageProperties, RotorProperties, interpolate_along};
@@ -158,9 +159,59 @@ impl Synthesis {
         })
     }
 
+    /// The same synthesis with `modes` instead of its own, of the same shapes and so the same
+    /// M (only their frequencies or K differ: figs. 4–5): K(Ω) reassembled, M's factors kept.
+    pub fn restiffened(
+        &self,
+        helicopter: &Helicopter,
+        modes: &ComponentModes,
+    ) -> Result<Self, SolveError> {
+        let same_shapes = |a: &[ComponentMode], b: &[ComponentMode]| {
+            a.len() == b.len() && a.iter().zip(b).all(|(x, y)| x.ordinates == y.ordinates)
+        };
+        let ours = &self.modes;
+        if !(same_shapes(&ours.fuselage, &modes.fuselage)
+            && same_shapes(&ours.front, &modes.front)
+            && same_shapes(&ours.rear, &modes.rear))
+        {
+            return Err(SolveError::WrongSize(
+                "restiffened synthesis: the modes' shapes differ",
+            ));
+        }
+        let integrals = Integrals::new(helicopter, modes);
+        let components = integrals.components(helicopter);
+        let at_rest = components.stiffness_diagonal(0.0);
+        let per_omega_squared: Vec<f64> = components
+            .stiffness_diagonal(1.0)
+            .iter()
+            .zip(&at_rest)
+            .map(|(one, rest)| one - rest)
+            .collect();
+        if at_rest
+            .iter()
+            .chain(&per_omega_squared)
+            .any(|x| !x.is_finite())
+        {
+            return Err(SolveError::NonFinite("synthesis stiffness"));
+        }
+        let elastic = ElasticProblem::new(&self.mass, [&at_rest, &per_omega_squared])?;
+        Ok(Self {
+            modes: modes.clone(),
+            at_rest,
+            per_omega_squared,
+            elastic,
+            ..self.clone()
+        })
+    }
+
     /// Where each coordinate sits.
     pub fn layout(&self) -> Layout {
         self.layout
+    }
+
+    /// The component modes it couples.
+    pub fn component_modes(&self) -> &ComponentModes {
+        &self.modes
     }
 
     /// The mass-weighted modal assurance criterion (aᵀ M b)² of two M-normalized modes.
@@ -503,6 +554,18 @@ pub struct SynthesisModes {
     pub rigid_body: Vec<SynthesisMode>,
     /// The elastic modes, ascending.
     pub elastic: Vec<SynthesisMode>,
+}
+
+/// The N-mode model the plots use when the user picks it (PHYSICS.md §19): `counts` modes per
+/// component from the structural tables, the blades by the Southwell form (their modes at
+/// rest with their Rayleigh K, so that the coordinates mean the same at every speed).
+pub fn structural_model(
+    helicopter: &Helicopter,
+    counts: BendingModes,
+) -> Result<Synthesis, SolveError> {
+    let modes =
+        ComponentModes::from_structure_each(helicopter, counts, BladeModeSource::Southwell, 0.0)?;
+    Synthesis::new(helicopter, &modes)
 }
 
 /// The coupled elastic natural frequencies (rad/s, ascending) of the synthesis at `rotor_speed`

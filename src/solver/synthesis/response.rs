@@ -5,8 +5,11 @@ use nalgebra::{Complex, DMatrix, DVector};
 
 use super::{Synthesis, SynthesisMode, SynthesisModes};
 use crate::model::FieldError;
-use crate::solver::SolveError;
-use crate::solver::response::{Method, ResponsePoint, ResponseSettings, check_inputs};
+use crate::solver::response::{
+    Method, ModalFactor, ResponseCurve, ResponsePoint, ResponseSettings, check_inputs,
+    station_point,
+};
+use crate::solver::{Condition, SolveError};
 
 impl Synthesis {
     /// The response at fuselage station s/l to the hub forces of `case` at forcing frequency
@@ -55,45 +58,162 @@ impl Synthesis {
     /// The response at fuselage station s/l by the modal sum over `modes` (this synthesis's,
     /// at its rotor speed): Σ φ_r(C) φ_rᵀ f / (ω_r²(1 + ig) − ω²), over the elastic modes
     /// ([`Method::Paper`]) or all, the zero-frequency ones with ω_r = 0 ([`Method::Full`]):
-    /// then it is the direct solve [`Self::response`].
+    /// then it is the direct solve [`Self::response`]. Each elastic mode's term is kept, as
+    /// the paper model's curve keeps them.
     pub fn response_curve(
         &self,
         modes: &SynthesisModes,
         settings: &ResponseSettings,
         damping: f64,
         frequencies: &[f64],
-    ) -> Result<Vec<ResponsePoint>, SolveError> {
+    ) -> Result<ResponseCurve, SolveError> {
         check_inputs(settings, frequencies)?;
         check_damping(damping)?;
+        let sum = self.modal_sum(modes, settings);
+        let mut terms = Vec::with_capacity(frequencies.len() * modes.elastic.len());
+        let points = frequencies
+            .iter()
+            .map(|&w| {
+                station_point(
+                    sum.rigid,
+                    sum.factors.iter().copied(),
+                    w,
+                    damping,
+                    &mut terms,
+                )
+            })
+            .collect();
+        let first = Condition::of(modes.rotor_speed).first_mode_number();
+        Ok(ResponseCurve {
+            settings: *settings,
+            damping,
+            points,
+            mode_numbers: (first..first + modes.elastic.len()).collect(),
+            terms,
+        })
+    }
+
+    /// The forced motion at `frequency` by the same modal sum: every coordinate's complex
+    /// amplitude, the response at the station and each elastic mode's share of the motion.
+    pub fn forced_motion(
+        &self,
+        modes: &SynthesisModes,
+        settings: &ResponseSettings,
+        damping: f64,
+        frequency: f64,
+    ) -> Result<SynthesisForcedMotion, SolveError> {
+        check_inputs(settings, &[frequency])?;
+        check_damping(damping)?;
+        let sum = self.modal_sum(modes, settings);
+        let n = self.layout.count();
+        let mut coordinates = vec![Complex::new(0.0, 0.0); n];
+        // Only the full method has rigid terms, and it refuses ω = 0.
+        for (mode, share) in &sum.rigid_shares {
+            for (z, x) in coordinates.iter_mut().zip(&mode.coefficients) {
+                *z += share * *x / (frequency * frequency);
+            }
+        }
+        let factors: Vec<Complex<f64>> = sum
+            .factors
+            .iter()
+            .map(|f| f.factor(frequency, damping))
+            .collect();
+        for (mode, factor) in modes.elastic.iter().zip(&factors) {
+            for (z, x) in coordinates.iter_mut().zip(&mode.coefficients) {
+                *z += factor * *x;
+            }
+        }
+        // Each mode's modal amplitude η_r is its factor (unit generalized masses).
+        let energies: Vec<f64> = factors.iter().map(Complex::norm_sqr).collect();
+        let total: f64 = energies.iter().sum();
+        let first = Condition::of(modes.rotor_speed).first_mode_number();
+        let mut shares: Vec<(usize, f64)> = energies
+            .iter()
+            .enumerate()
+            .map(|(i, e)| (first + i, if total > 0.0 { e / total } else { 0.0 }))
+            .collect();
+        shares.sort_by(|a, b| b.1.total_cmp(&a.1));
+        let station = station_point(
+            sum.rigid,
+            sum.factors.iter().copied(),
+            frequency,
+            damping,
+            &mut Vec::new(),
+        );
+        Ok(SynthesisForcedMotion {
+            coordinates,
+            station,
+            shares,
+        })
+    }
+
+    /// Each elastic mode's constants and the rigid modes' terms for `settings`' hub forces
+    /// and station (unit generalized masses: the modes are M-orthonormal).
+    fn modal_sum<'a>(&self, modes: &'a SynthesisModes, settings: &ResponseSettings) -> Sum<'a> {
         let forces = settings.case.hub_forces(settings.hub_forces);
         let (front, rear) = (self.station_row(0.0), self.station_row(1.0));
         let station = self.station_row(settings.station);
-        let rigid: &[SynthesisMode] = match settings.method {
-            Method::Paper => &[],
-            Method::Full => &modes.rigid_body,
+        let modal_force = |mode: &SynthesisMode| {
+            let q = DVector::from_column_slice(&mode.coefficients);
+            (
+                forces.front.complex() * front.dot(&q) + forces.rear.complex() * rear.dot(&q),
+                station.dot(&q),
+            )
         };
-        // Each mode's φᵀf φ(C) and ω_r².
-        let terms: Vec<(Complex<f64>, f64)> = rigid
+        let factors = modes
+            .elastic
             .iter()
-            .chain(&modes.elastic)
             .map(|mode| {
-                let q = DVector::from_column_slice(&mode.coefficients);
-                let force =
-                    forces.front.complex() * front.dot(&q) + forces.rear.complex() * rear.dot(&q);
-                (force * station.dot(&q), mode.frequency.powi(2))
+                let (force, deflection) = modal_force(mode);
+                ModalFactor {
+                    force: force / mode.frequency.powi(2),
+                    deflection,
+                    natural: mode.frequency,
+                }
             })
             .collect();
-        Ok(frequencies
+        let rigid_shares: Vec<(&SynthesisMode, Complex<f64>)> = match settings.method {
+            Method::Paper => Vec::new(),
+            // Each rigid mode adds −φ(A) φ(C) / ω².
+            Method::Full => modes
+                .rigid_body
+                .iter()
+                .map(|mode| (mode, -modal_force(mode).0))
+                .collect(),
+        };
+        let rigid = modes
+            .rigid_body
             .iter()
-            .map(|&w| {
-                let z = terms
-                    .iter()
-                    .map(|&(numerator, w2)| numerator / Complex::new(w2 - w * w, w2 * damping))
-                    .sum();
-                ResponsePoint::of(w, z)
-            })
-            .collect())
+            .zip(&rigid_shares)
+            .map(|(mode, (_, share))| share * modal_force(mode).1)
+            .sum();
+        Sum {
+            factors,
+            rigid,
+            rigid_shares,
+        }
     }
+}
+
+/// A modal sum of the synthesis.
+struct Sum<'a> {
+    factors: Vec<ModalFactor>,
+    /// −Σ φ(A)φ(C) of the rigid modes (0 in the paper's method).
+    rigid: Complex<f64>,
+    /// Each rigid mode with its −φ(A).
+    rigid_shares: Vec<(&'a SynthesisMode, Complex<f64>)>,
+}
+
+/// The N-mode model's forced motion at one frequency.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SynthesisForcedMotion {
+    /// Every coordinate's complex amplitude q (in the synthesis's layout): the motion is
+    /// Re[q e^{iωt}].
+    pub coordinates: Vec<Complex<f64>>,
+    /// The response at the settings' station.
+    pub station: ResponsePoint,
+    /// (mode number, share |η_r|² over the sum), the largest first.
+    pub shares: Vec<(usize, f64)>,
 }
 
 /// `Err` naming g_h unless it is finite.

@@ -4,10 +4,11 @@
 use serde::Serialize;
 
 use super::{BendingModes, BladeModeSource, ComponentModes, Synthesis, frequencies};
-use crate::model::FieldError;
 use crate::solver::campbell::{BandSpeeds, Margins, per_rev_lines};
+use crate::solver::response::ResponseSettings;
 use crate::solver::sweep::Swept;
-use crate::solver::{Helicopter, Parameters, SolveError};
+use crate::solver::trends::{HarmonicResponse, check_harmonic};
+use crate::solver::{Condition, Helicopter, SolveError};
 
 /// The coupled frequencies at `rotor_speed` with `counts` modes of each component from the
 /// structure, blades by the Southwell form and exact (recomputed at Ω): both, ascending.
@@ -67,9 +68,10 @@ pub fn structure_campbell(
     })
 }
 
-/// Figs. 4 and 5 with N modes per component: at each of `values`, the first fuselage mode's
-/// frequency ([`Swept::FuselageFrequency`]) or both blades' first-mode K ([`Swept::Southwell`])
-/// set to it, the coupled frequencies at `rotor_speed` (ascending, untracked).
+/// Figs. 4 and 5 with N modes per component: at each of `values`, the modes varied as
+/// [`ComponentModes::varied`] says (fig. 4 the fuselage's EI scaled to that first frequency,
+/// fig. 5 both blades' first-mode K), the coupled frequencies at `rotor_speed` (ascending,
+/// untracked); [`Swept::RotorSpeed`]: `base` at each speed.
 pub fn sweep_first_modes(
     helicopter: &Helicopter,
     base: &ComponentModes,
@@ -77,61 +79,73 @@ pub fn sweep_first_modes(
     values: &[f64],
     rotor_speed: f64,
 ) -> Result<Vec<Vec<f64>>, SolveError> {
+    let synthesis = Synthesis::new(helicopter, base)?;
     values
         .iter()
-        .map(|&value| {
-            if !(value.is_finite() && value >= 0.0) {
-                return Err(SolveError::Parameter(FieldError {
-                    field: swept.name().into(),
-                    message: format!("must be >= 0, got {value}"),
-                }));
-            }
-            let mut modes = base.clone();
-            match swept {
-                Swept::FuselageFrequency => {
-                    if let Some(first) = modes.fuselage.first_mut() {
-                        first.frequency = value;
-                    }
-                }
-                Swept::Southwell => {
-                    for blade in [&mut modes.front, &mut modes.rear] {
-                        if let Some(first) = blade.first_mut() {
-                            first.southwell = value;
-                        }
-                    }
-                }
-                Swept::RotorSpeed => {
-                    return Synthesis::new(helicopter, &modes)?.frequencies(value);
-                }
-            }
-            frequencies(helicopter, &modes, rotor_speed)
+        .map(|&value| match swept {
+            Swept::RotorSpeed => synthesis.frequencies(value),
+            _ => synthesis
+                .restiffened(helicopter, &base.varied(swept, value)?)?
+                .frequencies(rotor_speed),
         })
         .collect()
 }
 
-/// The resonance margins of the N-mode model over `band` around the parameters' Ω, the blades
-/// recomputed at each speed (exact), each mode taken by its place in ascending frequency at
-/// each speed (not tracked: in a band of a few percent the smallest margin, and where a mode
-/// crosses an nP line, are the same either way; which of two crossing modes a margin is
-/// credited to may differ).
+/// The resonance margins of the N-mode model `synthesis` over `band` around the parameters'
+/// Ω, each mode taken by its place in ascending frequency at each speed (not tracked: in a
+/// band of a few percent the smallest margin, and where a mode crosses an nP line, are the
+/// same either way; which of two crossing modes a margin is credited to may differ).
 pub fn synthesis_margins(
     helicopter: &Helicopter,
-    counts: BendingModes,
-    parameters: &Parameters,
+    synthesis: &Synthesis,
+    rotor_speed: f64,
     band: (f64, f64),
     points: usize,
 ) -> Result<Margins, SolveError> {
-    let speeds = BandSpeeds::new(parameters.rotor_speed, band, points)?;
-    let base =
-        ComponentModes::from_structure_each(helicopter, counts, BladeModeSource::Southwell, 0.0)?;
+    let speeds = BandSpeeds::new(rotor_speed, band, points)?;
     let at_speeds = speeds
         .speeds
         .iter()
-        .map(|&omega| frequencies(helicopter, &base.turning(helicopter, counts, omega)?, omega))
+        .map(|&omega| synthesis.frequencies(omega))
         .collect::<Result<Vec<_>, SolveError>>()?;
     let count = at_speeds.iter().map(Vec::len).min().unwrap_or(0);
     let curves = (0..count)
         .map(|i| (i + 1, at_speeds.iter().map(|f| f[i]).collect()))
         .collect();
     Ok(speeds.margins(per_rev_lines(helicopter), curves))
+}
+
+/// The N-mode model's response at the n-per-rev frequency nΩ against rotor speed (rotor speed
+/// 0, where nΩ = 0, left out), as the paper model's [`HarmonicResponse`].
+pub fn harmonic_response(
+    synthesis: &Synthesis,
+    settings: &ResponseSettings,
+    damping: f64,
+    harmonic: u32,
+    rotor_speeds: &[f64],
+) -> Result<HarmonicResponse, SolveError> {
+    check_harmonic(harmonic)?;
+    let n = f64::from(harmonic);
+    let turning: Vec<f64> = rotor_speeds
+        .iter()
+        .copied()
+        .filter(|&w| Condition::of(w) == Condition::Rotating)
+        .collect();
+    let points = turning
+        .iter()
+        .map(|&w| {
+            let modes = synthesis.modes(w)?;
+            let curve = synthesis.response_curve(&modes, settings, damping, &[n * w])?;
+            curve
+                .points
+                .first()
+                .copied()
+                .ok_or(SolveError::WrongSize("harmonic response"))
+        })
+        .collect::<Result<Vec<_>, SolveError>>()?;
+    Ok(HarmonicResponse {
+        harmonic,
+        rotor_speeds: turning,
+        points,
+    })
 }

@@ -1,140 +1,163 @@
-//! The N-mode model's Campbell diagram with its modes tracked by shape through crossings, as
-//! the paper model's is (PHYSICS.md §13): neighbouring speeds' modes matched by the
-//! mass-weighted MAC with a small frequency penalty, as one assignment.
+//! The N-mode model's sweeps with their modes tracked by shape through crossings, as the paper
+//! model's are (PHYSICS.md §13): neighbouring points' modes matched by the mass-weighted MAC
+//! with a small frequency penalty, as one assignment. The result is the paper model's
+//! [`TrackedSweep`] in the synthesis's [`Layout`], so every plot and table reads both alike.
 //!
 //! The blades follow the Southwell form (their modes at rest, stiffened by K Ω²), so the
-//! coordinates mean the same at every speed and the MAC compares like with like; the exact
+//! coordinates mean the same at every point and the MAC compares like with like; the exact
 //! blades' frequencies are the Structure overlay's.
 
-use serde::Serialize;
+use super::{BendingModes, Synthesis, SynthesisMode, structural_model};
+use crate::solver::campbell::{Campbell, UncoupledCurves, intersections, per_rev_lines};
+use crate::solver::sweep::{
+    Swept, TrackedCurve, TrackedSweep, assign_modes, crossings_of, veerings,
+};
+use crate::solver::{Condition, Helicopter, SolveError};
 
-use super::{BendingModes, BladeModeSource, ComponentModes, Synthesis, SynthesisMode};
-use crate::solver::modes::Symmetry;
-use crate::solver::sweep::{Crossing, assign_modes, crossings_of};
-use crate::solver::{Condition, Helicopter, Layout, SolveError};
-
-/// One tracked mode of the N-mode model across rotor speed.
-#[derive(Debug, Clone, Default, PartialEq, Serialize)]
-pub struct SynthesisCurve {
-    /// ω at each speed, rad/s.
-    pub frequencies: Vec<f64>,
-    /// S/A at each speed.
-    pub symmetry: Vec<Symmetry>,
-    /// The coordinate carrying most of it at each speed ([`Layout::name`]).
-    pub dominant: Vec<String>,
-    /// MAC of the match into each speed (1 at the first).
-    pub confidence: Vec<f64>,
-}
-
-/// The N-mode model's Campbell diagram, tracked.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct SynthesisCampbell {
-    pub bending_modes: BendingModes,
-    /// Ω, rad/s.
-    pub rotor_speeds: Vec<f64>,
-    /// One curve per physical mode, numbered by ascending frequency at the first speed.
-    pub curves: Vec<SynthesisCurve>,
-    /// Curves passing through each other.
-    pub crossings: Vec<Crossing>,
-}
-
-/// The coupled modes with `counts` modes per component, tracked over `rotor_speeds`
-/// (ascending). At rest the flapping pair has zero frequency; its shapes, and so its curves,
-/// are those it tends to as Ω → 0, as the paper model's flapping limit.
+/// The coupled modes with `counts` modes per component from the structure, tracked over
+/// `rotor_speeds` (ascending). At rest the flapping pair has zero frequency; its shapes, and so
+/// its curves, are those it tends to as Ω → 0, as the paper model's flapping limit.
 pub fn tracked_campbell(
     helicopter: &Helicopter,
     counts: BendingModes,
     rotor_speeds: &[f64],
-) -> Result<SynthesisCampbell, SolveError> {
-    let modes =
-        ComponentModes::from_structure_each(helicopter, counts, BladeModeSource::Southwell, 0.0)?;
-    tracked_campbell_of(helicopter, &modes, rotor_speeds)
+) -> Result<TrackedSweep, SolveError> {
+    tracked_campbell_of(&structural_model(helicopter, counts)?, rotor_speeds)
 }
 
-/// [`tracked_campbell`] on any component modes (with the model's given ones: the paper's
-/// system).
+/// [`tracked_campbell`] of any synthesis (of the model's given modes: the paper's system).
 pub fn tracked_campbell_of(
-    helicopter: &Helicopter,
-    modes: &ComponentModes,
+    synthesis: &Synthesis,
     rotor_speeds: &[f64],
-) -> Result<SynthesisCampbell, SolveError> {
-    let synthesis = Synthesis::new(helicopter, modes)?;
-    let layout = synthesis.layout();
-    let mut curves: Vec<SynthesisCurve> = Vec::new();
-    // The shapes of each curve at the previous speed, in curve order.
-    let mut previous: Vec<Vec<f64>> = Vec::new();
-    for (k, &omega) in rotor_speeds.iter().enumerate() {
-        let next = &modes_at(&synthesis, omega)?;
-        // Row c: curve c; column j: the j-th mode at this speed.
-        let order: Vec<usize> = if k == 0 {
-            curves = (0..next.len()).map(|_| SynthesisCurve::default()).collect();
-            (0..next.len()).collect()
-        } else {
-            let mac: Vec<Vec<f64>> = previous
-                .iter()
-                .map(|q| {
-                    next.iter()
-                        .map(|m| synthesis.mac(q, &m.coefficients))
-                        .collect()
-                })
-                .collect();
-            let before: Vec<f64> = curves.iter().map(SynthesisCurve::last_frequency).collect();
-            let after: Vec<f64> = next.iter().map(|m| m.frequency).collect();
-            assign_modes(&mac, &before, &after)
-                .map_err(|why| SolveError::Tracking(format!("at {omega}: {why}")))?
-        };
-        for (c, (curve, &j)) in curves.iter_mut().zip(&order).enumerate() {
-            let mode = next
-                .get(j)
-                .ok_or_else(|| SolveError::Tracking(format!("at {omega}: a mode went missing")))?;
-            let confidence = previous
-                .get(c)
-                .map_or(1.0, |q| synthesis.mac(q, &mode.coefficients));
-            curve.push(
-                mode.frequency,
-                mode.symmetry,
-                layout,
-                mode.dominant,
-                confidence,
-            );
-        }
-        previous = order
-            .iter()
-            .filter_map(|&j| next.get(j).map(|m| m.coefficients.clone()))
-            .collect();
-    }
-    let frequencies: Vec<&[f64]> = curves.iter().map(|c| c.frequencies.as_slice()).collect();
-    let crossings = crossings_of(&frequencies, rotor_speeds);
-    Ok(SynthesisCampbell {
-        bending_modes: BendingModes {
-            fuselage: layout.fuselage,
-            front: layout.front,
-            rear: layout.rear,
-        },
-        rotor_speeds: rotor_speeds.to_vec(),
-        curves,
-        crossings,
+) -> Result<TrackedSweep, SolveError> {
+    track(synthesis, rotor_speeds, |_, omega| {
+        modes_at(synthesis, omega)
     })
 }
 
-impl SynthesisCurve {
-    fn last_frequency(&self) -> f64 {
-        self.frequencies.last().copied().unwrap_or(0.0)
-    }
+/// Fig. 2 of the N-mode model: its tracked modes against `rotor_speeds`, the uncoupled curves
+/// of each component's first mode (the blades' by the Southwell form), the nP lines and where
+/// the curves meet them.
+pub fn synthesis_campbell(
+    helicopter: &Helicopter,
+    synthesis: &Synthesis,
+    rotor_speeds: &[f64],
+) -> Result<Campbell, SolveError> {
+    let tracked = tracked_campbell_of(synthesis, rotor_speeds)?;
+    let per_rev = per_rev_lines(helicopter);
+    let intersections = intersections(&tracked, &per_rev);
+    let modes = &synthesis.modes;
+    let bending = |blade: &[super::ComponentMode]| {
+        rotor_speeds
+            .iter()
+            .map(|&w| {
+                blade.first().map_or(0.0, |m| {
+                    (m.frequency * m.frequency + m.southwell * w * w).sqrt()
+                })
+            })
+            .collect()
+    };
+    let uncoupled = UncoupledCurves {
+        flapping: rotor_speeds.to_vec(),
+        front_bending: bending(&modes.front),
+        rear_bending: bending(&modes.rear),
+        fuselage_bending: modes.fuselage.first().map_or(0.0, |m| m.frequency),
+        engine: helicopter.engine.mount_frequency,
+    };
+    Ok(Campbell {
+        tracked,
+        uncoupled,
+        per_rev,
+        intersections,
+    })
+}
 
-    fn push(
-        &mut self,
-        frequency: f64,
-        symmetry: Symmetry,
-        layout: Layout,
-        dominant: usize,
-        confidence: f64,
-    ) {
-        self.frequencies.push(frequency);
-        self.symmetry.push(symmetry);
-        self.dominant.push(layout.name(dominant).0);
-        self.confidence.push(confidence);
+/// Figs. 4 and 5 of the N-mode model at `rotor_speed`, tracked: at each of `values` the
+/// component modes varied as [`ComponentModes::varied`] says (fig. 4: the fuselage's EI scaled
+/// so that its first mode has that frequency; fig. 5: both blades' first-mode K).
+pub fn synthesis_trend(
+    helicopter: &Helicopter,
+    synthesis: &Synthesis,
+    swept: Swept,
+    values: &[f64],
+    rotor_speed: f64,
+) -> Result<TrackedSweep, SolveError> {
+    if swept == Swept::RotorSpeed {
+        return tracked_campbell_of(synthesis, values);
     }
+    track(synthesis, values, |_, value| {
+        let modes = synthesis.modes.varied(swept, value)?;
+        modes_at(&synthesis.restiffened(helicopter, &modes)?, rotor_speed)
+    })
+}
+
+/// Tracks the modes `modes_at(k, values[k])` (ascending, the same count at every point, all of
+/// one mass matrix: `synthesis`'s) across `values`.
+fn track(
+    synthesis: &Synthesis,
+    values: &[f64],
+    mut modes_at: impl FnMut(usize, f64) -> Result<Vec<SynthesisMode>, SolveError>,
+) -> Result<TrackedSweep, SolveError> {
+    let points = values
+        .iter()
+        .enumerate()
+        .map(|(k, &v)| modes_at(k, v))
+        .collect::<Result<Vec<_>, _>>()?;
+    let count = points.first().map_or(0, Vec::len);
+    if points.iter().any(|p| p.len() != count) {
+        return Err(SolveError::Tracking("the modes differ in number".into()));
+    }
+    // position[k][c]: the place of curve c among point k's modes.
+    let mut position: Vec<Vec<usize>> = vec![(0..count).collect()];
+    let mut confidence: Vec<Vec<f64>> = vec![vec![1.0; count]];
+    for (k, pair) in points.windows(2).enumerate() {
+        let [before, after] = pair else { continue };
+        let mac: Vec<Vec<f64>> = before
+            .iter()
+            .map(|a| {
+                after
+                    .iter()
+                    .map(|b| synthesis.mac(&a.coefficients, &b.coefficients))
+                    .collect()
+            })
+            .collect();
+        let frequencies =
+            |modes: &[SynthesisMode]| -> Vec<f64> { modes.iter().map(|m| m.frequency).collect() };
+        let assignment = assign_modes(&mac, &frequencies(before), &frequencies(after))
+            .map_err(|why| SolveError::Tracking(format!("at {}: {why}", values[k + 1])))?;
+        let last = &position[k];
+        confidence.push(last.iter().map(|&i| mac[i][assignment[i]]).collect());
+        position.push(last.iter().map(|&i| assignment[i]).collect());
+    }
+    let layout = synthesis.layout();
+    // Curve c's mode at each point.
+    let along = |c: usize| points.iter().zip(&position).map(move |(p, at)| &p[at[c]]);
+    let curves: Vec<TrackedCurve> = (0..count)
+        .map(|c| TrackedCurve {
+            frequencies: along(c).map(|m| m.frequency).collect(),
+            symmetry: along(c).map(|m| m.symmetry).collect(),
+            dominant: along(c).map(|m| m.dominant).collect(),
+            confidence: confidence.iter().map(|row| row[c]).collect(),
+            sorted_index: position.iter().map(|at| at[c]).collect(),
+        })
+        .collect();
+    let sorted = (0..count)
+        .map(|i| points.iter().map(|p| p[i].frequency).collect())
+        .collect();
+    let frequencies: Vec<&[f64]> = curves.iter().map(|c| c.frequencies.as_slice()).collect();
+    let crossings = crossings_of(&frequencies, values);
+    let shape = |c: usize, k: usize| &points[k][position[k][c]].coefficients;
+    let veerings = veerings(&curves, values, |a, b| {
+        synthesis.mac(shape(a.0, a.1), shape(b.0, b.1))
+    });
+    Ok(TrackedSweep {
+        layout,
+        values: values.to_vec(),
+        curves,
+        sorted,
+        crossings,
+        veerings,
+    })
 }
 
 /// The elastic modes at Ω, ascending, one per curve at every speed: at rest (below

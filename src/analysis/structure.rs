@@ -1,127 +1,17 @@
-//! Everything the app shows, computed in one call from a helicopter and the slider values.
-//!
-//! This is the per-frame bundle: when a slider moves, the app calls [`analyse_from`] with the
-//! previous result and draws the new one; nothing else is solved. Its cost is benchmarked
-//! (`cargo bench --bench solve`): `frame_bundle` for everything, `frame_rotor_speed_drag` for
-//! what changes while Ω is dragged.
+//! What the model's structural tables give the app: each component's modes, the convergence
+//! in N, the Structure tab's coupled modes at Ω (the blades recomputed there, exact) and the
+//! Campbell overlay of the Southwell form against the exact blades (PHYSICS.md §18–§19).
 
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 
-use crate::ranges;
-use crate::solver::campbell::{Campbell, Margins, campbell, margins};
-use crate::solver::response::{
-    Method, ResponseCurve, ResponsePoint, ResponseSettings, response_curve,
-};
+use super::AnalysisSettings;
+use crate::solver::response::{ResponseCurve, ResponseSettings};
 use crate::solver::structure::{BladeModes, FuselageBendingMode, PreparedBlade, fuselage_modes};
-use crate::solver::sweep::{Swept, TrackedSweep, sweep};
 use crate::solver::synthesis::{
     BendingModes, BladeModeSource, ComponentModes, StructureCampbell, Synthesis, SynthesisModes,
     structure_campbell,
 };
-use crate::solver::trends::{RotorSpeedTrends, rotor_speed_trends};
-use crate::solver::{
-    Condition, Helicopter, Modes, Parameters, ReducedMatrix, SolveError, linspace, reduced_matrix,
-    solve,
-};
-
-/// Ranges and resolutions of the plots.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub struct AnalysisSettings {
-    /// Rotor speeds of the Campbell diagram and the rotor-speed trends, rad/s.
-    pub rotor_speed_range: (f64, f64),
-    /// Points of the Campbell diagram.
-    pub campbell_points: usize,
-    /// Forcing frequencies of the response curves, rad/s.
-    pub forcing_range: (f64, f64),
-    /// Points of each response curve.
-    pub response_points: usize,
-    /// Points of each trend (figs. 4–6, blade-passage response).
-    pub trend_points: usize,
-    /// Fuselage bending frequencies of fig. 4, rad/s.
-    pub fuselage_range: (f64, f64),
-    /// Southwell coefficients of fig. 5.
-    pub southwell_range: (f64, f64),
-    /// Response station and method; the trend uses `response.case`.
-    pub response: ResponseSettings,
-    /// Half-width of the operating band for the margins, as a fraction of Ω.
-    pub band: f64,
-    /// Bending modes of each component on the structural Campbell overlay (1 …
-    /// [`CONVERGENCE_MODES`] each).
-    #[serde(default = "one_each")]
-    pub structure_modes: BendingModes,
-}
-
-const fn one_each() -> BendingModes {
-    BendingModes::all(1)
-}
-
-impl AnalysisSettings {
-    /// The response curves' forcing frequencies (without 0 in the full method: a free body has
-    /// no steady response to a static force).
-    pub fn forcing_frequencies(&self) -> Vec<f64> {
-        let (from, to) = self.forcing_range;
-        let mut forcing = linspace(from, to, self.response_points);
-        if self.response.method == Method::Full {
-            forcing.retain(|w| *w > 0.0);
-        }
-        forcing
-    }
-
-    /// The same ranges and resolutions (everything but the response settings and the
-    /// structural overlay's modes).
-    pub fn same_grids(&self, other: &Self) -> bool {
-        Self {
-            response: other.response,
-            structure_modes: other.structure_modes,
-            ..*self
-        } == *other
-    }
-}
-
-impl Default for AnalysisSettings {
-    fn default() -> Self {
-        Self {
-            rotor_speed_range: ranges::ROTOR_SPEED,
-            campbell_points: ranges::CAMPBELL_POINTS,
-            forcing_range: ranges::FORCING_FREQUENCY,
-            response_points: ranges::RESPONSE_POINTS,
-            trend_points: ranges::TREND_POINTS,
-            fuselage_range: ranges::FUSELAGE_BENDING_FREQUENCY,
-            southwell_range: ranges::SOUTHWELL,
-            response: ResponseSettings::PAPER,
-            band: ranges::MARGIN_BAND,
-            structure_modes: BendingModes::all(1),
-        }
-    }
-}
-
-/// The whole numerical content of the app at one set of parameters.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct Analysis {
-    /// The parameters solved for.
-    pub parameters: Parameters,
-    /// The ranges and resolutions used.
-    pub settings: AnalysisSettings,
-    /// Natural modes at the current parameters.
-    pub modes: Modes,
-    /// The reduced matrix A13.
-    pub reduced: ReducedMatrix,
-    /// Fig. 2.
-    pub campbell: Campbell,
-    /// The response curve of `settings.response` (its load case, station and method).
-    pub response: ResponseCurve,
-    /// Fig. 4: frequencies against ω_f1.
-    pub fuselage_trend: TrackedSweep,
-    /// Fig. 5: frequencies against K.
-    pub southwell_trend: TrackedSweep,
-    /// Fig. 6 (three-mode against eight-mode) and the cockpit response at the front rotor's
-    /// blade-passage frequency against rotor speed.
-    pub rotor_speed_trends: RotorSpeedTrends,
-    /// Resonance margins around the operating speed (none at Ω = 0).
-    pub margins: Option<Margins>,
-    /// What the structural tables give, if the model has them (PHYSICS.md §18–§19).
-    pub structure: Option<StructureAnalysis>,
-}
+use crate::solver::{Helicopter, Parameters, SolveError, linspace};
 
 /// Bending modes shown per component, and the most used in the convergence.
 pub const STRUCTURE_MODES: usize = 3;
@@ -171,7 +61,7 @@ pub struct CoupledModes {
     /// The same elastic frequencies with the blades by the Southwell form, ascending.
     pub southwell: Vec<f64>,
     /// The response of [`AnalysisSettings::response`] at the analysis's forcing frequencies.
-    pub response: Vec<ResponsePoint>,
+    pub response: ResponseCurve,
     /// The synthesis solved, to draw its modes.
     #[serde(skip)]
     pub synthesis: Synthesis,
@@ -187,6 +77,13 @@ fn prepare(rotor: &crate::model::Rotor) -> Result<Option<PreparedBlade>, SolveEr
 }
 
 impl StructureAnalysis {
+    /// The N-mode model with [`AnalysisSettings::structure_modes`] per component (the blades
+    /// by the Southwell form: [`crate::solver::synthesis::structural_model`]), if every
+    /// component has a structure.
+    pub fn model(&self) -> Option<&Synthesis> {
+        self.southwell.as_ref()
+    }
+
     /// Its Campbell overlay and Southwell-form synthesis, if made for these counts.
     fn campbell_of(&self, counts: BendingModes) -> Option<(StructureCampbell, Synthesis)> {
         let campbell = self
@@ -198,7 +95,7 @@ impl StructureAnalysis {
 
     /// `None` if no component has a structure; parts of `previous` that do not depend on Ω
     /// are reused.
-    fn new(
+    pub(super) fn new(
         helicopter: &Helicopter,
         parameters: &Parameters,
         settings: &AnalysisSettings,
@@ -268,7 +165,7 @@ impl StructureAnalysis {
 }
 
 /// The fuselage's free-free modes from its structure, if it has one.
-fn structural_fuselage_modes(
+pub(super) fn structural_fuselage_modes(
     helicopter: &Helicopter,
 ) -> Result<Option<Vec<FuselageBendingMode>>, SolveError> {
     let fuselage = &helicopter.model.fuselage;
@@ -393,144 +290,4 @@ impl CoupledModes {
             synthesis,
         })
     }
-}
-
-/// An input of the analysis besides the helicopter and the grids: what each output kept from
-/// one analysis to the next declares it depends on, once, in the constants below.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-enum Input {
-    RotorSpeed,
-    FuselageFrequency,
-    /// Both rotors' K.
-    Southwell,
-    StructuralDamping,
-    /// Load case, hub forces, station and method.
-    Response,
-}
-
-impl Input {
-    /// The Campbell diagram: everything but Ω (it sweeps Ω), g_h and the response.
-    const CAMPBELL: &[Self] = &[Self::FuselageFrequency, Self::Southwell];
-    /// Fig. 4 sweeps ω_f1.
-    const FUSELAGE_TREND: &[Self] = &[Self::RotorSpeed, Self::Southwell];
-    /// Fig. 5 sweeps K.
-    const SOUTHWELL_TREND: &[Self] = &[Self::RotorSpeed, Self::FuselageFrequency];
-    /// The blade-passage response against Ω.
-    const ROTOR_SPEED_TRENDS: &[Self] = &[
-        Self::FuselageFrequency,
-        Self::Southwell,
-        Self::StructuralDamping,
-        Self::Response,
-    ];
-    /// The band around Ω.
-    const MARGINS: &[Self] = &[Self::RotorSpeed, Self::FuselageFrequency, Self::Southwell];
-
-    /// Whether this input is the same now as for `before`.
-    fn same(self, before: &Analysis, parameters: &Parameters, settings: &AnalysisSettings) -> bool {
-        let (p, q) = (&before.parameters, parameters);
-        match self {
-            Self::RotorSpeed => p.rotor_speed == q.rotor_speed,
-            Self::FuselageFrequency => p.fuselage_bending_frequency == q.fuselage_bending_frequency,
-            Self::Southwell => {
-                [p.southwell_front, p.southwell_rear] == [q.southwell_front, q.southwell_rear]
-            }
-            Self::StructuralDamping => p.structural_damping == q.structural_damping,
-            Self::Response => before.settings.response == settings.response,
-        }
-    }
-}
-
-/// The margins over the band ±`band` Ω around Ω (none at rest: there is no band).
-fn margins_around(
-    helicopter: &Helicopter,
-    parameters: &Parameters,
-    band: f64,
-) -> Result<Option<Margins>, SolveError> {
-    let omega = parameters.rotor_speed;
-    if Condition::of(omega) != Condition::Rotating {
-        return Ok(None);
-    }
-    let band = (omega * (1.0 - band), omega * (1.0 + band));
-    margins(helicopter, parameters, band, ranges::MARGIN_POINTS).map(Some)
-}
-
-/// Computes everything the app shows.
-pub fn analyse(
-    helicopter: &Helicopter,
-    parameters: &Parameters,
-    settings: &AnalysisSettings,
-) -> Result<Analysis, SolveError> {
-    analyse_from(helicopter, parameters, settings, None)
-}
-
-/// The same as [`analyse`], reusing the parts of `previous` (an analysis of the same helicopter)
-/// whose inputs did not change: dragging Ω leaves the Campbell diagram and the rotor-speed
-/// trends as they were, dragging ω_f1 leaves fig. 4. The result equals a full [`analyse`].
-pub fn analyse_from(
-    helicopter: &Helicopter,
-    parameters: &Parameters,
-    settings: &AnalysisSettings,
-    previous: Option<&Analysis>,
-) -> Result<Analysis, SolveError> {
-    // A changed load case or method only recomputes what depends on them.
-    let previous = previous.filter(|a| a.settings.same_grids(settings));
-    let reuse = |depends: &[Input]| {
-        previous.filter(|a| depends.iter().all(|i| i.same(a, parameters, settings)))
-    };
-    let modes = solve(helicopter, parameters)?;
-    let (lo, hi) = settings.rotor_speed_range;
-    let campbell = match reuse(Input::CAMPBELL) {
-        Some(a) => a.campbell.clone(),
-        None => campbell(
-            helicopter,
-            parameters,
-            &linspace(lo, hi, settings.campbell_points),
-        )?,
-    };
-    let forcing = settings.forcing_frequencies();
-    let response = response_curve(helicopter, &modes, &settings.response, &forcing)?;
-    let n = settings.trend_points;
-    let trend = |swept, (from, to)| sweep(helicopter, parameters, swept, &linspace(from, to, n));
-    let fuselage_trend = match reuse(Input::FUSELAGE_TREND) {
-        Some(a) => a.fuselage_trend.clone(),
-        None => trend(Swept::FuselageFrequency, settings.fuselage_range)?,
-    };
-    let southwell_trend = match reuse(Input::SOUTHWELL_TREND) {
-        Some(a) => a.southwell_trend.clone(),
-        None => trend(Swept::Southwell, settings.southwell_range)?,
-    };
-    let rotor_speed_trends = match reuse(Input::ROTOR_SPEED_TRENDS) {
-        Some(a) => a.rotor_speed_trends.clone(),
-        None => rotor_speed_trends(
-            helicopter,
-            parameters,
-            &settings.response,
-            helicopter.model.rotor.front.blades,
-            &linspace(lo, hi, n),
-        )?,
-    };
-    let margins = match reuse(Input::MARGINS) {
-        Some(a) => a.margins.clone(),
-        None => margins_around(helicopter, parameters, settings.band)?,
-    };
-    let structure = StructureAnalysis::new(
-        helicopter,
-        parameters,
-        settings,
-        &forcing,
-        previous.and_then(|a| a.structure.as_ref()),
-    )?;
-    Ok(Analysis {
-        parameters: *parameters,
-        settings: *settings,
-        reduced: reduced_matrix(helicopter, parameters)?,
-        modes,
-        campbell,
-        response,
-        fuselage_trend,
-        southwell_trend,
-        rotor_speed_trends,
-        margins,
-        structure,
-    })
 }

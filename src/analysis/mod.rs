@@ -1,0 +1,338 @@
+//! Everything the app shows, computed in one call from a helicopter and the slider values.
+//!
+//! This is the per-frame bundle: when a slider moves, the app calls [`analyse_from`] with the
+//! previous result and draws the new one; nothing else is solved. Its cost is benchmarked
+//! (`cargo bench --bench solve`): `frame_bundle` for everything, `frame_rotor_speed_drag` for
+//! what changes while Ω is dragged.
+
+use serde::{Deserialize, Serialize};
+
+mod models;
+mod structure;
+
+pub use self::models::{ForcedMotion, Model, Outputs, forced_motion};
+pub use self::structure::{
+    CONVERGENCE_MODES, CoupledModes, STRUCTURE_CAMPBELL_POINTS, STRUCTURE_MODES, StructureAnalysis,
+};
+use crate::ranges;
+use crate::solver::response::{Method, ResponseSettings};
+use crate::solver::synthesis::BendingModes;
+use crate::solver::{
+    Helicopter, Modes, Parameters, ReducedMatrix, SolveError, linspace, reduced_matrix, solve,
+};
+
+/// Ranges and resolutions of the plots.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct AnalysisSettings {
+    /// Rotor speeds of the Campbell diagram and the rotor-speed trends, rad/s.
+    pub rotor_speed_range: (f64, f64),
+    /// Points of the Campbell diagram.
+    pub campbell_points: usize,
+    /// Forcing frequencies of the response curves, rad/s.
+    pub forcing_range: (f64, f64),
+    /// Points of each response curve.
+    pub response_points: usize,
+    /// Points of each trend (figs. 4–6, blade-passage response).
+    pub trend_points: usize,
+    /// Fuselage bending frequencies of fig. 4, rad/s.
+    pub fuselage_range: (f64, f64),
+    /// Southwell coefficients of fig. 5.
+    pub southwell_range: (f64, f64),
+    /// Response station and method; the trend uses `response.case`.
+    pub response: ResponseSettings,
+    /// Half-width of the operating band for the margins, as a fraction of Ω.
+    pub band: f64,
+    /// Bending modes of each component of the N-mode model (1 … [`CONVERGENCE_MODES`] each).
+    #[serde(default = "one_each")]
+    pub structure_modes: BendingModes,
+    /// The coupled model the plots show.
+    #[serde(default)]
+    pub basis: Basis,
+}
+
+/// Which coupled model the plots show.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Basis {
+    /// The paper's eight coordinates with the model's given modes and the sliders' ω_f1 and K.
+    #[default]
+    Given,
+    /// [`AnalysisSettings::structure_modes`] modes per component from the structural tables
+    /// (PHYSICS.md §19), the paper's model kept as a ghost; the given model where a component
+    /// has no structure.
+    Structure,
+}
+
+const fn one_each() -> BendingModes {
+    BendingModes::all(1)
+}
+
+impl AnalysisSettings {
+    /// The response curves' forcing frequencies (without 0 in the full method: a free body has
+    /// no steady response to a static force).
+    pub fn forcing_frequencies(&self) -> Vec<f64> {
+        let (from, to) = self.forcing_range;
+        let mut forcing = linspace(from, to, self.response_points);
+        if self.response.method == Method::Full {
+            forcing.retain(|w| *w > 0.0);
+        }
+        forcing
+    }
+
+    /// The same ranges and resolutions (everything but the response settings and the
+    /// model's choice).
+    pub fn same_grids(&self, other: &Self) -> bool {
+        Self {
+            response: other.response,
+            structure_modes: other.structure_modes,
+            basis: other.basis,
+            ..*self
+        } == *other
+    }
+}
+
+impl Default for AnalysisSettings {
+    fn default() -> Self {
+        Self {
+            rotor_speed_range: ranges::ROTOR_SPEED,
+            campbell_points: ranges::CAMPBELL_POINTS,
+            forcing_range: ranges::FORCING_FREQUENCY,
+            response_points: ranges::RESPONSE_POINTS,
+            trend_points: ranges::TREND_POINTS,
+            fuselage_range: ranges::FUSELAGE_BENDING_FREQUENCY,
+            southwell_range: ranges::SOUTHWELL,
+            response: ResponseSettings::PAPER,
+            band: ranges::MARGIN_BAND,
+            structure_modes: BendingModes::all(1),
+            basis: Basis::Given,
+        }
+    }
+}
+
+/// The coupled model an analysis's plots come from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Shown {
+    /// The paper's model with the given modes.
+    Given,
+    /// The N-mode model with these modes per component.
+    Structure(BendingModes),
+}
+
+/// The whole numerical content of the app at one set of parameters.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Analysis {
+    /// The parameters solved for.
+    pub parameters: Parameters,
+    /// The ranges and resolutions used.
+    pub settings: AnalysisSettings,
+    /// The model the plots ([`Self::outputs`]) come from.
+    pub shown: Shown,
+    /// The paper model's natural modes at the current parameters.
+    pub modes: Modes,
+    /// The reduced matrix A13.
+    pub reduced: ReducedMatrix,
+    /// The Campbell diagram, the response, the trends and the margins of the shown model.
+    #[serde(flatten)]
+    pub outputs: Outputs,
+    /// With the N-mode model shown: the paper model's, drawn faint to compare.
+    pub ghost: Option<Box<Outputs>>,
+    /// What the structural tables give, if the model has them (PHYSICS.md §18–§19).
+    pub structure: Option<StructureAnalysis>,
+}
+
+impl Analysis {
+    /// The model the plots come from, for the queries that solve it again
+    /// ([`forced_motion`]).
+    pub fn model(&self) -> Model<'_> {
+        match (
+            self.shown,
+            self.structure.as_ref().and_then(StructureAnalysis::model),
+        ) {
+            (Shown::Structure(_), Some(synthesis)) => Model::Structure(synthesis),
+            _ => Model::Given,
+        }
+    }
+
+    /// The paper model's outputs: the shown ones, or the ghost.
+    fn paper(&self) -> &Outputs {
+        self.ghost.as_deref().unwrap_or(&self.outputs)
+    }
+
+    /// The N-mode model's outputs, if shown.
+    fn structural(&self) -> Option<&Outputs> {
+        matches!(self.shown, Shown::Structure(_)).then_some(&self.outputs)
+    }
+}
+
+/// An input of the analysis besides the helicopter and the grids: what each output kept from
+/// one analysis to the next declares it depends on, once, in the constants below.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Input {
+    RotorSpeed,
+    FuselageFrequency,
+    /// Both rotors' K.
+    Southwell,
+    StructuralDamping,
+    /// Load case, hub forces, station and method.
+    Response,
+    /// The N-mode model's modes per component.
+    StructureModes,
+}
+
+/// What each output depends on, for one model.
+struct Dependencies {
+    campbell: &'static [Input],
+    fuselage_trend: &'static [Input],
+    southwell_trend: &'static [Input],
+    rotor_speed_trends: &'static [Input],
+    margins: &'static [Input],
+}
+
+impl Input {
+    /// The paper's model: the Campbell diagram depends on everything but Ω (it sweeps Ω),
+    /// g_h and the response; fig. 4 sweeps ω_f1, fig. 5 K.
+    const GIVEN: Dependencies = Dependencies {
+        campbell: &[Self::FuselageFrequency, Self::Southwell],
+        fuselage_trend: &[Self::RotorSpeed, Self::Southwell],
+        southwell_trend: &[Self::RotorSpeed, Self::FuselageFrequency],
+        rotor_speed_trends: &[
+            Self::FuselageFrequency,
+            Self::Southwell,
+            Self::StructuralDamping,
+            Self::Response,
+        ],
+        margins: &[Self::RotorSpeed, Self::FuselageFrequency, Self::Southwell],
+    };
+    /// The N-mode model takes no ω_f1 or K from the sliders (its structure gives them); its
+    /// fig. 6 is the paper model's (three against eight coordinates).
+    const STRUCTURE: Dependencies = Dependencies {
+        campbell: &[Self::StructureModes],
+        fuselage_trend: &[Self::RotorSpeed, Self::StructureModes],
+        southwell_trend: &[Self::RotorSpeed, Self::StructureModes],
+        rotor_speed_trends: &[
+            Self::FuselageFrequency,
+            Self::Southwell,
+            Self::StructuralDamping,
+            Self::Response,
+            Self::StructureModes,
+        ],
+        margins: &[Self::RotorSpeed, Self::StructureModes],
+    };
+
+    /// Whether this input is the same now as for `before`.
+    fn same(self, before: &Analysis, parameters: &Parameters, settings: &AnalysisSettings) -> bool {
+        let (p, q) = (&before.parameters, parameters);
+        match self {
+            Self::RotorSpeed => p.rotor_speed == q.rotor_speed,
+            Self::FuselageFrequency => p.fuselage_bending_frequency == q.fuselage_bending_frequency,
+            Self::Southwell => {
+                [p.southwell_front, p.southwell_rear] == [q.southwell_front, q.southwell_rear]
+            }
+            Self::StructuralDamping => p.structural_damping == q.structural_damping,
+            Self::Response => before.settings.response == settings.response,
+            Self::StructureModes => before.settings.structure_modes == settings.structure_modes,
+        }
+    }
+}
+
+/// A previous analysis's outputs of one model, and what they were made from.
+#[derive(Clone, Copy)]
+struct Kept<'a> {
+    outputs: &'a Outputs,
+    from: &'a Analysis,
+    parameters: &'a Parameters,
+    settings: &'a AnalysisSettings,
+}
+
+impl<'a> Kept<'a> {
+    fn new(
+        from: &'a Analysis,
+        outputs: &'a Outputs,
+        parameters: &'a Parameters,
+        settings: &'a AnalysisSettings,
+    ) -> Self {
+        Self {
+            outputs,
+            from,
+            parameters,
+            settings,
+        }
+    }
+
+    /// The outputs if none of `depends` changed.
+    fn unless_changed(&self, depends: &[Input]) -> Option<&'a Outputs> {
+        let same = depends
+            .iter()
+            .all(|i| i.same(self.from, self.parameters, self.settings));
+        same.then_some(self.outputs)
+    }
+}
+
+/// Computes everything the app shows.
+pub fn analyse(
+    helicopter: &Helicopter,
+    parameters: &Parameters,
+    settings: &AnalysisSettings,
+) -> Result<Analysis, SolveError> {
+    analyse_from(helicopter, parameters, settings, None)
+}
+
+/// The same as [`analyse`], reusing the parts of `previous` (an analysis of the same helicopter)
+/// whose inputs did not change: dragging Ω leaves the Campbell diagram and the rotor-speed
+/// trends as they were, dragging ω_f1 leaves fig. 4. The result equals a full [`analyse`].
+pub fn analyse_from(
+    helicopter: &Helicopter,
+    parameters: &Parameters,
+    settings: &AnalysisSettings,
+    previous: Option<&Analysis>,
+) -> Result<Analysis, SolveError> {
+    // A changed load case or method only recomputes what depends on them.
+    let previous = previous.filter(|a| a.settings.same_grids(settings));
+    let modes = solve(helicopter, parameters)?;
+    let forcing = settings.forcing_frequencies();
+    let paper = Outputs::given(
+        helicopter,
+        &modes,
+        settings,
+        &forcing,
+        previous.map(|a| Kept::new(a, a.paper(), parameters, settings)),
+    )?;
+    let structure = StructureAnalysis::new(
+        helicopter,
+        parameters,
+        settings,
+        &forcing,
+        previous.and_then(|a| a.structure.as_ref()),
+    )?;
+    let model = structure.as_ref().and_then(StructureAnalysis::model);
+    let (shown, outputs, ghost) = match (settings.basis, model) {
+        (Basis::Structure, Some(synthesis)) => {
+            let outputs = Outputs::structural(
+                helicopter,
+                synthesis,
+                parameters,
+                settings,
+                &forcing,
+                &paper,
+                previous.and_then(|a| Some(Kept::new(a, a.structural()?, parameters, settings))),
+            )?;
+            (
+                Shown::Structure(settings.structure_modes),
+                outputs,
+                Some(Box::new(paper)),
+            )
+        }
+        _ => (Shown::Given, paper, None),
+    };
+    Ok(Analysis {
+        parameters: *parameters,
+        settings: *settings,
+        shown,
+        reduced: reduced_matrix(helicopter, parameters)?,
+        modes,
+        outputs,
+        ghost,
+        structure,
+    })
+}
