@@ -251,30 +251,136 @@ fn the_synthesis_response_is_the_eight_coordinate_direct_solve() {
     }
 }
 
-/// Figs. 4 and 5 (and fig. 2) from the synthesis with one given mode each: the 8-coordinate
-/// sweeps' sorted frequencies.
+/// Every plot of the N-mode model, from the synthesis of one given mode each (the paper's
+/// system), is the paper model's to 1e-10: the Campbell diagram tracked curve for curve with
+/// its S/A, dominant coordinates, crossings, veerings and nP resonances; figs. 4–5 tracked;
+/// the response with each mode's term; the blade-passage response against Ω; the margins;
+/// the forced motion.
 #[test]
-fn synthesis_sweeps_with_one_given_mode_are_the_papers() {
-    use tandem::solver::sweep::{Swept, sweep};
-    use tandem::solver::synthesis::sweep_first_modes;
-    let h = Helicopter::from_toml(presets::TN3849.toml).expect("preset");
-    let p = Parameters::of(&h);
-    let given = ComponentModes::given(&h, &p);
-    for (swept, values) in [
-        (Swept::FuselageFrequency, vec![50.0, 89.2, 140.0]),
-        (Swept::Southwell, vec![0.0, 6.2, 11.0]),
-        (Swept::RotorSpeed, vec![5.0, 20.0, 40.0]),
-    ] {
-        let ours = sweep_first_modes(&h, &given, swept, &values, p.rotor_speed).expect("ours");
-        let paper = sweep(&h, &p, swept, &values).expect("paper");
-        for (k, frequencies) in ours.iter().enumerate() {
-            for (i, f) in frequencies.iter().enumerate() {
-                let expected = paper.sorted[i][k];
-                assert!(
-                    (f - expected).abs() <= 1e-11 * expected,
-                    "{swept:?} {k} {i}: {f}"
-                );
+fn every_n_mode_plot_with_one_given_mode_is_the_papers() {
+    use tandem::analysis::{Model, forced_motion};
+    use tandem::solver::campbell::{campbell, margins};
+    use tandem::solver::sweep::{Swept, TrackedSweep, sweep};
+    use tandem::solver::synthesis::{
+        Synthesis, harmonic_response, synthesis_campbell, synthesis_margins, synthesis_trend,
+    };
+    use tandem::solver::response::{LoadCase, Method, ResponseSettings, response_curve};
+    use tandem::solver::trends::rotor_speed_trends;
+    let close = |a: f64, b: f64, what: &str| {
+        assert!(
+            (a - b).abs() <= 1e-10 * b.abs().max(1e-12),
+            "{what}: {a} against {b}"
+        );
+    };
+    let same_tracking = |ours: &TrackedSweep, paper: &TrackedSweep, what: &str| {
+        assert_eq!(ours.curves.len(), paper.curves.len(), "{what}");
+        for (c, (a, b)) in ours.curves.iter().zip(&paper.curves).enumerate() {
+            for (x, y) in a.frequencies.iter().zip(&b.frequencies) {
+                close(*x, *y, &format!("{what} curve {c}"));
             }
+            assert_eq!(a.symmetry, b.symmetry, "{what} curve {c}");
+            assert_eq!(a.dominant, b.dominant, "{what} curve {c}");
+            assert_eq!(a.sorted_index, b.sorted_index, "{what} curve {c}");
+        }
+        let events = |t: &TrackedSweep| (t.crossings.len(), t.veerings.len());
+        assert_eq!(events(ours), events(paper), "{what}");
+        for (x, y) in ours.crossings.iter().zip(&paper.crossings) {
+            assert_eq!(x.curves, y.curves, "{what}");
+            close(x.at, y.at, what);
+        }
+    };
+    let h = Helicopter::from_toml(presets::TN3849.toml).expect("preset");
+    let p = Parameters::of(&h).with_rotor_speed(30.0);
+    let given = Synthesis::new(&h, &ComponentModes::given(&h, &p)).expect("synthesis");
+
+    let speeds = solver::linspace(0.0, 40.0, 81);
+    let ours = synthesis_campbell(&h, &given, &speeds).expect("ours");
+    let paper = campbell(&h, &p, &speeds).expect("paper");
+    same_tracking(&ours.tracked, &paper.tracked, "Campbell");
+    assert_eq!(ours.intersections.len(), paper.intersections.len());
+    for (x, y) in ours.intersections.iter().zip(&paper.intersections) {
+        assert_eq!((x.curve, x.harmonic), (y.curve, y.harmonic));
+        close(x.rotor_speed, y.rotor_speed, "resonance");
+    }
+    for (x, y) in ours
+        .uncoupled
+        .front_bending
+        .iter()
+        .zip(&paper.uncoupled.front_bending)
+    {
+        close(*x, *y, "uncoupled blade bending");
+    }
+    close(
+        ours.uncoupled.fuselage_bending,
+        paper.uncoupled.fuselage_bending,
+        "fuselage",
+    );
+
+    for (swept, (from, to)) in [
+        (Swept::FuselageFrequency, (40.0, 160.0)),
+        (Swept::Southwell, (0.0, 12.0)),
+    ] {
+        let values = solver::linspace(from, to, 31);
+        let ours = synthesis_trend(&h, &given, swept, &values, 30.0).expect("ours");
+        let paper = sweep(&h, &p, swept, &values).expect("paper");
+        same_tracking(&ours, &paper, &format!("{swept:?}"));
+    }
+
+    let modes = solver::solve(&h, &p).expect("paper modes");
+    let at = given.modes(30.0).expect("modes");
+    for method in [Method::Paper, Method::Full] {
+        let settings = ResponseSettings {
+            case: LoadCase::III,
+            method,
+            ..ResponseSettings::PAPER
+        };
+        let forcing = [10.0, 45.0, 90.0, 170.0];
+        let ours = given
+            .response_curve(&at, &settings, p.structural_damping, &forcing)
+            .expect("ours");
+        let paper = response_curve(&h, &modes, &settings, &forcing).expect("paper");
+        assert_eq!(ours.mode_numbers, paper.mode_numbers);
+        // Each mode's part of the response (P, Q scale with the mode's normalization).
+        for (a, b) in ours.terms.iter().zip(&paper.terms) {
+            let scale = b.in_phase.abs() + b.out_of_phase.abs();
+            assert!(
+                (a.in_phase - b.in_phase).abs() <= 1e-10 * scale
+                    && (a.out_of_phase - b.out_of_phase).abs() <= 1e-10 * scale
+            );
+        }
+        for (a, b) in ours.points.iter().zip(&paper.points) {
+            close(a.amplitude, b.amplitude, "response");
+        }
+        let forced = |model| forced_motion(&h, model, &p, &settings, 88.0).expect("forced");
+        let (a, b) = (forced(Model::Structure(&given)), forced(Model::Given));
+        let largest = b.coordinates.iter().map(|z| z.norm()).fold(0.0, f64::max);
+        for (x, y) in a.coordinates.iter().zip(&b.coordinates) {
+            assert!((x - y).norm() <= 1e-10 * largest, "forced {x} against {y}");
+        }
+        let numbers = |m: &tandem::analysis::ForcedMotion| -> Vec<usize> {
+            m.shares.iter().map(|s| s.0).collect()
+        };
+        assert_eq!(numbers(&a), numbers(&b));
+    }
+
+    let settings = ResponseSettings::PAPER;
+    let speeds = solver::linspace(0.0, 40.0, 21);
+    let ours =
+        harmonic_response(&given, &settings, p.structural_damping, 3, &speeds).expect("ours");
+    let paper = rotor_speed_trends(&h, &p, &settings, 3, &speeds)
+        .expect("paper")
+        .harmonic;
+    assert_eq!(ours.rotor_speeds, paper.rotor_speeds);
+    for (a, b) in ours.points.iter().zip(&paper.points) {
+        close(a.amplitude, b.amplitude, "3P response");
+    }
+
+    let band = (28.5, 31.5);
+    let ours = synthesis_margins(&h, &given, 30.0, band, 11).expect("ours");
+    let paper = margins(&h, &p, band, 11).expect("paper");
+    for (a, b) in ours.modes.iter().zip(&paper.modes) {
+        for (x, y) in a.margins.iter().zip(&b.margins) {
+            close(*x, *y, "margin");
         }
     }
 }

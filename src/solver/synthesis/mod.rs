@@ -16,7 +16,7 @@ pub use self::component_modes::{BendingModes, BladeModeSource, ComponentMode, Co
 pub use self::response::SynthesisForcedMotion;
 pub use self::sweeps::{
     StructureCampbell, harmonic_response, southwell_and_exact, structure_campbell,
-    sweep_first_modes, synthesis_margins,
+    synthesis_margins,
 };
 pub use self::tracking::{
     synthesis_campbell, synthesis_trend, tracked_campbell, tracked_campbell_of,

@@ -6,7 +6,6 @@ use serde::Serialize;
 use super::{BendingModes, BladeModeSource, ComponentModes, Synthesis, frequencies};
 use crate::solver::campbell::{BandSpeeds, Margins, per_rev_lines};
 use crate::solver::response::ResponseSettings;
-use crate::solver::sweep::Swept;
 use crate::solver::trends::{HarmonicResponse, check_harmonic};
 use crate::solver::{Condition, Helicopter, SolveError};
 
@@ -66,29 +65,6 @@ pub fn structure_campbell(
         southwell,
         exact,
     })
-}
-
-/// Figs. 4 and 5 with N modes per component: at each of `values`, the modes varied as
-/// [`ComponentModes::varied`] says (fig. 4 the fuselage's EI scaled to that first frequency,
-/// fig. 5 both blades' first-mode K), the coupled frequencies at `rotor_speed` (ascending,
-/// untracked); [`Swept::RotorSpeed`]: `base` at each speed.
-pub fn sweep_first_modes(
-    helicopter: &Helicopter,
-    base: &ComponentModes,
-    swept: Swept,
-    values: &[f64],
-    rotor_speed: f64,
-) -> Result<Vec<Vec<f64>>, SolveError> {
-    let synthesis = Synthesis::new(helicopter, base)?;
-    values
-        .iter()
-        .map(|&value| match swept {
-            Swept::RotorSpeed => synthesis.frequencies(value),
-            _ => synthesis
-                .restiffened(helicopter, &base.varied(swept, value)?)?
-                .frequencies(rotor_speed),
-        })
-        .collect()
 }
 
 /// The resonance margins of the N-mode model `synthesis` over `band` around the parameters'
