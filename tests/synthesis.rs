@@ -260,11 +260,11 @@ fn the_synthesis_response_is_the_eight_coordinate_direct_solve() {
 fn every_n_mode_plot_with_one_given_mode_is_the_papers() {
     use tandem::analysis::{Model, forced_motion};
     use tandem::solver::campbell::{campbell, margins};
+    use tandem::solver::response::{LoadCase, Method, ResponseSettings, response_curve};
     use tandem::solver::sweep::{Swept, TrackedSweep, sweep};
     use tandem::solver::synthesis::{
         Synthesis, harmonic_response, synthesis_campbell, synthesis_margins, synthesis_trend,
     };
-    use tandem::solver::response::{LoadCase, Method, ResponseSettings, response_curve};
     use tandem::solver::trends::rotor_speed_trends;
     let close = |a: f64, b: f64, what: &str| {
         assert!(

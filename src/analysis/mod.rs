@@ -16,9 +16,10 @@ pub use self::structure::{
 };
 use crate::ranges;
 use crate::solver::response::{Method, ResponseSettings};
-use crate::solver::synthesis::BendingModes;
+use crate::solver::synthesis::{BendingModes, SynthesisModes};
 use crate::solver::{
-    Helicopter, Modes, Parameters, ReducedMatrix, SolveError, linspace, reduced_matrix, solve,
+    Condition, ElasticMode, Helicopter, Modes, Parameters, ReducedMatrix, SolveError, Symmetry,
+    linspace, reduced_matrix, solve,
 };
 
 /// Ranges and resolutions of the plots.
@@ -119,6 +120,26 @@ pub enum Shown {
     Structure(BendingModes),
 }
 
+/// One elastic mode of the shown model, as the mode list shows it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ModeSummary {
+    /// The paper's numbering: 1 the lowest, counted from 3 at rest.
+    pub number: usize,
+    /// ω, rad/s.
+    pub frequency: f64,
+    pub symmetry: Symmetry,
+}
+
+impl From<&ElasticMode> for ModeSummary {
+    fn from(mode: &ElasticMode) -> Self {
+        Self {
+            number: mode.number,
+            frequency: mode.frequency,
+            symmetry: mode.symmetry,
+        }
+    }
+}
+
 /// The whole numerical content of the app at one set of parameters.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Analysis {
@@ -130,6 +151,8 @@ pub struct Analysis {
     pub shown: Shown,
     /// The paper model's natural modes at the current parameters.
     pub modes: Modes,
+    /// With the N-mode model shown: its modes at Ω (the mode list and the mode shape's).
+    pub structural_modes: Option<SynthesisModes>,
     /// The reduced matrix A13.
     pub reduced: ReducedMatrix,
     /// The Campbell diagram, the response, the trends and the margins of the shown model.
@@ -151,6 +174,24 @@ impl Analysis {
         ) {
             (Shown::Structure(_), Some(synthesis)) => Model::Structure(synthesis),
             _ => Model::Given,
+        }
+    }
+
+    /// The shown model's elastic modes at Ω, in the mode list's order.
+    pub fn shown_modes(&self) -> Vec<ModeSummary> {
+        match &self.structural_modes {
+            Some(modes) => {
+                let first = Condition::of(modes.rotor_speed).first_mode_number();
+                let elastic = modes.elastic.iter().enumerate();
+                elastic
+                    .map(|(i, m)| ModeSummary {
+                        number: first + i,
+                        frequency: m.frequency,
+                        symmetry: m.symmetry,
+                    })
+                    .collect()
+            }
+            None => self.modes.elastic.iter().map(ModeSummary::from).collect(),
         }
     }
 
@@ -306,9 +347,9 @@ pub fn analyse_from(
         previous.and_then(|a| a.structure.as_ref()),
     )?;
     let model = structure.as_ref().and_then(StructureAnalysis::model);
-    let (shown, outputs, ghost) = match (settings.basis, model) {
+    let (shown, outputs, structural_modes, ghost) = match (settings.basis, model) {
         (Basis::Structure, Some(synthesis)) => {
-            let outputs = Outputs::structural(
+            let (outputs, modes) = Outputs::structural(
                 helicopter,
                 synthesis,
                 parameters,
@@ -317,13 +358,10 @@ pub fn analyse_from(
                 &paper,
                 previous.and_then(|a| Some(Kept::new(a, a.structural()?, parameters, settings))),
             )?;
-            (
-                Shown::Structure(settings.structure_modes),
-                outputs,
-                Some(Box::new(paper)),
-            )
+            let shown = Shown::Structure(settings.structure_modes);
+            (shown, outputs, Some(modes), Some(Box::new(paper)))
         }
-        _ => (Shown::Given, paper, None),
+        _ => (Shown::Given, paper, None, None),
     };
     Ok(Analysis {
         parameters: *parameters,
@@ -331,6 +369,7 @@ pub fn analyse_from(
         shown,
         reduced: reduced_matrix(helicopter, parameters)?,
         modes,
+        structural_modes,
         outputs,
         ghost,
         structure,

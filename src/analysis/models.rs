@@ -13,7 +13,8 @@ use crate::solver::response::{ResponseCurve, ResponsePoint, ResponseSettings, re
 use crate::solver::shape::Deflections;
 use crate::solver::sweep::{Swept, TrackedSweep, sweep};
 use crate::solver::synthesis::{
-    Synthesis, harmonic_response, synthesis_campbell, synthesis_margins, synthesis_trend,
+    Synthesis, SynthesisModes, harmonic_response, synthesis_campbell, synthesis_margins,
+    synthesis_trend,
 };
 use crate::solver::trends::{RotorSpeedTrends, rotor_speed_trends};
 use crate::solver::{Coefficients, Condition, Helicopter, Modes, Parameters, SolveError, linspace};
@@ -108,8 +109,8 @@ impl Outputs {
         })
     }
 
-    /// The N-mode model `synthesis`'s (fig. 6 the paper model's, from `paper`); the parts of
-    /// `kept` whose inputs did not change are reused.
+    /// The N-mode model `synthesis`'s (fig. 6 the paper model's, from `paper`), and its modes
+    /// at Ω; the parts of `kept` whose inputs did not change are reused.
     pub(super) fn structural(
         helicopter: &Helicopter,
         synthesis: &Synthesis,
@@ -118,7 +119,7 @@ impl Outputs {
         forcing: &[f64],
         paper: &Self,
         kept: Option<Kept<'_>>,
-    ) -> Result<Self, SolveError> {
+    ) -> Result<(Self, SynthesisModes), SolveError> {
         let omega = parameters.rotor_speed;
         let Dependencies {
             campbell: on_campbell,
@@ -177,14 +178,15 @@ impl Outputs {
             parameters.structural_damping,
             forcing,
         )?;
-        Ok(Self {
+        let outputs = Self {
             campbell,
             response,
             fuselage_trend,
             southwell_trend,
             rotor_speed_trends,
             margins,
-        })
+        };
+        Ok((outputs, modes))
     }
 }
 

@@ -49,6 +49,7 @@ impl TandemApp {
             Action::SetHubForces(forces) => self.state.hub_forces = forces,
             Action::ShowMotion(motion) => self.views.mode_shape.motion = motion,
             Action::SetBendingModes(n) => self.state.bending_modes = n,
+            Action::SetBasis(basis) => self.state.basis = basis,
             Action::SetForcingFrequency(frequency) => {
                 self.state.forcing_frequency = frequency;
                 // Picking ω is asking to see the motion there.
@@ -96,7 +97,7 @@ impl TandemApp {
             .compute
             .analysis
             .as_ref()
-            .and_then(|a| a.modes.elastic.iter().position(|m| m.number == number))
+            .and_then(|a| a.shown_modes().iter().position(|m| m.number == number))
         {
             self.state.selected_mode = index;
             self.state.structural_mode = None;

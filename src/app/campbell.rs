@@ -9,10 +9,11 @@ use egui_plot::{
 use super::export::ExportButtons;
 use super::layout;
 use super::style::{
-    HARMONIC, Ink, Sample, curve_mode_number, frequency_ceiling, key_ui, mode_color, mode_style,
+    GHOST, HARMONIC, Ink, Sample, curve_mode_number, frequency_ceiling, key_ui, mode_color,
+    mode_style,
 };
 use super::view::{Action, Inputs, View};
-use crate::analysis::Analysis;
+use crate::analysis::{Analysis, Shown};
 use crate::report::{Format, campbell_report};
 use crate::solver::campbell::Campbell;
 use crate::units::{FrequencyUnit, Units};
@@ -79,16 +80,27 @@ impl View for CampbellView {
             ceiling: frequency_ceiling(state.units.frequency),
             top: analysis.settings.rotor_speed_range.1,
         };
+        let title = match analysis.shown {
+            Shown::Given => {
+                "Campbell diagram (fig. 2): coupled frequencies against rotor speed".to_owned()
+            }
+            Shown::Structure(n) => format!(
+                "Campbell diagram of the N-mode model ({n} bending modes per component, from \
+                 the structure)"
+            ),
+        };
         let buttons = ui
             .horizontal_wrapped(|ui| {
-                ui.label("Campbell diagram (fig. 2): coupled frequencies against rotor speed")
-                    .on_hover_text(HOVER);
+                ui.label(title).on_hover_text(HOVER);
                 ExportButtons::ui(ui, "campbell", "the Campbell diagram", true)
             })
             .inner;
         let forcing_top = analysis.settings.forcing_range.1;
         let ink = Ink::of(ui);
         let mut key = campbell_key(ink).to_vec();
+        if analysis.ghost.is_some() {
+            key.push(ink.ghost_sample());
+        }
         if analysis
             .structure
             .as_ref()
@@ -115,6 +127,9 @@ impl View for CampbellView {
                 .allow_scroll(false)
                 .show(ui, |plot| {
                     band_items(plot, analysis, axes);
+                    if let Some(ghost) = &analysis.ghost {
+                        ghost_items(plot, &ghost.campbell, axes, ink);
+                    }
                     per_rev_items(plot, fan, axes, ink);
                     uncoupled_items(plot, fan, axes, ink);
                     coupled_items(plot, fan, axes, analysis.parameters.rotor_speed, ink);
@@ -319,6 +334,24 @@ fn uncoupled_items(plot: &mut PlotUi<'_>, fan: &Campbell, axes: Axes, ink: Ink) 
         if let Some([x, y]) = axes.point(at, value) {
             plot.text(Text::new("", PlotPoint::new(x, y * 1.04), name));
         }
+    }
+}
+
+/// The paper model's coupled modes behind the N-mode model's, faint.
+fn ghost_items(plot: &mut PlotUi<'_>, fan: &Campbell, axes: Axes, ink: Ink) {
+    for curve in &fan.tracked.curves {
+        let points: PlotPoints = fan
+            .rotor_speeds()
+            .iter()
+            .zip(&curve.frequencies)
+            .filter(|(_, f)| **f > 0.0)
+            .filter_map(|(w, f)| axes.point(*w, *f))
+            .collect();
+        plot.line(
+            Line::new(GHOST, points)
+                .color(ink.ghost())
+                .width(ink.width(1.5)),
+        );
     }
 }
 

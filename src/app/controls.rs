@@ -9,7 +9,7 @@ use super::notices::Notice;
 use super::state::{AppState, Theme};
 use super::style::mode_color;
 use super::view::Action;
-use crate::analysis::Analysis;
+use crate::analysis::{Analysis, Basis, Shown};
 use crate::report::hertz;
 use crate::solver::Parameters;
 use crate::solver::response::{HubForces, LoadCase, Method};
@@ -136,9 +136,13 @@ pub fn controls_ui(ui: &mut Ui, state: &AppState, status: &Status<'_>) -> Vec<Ac
     } else {
         ui.spacing_mut().slider_width = 110.0;
     }
-    sliders_ui(ui, state.units, &mut parameters);
+    let structural = status.analysis.is_some_and(from_structure);
+    sliders_ui(ui, state.units, &mut parameters, structural);
     if parameters != state.parameters {
         actions.push(Action::SetParameters(parameters));
+    }
+    if let Some(analysis) = status.analysis {
+        basis_ui(ui, state, analysis, &mut actions);
     }
     let mut units = state.units;
     units_ui(ui, &mut units);
@@ -201,8 +205,49 @@ fn teaching_buttons_ui(ui: &mut Ui, theme: Theme, actions: &mut Vec<Action>) {
     }
 }
 
+/// Whether the plots show the N-mode model (which takes ω_f1 and K from the structure).
+pub fn from_structure(analysis: &Analysis) -> bool {
+    matches!(analysis.shown, Shown::Structure(_))
+}
+
+const FROM_STRUCTURE_HOVER: &str = "The N-mode model takes ω_f1 and each blade mode's K from \
+    the structural tables (stiffen the fuselage in the data editor; fig. 4 scales its EI, fig. 5 \
+    the blades' first-mode K). Choose \"given modes\" to use the slider";
+const BASIS_HOVER: &str = "Given modes: the paper's eight coordinates, one assumed mode per \
+    component, ω_f1 and K from the sliders. From structure: N bending modes per component \
+    computed from the structural tables (finite elements; blades by the Southwell form with \
+    each mode's Rayleigh K; N on the Structure tab), every plot from it and the paper's model \
+    drawn faint to compare";
+
+/// The coupled model every plot shows, where the model has every component's structure.
+fn basis_ui(ui: &mut Ui, state: &AppState, analysis: &Analysis, actions: &mut Vec<Action>) {
+    let available = analysis
+        .structure
+        .as_ref()
+        .and_then(|s| s.model())
+        .is_some();
+    if !available {
+        return;
+    }
+    let mut basis = state.basis;
+    ui.horizontal_wrapped(|ui| {
+        ui.label("Model:").on_hover_text(BASIS_HOVER);
+        ui.radio_value(&mut basis, Basis::Given, "given modes")
+            .on_hover_text(BASIS_HOVER);
+        ui.radio_value(
+            &mut basis,
+            Basis::Structure,
+            format!("from structure, N = {}", state.bending_modes),
+        )
+        .on_hover_text(BASIS_HOVER);
+    });
+    if basis != state.basis {
+        actions.push(Action::SetBasis(basis));
+    }
+}
+
 /// The projector view's bar: the four sliders in two columns.
-pub fn compact_sliders_ui(ui: &mut Ui, state: &AppState) -> Vec<Action> {
+pub fn compact_sliders_ui(ui: &mut Ui, state: &AppState, structural: bool) -> Vec<Action> {
     let mut parameters = state.parameters;
     let units = state.units;
     ui.columns(2, |columns| {
@@ -211,8 +256,12 @@ pub fn compact_sliders_ui(ui: &mut Ui, state: &AppState) -> Vec<Action> {
             column.spacing_mut().slider_width = (column.available_width() - 190.0).max(60.0);
         }
         rotor_speed_ui(&mut columns[0], units, &mut parameters);
-        fuselage_ui(&mut columns[0], units, &mut parameters);
-        southwell_ui(&mut columns[1], &mut parameters);
+        given_only_ui(&mut columns[0], structural, |ui| {
+            fuselage_ui(ui, units, &mut parameters);
+        });
+        given_only_ui(&mut columns[1], structural, |ui| {
+            southwell_ui(ui, &mut parameters);
+        });
         damping_ui(&mut columns[1], &mut parameters);
     });
     if parameters == state.parameters {
@@ -222,12 +271,22 @@ pub fn compact_sliders_ui(ui: &mut Ui, state: &AppState) -> Vec<Action> {
     }
 }
 
-fn sliders_ui(ui: &mut Ui, units: Units, p: &mut Parameters) {
+fn sliders_ui(ui: &mut Ui, units: Units, p: &mut Parameters, structural: bool) {
     rotor_speed_ui(ui, units, p);
     rotor_speed_readout_ui(ui, units, p);
-    fuselage_ui(ui, units, p);
-    southwell_ui(ui, p);
+    given_only_ui(ui, structural, |ui| {
+        fuselage_ui(ui, units, p);
+        southwell_ui(ui, p);
+    });
     damping_ui(ui, p);
+}
+
+/// The sliders of the given modes' ω_f1 and K: greyed out, saying why, while the N-mode model
+/// is shown.
+fn given_only_ui(ui: &mut Ui, structural: bool, add: impl FnOnce(&mut Ui)) {
+    ui.add_enabled_ui(!structural, add)
+        .response
+        .on_disabled_hover_text(FROM_STRUCTURE_HOVER);
 }
 
 fn rotor_speed_ui(ui: &mut Ui, units: Units, p: &mut Parameters) {
@@ -468,7 +527,7 @@ fn modes_ui(ui: &mut Ui, state: &AppState, analysis: &Analysis, actions: &mut Ve
     ui.label(RichText::new("Natural modes").strong())
         .on_hover_text("Coupled elastic modes at the current Ω; click one to show its shape");
     let omega = analysis.parameters.rotor_speed;
-    for (i, mode) in analysis.modes.elastic.iter().enumerate() {
+    for (i, mode) in analysis.shown_modes().into_iter().enumerate() {
         ui.horizontal(|ui| {
             // The mode's colour in every plot.
             let (swatch, _) = ui.allocate_exact_size(egui::vec2(12.0, 12.0), egui::Sense::hover());

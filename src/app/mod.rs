@@ -92,6 +92,7 @@ struct Solved {
     hub_forces: HubForces,
     method: Method,
     bending_modes: crate::solver::synthesis::BendingModes,
+    basis: analysis::Basis,
 }
 
 /// The app: state, the current model and the analysis of the current state.
@@ -246,6 +247,7 @@ impl TandemApp {
             case: self.state.case,
             hub_forces: self.state.hub_forces,
             bending_modes: self.state.bending_modes,
+            basis: self.state.basis,
             method: self.state.method,
         };
         if self.compute.computed == Some(inputs) {
@@ -259,6 +261,7 @@ impl TandemApp {
                 method: inputs.method,
             },
             structure_modes: inputs.bending_modes,
+            basis: inputs.basis,
             ..AnalysisSettings::default()
         };
         let start = web_time::Instant::now();
@@ -276,7 +279,7 @@ impl TandemApp {
         self.compute.computed = Some(inputs);
         match result {
             Ok(analysis) => {
-                let modes = analysis.modes.elastic.len();
+                let modes = analysis.shown_modes().len();
                 self.state.selected_mode = self.state.selected_mode.min(modes.saturating_sub(1));
                 // A structural mode stays drawn while the synthesis has one at that index.
                 let structural = analysis
@@ -440,8 +443,14 @@ impl TandemApp {
             });
         });
         layout::record(&ctx, "tabs", bar.response.rect);
-        let bottom = egui::Panel::bottom("presentation_sliders")
-            .show(ui, |ui| controls::compact_sliders_ui(ui, &self.state));
+        let bottom = egui::Panel::bottom("presentation_sliders").show(ui, |ui| {
+            let structural = self
+                .compute
+                .analysis
+                .as_ref()
+                .is_some_and(controls::from_structure);
+            controls::compact_sliders_ui(ui, &self.state, structural)
+        });
         layout::record(&ctx, "controls", bottom.response.rect);
         actions.extend(bottom.inner);
         actions

@@ -9,12 +9,11 @@ use super::layout;
 use super::machine::{Drawn, REAR_MAST, machine_items, marks_items, shape_items};
 use super::style::{Ink, mode_color};
 use super::view::{Action, Inputs, Motion, View};
-use crate::analysis::CoupledModes;
-use crate::solver::response::{ForcedMotion, forced_motion};
+use crate::analysis::{ForcedMotion, Model, Shown, forced_motion};
 use crate::solver::shape::{
     Component, EnergyShares, ModeShape, energy_shares, energy_shares_of, mode_shape, shape_of,
 };
-use crate::solver::synthesis::SynthesisMode;
+use crate::solver::synthesis::{Synthesis, SynthesisMode};
 use crate::solver::{Coefficients, Condition, DOF, ElasticMode};
 
 /// The mode-shape panel's own state.
@@ -76,26 +75,60 @@ const ENERGY_HOVER: &str =
 /// Range of the scale slider, in.
 pub const AMPLITUDE_RANGE: (f64, f64) = (5.0, 120.0);
 
+/// An N-mode model's coupled modes at Ω, and how the title names them.
+struct StructuralModes<'a> {
+    synthesis: &'a Synthesis,
+    modes: &'a [SynthesisMode],
+    /// "N = 3 per component" and, for the Structure tab's, "exact blades".
+    what: String,
+}
+
+impl<'a> StructuralModes<'a> {
+    /// The Structure tab's chosen mode (the blades recomputed at Ω), or else the mode of the
+    /// N-mode model the plots show, if either.
+    fn chosen(inputs: Inputs<'a>) -> Option<(Self, usize)> {
+        let analysis = inputs.analysis;
+        let tab = inputs.state.structural_mode.and_then(|i| {
+            let coupled = analysis.structure.as_ref()?.coupled.as_ref()?;
+            let modes = Self {
+                synthesis: &coupled.synthesis,
+                modes: &coupled.modes.elastic,
+                what: format!("N = {} per component, exact blades", coupled.bending_modes),
+            };
+            Some((modes, i))
+        });
+        let shown = || match (analysis.model(), &analysis.structural_modes, analysis.shown) {
+            (Model::Structure(synthesis), Some(modes), Shown::Structure(n)) => Some((
+                Self {
+                    synthesis,
+                    modes: &modes.elastic,
+                    what: format!("N = {n} per component"),
+                },
+                inputs.state.selected_mode,
+            )),
+            _ => None,
+        };
+        tab.or_else(shown)
+            .filter(|(modes, i)| *i < modes.modes.len())
+    }
+}
+
 impl View for ModeShapeView {
     fn ui(&mut self, ui: &mut Ui, inputs: Inputs<'_>) -> Vec<Action> {
-        let Some(selected) = inputs
+        let structural = StructuralModes::chosen(inputs);
+        let selected = inputs
             .analysis
             .modes
             .elastic
-            .get(inputs.state.selected_mode)
-        else {
-            ui.label("No elastic mode");
-            return Vec::new();
-        };
-        // A coupled mode of the N-mode synthesis, if one is chosen on the Structure tab.
-        let structural = inputs.state.structural_mode.and_then(|i| {
-            let coupled = inputs.analysis.structure.as_ref()?.coupled.as_ref()?;
-            coupled.modes.elastic.get(i).map(|mode| (coupled, i, mode))
-        });
-        let title = match (self.motion, structural) {
-            (Motion::Mode, Some((coupled, i, mode))) => structural_title(inputs, coupled, i, mode),
-            (Motion::Mode, None) => mode_title(inputs, selected),
-            (Motion::Forced, _) => forced_title(inputs),
+            .get(inputs.state.selected_mode);
+        let title = match (self.motion, &structural, selected) {
+            (Motion::Mode, Some((modes, i)), _) => structural_title(inputs, modes, *i),
+            (Motion::Mode, None, Some(mode)) => mode_title(inputs, mode),
+            (Motion::Mode, None, None) => {
+                ui.label("No elastic mode");
+                return Vec::new();
+            }
+            (Motion::Forced, _, _) => forced_title(inputs),
         };
         let buttons = ui
             .horizontal_wrapped(|ui| {
@@ -117,12 +150,13 @@ impl View for ModeShapeView {
             }
         });
         let time = ui.input(|i| i.time);
-        let shapes = match (self.motion, structural) {
-            (Motion::Mode, Some((coupled, i, _))) => {
-                self.structural_shapes_ui(ui, inputs, coupled, i, time)
+        let shapes = match (self.motion, &structural, selected) {
+            (Motion::Mode, Some((modes, i)), _) => {
+                self.structural_shapes_ui(ui, inputs, modes, *i, time)
             }
-            (Motion::Mode, None) => self.mode_shapes_ui(ui, inputs, selected, time),
-            (Motion::Forced, _) => self.forced_shapes_ui(ui, inputs, time),
+            (Motion::Mode, None, Some(mode)) => self.mode_shapes_ui(ui, inputs, mode, time),
+            (Motion::Mode, None, None) => Vec::new(),
+            (Motion::Forced, _, _) => self.forced_shapes_ui(ui, inputs, time),
         };
         if self.playing {
             ui.ctx().request_repaint();
@@ -150,15 +184,13 @@ fn mode_title(inputs: Inputs<'_>, mode: &ElasticMode) -> String {
     )
 }
 
-fn structural_title(
-    inputs: Inputs<'_>,
-    coupled: &CoupledModes,
-    index: usize,
-    mode: &SynthesisMode,
-) -> String {
+fn structural_title(inputs: Inputs<'_>, modes: &StructuralModes<'_>, index: usize) -> String {
     let omega = inputs.analysis.parameters.rotor_speed;
+    let Some(mode) = modes.modes.get(index) else {
+        return String::new();
+    };
     format!(
-        "Mode {} ({:?}) at {}, N = {} per component",
+        "Mode {} ({:?}) at {}, {}",
         Condition::of(omega).first_mode_number() + index,
         mode.symmetry,
         inputs
@@ -166,7 +198,7 @@ fn structural_title(
             .units
             .frequency
             .format(mode.frequency, omega, 2),
-        coupled.bending_modes
+        modes.what
     )
 }
 
@@ -270,13 +302,12 @@ impl ModeShapeView {
         &self,
         ui: &mut Ui,
         inputs: Inputs<'_>,
-        coupled: &CoupledModes,
+        structural: &StructuralModes<'_>,
         index: usize,
         time: f64,
     ) -> Vec<Drawn> {
         let helicopter = inputs.helicopter;
-        let synthesis = &coupled.synthesis;
-        let modes = &coupled.modes.elastic;
+        let (synthesis, modes) = (structural.synthesis, structural.modes);
         let first = Condition::of(inputs.analysis.parameters.rotor_speed).first_mode_number();
         let drawn: Vec<(usize, &SynthesisMode)> = if self.superpose {
             modes.iter().enumerate().collect()
@@ -355,11 +386,20 @@ impl ModeShapeView {
             return Vec::new();
         }
         let settings = &analysis.settings.response;
+        let motion = forced_motion(
+            helicopter,
+            analysis.model(),
+            &analysis.parameters,
+            settings,
+            w,
+        );
         let ForcedMotion {
             coordinates: q,
+            deflections: [real, imaginary],
             station: cockpit,
             shares,
-        } = match forced_motion(helicopter, &analysis.modes, settings, w) {
+            ..
+        } = match motion {
             Ok(motion) => motion,
             Err(e) => {
                 ui.label(format!("No forced motion: {e}"));
@@ -392,15 +432,15 @@ impl ModeShapeView {
         } else {
             0.0
         };
-        let turn = nalgebra::Complex::from_polar(scale, phase);
-        let coefficients = Coefficients(std::array::from_fn(|i| (q[i] * turn).re));
+        // Re[q e^{iφ}] scaled: Re q cos φ − Im q sin φ.
+        let (cos, sin) = (scale * phase.cos(), scale * phase.sin());
         let color = shares
             .first()
             .map_or(Ink::of(ui).strong, |(number, _)| mode_color(*number));
         vec![Drawn {
             name: "forced motion".into(),
             color,
-            shape: mode_shape(helicopter, &coefficients),
+            shape: shape_of(helicopter, &real.combined(cos, &imaginary, -sin)),
             overlay: false,
         }]
     }

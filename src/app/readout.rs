@@ -1,8 +1,10 @@
 //! The result as text: the page's readout (for screen readers and the browser test) and a mode's
 //! label in the mode list.
 
+use std::fmt::Write as _;
+
 use super::Analysis;
-use crate::solver::ElasticMode;
+use crate::analysis::{ModeSummary, Shown};
 use crate::units::{FrequencyUnit, Units};
 
 /// The current result as text: the parameters and each mode's label.
@@ -19,7 +21,10 @@ pub fn readout(analysis: &Analysis, units: Units) -> String {
         s.case_label(),
         s.method
     );
-    for mode in &analysis.modes.elastic {
+    if let Shown::Structure(n) = analysis.shown {
+        let _ = write!(text, ", N-mode model ({n} per component)");
+    }
+    for mode in analysis.shown_modes() {
         text.push('\n');
         text.push_str(&mode_label(mode, p.rotor_speed, units));
     }
@@ -28,7 +33,8 @@ pub fn readout(analysis: &Analysis, units: Units) -> String {
 
 /// The text of a mode in the mode list: number, S/A, frequency in the chosen unit and, unless
 /// that is per-rev already, per-rev.
-pub fn mode_label(mode: &ElasticMode, rotor_speed: f64, units: Units) -> String {
+pub fn mode_label(mode: impl Into<ModeSummary>, rotor_speed: f64, units: Units) -> String {
+    let mode = mode.into();
     let unit = units.frequency.at(rotor_speed);
     let per_rev = crate::report::per_rev(mode.frequency, rotor_speed)
         .filter(|_| unit != FrequencyUnit::PerRev)

@@ -6,8 +6,9 @@ use serde::{Deserialize, Serialize};
 
 use super::export::ExportButtons;
 use super::layout;
-use super::style::{HARMONIC, Ink, Sample, key_ui, mode_color};
+use super::style::{GHOST, HARMONIC, Ink, Sample, key_ui, mode_color};
 use super::view::{Action, Inputs, View};
+use crate::analysis::Shown;
 use crate::report::{Format, response_report};
 use crate::solver::response::ResponseCurve;
 
@@ -57,8 +58,12 @@ impl View for ResponseView {
         let curve = &analysis.outputs.response;
         let buttons = ui
             .horizontal_wrapped(|ui| {
+                let model = match analysis.shown {
+                    Shown::Given => String::new(),
+                    Shown::Structure(n) => format!(", N-mode model (N = {n})"),
+                };
                 ui.label(format!(
-                    "Cockpit response, {}, g = {}",
+                    "Cockpit response, {}, g = {}{model}",
                     curve.settings.case_label(),
                     curve.damping
                 ))
@@ -75,7 +80,7 @@ impl View for ResponseView {
             x_scale: unit.scale(omega).unwrap_or(1.0),
             log: self.log_amplitude,
         };
-        let selected = analysis.modes.elastic.get(state.selected_mode);
+        let selected = analysis.shown_modes().get(state.selected_mode).copied();
         let ink = Ink::of(ui);
         key_ui(ui, &self.key(inputs, ink));
         let (plot, area) = layout::region(ui, |ui| {
@@ -90,10 +95,14 @@ impl View for ResponseView {
                 .allow_scroll(false)
                 .show(ui, |plot| {
                     marker_items(plot, inputs, axes, ink);
+                    if let Some(ghost) = &analysis.ghost {
+                        ghost_item(plot, &ghost.response, axes, ink);
+                    }
                     curve_items(plot, curve, axes, ink);
                     structural_items(plot, inputs, axes, ink);
                     if let Some(mode) = selected {
-                        selected_mode_item(plot, curve, axes, ink, (state.selected_mode, mode));
+                        let number = mode.number;
+                        selected_mode_item(plot, curve, axes, ink, (state.selected_mode, number));
                     }
                     plot.pointer_coordinate()
                 })
@@ -125,11 +134,11 @@ fn selected_mode_item(
     curve: &crate::solver::response::ResponseCurve,
     axes: Axes,
     ink: Ink,
-    (index, mode): (usize, &crate::solver::ElasticMode),
+    (index, number): (usize, usize),
 ) {
     plot.line(
         Line::new(
-            format!("mode {} alone", mode.number),
+            format!("mode {number} alone"),
             axes.series(curve, |i| {
                 curve
                     .terms_at(i)
@@ -137,7 +146,7 @@ fn selected_mode_item(
                     .map_or(0.0, crate::solver::response::ModalTerm::amplitude)
             }),
         )
-        .color(mode_color(mode.number))
+        .color(mode_color(number))
         .style(LineStyle::Dotted { spacing: 4.0 })
         .width(ink.width(2.0)),
     );
@@ -175,8 +184,7 @@ impl ResponseView {
         }
         if let Some(mode) = inputs
             .analysis
-            .modes
-            .elastic
+            .shown_modes()
             .get(inputs.state.selected_mode)
         {
             let color = mode_color(mode.number);
@@ -188,6 +196,10 @@ impl ResponseView {
         }
         if let Some(coupled) = coupled(inputs) {
             key.push((line(ink.text, 2.5, true), structural_name(coupled)));
+        }
+        if inputs.analysis.ghost.is_some() {
+            let (sample, name) = ink.ghost_sample();
+            key.push((sample, name.to_owned()));
         }
         key.push((line(HARMONIC, 2.0, false), "2P, blade passage".into()));
         if inputs.state.forcing_frequency.is_some() {
@@ -201,7 +213,7 @@ impl ResponseView {
 /// forced motion's frequency if one was picked.
 fn marker_items(plot: &mut PlotUi<'_>, inputs: Inputs<'_>, axes: Axes, ink: Ink) {
     let analysis = inputs.analysis;
-    for mode in &analysis.modes.elastic {
+    for mode in analysis.shown_modes() {
         plot.vline(
             VLine::new("natural frequencies", mode.frequency * axes.x_scale)
                 .style(LineStyle::Dashed { length: 5.0 })
@@ -240,7 +252,10 @@ fn coupled(inputs: Inputs<'_>) -> Option<&crate::analysis::CoupledModes> {
 /// The N-mode curve's name: its modes come from the structural tables, so it differs from the
 /// paper's curve by N and by those modes unless the given ones are the tables' own.
 fn structural_name(coupled: &crate::analysis::CoupledModes) -> String {
-    format!("|φ| from structure, N = {}", coupled.bending_modes)
+    format!(
+        "|φ| from structure, N = {}, exact blades",
+        coupled.bending_modes
+    )
 }
 
 /// The amplitude by the N-mode synthesis from the structural tables (exact blades), dashed:
@@ -264,6 +279,15 @@ fn structural_items(plot: &mut PlotUi<'_>, inputs: Inputs<'_>, axes: Axes, ink: 
 }
 
 /// Amplitude, and on a linear scale the in-phase and out-of-phase parts.
+/// The paper model's amplitude behind the N-mode model's, faint.
+fn ghost_item(plot: &mut PlotUi<'_>, curve: &ResponseCurve, axes: Axes, ink: Ink) {
+    plot.line(
+        Line::new(GHOST, axes.series(curve, |i| curve.points[i].amplitude))
+            .width(ink.width(1.5))
+            .color(ink.ghost()),
+    );
+}
+
 fn curve_items(plot: &mut PlotUi<'_>, curve: &ResponseCurve, axes: Axes, ink: Ink) {
     plot.line(
         Line::new(

@@ -8,10 +8,12 @@ use serde::{Deserialize, Serialize};
 
 use super::state::AppState;
 use super::views::Views;
+use crate::analysis::Basis;
 use crate::model::ModelFile;
 use crate::presets;
 use crate::solver::Helicopter;
 use crate::solver::response::{HubForce, HubForces, LoadCase, Method};
+use crate::solver::synthesis::BendingModes;
 use crate::solver::{self, Parameters};
 use crate::units::{FrequencyUnit, RotorSpeedUnit, Units};
 
@@ -137,6 +139,9 @@ struct Link {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     fw: Option<f64>,
     mode: usize,
+    /// The N-mode model's modes per component, when the plots show it.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    nm: Option<String>,
     fu: FrequencyUnit,
     su: RotorSpeedUnit,
     /// The edited model: JSON, deflated, base64url.
@@ -171,6 +176,7 @@ pub fn to_fragment(state: &AppState) -> Result<String, String> {
         method: state.method,
         fw: state.forcing_frequency,
         mode: state.selected_mode,
+        nm: (state.basis == Basis::Structure).then(|| state.bending_modes.to_string()),
         fu: state.units.frequency,
         su: state.units.rotor_speed,
         model: edited.then(|| encode_model(&state.model)).transpose()?,
@@ -226,7 +232,21 @@ pub fn from_fragment(fragment: &str) -> Result<Restored, String> {
     let helicopter = Helicopter::new(&model)
         .map_err(|e| fail(format!("model: {}", e.to_string().replace('\n', "; "))))?;
     let defaults = AppState::for_preset(&preset, &helicopter);
+    let structure = link
+        .nm
+        .as_deref()
+        .map(|text| {
+            text.parse::<BendingModes>()
+                .map_err(|e| fail(format!("nm: {e}")))
+        })
+        .transpose()?;
     let state = AppState {
+        bending_modes: structure.unwrap_or(defaults.bending_modes),
+        basis: if structure.is_some() {
+            Basis::Structure
+        } else {
+            Basis::Given
+        },
         parameters: Parameters {
             rotor_speed: link.omega,
             fuselage_bending_frequency: link.wf,

@@ -4,6 +4,7 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::analysis::Basis;
 use crate::model::ModelFile;
 use crate::presets::Preset;
 use crate::solver::response::{HubForces, LoadCase, Method};
@@ -36,7 +37,11 @@ pub struct AppState {
     /// tables).
     #[serde(default = "one_mode")]
     pub bending_modes: BendingModes,
-    /// Index of the selected elastic mode at the current Ω.
+    /// The coupled model the plots show: the paper's (given modes) or the N-mode model of
+    /// [`Self::bending_modes`] (a model with every component's structure).
+    #[serde(default)]
+    pub basis: Basis,
+    /// Index of the selected elastic mode of the shown model at the current Ω.
     pub selected_mode: usize,
     /// Index of the coupled mode of the N-mode synthesis drawn instead (a model with
     /// structural tables), chosen on the Structure tab; none: the paper's model's.
@@ -65,6 +70,7 @@ impl AppState {
             method: Method::Paper,
             forcing_frequency: None,
             bending_modes: BendingModes::all(1),
+            basis: Basis::Given,
             selected_mode: 0,
             structural_mode: None,
             units: Units::default(),

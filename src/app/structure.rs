@@ -8,7 +8,7 @@ use egui_plot::{Line, Plot, Points};
 use super::layout;
 use super::style::{Ink, mode_color, mode_style};
 use super::view::{Action, Inputs};
-use crate::analysis::{CONVERGENCE_MODES, CoupledModes, StructureAnalysis};
+use crate::analysis::{Basis, CONVERGENCE_MODES, CoupledModes, StructureAnalysis};
 use crate::report::significant;
 use crate::solver::Condition;
 use crate::solver::structure::BladeModes;
@@ -45,6 +45,23 @@ pub fn structure_ui(ui: &mut Ui, inputs: Inputs<'_>) -> Vec<Action> {
     bending_modes_ui(ui, &mut n);
     if n != inputs.state.bending_modes {
         actions.push(Action::SetBendingModes(n));
+    }
+    if structure.model().is_some() {
+        let mut everywhere = inputs.state.basis == Basis::Structure;
+        let hover = "Every plot (Campbell diagram, response, mode shape, trends, margins) from \
+            this N-mode model, blades by the Southwell form, the paper's model faint behind it";
+        if ui
+            .checkbox(&mut everywhere, "use this model in every plot")
+            .on_hover_text(hover)
+            .changed()
+        {
+            let basis = if everywhere {
+                Basis::Structure
+            } else {
+                Basis::Given
+            };
+            actions.push(Action::SetBasis(basis));
+        }
     }
     // Both ways: the table may be wider than a narrow panel; the plots never are.
     egui::ScrollArea::both()

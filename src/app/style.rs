@@ -75,6 +75,9 @@ pub fn curve_mode_number(curve: &TrackedCurve, values: &[f64], current: f64) -> 
         .map_or(0, |index| index + 1)
 }
 
+/// The name of the paper model's ghost curves.
+pub const GHOST: &str = "paper's model (given modes)";
+
 /// The colours that are not a mode's, from the theme: dark on light, light on dark.
 #[derive(Debug, Clone, Copy)]
 pub struct Ink {
@@ -89,6 +92,23 @@ pub struct Ink {
 }
 
 impl Ink {
+    /// The paper model's curves behind the N-mode model's: faint, thin.
+    pub fn ghost(self) -> Color32 {
+        self.weak.gamma_multiply(0.55)
+    }
+
+    /// The ghost's key entry.
+    pub fn ghost_sample(self) -> (Sample, &'static str) {
+        (
+            Sample::Line {
+                color: self.ghost(),
+                width: 1.5,
+                dashed: false,
+            },
+            GHOST,
+        )
+    }
+
     /// The theme's colours and the view's line thickness ([`set_line_thickness`]).
     pub fn of(ui: &egui::Ui) -> Self {
         let visuals = ui.visuals();

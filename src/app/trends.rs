@@ -6,10 +6,11 @@ use egui_plot::{Line, LineStyle, Plot, PlotPoints, PlotUi, VLine};
 
 use super::export::ExportButtons;
 use super::layout;
-use super::style::{Ink, curve_mode_number, frequency_ceiling, mode_color, mode_style};
+use super::style::{GHOST, Ink, curve_mode_number, frequency_ceiling, mode_color, mode_style};
 use super::view::{Action, Inputs};
+use crate::analysis::Model;
 use crate::solver::sweep::TrackedSweep;
-use crate::solver::trends::RotorSpeedTrends;
+use crate::solver::trends::{HarmonicResponse, RotorSpeedTrends};
 use crate::units::Units;
 
 const BLADE_PASSAGE_HOVER: &str = "The vibration a designer sees across the rpm range: the \
@@ -32,40 +33,44 @@ pub fn trends_ui(ui: &mut Ui, inputs: Inputs<'_>) -> Vec<Action> {
     let area = ui.available_rect_before_wrap();
     let cells = layout::grid(area, 2, 2, layout::GAP);
     let trends = &analysis.outputs.rotor_speed_trends;
+    let ghost = analysis.ghost.as_deref();
+    // The N-mode model's own ω_f1 and K (its structure's), the paper model's the sliders'.
+    let (current_fuselage, current_southwell, fig4) = match analysis.model() {
+        Model::Structure(synthesis) => {
+            let modes = synthesis.component_modes();
+            (
+                modes.fuselage.first().map_or(0.0, |m| m.frequency),
+                modes.front.first().map_or(0.0, |m| m.southwell),
+                "Fig. 4: against ω_f1 (the fuselage's EI scaled)",
+            )
+        }
+        Model::Given => (
+            p.fuselage_bending_frequency,
+            p.southwell_front,
+            "Fig. 4: against fuselage frequency ω_f1",
+        ),
+    };
     let fuselage_scale = units.frequency.absolute().scale(omega).unwrap_or(1.0);
     let plots: [Cell<'_>; 4] = [
-        (
-            "trends.fig4",
-            "Fig. 4: against fuselage frequency ω_f1".to_owned(),
-            None,
-            &|ui| {
-                let scales = (fuselage_scale, y_scale);
-                let current = p.fuselage_bending_frequency;
-                sweep_plot(
-                    ui,
-                    "fig4",
-                    &analysis.outputs.fuselage_trend,
-                    scales,
-                    current,
-                    unit.symbol(),
-                );
-            },
-        ),
+        ("trends.fig4", fig4.to_owned(), None, &|ui| {
+            let sweeps = (
+                &analysis.outputs.fuselage_trend,
+                ghost.map(|g| &g.fuselage_trend),
+            );
+            let scales = (fuselage_scale, y_scale);
+            sweep_plot(ui, "fig4", sweeps, scales, current_fuselage, unit.symbol());
+        }),
         (
             "trends.fig5",
             "Fig. 5: against Southwell coefficient K".to_owned(),
             None,
             &|ui| {
-                let scales = (1.0, y_scale);
-                let current = p.southwell_front;
-                sweep_plot(
-                    ui,
-                    "fig5",
+                let sweeps = (
                     &analysis.outputs.southwell_trend,
-                    scales,
-                    current,
-                    unit.symbol(),
+                    ghost.map(|g| &g.southwell_trend),
                 );
+                let scales = (1.0, y_scale);
+                sweep_plot(ui, "fig5", sweeps, scales, current_southwell, unit.symbol());
             },
         ),
         (
@@ -82,7 +87,10 @@ pub fn trends_ui(ui: &mut Ui, inputs: Inputs<'_>) -> Vec<Action> {
                 analysis.settings.response.case.name()
             ),
             Some(BLADE_PASSAGE_HOVER),
-            &|ui| blade_passage_plot(ui, trends, units, omega),
+            &|ui| {
+                let ghost = ghost.map(|g| &g.rotor_speed_trends.harmonic);
+                blade_passage_plot(ui, (&trends.harmonic, ghost), units, omega);
+            },
         ),
     ];
     for (cell, (name, title, hover, plot)) in cells.into_iter().zip(plots) {
@@ -102,12 +110,12 @@ fn cursor(plot: &mut PlotUi<'_>, x: f64, ink: Ink) {
     plot.vline(VLine::new("current", x).stroke(Stroke::new(ink.width(1.5), ink.strong)));
 }
 
-/// Natural frequencies against a swept parameter; `(x_scale, y_scale)` convert to the shown
-/// units.
+/// Natural frequencies against a swept parameter, the paper model's faint behind the N-mode
+/// model's; `(x_scale, y_scale)` convert to the shown units.
 fn sweep_plot(
     ui: &mut Ui,
     id: &str,
-    sweep: &TrackedSweep,
+    (sweep, ghost): (&TrackedSweep, Option<&TrackedSweep>),
     (x_scale, y_scale): (f64, f64),
     current: f64,
     y_unit: &str,
@@ -118,6 +126,19 @@ fn sweep_plot(
         .allow_drag(false)
         .allow_scroll(false)
         .show(ui, |plot| {
+            for curve in ghost.iter().flat_map(|g| &g.curves) {
+                let values = ghost.map_or(&[][..], |g| &g.values);
+                let points: PlotPoints = values
+                    .iter()
+                    .zip(&curve.frequencies)
+                    .map(|(x, f)| [x * x_scale, f * y_scale])
+                    .collect();
+                plot.line(
+                    Line::new(GHOST, points)
+                        .color(ink.ghost())
+                        .width(ink.width(1.5)),
+                );
+            }
             for (c, curve) in sweep.curves.iter().enumerate() {
                 let points: PlotPoints = sweep
                     .values
@@ -177,25 +198,37 @@ fn three_mode_plot(ui: &mut Ui, trends: &RotorSpeedTrends, units: Units, omega: 
         });
 }
 
-fn blade_passage_plot(ui: &mut Ui, trends: &RotorSpeedTrends, units: Units, omega: f64) {
+fn blade_passage_plot(
+    ui: &mut Ui,
+    (h, ghost): (&HarmonicResponse, Option<&HarmonicResponse>),
+    units: Units,
+    omega: f64,
+) {
     let ink = Ink::of(ui);
     let speed = units.rotor_speed;
-    let h = &trends.harmonic;
+    // Log scale: near rest the soft flapping modes make the response huge.
+    let points = |h: &HarmonicResponse| -> PlotPoints {
+        h.rotor_speeds
+            .iter()
+            .zip(&h.points)
+            .map(|(w, r)| [w * speed.scale(), r.amplitude.max(1e-12).log10()])
+            .collect()
+    };
     Plot::new("blade_passage")
         .x_axis_label(format!("Ω ({})", speed.symbol()))
         .y_axis_label("log10 amplitude (in/lb)")
         .allow_drag(false)
         .allow_scroll(false)
         .show(ui, |plot| {
-            // Log scale: near rest the soft flapping modes make the response huge.
-            let points: PlotPoints = h
-                .rotor_speeds
-                .iter()
-                .zip(&h.points)
-                .map(|(w, r)| [w * speed.scale(), r.amplitude.max(1e-12).log10()])
-                .collect();
+            if let Some(ghost) = ghost {
+                plot.line(
+                    Line::new(GHOST, points(ghost))
+                        .color(ink.ghost())
+                        .width(ink.width(1.5)),
+                );
+            }
             plot.line(
-                Line::new("amplitude", points)
+                Line::new("amplitude", points(h))
                     .color(ink.strong)
                     .width(ink.width(2.0)),
             );

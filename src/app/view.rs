@@ -50,6 +50,8 @@ pub enum Action {
     SetForcingFrequency(Option<f64>),
     /// Bending modes per component of the structural overlay.
     SetBendingModes(crate::solver::synthesis::BendingModes),
+    /// Show the paper's model or the N-mode model in every plot.
+    SetBasis(crate::analysis::Basis),
     /// The mode shape shows a mode or the forced motion.
     ShowMotion(Motion),
     SetMethod(Method),

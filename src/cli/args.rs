@@ -65,19 +65,7 @@ pub const MAX_COMPONENT_MODES: usize = 20;
 
 /// `--bending-modes`: N for every component, or N_f,N_F,N_R (fuselage, front, rear).
 pub fn parse_bending_modes(text: &str) -> Result<BendingModes, String> {
-    let counts = text
-        .split(',')
-        .map(|n| n.trim().parse::<usize>().map_err(|e| format!("{n:?}: {e}")))
-        .collect::<Result<Vec<_>, _>>()?;
-    let modes = match counts.as_slice() {
-        [n] => BendingModes::all(*n),
-        [fuselage, front, rear] => BendingModes {
-            fuselage: *fuselage,
-            front: *front,
-            rear: *rear,
-        },
-        _ => return Err("one count (every component) or three (fuselage,front,rear)".into()),
-    };
+    let modes: BendingModes = text.parse()?;
     modes
         .validate(MAX_COMPONENT_MODES)
         .map_err(|e| e.to_string())?;

@@ -78,6 +78,23 @@ impl Deflections {
         }
     }
 
+    /// a · self + b · other, field by field (of the same model).
+    #[must_use]
+    pub fn combined(&self, a: f64, other: &Self, b: f64) -> Self {
+        let mix = |x: &[f64], y: &[f64]| -> Vec<f64> {
+            x.iter().zip(y).map(|(x, y)| a * x + b * y).collect()
+        };
+        Self {
+            translation: a * self.translation + b * other.translation,
+            pitch: a * self.pitch + b * other.pitch,
+            flapping: [0, 1].map(|i| a * self.flapping[i] + b * other.flapping[i]),
+            fuselage: mix(&self.fuselage, &other.fuselage),
+            front: mix(&self.front, &other.front),
+            rear: mix(&self.rear, &other.rear),
+            engine: a * self.engine + b * other.engine,
+        }
+    }
+
     /// The fuselage's deflection at station s/l, rigid motion included.
     pub fn fuselage_at(&self, helicopter: &Helicopter, s_over_l: f64) -> f64 {
         let bending = interpolate_along(

@@ -121,6 +121,28 @@ impl std::fmt::Display for BendingModes {
     }
 }
 
+/// N for every component, or N_f,N_F,N_R (fuselage, front, rear; `,` or `/` between them),
+/// as [`BendingModes`]'s `Display` writes it; the counts are not range-checked here.
+impl std::str::FromStr for BendingModes {
+    type Err = String;
+
+    fn from_str(text: &str) -> Result<Self, String> {
+        let counts = text
+            .split([',', '/'])
+            .map(|n| n.trim().parse::<usize>().map_err(|e| format!("{n:?}: {e}")))
+            .collect::<Result<Vec<_>, _>>()?;
+        match counts.as_slice() {
+            [n] => Ok(Self::all(*n)),
+            [fuselage, front, rear] => Ok(Self {
+                fuselage: *fuselage,
+                front: *front,
+                rear: *rear,
+            }),
+            _ => Err("one count (every component) or three (fuselage,front,rear)".into()),
+        }
+    }
+}
+
 /// Where blade modes come from when computed from the structure.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum BladeModeSource {
