@@ -1014,7 +1014,7 @@ fn the_structure_tab_opens_the_example_and_shows_its_modes() {
     assert_eq!(harness.state().state.structural_mode, Some(8));
     let mode = &coupled.modes.elastic[8];
     let _ = harness.get_by_label(&format!(
-        "Mode 9 ({:?}) at {:.2} rad/s, N = 2/3/3 per component",
+        "Mode 9 ({:?}) at {:.2} rad/s, N = 2/3/3 per component, exact blades",
         mode.symmetry, mode.frequency
     ));
     let (name, what) = coupled.synthesis.layout().name(mode.dominant);
@@ -1029,11 +1029,104 @@ fn the_structure_tab_opens_the_example_and_shows_its_modes() {
         alone.frequency,
         mode.frequency
     ));
-    let _ = harness.get_by_label("|φ| from structure, N = 2/3/3");
+    let _ = harness.get_by_label("|φ| from structure, N = 2/3/3, exact blades");
     harness.get_by_label_contains("Mode 2  A").click();
     harness.run();
     assert_eq!(harness.state().state.structural_mode, None);
     assert_eq!(harness.state().state.selected_mode, 1);
+}
+
+/// Choosing the N-mode model puts it in every plot: the Campbell diagram is its tracked one,
+/// the response, trends and margins its own (the solver's, computed here independently), the
+/// paper's model a ghost behind; the mode list is its modes, a click draws one; the forced
+/// motion is its; ω_f1 and K are greyed out. Back to the given modes, all is the paper's.
+#[test]
+fn the_n_mode_model_can_be_shown_in_every_plot() {
+    use egui_kittest::kittest::NodeT as _;
+    use tandem::analysis::{Shown, analyse};
+    use tandem::solver::synthesis::{BendingModes, structural_model, synthesis_campbell};
+    let mut harness = harness();
+    harness.get_by_label("Structure").click();
+    harness.run();
+    harness
+        .get_by_label("Open the example with structural tables")
+        .click();
+    harness.run_steps(2);
+    harness
+        .get_by_role_and_label(Role::SpinButton, "fuselage")
+        .set_value_accesskit(3.0);
+    for label in ["front", "rear"] {
+        harness
+            .get_by_role_and_label(Role::SpinButton, label)
+            .set_value_accesskit(3.0);
+    }
+    harness.run_steps(2);
+    let given = harness.state().analysis().expect("analysis").clone();
+    assert_eq!(given.shown, Shown::Given);
+    harness.get_by_label("from structure, N = 3").click();
+    harness.run_steps(2);
+    let counts = BendingModes::all(3);
+    let app = harness.state();
+    let analysis = app.analysis().expect("analysis");
+    assert_eq!(analysis.shown, Shown::Structure(counts));
+    let model = structural_model(app.helicopter(), counts).expect("model");
+    let (lo, hi) = analysis.settings.rotor_speed_range;
+    let speeds = solver::linspace(lo, hi, analysis.settings.campbell_points);
+    let expected = synthesis_campbell(app.helicopter(), &model, &speeds).expect("campbell");
+    assert_eq!(analysis.outputs.campbell, expected);
+    assert_eq!(
+        analysis.outputs.campbell.tracked.curves.len(),
+        5 + 3 * 3 - 2
+    );
+    // The ghost is the paper model's own analysis.
+    let paper = analyse(
+        app.helicopter(),
+        &analysis.parameters,
+        &tandem::analysis::AnalysisSettings {
+            basis: tandem::analysis::Basis::Given,
+            ..analysis.settings
+        },
+    )
+    .expect("paper");
+    assert_eq!(analysis.ghost.as_deref(), Some(&paper.outputs));
+    assert_eq!(given.outputs, paper.outputs);
+    let modes = model.modes(30.0).expect("modes");
+    let response = model
+        .response_curve(
+            &modes,
+            &analysis.settings.response,
+            analysis.parameters.structural_damping,
+            &analysis.settings.forcing_frequencies(),
+        )
+        .expect("response");
+    assert_eq!(analysis.outputs.response, response);
+    let _ = harness
+        .get_all_by_label("paper's model (given modes)")
+        .next();
+    // The mode list is the N-mode model's: 12 elastic modes; the 9th drawn on a click.
+    let ninth = &modes.elastic[8];
+    let label = format!("Mode 9  {:?}  {:.3} rad/s", ninth.symmetry, ninth.frequency);
+    harness.get_by_label_contains(&label).click();
+    harness.run();
+    assert_eq!(harness.state().state.selected_mode, 8);
+    let _ = harness.get_by_label(&format!(
+        "Mode 9 ({:?}) at {:.2} rad/s, N = 3 per component",
+        ninth.symmetry, ninth.frequency
+    ));
+    // The sliders of the given modes are greyed out.
+    let disabled = |harness: &Harness<'_, TandemApp>| {
+        let mut nodes = harness.get_all_by_label("Fuselage ω_f1").peekable();
+        assert!(nodes.peek().is_some(), "the ω_f1 slider");
+        nodes.all(|n| n.accesskit_node().is_disabled())
+    };
+    assert!(disabled(&harness));
+    harness.get_by_label("given modes").click();
+    harness.run_steps(2);
+    let back = harness.state().analysis().expect("analysis");
+    assert_eq!(back.shown, Shown::Given);
+    assert!(back.ghost.is_none());
+    assert_eq!(back.outputs, paper.outputs);
+    assert!(!disabled(&harness));
 }
 
 #[test]
