@@ -156,17 +156,34 @@ fn synthesis_prepare(bencher: divan::Bencher, n: usize) {
 /// modes per component (Southwell form and exact blades at 21 speeds), and a frame dragging
 /// Ω there (the turning blades, the convergence's syntheses and the N = 3 coupled modes
 /// re-solved) or K (that and the paper's Campbell diagram, fig. 4 and the rotor-speed trends).
+/// A frame of a model with structural tables at N = 3 (the Structure tab's part), the plots
+/// on the paper's model.
 #[divan::bench(args = ["bundle", "rotor_speed_drag", "southwell_drag"])]
 fn frame_structure(bencher: divan::Bencher, frame: &str) {
+    structure_frame(bencher, frame, tandem::analysis::Basis::Given);
+}
+
+/// A frame with the N-mode model (N = 3) in every plot, the paper's as its ghost.
+#[divan::bench(args = ["bundle", "rotor_speed_drag", "damping_drag"])]
+fn frame_n_mode_model(bencher: divan::Bencher, frame: &str) {
+    structure_frame(bencher, frame, tandem::analysis::Basis::Structure);
+}
+
+fn structure_frame(bencher: divan::Bencher, frame: &str, basis: tandem::analysis::Basis) {
     let h = structure_example();
     let p = tandem::solver::Parameters::of(&h);
     let settings = AnalysisSettings {
         structure_modes: tandem::solver::synthesis::BendingModes::all(3),
+        basis,
         ..AnalysisSettings::default()
     };
     let before = match frame {
         "rotor_speed_drag" => Some(p.with_rotor_speed(29.9)),
         "southwell_drag" => Some(p.with_southwell(p.southwell_front - 0.05)),
+        "damping_drag" => Some(tandem::solver::Parameters {
+            structural_damping: p.structural_damping - 0.01,
+            ..p
+        }),
         _ => None,
     };
     let previous = before.map(|q| analyse(&h, &q, &settings).unwrap_or_else(|e| panic!("{e}")));

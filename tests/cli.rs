@@ -483,3 +483,53 @@ fn bending_modes_and_convergence_tables() {
     assert!(sweep.starts_with("southwell,curve1S"), "{sweep}");
     assert_eq!(sweep.lines().count(), 4);
 }
+
+/// `tandem forced` and `tandem harmonic`, of the paper's model and of the N-mode model: the
+/// forced motion's station amplitude is the response there, the blade-passage response at
+/// Ω = 30 is the response at 90 rad/s, and the coordinates listed are the model's.
+#[test]
+fn forced_motion_and_the_harmonic_response_agree_with_the_response() {
+    let example = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/assets/examples/tn3849-structure.toml"
+    );
+    for bending in [None, Some("3")] {
+        let with = |args: &[&str]| -> Value {
+            let mut all: Vec<&str> = args.to_vec();
+            all.extend(["--config", example, "--case", "III", "--format", "json"]);
+            if let Some(n) = bending {
+                all.extend(["--bending-modes", n]);
+            }
+            json(&all)
+        };
+        let response = with(&["response", "--from", "90", "--to", "90", "--points", "1"]);
+        let amplitude = response["points"][0]["amplitude"].as_f64().unwrap();
+        let forced = with(&["forced", "--at", "90"]);
+        let station = forced["station"]["amplitude"].as_f64().unwrap();
+        assert!(
+            (station - amplitude).abs() <= 1e-12 * amplitude,
+            "{bending:?}"
+        );
+        let coordinates = forced["coordinates"].as_array().unwrap();
+        assert_eq!(coordinates.len(), if bending.is_some() { 14 } else { 8 });
+        let shares: f64 = forced["shares"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|s| s[1].as_f64().unwrap())
+            .sum();
+        assert!(
+            (shares - 1.0).abs() < 1e-12,
+            "{bending:?}: shares sum to {shares}"
+        );
+        let harmonic = with(&["harmonic", "--from", "30", "--to", "30", "--points", "1"]);
+        assert_eq!(harmonic["harmonic"].as_u64(), Some(3));
+        let at_30 = harmonic["points"][0]["amplitude"].as_f64().unwrap();
+        assert!(
+            (at_30 - amplitude).abs() <= 1e-12 * amplitude,
+            "{bending:?}"
+        );
+    }
+    let message = tandem_fails(&["forced", "--case", "I", "--at", "-5"]);
+    assert!(message.contains("forcing_frequency"), "{message}");
+}

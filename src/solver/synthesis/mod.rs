@@ -166,6 +166,26 @@ impl Synthesis {
         helicopter: &Helicopter,
         modes: &ComponentModes,
     ) -> Result<Self, SolveError> {
+        let Stiffness {
+            at_rest,
+            per_omega_squared,
+        } = self.stiffness_of(helicopter, modes)?;
+        let elastic = ElasticProblem::new(&self.mass, [&at_rest, &per_omega_squared])?;
+        Ok(Self {
+            modes: modes.clone(),
+            at_rest,
+            per_omega_squared,
+            elastic,
+            ..self.clone()
+        })
+    }
+
+    /// K₀ and K₂ of `modes`, which must have this synthesis's shapes (so its M).
+    pub(crate) fn stiffness_of(
+        &self,
+        helicopter: &Helicopter,
+        modes: &ComponentModes,
+    ) -> Result<Stiffness, SolveError> {
         let same_shapes = |a: &[ComponentMode], b: &[ComponentMode]| {
             a.len() == b.len() && a.iter().zip(b).all(|(x, y)| x.ordinates == y.ordinates)
         };
@@ -194,13 +214,9 @@ impl Synthesis {
         {
             return Err(SolveError::NonFinite("synthesis stiffness"));
         }
-        let elastic = ElasticProblem::new(&self.mass, [&at_rest, &per_omega_squared])?;
-        Ok(Self {
-            modes: modes.clone(),
+        Ok(Stiffness {
             at_rest,
             per_omega_squared,
-            elastic,
-            ..self.clone()
         })
     }
 
@@ -212,6 +228,20 @@ impl Synthesis {
     /// The component modes it couples.
     pub fn component_modes(&self) -> &ComponentModes {
         &self.modes
+    }
+
+    /// M q, to take many MACs against q at the cost of dot products ([`Self::mac_with`]).
+    pub fn mass_times(&self, q: &[f64]) -> Vec<f64> {
+        let n = self.layout.count();
+        (0..n)
+            .map(|i| (0..n.min(q.len())).map(|j| self.mass[(i, j)] * q[j]).sum())
+            .collect()
+    }
+
+    /// The MAC (aᵀ M b)² with `weighted` = M b already formed ([`Self::mass_times`]).
+    pub fn mac_with(a: &[f64], weighted: &[f64]) -> f64 {
+        let product: f64 = a.iter().zip(weighted).map(|(x, y)| x * y).sum();
+        product * product
     }
 
     /// The mass-weighted modal assurance criterion (aᵀ M b)² of two M-normalized modes.
@@ -269,18 +299,22 @@ impl Synthesis {
     /// the M-orthonormal modes L⁻ᵀ v.
     fn eigen(
         &self,
+        stiffness: &Stiffness,
         rotor_speed: f64,
     ) -> Result<nalgebra::SymmetricEigen<f64, nalgebra::Dyn>, SolveError> {
         let w2 = rotor_speed * rotor_speed;
         let l = &self.inverse_factor;
         let n = l.nrows();
         // L⁻¹ diag(k) L⁻ᵀ, lower triangle (L⁻¹ is lower triangular).
-        let k: Vec<f64> = self
+        let k: Vec<f64> = stiffness
             .at_rest
             .iter()
-            .zip(&self.per_omega_squared)
+            .zip(&stiffness.per_omega_squared)
             .map(|(k0, k2)| k0 + w2 * k2)
             .collect();
+        if k.len() != n {
+            return Err(SolveError::WrongSize("synthesis stiffness"));
+        }
         let a = DMatrix::<f64>::from_fn(n, n, |i, j| {
             (0..=i.min(j)).map(|m| l[(i, m)] * k[m] * l[(j, m)]).sum()
         });
@@ -293,7 +327,21 @@ impl Synthesis {
     /// The coupled modes at `rotor_speed`, M-orthonormal, each with its largest coefficient
     /// positive; elastic ones ascending.
     pub fn modes(&self, rotor_speed: f64) -> Result<SynthesisModes, SolveError> {
-        let eigen = self.eigen(rotor_speed)?;
+        let own = Stiffness {
+            at_rest: self.at_rest.clone(),
+            per_omega_squared: self.per_omega_squared.clone(),
+        };
+        self.modes_with(&own, rotor_speed)
+    }
+
+    /// [`Self::modes`] with another K₀ and K₂ of the same coordinates
+    /// ([`Self::stiffness_of`]): figs. 4–5 without a new synthesis per point.
+    pub(crate) fn modes_with(
+        &self,
+        stiffness: &Stiffness,
+        rotor_speed: f64,
+    ) -> Result<SynthesisModes, SolveError> {
+        let eigen = self.eigen(stiffness, rotor_speed)?;
         let back = self.inverse_factor.transpose();
         let (front, rear) = (self.station_row(0.0), self.station_row(1.0));
         let mut all: Vec<(f64, SynthesisMode)> = eigen
@@ -444,6 +492,13 @@ impl Synthesis {
             engine: at(layout.engine()),
         }
     }
+}
+
+/// The diagonals of K₀ and K₂ (K(Ω) = K₀ + Ω² K₂) in a synthesis's coordinates.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct Stiffness {
+    pub at_rest: Vec<f64>,
+    pub per_omega_squared: Vec<f64>,
 }
 
 /// The frequencies' standard problem on the stiffened coordinates: the rigid translation and

@@ -87,6 +87,11 @@ pub fn synthesis_trend(
     }
     track(synthesis, values, |_, value| {
         let modes = synthesis.modes.varied(swept, value)?;
+        if Condition::of(rotor_speed) == Condition::Rotating {
+            // Only K changes from point to point: no new synthesis.
+            let stiffness = synthesis.stiffness_of(helicopter, &modes)?;
+            return Ok(synthesis.modes_with(&stiffness, rotor_speed)?.elastic);
+        }
         modes_at(&synthesis.restiffened(helicopter, &modes)?, rotor_speed)
     })
 }
@@ -112,12 +117,15 @@ fn track(
     let mut confidence: Vec<Vec<f64>> = vec![vec![1.0; count]];
     for (k, pair) in points.windows(2).enumerate() {
         let [before, after] = pair else { continue };
+        let weighted: Vec<Vec<f64>> = after
+            .iter()
+            .map(|b| synthesis.mass_times(&b.coefficients))
+            .collect();
         let mac: Vec<Vec<f64>> = before
             .iter()
             .map(|a| {
-                after
-                    .iter()
-                    .map(|b| synthesis.mac(&a.coefficients, &b.coefficients))
+                let row = weighted.iter();
+                row.map(|mb| Synthesis::mac_with(&a.coefficients, mb))
                     .collect()
             })
             .collect();
