@@ -2,6 +2,8 @@
 //! paper's model with its given modes, or the N-mode model from the structure (PHYSICS.md
 //! §19), which the plots then show with the paper's as a ghost.
 
+use std::sync::Arc;
+
 use nalgebra::Complex;
 use serde::Serialize;
 
@@ -13,8 +15,8 @@ use crate::solver::response::{ResponseCurve, ResponsePoint, ResponseSettings, re
 use crate::solver::shape::Deflections;
 use crate::solver::sweep::{Swept, TrackedSweep, sweep};
 use crate::solver::synthesis::{
-    Synthesis, SynthesisModes, harmonic_response, synthesis_campbell, synthesis_margins,
-    synthesis_trend,
+    Synthesis, SynthesisModes, harmonic_response_of, synthesis_campbell, synthesis_margins,
+    synthesis_trend, turning_modes,
 };
 use crate::solver::trends::{RotorSpeedTrends, rotor_speed_trends};
 use crate::solver::{Coefficients, Condition, Helicopter, Modes, Parameters, SolveError, linspace};
@@ -35,6 +37,10 @@ pub struct Outputs {
     pub rotor_speed_trends: RotorSpeedTrends,
     /// Resonance margins around the operating speed (none at Ω = 0).
     pub margins: Option<Margins>,
+    /// The N-mode model's modes at the trends' turning speeds, kept for the blade-passage
+    /// response of the next load case or g_h (none for the paper's model).
+    #[serde(skip)]
+    pub turning: Option<Arc<Vec<SynthesisModes>>>,
 }
 
 /// The band ±`band` Ω around Ω (none at rest: there is no band).
@@ -106,6 +112,7 @@ impl Outputs {
             southwell_trend,
             rotor_speed_trends,
             margins,
+            turning: None,
         })
     }
 
@@ -150,16 +157,20 @@ impl Outputs {
             Some(a) => a.southwell_trend.clone(),
             None => trend(Swept::Southwell, settings.southwell_range)?,
         };
+        let turning = match reuse(&[Input::StructureModes]).and_then(|a| a.turning.clone()) {
+            Some(modes) => modes,
+            None => Arc::new(turning_modes(synthesis, &linspace(lo, hi, n))?),
+        };
         let rotor_speed_trends = match reuse(on_rotor_speed) {
             Some(a) => a.rotor_speed_trends.clone(),
             None => RotorSpeedTrends {
                 three_mode: paper.rotor_speed_trends.three_mode.clone(),
-                harmonic: harmonic_response(
+                harmonic: harmonic_response_of(
                     synthesis,
+                    &turning,
                     &settings.response,
                     parameters.structural_damping,
                     helicopter.model.rotor.front.blades,
-                    &linspace(lo, hi, n),
                 )?,
             },
         };
@@ -185,6 +196,7 @@ impl Outputs {
             southwell_trend,
             rotor_speed_trends,
             margins,
+            turning: Some(turning),
         };
         Ok((outputs, modes))
     }

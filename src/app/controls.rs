@@ -234,12 +234,13 @@ fn basis_ui(ui: &mut Ui, state: &AppState, analysis: &Analysis, actions: &mut Ve
         ui.label("Model:").on_hover_text(BASIS_HOVER);
         ui.radio_value(&mut basis, Basis::Given, "given modes")
             .on_hover_text(BASIS_HOVER);
-        ui.radio_value(
+        let structure = ui.radio_value(
             &mut basis,
             Basis::Structure,
             format!("from structure, N = {}", state.bending_modes),
-        )
-        .on_hover_text(BASIS_HOVER);
+        );
+        layout::record(ui.ctx(), "controls.basis_structure", structure.rect);
+        structure.on_hover_text(BASIS_HOVER);
     });
     if basis != state.basis {
         actions.push(Action::SetBasis(basis));

@@ -468,6 +468,30 @@ try {
     await structurePage.screenshot({ path: join(out, 'structure-coupled-mode.png') });
     const drawn = JSON.parse((await structurePage.textContent('#layout')) || '{}');
     check('a coupled mode of the N = 3 model is drawn from the Structure tab', Boolean(drawn['structure.coupled_mode_9']) && structureErrors.length === 0, structureErrors.join(' | '));
+    // The N = 3 model in every plot, then Ω and g_h dragged: each frame's recompute, the
+    // issue's budget 8 ms (median and 90th percentile; the slowest reported).
+    await click(structurePage, 'controls.basis_structure');
+    await sleep(2500);
+    const readout = (await structurePage.textContent('#readout')) || '';
+    await structurePage.screenshot({ path: join(out, 'n-mode-model.png') });
+    const atModel = structureRecomputes.length;
+    for (const slider of ['Rotor speed Ω.rail', 'Damping g_h.rail']) {
+      const [x0, y0, w0, h0] = await rect(structurePage, slider);
+      await structurePage.mouse.move(x0 + w0 * 0.7, y0 + h0 / 2);
+      await structurePage.mouse.down();
+      for (let x = x0 + w0 * 0.7; x >= x0 + w0 * 0.45; x -= 2) {
+        await structurePage.mouse.move(x, y0 + h0 / 2);
+        await sleep(60);
+      }
+      await structurePage.mouse.up();
+      await sleep(800);
+    }
+    const modelTimes = structureRecomputes.slice(atModel).map((r) => r.ms).sort((a, b) => a - b);
+    const at = (q) => modelTimes[Math.min(modelTimes.length - 1, Math.floor(q * modelTimes.length))];
+    const modelSummary = { recomputes: modelTimes.length, median_ms: at(0.5), p90_ms: at(0.9), max_ms: modelTimes.at(-1) };
+    writeFileSync(join(out, 'recompute-n-mode-model.json'), JSON.stringify(modelSummary, null, 2));
+    console.log(`per-frame recompute in wasm, the N = 3 model in every plot: ${JSON.stringify(modelSummary)}`);
+    check('the N = 3 model shows in every plot and a slider drag stays within 8 ms a frame', readout.includes('N-mode model (3 per component)') && modelTimes.length > 10 && at(0.9) <= 8 && structureErrors.length === 0, `${readout.split('\n')[0]} | ${JSON.stringify(modelSummary)} | ${structureErrors.join(' | ')}`);
     await structureContext.close();
   }
 

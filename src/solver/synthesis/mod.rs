@@ -15,8 +15,8 @@ use serde::Serialize;
 pub use self::component_modes::{BendingModes, BladeModeSource, ComponentMode, ComponentModes};
 pub use self::response::SynthesisForcedMotion;
 pub use self::sweeps::{
-    StructureCampbell, harmonic_response, southwell_and_exact, structure_campbell,
-    synthesis_margins,
+    StructureCampbell, harmonic_response, harmonic_response_of, southwell_and_exact,
+    structure_campbell, synthesis_margins, turning_modes,
 };
 pub use self::tracking::{
     synthesis_campbell, synthesis_trend, tracked_campbell, tracked_campbell_of,

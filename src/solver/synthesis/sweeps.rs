@@ -3,7 +3,9 @@
 
 use serde::Serialize;
 
-use super::{BendingModes, BladeModeSource, ComponentModes, Synthesis, frequencies};
+use super::{
+    BendingModes, BladeModeSource, ComponentModes, Synthesis, SynthesisModes, frequencies,
+};
 use crate::solver::campbell::{BandSpeeds, Margins, per_rev_lines};
 use crate::solver::response::ResponseSettings;
 use crate::solver::trends::{HarmonicResponse, check_harmonic};
@@ -91,8 +93,21 @@ pub fn synthesis_margins(
     Ok(speeds.margins(per_rev_lines(helicopter), curves))
 }
 
-/// The N-mode model's response at the n-per-rev frequency nΩ against rotor speed (rotor speed
-/// 0, where nΩ = 0, left out), as the paper model's [`HarmonicResponse`].
+/// The N-mode model's modes at each turning speed of `rotor_speeds` (rotor speed 0, where nΩ =
+/// 0, left out): what [`harmonic_response_of`] needs, solved once for any load case and g_h.
+pub fn turning_modes(
+    synthesis: &Synthesis,
+    rotor_speeds: &[f64],
+) -> Result<Vec<SynthesisModes>, SolveError> {
+    rotor_speeds
+        .iter()
+        .filter(|&&w| Condition::of(w) == Condition::Rotating)
+        .map(|&w| synthesis.modes(w))
+        .collect()
+}
+
+/// The N-mode model's response at the n-per-rev frequency nΩ against rotor speed, as the
+/// paper model's [`HarmonicResponse`].
 pub fn harmonic_response(
     synthesis: &Synthesis,
     settings: &ResponseSettings,
@@ -100,18 +115,25 @@ pub fn harmonic_response(
     harmonic: u32,
     rotor_speeds: &[f64],
 ) -> Result<HarmonicResponse, SolveError> {
+    let modes = turning_modes(synthesis, rotor_speeds)?;
+    harmonic_response_of(synthesis, &modes, settings, damping, harmonic)
+}
+
+/// [`harmonic_response`] from the modes at each speed ([`turning_modes`]).
+pub fn harmonic_response_of(
+    synthesis: &Synthesis,
+    modes: &[SynthesisModes],
+    settings: &ResponseSettings,
+    damping: f64,
+    harmonic: u32,
+) -> Result<HarmonicResponse, SolveError> {
     check_harmonic(harmonic)?;
     let n = f64::from(harmonic);
-    let turning: Vec<f64> = rotor_speeds
+    let points = modes
         .iter()
-        .copied()
-        .filter(|&w| Condition::of(w) == Condition::Rotating)
-        .collect();
-    let points = turning
-        .iter()
-        .map(|&w| {
-            let modes = synthesis.modes(w)?;
-            let curve = synthesis.response_curve(&modes, settings, damping, &[n * w])?;
+        .map(|at| {
+            let w = n * at.rotor_speed;
+            let curve = synthesis.response_curve(at, settings, damping, &[w])?;
             curve
                 .points
                 .first()
@@ -121,7 +143,7 @@ pub fn harmonic_response(
         .collect::<Result<Vec<_>, SolveError>>()?;
     Ok(HarmonicResponse {
         harmonic,
-        rotor_speeds: turning,
+        rotor_speeds: modes.iter().map(|m| m.rotor_speed).collect(),
         points,
     })
 }
