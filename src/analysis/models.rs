@@ -146,8 +146,13 @@ impl Outputs {
             )?,
         };
         let n = settings.trend_points;
+        // Each point of figs. 4–5 is an eigenproblem with vectors of 5 + 3N coordinates, redone
+        // whenever Ω moves: half the paper model's points (31 of 61: every 4 rad/s in ω_f1,
+        // 0.4 in K) keep a drag within a frame (docs/PERFORMANCE.md).
+        let swept_points = n.div_ceil(2);
         let trend = |swept, (from, to)| {
-            synthesis_trend(helicopter, synthesis, swept, &linspace(from, to, n), omega)
+            let values = linspace(from, to, swept_points);
+            synthesis_trend(helicopter, synthesis, swept, &values, omega)
         };
         let fuselage_trend = match reuse(on_fuselage) {
             Some(a) => a.fuselage_trend.clone(),

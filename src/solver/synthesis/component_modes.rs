@@ -303,9 +303,7 @@ impl ComponentModes {
                 message,
             }))
         };
-        if !(value.is_finite() && value >= 0.0) {
-            return refuse(format!("must be >= 0, got {value}"));
-        }
+        check_varied(swept, value)?;
         let mut modes = self.clone();
         match swept {
             Swept::FuselageFrequency => {
@@ -336,6 +334,18 @@ impl ComponentModes {
             front: self.front.len(),
             rear: self.rear.len(),
         }
+    }
+}
+
+/// `Err` naming the swept value unless it is finite and ≥ 0 (as [`ComponentModes::varied`]).
+pub(crate) fn check_varied(swept: Swept, value: f64) -> Result<(), SolveError> {
+    if value.is_finite() && value >= 0.0 {
+        Ok(())
+    } else {
+        Err(SolveError::Parameter(FieldError {
+            field: swept.name().into(),
+            message: format!("must be >= 0, got {value}"),
+        }))
     }
 }
 

@@ -7,7 +7,8 @@
 //! coordinates mean the same at every point and the MAC compares like with like; the exact
 //! blades' frequencies are the Structure overlay's.
 
-use super::{BendingModes, Synthesis, SynthesisMode, structural_model};
+use super::component_modes::check_varied;
+use super::{BendingModes, Stiffness, Synthesis, SynthesisMode, structural_model};
 use crate::solver::campbell::{Campbell, UncoupledCurves, intersections, per_rev_lines};
 use crate::solver::sweep::{
     Swept, TrackedCurve, TrackedSweep, assign_modes, crossings_of, veerings,
@@ -85,14 +86,32 @@ pub fn synthesis_trend(
     if swept == Swept::RotorSpeed {
         return tracked_campbell_of(synthesis, values);
     }
+    if Condition::of(rotor_speed) != Condition::Rotating {
+        return track(synthesis, values, |_, value| {
+            let modes = synthesis.modes.varied(swept, value)?;
+            modes_at(&synthesis.restiffened(helicopter, &modes)?, rotor_speed)
+        });
+    }
+    // Only K changes from point to point, affinely in x (fig. 4: ω_f1², each fuselage mode's
+    // stiffness being its generalized mass times ω²; fig. 5: K): two assemblies give every
+    // point's K₀ and K₂, with no new synthesis.
+    let at =
+        |value: f64| synthesis.stiffness_of(helicopter, &synthesis.modes.varied(swept, value)?);
+    let (zero, one) = (at(0.0)?, at(1.0)?);
+    let mix = |a: &[f64], b: &[f64], x: f64| -> Vec<f64> {
+        a.iter().zip(b).map(|(a, b)| a + x * (b - a)).collect()
+    };
     track(synthesis, values, |_, value| {
-        let modes = synthesis.modes.varied(swept, value)?;
-        if Condition::of(rotor_speed) == Condition::Rotating {
-            // Only K changes from point to point: no new synthesis.
-            let stiffness = synthesis.stiffness_of(helicopter, &modes)?;
-            return Ok(synthesis.modes_with(&stiffness, rotor_speed)?.elastic);
-        }
-        modes_at(&synthesis.restiffened(helicopter, &modes)?, rotor_speed)
+        check_varied(swept, value)?;
+        let x = match swept {
+            Swept::FuselageFrequency => value * value,
+            _ => value,
+        };
+        let stiffness = Stiffness {
+            at_rest: mix(&zero.at_rest, &one.at_rest, x),
+            per_omega_squared: mix(&zero.per_omega_squared, &one.per_omega_squared, x),
+        };
+        Ok(synthesis.modes_with(&stiffness, rotor_speed)?.elastic)
     })
 }
 
