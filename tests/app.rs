@@ -1100,9 +1100,12 @@ fn the_n_mode_model_can_be_shown_in_every_plot() {
         )
         .expect("response");
     assert_eq!(analysis.outputs.response, response);
-    let _ = harness
+    let (analysis_parameters, response_settings) =
+        (analysis.parameters, analysis.settings.response);
+    let ghost_key = harness
         .get_all_by_label("paper's model (given modes)")
-        .next();
+        .count();
+    assert!(ghost_key > 0, "the ghost in the keys");
     // The mode list is the N-mode model's: 12 elastic modes; the 9th drawn on a click.
     let ninth = &modes.elastic[8];
     let label = format!("Mode 9  {:?}  {:.3} rad/s", ninth.symmetry, ninth.frequency);
@@ -1113,6 +1116,19 @@ fn the_n_mode_model_can_be_shown_in_every_plot() {
         "Mode 9 ({:?}) at {:.2} rad/s, N = 3 per component",
         ninth.symmetry, ninth.frequency
     ));
+    // The forced motion at blade passage (90 rad/s) is the N-mode model's.
+    harness.get_by_label("forced").click();
+    harness.run();
+    let forced = tandem::analysis::forced_motion(
+        harness.state().helicopter(),
+        tandem::analysis::Model::Structure(&model),
+        &analysis_parameters,
+        &response_settings,
+        90.0,
+    )
+    .expect("forced");
+    let _ =
+        harness.get_by_label_contains(&format!("cockpit {:.3e} in/lb", forced.station.amplitude));
     // The sliders of the given modes are greyed out.
     let disabled = |harness: &Harness<'_, TandemApp>| {
         let mut nodes = harness.get_all_by_label("Fuselage ω_f1").peekable();

@@ -50,6 +50,124 @@ fn band_around(parameters: &Parameters, band: f64) -> Option<(f64, f64)> {
         .then_some((omega * (1.0 - band), omega * (1.0 + band)))
 }
 
+/// What one coupled model makes of each output; [`Outputs::made`] reuses what it can.
+trait Maker {
+    /// What each output depends on, for this model.
+    const DEPENDS: Dependencies;
+    /// Points of figs. 4–5, of the trends' `points`.
+    fn trend_points(points: usize) -> usize {
+        points
+    }
+    fn campbell(&self, rotor_speeds: &[f64]) -> Result<Campbell, SolveError>;
+    fn trend(&self, swept: Swept, values: &[f64]) -> Result<TrackedSweep, SolveError>;
+    fn rotor_speed_trends(&self, rotor_speeds: &[f64]) -> Result<RotorSpeedTrends, SolveError>;
+    fn margins(&self, band: (f64, f64)) -> Result<Margins, SolveError>;
+    fn response(&self, forcing: &[f64]) -> Result<ResponseCurve, SolveError>;
+}
+
+/// The paper's model at its modes' parameters.
+struct Given<'a> {
+    helicopter: &'a Helicopter,
+    modes: &'a Modes,
+    settings: &'a AnalysisSettings,
+}
+
+impl Maker for Given<'_> {
+    const DEPENDS: Dependencies = Input::GIVEN;
+
+    fn campbell(&self, rotor_speeds: &[f64]) -> Result<Campbell, SolveError> {
+        campbell(self.helicopter, &self.modes.parameters, rotor_speeds)
+    }
+
+    fn trend(&self, swept: Swept, values: &[f64]) -> Result<TrackedSweep, SolveError> {
+        sweep(self.helicopter, &self.modes.parameters, swept, values)
+    }
+
+    fn rotor_speed_trends(&self, rotor_speeds: &[f64]) -> Result<RotorSpeedTrends, SolveError> {
+        let h = self.helicopter;
+        let blades = h.model.rotor.front.blades;
+        let p = &self.modes.parameters;
+        rotor_speed_trends(h, p, &self.settings.response, blades, rotor_speeds)
+    }
+
+    fn margins(&self, band: (f64, f64)) -> Result<Margins, SolveError> {
+        let p = &self.modes.parameters;
+        margins(self.helicopter, p, band, ranges::MARGIN_POINTS)
+    }
+
+    fn response(&self, forcing: &[f64]) -> Result<ResponseCurve, SolveError> {
+        response_curve(
+            self.helicopter,
+            self.modes,
+            &self.settings.response,
+            forcing,
+        )
+    }
+}
+
+/// The N-mode model at the parameters' Ω and g_h, its modes there and at the trends' speeds
+/// solved, fig. 6 the paper model's.
+struct Structural<'a> {
+    helicopter: &'a Helicopter,
+    synthesis: &'a Synthesis,
+    parameters: &'a Parameters,
+    settings: &'a AnalysisSettings,
+    modes: &'a SynthesisModes,
+    turning: &'a [SynthesisModes],
+    paper: &'a Outputs,
+}
+
+impl Maker for Structural<'_> {
+    const DEPENDS: Dependencies = Input::STRUCTURE;
+
+    /// Each point of figs. 4–5 is an eigenproblem with vectors of 5 + 3N coordinates, redone
+    /// whenever Ω moves: half the paper model's points (31 of 61: every 4 rad/s in ω_f1, 0.4
+    /// in K) keep a drag within a frame (docs/PERFORMANCE.md).
+    fn trend_points(points: usize) -> usize {
+        points.div_ceil(2)
+    }
+
+    fn campbell(&self, rotor_speeds: &[f64]) -> Result<Campbell, SolveError> {
+        synthesis_campbell(self.helicopter, self.synthesis, rotor_speeds)
+    }
+
+    fn trend(&self, swept: Swept, values: &[f64]) -> Result<TrackedSweep, SolveError> {
+        let omega = self.parameters.rotor_speed;
+        synthesis_trend(self.helicopter, self.synthesis, swept, values, omega)
+    }
+
+    fn rotor_speed_trends(&self, _: &[f64]) -> Result<RotorSpeedTrends, SolveError> {
+        Ok(RotorSpeedTrends {
+            three_mode: self.paper.rotor_speed_trends.three_mode.clone(),
+            harmonic: harmonic_response_of(
+                self.synthesis,
+                self.turning,
+                &self.settings.response,
+                self.parameters.structural_damping,
+                self.helicopter.model.rotor.front.blades,
+            )?,
+        })
+    }
+
+    fn margins(&self, band: (f64, f64)) -> Result<Margins, SolveError> {
+        let omega = self.parameters.rotor_speed;
+        synthesis_margins(
+            self.helicopter,
+            self.synthesis,
+            omega,
+            band,
+            ranges::MARGIN_POINTS,
+        )
+    }
+
+    fn response(&self, forcing: &[f64]) -> Result<ResponseCurve, SolveError> {
+        let damping = self.parameters.structural_damping;
+        let response = &self.settings.response;
+        self.synthesis
+            .response_curve(self.modes, response, damping, forcing)
+    }
+}
+
 impl Outputs {
     /// The paper model's, at `modes`' parameters; the parts of `kept` whose inputs did not
     /// change are reused.
@@ -60,60 +178,12 @@ impl Outputs {
         forcing: &[f64],
         kept: Option<Kept<'_>>,
     ) -> Result<Self, SolveError> {
-        let parameters = &modes.parameters;
-        let Dependencies {
-            campbell: on_campbell,
-            fuselage_trend: on_fuselage,
-            southwell_trend: on_southwell,
-            rotor_speed_trends: on_rotor_speed,
-            margins: on_margins,
-        } = Input::GIVEN;
-        let reuse = |depends| kept.and_then(|k| k.unless_changed(depends));
-        let (lo, hi) = settings.rotor_speed_range;
-        let campbell = match reuse(on_campbell) {
-            Some(a) => a.campbell.clone(),
-            None => campbell(
-                helicopter,
-                parameters,
-                &linspace(lo, hi, settings.campbell_points),
-            )?,
+        let maker = Given {
+            helicopter,
+            modes,
+            settings,
         };
-        let n = settings.trend_points;
-        let trend =
-            |swept, (from, to)| sweep(helicopter, parameters, swept, &linspace(from, to, n));
-        let fuselage_trend = match reuse(on_fuselage) {
-            Some(a) => a.fuselage_trend.clone(),
-            None => trend(Swept::FuselageFrequency, settings.fuselage_range)?,
-        };
-        let southwell_trend = match reuse(on_southwell) {
-            Some(a) => a.southwell_trend.clone(),
-            None => trend(Swept::Southwell, settings.southwell_range)?,
-        };
-        let rotor_speed_trends = match reuse(on_rotor_speed) {
-            Some(a) => a.rotor_speed_trends.clone(),
-            None => rotor_speed_trends(
-                helicopter,
-                parameters,
-                &settings.response,
-                helicopter.model.rotor.front.blades,
-                &linspace(lo, hi, n),
-            )?,
-        };
-        let margins = match reuse(on_margins) {
-            Some(a) => a.margins.clone(),
-            None => band_around(parameters, settings.band)
-                .map(|band| margins(helicopter, parameters, band, ranges::MARGIN_POINTS))
-                .transpose()?,
-        };
-        Ok(Self {
-            campbell,
-            response: response_curve(helicopter, modes, &settings.response, forcing)?,
-            fuselage_trend,
-            southwell_trend,
-            rotor_speed_trends,
-            margins,
-            turning: None,
-        })
+        Self::made(&maker, &modes.parameters, settings, forcing, kept)
     }
 
     /// The N-mode model `synthesis`'s (fig. 6 the paper model's, from `paper`), and its modes
@@ -127,83 +197,76 @@ impl Outputs {
         paper: &Self,
         kept: Option<Kept<'_>>,
     ) -> Result<(Self, SynthesisModes), SolveError> {
-        let omega = parameters.rotor_speed;
-        let Dependencies {
-            campbell: on_campbell,
-            fuselage_trend: on_fuselage,
-            southwell_trend: on_southwell,
-            rotor_speed_trends: on_rotor_speed,
-            margins: on_margins,
-        } = Input::STRUCTURE;
-        let reuse = |depends| kept.and_then(|k| k.unless_changed(depends));
         let (lo, hi) = settings.rotor_speed_range;
-        let campbell = match reuse(on_campbell) {
-            Some(a) => a.campbell.clone(),
-            None => synthesis_campbell(
-                helicopter,
+        let kept_turning = kept
+            .and_then(|k| k.unless_changed(&[Input::StructureModes]))
+            .and_then(|a| a.turning.clone());
+        let turning = match kept_turning {
+            Some(modes) => modes,
+            None => Arc::new(turning_modes(
                 synthesis,
-                &linspace(lo, hi, settings.campbell_points),
-            )?,
+                &linspace(lo, hi, settings.trend_points),
+            )?),
+        };
+        let modes = synthesis.modes(parameters.rotor_speed)?;
+        let maker = Structural {
+            helicopter,
+            synthesis,
+            parameters,
+            settings,
+            modes: &modes,
+            turning: &turning,
+            paper,
+        };
+        let mut outputs = Self::made(&maker, parameters, settings, forcing, kept)?;
+        outputs.turning = Some(turning);
+        Ok((outputs, modes))
+    }
+
+    /// Every output from `maker`, those whose inputs did not change since `kept` reused.
+    fn made<M: Maker>(
+        maker: &M,
+        parameters: &Parameters,
+        settings: &AnalysisSettings,
+        forcing: &[f64],
+        kept: Option<Kept<'_>>,
+    ) -> Result<Self, SolveError> {
+        let depends = M::DEPENDS;
+        let reuse = |on: &[Input]| kept.and_then(|k| k.unless_changed(on));
+        let (lo, hi) = settings.rotor_speed_range;
+        let campbell = match reuse(depends.campbell) {
+            Some(a) => a.campbell.clone(),
+            None => maker.campbell(&linspace(lo, hi, settings.campbell_points))?,
         };
         let n = settings.trend_points;
-        // Each point of figs. 4–5 is an eigenproblem with vectors of 5 + 3N coordinates, redone
-        // whenever Ω moves: half the paper model's points (31 of 61: every 4 rad/s in ω_f1,
-        // 0.4 in K) keep a drag within a frame (docs/PERFORMANCE.md).
-        let swept_points = n.div_ceil(2);
-        let trend = |swept, (from, to)| {
-            let values = linspace(from, to, swept_points);
-            synthesis_trend(helicopter, synthesis, swept, &values, omega)
-        };
-        let fuselage_trend = match reuse(on_fuselage) {
+        let trend = |swept, (from, to)| maker.trend(swept, &linspace(from, to, M::trend_points(n)));
+        let fuselage_trend = match reuse(depends.fuselage_trend) {
             Some(a) => a.fuselage_trend.clone(),
             None => trend(Swept::FuselageFrequency, settings.fuselage_range)?,
         };
-        let southwell_trend = match reuse(on_southwell) {
+        let southwell_trend = match reuse(depends.southwell_trend) {
             Some(a) => a.southwell_trend.clone(),
             None => trend(Swept::Southwell, settings.southwell_range)?,
         };
-        let turning = match reuse(&[Input::StructureModes]).and_then(|a| a.turning.clone()) {
-            Some(modes) => modes,
-            None => Arc::new(turning_modes(synthesis, &linspace(lo, hi, n))?),
-        };
-        let rotor_speed_trends = match reuse(on_rotor_speed) {
+        let rotor_speed_trends = match reuse(depends.rotor_speed_trends) {
             Some(a) => a.rotor_speed_trends.clone(),
-            None => RotorSpeedTrends {
-                three_mode: paper.rotor_speed_trends.three_mode.clone(),
-                harmonic: harmonic_response_of(
-                    synthesis,
-                    &turning,
-                    &settings.response,
-                    parameters.structural_damping,
-                    helicopter.model.rotor.front.blades,
-                )?,
-            },
+            None => maker.rotor_speed_trends(&linspace(lo, hi, n))?,
         };
-        let margins = match reuse(on_margins) {
+        let margins = match reuse(depends.margins) {
             Some(a) => a.margins.clone(),
             None => band_around(parameters, settings.band)
-                .map(|band| {
-                    synthesis_margins(helicopter, synthesis, omega, band, ranges::MARGIN_POINTS)
-                })
+                .map(|band| maker.margins(band))
                 .transpose()?,
         };
-        let modes = synthesis.modes(omega)?;
-        let response = synthesis.response_curve(
-            &modes,
-            &settings.response,
-            parameters.structural_damping,
-            forcing,
-        )?;
-        let outputs = Self {
+        Ok(Self {
             campbell,
-            response,
+            response: maker.response(forcing)?,
             fuselage_trend,
             southwell_trend,
             rotor_speed_trends,
             margins,
-            turning: Some(turning),
-        };
-        Ok((outputs, modes))
+            turning: None,
+        })
     }
 }
 

@@ -16,6 +16,7 @@ use super::view::{Action, Inputs, View};
 use crate::analysis::{Analysis, Shown};
 use crate::report::{Format, campbell_report};
 use crate::solver::campbell::Campbell;
+use crate::solver::sweep::TrackedCurve;
 use crate::units::{FrequencyUnit, Units};
 
 /// The Campbell panel (it keeps no state of its own).
@@ -106,7 +107,11 @@ impl View for CampbellView {
             .as_ref()
             .is_some_and(|s| s.campbell.is_some())
         {
-            key.extend(structure_key(ink));
+            let [southwell, exact] = structure_key(ink);
+            if analysis.shown == Shown::Given {
+                key.push(southwell);
+            }
+            key.push(exact);
         }
         key_ui(ui, &key);
         let (plot, area) = layout::region(ui, |ui| {
@@ -196,8 +201,9 @@ fn structure_key(ink: Ink) -> [(Sample, &'static str); 2] {
 }
 
 /// From the structural tables, N modes per component (PHYSICS.md §19): the coupled
-/// frequencies with the blades by the Southwell form (hollow squares) and recomputed at each Ω
-/// (plus signs); where they part, the Southwell form is in error.
+/// frequencies with the blades by the Southwell form (hollow squares, unless the N-mode model's
+/// curves show them) and recomputed at each Ω (plus signs); where they part, the Southwell
+/// form is in error.
 fn structure_items(plot: &mut PlotUi<'_>, analysis: &Analysis, axes: Axes, ink: Ink) {
     let Some(overlay) = analysis
         .structure
@@ -214,13 +220,16 @@ fn structure_items(plot: &mut PlotUi<'_>, analysis: &Analysis, axes: Axes, ink: 
             .flat_map(|(w, f)| f.iter().take(6).filter_map(|f| axes.point(*w, *f)))
             .collect()
     };
-    plot.points(
-        Points::new("from structure, Southwell", points(&overlay.southwell))
-            .shape(MarkerShape::Square)
-            .filled(false)
-            .radius(4.0)
-            .color(ink.text),
-    );
+    // With the N-mode model shown its curves are the Southwell form's points.
+    if analysis.shown == Shown::Given {
+        plot.points(
+            Points::new("from structure, Southwell", points(&overlay.southwell))
+                .shape(MarkerShape::Square)
+                .filled(false)
+                .radius(4.0)
+                .color(ink.text),
+        );
+    }
     plot.points(
         Points::new("exact blades", points(&overlay.exact))
             .shape(MarkerShape::Plus)
@@ -337,18 +346,21 @@ fn uncoupled_items(plot: &mut PlotUi<'_>, fan: &Campbell, axes: Axes, ink: Ink) 
     }
 }
 
+/// A tracked curve's points with a frequency (none for the flapping at rest).
+fn curve_points(fan: &Campbell, curve: &TrackedCurve, axes: Axes) -> PlotPoints<'static> {
+    fan.rotor_speeds()
+        .iter()
+        .zip(&curve.frequencies)
+        .filter(|(_, f)| **f > 0.0)
+        .filter_map(|(w, f)| axes.point(*w, *f))
+        .collect()
+}
+
 /// The paper model's coupled modes behind the N-mode model's, faint.
 fn ghost_items(plot: &mut PlotUi<'_>, fan: &Campbell, axes: Axes, ink: Ink) {
     for curve in &fan.tracked.curves {
-        let points: PlotPoints = fan
-            .rotor_speeds()
-            .iter()
-            .zip(&curve.frequencies)
-            .filter(|(_, f)| **f > 0.0)
-            .filter_map(|(w, f)| axes.point(*w, *f))
-            .collect();
         plot.line(
-            Line::new(GHOST, points)
+            Line::new(GHOST, curve_points(fan, curve, axes))
                 .color(ink.ghost())
                 .width(ink.width(1.5)),
         );
@@ -359,13 +371,7 @@ fn ghost_items(plot: &mut PlotUi<'_>, fan: &Campbell, axes: Axes, ink: Ink) {
 fn coupled_items(plot: &mut PlotUi<'_>, fan: &Campbell, axes: Axes, omega: f64, ink: Ink) {
     for (c, curve) in fan.tracked.curves.iter().enumerate() {
         let number = curve_mode_number(curve, fan.rotor_speeds(), omega);
-        let points: PlotPoints = fan
-            .rotor_speeds()
-            .iter()
-            .zip(&curve.frequencies)
-            .filter(|(_, f)| **f > 0.0)
-            .filter_map(|(w, f)| axes.point(*w, *f))
-            .collect();
+        let points = curve_points(fan, curve, axes);
         let label = match (curve.symmetry.first(), curve.dominant.first()) {
             (Some(symmetry), Some(dominant)) => {
                 format!(

@@ -213,7 +213,9 @@ impl ResponseView {
 /// forced motion's frequency if one was picked.
 fn marker_items(plot: &mut PlotUi<'_>, inputs: Inputs<'_>, axes: Axes, ink: Ink) {
     let analysis = inputs.analysis;
-    for mode in analysis.shown_modes() {
+    // Only those within the forcing range: a vertical line widens the plot to reach it.
+    let top = analysis.settings.forcing_range.1;
+    for mode in analysis.shown_modes().iter().filter(|m| m.frequency <= top) {
         plot.vline(
             VLine::new("natural frequencies", mode.frequency * axes.x_scale)
                 .style(LineStyle::Dashed { length: 5.0 })
