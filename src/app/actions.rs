@@ -2,7 +2,7 @@
 //! those that need the platform (files, the clipboard, full screen). Both matches list every
 //! variant, so a new action cannot be silently ignored.
 
-use super::view::{Action, Export, Motion};
+use super::view::{Action, Export};
 use super::{TandemApp, lesson, platform, session};
 use crate::model::ModelFile;
 use crate::presets;
@@ -33,6 +33,9 @@ impl TandemApp {
     /// Carries out an action that changes only the app's state; hands on those the platform
     /// carries out. Both matches list every variant: a new action cannot be ignored.
     pub(super) fn apply_state(&mut self, action: Action) -> Option<PlatformAction> {
+        // A panel's view state has one writer, the panel: it follows the actions that concern
+        // it here, as its own controls change it while it draws.
+        self.views.mode_shape.follow(&action);
         match action {
             Action::SetParameters(parameters) => self.state.parameters = parameters,
             Action::SetRotorSpeed(speed) => self.state.parameters.rotor_speed = speed,
@@ -40,23 +43,15 @@ impl TandemApp {
                 self.state.selected_mode = index;
                 self.state.structural_mode = None;
             }
-            Action::SelectStructuralMode(index) => {
-                self.state.structural_mode = Some(index);
-                self.views.mode_shape.motion = Motion::Mode;
-            }
+            Action::SelectStructuralMode(index) => self.state.structural_mode = Some(index),
             Action::SelectModeNumber(number) => self.select_mode_number(number),
             Action::SetCase(case) => self.state.case = case,
             Action::SetHubForces(forces) => self.state.hub_forces = forces,
-            Action::ShowMotion(motion) => self.views.mode_shape.motion = motion,
+            // The mode-shape panel's alone (`ModeShapeView::follow`).
+            Action::ShowMotion(_) | Action::TogglePlay => {}
             Action::SetBendingModes(n) => self.state.bending_modes = n,
             Action::SetBasis(basis) => self.state.basis = basis,
-            Action::SetForcingFrequency(frequency) => {
-                self.state.forcing_frequency = frequency;
-                // Picking ω is asking to see the motion there.
-                if frequency.is_some() {
-                    self.views.mode_shape.motion = Motion::Forced;
-                }
-            }
+            Action::SetForcingFrequency(frequency) => self.state.forcing_frequency = frequency,
             Action::SetMethod(method) => self.state.method = method,
             Action::SetUnits(units) => self.state.units = units,
             Action::SelectPreset(index) => self.select_preset(index),
@@ -65,10 +60,6 @@ impl TandemApp {
             Action::ShowEditor(open) => self.state.editor_open = open,
             Action::EditModel(model) => self.state.model = *model,
             Action::RevertModel => self.revert_model(),
-            Action::TogglePlay => {
-                let view = &mut self.views.mode_shape;
-                view.playing = !view.playing;
-            }
             Action::ToggleKeys => self.shell.keys_open = !self.shell.keys_open,
             Action::TogglePresentation => self.views.presentation = !self.views.presentation,
             Action::SetTheme(theme) => self.views.theme = theme,

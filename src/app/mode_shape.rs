@@ -75,6 +75,21 @@ const ENERGY_HOVER: &str =
 /// Range of the scale slider, in.
 pub const AMPLITUDE_RANGE: (f64, f64) = (5.0, 120.0);
 
+impl ModeShapeView {
+    /// Follows an action that concerns this panel (its only other writer is its own `ui`).
+    pub fn follow(&mut self, action: &Action) {
+        match action {
+            Action::ShowMotion(motion) => self.motion = *motion,
+            Action::TogglePlay => self.playing = !self.playing,
+            // A structural mode picked is to be seen.
+            Action::SelectStructuralMode(_) => self.motion = Motion::Mode,
+            // Picking ω is asking to see the motion there.
+            Action::SetForcingFrequency(Some(_)) => self.motion = Motion::Forced,
+            _ => {}
+        }
+    }
+}
+
 /// An N-mode model's coupled modes at Ω, and how the title names them.
 struct StructuralModes<'a> {
     synthesis: &'a Synthesis,
