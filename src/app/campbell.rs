@@ -81,18 +81,9 @@ impl View for CampbellView {
             ceiling: frequency_ceiling(state.units.frequency),
             top: analysis.settings.rotor_speed_range.1,
         };
-        let title = match analysis.shown {
-            Shown::Given => {
-                "Campbell diagram (fig. 2): coupled frequencies against rotor speed".to_owned()
-            }
-            Shown::Structure(n) => format!(
-                "Campbell diagram of the N-mode model ({n} bending modes per component, from \
-                 the structure)"
-            ),
-        };
         let buttons = ui
             .horizontal_wrapped(|ui| {
-                ui.label(title).on_hover_text(HOVER);
+                ui.label(title(analysis.shown)).on_hover_text(HOVER);
                 ExportButtons::ui(ui, "campbell", "the Campbell diagram", true)
             })
             .inner;
@@ -155,6 +146,17 @@ impl View for CampbellView {
             actions.extend(pointer_actions(&plot.response, analysis, axes, pointer));
         }
         actions
+    }
+}
+
+/// The panel's title: which model's diagram it is.
+fn title(shown: Shown) -> String {
+    match shown {
+        Shown::Given => "Campbell diagram (fig. 2): coupled frequencies against rotor speed".into(),
+        Shown::Structure(n) => format!(
+            "Campbell diagram of the N-mode model ({n} bending modes per component, from the \
+             structure)"
+        ),
     }
 }
 

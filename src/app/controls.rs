@@ -4,10 +4,9 @@
 use egui::{RichText, Slider, Ui};
 
 use super::layout;
-use super::mode_label;
+use super::mode_list::mode_list_ui;
 use super::notices::Notice;
 use super::state::{AppState, Theme};
-use super::style::mode_color;
 use super::view::Action;
 use crate::analysis::{Analysis, Basis, Shown};
 use crate::report::hertz;
@@ -110,8 +109,6 @@ const CASE_HOVER: &str = "Where the oscillating force acts; the response is read
     cockpit (front-hub station, s/l = 0).";
 const FREQUENCY_UNIT_HOVER: &str = "Frequencies in rad/s (the paper's), Hz, cycles per minute, \
     or per rotor revolution ω/Ω (rad/s at rest)";
-const MARGIN_HOVER: &str =
-    "The paper's design rule: natural frequencies away from integral multiples of the rotor speed";
 
 /// The left panel. It edits copies of the state's values and asks for each change.
 pub fn controls_ui(ui: &mut Ui, state: &AppState, status: &Status<'_>) -> Vec<Action> {
@@ -160,7 +157,7 @@ pub fn controls_ui(ui: &mut Ui, state: &AppState, status: &Status<'_>) -> Vec<Ac
         );
     }
     if let Some(analysis) = status.analysis {
-        modes_ui(ui, state, analysis, &mut actions);
+        mode_list_ui(ui, state, analysis, &mut actions);
     }
     ui.label(RichText::new(format!("recompute {:.2} ms", status.recompute_ms)).weak());
     ui.horizontal_wrapped(|ui| teaching_buttons_ui(ui, status.theme, &mut actions));
@@ -206,7 +203,7 @@ fn teaching_buttons_ui(ui: &mut Ui, theme: Theme, actions: &mut Vec<Action>) {
 }
 
 /// Whether the plots show the N-mode model (which takes ω_f1 and K from the structure).
-pub fn from_structure(analysis: &Analysis) -> bool {
+fn from_structure(analysis: &Analysis) -> bool {
     matches!(analysis.shown, Shown::Structure(_))
 }
 
@@ -248,7 +245,12 @@ fn basis_ui(ui: &mut Ui, state: &AppState, analysis: &Analysis, actions: &mut Ve
 }
 
 /// The projector view's bar: the four sliders in two columns.
-pub fn compact_sliders_ui(ui: &mut Ui, state: &AppState, structural: bool) -> Vec<Action> {
+pub fn compact_sliders_ui(
+    ui: &mut Ui,
+    state: &AppState,
+    analysis: Option<&Analysis>,
+) -> Vec<Action> {
+    let structural = analysis.is_some_and(from_structure);
     let mut parameters = state.parameters;
     let units = state.units;
     ui.columns(2, |columns| {
@@ -520,50 +522,6 @@ fn model_buttons_ui(ui: &mut Ui, state: &AppState, status: &Status<'_>, actions:
         let mut text = link.to_owned();
         ui.add(egui::TextEdit::singleline(&mut text).desired_width(f32::INFINITY))
             .on_hover_text("Copied to the clipboard; select it to copy by hand");
-    }
-}
-
-/// The mode list (click one to select it) and the smallest resonance margin.
-fn modes_ui(ui: &mut Ui, state: &AppState, analysis: &Analysis, actions: &mut Vec<Action>) {
-    ui.label(RichText::new("Natural modes").strong())
-        .on_hover_text("Coupled elastic modes at the current Ω; click one to show its shape");
-    let omega = analysis.parameters.rotor_speed;
-    for (i, mode) in analysis.shown_modes().into_iter().enumerate() {
-        ui.horizontal(|ui| {
-            // The mode's colour in every plot.
-            let (swatch, _) = ui.allocate_exact_size(egui::vec2(12.0, 12.0), egui::Sense::hover());
-            ui.painter()
-                .rect_filled(swatch, 2.0, mode_color(mode.number));
-            if ui
-                .selectable_label(
-                    state.structural_mode.is_none() && state.selected_mode == i,
-                    mode_label(mode, omega, state.units),
-                )
-                .clicked()
-            {
-                actions.push(Action::SelectMode(i));
-            }
-        });
-    }
-    let rigid = analysis.modes.rigid_body_count();
-    ui.label(format!(
-        "{rigid} zero-frequency modes (rigid body{})",
-        if rigid > 2 { ", flapping at rest" } else { "" }
-    ));
-    if let Some(margins) = &analysis.outputs.margins
-        && let Some(worst) = margins
-            .modes
-            .iter()
-            .min_by(|a, b| a.smallest_margin.total_cmp(&b.smallest_margin))
-    {
-        ui.label(format!(
-            "Smallest resonance margin within ±{:.0} % of Ω: mode {} to {}P, {:.1} %",
-            100.0 * analysis.settings.band,
-            worst.number,
-            worst.closest_harmonic,
-            worst.smallest_margin
-        ))
-        .on_hover_text(MARGIN_HOVER);
     }
 }
 

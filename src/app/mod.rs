@@ -32,6 +32,7 @@ pub mod layout;
 mod lesson;
 mod lower;
 mod machine;
+mod mode_list;
 mod mode_shape;
 mod notices;
 pub mod persistence;
@@ -443,13 +444,9 @@ impl TandemApp {
             });
         });
         layout::record(&ctx, "tabs", bar.response.rect);
+        let analysis = self.compute.analysis.as_ref();
         let bottom = egui::Panel::bottom("presentation_sliders").show(ui, |ui| {
-            let structural = self
-                .compute
-                .analysis
-                .as_ref()
-                .is_some_and(controls::from_structure);
-            controls::compact_sliders_ui(ui, &self.state, structural)
+            controls::compact_sliders_ui(ui, &self.state, analysis)
         });
         layout::record(&ctx, "controls", bottom.response.rect);
         actions.extend(bottom.inner);

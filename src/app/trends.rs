@@ -8,7 +8,7 @@ use super::export::ExportButtons;
 use super::layout;
 use super::style::{GHOST, Ink, curve_mode_number, frequency_ceiling, mode_color, mode_style};
 use super::view::{Action, Inputs};
-use crate::analysis::Model;
+use crate::analysis::{Analysis, Model};
 use crate::solver::sweep::TrackedSweep;
 use crate::solver::trends::{HarmonicResponse, RotorSpeedTrends};
 use crate::units::Units;
@@ -34,22 +34,7 @@ pub fn trends_ui(ui: &mut Ui, inputs: Inputs<'_>) -> Vec<Action> {
     let cells = layout::grid(area, 2, 2, layout::GAP);
     let trends = &analysis.outputs.rotor_speed_trends;
     let ghost = analysis.ghost.as_deref();
-    // The N-mode model's own ω_f1 and K (its structure's), the paper model's the sliders'.
-    let (current_fuselage, current_southwell, fig4) = match analysis.model() {
-        Model::Structure(synthesis) => {
-            let modes = synthesis.component_modes();
-            (
-                modes.fuselage.first().map_or(0.0, |m| m.frequency),
-                modes.front.first().map_or(0.0, |m| m.southwell),
-                "Fig. 4: against ω_f1 (the fuselage's EI scaled)",
-            )
-        }
-        Model::Given => (
-            p.fuselage_bending_frequency,
-            p.southwell_front,
-            "Fig. 4: against fuselage frequency ω_f1",
-        ),
-    };
+    let (current_fuselage, current_southwell, fig4) = swept_now(analysis);
     let fuselage_scale = units.frequency.absolute().scale(omega).unwrap_or(1.0);
     let plots: [Cell<'_>; 4] = [
         ("trends.fig4", fig4.to_owned(), None, &|ui| {
@@ -104,6 +89,26 @@ pub fn trends_ui(ui: &mut Ui, inputs: Inputs<'_>) -> Vec<Action> {
     }
     ui.advance_cursor_after_rect(area);
     buttons.actions("tandem-trends", area, None)
+}
+
+/// Figs. 4–5's current ω_f1 and K — the N-mode model's own (its structure's), the paper
+/// model's the sliders' — and fig. 4's title.
+fn swept_now(analysis: &Analysis) -> (f64, f64, &'static str) {
+    match analysis.model() {
+        Model::Structure(synthesis) => {
+            let modes = synthesis.component_modes();
+            (
+                modes.fuselage.first().map_or(0.0, |m| m.frequency),
+                modes.front.first().map_or(0.0, |m| m.southwell),
+                "Fig. 4: against ω_f1 (the fuselage's EI scaled)",
+            )
+        }
+        Model::Given => (
+            analysis.parameters.fuselage_bending_frequency,
+            analysis.parameters.southwell_front,
+            "Fig. 4: against fuselage frequency ω_f1",
+        ),
+    }
 }
 
 fn cursor(plot: &mut PlotUi<'_>, x: f64, ink: Ink) {

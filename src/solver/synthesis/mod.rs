@@ -6,6 +6,7 @@
 
 mod component_modes;
 mod response;
+mod stiffness;
 mod sweeps;
 mod tracking;
 
@@ -14,6 +15,8 @@ use serde::Serialize;
 
 pub use self::component_modes::{BendingModes, BladeModeSource, ComponentMode, ComponentModes};
 pub use self::response::SynthesisForcedMotion;
+use self::stiffness::ElasticProblem;
+pub(crate) use self::stiffness::Stiffness;
 pub use self::sweeps::{
     StructureCampbell, harmonic_response, harmonic_response_of, southwell_and_exact,
     structure_campbell, synthesis_margins, turning_modes,
@@ -156,67 +159,6 @@ impl Synthesis {
             at_rest,
             per_omega_squared,
             elastic,
-        })
-    }
-
-    /// The same synthesis with `modes` instead of its own, of the same shapes and so the same
-    /// M (only their frequencies or K differ: figs. 4–5): K(Ω) reassembled, M's factors kept.
-    pub fn restiffened(
-        &self,
-        helicopter: &Helicopter,
-        modes: &ComponentModes,
-    ) -> Result<Self, SolveError> {
-        let Stiffness {
-            at_rest,
-            per_omega_squared,
-        } = self.stiffness_of(helicopter, modes)?;
-        let elastic = ElasticProblem::new(&self.mass, [&at_rest, &per_omega_squared])?;
-        Ok(Self {
-            modes: modes.clone(),
-            at_rest,
-            per_omega_squared,
-            elastic,
-            ..self.clone()
-        })
-    }
-
-    /// K₀ and K₂ of `modes`, which must have this synthesis's shapes (so its M).
-    pub(crate) fn stiffness_of(
-        &self,
-        helicopter: &Helicopter,
-        modes: &ComponentModes,
-    ) -> Result<Stiffness, SolveError> {
-        let same_shapes = |a: &[ComponentMode], b: &[ComponentMode]| {
-            a.len() == b.len() && a.iter().zip(b).all(|(x, y)| x.ordinates == y.ordinates)
-        };
-        let ours = &self.modes;
-        if !(same_shapes(&ours.fuselage, &modes.fuselage)
-            && same_shapes(&ours.front, &modes.front)
-            && same_shapes(&ours.rear, &modes.rear))
-        {
-            return Err(SolveError::WrongSize(
-                "restiffened synthesis: the modes' shapes differ",
-            ));
-        }
-        let integrals = Integrals::new(helicopter, modes);
-        let components = integrals.components(helicopter);
-        let at_rest = components.stiffness_diagonal(0.0);
-        let per_omega_squared: Vec<f64> = components
-            .stiffness_diagonal(1.0)
-            .iter()
-            .zip(&at_rest)
-            .map(|(one, rest)| one - rest)
-            .collect();
-        if at_rest
-            .iter()
-            .chain(&per_omega_squared)
-            .any(|x| !x.is_finite())
-        {
-            return Err(SolveError::NonFinite("synthesis stiffness"));
-        }
-        Ok(Stiffness {
-            at_rest,
-            per_omega_squared,
         })
     }
 
@@ -491,59 +433,6 @@ impl Synthesis {
             rear: field(&self.modes.rear, layout.rear_bending(0)),
             engine: at(layout.engine()),
         }
-    }
-}
-
-/// The diagonals of K₀ and K₂ (K(Ω) = K₀ + Ω² K₂) in a synthesis's coordinates.
-#[derive(Debug, Clone, PartialEq)]
-pub(crate) struct Stiffness {
-    pub at_rest: Vec<f64>,
-    pub per_omega_squared: Vec<f64>,
-}
-
-/// The frequencies' standard problem on the stiffened coordinates: the rigid translation and
-/// pitch (no stiffness at any Ω, the layout's first two) eliminated exactly, their inertia
-/// condensed onto the rest, M_s = M_ee − M_er M_rr⁻¹ M_re = L_s L_sᵀ (PHYSICS.md §10 with the
-/// synthesis's coordinates); then ω² are the eigenvalues of L_s⁻¹ K_e(Ω) L_s⁻ᵀ = A₀ + Ω² A₂,
-/// both formed once. The flapping at rest stays as two zero eigenvalues.
-#[derive(Debug, Clone, PartialEq)]
-struct ElasticProblem {
-    /// The stiffened coordinates' count, n − 2.
-    size: usize,
-    /// A₀ and A₂, row-major.
-    at_rest: Vec<f64>,
-    per_omega_squared: Vec<f64>,
-}
-
-impl ElasticProblem {
-    fn new(mass: &DMatrix<f64>, stiffness: [&[f64]; 2]) -> Result<Self, SolveError> {
-        let rigid = Layout::PITCH + 1;
-        let n = mass.nrows();
-        let size = n.saturating_sub(rigid);
-        let m_rr = mass.view((0, 0), (rigid, rigid)).into_owned();
-        let m_re = mass.view((0, rigid), (rigid, size)).into_owned();
-        let coupling = m_rr
-            .cholesky()
-            .ok_or(SolveError::NotPositiveDefinite("synthesis rigid-body mass"))?
-            .solve(&m_re);
-        let condensed = mass.view((rigid, rigid), (size, size)) - m_re.transpose() * coupling;
-        let inverse_factor = condensed
-            .cholesky()
-            .ok_or(SolveError::NotPositiveDefinite("synthesis condensed mass"))?
-            .l()
-            .try_inverse()
-            .ok_or(SolveError::Singular("synthesis condensed mass"))?;
-        let [at_rest, per_omega_squared] = stiffness.map(|k| {
-            let k = DVector::from_iterator(size, k.iter().skip(rigid).copied());
-            let scaled = &inverse_factor * DMatrix::from_diagonal(&k);
-            // Symmetric: its column-major entries are its row-major ones.
-            (&scaled * inverse_factor.transpose()).as_slice().to_vec()
-        });
-        Ok(Self {
-            size,
-            at_rest,
-            per_omega_squared,
-        })
     }
 }
 

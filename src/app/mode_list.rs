@@ -1,0 +1,57 @@
+//! The controls' list of the shown model's natural modes (click one to draw it) and the
+//! smallest resonance margin.
+
+use egui::{RichText, Ui};
+
+use super::mode_label;
+use super::state::AppState;
+use super::style::mode_color;
+use super::view::Action;
+use crate::analysis::Analysis;
+
+const MARGIN_HOVER: &str =
+    "The paper's design rule: natural frequencies away from integral multiples of the rotor speed";
+
+/// The mode list (click one to select it) and the smallest resonance margin.
+pub fn mode_list_ui(ui: &mut Ui, state: &AppState, analysis: &Analysis, actions: &mut Vec<Action>) {
+    ui.label(RichText::new("Natural modes").strong())
+        .on_hover_text("Coupled elastic modes at the current Ω; click one to show its shape");
+    let omega = analysis.parameters.rotor_speed;
+    for (i, mode) in analysis.shown_modes().into_iter().enumerate() {
+        ui.horizontal(|ui| {
+            // The mode's colour in every plot.
+            let (swatch, _) = ui.allocate_exact_size(egui::vec2(12.0, 12.0), egui::Sense::hover());
+            ui.painter()
+                .rect_filled(swatch, 2.0, mode_color(mode.number));
+            if ui
+                .selectable_label(
+                    state.structural_mode.is_none() && state.selected_mode == i,
+                    mode_label(mode, omega, state.units),
+                )
+                .clicked()
+            {
+                actions.push(Action::SelectMode(i));
+            }
+        });
+    }
+    let rigid = analysis.modes.rigid_body_count();
+    ui.label(format!(
+        "{rigid} zero-frequency modes (rigid body{})",
+        if rigid > 2 { ", flapping at rest" } else { "" }
+    ));
+    if let Some(margins) = &analysis.outputs.margins
+        && let Some(worst) = margins
+            .modes
+            .iter()
+            .min_by(|a, b| a.smallest_margin.total_cmp(&b.smallest_margin))
+    {
+        ui.label(format!(
+            "Smallest resonance margin within ±{:.0} % of Ω: mode {} to {}P, {:.1} %",
+            100.0 * analysis.settings.band,
+            worst.number,
+            worst.closest_harmonic,
+            worst.smallest_margin
+        ))
+        .on_hover_text(MARGIN_HOVER);
+    }
+}
