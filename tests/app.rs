@@ -937,8 +937,8 @@ fn clicking_the_response_shows_the_forced_motion_there() {
     );
 }
 
-#[test]
-fn the_structure_tab_opens_the_example_and_shows_its_modes() {
+/// The app with the example with structural tables opened from the Structure tab.
+fn structure_example() -> Harness<'static, TandemApp> {
     let mut harness = harness();
     harness.get_by_label("Structure").click();
     harness.run();
@@ -946,6 +946,12 @@ fn the_structure_tab_opens_the_example_and_shows_its_modes() {
         .get_by_label("Open the example with structural tables")
         .click();
     harness.run_steps(2);
+    harness
+}
+
+#[test]
+fn the_structure_tab_opens_the_example_and_shows_its_modes() {
+    let mut harness = structure_example();
     let app = harness.state();
     assert!(app.state.model.rotor.front.structure.is_some(), "imported");
     let structure = app
@@ -1045,13 +1051,7 @@ fn the_n_mode_model_can_be_shown_in_every_plot() {
     use egui_kittest::kittest::NodeT as _;
     use tandem::analysis::{Shown, analyse};
     use tandem::solver::synthesis::{BendingModes, structural_model, synthesis_campbell};
-    let mut harness = harness();
-    harness.get_by_label("Structure").click();
-    harness.run();
-    harness
-        .get_by_label("Open the example with structural tables")
-        .click();
-    harness.run_steps(2);
+    let mut harness = structure_example();
     harness
         .get_by_role_and_label(Role::SpinButton, "fuselage")
         .set_value_accesskit(3.0);
