@@ -533,3 +533,39 @@ fn forced_motion_and_the_harmonic_response_agree_with_the_response() {
     let message = tandem_fails(&["forced", "--case", "I", "--at", "-5"]);
     assert!(message.contains("forcing_frequency"), "{message}");
 }
+
+/// `tandem three-mode` (fig. 6): at each speed the three-mode frequencies are the 3×3
+/// problem's and the eight-mode ones the full solve's modes 3, 4, 5.
+#[test]
+fn three_mode_is_fig_6() {
+    use tandem::solver::{Parameters, solve, solve_three_mode};
+    let doc = json(&[
+        "three-mode",
+        "--from",
+        "10",
+        "--to",
+        "30",
+        "--points",
+        "3",
+        "--format",
+        "json",
+    ]);
+    let h = tandem::Helicopter::from_toml(tandem::presets::TN3849.toml).unwrap();
+    for (k, w) in [10.0, 20.0, 30.0].into_iter().enumerate() {
+        let p = Parameters::of(&h).with_rotor_speed(w);
+        let three = solve_three_mode(&h, &p).unwrap().frequencies;
+        let modes = solve(&h, &p).unwrap();
+        for i in 0..3 {
+            let got = doc["three_mode"][k][i].as_f64().unwrap();
+            assert!((got - three[i]).abs() <= 1e-12 * three[i], "Ω = {w}: {got}");
+            let eight = modes
+                .elastic
+                .iter()
+                .find(|m| m.number == 3 + i)
+                .unwrap()
+                .frequency;
+            let got = doc["eight_mode"][k][i].as_f64().unwrap();
+            assert!((got - eight).abs() <= 1e-12 * eight, "Ω = {w}: {got}");
+        }
+    }
+}

@@ -195,6 +195,15 @@ pub struct ResponseArgs {
 }
 
 #[derive(Args)]
+pub struct ThreeModeArgs {
+    #[command(flatten)]
+    pub common: Common,
+    /// Rotor speeds, rad/s [default: --from 0 --to 40 --points 61].
+    #[command(flatten)]
+    pub range: Range,
+}
+
+#[derive(Args)]
 pub struct ForcedArgs {
     #[command(flatten)]
     pub common: Common,

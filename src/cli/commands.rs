@@ -15,7 +15,8 @@ use tandem::solver::{self, Parameters};
 
 use super::args::{
     BladeArgs, CampbellArgs, ConvergenceArgs, ForcedArgs, FuselageArgs, HarmonicArgs, Loading,
-    MarginsArgs, ModesArgs, ResponseArgs, RotorName, SweepArgs, SweptName, check_mode_count,
+    MarginsArgs, ModesArgs, ResponseArgs, RotorName, SweepArgs, SweptName, ThreeModeArgs,
+    check_mode_count,
 };
 use super::error::CliError;
 
@@ -165,6 +166,20 @@ pub fn harmonic(args: &HarmonicArgs) -> Result<String, CliError> {
         counts,
         format,
         report::harmonic_report(&response, format),
+    ))
+}
+
+/// `tandem three-mode`.
+pub fn three_mode(args: &ThreeModeArgs) -> Result<String, CliError> {
+    let (helicopter, parameters) = args.common.load()?;
+    let (from, to) = ranges::ROTOR_SPEED;
+    let speeds = args.range.values((from, to, ranges::TREND_POINTS))?;
+    let settings = tandem::solver::response::ResponseSettings::PAPER;
+    let blades = helicopter.model.rotor.front.blades;
+    let trends = rotor_speed_trends(&helicopter, &parameters, &settings, blades, &speeds)?;
+    Ok(report::three_mode_report(
+        &trends.three_mode,
+        args.common.format(),
     ))
 }
 

@@ -12,7 +12,7 @@ use clap::{Parser, Subcommand};
 
 use self::args::{
     BladeArgs, CampbellArgs, ConvergenceArgs, ForcedArgs, FuselageArgs, HarmonicArgs, MarginsArgs,
-    ModesArgs, ResponseArgs, SweepArgs,
+    ModesArgs, ResponseArgs, SweepArgs, ThreeModeArgs,
 };
 use self::error::CliError;
 
@@ -58,6 +58,10 @@ enum Command {
     /// coefficient (fig. 5) at fixed rotor speed.
     #[command(allow_negative_numbers = true)]
     Sweep(SweepArgs),
+    /// Fig. 6: the three-mode approximation (b1, a1, c1 alone) against the eight coordinates'
+    /// modes 3, 4 and 5, over rotor speeds.
+    #[command(allow_negative_numbers = true)]
+    ThreeMode(ThreeModeArgs),
     /// Smallest distance of each mode from each nP line over a band around the rotor speed.
     #[command(allow_negative_numbers = true)]
     Margins(MarginsArgs),
@@ -85,6 +89,7 @@ fn run(command: &Command) -> Result<String, CliError> {
         Command::Campbell(args) => commands::campbell(args),
         Command::Sweep(args) => commands::sweep(args),
         Command::Margins(args) => commands::margins(args),
+        Command::ThreeMode(args) => commands::three_mode(args),
         Command::Blade(args) => commands::blade(args),
         Command::Fuselage(args) => commands::fuselage(args),
         Command::Convergence(args) => commands::convergence(args),

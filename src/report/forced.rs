@@ -1,5 +1,6 @@
-//! Reports of the forced motion at one frequency and of the response at nΩ against rotor
-//! speed, of either coupled model.
+//! Reports of the rotor-speed trends and the forced motion: the forced motion at one
+//! frequency and the response at nΩ against rotor speed (of either coupled model), and fig. 6's
+//! three-mode approximation against the eight coordinates.
 
 use std::fmt::Write as _;
 
@@ -8,7 +9,7 @@ use serde::Serialize;
 use super::table::{Cell, Table};
 use super::{Format, to_json};
 use crate::analysis::ForcedMotion;
-use crate::solver::trends::HarmonicResponse;
+use crate::solver::trends::{HarmonicResponse, ThreeModeComparison};
 
 #[derive(Serialize)]
 struct CoordinateJson {
@@ -95,6 +96,56 @@ pub fn harmonic_report(response: &HarmonicResponse, format: Format) -> String {
         "Response at {}P (w = {} Omega) against rotor speed Omega, in/lb\n\n{}",
         response.harmonic,
         response.harmonic,
+        table.render(format)
+    )
+}
+
+/// Fig. 6: the three-mode (b1, a1, c1) frequencies against the eight-coordinate modes they
+/// approximate, and the difference, at each rotor speed.
+pub fn three_mode_report(comparison: &ThreeModeComparison, format: Format) -> String {
+    if format == Format::Json {
+        return to_json(comparison);
+    }
+    let mut header = vec!["omega".to_owned()];
+    for i in 1..=3 {
+        header.push(format!("three_mode{i}"));
+    }
+    for number in [3, 4, 5] {
+        header.push(format!("mode{number}"));
+    }
+    for i in 1..=3 {
+        header.push(format!("difference{i}_percent"));
+    }
+    let mut table = Table::new(header);
+    for (k, w) in comparison.rotor_speeds.iter().enumerate() {
+        let three = comparison
+            .three_mode
+            .get(k)
+            .copied()
+            .unwrap_or([f64::NAN; 3]);
+        let eight = comparison
+            .eight_mode
+            .get(k)
+            .copied()
+            .unwrap_or([f64::NAN; 3]);
+        let difference = comparison
+            .difference_percent
+            .get(k)
+            .copied()
+            .unwrap_or([f64::NAN; 3]);
+        let row = std::iter::once(*w)
+            .chain(three)
+            .chain(eight)
+            .chain(difference)
+            .map(Cell::from);
+        table.row(row);
+    }
+    if format == Format::Csv {
+        return table.render(format);
+    }
+    format!(
+        "Fig. 6: the three-mode approximation (b1, a1, c1 alone, rad/s) against the eight \
+         coordinates' modes 3, 4 and 5, and the difference 100 (three/eight - 1) %\n\n{}",
         table.render(format)
     )
 }
