@@ -42,7 +42,7 @@ fn per_frame_analysis_in_the_browser() {
         let analysis = analyse(&h, &p, &settings).expect("analysis");
         times.push(start.elapsed().as_secs_f64() * 1e3);
         assert_eq!(
-            analysis.campbell.rotor_speeds().len(),
+            analysis.outputs.campbell.rotor_speeds().len(),
             tandem::ranges::CAMPBELL_POINTS
         );
     }
