@@ -392,3 +392,41 @@ fn forced_at_a_natural_frequency_the_motion_is_that_mode() {
         assert!(share > 0.5, "mode {}: {share}", mode.number);
     }
 }
+
+/// The response plot's vertical range in the full method (`ResponseCurve::elastic_range`) is
+/// the elastic modes' part: the paper method's curve (computed on its own) spans it, while the
+/// free body's 1/ω² rise at 1 rad/s is over ten times higher and left out.
+#[test]
+fn the_full_methods_range_is_the_elastic_parts() {
+    let h = preset();
+    let p = Parameters::of(&h);
+    let m = modes(&h, &p);
+    let forcing = linspace(1.0, 200.0, 797);
+    let curve_of = |method| {
+        let s = settings(LoadCase::I, 0.0, method);
+        response_curve(&h, &m, &s, &forcing).expect("curve")
+    };
+    let (full, paper) = (curve_of(Method::Full), curve_of(Method::Paper));
+    let (lo, hi) = full.elastic_range().expect("a range");
+    let extreme = |f: fn(f64, f64) -> f64, start: f64| {
+        paper
+            .points
+            .iter()
+            .flat_map(|p| [p.in_phase, p.out_of_phase, p.amplitude])
+            .fold(start, f)
+    };
+    let (paper_lo, paper_hi) = (extreme(f64::min, f64::INFINITY), extreme(f64::max, 0.0));
+    assert!(
+        (hi - paper_hi).abs() <= 1e-12 * hi,
+        "{hi} against {paper_hi}"
+    );
+    assert!(
+        (lo - paper_lo).abs() <= 1e-12 * hi,
+        "{lo} against {paper_lo}"
+    );
+    let rise = full.points[0].amplitude;
+    assert!(
+        rise > 10.0 * hi,
+        "the rise at 1 rad/s, {rise}, against {hi}"
+    );
+}

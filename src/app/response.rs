@@ -10,7 +10,7 @@ use super::style::{GHOST, HARMONIC, Ink, Sample, key_ui, mode_color};
 use super::view::{Action, Inputs, View};
 use crate::analysis::Shown;
 use crate::report::{Format, response_report};
-use crate::solver::response::ResponseCurve;
+use crate::solver::response::{Method, ResponseCurve};
 
 /// The response panel's own state.
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
@@ -18,6 +18,9 @@ use crate::solver::response::ResponseCurve;
 pub struct ResponseView {
     /// Amplitude on a log scale.
     pub log_amplitude: bool,
+    /// The last frame set the vertical range on the elastic part (the full method).
+    #[serde(skip)]
+    elastic_range: bool,
 }
 
 const HOVER: &str = "Response at the front-hub station (s/l = 0) per unit force, in/lb: \
@@ -81,6 +84,18 @@ impl View for ResponseView {
             log: self.log_amplitude,
         };
         let selected = analysis.shown_modes().get(state.selected_mode).copied();
+        // In the full method the free body's 1/ω² rise towards ω = 0 would set the vertical
+        // range: it is ranged on the elastic modes' part.
+        let elastic_range = Some(curve)
+            .filter(|_| !axes.log && curve.settings.method == Method::Full)
+            .and_then(ResponseCurve::elastic_range)
+            .map(|(lo, hi)| {
+                let (lo, hi) = (axes.y(lo), axes.y(hi));
+                let pad = 0.05 * (hi - lo);
+                (lo - pad, hi + pad)
+            })
+            .filter(|(lo, hi)| lo < hi);
+        let was_ranged = std::mem::replace(&mut self.elastic_range, elastic_range.is_some());
         let ink = Ink::of(ui);
         key_ui(ui, &self.key(inputs, ink));
         let (plot, area) = layout::region(ui, |ui| {
@@ -94,6 +109,11 @@ impl View for ResponseView {
                 .allow_drag(false)
                 .allow_scroll(false)
                 .show(ui, |plot| {
+                    match elastic_range {
+                        Some((lo, hi)) => plot.set_plot_bounds_y(lo..=hi),
+                        None if was_ranged => plot.set_auto_bounds(true),
+                        None => {}
+                    }
                     marker_items(plot, inputs, axes, ink);
                     if let Some(ghost) = &analysis.ghost {
                         ghost_item(plot, &ghost.response, axes, ink);

@@ -155,6 +155,27 @@ pub struct ResponseCurve {
 }
 
 impl ResponseCurve {
+    /// The lowest and highest in-phase, out-of-phase and amplitude values of the elastic
+    /// modes' part of the response (the sum of their terms): a plot's vertical range clear of
+    /// the free body's 1/ω² rise towards ω = 0 in the full method. `None` without terms or if
+    /// a value is not finite.
+    pub fn elastic_range(&self) -> Option<(f64, f64)> {
+        let mut range: Option<(f64, f64)> = None;
+        for i in 0..self.points.len() {
+            let terms = self.terms_at(i);
+            let x: f64 = terms.iter().map(|t| t.in_phase).sum();
+            let y: f64 = terms.iter().map(|t| t.out_of_phase).sum();
+            for v in [x, y, x.hypot(y)] {
+                if !v.is_finite() || terms.is_empty() {
+                    return None;
+                }
+                let (lo, hi) = range.unwrap_or((v, v));
+                range = Some((lo.min(v), hi.max(v)));
+            }
+        }
+        range
+    }
+
     /// The elastic modes' terms at point `i` (empty if out of range).
     pub fn terms_at(&self, i: usize) -> &[ModalTerm] {
         let n = self.mode_numbers.len();
