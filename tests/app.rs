@@ -1100,6 +1100,25 @@ fn the_n_mode_model_can_be_shown_in_every_plot() {
         )
         .expect("response");
     assert_eq!(analysis.outputs.response, response);
+    // The margins and the 3P response against Ω are the N-mode model's too.
+    let band = (
+        30.0 * (1.0 - analysis.settings.band),
+        30.0 * (1.0 + analysis.settings.band),
+    );
+    let points = tandem::ranges::MARGIN_POINTS;
+    let margins =
+        tandem::solver::synthesis::synthesis_margins(app.helicopter(), &model, 30.0, band, points)
+            .expect("margins");
+    assert_eq!(analysis.outputs.margins.as_ref(), Some(&margins));
+    let harmonic = tandem::solver::synthesis::harmonic_response(
+        &model,
+        &analysis.settings.response,
+        analysis.parameters.structural_damping,
+        3,
+        &solver::linspace(lo, hi, analysis.settings.trend_points),
+    )
+    .expect("3P");
+    assert_eq!(analysis.outputs.rotor_speed_trends.harmonic, harmonic);
     let (analysis_parameters, response_settings) =
         (analysis.parameters, analysis.settings.response);
     let ghost_key = harness
