@@ -1148,6 +1148,10 @@ fn the_n_mode_model_can_be_shown_in_every_plot() {
     .expect("forced");
     let _ =
         harness.get_by_label_contains(&format!("cockpit {:.3e} in/lb", forced.station.amplitude));
+    // The modal table lists the N-mode model's coordinates (c3: the rear blade's third mode).
+    harness.get_by_label("Modal table").click();
+    harness.run();
+    assert!(harness.get_all_by_label("c3").count() > 0, "the N-mode modal table");
     // The sliders of the given modes are greyed out.
     let disabled = |harness: &Harness<'_, TandemApp>| {
         let mut nodes = harness.get_all_by_label("Fuselage ω_f1").peekable();

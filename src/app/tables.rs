@@ -4,9 +4,11 @@ use egui::{Grid, RichText, Ui};
 
 use super::export::ExportButtons;
 use super::view::{Action, Inputs};
-use crate::analysis::Analysis;
+use crate::analysis::{Analysis, Model};
+use crate::report::synthesis::coupled_modes_report;
 use crate::report::{Format, hertz, modes_report, per_rev, significant};
-use crate::solver::Coordinate;
+use crate::solver::synthesis::SynthesisModes;
+use crate::solver::{Condition, Coordinate, Layout};
 use crate::units::FrequencyUnit;
 
 pub fn modes_table_ui(ui: &mut Ui, inputs: Inputs<'_>) -> Vec<Action> {
@@ -21,8 +23,19 @@ pub fn modes_table_ui(ui: &mut Ui, inputs: Inputs<'_>) -> Vec<Action> {
             ExportButtons::ui(ui, "modes", "the modal table", true)
         })
         .inner;
-    let csv = || modes_report("Tandem", &analysis.modes, Format::Csv);
+    let structural = match (analysis.model(), &analysis.structural_modes) {
+        (Model::Structure(synthesis), Some(modes)) => Some((synthesis.layout(), modes)),
+        _ => None,
+    };
+    let csv = || match structural {
+        Some((layout, modes)) => coupled_modes_report(layout, modes, Format::Csv),
+        None => modes_report("Tandem", &analysis.modes, Format::Csv),
+    };
     let actions = buttons.actions("tandem-modes", ui.max_rect(), Some(&csv));
+    if let Some((layout, modes)) = structural {
+        coupled_table_ui(ui, layout, modes, omega);
+        return actions;
+    }
     // The chosen unit's column, unless it is one of the fixed ones.
     let extra = (units.frequency == FrequencyUnit::CyclesPerMinute).then_some(units.frequency);
     egui::ScrollArea::both()
@@ -71,6 +84,44 @@ pub fn modes_table_ui(ui: &mut Ui, inputs: Inputs<'_>) -> Vec<Action> {
             );
         });
     actions
+}
+
+/// The N-mode model's modes, when the plots show it: its coordinates' coefficients.
+fn coupled_table_ui(ui: &mut Ui, layout: Layout, modes: &SynthesisModes, omega: f64) {
+    let first = Condition::of(omega).first_mode_number();
+    egui::ScrollArea::both()
+        .id_salt("coupled_modes_table")
+        .show(ui, |ui| {
+            Grid::new("coupled_modes_grid")
+                .striped(true)
+                .show(ui, |ui| {
+                    for header in ["mode", "rad/s", "Hz", "per rev", "S/A"] {
+                        ui.label(RichText::new(header).strong());
+                    }
+                    for i in 0..layout.count() {
+                        ui.label(RichText::new(layout.name(i).0).strong());
+                    }
+                    ui.end_row();
+                    for (i, mode) in modes.elastic.iter().enumerate() {
+                        ui.label((first + i).to_string());
+                        ui.label(format!("{:.3}", mode.frequency));
+                        ui.label(format!("{:.3}", hertz(mode.frequency)));
+                        ui.label(
+                            per_rev(mode.frequency, omega)
+                                .map_or("-".to_owned(), |p| format!("{p:.3}")),
+                        );
+                        ui.label(format!("{:?}", mode.symmetry));
+                        for x in &mode.coefficients {
+                            ui.label(significant(*x, 4));
+                        }
+                        ui.end_row();
+                    }
+                });
+            ui.label(
+                "The N-mode model (blades by the Southwell form): each mode M-orthonormal, its \
+                 largest coefficient positive.",
+            );
+        });
 }
 
 pub fn matrix_ui(ui: &mut Ui, analysis: &Analysis) {

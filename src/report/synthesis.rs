@@ -2,9 +2,12 @@
 //! the Southwell form and exact, its matrices, response, figs. 4–5 and Campbell diagram, and
 //! the convergence in N. Each solves what it prints; the CLI only chooses one.
 
-use super::{Format, frequency_table, to_json};
-use crate::solver::synthesis::{self, BendingModes, BladeModeSource, ComponentModes, matrices};
-use crate::solver::{Helicopter, Layout, SolveError};
+use super::table::{Cell, Table};
+use super::{Format, frequency_table, hertz, to_json};
+use crate::solver::synthesis::{
+    self, BendingModes, BladeModeSource, ComponentModes, SynthesisModes, matrices,
+};
+use crate::solver::{Condition, Helicopter, Layout, SolveError};
 
 /// The lowest frequencies a table shows.
 const SHOWN: usize = 6;
@@ -119,4 +122,36 @@ pub fn convergence_table(
          tables, Southwell form), Omega = {rotor_speed} rad/s"
     );
     Ok(frequency_table(&title, &header, &rows, format))
+}
+
+/// The N-mode model's elastic modes at its rotor speed: number, frequency (rad/s, Hz), S/A and
+/// each coordinate's coefficient (M-orthonormal, the largest positive), as text or CSV; JSON:
+/// the modes as solved.
+pub fn coupled_modes_report(layout: Layout, modes: &SynthesisModes, format: Format) -> String {
+    if format == Format::Json {
+        return to_json(modes);
+    }
+    let mut header = vec![
+        "mode".to_owned(),
+        "rad_s".to_owned(),
+        "hz".to_owned(),
+        "symmetry".to_owned(),
+    ];
+    header.extend((0..layout.count()).map(|i| layout.name(i).0));
+    let mut table = Table::new(header);
+    let first = Condition::of(modes.rotor_speed).first_mode_number();
+    for (i, mode) in modes.elastic.iter().enumerate() {
+        let cells = [
+            Cell::from(first + i),
+            mode.frequency.into(),
+            hertz(mode.frequency).into(),
+            format!("{:?}", mode.symmetry).into(),
+        ];
+        table.row(
+            cells
+                .into_iter()
+                .chain(mode.coefficients.iter().map(|&x| x.into())),
+        );
+    }
+    table.render(format)
 }
