@@ -85,6 +85,30 @@ fn a_link_reopens_the_same_view() {
     assert_eq!(again.state, restored.state);
 }
 
+/// A link of the N-mode model in every plot reopens it with its modes per component; a bad
+/// count is refused naming the field.
+#[test]
+fn a_link_carries_the_n_mode_model() {
+    let example = include_str!("../assets/examples/tn3849-structure.toml");
+    let mut state = defaults();
+    state.model = ModelFile::from_toml(example).expect("the example");
+    state.basis = tandem::analysis::Basis::Structure;
+    state.bending_modes = BendingModes {
+        fuselage: 2,
+        front: 3,
+        rear: 3,
+    };
+    let fragment = session::to_fragment(&state).expect("a link");
+    assert!(fragment.contains("nm=2%2F3%2F3"), "{fragment}");
+    let restored = session::from_fragment(&fragment).expect("the link opens");
+    assert_eq!(restored.state, state);
+    for (count, said) in [("abc", "nm"), ("9", "bending_modes.fuselage"), ("1,2", "nm")] {
+        let bad = fragment.replace("nm=2%2F3%2F3", &format!("nm={count}"));
+        let message = session::from_fragment(&bad).err().expect("refused");
+        assert!(message.contains(said), "{count}: {message}");
+    }
+}
+
 #[test]
 fn an_unedited_model_is_named_not_copied() {
     let mut state = defaults();
