@@ -1151,7 +1151,10 @@ fn the_n_mode_model_can_be_shown_in_every_plot() {
     // The modal table lists the N-mode model's coordinates (c3: the rear blade's third mode).
     harness.get_by_label("Modal table").click();
     harness.run();
-    assert!(harness.get_all_by_label("c3").count() > 0, "the N-mode modal table");
+    assert!(
+        harness.get_all_by_label("c3").count() > 0,
+        "the N-mode modal table"
+    );
     // The sliders of the given modes are greyed out.
     let disabled = |harness: &Harness<'_, TandemApp>| {
         let mut nodes = harness.get_all_by_label("Fuselage ω_f1").peekable();

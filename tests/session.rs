@@ -102,7 +102,11 @@ fn a_link_carries_the_n_mode_model() {
     assert!(fragment.contains("nm=2%2F3%2F3"), "{fragment}");
     let restored = session::from_fragment(&fragment).expect("the link opens");
     assert_eq!(restored.state, state);
-    for (count, said) in [("abc", "nm"), ("9", "bending_modes.fuselage"), ("1,2", "nm")] {
+    for (count, said) in [
+        ("abc", "nm"),
+        ("9", "bending_modes.fuselage"),
+        ("1,2", "nm"),
+    ] {
         let bad = fragment.replace("nm=2%2F3%2F3", &format!("nm={count}"));
         let message = session::from_fragment(&bad).err().expect("refused");
         assert!(message.contains(said), "{count}: {message}");
