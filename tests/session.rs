@@ -108,7 +108,9 @@ fn a_link_carries_the_n_mode_model() {
         ("1,2", "nm"),
     ] {
         let bad = fragment.replace("nm=2%2F3%2F3", &format!("nm={count}"));
-        let message = session::from_fragment(&bad).err().expect("refused");
+        let message = session::from_fragment(&bad)
+            .map(|_| ())
+            .expect_err("refused");
         assert!(message.contains(said), "{count}: {message}");
     }
 }

@@ -18,9 +18,10 @@ use crate::solver::response::{Method, ResponseCurve};
 pub struct ResponseView {
     /// Amplitude on a log scale.
     pub log_amplitude: bool,
-    /// The last frame set the vertical range on the elastic part (the full method).
+    /// The vertical range last set on the elastic part (the full method); set again only when
+    /// it changes, so that a zoom stays until the curve does.
     #[serde(skip)]
-    elastic_range: bool,
+    elastic_range: Option<(f64, f64)>,
 }
 
 const HOVER: &str = "Response at the front-hub station (s/l = 0) per unit force, in/lb: \
@@ -95,7 +96,7 @@ impl View for ResponseView {
                 (lo - pad, hi + pad)
             })
             .filter(|(lo, hi)| lo < hi);
-        let was_ranged = std::mem::replace(&mut self.elastic_range, elastic_range.is_some());
+        let before = std::mem::replace(&mut self.elastic_range, elastic_range);
         let ink = Ink::of(ui);
         key_ui(ui, &self.key(inputs, ink));
         let (plot, area) = layout::region(ui, |ui| {
@@ -110,9 +111,11 @@ impl View for ResponseView {
                 .allow_scroll(false)
                 .show(ui, |plot| {
                     match elastic_range {
-                        Some((lo, hi)) => plot.set_plot_bounds_y(lo..=hi),
-                        None if was_ranged => plot.set_auto_bounds(true),
-                        None => {}
+                        Some((lo, hi)) if before != elastic_range => {
+                            plot.set_plot_bounds_y(lo..=hi);
+                        }
+                        None if before.is_some() => plot.set_auto_bounds(true),
+                        _ => {}
                     }
                     marker_items(plot, inputs, axes, ink);
                     if let Some(ghost) = &analysis.ghost {
