@@ -1315,3 +1315,34 @@ fn every_message_stays_until_dismissed_or_timed_out() {
     assert_eq!(notices.expire(100.0 + left + 0.1), None);
     assert!(notices.all().is_empty());
 }
+
+/// The response panel shows acceleration in g under the force typed, with a criterion line
+/// and where the response is above it — the solver's, computed here independently.
+#[test]
+fn the_response_in_g_against_a_criterion() {
+    use tandem::solver::quantity::{Quantity, above_criterion};
+    let mut harness = harness();
+    harness.get_by_label("acceleration (g)").click();
+    harness.run();
+    harness.get_by_label("criterion").click();
+    harness.run_steps(2);
+    let app = harness.state();
+    let view = &app.views.response;
+    assert_eq!(
+        (view.quantity, view.criterion),
+        (Quantity::Acceleration, Some(0.1))
+    );
+    let curve = app.analysis().expect("analysis").outputs.response.clone();
+    let shown = Quantity::Acceleration.curve(&curve, 1.0);
+    let stretches = above_criterion(&shown.points, 0.1);
+    let expected = if stretches.is_empty() {
+        "below 0.100 g at every forcing frequency shown".to_owned()
+    } else {
+        let parts: Vec<String> = stretches
+            .iter()
+            .map(|(a, b)| format!("{a:.1} rad/s–{b:.1} rad/s"))
+            .collect();
+        format!("above 0.100 g at {}", parts.join(", "))
+    };
+    let _ = harness.get_by_label(&expected);
+}

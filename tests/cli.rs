@@ -569,3 +569,63 @@ fn three_mode_is_fig_6() {
         }
     }
 }
+
+/// `tandem response --quantity acceleration --force F --criterion X`: the amplitude is
+/// ω² F |x| / 386.09 of the displacement per unit force; a bad quantity or force is refused
+/// naming the flag.
+#[test]
+fn the_response_in_g_under_real_forces() {
+    let run = |extra: &[&str]| -> Value {
+        let mut args = vec![
+            "response", "--case", "III", "--from", "90", "--to", "90", "--points", "1", "--format",
+            "json",
+        ];
+        args.extend(extra);
+        json(&args)
+    };
+    let x = run(&[])["points"][0]["amplitude"].as_f64().unwrap();
+    let a = run(&["--quantity", "acceleration", "--force", "250"])["points"][0]["amplitude"]
+        .as_f64()
+        .unwrap();
+    let expected = 90.0 * 90.0 * 250.0 * x / 386.09;
+    assert!(
+        (a - expected).abs() <= 1e-12 * expected,
+        "{a} against {expected}"
+    );
+    let table = tandem(&[
+        "response",
+        "--case",
+        "III",
+        "--from",
+        "80",
+        "--to",
+        "100",
+        "--points",
+        "41",
+        "--quantity",
+        "acceleration",
+        "--force",
+        "250",
+        "--criterion",
+        "0.5",
+    ]);
+    assert!(table.contains("criterion 0.5 g: above it at"), "{table}");
+    let message = tandem_fails(&[
+        "response",
+        "--case",
+        "I",
+        "--from",
+        "1",
+        "--to",
+        "2",
+        "--points",
+        "2",
+        "--quantity",
+        "jerk",
+    ]);
+    assert!(message.contains("--quantity"), "{message}");
+    let message = tandem_fails(&[
+        "response", "--case", "I", "--from", "1", "--to", "2", "--points", "2", "--force", "-3",
+    ]);
+    assert!(message.contains("--force"), "{message}");
+}

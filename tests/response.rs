@@ -430,3 +430,49 @@ fn the_full_methods_range_is_the_elastic_parts() {
         "the rise at 1 rad/s, {rise}, against {hi}"
     );
 }
+
+/// The response as velocity and acceleration (in g) under F lb: |v| = ω F |x| leading x by 90°,
+/// |a| = ω² F |x| / 386.09 opposite to x; each mode's part turns alike and still sums to the
+/// point; the stretches above a criterion cross it where the amplitude does (hand values).
+#[test]
+fn velocity_acceleration_and_the_criterion() {
+    use tandem::solver::quantity::{Quantity, STANDARD_GRAVITY, above_criterion};
+    let h = preset();
+    let p = Parameters::of(&h);
+    let m = modes(&h, &p);
+    let s = settings(LoadCase::III, 0.0, Method::Paper);
+    let curve = response_curve(&h, &m, &s, &[40.0, 90.0, 150.0]).expect("curve");
+    let force = 250.0;
+    let v = Quantity::Velocity.curve(&curve, force);
+    let a = Quantity::Acceleration.curve(&curve, force);
+    for ((x, v), a) in curve.points.iter().zip(&v.points).zip(&a.points) {
+        let w = x.frequency;
+        let close = |got: f64, want: f64| assert!((got - want).abs() <= 1e-12 * want.abs());
+        close(v.amplitude, w * force * x.amplitude);
+        close(a.amplitude, w * w * force * x.amplitude / STANDARD_GRAVITY);
+        // v = iω F x: X_v = ω F Y, Y_v = −ω F X; a = −ω² F x / g.
+        close(v.in_phase, w * force * x.out_of_phase);
+        close(v.out_of_phase, -w * force * x.in_phase);
+        close(a.in_phase, -w * w * force * x.in_phase / STANDARD_GRAVITY);
+    }
+    for (i, point) in a.points.iter().enumerate() {
+        let sum: f64 = a.terms_at(i).iter().map(|t| t.in_phase).sum();
+        assert!((sum - point.in_phase).abs() <= 1e-12 * point.amplitude);
+    }
+    let at = |frequency: f64, amplitude: f64| tandem::solver::response::ResponsePoint {
+        frequency,
+        in_phase: amplitude,
+        out_of_phase: 0.0,
+        amplitude,
+    };
+    let points = [
+        at(0.0, 0.0),
+        at(1.0, 2.0),
+        at(2.0, 0.0),
+        at(3.0, 0.5),
+        at(4.0, 3.0),
+    ];
+    assert_eq!(above_criterion(&points, 1.0), vec![(0.5, 1.5), (3.2, 4.0)]);
+    assert_eq!(above_criterion(&points, 5.0), vec![]);
+    assert_eq!(above_criterion(&points[1..2], 1.0), vec![(1.0, 1.0)]);
+}

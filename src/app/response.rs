@@ -1,28 +1,62 @@
 //! Figs. 7–12: the cockpit response to a unit oscillating force.
 
 use egui::{Stroke, Ui};
-use egui_plot::{Line, LineStyle, Plot, PlotPoints, PlotUi, VLine};
+use egui_plot::{HLine, Line, LineStyle, Plot, PlotPoints, PlotUi, VLine};
 use serde::{Deserialize, Serialize};
 
 use super::export::ExportButtons;
 use super::layout;
-use super::style::{GHOST, HARMONIC, Ink, Sample, key_ui, mode_color};
+use super::style::{CRITERION, GHOST, HARMONIC, Ink, Sample, key_ui, mode_color};
 use super::view::{Action, Inputs, View};
 use crate::analysis::Shown;
-use crate::report::{Format, response_report};
+use crate::report::{Format, response_report, significant};
+use crate::solver::quantity::{Quantity, above_criterion};
 use crate::solver::response::{Method, ResponseCurve};
 
 /// The response panel's own state.
-#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ResponseView {
     /// Amplitude on a log scale.
     pub log_amplitude: bool,
+    /// Displacement, velocity or acceleration (g).
+    #[serde(default)]
+    pub quantity: Quantity,
+    /// The hub forces' amplitude, lb (the response is per this force; 1: per unit force).
+    #[serde(default = "one_pound")]
+    pub force: f64,
+    /// A vibration criterion in the quantity's unit, drawn with where the response is above.
+    #[serde(default)]
+    pub criterion: Option<f64>,
     /// The vertical range last set on the elastic part (the full method); set again only when
     /// it changes, so that a zoom stays until the curve does.
     #[serde(skip)]
     elastic_range: Option<(f64, f64)>,
 }
+
+const fn one_pound() -> f64 {
+    1.0
+}
+
+impl Default for ResponseView {
+    fn default() -> Self {
+        Self {
+            log_amplitude: false,
+            quantity: Quantity::default(),
+            force: one_pound(),
+            criterion: None,
+            elastic_range: None,
+        }
+    }
+}
+
+/// The force field's range, lb.
+pub const FORCE_RANGE: (f64, f64) = (1e-3, 1e6);
+
+const QUANTITY_HOVER: &str = "The response as displacement (in), velocity (in/s) or \
+    acceleration (g = 386.09 in/s²) under hub forces of the amplitude given, in lb";
+const CRITERION_HOVER: &str = "A vibration criterion in the quantity's unit (e.g. 0.1 g): drawn \
+    across the plot, with the forcing frequencies where the response is above it";
 
 const HOVER: &str = "Response at the front-hub station (s/l = 0) per unit force, in/lb: \
     in-phase X, out-of-phase Y and amplitude |φ|; φ(t) = Re[(X − iY) e^{iωt}]. Click the plot \
@@ -59,24 +93,17 @@ impl View for ResponseView {
         let Inputs {
             state, analysis, ..
         } = inputs;
-        let curve = &analysis.outputs.response;
+        let shown = self.quantity.curve(&analysis.outputs.response, self.force);
+        let curve = &shown;
         let buttons = ui
             .horizontal_wrapped(|ui| {
-                let model = match analysis.shown {
-                    Shown::Given => String::new(),
-                    Shown::Structure(n) => format!(", N-mode model (N = {n})"),
-                };
-                ui.label(format!(
-                    "Cockpit response, {}, g = {}{model}",
-                    curve.settings.case_label(),
-                    curve.damping
-                ))
-                .on_hover_text(HOVER);
+                ui.label(title(curve, analysis.shown)).on_hover_text(HOVER);
                 ui.checkbox(&mut self.log_amplitude, "log")
                     .on_hover_text("Amplitude on a logarithmic scale");
                 ExportButtons::ui(ui, "response", "the response curves", true)
             })
             .inner;
+        self.quantity_ui(ui);
         let omega = analysis.parameters.rotor_speed;
         // Forcing frequency in the chosen unit (per-rev: of the current Ω).
         let unit = state.units.frequency.at(omega);
@@ -85,28 +112,14 @@ impl View for ResponseView {
             log: self.log_amplitude,
         };
         let selected = analysis.shown_modes().get(state.selected_mode).copied();
-        // In the full method the free body's 1/ω² rise towards ω = 0 would set the vertical
-        // range: it is ranged on the elastic modes' part.
-        let elastic_range = Some(curve)
-            .filter(|_| !axes.log && curve.settings.method == Method::Full)
-            .and_then(ResponseCurve::elastic_range)
-            .map(|(lo, hi)| {
-                let (lo, hi) = (axes.y(lo), axes.y(hi));
-                let pad = 0.05 * (hi - lo);
-                (lo - pad, hi + pad)
-            })
-            .filter(|(lo, hi)| lo < hi);
+        let elastic_range = elastic_range(curve, axes);
         let before = std::mem::replace(&mut self.elastic_range, elastic_range);
         let ink = Ink::of(ui);
         key_ui(ui, &self.key(inputs, ink));
         let (plot, area) = layout::region(ui, |ui| {
             Plot::new("response")
                 .x_axis_label(format!("forcing frequency ω ({})", unit.symbol()))
-                .y_axis_label(if axes.log {
-                    "log10 amplitude (in/lb)"
-                } else {
-                    "response (1e-3 in/lb)"
-                })
+                .y_axis_label(self.y_label(axes.log))
                 .allow_drag(false)
                 .allow_scroll(false)
                 .show(ui, |plot| {
@@ -119,10 +132,14 @@ impl View for ResponseView {
                     }
                     marker_items(plot, inputs, axes, ink);
                     if let Some(ghost) = &analysis.ghost {
-                        ghost_item(plot, &ghost.response, axes, ink);
+                        let ghost = self.quantity.curve(&ghost.response, self.force);
+                        ghost_item(plot, &ghost, axes, ink);
                     }
                     curve_items(plot, curve, axes, ink);
-                    structural_items(plot, inputs, axes, ink);
+                    structural_items(plot, inputs, axes, ink, (self.quantity, self.force));
+                    if let Some(criterion) = self.criterion {
+                        criterion_item(plot, axes.y(criterion), ink);
+                    }
                     if let Some(mode) = selected {
                         let number = mode.number;
                         selected_mode_item(plot, curve, axes, ink, (state.selected_mode, number));
@@ -131,13 +148,16 @@ impl View for ResponseView {
                 })
         });
         layout::record(ui.ctx(), "response.plot", area);
+        if let Some(criterion) = self.criterion {
+            ui.label(criterion_text(curve, criterion, self.quantity, unit, omega));
+        }
         record_forcing_range(ui, &plot.transform, analysis.settings.forcing_range, axes);
         let picked = plot
             .inner
             .filter(|_| plot.response.clicked())
             .map(|pointer| pointer.x / axes.x_scale)
             .filter(|w| w.is_finite() && *w > 0.0);
-        let csv = || response_report(omega, curve, Format::Csv);
+        let csv = || response_report(omega, curve, self.quantity.unit(), Format::Csv);
         let mut actions = buttons.actions(
             &format!("tandem-response-case-{}", curve.settings.case.name()),
             area,
@@ -285,7 +305,13 @@ fn structural_name(coupled: &crate::analysis::CoupledModes) -> String {
 
 /// The amplitude by the N-mode synthesis from the structural tables (exact blades), dashed:
 /// where it parts from the paper's one-mode curve, one mode per component is not enough.
-fn structural_items(plot: &mut PlotUi<'_>, inputs: Inputs<'_>, axes: Axes, ink: Ink) {
+fn structural_items(
+    plot: &mut PlotUi<'_>,
+    inputs: Inputs<'_>,
+    axes: Axes,
+    ink: Ink,
+    (quantity, force): (Quantity, f64),
+) {
     let Some(coupled) = coupled(inputs) else {
         return;
     };
@@ -293,6 +319,7 @@ fn structural_items(plot: &mut PlotUi<'_>, inputs: Inputs<'_>, axes: Axes, ink: 
         .response
         .points
         .iter()
+        .map(|p| quantity.point(p, force))
         .map(|p| [p.frequency * axes.x_scale, axes.y(p.amplitude)])
         .collect();
     plot.line(
@@ -304,6 +331,128 @@ fn structural_items(plot: &mut PlotUi<'_>, inputs: Inputs<'_>, axes: Axes, ink: 
 }
 
 /// Amplitude, and on a linear scale the in-phase and out-of-phase parts.
+/// The panel's title: the load case, g_h and the model.
+fn title(curve: &ResponseCurve, shown: Shown) -> String {
+    let model = match shown {
+        Shown::Given => String::new(),
+        Shown::Structure(n) => format!(", N-mode model (N = {n})"),
+    };
+    format!(
+        "Cockpit response, {}, g = {}{model}",
+        curve.settings.case_label(),
+        curve.damping
+    )
+}
+
+/// In the full method the free body's 1/ω² rise towards ω = 0 would set the vertical range:
+/// the plot's range on the elastic modes' part instead, padded, in plot units.
+fn elastic_range(curve: &ResponseCurve, axes: Axes) -> Option<(f64, f64)> {
+    Some(curve)
+        .filter(|_| !axes.log && curve.settings.method == Method::Full)
+        .and_then(ResponseCurve::elastic_range)
+        .map(|(lo, hi)| {
+            let (lo, hi) = (axes.y(lo), axes.y(hi));
+            let pad = 0.05 * (hi - lo);
+            (lo - pad, hi + pad)
+        })
+        .filter(|(lo, hi)| lo < hi)
+}
+
+fn criterion_item(plot: &mut PlotUi<'_>, y: f64, ink: Ink) {
+    plot.hline(
+        HLine::new("criterion", y)
+            .style(LineStyle::Dashed { length: 8.0 })
+            .stroke(Stroke::new(ink.width(2.0), CRITERION)),
+    );
+}
+
+/// Where the response is above the criterion, in the frequency unit shown.
+fn criterion_text(
+    curve: &ResponseCurve,
+    criterion: f64,
+    quantity: Quantity,
+    unit: crate::units::FrequencyUnit,
+    omega: f64,
+) -> String {
+    let stretches = above_criterion(&curve.points, criterion);
+    let limit = format!("{} {}", significant(criterion, 3), quantity.unit());
+    if stretches.is_empty() {
+        return format!("below {limit} at every forcing frequency shown");
+    }
+    let shown: Vec<String> = stretches
+        .iter()
+        .map(|(from, to)| {
+            format!(
+                "{}–{}",
+                unit.format(*from, omega, 1),
+                unit.format(*to, omega, 1)
+            )
+        })
+        .collect();
+    format!("above {limit} at {}", shown.join(", "))
+}
+
+impl ResponseView {
+    /// The quantity, the hub forces' amplitude and the criterion.
+    fn quantity_ui(&mut self, ui: &mut Ui) {
+        ui.horizontal_wrapped(|ui| {
+            for quantity in Quantity::ALL {
+                let label = format!("{} ({})", quantity.name(), quantity.unit());
+                ui.selectable_value(&mut self.quantity, quantity, label)
+                    .on_hover_text(QUANTITY_HOVER);
+            }
+            ui.label("force").on_hover_text(QUANTITY_HOVER);
+            let (low, high) = FORCE_RANGE;
+            ui.add(
+                egui::DragValue::new(&mut self.force)
+                    .range(low..=high)
+                    .speed(1.0)
+                    .suffix(" lb"),
+            )
+            .on_hover_text(QUANTITY_HOVER);
+            let mut on = self.criterion.is_some();
+            ui.checkbox(&mut on, "criterion")
+                .on_hover_text(CRITERION_HOVER);
+            match (on, self.criterion) {
+                (true, None) => self.criterion = Some(self.default_criterion()),
+                (false, Some(_)) => self.criterion = None,
+                _ => {}
+            }
+            if let Some(criterion) = &mut self.criterion {
+                ui.add(
+                    egui::DragValue::new(criterion)
+                        .range(1e-9..=1e9)
+                        .speed(0.001)
+                        .suffix(format!(" {}", self.quantity.unit())),
+                )
+                .on_hover_text(CRITERION_HOVER);
+            }
+        });
+    }
+
+    /// A first criterion: 0.1 g, or 1e-3 in, 0.1 in/s.
+    fn default_criterion(&self) -> f64 {
+        match self.quantity {
+            Quantity::Displacement => 1e-3,
+            Quantity::Velocity | Quantity::Acceleration => 0.1,
+        }
+    }
+
+    fn y_label(&self, log: bool) -> String {
+        let (name, unit) = (self.quantity.name(), self.quantity.unit());
+        let force = if self.force == 1.0 {
+            "per lb".to_owned()
+        } else {
+            format!("at {} lb", significant(self.force, 4))
+        };
+        if log {
+            format!("log10 {name} ({unit} {force})")
+        } else {
+            format!("{name} (1e-3 {unit} {force})")
+        }
+    }
+}
+
 /// The paper model's amplitude behind the N-mode model's, faint.
 fn ghost_item(plot: &mut PlotUi<'_>, curve: &ResponseCurve, axes: Axes, ink: Ink) {
     plot.line(

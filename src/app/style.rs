@@ -75,6 +75,9 @@ pub fn curve_mode_number(curve: &TrackedCurve, values: &[f64], current: f64) -> 
         .map_or(0, |index| index + 1)
 }
 
+/// The vibration criterion's line.
+pub const CRITERION: Color32 = Color32::from_rgb(200, 40, 40);
+
 /// The name of the paper model's ghost curves.
 pub const GHOST: &str = "paper's model (given modes)";
 

@@ -6,7 +6,7 @@ use serde::{Deserialize, Serialize};
 
 use super::lower::LowerView;
 use super::mode_shape::{AMPLITUDE_RANGE, ModeShapeView};
-use super::response::ResponseView;
+use super::response::{FORCE_RANGE, ResponseView};
 use super::state::{Panel, Theme};
 
 /// The zooms a saved state may hold.
@@ -62,6 +62,20 @@ impl Views {
         if !(low..=high).contains(&amplitude) {
             return Err(format!(
                 "mode_shape.amplitude: must be within [{low}, {high}], got {amplitude}"
+            ));
+        }
+        let force = self.response.force;
+        let (low, high) = FORCE_RANGE;
+        if !(low..=high).contains(&force) {
+            return Err(format!(
+                "response.force: must be within [{low}, {high}] lb, got {force}"
+            ));
+        }
+        if let Some(criterion) = self.response.criterion
+            && !(criterion.is_finite() && criterion > 0.0)
+        {
+            return Err(format!(
+                "response.criterion: must be a positive number, got {criterion}"
             ));
         }
         Ok(())

@@ -6,6 +6,7 @@ use std::path::PathBuf;
 use clap::{Args, ValueEnum};
 use tandem::ranges::{self, MAX_POINTS};
 use tandem::report::Format;
+use tandem::solver::quantity::Quantity;
 use tandem::solver::response::{HubForce, HubForces, LoadCase, Method, ResponseSettings};
 use tandem::solver::synthesis::BendingModes;
 use tandem::solver::{self, Parameters, linspace};
@@ -192,6 +193,22 @@ pub struct ResponseArgs {
     /// Forcing frequencies, rad/s (--from, --to and --points are required).
     #[command(flatten)]
     pub range: Range,
+    /// The response as displacement (in), velocity (in/s) or acceleration (g).
+    #[arg(long, value_parser = parse_quantity, default_value = "displacement")]
+    pub quantity: Quantity,
+    /// The hub forces' amplitude, lb (1: per unit force).
+    #[arg(long, value_name = "LB", default_value_t = 1.0)]
+    pub force: f64,
+    /// A vibration criterion in the quantity's unit: where the response is above it.
+    #[arg(long, value_name = "X")]
+    pub criterion: Option<f64>,
+}
+
+fn parse_quantity(text: &str) -> Result<Quantity, String> {
+    Quantity::ALL
+        .into_iter()
+        .find(|q| q.name() == text)
+        .ok_or_else(|| format!("{text:?}: one of displacement, velocity, acceleration"))
 }
 
 #[derive(Args)]

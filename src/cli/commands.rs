@@ -117,7 +117,27 @@ pub fn response(args: &ResponseArgs) -> Result<String, CliError> {
         let modes = solver::solve(&helicopter, &parameters)?;
         response_curve(&helicopter, &modes, &settings, &frequencies)?
     };
-    let report = report::response_report(omega, &curve, format);
+    let (quantity, force) = (args.quantity, args.force);
+    if !(force.is_finite() && force > 0.0) {
+        return Err(CliError::flag(
+            "--force",
+            format!("must be a positive number of lb, got {force}"),
+        ));
+    }
+    let curve = quantity.curve(&curve, force);
+    let unit = format!("{} at {force} lb hub forces", quantity.unit());
+    let mut report = report::response_report(omega, &curve, &unit, format);
+    if let Some(criterion) = args.criterion {
+        if !(criterion.is_finite() && criterion > 0.0) {
+            return Err(CliError::flag(
+                "--criterion",
+                format!("must be a positive number, got {criterion}"),
+            ));
+        }
+        if format == Format::Table {
+            report.push_str(&report::criterion_text(&curve, criterion, quantity.unit()));
+        }
+    }
     Ok(with_model(counts, format, report))
 }
 

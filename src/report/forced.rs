@@ -9,6 +9,8 @@ use serde::Serialize;
 use super::table::{Cell, Table};
 use super::{Format, to_json};
 use crate::analysis::ForcedMotion;
+use crate::solver::quantity::above_criterion;
+use crate::solver::response::ResponseCurve;
 use crate::solver::trends::{HarmonicResponse, ThreeModeComparison};
 
 #[derive(Serialize)]
@@ -147,5 +149,21 @@ pub fn three_mode_report(comparison: &ThreeModeComparison, format: Format) -> St
         "Fig. 6: the three-mode approximation (b1, a1, c1 alone, rad/s) against the eight \
          coordinates' modes 3, 4 and 5, and the difference 100 (three/eight - 1) %\n\n{}",
         table.render(format)
+    )
+}
+
+/// Where a response is above a vibration criterion, a line for the table.
+pub fn criterion_text(curve: &ResponseCurve, criterion: f64, unit: &str) -> String {
+    let stretches = above_criterion(&curve.points, criterion);
+    if stretches.is_empty() {
+        return format!("\ncriterion {criterion} {unit}: below it at every forcing frequency\n");
+    }
+    let shown: Vec<String> = stretches
+        .iter()
+        .map(|(a, b)| format!("{a:.2}-{b:.2} rad/s"))
+        .collect();
+    format!(
+        "\ncriterion {criterion} {unit}: above it at {}\n",
+        shown.join(", ")
     )
 }

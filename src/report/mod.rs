@@ -10,7 +10,7 @@ use std::fmt::Write as _;
 
 use serde::Serialize;
 
-pub use self::forced::{forced_report, harmonic_report, three_mode_report};
+pub use self::forced::{criterion_text, forced_report, harmonic_report, three_mode_report};
 pub use self::structure::{blade_report, frequency_table, fuselage_report};
 pub use self::sweeps::{campbell_report, margins_report, response_report, sweep_report};
 use crate::solver::{Coordinate, ElasticMode, Modes, ReducedMatrix};

@@ -67,8 +67,9 @@ fn response_table(curve: &ResponseCurve, csv: bool) -> Table {
     table
 }
 
-/// A response curve; `omega` is the rotor speed it was solved at.
-pub fn response_report(omega: f64, curve: &ResponseCurve, format: Format) -> String {
+/// A response curve; `omega` is the rotor speed it was solved at, `unit` its values' (in/lb
+/// for the displacement per unit force).
+pub fn response_report(omega: f64, curve: &ResponseCurve, unit: &str, format: Format) -> String {
     let found = peaks(curve);
     let s = &curve.settings;
     match format {
@@ -99,7 +100,7 @@ pub fn response_report(omega: f64, curve: &ResponseCurve, format: Format) -> Str
             }
             let mut out = format!(
                 "Response at s/l = {} to {}; Omega = {omega} rad/s, \
-                 g = {}, {} modes\nin/lb; phi(t) = Re[(X - iY) e^(i w t)]\n\n",
+                 g = {}, {} modes\n{unit}; phi(t) = Re[(X - iY) e^(i w t)]\n\n",
                 s.station,
                 s.case_label(),
                 curve.damping,

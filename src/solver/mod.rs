@@ -15,6 +15,7 @@ pub mod eigen;
 pub mod layout;
 pub mod loads;
 mod modes;
+pub mod quantity;
 mod reduced;
 pub mod response;
 pub mod shape;
