@@ -1346,3 +1346,20 @@ fn the_response_in_g_against_a_criterion() {
     };
     let _ = harness.get_by_label(&expected);
 }
+
+/// Case V's "index angle" sets the rear hub's phase: 0° with three blades, opposite (180°).
+#[test]
+fn the_index_angle_sets_the_rear_phase() {
+    let mut harness = harness();
+    harness.get_by_label("V").click();
+    harness.run();
+    harness.get_by_label("index angle").set_value_accesskit(0.0);
+    harness.run_steps(2);
+    let state = &harness.state().state;
+    assert_eq!(state.index_angle, 0.0);
+    let forces = state.hub_forces;
+    assert!(
+        (forces.rear.phase - forces.front.phase - 180.0).abs() < 1e-12,
+        "{forces:?}"
+    );
+}

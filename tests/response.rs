@@ -476,3 +476,52 @@ fn velocity_acceleration_and_the_criterion() {
     assert_eq!(above_criterion(&points, 5.0), vec![]);
     assert_eq!(above_criterion(&points[1..2], 1.0), vec![(1.0, 1.0)]);
 }
+
+/// The rotors' index angle sets the hubs' relative phase at the n-th harmonic, n (ψ_i − 180°)
+/// (PHYSICS.md §20): the paper's three blades 60° apart give its case III at 3P — the response
+/// equal to case III's — and 0° case IV; hand values of the lead at other angles and harmonics.
+#[test]
+fn the_index_angle_gives_the_papers_in_phase_forces_at_3p() {
+    use tandem::solver::loads::index_lead;
+    for (index, harmonic, lead) in [
+        (60.0, 3, 0.0),
+        (0.0, 3, 180.0),
+        (90.0, 3, 90.0),
+        (60.0, 6, 0.0),
+        (30.0, 2, 60.0),
+    ] {
+        let got = index_lead(index, harmonic);
+        assert!(
+            (got - lead).abs() < 1e-12,
+            "ψ = {index}, n = {harmonic}: {got}"
+        );
+    }
+    let h = preset();
+    let m = modes(&h, &Parameters::of(&h));
+    let half = HubForces {
+        front: HubForce::new(0.5, 0.0),
+        rear: HubForce::new(0.5, 37.0),
+    };
+    let forcing = [60.0, 90.0, 120.0];
+    let response = |case, forces: HubForces| {
+        let s = ResponseSettings {
+            case,
+            hub_forces: forces,
+            ..settings(case, 0.0, Method::Paper)
+        };
+        response_curve(&h, &m, &s, &forcing).expect("curve").points
+    };
+    for (index, case) in [(60.0, LoadCase::III), (0.0, LoadCase::IV)] {
+        let indexed = response(LoadCase::V, half.with_index_angle(index, 3));
+        for (a, b) in indexed.iter().zip(response(case, HubForces::DEFAULT)) {
+            assert!(
+                (a.amplitude - b.amplitude).abs() <= 1e-12 * b.amplitude,
+                "ψ = {index}"
+            );
+            assert!(
+                (a.in_phase - b.in_phase).abs() <= 1e-12 * b.amplitude,
+                "ψ = {index}"
+            );
+        }
+    }
+}

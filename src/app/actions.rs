@@ -47,6 +47,11 @@ impl TandemApp {
             Action::SelectModeNumber(number) => self.select_mode_number(number),
             Action::SetCase(case) => self.state.case = case,
             Action::SetHubForces(forces) => self.state.hub_forces = forces,
+            Action::SetIndexAngle(index) => {
+                let blades = self.document.helicopter.model.rotor.front.blades;
+                self.state.index_angle = index;
+                self.state.hub_forces = self.state.hub_forces.with_index_angle(index, blades);
+            }
             // The mode-shape panel's alone (`ModeShapeView::follow`).
             Action::ShowMotion(_) | Action::TogglePlay => {}
             Action::SetBendingModes(n) => self.state.bending_modes = n,

@@ -11,7 +11,7 @@ use super::view::Action;
 use crate::analysis::{Analysis, Basis, Shown};
 use crate::report::hertz;
 use crate::solver::Parameters;
-use crate::solver::response::{HubForces, LoadCase, Method};
+use crate::solver::response::{LoadCase, Method};
 use crate::units::{FrequencyUnit, RotorSpeedUnit, Units};
 use crate::{presets, ranges};
 
@@ -398,7 +398,7 @@ fn case_and_method_ui(ui: &mut Ui, state: &AppState, actions: &mut Vec<Action>) 
         }
     });
     if state.case == LoadCase::V {
-        hub_forces_ui(ui, state.hub_forces, actions);
+        hub_forces_ui(ui, state, actions);
     }
     ui.label("Response method");
     for (method, name, hover) in [
@@ -424,7 +424,13 @@ fn case_and_method_ui(ui: &mut Ui, state: &AppState, actions: &mut Vec<Action>) 
 }
 
 /// Case V: amplitude and phase of the force at each hub.
-fn hub_forces_ui(ui: &mut Ui, forces: HubForces, actions: &mut Vec<Action>) {
+const INDEX_HOVER: &str = "The rotors' index angle ψ_i: at the instant a front blade points \
+    aft, a rear blade is ψ_i from pointing forward. Turning opposite ways, the rear hub's nP force \
+    then leads the front's by n(ψ_i − 180°): 60° with three blades puts the 3P forces in phase \
+    (the paper's case III), 0° opposite (case IV). Sets the rear phase";
+
+fn hub_forces_ui(ui: &mut Ui, state: &AppState, actions: &mut Vec<Action>) {
+    let forces = state.hub_forces;
     let mut edited = forces;
     egui::Grid::new("hub_forces").num_columns(3).show(ui, |ui| {
         for (hub, force) in [("front", &mut edited.front), ("rear", &mut edited.rear)] {
@@ -448,6 +454,20 @@ fn hub_forces_ui(ui: &mut Ui, forces: HubForces, actions: &mut Vec<Action>) {
     });
     if edited != forces {
         actions.push(Action::SetHubForces(edited));
+    }
+    let mut index = state.index_angle;
+    ui.horizontal(|ui| {
+        ui.label("from index angle");
+        named_field_ui(
+            ui,
+            "index angle",
+            &mut index,
+            |field| field.range(-180.0..=180.0).speed(1.0).suffix("°"),
+            INDEX_HOVER,
+        );
+    });
+    if index != state.index_angle {
+        actions.push(Action::SetIndexAngle(index));
     }
 }
 

@@ -47,6 +47,12 @@ pub fn restore(state: AppState, views: Views) -> Result<Restored, String> {
         .bending_modes
         .validate(crate::analysis::CONVERGENCE_MODES)
         .map_err(|e| e.to_string())?;
+    if !(-180.0..=180.0).contains(&state.index_angle) {
+        return Err(format!(
+            "index_angle: must be within [-180, 180] degrees, got {}",
+            state.index_angle
+        ));
+    }
     if let Some(w) = state.forcing_frequency
         && !(w.is_finite() && w > 0.0)
     {

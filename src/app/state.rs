@@ -28,6 +28,9 @@ pub struct AppState {
     /// Case V's forces at the hubs, kept while another case is chosen.
     #[serde(default)]
     pub hub_forces: HubForces,
+    /// The rotors' index angle ψ_i, degrees, that case V's rear phase was last set from.
+    #[serde(default = "paper_index_angle")]
+    pub index_angle: f64,
     /// Modal sum over the elastic modes or all modes.
     pub method: Method,
     /// Forcing frequency of the forced motion, rad/s; none: the front rotor's blade passage.
@@ -53,6 +56,13 @@ pub struct AppState {
     pub editor_open: bool,
 }
 
+/// The paper's "phase difference of blade position on the two rotors of approximately 60°".
+pub const PAPER_INDEX_ANGLE: f64 = 60.0;
+
+const fn paper_index_angle() -> f64 {
+    PAPER_INDEX_ANGLE
+}
+
 const fn one_mode() -> BendingModes {
     BendingModes::all(1)
 }
@@ -67,6 +77,7 @@ impl AppState {
             parameters: Parameters::of(helicopter),
             case: LoadCase::I,
             hub_forces: HubForces::DEFAULT,
+            index_angle: PAPER_INDEX_ANGLE,
             method: Method::Paper,
             forcing_frequency: None,
             bending_modes: BendingModes::all(1),

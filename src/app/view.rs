@@ -50,6 +50,8 @@ pub enum Action {
     SetForcingFrequency(Option<f64>),
     /// Bending modes per component of the structural overlay.
     SetBendingModes(crate::solver::synthesis::BendingModes),
+    /// Case V's rear phase from the rotors' index angle ψ_i, degrees.
+    SetIndexAngle(f64),
     /// Show the paper's model or the N-mode model in every plot.
     SetBasis(crate::analysis::Basis),
     /// The mode shape shows a mode or the forced motion.

@@ -129,6 +129,31 @@ impl HubForces {
     }
 }
 
+impl HubForces {
+    /// The same amplitudes and front phase, the rear phase set by the rotors' index angle ψ_i
+    /// (degrees) at the n-th harmonic ([`index_lead`]).
+    #[must_use]
+    pub fn with_index_angle(self, index_degrees: f64, harmonic: u32) -> Self {
+        let rear = self.front.phase + index_lead(index_degrees, harmonic);
+        Self {
+            rear: HubForce::new(self.rear.amplitude, wrap_degrees(rear)),
+            ..self
+        }
+    }
+}
+
+/// How far the rear hub's n-th harmonic force leads the front one, in degrees within
+/// (−180°, 180°], for rotors turning opposite ways indexed ψ_i apart (PHYSICS.md §20):
+/// n (ψ_i − 180°). Three blades indexed 60° give 0 at 3P (in phase, case III), 0° give 180°.
+pub fn index_lead(index_degrees: f64, harmonic: u32) -> f64 {
+    wrap_degrees(f64::from(harmonic) * (index_degrees - 180.0))
+}
+
+/// An angle in degrees brought within (−180°, 180°].
+fn wrap_degrees(angle: f64) -> f64 {
+    180.0 - (180.0 - angle).rem_euclid(360.0)
+}
+
 impl Default for HubForces {
     fn default() -> Self {
         Self::DEFAULT
