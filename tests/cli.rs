@@ -575,57 +575,27 @@ fn three_mode_is_fig_6() {
 /// naming the flag.
 #[test]
 fn the_response_in_g_under_real_forces() {
-    let run = |extra: &[&str]| -> Value {
-        let mut args = vec![
-            "response", "--case", "III", "--from", "90", "--to", "90", "--points", "1", "--format",
-            "json",
-        ];
-        args.extend(extra);
-        json(&args)
+    let words = |line: &'static str| line.split_whitespace().collect::<Vec<_>>();
+    let at_90 = "response --case III --from 90 --to 90 --points 1 --format json";
+    let amplitude = |extra: &'static str| {
+        let args = [words(at_90), words(extra)].concat();
+        json(&args)["points"][0]["amplitude"].as_f64().unwrap()
     };
-    let x = run(&[])["points"][0]["amplitude"].as_f64().unwrap();
-    let a = run(&["--quantity", "acceleration", "--force", "250"])["points"][0]["amplitude"]
-        .as_f64()
-        .unwrap();
+    let x = amplitude("");
+    let a = amplitude("--quantity acceleration --force 250");
     let expected = 90.0 * 90.0 * 250.0 * x / 386.09;
     assert!(
         (a - expected).abs() <= 1e-12 * expected,
         "{a} against {expected}"
     );
-    let table = tandem(&[
-        "response",
-        "--case",
-        "III",
-        "--from",
-        "80",
-        "--to",
-        "100",
-        "--points",
-        "41",
-        "--quantity",
-        "acceleration",
-        "--force",
-        "250",
-        "--criterion",
-        "0.5",
-    ]);
+    let table = tandem(&words(
+        "response --case III --from 80 --to 100 --points 41 --quantity acceleration --force 250 \
+         --criterion 0.5",
+    ));
     assert!(table.contains("criterion 0.5 g: above it at"), "{table}");
-    let message = tandem_fails(&[
-        "response",
-        "--case",
-        "I",
-        "--from",
-        "1",
-        "--to",
-        "2",
-        "--points",
-        "2",
-        "--quantity",
-        "jerk",
-    ]);
-    assert!(message.contains("--quantity"), "{message}");
-    let message = tandem_fails(&[
-        "response", "--case", "I", "--from", "1", "--to", "2", "--points", "2", "--force", "-3",
-    ]);
-    assert!(message.contains("--force"), "{message}");
+    let two = "response --case I --from 1 --to 2 --points 2";
+    for (bad, flag) in [("--quantity jerk", "--quantity"), ("--force -3", "--force")] {
+        let message = tandem_fails(&[words(two), words(bad)].concat());
+        assert!(message.contains(flag), "{message}");
+    }
 }
