@@ -1138,10 +1138,15 @@ fn the_n_mode_model_can_be_shown_in_every_plot() {
     // The forced motion at blade passage (90 rad/s) is the N-mode model's.
     harness.get_by_label("forced").click();
     harness.run();
+    let at_30 = model.modes(30.0).expect("modes");
+    let solved = tandem::analysis::Model::Structure {
+        synthesis: &model,
+        modes: &at_30,
+        damping: analysis_parameters.structural_damping,
+    };
     let forced = tandem::analysis::forced_motion(
         harness.state().helicopter(),
-        tandem::analysis::Model::Structure(&model),
-        &analysis_parameters,
+        solved,
         &response_settings,
         90.0,
     )

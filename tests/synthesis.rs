@@ -351,8 +351,13 @@ fn every_n_mode_plot_with_one_given_mode_is_the_papers() {
         for (a, b) in ours.points.iter().zip(&paper.points) {
             close(a.amplitude, b.amplitude, "response");
         }
-        let forced = |model| forced_motion(&h, model, &p, &settings, 88.0).expect("forced");
-        let (a, b) = (forced(Model::Structure(&given)), forced(Model::Given));
+        let forced = |model| forced_motion(&h, model, &settings, 88.0).expect("forced");
+        let structural = Model::Structure {
+            synthesis: &given,
+            modes: &at,
+            damping: p.structural_damping,
+        };
+        let (a, b) = (forced(structural), forced(Model::Given(&modes)));
         let largest = b.coordinates.iter().map(|z| z.norm()).fold(0.0, f64::max);
         for (x, y) in a.coordinates.iter().zip(&b.coordinates) {
             assert!((x - y).norm() <= 1e-10 * largest, "forced {x} against {y}");
@@ -832,5 +837,54 @@ fn the_n_mode_campbell_diagram_keeps_each_mode_through_crossings() {
         }
         let labels: Vec<_> = b.symmetry.clone();
         assert_eq!(a.symmetry, labels);
+    }
+}
+
+/// The N-mode model in every plot at the sliders' ends — at rest, barely turning, the top
+/// speed, with no damping and the most, the full and the paper's method: an analysis with
+/// finite frequencies and responses, never a panic; the ghost is the paper's.
+#[test]
+fn the_n_mode_analysis_holds_at_the_sliders_ends() {
+    use tandem::analysis::{AnalysisSettings, Basis, Shown, analyse};
+    use tandem::solver::response::{LoadCase, Method, ResponseSettings};
+    let h = example();
+    let counts = BendingModes::all(3);
+    let ends = [
+        (0.0, LoadCase::III, Method::Full),
+        (0.5, LoadCase::V, Method::Paper),
+    ];
+    for omega in [0.0, 0.01, 40.0] {
+        for (damping, case, method) in ends {
+            let p = Parameters {
+                structural_damping: damping,
+                ..Parameters::of(&h).with_rotor_speed(omega)
+            };
+            let settings = AnalysisSettings {
+                basis: Basis::Structure,
+                structure_modes: counts,
+                trend_points: 11,
+                campbell_points: 21,
+                response_points: 41,
+                response: ResponseSettings {
+                    case,
+                    method,
+                    ..ResponseSettings::PAPER
+                },
+                ..AnalysisSettings::default()
+            };
+            let what = format!("Ω = {omega}, g = {damping}, {case:?}, {method:?}");
+            let a = analyse(&h, &p, &settings).unwrap_or_else(|e| panic!("{what}: {e}"));
+            assert_eq!(a.shown, Shown::Structure(counts), "{what}");
+            assert!(a.ghost.is_some(), "{what}");
+            let curves = &a.outputs.campbell.tracked.curves;
+            let finite = curves
+                .iter()
+                .flat_map(|c| &c.frequencies)
+                .all(|f| f.is_finite());
+            assert!(finite, "{what}");
+            // Undamped, a forcing frequency may hit a natural one: ∞ there, never NaN.
+            let points = &a.outputs.response.points;
+            assert!(points.iter().all(|r| !r.amplitude.is_nan()), "{what}");
+        }
     }
 }

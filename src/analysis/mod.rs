@@ -168,12 +168,14 @@ impl Analysis {
     /// The model the plots come from, for the queries that solve it again
     /// ([`forced_motion`]).
     pub fn model(&self) -> Model<'_> {
-        match (
-            self.shown,
-            self.structure.as_ref().and_then(StructureAnalysis::model),
-        ) {
-            (Shown::Structure(_), Some(synthesis)) => Model::Structure(synthesis),
-            _ => Model::Given,
+        let synthesis = self.structure.as_ref().and_then(StructureAnalysis::model);
+        match (self.shown, synthesis, &self.structural_modes) {
+            (Shown::Structure(_), Some(synthesis), Some(modes)) => Model::Structure {
+                synthesis,
+                modes,
+                damping: self.parameters.structural_damping,
+            },
+            _ => Model::Given(&self.modes),
         }
     }
 

@@ -270,13 +270,18 @@ impl Outputs {
     }
 }
 
-/// The coupled model a query solves.
+/// A coupled model solved at one set of parameters, for the queries on it.
 #[derive(Debug, Clone, Copy)]
 pub enum Model<'a> {
-    /// The paper's eight coordinates with the given modes.
-    Given,
-    /// The N-mode model.
-    Structure(&'a Synthesis),
+    /// The paper's eight coordinates with the given modes, and its modes (which carry Ω and
+    /// g_h).
+    Given(&'a Modes),
+    /// The N-mode model, its modes at Ω and g_h.
+    Structure {
+        synthesis: &'a Synthesis,
+        modes: &'a SynthesisModes,
+        damping: f64,
+    },
 }
 
 /// The forced motion at one frequency, of either model.
@@ -295,20 +300,18 @@ pub struct ForcedMotion {
     pub shares: Vec<(usize, f64)>,
 }
 
-/// The forced motion of `model` at `frequency` under `settings`' hub forces, at the
-/// parameters' Ω and g_h: the query the mode-shape panel and `tandem forced` share.
+/// The forced motion of `model` (its modes already solved) at `frequency` under `settings`'
+/// hub forces: the query the mode-shape panel and `tandem forced` share.
 pub fn forced_motion(
     helicopter: &Helicopter,
     model: Model<'_>,
-    parameters: &Parameters,
     settings: &ResponseSettings,
     frequency: f64,
 ) -> Result<ForcedMotion, SolveError> {
     match model {
-        Model::Given => {
-            let modes = crate::solver::solve(helicopter, parameters)?;
+        Model::Given(modes) => {
             let motion =
-                crate::solver::response::forced_motion(helicopter, &modes, settings, frequency)?;
+                crate::solver::response::forced_motion(helicopter, modes, settings, frequency)?;
             let part = |f: fn(&Complex<f64>) -> f64| {
                 Deflections::of(
                     helicopter,
@@ -323,10 +326,12 @@ pub fn forced_motion(
                 shares: motion.shares,
             })
         }
-        Model::Structure(synthesis) => {
-            let modes = synthesis.modes(parameters.rotor_speed)?;
-            let damping = parameters.structural_damping;
-            let motion = synthesis.forced_motion(&modes, settings, damping, frequency)?;
+        Model::Structure {
+            synthesis,
+            modes,
+            damping,
+        } => {
+            let motion = synthesis.forced_motion(modes, settings, damping, frequency)?;
             let part = |f: fn(&Complex<f64>) -> f64| {
                 synthesis.deflections(&motion.coordinates.iter().map(f).collect::<Vec<_>>())
             };

@@ -23,9 +23,11 @@ pub fn modes_table_ui(ui: &mut Ui, inputs: Inputs<'_>) -> Vec<Action> {
             ExportButtons::ui(ui, "modes", "the modal table", true)
         })
         .inner;
-    let structural = match (analysis.model(), &analysis.structural_modes) {
-        (Model::Structure(synthesis), Some(modes)) => Some((synthesis.layout(), modes)),
-        _ => None,
+    let structural = match analysis.model() {
+        Model::Structure {
+            synthesis, modes, ..
+        } => Some((synthesis.layout(), modes)),
+        Model::Given(_) => None,
     };
     let csv = || match structural {
         Some((layout, modes)) => coupled_modes_report(layout, modes, Format::Csv),

@@ -95,7 +95,7 @@ pub fn trends_ui(ui: &mut Ui, inputs: Inputs<'_>) -> Vec<Action> {
 /// model's the sliders' — and fig. 4's title.
 fn swept_now(analysis: &Analysis) -> (f64, f64, &'static str) {
     match analysis.model() {
-        Model::Structure(synthesis) => {
+        Model::Structure { synthesis, .. } => {
             let modes = synthesis.component_modes();
             (
                 modes.fuselage.first().map_or(0.0, |m| m.frequency),
@@ -103,7 +103,7 @@ fn swept_now(analysis: &Analysis) -> (f64, f64, &'static str) {
                 "Fig. 4: against ω_f1 (the fuselage's EI scaled)",
             )
         }
-        Model::Given => (
+        Model::Given(_) => (
             analysis.parameters.fuselage_bending_frequency,
             analysis.parameters.southwell_front,
             "Fig. 4: against fuselage frequency ω_f1",

@@ -150,10 +150,19 @@ pub fn forced(args: &ForcedArgs) -> Result<String, CliError> {
     let frequency = args.at.unwrap_or(blades * omega);
     let settings = args.loading.settings()?;
     let (format, counts) = (args.common.format(), args.loading.bending_modes);
-    let model = structural_model(&helicopter, counts)?;
-    let chosen = model.as_ref().map_or(Model::Given, Model::Structure);
-    let motion = forced_motion(&helicopter, chosen, &parameters, &settings, frequency)
-        .map_err(CliError::solve_for("--at"))?;
+    let motion = if let Some(synthesis) = structural_model(&helicopter, counts)? {
+        let modes = synthesis.modes(omega).map_err(CliError::bending_modes)?;
+        let model = Model::Structure {
+            synthesis: &synthesis,
+            modes: &modes,
+            damping: parameters.structural_damping,
+        };
+        forced_motion(&helicopter, model, &settings, frequency)
+    } else {
+        let modes = solver::solve(&helicopter, &parameters)?;
+        forced_motion(&helicopter, Model::Given(&modes), &settings, frequency)
+    }
+    .map_err(CliError::solve_for("--at"))?;
     let report = report::forced_report(&motion, frequency, omega, format);
     Ok(with_model(counts, format, report))
 }

@@ -270,13 +270,7 @@ impl ModeShapeView {
             return Vec::new();
         }
         let settings = &analysis.settings.response;
-        let motion = forced_motion(
-            helicopter,
-            analysis.model(),
-            &analysis.parameters,
-            settings,
-            w,
-        );
+        let motion = forced_motion(helicopter, analysis.model(), settings, w);
         let ForcedMotion {
             coordinates: q,
             deflections: [real, imaginary],

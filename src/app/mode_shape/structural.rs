@@ -34,8 +34,13 @@ impl<'a> StructuralModes<'a> {
             };
             Some((modes, i))
         });
-        let shown = || match (analysis.model(), &analysis.structural_modes, analysis.shown) {
-            (Model::Structure(synthesis), Some(modes), Shown::Structure(n)) => Some((
+        let shown = || match (analysis.model(), analysis.shown) {
+            (
+                Model::Structure {
+                    synthesis, modes, ..
+                },
+                Shown::Structure(n),
+            ) => Some((
                 Self {
                     synthesis,
                     modes: &modes.elastic,
