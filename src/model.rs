@@ -9,6 +9,10 @@ use std::fmt;
 
 use serde::{Deserialize, Serialize};
 
+mod absorber;
+
+pub use self::absorber::{Absorber, MAX_ABSORBERS};
+
 /// A whole helicopter as read from a model file: two rotors, the fuselage and the engine.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -19,6 +23,9 @@ pub struct ModelFile {
     pub rotor: Rotors,
     pub fuselage: Fuselage,
     pub engine: Engine,
+    /// Tuned absorbers on the fuselage (`[[absorber]]`), at most [`MAX_ABSORBERS`].
+    #[serde(default, rename = "absorber", skip_serializing_if = "Vec::is_empty")]
+    pub absorbers: Vec<Absorber>,
 }
 
 /// The front rotor (hub at s = 0) and the rear rotor (hub at s = l).
@@ -262,6 +269,7 @@ impl ModelFile {
         check_rotor(&self.rotor.rear, "rotor.rear", &mut errors);
         check_fuselage(&self.fuselage, &mut errors);
         check_engine(&self.engine, &mut errors);
+        absorber::check_absorbers(&self.absorbers, &mut errors);
         if errors.is_empty() {
             Ok(())
         } else {

@@ -668,6 +668,7 @@ fn the_layout_numbers_each_coordinate_once() {
         fuselage: 2,
         front: 3,
         rear: 1,
+        absorbers: 2,
     };
     let mut all = vec![
         Layout::TRANSLATION,
@@ -679,12 +680,14 @@ fn the_layout_numbers_each_coordinate_once() {
     all.extend((0..3).map(|k| layout.front_bending(k)));
     all.extend((0..1).map(|k| layout.rear_bending(k)));
     all.push(layout.engine());
+    all.extend((0..2).map(|k| layout.absorber(k)));
     assert_eq!(all, (0..layout.count()).collect::<Vec<_>>());
-    assert_eq!(layout.count(), 11);
+    assert_eq!(layout.count(), 13);
     assert_eq!(
         layout.name(layout.front_bending(2)).1,
         "front blade bending 3"
     );
+    assert_eq!(layout.name(layout.absorber(1)).0, "z2");
 }
 
 /// Two fuselage modes are coupled only through the hubs and the engine (PHYSICS.md §19): the

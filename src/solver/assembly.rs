@@ -1,15 +1,16 @@
 //! The one assembler of M and K(Ω) (PHYSICS.md §6, §7, §19) over any [`Layout`]: the paper's
 //! eight-coordinate system is the layout with one given mode per component, the N-mode
 //! synthesis the same entries with each bending coordinate a list. Two modes of one component
-//! are orthogonal in its own mass, as the paper assumes of its given modes (§8); the hubs and
-//! the engine couple them.
+//! are orthogonal in its own mass, as the paper assumes of its given modes (§8); the hubs, the
+//! engine and the absorbers (§21) couple them.
 
 use nalgebra::DMatrix;
 
+use super::absorber::mounted_mass_entries;
 use super::components::{FuselageProperties, RotorProperties};
 use super::layout::Layout;
 use super::{DOF, Helicopter, Matrix8, Parameters};
-use crate::model::Engine;
+use crate::model::{Absorber, Engine, MAX_ABSORBERS};
 
 /// What one fuselage bending mode y_k contributes.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -20,6 +21,8 @@ pub struct FuselageModeIntegrals {
     pub at_front: f64,
     pub at_rear: f64,
     pub at_engine: f64,
+    /// y_k at each absorber's station, in the absorbers' order (0 past them).
+    pub at_absorbers: [f64; MAX_ABSORBERS],
     /// ω_f,k, rad/s.
     pub frequency: f64,
 }
@@ -38,13 +41,18 @@ pub struct BladeModeIntegrals {
 }
 
 impl FuselageProperties {
-    /// The given mode y1 with frequency ω_f,1.
-    pub fn given_mode(&self, frequency: f64) -> FuselageModeIntegrals {
+    /// The given mode y1 with frequency ω_f,1, read at `absorbers`' stations.
+    pub fn given_mode(&self, frequency: f64, absorbers: &[Absorber]) -> FuselageModeIntegrals {
+        let mut at_absorbers = [0.0; MAX_ABSORBERS];
+        for (y, absorber) in at_absorbers.iter_mut().zip(absorbers) {
+            *y = self.mode_at(absorber.s_over_l);
+        }
         FuselageModeIntegrals {
             generalized_mass: self.bending_mass,
             at_front: self.mode_front,
             at_rear: self.mode_rear,
             at_engine: self.mode_engine,
+            at_absorbers,
             frequency,
         }
     }
@@ -76,6 +84,8 @@ pub struct Components<'a> {
     pub fuselage_modes: &'a [FuselageModeIntegrals],
     pub front_modes: &'a [BladeModeIntegrals],
     pub rear_modes: &'a [BladeModeIntegrals],
+    /// The absorbers (at most [`MAX_ABSORBERS`]), after the engine.
+    pub absorbers: &'a [Absorber],
 }
 
 impl Components<'_> {
@@ -85,25 +95,23 @@ impl Components<'_> {
             fuselage: self.fuselage_modes.len(),
             front: self.front_modes.len(),
             rear: self.rear_modes.len(),
+            absorbers: self.absorbers.len().min(MAX_ABSORBERS),
         }
     }
 
-    /// Each non-zero entry of M's upper triangle (row ≤ column) once, as `set(row, column,
-    /// value)`.
-    pub fn mass_entries(&self, mut set: impl FnMut(usize, usize, f64)) {
+    /// M's upper triangle (row ≤ column) as contributions `add(row, column, value)`, which
+    /// sum to each entry.
+    pub fn mass_entries(&self, mut add: impl FnMut(usize, usize, f64)) {
         let layout = self.layout();
         let (t, p) = (Layout::TRANSLATION, Layout::PITCH);
-        let (a0, c0, wf) = (
-            Layout::FRONT_FLAPPING,
-            Layout::REAR_FLAPPING,
-            layout.engine(),
-        );
+        let (a0, c0) = (Layout::FRONT_FLAPPING, Layout::REAR_FLAPPING);
         let (front, rear, body) = (self.front, self.rear, self.fuselage);
-        let (mf, me, e) = (body.mass, self.engine.mass, self.engine.position_over_l);
+        let mf = body.mass;
         let (front_hub, rear_hub) = (front.hub_mass(), rear.hub_mass());
-        set(t, t, mf + me + front_hub + rear_hub);
-        set(t, p, mf * body.cg_over_l + me * e + rear_hub);
-        set(p, p, mf * body.gyration_sq + me * e * e + rear_hub);
+        let set = &mut add;
+        set(t, t, mf + front_hub + rear_hub);
+        set(t, p, mf * body.cg_over_l + rear_hub);
+        set(p, p, mf * body.gyration_sq + rear_hub);
         set(t, a0, front.flapping_moment);
         set(t, c0, rear.flapping_moment);
         set(p, c0, rear.flapping_moment);
@@ -111,19 +119,14 @@ impl Components<'_> {
         set(c0, c0, rear.flapping_mass);
         for (k, y) in self.fuselage_modes.iter().enumerate() {
             let i = layout.fuselage_bending(k);
-            set(
-                t,
-                i,
-                me * y.at_engine + front_hub * y.at_front + rear_hub * y.at_rear,
-            );
-            set(p, i, me * e * y.at_engine + rear_hub * y.at_rear);
+            set(t, i, front_hub * y.at_front + rear_hub * y.at_rear);
+            set(p, i, rear_hub * y.at_rear);
             set(a0, i, y.at_front * front.flapping_moment);
             set(c0, i, y.at_rear * rear.flapping_moment);
             for (q, z) in self.fuselage_modes.iter().enumerate().skip(k) {
                 let own = if q == k { y.generalized_mass } else { 0.0 };
-                let coupled = me * y.at_engine * z.at_engine
-                    + front_hub * y.at_front * z.at_front
-                    + rear_hub * y.at_rear * z.at_rear;
+                let coupled =
+                    front_hub * y.at_front * z.at_front + rear_hub * y.at_rear * z.at_rear;
                 set(i, layout.fuselage_bending(q), own + coupled);
             }
             for (j, x) in self.front_modes.iter().enumerate() {
@@ -132,7 +135,6 @@ impl Components<'_> {
             for (j, z) in self.rear_modes.iter().enumerate() {
                 set(i, layout.rear_bending(j), y.at_rear * z.moment);
             }
-            set(i, wf, me * y.at_engine);
         }
         for (j, x) in self.front_modes.iter().enumerate() {
             let i = layout.front_bending(j);
@@ -145,9 +147,38 @@ impl Components<'_> {
             set(p, i, z.moment);
             set(i, i, z.generalized_mass);
         }
-        set(t, wf, me);
-        set(p, wf, me * e);
-        set(wf, wf, me);
+        let engine = self.engine;
+        self.mounted_mass(
+            layout.engine(),
+            engine.mass,
+            engine.position_over_l,
+            |y| y.at_engine,
+            set,
+        );
+        for (k, absorber) in self.absorbers.iter().enumerate().take(MAX_ABSORBERS) {
+            let (i, s) = (layout.absorber(k), absorber.s_over_l);
+            self.mounted_mass(i, absorber.mass, s, |y| y.at_absorbers[k], set);
+        }
+    }
+
+    /// A point mass m on a spring at station s, its coordinate `own` its stroke relative to
+    /// the fuselage there (the engine's w_f, an absorber's z): the deflection row there is
+    /// [1, s, 0, 0, y_k(s)…].
+    fn mounted_mass(
+        &self,
+        own: usize,
+        mass: f64,
+        s: f64,
+        at: impl Fn(&FuselageModeIntegrals) -> f64,
+        add: &mut impl FnMut(usize, usize, f64),
+    ) {
+        let layout = self.layout();
+        let bending = self.fuselage_modes.iter().enumerate();
+        let row: Vec<(usize, f64)> = [(Layout::TRANSLATION, 1.0), (Layout::PITCH, s)]
+            .into_iter()
+            .chain(bending.map(|(k, y)| (layout.fuselage_bending(k), at(y))))
+            .collect();
+        mounted_mass_entries(&row, own, mass, add);
     }
 
     /// K(Ω)'s diagonal (it has no other entries), as `set(index, value)`: the flapping's
@@ -179,16 +210,26 @@ impl Components<'_> {
             layout.engine(),
             self.engine.mass * self.engine.mount_frequency.powi(2),
         );
+        for (k, absorber) in self.absorbers.iter().enumerate().take(MAX_ABSORBERS) {
+            set(layout.absorber(k), absorber.stiffness());
+        }
+    }
+
+    /// The coordinates structural damping g_h does not act on (the absorbers', which have
+    /// their own dashpots), with each dashpot c_a: (index, c_a).
+    pub fn dashpots(&self) -> Vec<(usize, f64)> {
+        let layout = self.layout();
+        let absorbers = self.absorbers.iter().take(MAX_ABSORBERS).enumerate();
+        absorbers
+            .map(|(k, a)| (layout.absorber(k), a.dashpot()))
+            .collect()
     }
 
     /// M, symmetric.
     pub fn mass(&self) -> DMatrix<f64> {
         let n = self.layout().count();
         let mut m = DMatrix::zeros(n, n);
-        self.mass_entries(|i, j, value| {
-            m[(i, j)] = value;
-            m[(j, i)] = value;
-        });
+        self.mass_entries(symmetric_add(&mut m));
         m
     }
 
@@ -200,7 +241,20 @@ impl Components<'_> {
     }
 }
 
-/// M of the paper's eight coordinates (PHYSICS.md §6) from the given modes.
+/// Adds each upper-triangle contribution to its entry and its mirror.
+fn symmetric_add<M>(m: &mut M) -> impl FnMut(usize, usize, f64) + '_
+where
+    M: std::ops::IndexMut<(usize, usize), Output = f64>,
+{
+    move |i, j, value| {
+        m[(i, j)] += value;
+        if i != j {
+            m[(j, i)] += value;
+        }
+    }
+}
+
+/// M of the paper's eight coordinates (PHYSICS.md §6) from the given modes, no absorber.
 pub fn assemble_mass_matrix(
     front: &RotorProperties,
     rear: &RotorProperties,
@@ -213,15 +267,13 @@ pub fn assemble_mass_matrix(
         rear,
         fuselage,
         engine,
-        fuselage_modes: &[fuselage.given_mode(fuselage.bending_frequency)],
+        fuselage_modes: &[fuselage.given_mode(fuselage.bending_frequency, &[])],
         front_modes: &[front.given_mode(front.southwell)],
         rear_modes: &[rear.given_mode(rear.southwell)],
+        absorbers: &[],
     };
     let mut m = Matrix8::zeros();
-    components.mass_entries(|i, j, value| {
-        m[(i, j)] = value;
-        m[(j, i)] = value;
-    });
+    components.mass_entries(symmetric_add(&mut m));
     m
 }
 
@@ -234,9 +286,10 @@ pub fn stiffness_diagonal(helicopter: &Helicopter, parameters: &Parameters) -> [
         rear,
         fuselage,
         engine: &helicopter.engine,
-        fuselage_modes: &[fuselage.given_mode(parameters.fuselage_bending_frequency)],
+        fuselage_modes: &[fuselage.given_mode(parameters.fuselage_bending_frequency, &[])],
         front_modes: &[front.given_mode(parameters.southwell_front)],
         rear_modes: &[rear.given_mode(parameters.southwell_rear)],
+        absorbers: &[],
     };
     let mut k = [0.0; DOF];
     components.stiffness_entries(parameters.rotor_speed, |i, value| k[i] = value);

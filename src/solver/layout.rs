@@ -1,8 +1,8 @@
 //! Where each generalized coordinate sits in M and K (PHYSICS.md §2, §19): the rigid
 //! translation and pitch, both rotors' flapping, then N_f fuselage, N_F front-blade and N_R
-//! rear-blade bending amplitudes, then the engine. The paper's eight coordinates are the layout
-//! with one bending mode each ([`Layout::PAPER`]); a new kind of coordinate (an absorber, say)
-//! gets a count here and an index method, and every assembly and reading follows from it.
+//! rear-blade bending amplitudes, then the engine, then each absorber's stroke (§21). The
+//! paper's eight coordinates are the layout with one bending mode each and no absorber
+//! ([`Layout::PAPER`]); every assembly and reading follows from the counts here.
 
 use serde::Serialize;
 
@@ -15,6 +15,8 @@ pub struct Layout {
     pub front: usize,
     /// N_R: rear-blade bending modes (c1, c2, …).
     pub rear: usize,
+    /// N_a: absorbers (z1, z2, …), each one coordinate: its stroke relative to the fuselage.
+    pub absorbers: usize,
 }
 
 impl Layout {
@@ -23,6 +25,7 @@ impl Layout {
         fuselage: 1,
         front: 1,
         rear: 1,
+        absorbers: 0,
     };
     /// b0: the rigid translation (deflection at the front hub).
     pub const TRANSLATION: usize = 0;
@@ -35,9 +38,14 @@ impl Layout {
     /// The first bending coordinate, after the four rigid ones.
     const FIRST_BENDING: usize = 4;
 
-    /// The number of coordinates, 5 + N_f + N_F + N_R.
+    /// The number of coordinates, 5 + N_f + N_F + N_R + N_a.
     pub const fn count(self) -> usize {
-        self.engine() + 1
+        self.engine() + 1 + self.absorbers
+    }
+
+    /// The same layout with `absorbers` absorbers.
+    pub const fn with_absorbers(self, absorbers: usize) -> Self {
+        Self { absorbers, ..self }
     }
 
     /// b_{k+1}: the fuselage's (k+1)-th bending mode.
@@ -60,6 +68,11 @@ impl Layout {
         Self::FIRST_BENDING + self.fuselage + self.front + self.rear
     }
 
+    /// z_{k+1}: the (k+1)-th absorber's stroke, its displacement relative to the fuselage.
+    pub const fn absorber(self, k: usize) -> usize {
+        self.engine() + 1 + k
+    }
+
     /// The name of coordinate `index` and what it moves: ("b2", "fuselage bending 2").
     pub fn name(self, index: usize) -> (String, String) {
         let groups = [
@@ -72,6 +85,10 @@ impl Layout {
                 let k = index - first + 1;
                 return (format!("{letter}{k}"), format!("{what} bending {k}"));
             }
+        }
+        if (self.absorber(0)..self.count()).contains(&index) {
+            let k = index - self.absorber(0) + 1;
+            return (format!("z{k}"), format!("absorber {k} stroke"));
         }
         let (name, what) = match index {
             Self::TRANSLATION => ("b0", "rigid translation"),

@@ -5,6 +5,7 @@
 //! [`Parameters`]; the mass matrix does not depend on the sliders and is condensed and factored
 //! once per model.
 
+pub mod absorber;
 pub mod assembly;
 pub mod beam;
 pub mod campbell;

@@ -221,13 +221,14 @@ impl ModalFactor {
     }
 }
 
-/// The response at the station, rigid/ω² + Σ φ_r(C) A_r / (1 − β_r² + ig), each mode's term
-/// pushed onto `terms` (`rigid`: the rigid modes' −Σ φ(A)φ(C), 0 in the paper's method).
+/// The response at the station, rigid/ω² + Σ φ_r(C) η_r, from each elastic mode's amplitude
+/// η_r = P_r − iQ_r and deflection φ_r(C) (with proportional damping η_r = A_r / (1 − β_r² +
+/// ig), [`ModalFactor::factor`]), each mode's term pushed onto `terms` (`rigid`: the rigid
+/// modes' −Σ φ(A)φ(C), 0 in the paper's method).
 pub(crate) fn station_point(
     rigid: Complex<f64>,
-    factors: impl Iterator<Item = ModalFactor>,
+    amplitudes: impl Iterator<Item = (Complex<f64>, f64)>,
     frequency: f64,
-    damping: f64,
     terms: &mut Vec<ModalTerm>,
 ) -> ResponsePoint {
     // The paper's method has no rigid term, and ω = 0 is allowed there.
@@ -236,14 +237,13 @@ pub(crate) fn station_point(
     } else {
         rigid / (frequency * frequency)
     };
-    for modal in factors {
-        let factor = modal.factor(frequency, damping);
-        let (p, q) = (factor.re, -factor.im);
+    for (amplitude, deflection) in amplitudes {
+        let (p, q) = (amplitude.re, -amplitude.im);
         let term = ModalTerm {
             p,
             q,
-            in_phase: p * modal.deflection,
-            out_of_phase: q * modal.deflection,
+            in_phase: p * deflection,
+            out_of_phase: q * deflection,
         };
         z += Complex::new(term.in_phase, -term.out_of_phase);
         terms.push(term);
@@ -290,8 +290,9 @@ impl ModalSum {
     }
 
     fn point(&self, frequency: f64, damping: f64, terms: &mut Vec<ModalTerm>) -> ResponsePoint {
-        let factors = self.elastic.iter().map(|term| term.modal);
-        station_point(self.rigid, factors, frequency, damping, terms)
+        let amplitudes = (self.elastic.iter())
+            .map(|term| (term.modal.factor(frequency, damping), term.modal.deflection));
+        station_point(self.rigid, amplitudes, frequency, terms)
     }
 
     fn coordinates(&self, frequency: f64, damping: f64) -> SVector<Complex<f64>, DOF> {

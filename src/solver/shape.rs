@@ -25,6 +25,8 @@ pub struct ModeShape {
     pub engine: [f64; 2],
     /// The fuselage point the engine is mounted on.
     pub engine_mount: [f64; 2],
+    /// Each absorber's mass and the fuselage point it hangs from, (mass, base).
+    pub absorbers: Vec<([f64; 2], [f64; 2])>,
 }
 
 /// Shares of a mode's kinetic energy, summing to 1.
@@ -33,6 +35,8 @@ pub struct EnergyShares {
     pub fuselage: f64,
     pub rotors: f64,
     pub engine: f64,
+    /// The absorbers' masses (0 without absorbers).
+    pub absorbers: f64,
 }
 
 /// A motion's deflection fields (eqs. 3–6) with any number of bending modes per component:
@@ -53,6 +57,8 @@ pub struct Deflections {
     pub rear: Vec<f64>,
     /// w_f: the engine relative to its mount.
     pub engine: f64,
+    /// Each absorber's station s/l and stroke z relative to the fuselage there.
+    pub absorbers: Vec<(f64, f64)>,
 }
 
 impl Deflections {
@@ -75,6 +81,7 @@ impl Deflections {
             front: bending(&model.rotor.front.stations, q.get(A1)),
             rear: bending(&model.rotor.rear.stations, q.get(C1)),
             engine: q.get(Wf),
+            absorbers: Vec::new(),
         }
     }
 
@@ -92,6 +99,9 @@ impl Deflections {
             front: mix(&self.front, &other.front),
             rear: mix(&self.rear, &other.rear),
             engine: a * self.engine + b * other.engine,
+            absorbers: (self.absorbers.iter().zip(&other.absorbers))
+                .map(|(&(s, x), &(_, y))| (s, a * x + b * y))
+                .collect(),
         }
     }
 
@@ -169,6 +179,12 @@ pub fn shape_of(helicopter: &Helicopter, d: &Deflections) -> ModeShape {
         rear_blade,
         engine: [sigma, mount + d.engine],
         engine_mount: [sigma, mount],
+        absorbers: (d.absorbers.iter())
+            .map(|&(s, z)| {
+                let (sigma, base) = (front.radius + s * l, d.fuselage_at(helicopter, s));
+                ([sigma, base + z], [sigma, base])
+            })
+            .collect(),
     }
 }
 
@@ -233,19 +249,16 @@ pub fn energy_shares_of(helicopter: &Helicopter, d: &Deflections) -> EnergyShare
         d.flapping[1],
         &d.rear,
     );
-    let total = fuselage + engine + rotors;
-    if total > 0.0 {
-        EnergyShares {
-            fuselage: fuselage / total,
-            rotors: rotors / total,
-            engine: engine / total,
-        }
-    } else {
-        EnergyShares {
-            fuselage: 0.0,
-            rotors: 0.0,
-            engine: 0.0,
-        }
+    let absorbers: f64 = (model.absorbers.iter().zip(&d.absorbers))
+        .map(|(a, &(s, z))| a.mass * (d.fuselage_at(helicopter, s) + z).powi(2))
+        .sum();
+    let total = fuselage + engine + rotors + absorbers;
+    let share = |x: f64| if total > 0.0 { x / total } else { 0.0 };
+    EnergyShares {
+        fuselage: share(fuselage),
+        rotors: share(rotors),
+        engine: share(engine),
+        absorbers: share(absorbers),
     }
 }
 
@@ -261,6 +274,8 @@ pub enum Component {
     FuselageBending,
     /// The engine on its mount w_f: ω_e.
     Engine,
+    /// An absorber on its spring z_k (PHYSICS.md §21; not one of the paper's eight): ω_a.
+    Absorber,
 }
 
 impl Component {
@@ -279,6 +294,7 @@ impl Component {
             Self::BladeBending => &[A1, C1],
             Self::FuselageBending => &[B1],
             Self::Engine => &[Wf],
+            Self::Absorber => &[],
         }
     }
 
@@ -289,6 +305,7 @@ impl Component {
             Self::BladeBending => "blade bending",
             Self::FuselageBending => "fuselage bending",
             Self::Engine => "engine on its mount",
+            Self::Absorber => "absorber",
         }
     }
 
@@ -302,6 +319,11 @@ impl Component {
                 .rotating_bending_frequency(omega, parameters.southwell_front),
             Self::FuselageBending => parameters.fuselage_bending_frequency,
             Self::Engine => helicopter.engine.mount_frequency,
+            Self::Absorber => helicopter
+                .model
+                .absorbers
+                .first()
+                .map_or(0.0, |a| a.frequency),
         }
     }
 

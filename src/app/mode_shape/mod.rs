@@ -169,14 +169,18 @@ fn energy_ui(ui: &mut Ui, shares: EnergyShares) {
         fuselage,
         rotors,
         engine,
+        absorbers,
     } = shares;
-    ui.label(format!(
+    let mut text = format!(
         "kinetic energy: fuselage {:.0} %, rotors {:.0} %, engine {:.0} %",
         100.0 * fuselage,
         100.0 * rotors,
         100.0 * engine
-    ))
-    .on_hover_text(ENERGY_HOVER);
+    );
+    if absorbers > 0.0 {
+        text += &format!(", absorbers {:.0} %", 100.0 * absorbers);
+    }
+    ui.label(text).on_hover_text(ENERGY_HOVER);
 }
 
 fn forced_title(inputs: Inputs<'_>) -> String {

@@ -107,6 +107,7 @@ impl From<BendingModes> for Layout {
             fuselage: counts.fuselage,
             front: counts.front,
             rear: counts.rear,
+            absorbers: 0,
         }
     }
 }
@@ -333,6 +334,7 @@ impl ComponentModes {
             fuselage: self.fuselage.len(),
             front: self.front.len(),
             rear: self.rear.len(),
+            absorbers: 0,
         }
     }
 }

@@ -30,7 +30,7 @@ use super::layout::Layout;
 use super::modes::Symmetry;
 use super::shape::{Component, Deflections};
 use super::{Condition, Helicopter, SolveError, symmetric_eigenvalues_of};
-use crate::model::{FuselageStation, Rotor};
+use crate::model::{Absorber, FuselageStation, Rotor};
 
 /// Each component mode's integrals by the component code (§4), its ordinates swapped in for
 /// the given mode's.
@@ -52,7 +52,8 @@ impl Integrals {
                 for (station, y) in f.stations.iter_mut().zip(&mode.ordinates) {
                     station.mode = *y;
                 }
-                FuselageProperties::from_fuselage(&f, e).given_mode(mode.frequency)
+                FuselageProperties::from_fuselage(&f, e)
+                    .given_mode(mode.frequency, &model.absorbers)
             })
             .collect();
         let blades = |rotor: &Rotor, modes: &[ComponentMode]| {
@@ -85,6 +86,7 @@ impl Integrals {
             fuselage_modes: &self.fuselage,
             front_modes: &self.front,
             rear_modes: &self.rear,
+            absorbers: &helicopter.model.absorbers,
         }
     }
 }
@@ -118,6 +120,10 @@ pub struct Synthesis {
     stations: Vec<FuselageStation>,
     /// The component modes, to read the deflections of a coupled mode.
     modes: ComponentModes,
+    /// The absorbers, in their coordinates' order.
+    absorbers: Vec<Absorber>,
+    /// The coordinates g_h does not act on, each with its dashpot (index, c_a).
+    dashpots: Vec<(usize, f64)>,
     /// The diagonals of K₀ and K₂.
     at_rest: Vec<f64>,
     per_omega_squared: Vec<f64>,
@@ -154,6 +160,8 @@ impl Synthesis {
             layout: components.layout(),
             mass,
             inverse_factor,
+            absorbers: components.absorbers.to_vec(),
+            dashpots: components.dashpots(),
             stations: helicopter.fuselage.stations.clone(),
             modes: modes.clone(),
             at_rest,
@@ -391,6 +399,14 @@ impl Synthesis {
                 / self.mass.get((wf, wf)).copied().unwrap_or(1.0))
             .sqrt(),
         });
+        for (k, absorber) in self.absorbers.iter().enumerate() {
+            candidates.push(UncoupledMode {
+                component: Component::Absorber,
+                number: k + 1,
+                coordinates: vec![layout.absorber(k)],
+                frequency: absorber.frequency,
+            });
+        }
         let flapping = UncoupledMode {
             component: Component::Flapping,
             number: 1,
@@ -432,6 +448,9 @@ impl Synthesis {
             front: field(&self.modes.front, layout.front_bending(0)),
             rear: field(&self.modes.rear, layout.rear_bending(0)),
             engine: at(layout.engine()),
+            absorbers: (self.absorbers.iter().enumerate())
+                .map(|(k, a)| (a.s_over_l, at(layout.absorber(k))))
+                .collect(),
         }
     }
 }
@@ -458,7 +477,7 @@ pub struct SynthesisMode {
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct UncoupledMode {
     pub component: Component,
-    /// k (1 for the flapping and the engine).
+    /// k (1 for the flapping and the engine): the k-th bending mode or absorber.
     pub number: usize,
     /// The coordinates it moves.
     pub coordinates: Vec<usize>,
@@ -470,7 +489,7 @@ impl UncoupledMode {
     /// "fuselage bending 2", "blade flapping".
     pub fn name(&self) -> String {
         match self.component {
-            Component::BladeBending | Component::FuselageBending => {
+            Component::BladeBending | Component::FuselageBending | Component::Absorber => {
                 format!("{} {}", self.component.name(), self.number)
             }
             Component::Flapping | Component::Engine => self.component.name().to_owned(),

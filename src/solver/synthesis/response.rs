@@ -5,16 +5,18 @@ use nalgebra::{Complex, DMatrix, DVector};
 
 use super::{Synthesis, SynthesisMode, SynthesisModes};
 use crate::model::FieldError;
+use crate::solver::absorber::direct_solve;
 use crate::solver::response::{
-    Method, ModalFactor, ResponseCurve, ResponsePoint, ResponseSettings, check_inputs,
+    Method, ModalFactor, ModalTerm, ResponseCurve, ResponsePoint, ResponseSettings, check_inputs,
     station_point,
 };
 use crate::solver::{Condition, SolveError};
 
 impl Synthesis {
     /// The response at fuselage station s/l to the hub forces of `case` at forcing frequency
-    /// ω, by the direct solve c_s [K(1 + ig) − ω²M]⁻¹ f (rigid-body motion included, as the
-    /// full method): X − iY. PHYSICS.md §12 with the synthesis's coordinates.
+    /// ω, by the direct solve c_s [K_s(1 + ig) + K_a + iωC − ω²M]⁻¹ f (g_h on every spring but
+    /// the absorbers', which have their dashpots C; rigid-body motion included, as the full
+    /// method): X − iY. PHYSICS.md §12 and §21 with the synthesis's coordinates.
     pub fn response(
         &self,
         settings: &ResponseSettings,
@@ -29,25 +31,19 @@ impl Synthesis {
         };
         check_inputs(&full, &[frequency])?;
         check_damping(damping)?;
-        let forces = settings.case.hub_forces(settings.hub_forces);
-        let (front, rear) = (self.station_row(0.0), self.station_row(1.0));
-        let force: DVector<Complex<f64>> =
-            front.map(|x| x * forces.front.complex()) + rear.map(|x| x * forces.rear.complex());
         let w2 = rotor_speed * rotor_speed;
-        let n = self.layout.count();
-        let dynamic = DMatrix::from_fn(n, n, |i, j| {
-            let k = if i == j {
-                let k = self.at_rest[i] + w2 * self.per_omega_squared[i];
-                Complex::new(k, k * damping)
-            } else {
-                Complex::new(0.0, 0.0)
-            };
-            k - Complex::new(frequency * frequency * self.mass[(i, j)], 0.0)
-        });
-        let solution = dynamic
-            .lu()
-            .solve(&force)
-            .ok_or(SolveError::Singular("dynamic stiffness K(1 + ig) − ω²M"))?;
+        let stiffness: Vec<f64> = (self.at_rest.iter().zip(&self.per_omega_squared))
+            .map(|(k0, k2)| k0 + w2 * k2)
+            .collect();
+        let force = self.hub_force(settings);
+        let solution = direct_solve(
+            &self.mass,
+            &stiffness,
+            &self.dashpots,
+            damping,
+            frequency,
+            &force,
+        )?;
         let z = self
             .station_row(settings.station)
             .map(Complex::from)
@@ -55,11 +51,21 @@ impl Synthesis {
         Ok(ResponsePoint::of(frequency, z))
     }
 
+    /// The generalized force of `settings`' hub forces: each hub's deflection row times its
+    /// complex force.
+    fn hub_force(&self, settings: &ResponseSettings) -> DVector<Complex<f64>> {
+        let forces = settings.case.hub_forces(settings.hub_forces);
+        let (front, rear) = (self.station_row(0.0), self.station_row(1.0));
+        front.map(|x| x * forces.front.complex()) + rear.map(|x| x * forces.rear.complex())
+    }
+
     /// The response at fuselage station s/l by the modal sum over `modes` (this synthesis's,
-    /// at its rotor speed): Σ φ_r(C) φ_rᵀ f / (ω_r²(1 + ig) − ω²), over the elastic modes
-    /// ([`Method::Paper`]) or all, the zero-frequency ones with ω_r = 0 ([`Method::Full`]):
-    /// then it is the direct solve [`Self::response`]. Each elastic mode's term is kept, as
-    /// the paper model's curve keeps them.
+    /// at its rotor speed): Σ φ_r(C) η_r over the elastic modes ([`Method::Paper`]) or all,
+    /// the zero-frequency ones with ω_r = 0 ([`Method::Full`]): then it is the direct solve
+    /// [`Self::response`]. Without absorbers η_r = φ_rᵀ f / (ω_r²(1 + ig) − ω²); the
+    /// absorbers' dashpots and g_h-free springs couple the modes, and η solves the modal
+    /// system (PHYSICS.md §21). Each elastic mode's term is kept, as the paper model's curve
+    /// keeps them.
     pub fn response_curve(
         &self,
         modes: &SynthesisModes,
@@ -73,15 +79,7 @@ impl Synthesis {
         let mut terms = Vec::with_capacity(frequencies.len() * modes.elastic.len());
         let points = frequencies
             .iter()
-            .map(|&w| {
-                station_point(
-                    sum.rigid,
-                    sum.factors.iter().copied(),
-                    w,
-                    damping,
-                    &mut terms,
-                )
-            })
+            .map(|&w| sum.station(w, damping, &mut terms))
             .collect();
         let first = Condition::of(modes.rotor_speed).first_mode_number();
         Ok(ResponseCurve {
@@ -113,18 +111,14 @@ impl Synthesis {
                 *z += share * *x / (frequency * frequency);
             }
         }
-        let factors: Vec<Complex<f64>> = sum
-            .factors
-            .iter()
-            .map(|f| f.factor(frequency, damping))
-            .collect();
-        for (mode, factor) in modes.elastic.iter().zip(&factors) {
+        let amplitudes = sum.amplitudes(frequency, damping);
+        for (mode, eta) in modes.elastic.iter().zip(&amplitudes) {
             for (z, x) in coordinates.iter_mut().zip(&mode.coefficients) {
-                *z += factor * *x;
+                *z += eta * *x;
             }
         }
-        // Each mode's modal amplitude η_r is its factor (unit generalized masses).
-        let energies: Vec<f64> = factors.iter().map(Complex::norm_sqr).collect();
+        // Each mode's modal amplitude is η_r (unit generalized masses).
+        let energies: Vec<f64> = amplitudes.iter().map(Complex::norm_sqr).collect();
         let total: f64 = energies.iter().sum();
         let first = Condition::of(modes.rotor_speed).first_mode_number();
         let mut shares: Vec<(usize, f64)> = energies
@@ -133,13 +127,7 @@ impl Synthesis {
             .map(|(i, e)| (first + i, if total > 0.0 { e / total } else { 0.0 }))
             .collect();
         shares.sort_by(|a, b| b.1.total_cmp(&a.1));
-        let station = station_point(
-            sum.rigid,
-            sum.factors.iter().copied(),
-            frequency,
-            damping,
-            &mut Vec::new(),
-        );
+        let station = sum.station(frequency, damping, &mut Vec::new());
         Ok(SynthesisForcedMotion {
             coordinates,
             station,
@@ -150,15 +138,11 @@ impl Synthesis {
     /// Each elastic mode's constants and the rigid modes' terms for `settings`' hub forces
     /// and station (unit generalized masses: the modes are M-orthonormal).
     fn modal_sum<'a>(&self, modes: &'a SynthesisModes, settings: &ResponseSettings) -> Sum<'a> {
-        let forces = settings.case.hub_forces(settings.hub_forces);
-        let (front, rear) = (self.station_row(0.0), self.station_row(1.0));
+        let force = self.hub_force(settings);
         let station = self.station_row(settings.station);
         let modal_force = |mode: &SynthesisMode| {
             let q = DVector::from_column_slice(&mode.coefficients);
-            (
-                forces.front.complex() * front.dot(&q) + forces.rear.complex() * rear.dot(&q),
-                station.dot(&q),
-            )
+            (q.map(Complex::from).dot(&force), station.dot(&q))
         };
         let factors = modes
             .elastic
@@ -187,10 +171,20 @@ impl Synthesis {
             .zip(&rigid_shares)
             .map(|(mode, (_, share))| share * modal_force(mode).1)
             .sum();
+        // Each absorber: its k_a, c_a and its stroke in each elastic mode.
+        let absorbers = (self.dashpots.iter())
+            .map(|&(i, c)| {
+                let strokes = (modes.elastic.iter())
+                    .map(|m| m.coefficients.get(i).copied().unwrap_or(0.0))
+                    .collect();
+                (self.at_rest[i], c, strokes)
+            })
+            .collect();
         Sum {
             factors,
             rigid,
             rigid_shares,
+            absorbers,
         }
     }
 }
@@ -202,6 +196,54 @@ struct Sum<'a> {
     rigid: Complex<f64>,
     /// Each rigid mode with its −φ(A).
     rigid_shares: Vec<(&'a SynthesisMode, Complex<f64>)>,
+    /// Each absorber's (k_a, c_a, its stroke z in each elastic mode).
+    absorbers: Vec<(f64, f64, Vec<f64>)>,
+}
+
+impl Sum<'_> {
+    /// Each elastic mode's amplitude η_r at ω: without absorbers, uncoupled (their own
+    /// ω_r²(1 + ig)); with them, the solution of [Λ(1 + ig) − ω² + i Σ_a (ω c_a − g k_a) u_a
+    /// u_aᵀ] η = Φᵀ f, u_a the absorber's strokes (g_h off its spring, its dashpot on), which
+    /// the rigid modes (z = 0) do not enter.
+    fn amplitudes(&self, frequency: f64, damping: f64) -> Vec<Complex<f64>> {
+        let uncoupled = self.factors.iter().map(|f| f.factor(frequency, damping));
+        if self.absorbers.is_empty() {
+            return uncoupled.collect();
+        }
+        let n = self.factors.len();
+        let w2 = frequency * frequency;
+        let lambda = |f: &ModalFactor| f.natural * f.natural;
+        let system = DMatrix::from_fn(n, n, |r, s| {
+            let own = if r == s {
+                let l = lambda(&self.factors[r]);
+                Complex::new(l - w2, l * damping)
+            } else {
+                Complex::new(0.0, 0.0)
+            };
+            let coupled: f64 = (self.absorbers.iter())
+                .map(|(k, c, u)| (frequency * c - damping * k) * u[r] * u[s])
+                .sum();
+            own + Complex::new(0.0, coupled)
+        });
+        let force = DVector::from_iterator(n, self.factors.iter().map(|f| f.force * lambda(f)));
+        match system.lu().solve(&force) {
+            Some(eta) => eta.iter().copied().collect(),
+            // Undamped exactly at a resonance: unbounded, as the uncoupled factor says.
+            None => uncoupled.collect(),
+        }
+    }
+
+    /// The response at the station at ω, each mode's term pushed onto `terms`.
+    fn station(&self, frequency: f64, damping: f64, terms: &mut Vec<ModalTerm>) -> ResponsePoint {
+        let amplitudes = self.amplitudes(frequency, damping);
+        let deflections = self.factors.iter().map(|f| f.deflection);
+        station_point(
+            self.rigid,
+            amplitudes.into_iter().zip(deflections),
+            frequency,
+            terms,
+        )
+    }
 }
 
 /// The N-mode model's forced motion at one frequency.
