@@ -1139,7 +1139,7 @@ fn the_n_mode_model_can_be_shown_in_every_plot() {
     harness.get_by_label("forced").click();
     harness.run();
     let at_30 = model.modes(30.0).expect("modes");
-    let solved = tandem::analysis::Model::Structure {
+    let solved = tandem::analysis::Model::Synthesis {
         synthesis: &model,
         modes: &at_30,
         damping: analysis_parameters.structural_damping,

@@ -352,7 +352,7 @@ fn every_n_mode_plot_with_one_given_mode_is_the_papers() {
             close(a.amplitude, b.amplitude, "response");
         }
         let forced = |model| forced_motion(&h, model, &settings, 88.0).expect("forced");
-        let structural = Model::Structure {
+        let structural = Model::Synthesis {
             synthesis: &given,
             modes: &at,
             damping: p.structural_damping,

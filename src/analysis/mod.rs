@@ -16,7 +16,7 @@ pub use self::structure::{
 };
 use crate::ranges;
 use crate::solver::response::{Method, ResponseSettings};
-use crate::solver::synthesis::{BendingModes, SynthesisModes};
+use crate::solver::synthesis::{BendingModes, ComponentModes, Synthesis, SynthesisModes};
 use crate::solver::{
     Condition, ElasticMode, Helicopter, Modes, Parameters, ReducedMatrix, SolveError, Symmetry,
     linspace, reduced_matrix, solve,
@@ -116,8 +116,18 @@ impl Default for AnalysisSettings {
 pub enum Shown {
     /// The paper's model with the given modes.
     Given,
-    /// The N-mode model with these modes per component.
+    /// The N-mode model with these modes per component (and the model's absorbers).
     Structure(BendingModes),
+    /// The given modes with the model's absorbers (PHYSICS.md §21): a synthesis of one given
+    /// mode per component.
+    GivenWithAbsorbers,
+}
+
+impl Shown {
+    /// Whether the sliders' ω_f1 and K make the shown model (not the structure).
+    pub fn uses_given_modes(self) -> bool {
+        !matches!(self, Self::Structure(_))
+    }
 }
 
 /// One elastic mode of the shown model, as the mode list shows it.
@@ -151,14 +161,17 @@ pub struct Analysis {
     pub shown: Shown,
     /// The paper model's natural modes at the current parameters.
     pub modes: Modes,
-    /// With the N-mode model shown: its modes at Ω (the mode list and the mode shape's).
+    /// With a synthesis shown: its modes at Ω (the mode list and the mode shape's).
     pub structural_modes: Option<SynthesisModes>,
+    /// With absorbers and the given modes shown: their synthesis.
+    #[serde(skip)]
+    pub absorbed: Option<Synthesis>,
     /// The reduced matrix A13.
     pub reduced: ReducedMatrix,
     /// The Campbell diagram, the response, the trends and the margins of the shown model.
     #[serde(flatten)]
     pub outputs: Outputs,
-    /// With the N-mode model shown: the paper model's, drawn faint to compare.
+    /// With a synthesis shown: the paper model's (no absorber), drawn faint to compare.
     pub ghost: Option<Box<Outputs>>,
     /// What the structural tables give, if the model has them (PHYSICS.md §18–§19).
     pub structure: Option<StructureAnalysis>,
@@ -168,9 +181,13 @@ impl Analysis {
     /// The model the plots come from, for the queries that solve it again
     /// ([`forced_motion`]).
     pub fn model(&self) -> Model<'_> {
-        let synthesis = self.structure.as_ref().and_then(StructureAnalysis::model);
-        match (self.shown, synthesis, &self.structural_modes) {
-            (Shown::Structure(_), Some(synthesis), Some(modes)) => Model::Structure {
+        let synthesis = match self.shown {
+            Shown::Structure(_) => self.structure.as_ref().and_then(StructureAnalysis::model),
+            Shown::GivenWithAbsorbers => self.absorbed.as_ref(),
+            Shown::Given => None,
+        };
+        match (synthesis, &self.structural_modes) {
+            (Some(synthesis), Some(modes)) => Model::Synthesis {
                 synthesis,
                 modes,
                 damping: self.parameters.structural_damping,
@@ -202,9 +219,9 @@ impl Analysis {
         self.ghost.as_deref().unwrap_or(&self.outputs)
     }
 
-    /// The N-mode model's outputs, if shown.
-    fn structural(&self) -> Option<&Outputs> {
-        matches!(self.shown, Shown::Structure(_)).then_some(&self.outputs)
+    /// The outputs of a synthesis, if it is the one shown as `shown`.
+    fn synthesis_outputs(&self, shown: Shown) -> Option<&Outputs> {
+        (self.shown == shown && shown != Shown::Given).then_some(&self.outputs)
     }
 }
 
@@ -224,6 +241,7 @@ enum Input {
 }
 
 /// What each output depends on, for one model.
+#[derive(Clone, Copy)]
 struct Dependencies {
     campbell: &'static [Input],
     fuselage_trend: &'static [Input],
@@ -349,21 +367,36 @@ pub fn analyse_from(
         previous.and_then(|a| a.structure.as_ref()),
     )?;
     let model = structure.as_ref().and_then(StructureAnalysis::model);
-    let (shown, outputs, structural_modes, ghost) = match (settings.basis, model) {
-        (Basis::Structure, Some(synthesis)) => {
+    let absorbed = match (settings.basis, model) {
+        (Basis::Structure, Some(_)) => None,
+        _ if helicopter.model.absorbers.is_empty() => None,
+        _ => Some(Synthesis::new(
+            helicopter,
+            &ComponentModes::given(helicopter, parameters),
+        )?),
+    };
+    let shown_synthesis = match (settings.basis, model, &absorbed) {
+        (Basis::Structure, Some(synthesis), _) => Some((
+            Shown::Structure(settings.structure_modes),
+            Input::STRUCTURE,
+            synthesis,
+        )),
+        // The given modes with absorbers depend on what the paper's model does.
+        (_, _, Some(synthesis)) => Some((Shown::GivenWithAbsorbers, Input::GIVEN, synthesis)),
+        _ => None,
+    };
+    let (shown, outputs, structural_modes, ghost) = match shown_synthesis {
+        Some((shown, depends, synthesis)) => {
+            let kept = previous.and_then(|a| {
+                let outputs = a.synthesis_outputs(shown)?;
+                Some(Kept::new(a, outputs, parameters, settings))
+            });
             let (outputs, modes) = Outputs::structural(
-                helicopter,
-                synthesis,
-                parameters,
-                settings,
-                &forcing,
-                &paper,
-                previous.and_then(|a| Some(Kept::new(a, a.structural()?, parameters, settings))),
+                depends, helicopter, synthesis, parameters, settings, &forcing, &paper, kept,
             )?;
-            let shown = Shown::Structure(settings.structure_modes);
             (shown, outputs, Some(modes), Some(Box::new(paper)))
         }
-        _ => (Shown::Given, paper, None, None),
+        None => (Shown::Given, paper, None, None),
     };
     Ok(Analysis {
         parameters: *parameters,
@@ -372,6 +405,7 @@ pub fn analyse_from(
         reduced: reduced_matrix(helicopter, parameters)?,
         modes,
         structural_modes,
+        absorbed,
         outputs,
         ghost,
         structure,

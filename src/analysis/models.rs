@@ -53,7 +53,7 @@ fn band_around(parameters: &Parameters, band: f64) -> Option<(f64, f64)> {
 /// What one coupled model makes of each output; [`Outputs::made`] reuses what it can.
 trait Maker {
     /// What each output depends on, for this model.
-    const DEPENDS: Dependencies;
+    fn depends(&self) -> Dependencies;
     /// Points of figs. 4–5, of the trends' `points`.
     fn trend_points(points: usize) -> usize {
         points
@@ -73,7 +73,9 @@ struct Given<'a> {
 }
 
 impl Maker for Given<'_> {
-    const DEPENDS: Dependencies = Input::GIVEN;
+    fn depends(&self) -> Dependencies {
+        Input::GIVEN
+    }
 
     fn campbell(&self, rotor_speeds: &[f64]) -> Result<Campbell, SolveError> {
         campbell(self.helicopter, &self.modes.parameters, rotor_speeds)
@@ -105,9 +107,11 @@ impl Maker for Given<'_> {
     }
 }
 
-/// The N-mode model at the parameters' Ω and g_h, its modes there and at the trends' speeds
-/// solved, fig. 6 the paper model's.
+/// A synthesis (the N-mode model, or the given modes with absorbers) at the parameters' Ω and
+/// g_h, its modes there and at the trends' speeds solved, fig. 6 the paper model's.
 struct Structural<'a> {
+    /// What it is made from: the structure, or the sliders' ω_f1 and K.
+    depends: Dependencies,
     helicopter: &'a Helicopter,
     synthesis: &'a Synthesis,
     parameters: &'a Parameters,
@@ -118,7 +122,9 @@ struct Structural<'a> {
 }
 
 impl Maker for Structural<'_> {
-    const DEPENDS: Dependencies = Input::STRUCTURE;
+    fn depends(&self) -> Dependencies {
+        self.depends
+    }
 
     /// Each point of figs. 4–5 is an eigenproblem with vectors of 5 + 3N coordinates, redone
     /// whenever Ω moves: half the paper model's points (31 of 61: every 4 rad/s in ω_f1, 0.4
@@ -186,9 +192,14 @@ impl Outputs {
         Self::made(&maker, &modes.parameters, settings, forcing, kept)
     }
 
-    /// The N-mode model `synthesis`'s (fig. 6 the paper model's, from `paper`), and its modes
-    /// at Ω; the parts of `kept` whose inputs did not change are reused.
+    /// The synthesis `synthesis`'s (fig. 6 the paper model's, from `paper`), and its modes
+    /// at Ω; the parts of `kept` whose inputs (`depends`) did not change are reused.
+    #[expect(
+        clippy::too_many_arguments,
+        reason = "the inputs of one model's outputs"
+    )]
     pub(super) fn structural(
+        depends: Dependencies,
         helicopter: &Helicopter,
         synthesis: &Synthesis,
         parameters: &Parameters,
@@ -199,7 +210,7 @@ impl Outputs {
     ) -> Result<(Self, SynthesisModes), SolveError> {
         let (lo, hi) = settings.rotor_speed_range;
         let kept_turning = kept
-            .and_then(|k| k.unless_changed(&[Input::StructureModes]))
+            .and_then(|k| k.unless_changed(depends.campbell))
             .and_then(|a| a.turning.clone());
         let turning = match kept_turning {
             Some(modes) => modes,
@@ -210,6 +221,7 @@ impl Outputs {
         };
         let modes = synthesis.modes(parameters.rotor_speed)?;
         let maker = Structural {
+            depends,
             helicopter,
             synthesis,
             parameters,
@@ -231,7 +243,7 @@ impl Outputs {
         forcing: &[f64],
         kept: Option<Kept<'_>>,
     ) -> Result<Self, SolveError> {
-        let depends = M::DEPENDS;
+        let depends = maker.depends();
         let reuse = |on: &[Input]| kept.and_then(|k| k.unless_changed(on));
         let (lo, hi) = settings.rotor_speed_range;
         let campbell = match reuse(depends.campbell) {
@@ -276,8 +288,9 @@ pub enum Model<'a> {
     /// The paper's eight coordinates with the given modes, and its modes (which carry Ω and
     /// g_h).
     Given(&'a Modes),
-    /// The N-mode model, its modes at Ω and g_h.
-    Structure {
+    /// A synthesis (the N-mode model, or the given modes with absorbers), its modes at Ω and
+    /// g_h.
+    Synthesis {
         synthesis: &'a Synthesis,
         modes: &'a SynthesisModes,
         damping: f64,
@@ -326,7 +339,7 @@ pub fn forced_motion(
                 shares: motion.shares,
             })
         }
-        Model::Structure {
+        Model::Synthesis {
             synthesis,
             modes,
             damping,

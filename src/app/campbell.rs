@@ -157,6 +157,9 @@ fn title(shown: Shown) -> String {
             "Campbell diagram of the N-mode model ({n} bending modes per component, from the \
              structure)"
         ),
+        Shown::GivenWithAbsorbers => {
+            "Campbell diagram (fig. 2) with the absorbers (faint: without)".into()
+        }
     }
 }
 

@@ -1,5 +1,6 @@
 //! The helicopter drawn as a side view (fig. 3 as a machine): the fuselage, each rotor's blades
-//! on its mast, the engine on its spring, the cockpit and the fuselage's nodes; or the paper's
+//! on its mast, the engine on its spring, the absorbers hanging on theirs, the cockpit and the
+//! fuselage's nodes; or the paper's
 //! unfolded line. The mode-shape panel decides what is drawn; this draws it.
 
 use egui::Color32;
@@ -13,6 +14,8 @@ use crate::solver::shape::{ModeShape, fuselage_nodes};
 pub const FRONT_MAST: f64 = 40.0;
 pub const REAR_MAST: f64 = 80.0;
 pub const ENGINE_HEIGHT: f64 = 30.0;
+/// How far below its station an absorber hangs at rest, in.
+pub const ABSORBER_DROP: f64 = 25.0;
 
 /// One drawn shape: its legend name, colour and lines; an overlay is drawn thin and faint.
 pub struct Drawn {
@@ -76,7 +79,29 @@ pub fn machine_items(
     }
     let [sigma, mount] = shape.engine_mount;
     let top = shape.engine[1] + ENGINE_HEIGHT;
-    let spring: Vec<[f64; 2]> = (0..=8)
+    line(plot, spring(sigma, mount, top), 1.0);
+    plot.points(
+        Points::new(name.to_owned(), vec![[sigma, top]])
+            .shape(MarkerShape::Square)
+            .radius(8.0)
+            .color(color),
+    );
+    // Each absorber hangs below its station on its spring.
+    for &([_, mass], [sigma, base]) in &shape.absorbers {
+        let bottom = mass - ABSORBER_DROP;
+        line(plot, spring(sigma, base, bottom), 1.0);
+        plot.points(
+            Points::new(name.to_owned(), vec![[sigma, bottom]])
+                .shape(MarkerShape::Diamond)
+                .radius(7.0)
+                .color(color),
+        );
+    }
+}
+
+/// A zig-zag spring at σ from deflection `from` to `to`.
+fn spring(sigma: f64, from: f64, to: f64) -> Vec<[f64; 2]> {
+    (0..=8)
         .map(|i| {
             let t = f64::from(i) / 8.0;
             let wiggle = match i % 4 {
@@ -84,16 +109,9 @@ pub fn machine_items(
                 3 => -6.0,
                 _ => 0.0,
             };
-            [sigma + wiggle, mount + t * (top - mount)]
+            [sigma + wiggle, from + t * (to - from)]
         })
-        .collect();
-    line(plot, spring, 1.0);
-    plot.points(
-        Points::new(name.to_owned(), vec![[sigma, top]])
-            .shape(MarkerShape::Square)
-            .radius(8.0)
-            .color(color),
-    );
+        .collect()
 }
 
 /// The cockpit (at the front hub, where the response is read) and the nodes of each drawn
@@ -143,4 +161,17 @@ pub fn shape_items(plot: &mut PlotUi<'_>, shape: &ModeShape, color: Color32, nam
             .radius(6.0)
             .color(color),
     );
+    for &(mass, base) in &shape.absorbers {
+        plot.line(
+            Line::new(name.to_owned(), vec![base, mass])
+                .color(color)
+                .width(1.0),
+        );
+        plot.points(
+            Points::new(name.to_owned(), vec![mass])
+                .shape(MarkerShape::Diamond)
+                .radius(5.0)
+                .color(color),
+        );
+    }
 }

@@ -336,6 +336,7 @@ fn title(curve: &ResponseCurve, shown: Shown) -> String {
     let model = match shown {
         Shown::Given => String::new(),
         Shown::Structure(n) => format!(", N-mode model (N = {n})"),
+        Shown::GivenWithAbsorbers => ", with the absorbers (faint: without)".into(),
     };
     format!(
         "Cockpit response, {}, g = {}{model}",

@@ -24,7 +24,7 @@ pub fn modes_table_ui(ui: &mut Ui, inputs: Inputs<'_>) -> Vec<Action> {
         })
         .inner;
     let structural = match analysis.model() {
-        Model::Structure {
+        Model::Synthesis {
             synthesis, modes, ..
         } => Some((synthesis.layout(), modes)),
         Model::Given(_) => None,

@@ -95,7 +95,7 @@ pub fn trends_ui(ui: &mut Ui, inputs: Inputs<'_>) -> Vec<Action> {
 /// model's the sliders' — and fig. 4's title.
 fn swept_now(analysis: &Analysis) -> (f64, f64, &'static str) {
     match analysis.model() {
-        Model::Structure { synthesis, .. } => {
+        Model::Synthesis { synthesis, .. } => {
             let modes = synthesis.component_modes();
             (
                 modes.fuselage.first().map_or(0.0, |m| m.frequency),

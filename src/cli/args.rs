@@ -4,6 +4,7 @@
 use std::path::PathBuf;
 
 use clap::{Args, ValueEnum};
+use tandem::model::{Absorber, ModelError, ModelFile};
 use tandem::ranges::{self, MAX_POINTS};
 use tandem::report::Format;
 use tandem::solver::quantity::Quantity;
@@ -350,6 +351,36 @@ pub struct Common {
     /// Output format.
     #[arg(long, value_enum, default_value_t = FormatName::Table)]
     pub format: FormatName,
+    /// Adds a tuned absorber to the model (repeatable): station s/l, mass lb-sec²/in,
+    /// frequency rad/s and, optionally, damping ratio ζ, e.g. 0:0.05:90:0.1.
+    #[arg(long, value_name = "S:MASS:FREQUENCY[:ZETA]", value_parser = parse_absorber)]
+    pub absorber: Vec<Absorber>,
+}
+
+/// `S:MASS:FREQUENCY[:ZETA]` as an absorber (its fields' rules are checked with the model's).
+fn parse_absorber(text: &str) -> Result<Absorber, String> {
+    let fields: Vec<&str> = text.split(':').collect();
+    if !(3..=4).contains(&fields.len()) {
+        return Err(format!(
+            "expected S:MASS:FREQUENCY[:ZETA] (3 or 4 numbers separated by ':'), got {} field(s)",
+            fields.len()
+        ));
+    }
+    let names = ["station", "mass", "frequency", "damping ratio"];
+    let mut values = [0.0; 4];
+    for ((value, field), name) in values.iter_mut().zip(&fields).zip(names) {
+        *value = field
+            .trim()
+            .parse()
+            .map_err(|_| format!("the {name} `{field}` is not a number"))?;
+    }
+    let [s_over_l, mass, frequency, damping_ratio] = values;
+    Ok(Absorber {
+        s_over_l,
+        mass,
+        frequency,
+        damping_ratio,
+    })
 }
 
 impl Common {
@@ -400,10 +431,20 @@ impl Common {
             };
             (format!("preset {}", preset.name), preset.toml.to_owned())
         };
-        let helicopter = Helicopter::from_toml(&text).map_err(|e| CliError::Model {
-            source,
+        let model_error = |e: ModelError| CliError::Model {
+            source: source.clone(),
             message: e.to_string(),
-        })?;
+        };
+        let mut model = ModelFile::from_toml(&text).map_err(model_error)?;
+        for absorber in &self.absorber {
+            let mut errors = Vec::new();
+            absorber.check("absorber", &mut errors);
+            if let Some(error) = errors.first() {
+                return Err(CliError::flag("--absorber", error.to_string()));
+            }
+        }
+        model.absorbers.extend(&self.absorber);
+        let helicopter = Helicopter::new(&model).map_err(model_error)?;
         let mut parameters = Parameters::of(&helicopter).with_rotor_speed(self.omega);
         if let Some(w) = self.fuselage_frequency {
             parameters = parameters.with_fuselage_bending_frequency(w);

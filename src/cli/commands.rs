@@ -9,7 +9,7 @@ use tandem::report::{self, Format, synthesis};
 use tandem::solver::campbell::campbell as campbell_diagram;
 use tandem::solver::response::response_curve;
 use tandem::solver::sweep::{Swept, sweep as swept};
-use tandem::solver::synthesis::{self as synthesis_model, BendingModes, Synthesis};
+use tandem::solver::synthesis::{self as synthesis_model, BendingModes, ComponentModes, Synthesis};
 use tandem::solver::trends::rotor_speed_trends;
 use tandem::solver::{self, Parameters};
 
@@ -27,6 +27,11 @@ pub fn modes(args: &ModesArgs) -> Result<String, CliError> {
     if let Some(n) = args.bending_modes {
         return synthesis::modes_table(&helicopter, n, parameters.rotor_speed, format)
             .map_err(CliError::bending_modes);
+    }
+    if let Some(model) = synthesis_of(&helicopter, &parameters, None)? {
+        let modes = model.modes(parameters.rotor_speed)?;
+        let report = synthesis::coupled_modes_report(model.layout(), &modes, format);
+        return Ok(with_model(&helicopter, None, format, report));
     }
     let modes = solver::solve(&helicopter, &parameters)?;
     Ok(report::modes_report(
@@ -50,34 +55,55 @@ pub fn matrix(args: &ModesArgs) -> Result<String, CliError> {
     ))
 }
 
-/// The N-mode model of `--bending-modes`, if given (else the paper's model is solved).
-fn structural_model(
+/// The synthesis a subcommand runs on: the N-mode model of `--bending-modes`, or the given
+/// modes with the model's absorbers (PHYSICS.md §21); none for the paper's eight coordinates.
+fn synthesis_of(
     helicopter: &Helicopter,
+    parameters: &Parameters,
     counts: Option<BendingModes>,
 ) -> Result<Option<Synthesis>, CliError> {
-    counts
-        .map(|n| synthesis_model::structural_model(helicopter, n))
-        .transpose()
-        .map_err(CliError::bending_modes)
+    match counts {
+        Some(n) => synthesis_model::structural_model(helicopter, n)
+            .map(Some)
+            .map_err(CliError::bending_modes),
+        None if helicopter.model.absorbers.is_empty() => Ok(None),
+        None => Ok(Some(Synthesis::new(
+            helicopter,
+            &ComponentModes::given(helicopter, parameters),
+        )?)),
+    }
 }
 
 /// The model's name in a table's first line.
-fn model_line(counts: Option<BendingModes>) -> String {
-    counts.map_or_else(
-        || "model: the given modes (the paper's eight coordinates)\n".to_owned(),
+fn model_line(counts: Option<BendingModes>, absorbers: usize) -> String {
+    let model = counts.map_or_else(
+        || "the given modes".to_owned(),
         |n| {
             format!(
-                "model: {n} bending mode(s) per component from the structural tables (blades by \
-                 the Southwell form)\n"
+                "{n} bending mode(s) per component from the structural tables (blades by the \
+                 Southwell form)"
             )
         },
-    )
+    );
+    let with = match absorbers {
+        0 => String::new(),
+        1 => " with 1 absorber".to_owned(),
+        n => format!(" with {n} absorbers"),
+    };
+    format!("model: {model}{with}\n")
 }
 
-/// `report` with the model's line above it in a table.
-fn with_model(counts: Option<BendingModes>, format: Format, report: String) -> String {
-    if format == Format::Table && counts.is_some() {
-        model_line(counts) + &report
+/// `report` with the model's line above it in a table (unless it is the paper's eight
+/// coordinates).
+fn with_model(
+    helicopter: &Helicopter,
+    counts: Option<BendingModes>,
+    format: Format,
+    report: String,
+) -> String {
+    let absorbers = helicopter.model.absorbers.len();
+    if format == Format::Table && (counts.is_some() || absorbers > 0) {
+        model_line(counts, absorbers) + &report
     } else {
         report
     }
@@ -107,7 +133,7 @@ pub fn response(args: &ResponseArgs) -> Result<String, CliError> {
     let settings = args.loading.settings()?;
     let (format, counts) = (args.common.format(), args.loading.bending_modes);
     let omega = parameters.rotor_speed;
-    let curve = if let Some(model) = structural_model(&helicopter, counts)? {
+    let curve = if let Some(model) = synthesis_of(&helicopter, &parameters, counts)? {
         let modes = model.modes(omega).map_err(CliError::bending_modes)?;
         let damping = parameters.structural_damping;
         model
@@ -138,7 +164,7 @@ pub fn response(args: &ResponseArgs) -> Result<String, CliError> {
             report.push_str(&report::criterion_text(&curve, criterion, quantity.unit()));
         }
     }
-    Ok(with_model(counts, format, report))
+    Ok(with_model(&helicopter, counts, format, report))
 }
 
 /// `tandem forced`.
@@ -150,9 +176,9 @@ pub fn forced(args: &ForcedArgs) -> Result<String, CliError> {
     let frequency = args.at.unwrap_or(blades * omega);
     let settings = args.loading.settings()?;
     let (format, counts) = (args.common.format(), args.loading.bending_modes);
-    let motion = if let Some(synthesis) = structural_model(&helicopter, counts)? {
+    let motion = if let Some(synthesis) = synthesis_of(&helicopter, &parameters, counts)? {
         let modes = synthesis.modes(omega).map_err(CliError::bending_modes)?;
-        let model = Model::Structure {
+        let model = Model::Synthesis {
             synthesis: &synthesis,
             modes: &modes,
             damping: parameters.structural_damping,
@@ -164,7 +190,7 @@ pub fn forced(args: &ForcedArgs) -> Result<String, CliError> {
     }
     .map_err(CliError::solve_for("--at"))?;
     let report = report::forced_report(&motion, frequency, omega, format);
-    Ok(with_model(counts, format, report))
+    Ok(with_model(&helicopter, counts, format, report))
 }
 
 /// `tandem harmonic`.
@@ -176,7 +202,7 @@ pub fn harmonic(args: &HarmonicArgs) -> Result<String, CliError> {
     let harmonic = args.harmonic.unwrap_or(helicopter.model.rotor.front.blades);
     let settings = args.loading.settings()?;
     let (format, counts) = (args.common.format(), args.loading.bending_modes);
-    let response = match structural_model(&helicopter, counts)? {
+    let response = match synthesis_of(&helicopter, &parameters, counts)? {
         Some(model) => synthesis_model::harmonic_response(
             &model,
             &settings,
@@ -192,6 +218,7 @@ pub fn harmonic(args: &HarmonicArgs) -> Result<String, CliError> {
         }
     };
     Ok(with_model(
+        &helicopter,
         counts,
         format,
         report::harmonic_report(&response, format),
@@ -218,7 +245,7 @@ pub fn campbell(args: &CampbellArgs) -> Result<String, CliError> {
     let (from, to) = ranges::ROTOR_SPEED;
     let format = args.common.format();
     let speeds = args.range.values((from, to, ranges::CAMPBELL_POINTS))?;
-    let fan = match structural_model(&helicopter, args.bending_modes)? {
+    let fan = match synthesis_of(&helicopter, &parameters, args.bending_modes)? {
         Some(_) if args.exact_blades => {
             let n = args.bending_modes.unwrap_or(BendingModes::all(1));
             return synthesis::campbell_table(&helicopter, n, &speeds, format)
@@ -229,7 +256,7 @@ pub fn campbell(args: &CampbellArgs) -> Result<String, CliError> {
         None => campbell_diagram(&helicopter, &parameters, &speeds)?,
     };
     let report = report::campbell_report(&fan, format);
-    Ok(with_model(args.bending_modes, format, report))
+    Ok(with_model(&helicopter, args.bending_modes, format, report))
 }
 
 /// `tandem sweep`.
@@ -243,7 +270,7 @@ pub fn sweep(args: &SweepArgs) -> Result<String, CliError> {
     };
     let values = args.range.values((from, to, ranges::TREND_POINTS))?;
     let (omega, format) = (parameters.rotor_speed, args.common.format());
-    let trend = match structural_model(&helicopter, args.bending_modes)? {
+    let trend = match synthesis_of(&helicopter, &parameters, args.bending_modes)? {
         Some(model) => {
             synthesis_model::synthesis_trend(&helicopter, &model, parameter, &values, omega)
                 .map_err(CliError::bending_modes)?
@@ -251,7 +278,7 @@ pub fn sweep(args: &SweepArgs) -> Result<String, CliError> {
         None => swept(&helicopter, &parameters, parameter, &values)?,
     };
     let report = report::sweep_report(parameter.name(), omega, &trend, format);
-    Ok(with_model(args.bending_modes, format, report))
+    Ok(with_model(&helicopter, args.bending_modes, format, report))
 }
 
 /// `tandem margins`.
@@ -279,7 +306,7 @@ pub fn margins(args: &MarginsArgs) -> Result<String, CliError> {
     }
     let band = (omega * (1.0 - half), omega * (1.0 + half));
     let format = args.common.format();
-    let found = match structural_model(&helicopter, args.bending_modes)? {
+    let found = match synthesis_of(&helicopter, &parameters, args.bending_modes)? {
         Some(model) => {
             synthesis_model::synthesis_margins(&helicopter, &model, omega, band, args.points)
                 .map_err(CliError::bending_modes)?
@@ -287,7 +314,7 @@ pub fn margins(args: &MarginsArgs) -> Result<String, CliError> {
         None => solver::campbell::margins(&helicopter, &parameters, band, args.points)?,
     };
     let report = report::margins_report(&found, format);
-    Ok(with_model(args.bending_modes, format, report))
+    Ok(with_model(&helicopter, args.bending_modes, format, report))
 }
 
 /// `tandem blade`.

@@ -1,5 +1,6 @@
-//! The mode-shape panel's coupled modes of an N-mode model: the Structure tab's chosen one
-//! (the blades exact) or the mode of the N-mode model the plots show.
+//! The mode-shape panel's coupled modes of a synthesis: the Structure tab's chosen one (the
+//! blades exact) or the mode of the synthesis the plots show (the N-mode model, or the given
+//! modes with absorbers).
 
 use egui::Ui;
 
@@ -34,21 +35,21 @@ impl<'a> StructuralModes<'a> {
             };
             Some((modes, i))
         });
-        let shown = || match (analysis.model(), analysis.shown) {
-            (
-                Model::Structure {
-                    synthesis, modes, ..
-                },
-                Shown::Structure(n),
-            ) => Some((
+        let shown = || match analysis.model() {
+            Model::Synthesis {
+                synthesis, modes, ..
+            } => Some((
                 Self {
                     synthesis,
                     modes: &modes.elastic,
-                    what: format!("N = {n} per component"),
+                    what: match analysis.shown {
+                        Shown::Structure(n) => format!("N = {n} per component"),
+                        _ => "with the absorbers".into(),
+                    },
                 },
                 inputs.state.selected_mode,
             )),
-            _ => None,
+            Model::Given(_) => None,
         };
         tab.or_else(shown)
             .filter(|(modes, i)| *i < modes.modes.len())
