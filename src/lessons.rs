@@ -6,8 +6,10 @@
 
 use serde::Deserialize;
 
+use crate::model::{Absorber, ModelFile};
 use crate::solver::response::{HubForces, LoadCase, Method, ResponseSettings, response_at};
-use crate::solver::{Helicopter, Parameters, Symmetry, solve, solve_three_mode};
+use crate::solver::synthesis::{ComponentModes, Synthesis, SynthesisForcedMotion, SynthesisModes};
+use crate::solver::{Condition, Helicopter, Parameters, Symmetry, solve, solve_three_mode};
 
 /// A lesson as written.
 #[derive(Debug, Clone, PartialEq, Deserialize)]
@@ -65,6 +67,13 @@ pub struct Settings {
     pub mode: Option<usize>,
     /// Show the forced motion at this forcing frequency, rad/s.
     pub forcing_frequency: Option<f64>,
+    /// The response's method (left out: as it was; the claims' default, the paper's).
+    pub method: Option<Method>,
+    /// A tuned absorber on the fuselage (PHYSICS.md §21); left out, the model has none.
+    pub absorber: Option<Absorber>,
+    /// A claim's quantity without the step's absorber (`at = { no_absorber = true }`).
+    #[serde(default)]
+    pub no_absorber: bool,
 }
 
 /// A panel a step points at.
@@ -94,6 +103,26 @@ impl Settings {
         }
         p
     }
+
+    /// These settings with `base`'s where these leave them out.
+    fn or(self, base: &Self) -> Self {
+        Self {
+            omega: self.omega.or(base.omega),
+            fuselage_frequency: self.fuselage_frequency.or(base.fuselage_frequency),
+            southwell: self.southwell.or(base.southwell),
+            case: self.case.or(base.case),
+            hub_forces: self.hub_forces.or(base.hub_forces),
+            mode: self.mode.or(base.mode),
+            forcing_frequency: self.forcing_frequency.or(base.forcing_frequency),
+            method: self.method.or(base.method),
+            absorber: if self.no_absorber {
+                None
+            } else {
+                self.absorber.or(base.absorber)
+            },
+            no_absorber: self.no_absorber,
+        }
+    }
 }
 
 /// A number the model gives, at the step's settings changed by `at`.
@@ -102,7 +131,8 @@ impl Settings {
 pub enum Quantity {
     /// A number as written.
     Value { value: f64 },
-    /// Natural frequency of mode `mode` (numbered as in the paper), rad/s.
+    /// Natural frequency of mode `mode` (numbered as in the paper), rad/s; with the settings'
+    /// absorber, of the model with it (one mode more).
     Frequency {
         mode: usize,
         #[serde(default)]
@@ -132,13 +162,21 @@ pub enum Quantity {
     },
     /// The engine on its mount, ω_e, rad/s.
     UncoupledEngine,
-    /// Cockpit amplitude (the paper's modal sum) for `case` at forcing frequency `frequency`,
-    /// in/lb.
+    /// Cockpit amplitude for `case` at forcing frequency `frequency`, in/lb: the paper's modal
+    /// sum, or the full one if the settings say so; with the settings' absorber.
     Response {
         case: LoadCase,
         /// Case V's forces (default [`HubForces::DEFAULT`]).
         #[serde(default)]
         hub_forces: HubForces,
+        frequency: f64,
+        #[serde(default)]
+        at: Settings,
+    },
+    /// The stroke of the absorber (its motion relative to the fuselage) per unit force for
+    /// `case` at forcing frequency `frequency`, in/lb, in the settings' method.
+    Stroke {
+        case: LoadCase,
         frequency: f64,
         #[serde(default)]
         at: Settings,
@@ -196,9 +234,12 @@ impl Lesson {
 }
 
 /// The shipped lessons.
-pub const SHIPPED: [&str; 1] = [include_str!("../assets/lessons/tn3849.toml")];
+pub const SHIPPED: [&str; 2] = [
+    include_str!("../assets/lessons/tn3849.toml"),
+    include_str!("../assets/lessons/fixing-a-resonance.toml"),
+];
 /// Their names, in the same order (the app's buttons; a test checks they match).
-pub const NAMES: [&str; 1] = ["tn3849"];
+pub const NAMES: [&str; 2] = ["tn3849", "fixing-a-resonance"];
 
 /// A shipped lesson by name; one that does not parse says so (it is never skipped).
 pub fn find(name: &str) -> Result<Lesson, String> {
@@ -274,7 +315,10 @@ fn quantity(helicopter: &Helicopter, step: &Settings, q: &Quantity) -> Result<f6
     };
     match q {
         Quantity::Value { value } => Ok(*value),
-        Quantity::Frequency { mode, at } => Ok(mode_of(at, *mode)?.frequency),
+        Quantity::Frequency { mode, at } => match Absorbed::of(helicopter, at.or(step))? {
+            Some(absorbed) => absorbed.frequency(*mode),
+            None => Ok(mode_of(at, *mode)?.frequency),
+        },
         Quantity::ThreeMode { mode, at } => {
             let three = solve_three_mode(helicopter, &parameters(at)).map_err(|e| e.to_string())?;
             mode.checked_sub(3)
@@ -296,17 +340,43 @@ fn quantity(helicopter: &Helicopter, step: &Settings, q: &Quantity) -> Result<f6
             frequency,
             at,
         } => {
-            let p = parameters(at);
-            let modes = solve(helicopter, &p).map_err(|e| e.to_string())?;
+            let all = at.or(step);
             let settings = ResponseSettings {
                 case: *case,
                 hub_forces: *hub_forces,
                 station: 0.0,
-                method: Method::Paper,
+                method: all.method.unwrap_or(Method::Paper),
             };
+            if let Some(absorbed) = Absorbed::of(helicopter, all)? {
+                return absorbed
+                    .forced(&settings, *frequency)
+                    .map(|m| m.station.amplitude);
+            }
+            let modes = solve(helicopter, &parameters(at)).map_err(|e| e.to_string())?;
             response_at(helicopter, &modes, &settings, *frequency)
                 .map(|r| r.amplitude)
                 .map_err(|e| e.to_string())
+        }
+        Quantity::Stroke {
+            case,
+            frequency,
+            at,
+        } => {
+            let all = at.or(step);
+            let absorbed = Absorbed::of(helicopter, all)?
+                .ok_or("a stroke needs an absorber in the step's settings")?;
+            let settings = ResponseSettings {
+                case: *case,
+                method: all.method.unwrap_or(Method::Paper),
+                ..ResponseSettings::PAPER
+            };
+            let motion = absorbed.forced(&settings, *frequency)?;
+            let z = absorbed.synthesis.layout().absorber(0);
+            motion
+                .coordinates
+                .get(z)
+                .map(|x| x.norm())
+                .ok_or_else(|| "no absorber coordinate".to_owned())
         }
         Quantity::EngineShare { mode, at } => {
             let q = mode_of(at, *mode)?.coefficients;
@@ -317,5 +387,54 @@ fn quantity(helicopter: &Helicopter, step: &Settings, q: &Quantity) -> Result<f6
                 .fold(0.0_f64, |a, c| a.max(q.get(*c).abs()));
             Ok(q.get(wf).abs() / others)
         }
+    }
+}
+
+/// The given modes with a step's absorber (PHYSICS.md §21), solved at its parameters.
+struct Absorbed {
+    synthesis: Synthesis,
+    modes: SynthesisModes,
+    damping: f64,
+}
+
+impl Absorbed {
+    /// None if the settings have no absorber.
+    fn of(helicopter: &Helicopter, settings: Settings) -> Result<Option<Self>, String> {
+        let Some(absorber) = settings.absorber else {
+            return Ok(None);
+        };
+        let model = ModelFile {
+            absorbers: vec![absorber],
+            ..helicopter.model.clone()
+        };
+        let with = Helicopter::new(&model).map_err(|e| format!("absorber: {e}"))?;
+        let p = settings.parameters(Parameters::of(helicopter));
+        let synthesis =
+            Synthesis::new(&with, &ComponentModes::given(&with, &p)).map_err(|e| e.to_string())?;
+        let modes = synthesis.modes(p.rotor_speed).map_err(|e| e.to_string())?;
+        Ok(Some(Self {
+            synthesis,
+            modes,
+            damping: p.structural_damping,
+        }))
+    }
+
+    fn frequency(&self, number: usize) -> Result<f64, String> {
+        let first = Condition::of(self.modes.rotor_speed).first_mode_number();
+        number
+            .checked_sub(first)
+            .and_then(|i| self.modes.elastic.get(i))
+            .map(|m| m.frequency)
+            .ok_or_else(|| format!("no mode {number} with the absorber at these settings"))
+    }
+
+    fn forced(
+        &self,
+        settings: &ResponseSettings,
+        frequency: f64,
+    ) -> Result<SynthesisForcedMotion, String> {
+        self.synthesis
+            .forced_motion(&self.modes, settings, self.damping, frequency)
+            .map_err(|e| e.to_string())
     }
 }

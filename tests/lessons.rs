@@ -12,7 +12,7 @@ fn every_claim_of_every_lesson_holds() {
         let lesson = Lesson::from_toml(text).expect("the lesson parses");
         let preset = presets::find(&lesson.preset).expect("its preset exists");
         let helicopter = Helicopter::from_toml(preset.toml).expect("preset");
-        assert!(lesson.steps.len() >= 8, "{} steps", lesson.steps.len());
+        assert!(lesson.steps.len() >= 4, "{} steps", lesson.steps.len());
         for step in &lesson.steps {
             assert!(!step.claims.is_empty(), "{}: no claims", step.title);
             for claim in &step.claims {

@@ -9,8 +9,8 @@ use egui_plot::{
 use super::export::ExportButtons;
 use super::layout;
 use super::style::{
-    GHOST, HARMONIC, Ink, Sample, curve_mode_number, frequency_ceiling, key_ui, mode_color,
-    mode_style,
+    GHOST, HARMONIC, Ink, Sample, curve_mode_number, frequency_ceiling, ghost_name, key_ui,
+    mode_color, mode_style,
 };
 use super::view::{Action, Inputs, View};
 use crate::analysis::{Analysis, Shown};
@@ -91,7 +91,7 @@ impl View for CampbellView {
         let ink = Ink::of(ui);
         let mut key = campbell_key(ink).to_vec();
         if analysis.ghost.is_some() {
-            key.push(ink.ghost_sample());
+            key.push(ink.ghost_sample(ghost_name(analysis)));
         }
         if analysis
             .structure

@@ -3,21 +3,24 @@
 
 use egui::{RichText, Slider, Ui};
 
+use super::absorbers::absorbers_ui;
 use super::layout;
 use super::mode_list::mode_list_ui;
 use super::notices::Notice;
 use super::state::{AppState, Theme};
-use super::view::Action;
+use super::view::{Action, Inputs};
 use crate::analysis::{Analysis, Basis, Shown};
 use crate::report::hertz;
-use crate::solver::Parameters;
 use crate::solver::response::{LoadCase, Method};
+use crate::solver::{Helicopter, Parameters};
 use crate::units::{FrequencyUnit, RotorSpeedUnit, Units};
 use crate::{presets, ranges};
 
 /// What the controls show of the app's condition.
 pub struct Status<'a> {
     pub analysis: Option<&'a Analysis>,
+    /// The model solved (the last valid one).
+    pub helicopter: &'a Helicopter,
     pub error: Option<&'a str>,
     /// Number of invalid values in the edited model.
     pub model_errors: usize,
@@ -148,6 +151,15 @@ pub fn controls_ui(ui: &mut Ui, state: &AppState, status: &Status<'_>) -> Vec<Ac
     }
     ui.separator();
     case_and_method_ui(ui, state, &mut actions);
+    if let Some(analysis) = status.analysis {
+        let helicopter = status.helicopter;
+        let inputs = Inputs {
+            state,
+            analysis,
+            helicopter,
+        };
+        absorbers_ui(ui, inputs, &mut actions);
+    }
     ui.separator();
     model_buttons_ui(ui, state, status, &mut actions);
     ui.separator();
@@ -174,11 +186,19 @@ fn teaching_buttons_ui(ui: &mut Ui, theme: Theme, actions: &mut Vec<Action>) {
         actions.push(Action::ToggleKeys);
     }
     for name in crate::lessons::NAMES {
-        if ui
-            .small_button("Lesson: what the paper found")
-            .on_hover_text("A guided walk through NACA TN 3849's findings, step by step")
-            .clicked()
-        {
+        let (label, hover) = match name {
+            "tn3849" => (
+                "Lesson: what the paper found",
+                "A guided walk through NACA TN 3849's findings, step by step",
+            ),
+            "fixing-a-resonance" => (
+                "Lesson: fixing a resonance",
+                "Mode 5 on the 3P blade passage: stiffen the fuselage, or hang a tuned \
+                 absorber at the cockpit (and what it costs)",
+            ),
+            other => (other, "A lesson"),
+        };
+        if ui.small_button(label).on_hover_text(hover).clicked() {
             actions.push(Action::OpenLesson(name));
         }
     }
@@ -472,7 +492,7 @@ fn hub_forces_ui(ui: &mut Ui, state: &AppState, actions: &mut Vec<Action>) {
 }
 
 /// A numeric field whose accessible name (and `#layout` entry) is `name`.
-fn named_field_ui(
+pub(super) fn named_field_ui(
     ui: &mut Ui,
     name: &str,
     value: &mut f64,

@@ -8,6 +8,7 @@ use super::layout;
 use super::state::Panel;
 use super::view::{Action, Motion};
 use crate::lessons::{self, Checked, Lesson, Look};
+use crate::model::ModelFile;
 use crate::solver::{Helicopter, Parameters};
 
 /// Title prefix of the window (the tests find it by it).
@@ -57,6 +58,18 @@ impl LessonState {
         actions.push(Action::SetForcingFrequency(step.set.forcing_frequency));
         if step.set.forcing_frequency.is_none() {
             actions.push(Action::ShowMotion(Motion::Mode));
+        }
+        if let Some(method) = step.set.method {
+            actions.push(Action::SetMethod(method));
+        }
+        // The step's absorber, or none.
+        let absorbers: Vec<_> = step.set.absorber.into_iter().collect();
+        if absorbers != helicopter.model.absorbers {
+            let model = ModelFile {
+                absorbers,
+                ..helicopter.model.clone()
+            };
+            actions.push(Action::EditModel(Box::new(model)));
         }
         actions
     }

@@ -21,6 +21,7 @@
 //! turns the state into a saved state or a link and back; `platform` holds what differs between
 //! desktop and web; `export` writes files; `style` is the look.
 
+pub mod absorbers;
 mod actions;
 mod campbell;
 mod controls;
@@ -494,6 +495,7 @@ impl TandemApp {
             model_errors: self.document.model_errors.len(),
             recompute_ms: self.compute.recompute_ms,
             notices: self.shell.notices.all(),
+            helicopter: &self.document.helicopter,
             link: self.shell.link.as_deref(),
             narrow,
             theme: self.views.theme,

@@ -6,7 +6,7 @@ use serde::{Deserialize, Serialize};
 
 use super::export::ExportButtons;
 use super::layout;
-use super::style::{CRITERION, GHOST, HARMONIC, Ink, Sample, key_ui, mode_color};
+use super::style::{CRITERION, GHOST, HARMONIC, Ink, Sample, ghost_name, key_ui, mode_color};
 use super::view::{Action, Inputs, View};
 use crate::analysis::Shown;
 use crate::report::{Format, response_report, significant};
@@ -241,7 +241,7 @@ impl ResponseView {
             key.push((line(ink.text, 2.5, true), structural_name(coupled)));
         }
         if inputs.analysis.ghost.is_some() {
-            let (sample, name) = ink.ghost_sample();
+            let (sample, name) = ink.ghost_sample(ghost_name(inputs.analysis));
             key.push((sample, name.to_owned()));
         }
         key.push((line(HARMONIC, 2.0, false), "2P, blade passage".into()));

@@ -9,7 +9,7 @@ use serde::{Deserialize, Serialize};
 use super::state::AppState;
 use super::views::Views;
 use crate::analysis::Basis;
-use crate::model::ModelFile;
+use crate::model::{Absorber, ModelFile};
 use crate::presets;
 use crate::solver::Helicopter;
 use crate::solver::response::{HubForce, HubForces, LoadCase, Method};
@@ -150,6 +150,10 @@ struct Link {
     nm: Option<String>,
     fu: FrequencyUnit,
     su: RotorSpeedUnit,
+    /// The absorbers added to the preset's model, `S:MASS:FREQUENCY:ZETA` each, `;` between
+    /// (none when the model is carried whole).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    ab: Option<String>,
     /// The edited model: JSON, deflated, base64url.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     model: Option<String>,
@@ -164,7 +168,17 @@ fn preset_model(name: &str) -> Option<ModelFile> {
 /// selected mode, units, preset and, if edited, the model.
 pub fn to_fragment(state: &AppState) -> Result<String, String> {
     let p = &state.parameters;
-    let edited = preset_model(&state.preset).as_ref() != Some(&state.model);
+    // A preset with absorbers added carries only the absorbers.
+    let preset_with_absorbers = preset_model(&state.preset).map(|model| ModelFile {
+        absorbers: state.model.absorbers.clone(),
+        ..model
+    });
+    let edited = preset_with_absorbers.as_ref() != Some(&state.model);
+    let absorbers = &state.model.absorbers;
+    let ab = (!edited && !absorbers.is_empty()).then(|| {
+        let each: Vec<String> = absorbers.iter().map(ToString::to_string).collect();
+        each.join(";")
+    });
     let (v, forces) = (state.case == LoadCase::V, state.hub_forces);
     let link = Link {
         v: LINK_VERSION,
@@ -185,6 +199,7 @@ pub fn to_fragment(state: &AppState) -> Result<String, String> {
         nm: (state.basis == Basis::Structure).then(|| state.bending_modes.to_string()),
         fu: state.units.frequency,
         su: state.units.rotor_speed,
+        ab,
         model: edited.then(|| encode_model(&state.model)).transpose()?,
     };
     serde_urlencoded::to_string(&link).map_err(|e| format!("the link could not be written: {e}"))
@@ -231,10 +246,15 @@ pub fn from_fragment(fragment: &str) -> Result<Restored, String> {
     let link: Link = serde_urlencoded::from_str(fragment).map_err(|e| fail(e.to_string()))?;
     let preset = presets::find(&link.preset)
         .ok_or_else(|| fail(format!("preset: no preset named {:?}", link.preset)))?;
-    let model = match &link.model {
+    let mut model = match &link.model {
         Some(text) => decode_model(text).map_err(fail)?,
         None => ModelFile::from_toml(preset.toml).map_err(|e| fail(e.to_string()))?,
     };
+    if let Some(text) = &link.ab {
+        let absorbers: Result<Vec<Absorber>, String> =
+            text.split(';').map(str::parse::<Absorber>).collect();
+        model.absorbers = absorbers.map_err(|e| fail(format!("ab: {e}")))?;
+    }
     let helicopter = Helicopter::new(&model)
         .map_err(|e| fail(format!("model: {}", e.to_string().replace('\n', "; "))))?;
     let defaults = AppState::for_preset(&preset, &helicopter);

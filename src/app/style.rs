@@ -80,6 +80,18 @@ pub const CRITERION: Color32 = Color32::from_rgb(200, 40, 40);
 
 /// The name of the paper model's ghost curves.
 pub const GHOST: &str = "paper's model (given modes)";
+/// The ghost's name when the shown model has absorbers (the ghost has none).
+pub const GHOST_WITHOUT_ABSORBERS: &str = "without the absorbers (given modes)";
+
+/// What the faint curves of `analysis` are.
+pub fn ghost_name(analysis: &crate::analysis::Analysis) -> &'static str {
+    match analysis.model() {
+        crate::analysis::Model::Synthesis { synthesis, .. } if synthesis.layout().absorbers > 0 => {
+            GHOST_WITHOUT_ABSORBERS
+        }
+        _ => GHOST,
+    }
+}
 
 /// The colours that are not a mode's, from the theme: dark on light, light on dark.
 #[derive(Debug, Clone, Copy)]
@@ -100,15 +112,15 @@ impl Ink {
         self.weak.gamma_multiply(0.55)
     }
 
-    /// The ghost's key entry.
-    pub fn ghost_sample(self) -> (Sample, &'static str) {
+    /// The ghost's key entry, named `name` ([`ghost_name`]).
+    pub fn ghost_sample(self, name: &'static str) -> (Sample, &'static str) {
         (
             Sample::Line {
                 color: self.ghost(),
                 width: 1.5,
                 dashed: false,
             },
-            GHOST,
+            name,
         )
     }
 

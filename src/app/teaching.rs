@@ -46,6 +46,8 @@ impl TandemApp {
             // A step sets only the state: nothing is left over for the context.
             let _ = self.apply_state(action);
         }
+        // A step's absorber is a model edit.
+        self.apply_model_edit();
         self.recompute_if_needed();
     }
 

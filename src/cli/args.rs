@@ -353,34 +353,8 @@ pub struct Common {
     pub format: FormatName,
     /// Adds a tuned absorber to the model (repeatable): station s/l, mass lb-sec²/in,
     /// frequency rad/s and, optionally, damping ratio ζ, e.g. 0:0.05:90:0.1.
-    #[arg(long, value_name = "S:MASS:FREQUENCY[:ZETA]", value_parser = parse_absorber)]
+    #[arg(long, value_name = "S:MASS:FREQUENCY[:ZETA]", value_parser = str::parse::<Absorber>)]
     pub absorber: Vec<Absorber>,
-}
-
-/// `S:MASS:FREQUENCY[:ZETA]` as an absorber (its fields' rules are checked with the model's).
-fn parse_absorber(text: &str) -> Result<Absorber, String> {
-    let fields: Vec<&str> = text.split(':').collect();
-    if !(3..=4).contains(&fields.len()) {
-        return Err(format!(
-            "expected S:MASS:FREQUENCY[:ZETA] (3 or 4 numbers separated by ':'), got {} field(s)",
-            fields.len()
-        ));
-    }
-    let names = ["station", "mass", "frequency", "damping ratio"];
-    let mut values = [0.0; 4];
-    for ((value, field), name) in values.iter_mut().zip(&fields).zip(names) {
-        *value = field
-            .trim()
-            .parse()
-            .map_err(|_| format!("the {name} `{field}` is not a number"))?;
-    }
-    let [s_over_l, mass, frequency, damping_ratio] = values;
-    Ok(Absorber {
-        s_over_l,
-        mass,
-        frequency,
-        damping_ratio,
-    })
 }
 
 impl Common {

@@ -1,6 +1,9 @@
 //! Tuned vibration absorbers on the fuselage (PHYSICS.md §21): each a mass on a spring and a
 //! dashpot, attached at a station, and the rule of each of its fields.
 
+use std::fmt;
+use std::str::FromStr;
+
 use serde::{Deserialize, Serialize};
 
 use super::{FieldError, check, check_positive, push};
@@ -9,7 +12,7 @@ use super::{FieldError, check, check_positive, push};
 pub const MAX_ABSORBERS: usize = 8;
 
 /// A mass on a spring (and a dashpot) attached to the fuselage at station s/l.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Absorber {
     /// Where it is attached, s/l aft of the front hub, within the fuselage ([0, 1]).
@@ -52,6 +55,51 @@ impl Absorber {
             self.damping_ratio >= 0.0,
             ">= 0",
         );
+    }
+}
+
+/// `S:MASS:FREQUENCY[:ZETA]` (the CLI's `--absorber` and the link's `ab`): the numbers only,
+/// their rules checked with the model's.
+impl FromStr for Absorber {
+    type Err = String;
+
+    fn from_str(text: &str) -> Result<Self, Self::Err> {
+        let fields: Vec<&str> = text.split(':').collect();
+        if !(3..=4).contains(&fields.len()) {
+            return Err(format!(
+                "expected S:MASS:FREQUENCY[:ZETA] (3 or 4 numbers separated by ':'), got {} \
+                 field(s)",
+                fields.len()
+            ));
+        }
+        let names = ["station", "mass", "frequency", "damping ratio"];
+        let mut values = [0.0; 4];
+        for ((value, field), name) in values.iter_mut().zip(&fields).zip(names) {
+            *value = field.trim().parse().map_err(|_| {
+                let quoted: String = field.chars().take(20).collect();
+                format!("the {name} `{quoted}` is not a number")
+            })?;
+        }
+        let [s_over_l, mass, frequency, damping_ratio] = values;
+        Ok(Self {
+            s_over_l,
+            mass,
+            frequency,
+            damping_ratio,
+        })
+    }
+}
+
+impl fmt::Display for Absorber {
+    /// `S:MASS:FREQUENCY:ZETA`, each number as it round-trips.
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let Self {
+            s_over_l,
+            mass,
+            frequency,
+            damping_ratio,
+        } = self;
+        write!(f, "{s_over_l}:{mass}:{frequency}:{damping_ratio}")
     }
 }
 

@@ -5,8 +5,10 @@
 //! classical equal-peak tuning for its mass ratio.
 
 use nalgebra::{Complex, DMatrix, DVector};
+use serde::Serialize;
 
-use super::SolveError;
+use super::response::station_row;
+use super::{Helicopter, Modes, SolveError};
 
 /// A sprung mass m whose coordinate `own` is its stroke relative to the structure point whose
 /// deflection is `row`ᵀ q (pairs of coordinate and coefficient, ascending, all below `own`):
@@ -77,4 +79,49 @@ pub fn equal_peak_fixed_points(mass_ratio: f64) -> ([f64; 2], f64) {
     let spread = (mu / (2.0 + mu)).sqrt();
     let at = |sign: f64| ((1.0 + sign * spread) / (1.0 + mu)).sqrt();
     ([at(-1.0), at(1.0)], (1.0 + 2.0 / mu).sqrt())
+}
+
+/// The equal-peak tuning of an absorber meant to suppress one mode of the paper's model.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct ModeTuning {
+    /// The mode's number and its frequency ω_r, rad/s.
+    pub mode: usize,
+    pub natural: f64,
+    /// Its modal mass at the absorber's station, M_r / φ_r(s)², lb-sec²/in: the mass of the
+    /// one-mode primary the absorber sees there.
+    pub modal_mass: f64,
+    /// μ = m_a / that modal mass.
+    pub mass_ratio: f64,
+    /// The absorber's frequency ω_r / (1 + μ), rad/s, and damping ratio.
+    pub frequency: f64,
+    pub damping_ratio: f64,
+}
+
+/// Den Hartog's tuning ([`equal_peak_tuning`]) of an absorber of mass `mass` at station
+/// `s_over_l` against elastic mode `mode` of `modes` (the paper's model without absorbers):
+/// the mode seen at the station as a one-mode primary of mass M_r / φ_r(s)². `None` if the
+/// mode does not exist or has a node at the station.
+pub fn tune_to_mode(
+    helicopter: &Helicopter,
+    modes: &Modes,
+    mode: usize,
+    s_over_l: f64,
+    mass: f64,
+) -> Option<ModeTuning> {
+    let elastic = modes.elastic.iter().find(|m| m.number == mode)?;
+    let deflection = station_row(helicopter, s_over_l).dot(&elastic.vector());
+    let modal_mass = elastic.generalized_mass / (deflection * deflection);
+    if !(modal_mass.is_finite() && modal_mass > 0.0 && mass > 0.0) {
+        return None;
+    }
+    let mass_ratio = mass / modal_mass;
+    let (ratio, damping_ratio) = equal_peak_tuning(mass_ratio);
+    Some(ModeTuning {
+        mode,
+        natural: elastic.frequency,
+        modal_mass,
+        mass_ratio,
+        frequency: ratio * elastic.frequency,
+        damping_ratio,
+    })
 }

@@ -43,11 +43,6 @@ impl Layout {
         self.engine() + 1 + self.absorbers
     }
 
-    /// The same layout with `absorbers` absorbers.
-    pub const fn with_absorbers(self, absorbers: usize) -> Self {
-        Self { absorbers, ..self }
-    }
-
     /// b_{k+1}: the fuselage's (k+1)-th bending mode.
     pub const fn fuselage_bending(self, k: usize) -> usize {
         Self::FIRST_BENDING + k

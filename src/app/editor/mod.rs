@@ -11,7 +11,8 @@ use super::state::AppState;
 use super::view::Action;
 use crate::analysis::CONVERGENCE_MODES;
 use crate::model::{
-    BladeStation, Engine, FieldError, Fuselage, FuselageStation, MAX_BLADES, Rotor,
+    Absorber, BladeStation, Engine, FieldError, Fuselage, FuselageStation, MAX_ABSORBERS,
+    MAX_BLADES, Rotor,
 };
 use crate::solver::Helicopter;
 
@@ -85,6 +86,9 @@ pub fn editor_window(
             egui::CollapsingHeader::new("Engine")
                 .default_open(false)
                 .show(ui, |ui| engine_ui(ui, &fields, &mut model.engine));
+            egui::CollapsingHeader::new("Absorbers")
+                .default_open(false)
+                .show(ui, |ui| absorbers_ui(ui, &fields, &mut model.absorbers));
         });
     if !open {
         actions.push(Action::ShowEditor(false));
@@ -182,6 +186,7 @@ fn fuselage_ui(
     fields.stations(
         ui,
         "fuselage.stations",
+        "station",
         ["s_over_l", "length", "mass", "mode"],
         "s/l · Δs (in) · m_f Δs (lb-sec²/in) · y_1 (in)",
         &mut f.stations,
@@ -211,6 +216,32 @@ fn engine_ui(ui: &mut Ui, fields: &Fields<'_>, e: &mut Engine) {
         "l_e/l",
         "Mount location aft of the front hub",
         &mut e.position_over_l,
+    );
+}
+
+/// The tuned absorbers (PHYSICS.md §21), one row each.
+fn absorbers_ui(ui: &mut Ui, fields: &Fields<'_>, absorbers: &mut Vec<Absorber>) {
+    ui.label(
+        RichText::new(format!(
+            "At most {MAX_ABSORBERS}: a mass on a spring and a dashpot at a fuselage station"
+        ))
+        .small(),
+    );
+    fields.stations(
+        ui,
+        "absorber",
+        "absorber",
+        ["s_over_l", "mass", "frequency", "damping_ratio"],
+        "s/l, m_a (lb-sec²/in), ω_a (rad/s), ζ",
+        absorbers,
+        |a| {
+            [
+                &mut a.s_over_l,
+                &mut a.mass,
+                &mut a.frequency,
+                &mut a.damping_ratio,
+            ]
+        },
     );
 }
 
@@ -289,6 +320,7 @@ fn rotor_ui(ui: &mut Ui, fields: &Fields<'_>, rotor: &mut Rotor, path: &str, mod
     fields.stations(
         ui,
         &format!("{path}.stations"),
+        "station",
         ["r", "mass", "mode"],
         "r (in) · m (lb-sec²/in²) · x_1 or z_1 (in)",
         &mut rotor.stations,
@@ -400,17 +432,20 @@ impl Fields<'_> {
         self.mark(ui, path);
     }
 
-    /// A table of stations with a row per station, a remove button per row and an add button.
+    /// A table of stations (or absorbers: `row` names a row) with a row per station, a
+    /// remove button per row and an add button.
+    #[expect(clippy::too_many_arguments, reason = "a table's parts")]
     fn stations<T: Copy + Default, const N: usize>(
         &self,
         ui: &mut Ui,
         path: &str,
+        row: &str,
         columns: [&str; N],
         units: &str,
         stations: &mut Vec<T>,
         values: fn(&mut T) -> [&mut f64; N],
     ) {
-        ui.label(RichText::new(format!("Stations: {units}")).small());
+        ui.label(RichText::new(format!("{}s: {units}", capitalized(row))).small());
         let mut remove = None;
         Grid::new(path).striped(true).show(ui, |ui| {
             ui.label("");
@@ -425,7 +460,7 @@ impl Fields<'_> {
                 }
                 if ui
                     .small_button("Remove")
-                    .on_hover_text(format!("Remove station {i}"))
+                    .on_hover_text(format!("Remove {row} {i}"))
                     .clicked()
                 {
                     remove = Some(i);
@@ -449,9 +484,9 @@ impl Fields<'_> {
             stations.remove(i);
         }
         if ui
-            .button("Add station")
+            .button(format!("Add {row}"))
             .on_hover_text(format!(
-                "Append a station to {path} after the last, one spacing further out"
+                "Append a {row} to {path} after the last, one spacing further out"
             ))
             .clicked()
         {
@@ -459,6 +494,15 @@ impl Fields<'_> {
         }
         self.mark(ui, path);
     }
+}
+
+/// "Station" of "station".
+fn capitalized(word: &str) -> String {
+    let mut chars = word.chars();
+    chars
+        .next()
+        .map(|c| c.to_uppercase().chain(chars).collect())
+        .unwrap_or_default()
 }
 
 /// Appends a copy of the last station, its first value (the position) one spacing further.

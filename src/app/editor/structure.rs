@@ -70,6 +70,7 @@ pub(super) fn blade_structure_ui(
     fields.stations(
         ui,
         &format!("{at}.stations"),
+        "station",
         ["r", "mass", "stiffness"],
         "r (in) · m (lb-sec²/in²) · EI (lb-in²)",
         &mut structure.stations,
@@ -113,6 +114,7 @@ pub(super) fn fuselage_structure_ui(
     fields.stations(
         ui,
         "fuselage.structure.stations",
+        "station",
         ["s_over_l", "mass", "stiffness"],
         "s/l · m (lb-sec²/in²) · EI (lb-in²)",
         &mut structure.stations,
@@ -121,6 +123,7 @@ pub(super) fn fuselage_structure_ui(
     fields.stations(
         ui,
         "fuselage.structure.masses",
+        "station",
         ["s_over_l", "mass"],
         "point masses: s/l · mass (lb-sec²/in)",
         &mut structure.masses,

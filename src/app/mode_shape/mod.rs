@@ -171,15 +171,17 @@ fn energy_ui(ui: &mut Ui, shares: EnergyShares) {
         engine,
         absorbers,
     } = shares;
-    let mut text = format!(
-        "kinetic energy: fuselage {:.0} %, rotors {:.0} %, engine {:.0} %",
+    let absorbers = if absorbers > 0.0 {
+        format!(", absorbers {:.0} %", 100.0 * absorbers)
+    } else {
+        String::new()
+    };
+    let text = format!(
+        "kinetic energy: fuselage {:.0} %, rotors {:.0} %, engine {:.0} %{absorbers}",
         100.0 * fuselage,
         100.0 * rotors,
         100.0 * engine
     );
-    if absorbers > 0.0 {
-        text += &format!(", absorbers {:.0} %", 100.0 * absorbers);
-    }
     ui.label(text).on_hover_text(ENERGY_HOVER);
 }
 
