@@ -191,3 +191,32 @@ fn structure_frame(bencher: divan::Bencher, frame: &str, basis: tandem::analysis
         tandem::analysis::analyse_from(divan::black_box(&h), &p, &settings, previous.as_ref())
     });
 }
+
+/// The paper's helicopter with an absorber at the cockpit tuned to 3P (every plot from the given
+/// modes with it, the helicopter without it faint): a frame while Ω or ω_f1 is dragged, and a
+/// whole analysis (the absorber itself edited: a new model).
+#[divan::bench(args = ["rotor_speed_drag", "fuselage_drag", "model_changed"])]
+fn frame_with_absorber(bencher: divan::Bencher, frame: &str) {
+    let mut model = tandem::model::ModelFile::from_toml(tandem::presets::TN3849.toml)
+        .unwrap_or_else(|e| panic!("{e}"));
+    model.absorbers = vec![tandem::model::Absorber {
+        s_over_l: 0.0,
+        mass: 0.28,
+        frequency: 90.0,
+        damping_ratio: 0.05,
+    }];
+    let h = Helicopter::new(&model).unwrap_or_else(|e| panic!("{e}"));
+    let p = tandem::solver::Parameters::of(&h);
+    let settings = AnalysisSettings::default();
+    let before = match frame {
+        "rotor_speed_drag" => Some(p.with_rotor_speed(29.9)),
+        "fuselage_drag" => {
+            Some(p.with_fuselage_bending_frequency(p.fuselage_bending_frequency - 0.1))
+        }
+        _ => None,
+    };
+    let previous = before.map(|q| analyse(&h, &q, &settings).unwrap_or_else(|e| panic!("{e}")));
+    bencher.bench(|| {
+        tandem::analysis::analyse_from(divan::black_box(&h), &p, &settings, previous.as_ref())
+    });
+}

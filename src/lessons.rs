@@ -334,49 +334,8 @@ fn quantity(helicopter: &Helicopter, step: &Settings, q: &Quantity) -> Result<f6
                 .rotating_bending_frequency(p.rotor_speed, p.southwell_front))
         }
         Quantity::UncoupledEngine => Ok(helicopter.engine.mount_frequency),
-        Quantity::Response {
-            case,
-            hub_forces,
-            frequency,
-            at,
-        } => {
-            let all = at.or(step);
-            let settings = ResponseSettings {
-                case: *case,
-                hub_forces: *hub_forces,
-                station: 0.0,
-                method: all.method.unwrap_or(Method::Paper),
-            };
-            if let Some(absorbed) = Absorbed::of(helicopter, all)? {
-                return absorbed
-                    .forced(&settings, *frequency)
-                    .map(|m| m.station.amplitude);
-            }
-            let modes = solve(helicopter, &parameters(at)).map_err(|e| e.to_string())?;
-            response_at(helicopter, &modes, &settings, *frequency)
-                .map(|r| r.amplitude)
-                .map_err(|e| e.to_string())
-        }
-        Quantity::Stroke {
-            case,
-            frequency,
-            at,
-        } => {
-            let all = at.or(step);
-            let absorbed = Absorbed::of(helicopter, all)?
-                .ok_or("a stroke needs an absorber in the step's settings")?;
-            let settings = ResponseSettings {
-                case: *case,
-                method: all.method.unwrap_or(Method::Paper),
-                ..ResponseSettings::PAPER
-            };
-            let motion = absorbed.forced(&settings, *frequency)?;
-            let z = absorbed.synthesis.layout().absorber(0);
-            motion
-                .coordinates
-                .get(z)
-                .map(|x| x.norm())
-                .ok_or_else(|| "no absorber coordinate".to_owned())
+        Quantity::Response { .. } | Quantity::Stroke { .. } => {
+            response_quantity(helicopter, step, q)
         }
         Quantity::EngineShare { mode, at } => {
             let q = mode_of(at, *mode)?.coefficients;
@@ -388,6 +347,55 @@ fn quantity(helicopter: &Helicopter, step: &Settings, q: &Quantity) -> Result<f6
             Ok(q.get(wf).abs() / others)
         }
     }
+}
+
+/// A response or an absorber's stroke, in/lb, of the model with the step's absorber if any.
+fn response_quantity(
+    helicopter: &Helicopter,
+    step: &Settings,
+    q: &Quantity,
+) -> Result<f64, String> {
+    let (case, hub_forces, frequency, at, stroke) = match q {
+        Quantity::Response {
+            case,
+            hub_forces,
+            frequency,
+            at,
+        } => (*case, *hub_forces, *frequency, at, false),
+        Quantity::Stroke {
+            case,
+            frequency,
+            at,
+        } => (*case, HubForces::DEFAULT, *frequency, at, true),
+        _ => return Err("not a response".into()),
+    };
+    let all = at.or(step);
+    let settings = ResponseSettings {
+        case,
+        hub_forces,
+        station: 0.0,
+        method: all.method.unwrap_or(Method::Paper),
+    };
+    let Some(absorbed) = Absorbed::of(helicopter, all)? else {
+        if stroke {
+            return Err("a stroke needs an absorber in the step's settings".into());
+        }
+        let p = at.parameters(step.parameters(Parameters::of(helicopter)));
+        let modes = solve(helicopter, &p).map_err(|e| e.to_string())?;
+        return response_at(helicopter, &modes, &settings, frequency)
+            .map(|r| r.amplitude)
+            .map_err(|e| e.to_string());
+    };
+    let motion = absorbed.forced(&settings, frequency)?;
+    if !stroke {
+        return Ok(motion.station.amplitude);
+    }
+    let z = absorbed.synthesis.layout().absorber(0);
+    motion
+        .coordinates
+        .get(z)
+        .map(|x| x.norm())
+        .ok_or_else(|| "no absorber coordinate".to_owned())
 }
 
 /// The given modes with a step's absorber (PHYSICS.md §21), solved at its parameters.

@@ -1368,3 +1368,49 @@ fn the_index_angle_sets_the_rear_phase() {
         "{forces:?}"
     );
 }
+
+/// The Absorbers control adds one at the cockpit tuned to 3P: every plot then comes from the
+/// given modes with it (one mode more), the helicopter without it faint, equal to the solver's
+/// own analysis of that model; "Optimal" puts Den Hartog's tuning against the mode nearest 3P;
+/// the stroke is shown; "Remove" gives the paper's model back.
+#[test]
+fn an_absorber_is_added_tuned_and_removed() {
+    use tandem::analysis::{Shown, analyse};
+    use tandem::solver::absorber::tune_to_mode;
+    let mut harness = harness();
+    harness.get_by_label("Absorbers (none)").click();
+    harness.run();
+    harness.get_by_label("Add an absorber").click();
+    harness.run_steps(3);
+    let app = harness.state();
+    let model = app.state.model.clone();
+    assert_eq!(model.absorbers.len(), 1);
+    let absorber = model.absorbers[0];
+    assert_eq!((absorber.s_over_l, absorber.frequency), (0.0, 90.0));
+    let analysis = app.analysis().expect("analysis");
+    assert_eq!(analysis.shown, Shown::GivenWithAbsorbers);
+    let with = Helicopter::new(&model).expect("valid");
+    let expected = analyse(&with, &app.state.parameters, &analysis.settings).expect("analysis");
+    assert_eq!(analysis.outputs, expected.outputs);
+    let bare = analyse(&preset(), &app.state.parameters, &analysis.settings).expect("bare");
+    assert_eq!(analysis.ghost.as_deref(), Some(&bare.outputs));
+    assert_eq!(analysis.shown_modes().len(), 7);
+    let _ = harness.get_by_label_contains("stroke at ω = 90.0 rad/s");
+    harness.get_by_label("Optimal (equal peaks)").click();
+    harness.run_steps(3);
+    let tuned = harness.state().state.model.absorbers[0];
+    let paper = solver::solve(&preset(), &harness.state().state.parameters).expect("modes");
+    let t = tune_to_mode(&preset(), &paper, 5, 0.0, absorber.mass).expect("tuning");
+    assert_eq!(
+        (tuned.frequency, tuned.damping_ratio),
+        (t.frequency, t.damping_ratio)
+    );
+    assert!(t.frequency < 91.85 && t.damping_ratio > 0.0, "{t:?}");
+    harness.get_by_label("Remove").click();
+    harness.run_steps(3);
+    let app = harness.state();
+    assert!(app.state.model.absorbers.is_empty());
+    let analysis = app.analysis().expect("analysis");
+    assert_eq!(analysis.shown, Shown::Given);
+    assert!(analysis.ghost.is_none());
+}

@@ -115,6 +115,48 @@ fn a_link_carries_the_n_mode_model() {
     }
 }
 
+/// Absorbers on a preset travel as `ab=` (not the whole model); a bad one is refused, named.
+#[test]
+fn a_link_carries_the_absorbers() {
+    use tandem::model::Absorber;
+    let mut state = defaults();
+    state.model.absorbers = vec![
+        Absorber {
+            s_over_l: 0.0,
+            mass: 0.28,
+            frequency: 90.0,
+            damping_ratio: 0.05,
+        },
+        Absorber {
+            s_over_l: 0.65,
+            mass: 0.1,
+            frequency: 130.5,
+            damping_ratio: 0.0,
+        },
+    ];
+    let fragment = session::to_fragment(&state).expect("a link");
+    assert!(!fragment.contains("model="), "{fragment}");
+    assert!(
+        fragment.contains("ab=0%3A0.28%3A90%3A0.05%3B0.65%3A0.1%3A130.5%3A0"),
+        "{fragment}"
+    );
+    let restored = session::from_fragment(&fragment).expect("opens");
+    assert_eq!(restored.state, state);
+    assert_eq!(restored.helicopter.model.absorbers, state.model.absorbers);
+    for (bad, said) in [
+        ("0%3A0.28", "ab: expected S:MASS:FREQUENCY"),
+        ("0%3Aheavy%3A90", "ab: the mass `heavy` is not a number"),
+        ("0%3A-1%3A90", "absorber[0].mass: must be > 0"),
+        ("2%3A0.1%3A90", "absorber[0].s_over_l"),
+    ] {
+        let link = fragment.replace("0%3A0.28%3A90%3A0.05%3B0.65%3A0.1%3A130.5%3A0", bad);
+        let message = session::from_fragment(&link)
+            .map(|_| ())
+            .expect_err("refused");
+        assert!(message.contains(said), "{bad}: {message}");
+    }
+}
+
 #[test]
 fn an_unedited_model_is_named_not_copied() {
     let mut state = defaults();

@@ -115,6 +115,54 @@ fn absorber_ui(ui: &mut Ui, inputs: Inputs<'_>, k: usize, absorber: &mut Absorbe
     let total = helicopter_mass(inputs);
     ui.separator();
     ui.label(RichText::new(format!("Absorber {number}")).strong());
+    fields_ui(ui, k, absorber, total);
+    let blades = inputs.helicopter.model.rotor.front.blades;
+    let passage = blade_passage(inputs);
+    let tuning = optimal_tuning(inputs, absorber);
+    let mut removed = false;
+    ui.horizontal_wrapped(|ui| {
+        let tune = ui.add_enabled(
+            passage > 0.0,
+            egui::Button::new(format!("Tune to {blades}P")),
+        );
+        layout::record(ui.ctx(), &format!("Absorber {number} tune"), tune.rect);
+        if tune.on_hover_text(TUNE_HOVER).clicked() {
+            absorber.frequency = passage;
+        }
+        let optimal = ui.add_enabled(tuning.is_some(), egui::Button::new(OPTIMAL));
+        layout::record(
+            ui.ctx(),
+            &format!("Absorber {number} optimal"),
+            optimal.rect,
+        );
+        if optimal.on_hover_text(OPTIMAL_HOVER).clicked()
+            && let Some(t) = tuning
+        {
+            absorber.frequency = t.frequency;
+            absorber.damping_ratio = t.damping_ratio;
+        }
+        if ui.button("Remove").clicked() {
+            removed = true;
+        }
+    });
+    if let Some(t) = tuning {
+        ui.label(
+            RichText::new(format!(
+                "against mode {} ({:.1} rad/s): modal mass {:.3} lb-sec²/in here, μ = {:.3}",
+                t.mode, t.natural, t.modal_mass, t.mass_ratio
+            ))
+            .weak(),
+        )
+        .on_hover_text(OPTIMAL_HOVER);
+    }
+    stroke_ui(ui, inputs, k);
+    removed
+}
+
+/// An absorber's four fields, named "Absorber k station s/l" and so on; its mass typed as a
+/// percentage of the helicopter's `total`.
+fn fields_ui(ui: &mut Ui, k: usize, absorber: &mut Absorber, total: f64) {
+    let number = k + 1;
     let name = |field: &str| format!("Absorber {number} {field}");
     egui::Grid::new(("absorber", k))
         .num_columns(2)
@@ -161,47 +209,6 @@ fn absorber_ui(ui: &mut Ui, inputs: Inputs<'_>, k: usize, absorber: &mut Absorbe
             );
             ui.end_row();
         });
-    let blades = inputs.helicopter.model.rotor.front.blades;
-    let passage = blade_passage(inputs);
-    let tuning = optimal_tuning(inputs, absorber);
-    let mut removed = false;
-    ui.horizontal_wrapped(|ui| {
-        let tune = ui.add_enabled(
-            passage > 0.0,
-            egui::Button::new(format!("Tune to {blades}P")),
-        );
-        layout::record(ui.ctx(), &format!("Absorber {number} tune"), tune.rect);
-        if tune.on_hover_text(TUNE_HOVER).clicked() {
-            absorber.frequency = passage;
-        }
-        let optimal = ui.add_enabled(tuning.is_some(), egui::Button::new(OPTIMAL));
-        layout::record(
-            ui.ctx(),
-            &format!("Absorber {number} optimal"),
-            optimal.rect,
-        );
-        if optimal.on_hover_text(OPTIMAL_HOVER).clicked()
-            && let Some(t) = tuning
-        {
-            absorber.frequency = t.frequency;
-            absorber.damping_ratio = t.damping_ratio;
-        }
-        if ui.button("Remove").clicked() {
-            removed = true;
-        }
-    });
-    if let Some(t) = tuning {
-        ui.label(
-            RichText::new(format!(
-                "against mode {} ({:.1} rad/s): modal mass {:.3} lb-sec²/in here, μ = {:.3}",
-                t.mode, t.natural, t.modal_mass, t.mass_ratio
-            ))
-            .weak(),
-        )
-        .on_hover_text(OPTIMAL_HOVER);
-    }
-    stroke_ui(ui, inputs, k);
-    removed
 }
 
 /// The absorber's stroke per unit force at the forcing frequency, from the shown model's

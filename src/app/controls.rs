@@ -8,6 +8,7 @@ use super::layout;
 use super::mode_list::mode_list_ui;
 use super::notices::Notice;
 use super::state::{AppState, Theme};
+use super::teaching::teaching_buttons_ui;
 use super::view::{Action, Inputs};
 use crate::analysis::{Analysis, Basis, Shown};
 use crate::report::hertz;
@@ -174,52 +175,6 @@ pub fn controls_ui(ui: &mut Ui, state: &AppState, status: &Status<'_>) -> Vec<Ac
     ui.label(RichText::new(format!("recompute {:.2} ms", status.recompute_ms)).weak());
     ui.horizontal_wrapped(|ui| teaching_buttons_ui(ui, status.theme, &mut actions));
     actions
-}
-
-/// Keys, the lessons, the projector view and the theme.
-fn teaching_buttons_ui(ui: &mut Ui, theme: Theme, actions: &mut Vec<Action>) {
-    if ui
-        .small_button("Keys (?)")
-        .on_hover_text("The keyboard: Ω, modes, play, full screen, projector view")
-        .clicked()
-    {
-        actions.push(Action::ToggleKeys);
-    }
-    for name in crate::lessons::NAMES {
-        let (label, hover) = match name {
-            "tn3849" => (
-                "Lesson: what the paper found",
-                "A guided walk through NACA TN 3849's findings, step by step",
-            ),
-            "fixing-a-resonance" => (
-                "Lesson: fixing a resonance",
-                "Mode 5 on the 3P blade passage: stiffen the fuselage, or hang a tuned \
-                 absorber at the cockpit (and what it costs)",
-            ),
-            other => (other, "A lesson"),
-        };
-        if ui.small_button(label).on_hover_text(hover).clicked() {
-            actions.push(Action::OpenLesson(name));
-        }
-    }
-    if ui
-        .small_button("Projector view (P)")
-        .on_hover_text("Large type and two big plots, for a lecture hall")
-        .clicked()
-    {
-        actions.push(Action::TogglePresentation);
-    }
-    let (other, name) = match theme {
-        Theme::Light => (Theme::Dark, "Dark"),
-        Theme::Dark => (Theme::Light, "Light"),
-    };
-    if ui
-        .small_button(name)
-        .on_hover_text("Switch the colour theme")
-        .clicked()
-    {
-        actions.push(Action::SetTheme(other));
-    }
 }
 
 /// Whether the plots show the N-mode model (which takes ω_f1 and K from the structure).

@@ -21,8 +21,12 @@ pub fn readout(analysis: &Analysis, units: Units) -> String {
         s.case_label(),
         s.method
     );
-    if let Shown::Structure(n) = analysis.shown {
-        let _ = write!(text, ", N-mode model ({n} per component)");
+    match analysis.shown {
+        Shown::Structure(n) => {
+            let _ = write!(text, ", N-mode model ({n} per component)");
+        }
+        Shown::GivenWithAbsorbers => text.push_str(", with the absorbers"),
+        Shown::Given => {}
     }
     for mode in analysis.shown_modes() {
         text.push('\n');

@@ -1,9 +1,11 @@
 //! Following a lesson: its link, entering a step (its preset, its settings, the panels it
-//! points at brought into view) and the frames around what it points at.
+//! points at brought into view), the frames around what it points at, and the controls'
+//! teaching buttons.
 
 use egui::Ui;
 
-use super::state::Panel;
+use super::state::{Panel, Theme};
+use super::view::Action;
 use super::{TandemApp, lesson};
 use crate::presets;
 
@@ -75,5 +77,51 @@ impl TandemApp {
         if let Some(lesson) = &self.shell.lesson {
             lesson::highlight_ui(ui, &lesson.highlighted());
         }
+    }
+}
+
+/// Keys, the lessons, the projector view and the theme.
+pub(super) fn teaching_buttons_ui(ui: &mut Ui, theme: Theme, actions: &mut Vec<Action>) {
+    if ui
+        .small_button("Keys (?)")
+        .on_hover_text("The keyboard: Ω, modes, play, full screen, projector view")
+        .clicked()
+    {
+        actions.push(Action::ToggleKeys);
+    }
+    for name in crate::lessons::NAMES {
+        let (label, hover) = match name {
+            "tn3849" => (
+                "Lesson: what the paper found",
+                "A guided walk through NACA TN 3849's findings, step by step",
+            ),
+            "fixing-a-resonance" => (
+                "Lesson: fixing a resonance",
+                "Mode 5 on the 3P blade passage: stiffen the fuselage, or hang a tuned \
+                 absorber at the cockpit (and what it costs)",
+            ),
+            other => (other, "A lesson"),
+        };
+        if ui.small_button(label).on_hover_text(hover).clicked() {
+            actions.push(Action::OpenLesson(name));
+        }
+    }
+    if ui
+        .small_button("Projector view (P)")
+        .on_hover_text("Large type and two big plots, for a lecture hall")
+        .clicked()
+    {
+        actions.push(Action::TogglePresentation);
+    }
+    let (other, name) = match theme {
+        Theme::Light => (Theme::Dark, "Dark"),
+        Theme::Dark => (Theme::Light, "Light"),
+    };
+    if ui
+        .small_button(name)
+        .on_hover_text("Switch the colour theme")
+        .clicked()
+    {
+        actions.push(Action::SetTheme(other));
     }
 }

@@ -497,6 +497,41 @@ try {
     await structureContext.close();
   }
 
+  // An absorber at the cockpit tuned to 3P, from a link: every plot with it (one mode more), the
+  // helicopter without it faint; Ω dragged, each frame's recompute timed against the same
+  // budget as the N-mode model's.
+  {
+    const absorberContext = await launch();
+    const absorberPage = absorberContext.pages()[0] ?? (await absorberContext.newPage());
+    const absorberErrors = [];
+    watch(absorberPage, absorberErrors);
+    const absorberTimes = [];
+    absorberPage.on('console', (message) => {
+      const match = /tandem recompute: omega=([\d.]+) ms=([\d.]+)/.exec(message.text());
+      if (match) absorberTimes.push(Number(match[2]));
+    });
+    await absorberPage.setViewportSize({ width: 1366, height: 768 });
+    const withAbsorber = await loadedReadout(absorberPage, `${url}#v=1&preset=tn3849&omega=30&wf=89.2&kf=6.2&kr=6.2&g=0.1&case=III&method=full&mode=4&fu=rad-per-sec&su=rad-per-sec&ab=0:0.28:90:0`);
+    await absorberPage.screenshot({ path: join(out, 'absorber.png') });
+    const lines = withAbsorber.split('\n');
+    const atLoad = absorberTimes.length;
+    const [aX, aY, aW, aH] = await rect(absorberPage, 'Rotor speed Ω.rail');
+    await absorberPage.mouse.move(aX + aW * 0.75, aY + aH / 2);
+    await absorberPage.mouse.down();
+    for (let x = aX + aW * 0.75; x >= aX + aW * 0.6; x -= 2) {
+      await absorberPage.mouse.move(x, aY + aH / 2);
+      await sleep(60);
+    }
+    await absorberPage.mouse.up();
+    await sleep(800);
+    const times = absorberTimes.slice(atLoad).sort((a, b) => a - b);
+    const absorberSummary = { recomputes: times.length, median_ms: times[Math.floor(times.length / 2)], max_ms: times.at(-1) };
+    writeFileSync(join(out, 'recompute-absorber.json'), JSON.stringify(absorberSummary, null, 2));
+    console.log(`per-frame recompute in wasm, one absorber: ${JSON.stringify(absorberSummary)}`);
+    check('a link with an absorber shows the helicopter with it (seven modes) and re-solves within 8 ms a frame at the median', lines[0].includes('with the absorbers') && lines.length === 8 && times.length > 5 && absorberSummary.median_ms <= 8 && absorberErrors.length === 0, `${lines[0]} | ${lines.length - 1} modes | ${JSON.stringify(absorberSummary)} | ${absorberErrors.join(' | ')}`);
+    await absorberContext.close();
+  }
+
   // Whatever still stops the app shows a message and a way back, never a blank page.
   const crashContext = await launch();
   const crashPage = crashContext.pages()[0] ?? (await crashContext.newPage());
