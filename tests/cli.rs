@@ -599,3 +599,53 @@ fn the_response_in_g_under_real_forces() {
         assert!(message.contains(flag), "{message}");
     }
 }
+
+/// `--absorber` adds an absorber to the model: undamped at the cockpit and tuned to 3P it holds
+/// the cockpit still there (the full method), the forced motion and the modes gain its
+/// coordinate z1, the N-mode model takes it too; a malformed or invalid one names the flag.
+#[test]
+fn an_absorber_from_the_command_line() {
+    let words = |line: &str| -> Vec<String> { line.split_whitespace().map(String::from).collect() };
+    let run = |line: &str| {
+        let args = words(line);
+        json(&args.iter().map(String::as_str).collect::<Vec<_>>())
+    };
+    let full = "response --case III --method full --from 90 --to 90 --points 1 --format json";
+    let amplitude = |doc: Value| doc["points"][0]["amplitude"].as_f64().unwrap();
+    let with = amplitude(run(&format!("{full} --absorber 0:0.28:90")));
+    let without = amplitude(run(full));
+    assert!(with <= 1e-12 * without, "{with} against {without}");
+    let forced = run("forced --case III --at 90 --format json --absorber 0:0.28:90");
+    assert_eq!(forced["coordinates"].as_array().unwrap().len(), 9);
+    let table = tandem(&[
+        "modes",
+        "--absorber",
+        "0:0.28:90:0.1",
+        "--absorber",
+        "0.6:0.1:130",
+    ]);
+    assert!(
+        table.starts_with("model: the given modes with 2 absorbers"),
+        "{table}"
+    );
+    assert!(table.contains("z2"), "{table}");
+    let example = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/assets/examples/tn3849-structure.toml"
+    );
+    let n_mode = run(&format!(
+        "forced --config {example} --bending-modes 2 --case III --at 90 --format json \
+         --absorber 0:0.28:90"
+    ));
+    assert_eq!(n_mode["coordinates"].as_array().unwrap().len(), 5 + 6 + 1);
+    for (bad, said) in [
+        ("0:1", "--absorber"),
+        ("0:x:90", "the mass `x` is not a number"),
+        ("0:-1:90", "absorber.mass: must be > 0, got -1"),
+        ("1.5:0.1:90", "absorber.s_over_l"),
+        ("0:0.1:90:-0.2", "absorber.damping_ratio"),
+    ] {
+        let message = tandem_fails(&["modes", "--absorber", bad]);
+        assert!(message.contains(said), "{bad}: {message}");
+    }
+}
