@@ -25,6 +25,12 @@ pub const TREND_POINTS: usize = 61;
 pub const MARGIN_BAND: f64 = 0.05;
 /// Rotor speeds sampled across the operating band.
 pub const MARGIN_POINTS: usize = 21;
+/// Rotor speeds across the band of each design-map cell (Ω the middle one): a mode crossing nP
+/// is found between two of them, the smallest margin is read at them.
+pub const MAP_BAND_POINTS: usize = 5;
+/// Most cells of a design map in the app (the CLI takes up to [`MAX_MAP_CELLS_CLI`]).
+pub const MAX_MAP_CELLS: usize = 1_000_000;
+pub const MAX_MAP_CELLS_CLI: usize = 100_000_000;
 
 /// Most points any sweep may have (the CLI's `--points`): 25 times the app's finest, and a
 /// Campbell diagram of it prints about 20 MB of JSON.

@@ -1414,3 +1414,77 @@ fn an_absorber_is_added_tuned_and_removed() {
     assert_eq!(analysis.shown, Shown::Given);
     assert!(analysis.ghost.is_none());
 }
+
+/// The design map: chosen at 50 × 50 it is computed over frames; a cell is the solver's
+/// margin at its design; a click moves the design there (the slider's ω_f1 and the model's ω_e);
+/// "Find the nearest design" finds one with the target margin, "Apply" makes it today's and
+/// "Undo" gives the one before back.
+#[test]
+fn the_design_map_is_computed_clicked_and_detuned() {
+    use tandem::solver::design::{MapSettings, evaluate};
+    let mut harness = harness();
+    // 50 × 50 cells from the start (a debug build computes 200 × 200 for seconds).
+    harness.state_mut().views.lower.design_map.resolution = 50;
+    harness.get_by_label("Design map").click();
+    for _ in 0..400 {
+        harness.run_steps(1);
+        if harness.state().views.lower.design_map.progress() == Some(1.0) {
+            break;
+        }
+    }
+    let view = &harness.state().views.lower.design_map;
+    assert_eq!(view.progress(), Some(1.0));
+    let (design, cell) = view.cell(10, 30).expect("a cell");
+    let h = Helicopter::new(&design.model).expect("valid");
+    let settings = MapSettings::blade_passages(&h, 0.05, 5);
+    let expected = evaluate(&h, &design.parameters, &settings).expect("margin");
+    assert!((cell.margin - expected.margin).abs() <= 1e-9 * expected.margin.max(1.0));
+    // A click at three quarters of the plot's width and height.
+    let rect = tandem::app::layout::rects(&harness.ctx)
+        .get("map.plot")
+        .expect("the plot is recorded");
+    let at = egui::pos2(
+        rect.left() + 0.75 * rect.width(),
+        rect.top() + 0.25 * rect.height(),
+    );
+    harness.hover_at(at);
+    harness.run_steps(1);
+    harness.drag_at(at);
+    harness.drop_at(at);
+    harness.run_steps(3);
+    let state = &harness.state().state;
+    assert!(
+        state.parameters.fuselage_bending_frequency > 95.0,
+        "{:?}",
+        state.parameters
+    );
+    assert!(
+        state.model.engine.mount_frequency > 135.0,
+        "{}",
+        state.model.engine.mount_frequency
+    );
+    let before = (state.parameters, state.model.engine.mount_frequency);
+    harness.get_by_label("Find the nearest design").click();
+    harness.run_steps(2);
+    let found = harness
+        .state()
+        .views
+        .lower
+        .design_map
+        .detuned()
+        .cloned()
+        .expect("detuned");
+    assert!(found.found && found.margin >= 10.0, "{found:?}");
+    harness.get_by_label("Apply").click();
+    harness.run_steps(3);
+    let state = &harness.state().state;
+    assert_eq!(state.parameters.fuselage_bending_frequency, found.values[0]);
+    assert_eq!(state.model.engine.mount_frequency, found.values[1]);
+    harness.get_by_label("Undo").click();
+    harness.run_steps(3);
+    let state = &harness.state().state;
+    assert_eq!(
+        (state.parameters, state.model.engine.mount_frequency),
+        before
+    );
+}

@@ -3,6 +3,7 @@
 use egui::Ui;
 use serde::{Deserialize, Serialize};
 
+use super::design_map::DesignMapView;
 use super::view::{Action, Inputs, View};
 use super::{layout, structure, tables, trends};
 
@@ -19,6 +20,9 @@ pub enum LowerTab {
     Matrix,
     /// The component modes from the structural tables, and the convergence in N.
     Structure,
+    /// Margins against two design parameters, and the detuning.
+    #[serde(rename = "design_map")]
+    DesignMap,
 }
 
 /// The lower right panel's own state.
@@ -26,9 +30,11 @@ pub enum LowerTab {
 #[serde(deny_unknown_fields)]
 pub struct LowerView {
     pub tab: LowerTab,
+    #[serde(default)]
+    pub design_map: DesignMapView,
 }
 
-const TABS: [(LowerTab, &str, &str); 4] = [
+const TABS: [(LowerTab, &str, &str); 5] = [
     (
         LowerTab::Trends,
         "Trends",
@@ -51,6 +57,12 @@ const TABS: [(LowerTab, &str, &str); 4] = [
         "Component modes computed from the blades' and the fuselage's mass and stiffness, \
          and whether one mode per component is enough",
     ),
+    (
+        LowerTab::DesignMap,
+        "Design map",
+        "The smallest resonance margin against two design parameters at once, and the \
+         nearest design with a given margin",
+    ),
 ];
 
 impl View for LowerView {
@@ -71,6 +83,7 @@ impl View for LowerView {
                 Vec::new()
             }
             LowerTab::Structure => structure::structure_ui(ui, inputs),
+            LowerTab::DesignMap => self.design_map.ui(ui, inputs),
         }
     }
 }

@@ -25,6 +25,7 @@ pub mod absorbers;
 mod actions;
 mod campbell;
 mod controls;
+pub mod design_map;
 mod document;
 mod editor;
 mod export;
@@ -580,13 +581,9 @@ impl TandemApp {
 }
 
 /// Tells the page how long the last recompute took (the browser test reads it).
-#[cfg(target_arch = "wasm32")]
 fn report_recompute(rotor_speed: f64, ms: f64) {
-    web_sys::console::log_1(&format!("tandem recompute: omega={rotor_speed} ms={ms:.3}").into());
+    platform::log(&format!("tandem recompute: omega={rotor_speed} ms={ms:.3}"));
 }
-
-#[cfg(not(target_arch = "wasm32"))]
-fn report_recompute(_rotor_speed: f64, _ms: f64) {}
 
 impl eframe::App for TandemApp {
     fn ui(&mut self, ui: &mut Ui, _frame: &mut eframe::Frame) {

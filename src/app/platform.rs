@@ -109,6 +109,9 @@ mod imp {
     /// The desktop has no page.
     pub fn publish(_id: &str, _text: &str) {}
 
+    /// The desktop has no console the browser test reads.
+    pub fn log(_message: &str) {}
+
     /// The window full screen, or back.
     pub fn toggle_fullscreen(ctx: &egui::Context) -> Result<(), String> {
         let fullscreen = ctx.input(|i| i.viewport().fullscreen.unwrap_or(false));
@@ -229,6 +232,11 @@ mod imp {
             element.set_text_content(Some(text));
         }
     }
+
+    /// A line on the browser's console (the browser test reads the timings there).
+    pub fn log(message: &str) {
+        web_sys::console::log_1(&message.into());
+    }
 }
 
-pub use imp::{pick_model_file, publish, read_dropped, save_file, share, toggle_fullscreen};
+pub use imp::{log, pick_model_file, publish, read_dropped, save_file, share, toggle_fullscreen};

@@ -7,6 +7,7 @@ use clap::{Args, ValueEnum};
 use tandem::model::{Absorber, ModelError, ModelFile};
 use tandem::ranges::{self, MAX_POINTS};
 use tandem::report::Format;
+use tandem::solver::design::{Axis, MapSettings};
 use tandem::solver::quantity::Quantity;
 use tandem::solver::response::{HubForce, HubForces, LoadCase, Method, ResponseSettings};
 use tandem::solver::synthesis::BendingModes;
@@ -294,6 +295,84 @@ pub struct MarginsArgs {
     /// (blades by the Southwell form, as the app's; its modes in ascending frequency).
     #[arg(long, value_name = "N|Nf,NF,NR", value_parser = parse_bending_modes)]
     pub bending_modes: Option<BendingModes>,
+}
+
+/// The margin a design map and the detuning measure.
+#[derive(Args)]
+pub struct MarginArgs {
+    /// The harmonics n of nP the margin is taken from, comma separated [default: each
+    /// rotor's blade passage pP and 2pP].
+    #[arg(long, value_name = "N,N…", value_delimiter = ',')]
+    pub harmonics: Vec<u32>,
+    /// Half-width of the operating band around --omega, percent.
+    #[arg(long, value_name = "PERCENT", default_value_t = 100.0 * ranges::MARGIN_BAND)]
+    pub band: f64,
+    /// Rotor speeds sampled across the band.
+    #[arg(long, value_name = "N", default_value_t = ranges::MAP_BAND_POINTS)]
+    pub band_points: usize,
+    /// The load case of the cockpit amplitude at pP.
+    #[arg(long, value_parser = parse_case, default_value = "III")]
+    pub case: LoadCase,
+    /// The margins alone, without each cell's cockpit amplitude (a whole solve a cell).
+    #[arg(long)]
+    pub no_amplitude: bool,
+}
+
+impl MarginArgs {
+    /// The map's settings, validated (the flag named).
+    pub fn settings(&self, helicopter: &Helicopter) -> Result<MapSettings, CliError> {
+        let mut settings =
+            MapSettings::blade_passages(helicopter, self.band / 100.0, self.band_points);
+        if !self.harmonics.is_empty() {
+            settings.harmonics.clone_from(&self.harmonics);
+        }
+        settings.response.case = self.case;
+        settings.amplitude = !self.no_amplitude;
+        settings.validate().map_err(|e| {
+            let flag = match e.field.as_str() {
+                "band" => "--band",
+                "band_points" => "--band-points",
+                _ => "--harmonics",
+            };
+            CliError::flag(flag, e.message)
+        })?;
+        Ok(settings)
+    }
+}
+
+#[derive(Args)]
+pub struct MapArgs {
+    #[command(flatten)]
+    pub common: Common,
+    /// The x axis, NAME:FROM:TO:COUNT; NAME one of fuselage-frequency, southwell,
+    /// blade-frequency, engine-frequency, engine-mass, engine-position, rotor-speed.
+    #[arg(long, value_name = "NAME:FROM:TO:COUNT", value_parser = str::parse::<Axis>)]
+    pub x: Axis,
+    /// The y axis, as --x.
+    #[arg(long, value_name = "NAME:FROM:TO:COUNT", value_parser = str::parse::<Axis>)]
+    pub y: Axis,
+    #[command(flatten)]
+    pub margin: MarginArgs,
+}
+
+#[derive(Args)]
+pub struct DetuneArgs {
+    #[command(flatten)]
+    pub common: Common,
+    /// The parameters to vary, comma separated, each NAME or NAME:LOW:HIGH [default bounds:
+    /// ± 30 % of today's value, ± 0.2 for engine-position].
+    #[arg(
+        long,
+        value_name = "NAME[:LOW:HIGH],…",
+        value_delimiter = ',',
+        required = true
+    )]
+    pub vary: Vec<String>,
+    /// The margin to reach, percent.
+    #[arg(long, value_name = "PERCENT", default_value_t = 10.0)]
+    pub margin: f64,
+    #[command(flatten)]
+    pub settings: MarginArgs,
 }
 
 pub fn parse_case(text: &str) -> Result<LoadCase, String> {

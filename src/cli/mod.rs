@@ -4,6 +4,7 @@
 
 mod args;
 mod commands;
+mod design;
 mod error;
 
 use std::process::ExitCode;
@@ -11,8 +12,8 @@ use std::process::ExitCode;
 use clap::{Parser, Subcommand};
 
 use self::args::{
-    BladeArgs, CampbellArgs, ConvergenceArgs, ForcedArgs, FuselageArgs, HarmonicArgs, MarginsArgs,
-    ModesArgs, ResponseArgs, SweepArgs, ThreeModeArgs,
+    BladeArgs, CampbellArgs, ConvergenceArgs, DetuneArgs, ForcedArgs, FuselageArgs, HarmonicArgs,
+    MapArgs, MarginsArgs, ModesArgs, ResponseArgs, SweepArgs, ThreeModeArgs,
 };
 use self::error::CliError;
 
@@ -76,6 +77,14 @@ enum Command {
     /// --max-modes), from the structural tables: is one mode per component enough?
     #[command(allow_negative_numbers = true)]
     Convergence(ConvergenceArgs),
+    /// A design map: the smallest resonance margin from the blade passages (or --harmonics)
+    /// over the operating band, and the cockpit amplitude at pP, over two design parameters.
+    #[command(allow_negative_numbers = true)]
+    Map(MapArgs),
+    /// The nearest design (the --vary parameters within their bounds) whose margin reaches
+    /// --margin percent.
+    #[command(allow_negative_numbers = true)]
+    Detune(DetuneArgs),
 }
 
 /// Runs one subcommand: its report, or why not.
@@ -93,6 +102,8 @@ fn run(command: &Command) -> Result<String, CliError> {
         Command::Blade(args) => commands::blade(args),
         Command::Fuselage(args) => commands::fuselage(args),
         Command::Convergence(args) => commands::convergence(args),
+        Command::Map(args) => design::map(args),
+        Command::Detune(args) => design::detune(args),
     }
 }
 

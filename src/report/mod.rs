@@ -1,5 +1,6 @@
 //! Text forms of the results (the CLI prints them; the app can show or export them).
 
+pub mod design;
 mod forced;
 mod structure;
 mod sweeps;

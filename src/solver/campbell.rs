@@ -299,7 +299,7 @@ impl BandSpeeds {
 }
 
 /// The smallest |ω − nΩ| / (nΩ) over the speeds, %; 0 where ω crosses nΩ among them.
-fn band_margin(frequencies: &[f64], speeds: &[f64], n: f64) -> f64 {
+pub(crate) fn band_margin(frequencies: &[f64], speeds: &[f64], n: f64) -> f64 {
     let excess: Vec<f64> = speeds
         .iter()
         .zip(frequencies)

@@ -413,13 +413,12 @@ pub fn generalized_eigen<const N: usize>(
     Ok(back_transform(symmetric_eigen(&standard)?, l_inv))
 }
 
-/// The same for a diagonal K ≥ 0 given by its diagonal. With L⁻¹ lower triangular,
-/// (L⁻¹ K L⁻ᵀ)ᵢⱼ = Σ_{m ≤ min(i, j)} L⁻¹ᵢₘ kₘ L⁻¹ⱼₘ and qₘ = Σ_{i ≥ m} L⁻¹ᵢₘ vᵢ: a quarter of
-/// the dense products.
-pub fn generalized_eigen_diagonal<const N: usize>(
+/// The lower triangle of L⁻¹ K L⁻ᵀ (M = L Lᵀ) for a diagonal K: the standard form of the
+/// generalized problem.
+pub(crate) fn standard_form<const N: usize>(
     stiffness: &[f64; N],
     mass: &Factored<N>,
-) -> Result<Eigen<N>, SolveError> {
+) -> Result<[[f64; N]; N], SolveError> {
     if stiffness.iter().any(|k| !k.is_finite() || *k < 0.0) {
         return Err(SolveError::NonFinite("stiffness matrix K"));
     }
@@ -427,13 +426,21 @@ pub fn generalized_eigen_diagonal<const N: usize>(
     let mut a = [[0.0; N]; N];
     for i in 0..N {
         for j in 0..=i {
-            let mut sum = 0.0;
-            for m in 0..=j {
-                sum += l[i][m] * stiffness[m] * l[j][m];
-            }
-            a[i][j] = sum;
+            a[i][j] = (0..=j).map(|m| l[i][m] * stiffness[m] * l[j][m]).sum();
         }
     }
+    Ok(a)
+}
+
+/// The same for a diagonal K ≥ 0 given by its diagonal. With L⁻¹ lower triangular,
+/// (L⁻¹ K L⁻ᵀ)ᵢⱼ = Σ_{m ≤ min(i, j)} L⁻¹ᵢₘ kₘ L⁻¹ⱼₘ and qₘ = Σ_{i ≥ m} L⁻¹ᵢₘ vᵢ: a quarter of
+/// the dense products.
+pub fn generalized_eigen_diagonal<const N: usize>(
+    stiffness: &[f64; N],
+    mass: &Factored<N>,
+) -> Result<Eigen<N>, SolveError> {
+    let a = standard_form(stiffness, mass)?;
+    let l = &mass.lower;
     let (values, rows) = eigen_rows(&a)?;
     let vectors = SMatrix::<f64, N, N>::from_fn(|m, j| {
         let mut sum = 0.0;

@@ -12,6 +12,8 @@ pub mod campbell;
 pub mod components;
 pub mod condensed;
 mod coordinates;
+pub mod design;
+pub mod detune;
 pub mod eigen;
 pub mod layout;
 pub mod loads;
@@ -40,7 +42,8 @@ pub use self::eigen::{
 };
 pub use self::layout::Layout;
 pub use self::modes::{
-    ElasticMode, Modes, Symmetry, THREE_MODE, ThreeModeResult, solve, solve_three_mode,
+    ElasticMode, Modes, Symmetry, THREE_MODE, ThreeModeResult, elastic_frequencies, solve,
+    solve_three_mode,
 };
 pub use self::reduced::{ReducedMatrix, reduced_matrix};
 pub use self::system::Helicopter;

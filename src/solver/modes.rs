@@ -5,7 +5,9 @@ use serde::Serialize;
 
 use super::condensed::Condensed;
 use super::coordinates::Coefficients;
-use super::eigen::{generalized_eigen_diagonal, refine_modes};
+use super::eigen::{
+    Factored, generalized_eigen_diagonal, refine_modes, standard_form, symmetric_eigenvalues_of,
+};
 use super::{Condition, Coordinate, DOF, Parameters, SolveError, stiffness_diagonal};
 use crate::solver::Helicopter;
 
@@ -84,6 +86,42 @@ pub fn solve(helicopter: &Helicopter, parameters: &Parameters) -> Result<Modes, 
         },
         elastic,
     })
+}
+
+/// The elastic natural frequencies alone (rad/s, ascending) at `parameters`: the condensed
+/// problem's eigenvalues without its shapes, for the design map's many solves (at rest, those of
+/// [`solve`]).
+pub fn elastic_frequencies(
+    helicopter: &Helicopter,
+    parameters: &Parameters,
+) -> Result<Vec<f64>, SolveError> {
+    parameters.validate().map_err(SolveError::Parameter)?;
+    match Condition::of(parameters.rotor_speed) {
+        Condition::Rotating => {
+            let rotating = &helicopter.condensed.rotating;
+            let elastic = rotating.stiffness(&stiffness_diagonal(helicopter, parameters));
+            let values = generalized_eigenvalues_diagonal(&elastic, &rotating.mass)?;
+            Ok(values.into_iter().map(|v| v.max(0.0).sqrt()).collect())
+        }
+        Condition::AtRest => Ok(solve(helicopter, parameters)?.frequencies()),
+    }
+}
+
+/// The eigenvalues alone (ascending) of K x = λ M x with K diagonal: no shapes, for the design
+/// map's many solves.
+fn generalized_eigenvalues_diagonal<const N: usize>(
+    stiffness: &[f64; N],
+    mass: &Factored<N>,
+) -> Result<Vec<f64>, SolveError> {
+    let a = standard_form(stiffness, mass)?;
+    let mut full = vec![0.0; N * N];
+    for i in 0..N {
+        for j in 0..=i {
+            full[i * N + j] = a[i][j];
+            full[j * N + i] = a[i][j];
+        }
+    }
+    symmetric_eigenvalues_of(&mut full, N)
 }
 
 /// The S/A label of a modal vector (any scaling): symmetrical if both hubs move the same way.
