@@ -372,7 +372,8 @@ impl DesignMapView {
             let cell = cell_at(job, pointer.x, pointer.y);
             if let Some((value, cell)) = cell {
                 let text = format!(
-                    "{} = {:.4}, {} = {:.4}: margin {:.2} % (mode {} from {}P), cockpit {:.3e} in/lb at pP",
+                    "{} = {:.4}, {} = {:.4}: margin {:.2} % (mode {} from {}P), cockpit \
+                     {:.3e} in/lb at pP",
                     x.parameter.name(),
                     value.0,
                     y.parameter.name(),
