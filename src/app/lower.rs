@@ -67,7 +67,8 @@ const TABS: [(LowerTab, &str, &str); 5] = [
 
 impl View for LowerView {
     fn ui(&mut self, ui: &mut Ui, inputs: Inputs<'_>) -> Vec<Action> {
-        ui.horizontal(|ui| {
+        // Wrapped: on a phone the five tabs take two rows rather than widen the panel.
+        ui.horizontal_wrapped(|ui| {
             for (tab, name, hover) in TABS {
                 let button = ui
                     .selectable_value(&mut self.tab, tab, name)
