@@ -220,3 +220,33 @@ fn frame_with_absorber(bencher: divan::Bencher, frame: &str) {
         tandem::analysis::analyse_from(divan::black_box(&h), &p, &settings, previous.as_ref())
     });
 }
+
+/// `tandem map`'s work for a 1000 × 1000 design map (ω_f1 60–140 against ω_e 80–180, the margin
+/// from 3P and 6P over ±5 % of Ω at 5 speeds, no amplitude) on every core, and a 200 × 200 one
+/// on one thread (the app's map, which wasm computes on the page's one thread).
+#[divan::bench(args = [1000, 200], sample_count = 3, sample_size = 1)]
+fn design_map(bencher: divan::Bencher, cells: usize) {
+    use tandem::solver::design::{Axis, Design, DesignParameter, Grid, MapSettings};
+    let (h, p) = preset();
+    let mut settings = MapSettings::blade_passages(&h, 0.05, 5);
+    settings.amplitude = false;
+    let axis = |parameter, from, to| Axis {
+        parameter,
+        from,
+        to,
+        count: cells,
+    };
+    let design = Design {
+        model: h.model.clone(),
+        parameters: p,
+    };
+    let x = axis(DesignParameter::FuselageFrequency, 60.0, 140.0);
+    let y = axis(DesignParameter::EngineFrequency, 80.0, 180.0);
+    let grid = Grid::new(design, x, y, 1_000_000).unwrap_or_else(|e| panic!("{e}"));
+    let threads = if cells == 200 { 1 } else { 0 };
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .unwrap_or_else(|e| panic!("{e}"));
+    bencher.bench(|| pool.install(|| grid.evaluate_all(&h, &settings).map(|c| c.len())));
+}

@@ -28,6 +28,8 @@ pub const MARGIN_POINTS: usize = 21;
 /// Rotor speeds across the band of each design-map cell (Ω the middle one): a mode crossing nP
 /// is found between two of them, the smallest margin is read at them.
 pub const MAP_BAND_POINTS: usize = 5;
+/// The highest harmonic nP a margin may be taken from.
+pub const MAX_HARMONIC: u32 = 64;
 /// Most cells of a design map in the app (the CLI takes up to [`MAX_MAP_CELLS_CLI`]).
 pub const MAX_MAP_CELLS: usize = 1_000_000;
 pub const MAX_MAP_CELLS_CLI: usize = 100_000_000;

@@ -7,7 +7,7 @@ mod common;
 
 use egui::accesskit::Role;
 use egui_kittest::Harness;
-use egui_kittest::kittest::Queryable;
+use egui_kittest::kittest::{NodeT, Queryable};
 use tandem::app::{TandemApp, mode_label};
 use tandem::solver::response::LoadCase;
 use tandem::solver::{self, Parameters};
@@ -1473,7 +1473,7 @@ fn the_design_map_is_computed_clicked_and_detuned() {
         .design_map
         .detuned()
         .cloned()
-        .expect("detuned");
+        .unwrap_or_else(|| panic!("{:?}", harness.state().views.lower.design_map));
     assert!(found.found && found.margin >= 10.0, "{found:?}");
     harness.get_by_label("Apply").click();
     harness.run_steps(3);
@@ -1487,4 +1487,107 @@ fn the_design_map_is_computed_clicked_and_detuned() {
         (state.parameters, state.model.engine.mount_frequency),
         before
     );
+}
+
+/// The design map's controls: the y axis chosen from its list (the map is then over K), the
+/// harmonics typed (the cells are the solver's margins from 3P alone, a bad entry is named and
+/// the map kept), the hover readout (both values and the margin of the cell under the pointer),
+/// and a varied parameter's bounds edited and then reset.
+#[test]
+fn the_design_map_takes_its_axes_harmonics_and_bounds() {
+    use tandem::solver::design::{DesignParameter, MapSettings, evaluate};
+    let mut harness = harness();
+    harness.state_mut().views.lower.design_map.resolution = 50;
+    harness.get_by_label("Design map").click();
+    harness.run_steps(2);
+    harness.get_by_label("y axis").click();
+    harness.run_steps(2);
+    harness
+        .get_by_label(DesignParameter::Southwell.label())
+        .click();
+    harness.run_steps(2);
+    let type_harmonics = |harness: &mut Harness<'_, TandemApp>, text: &str| {
+        harness
+            .get_by_label(tandem::app::design_map::HARMONICS)
+            .click();
+        harness.run_steps(2);
+        harness
+            .get_by_label(tandem::app::design_map::HARMONICS)
+            .type_text(text);
+    };
+    type_harmonics(&mut harness, "3P");
+    let computed = |harness: &mut Harness<'_, TandemApp>| {
+        for _ in 0..400 {
+            harness.run_steps(1);
+            if harness.state().views.lower.design_map.progress() == Some(1.0) {
+                return;
+            }
+        }
+        panic!("the map was not computed");
+    };
+    computed(&mut harness);
+    let view = &harness.state().views.lower.design_map;
+    assert_eq!(view.y, DesignParameter::Southwell);
+    let (low, _) = view.cell(0, 0).expect("a cell");
+    let (design, cell) = view.cell(20, 40).expect("a cell");
+    assert!(design.value(DesignParameter::Southwell) > low.value(DesignParameter::Southwell));
+    let h = Helicopter::new(&design.model).expect("valid");
+    let mut settings = MapSettings::blade_passages(&h, 0.05, 5);
+    settings.harmonics = vec![3];
+    let expected = evaluate(&h, &design.parameters, &settings).expect("margin");
+    assert_eq!(cell.harmonic, 3);
+    assert!((cell.margin - expected.margin).abs() <= 1e-9 * expected.margin.max(1.0));
+    // A bad entry is named; the map (from 3P) stays.
+    type_harmonics(&mut harness, ", x");
+    harness.run_steps(3);
+    let _ = harness.get_by_label_contains("harmonics: must be integers within [1, 64]");
+    let view = &harness.state().views.lower.design_map;
+    assert_eq!(view.progress(), Some(1.0));
+    assert_eq!(view.cell(20, 40).expect("kept").1, cell);
+    // The hover readout names the cell under the pointer.
+    let rect = tandem::app::layout::rects(&harness.ctx)
+        .get("map.plot")
+        .expect("the plot is recorded");
+    harness.hover_at(rect.center());
+    harness.run_steps(30);
+    let readout = harness
+        .get_all_by_label_contains("southwell = ")
+        .next()
+        .and_then(|node| node.accesskit_node().label())
+        .unwrap_or_default();
+    assert!(
+        readout.contains("fuselage-frequency = ") && readout.contains("margin "),
+        "{readout}"
+    );
+    // A varied parameter's bounds: edited, used, reset.
+    harness
+        .state_mut()
+        .views
+        .lower
+        .design_map
+        .bounds
+        .push(tandem::solver::detune::Bound {
+            parameter: DesignParameter::FuselageFrequency,
+            low: 90.0,
+            high: 95.0,
+        });
+    harness.run_steps(2);
+    harness.get_by_label("Find the nearest design").click();
+    harness.run_steps(2);
+    let found = harness
+        .state()
+        .views
+        .lower
+        .design_map
+        .detuned()
+        .cloned()
+        .expect("run");
+    assert!((90.0..=95.0).contains(&found.values[0]), "{found:?}");
+    harness.get_by_label(tandem::app::design_map::VARY).click();
+    harness.run_steps(2);
+    let from = harness.get_by_label("fuselage-frequency bounds from");
+    assert_eq!(from.value().as_deref(), Some("from 90.00"));
+    harness.get_by_label("reset").click();
+    harness.run_steps(2);
+    assert!(harness.state().views.lower.design_map.bounds.is_empty());
 }

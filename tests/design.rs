@@ -6,7 +6,9 @@
 
 use tandem::presets;
 use tandem::solver::campbell::margins;
-use tandem::solver::design::{Axis, Design, DesignParameter, Grid, MapSettings, evaluate};
+use tandem::solver::design::{
+    Axis, Design, DesignParameter, Grid, MapSettings, evaluate, parse_harmonics,
+};
 use tandem::solver::detune::{Bound, nearest_with_margin};
 use tandem::solver::{Helicopter, Parameters};
 
@@ -228,6 +230,22 @@ fn bad_maps_are_refused_by_name() {
     assert_eq!(settings.harmonics, vec![3, 6]);
     settings.harmonics = vec![0];
     assert_eq!(settings.validate().unwrap_err().field, "harmonics");
+    settings.harmonics = vec![65];
+    assert_eq!(settings.validate().unwrap_err().field, "harmonics");
+    // The app's field: "3P, 6" or "6 3 3"; empty is the default; each bad word quoted, cut.
+    assert_eq!(parse_harmonics("3P, 6").unwrap(), Some(vec![3, 6]));
+    assert_eq!(parse_harmonics(" 6 3 3 ").unwrap(), Some(vec![3, 6]));
+    assert_eq!(parse_harmonics(" , ").unwrap(), None);
+    for (text, said) in [
+        ("3, 0", "\"0\""),
+        ("3, 65P", "\"65P\""),
+        ("2.5", "\"2.5\""),
+        (&"9".repeat(40), "\"999999999999\""),
+    ] {
+        let error = parse_harmonics(text).unwrap_err();
+        assert_eq!(error.field, "harmonics");
+        assert!(error.message.ends_with(said), "{text}: {error}");
+    }
     settings.harmonics = vec![3];
     settings.band = 1.5;
     assert_eq!(settings.validate().unwrap_err().field, "band");

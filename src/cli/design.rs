@@ -1,7 +1,6 @@
 //! `tandem map` and `tandem detune` (PHYSICS.md §22): the design map over two parameters, on
 //! every core, and the nearest design with a given margin.
 
-use rayon::prelude::*;
 use tandem::ranges::MAX_MAP_CELLS_CLI;
 use tandem::report::design::{detune_report, map_report};
 use tandem::solver::campbell::BandSpeeds;
@@ -27,13 +26,8 @@ pub fn map(args: &MapArgs) -> Result<String, CliError> {
         };
         CliError::flag(flag, e.message)
     })?;
-    let cells = (0..grid.len())
-        .into_par_iter()
-        .map_init(
-            || helicopter.clone(),
-            |scratch, i| grid.evaluate_with(scratch, &settings, i),
-        )
-        .collect::<Result<Vec<_>, String>>()
+    let cells = grid
+        .evaluate_all(&helicopter, &settings)
         .map_err(|e| CliError::flag("--x/--y", format!("a design of the map: {e}")))?;
     let format = args.common.format();
     Ok(map_report(

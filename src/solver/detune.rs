@@ -8,12 +8,12 @@
 
 use argmin::core::{CostFunction, Error, Executor};
 use argmin::solver::neldermead::NelderMead;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use super::design::DesignParameter;
 
 /// One varied parameter and its bounds.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Bound {
     pub parameter: DesignParameter,
     pub low: f64,

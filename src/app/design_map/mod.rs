@@ -5,34 +5,37 @@
 //! it, "Find the nearest design" with the margin target: the detuning, its path on the map,
 //! "Apply" and "Undo".
 
+mod detune;
 mod drawing;
+
+pub use self::detune::VARY;
 
 use egui::{Color32, RichText, Ui};
 use egui_plot::{Line, MarkerShape, Plot, PlotImage, PlotPoint, Points};
 use serde::{Deserialize, Serialize};
 
-use self::drawing::{cell_at, contour_points, detuned_text, path_on};
+use self::drawing::{cell_at, contour_points, path_on};
 use super::layout;
 use super::style::Ink;
 use super::view::{Action, Inputs};
 use crate::ranges::{MAP_BAND_POINTS, MARGIN_BAND, MAX_MAP_CELLS};
-use crate::solver::design::{Axis, Cell, Design, DesignParameter, Grid, MapJob, MapSettings};
-use crate::solver::detune::{Bound, Detuned, nearest_with_margin};
+use crate::solver::design::{
+    Axis, Cell, Design, DesignParameter, Grid, MapJob, MapSettings, parse_harmonics,
+};
+use crate::solver::detune::{Bound, Detuned};
 
 /// The labels the tests find.
 pub const FIND: &str = "Find the nearest design";
 pub const APPLY: &str = "Apply";
 pub const UNDO: &str = "Undo";
 pub const TARGET: &str = "margin target";
+pub const HARMONICS: &str = "harmonics";
 
 const HOVER: &str = "Each cell is a design: the two parameters set, everything else as now. \
-    Its colour is the smallest distance of any elastic mode from the blade passages pP and 2pP \
-    over ±5 % of Ω, |ω − nΩ| / (nΩ), or the cockpit amplitude at pP. Dots: the margin target's \
-    contour; the cross: today's design. Click to move the design there.";
-const FIND_HOVER: &str = "The nearest design (each ticked parameter scaled by its range, \
-    within the map's range or ± 30 %) whose margin reaches the target: a coarse grid over the \
-    bounds, then a local search (Nelder–Mead)";
-
+    Its colour is the smallest distance of any elastic mode from the harmonics chosen (the \
+    blade passages pP and 2pP unless typed) over ±5 % of Ω, |ω − nΩ| / (nΩ), or the cockpit \
+    amplitude at pP. Dots: the margin target's contour; the cross: today's design. Click to \
+    move the design there.";
 /// What colours the cells.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
@@ -58,6 +61,8 @@ pub struct Computed {
     started: Option<web_time::Instant>,
     pub took_ms: Option<f64>,
     longest_ms: f64,
+    /// The height of the detuning's controls below the plot last frame (points).
+    below: f32,
 }
 
 impl PartialEq for Computed {
@@ -89,8 +94,13 @@ pub struct DesignMapView {
     pub colouring: Colouring,
     /// The margin target, %.
     pub target: f64,
+    /// The harmonics n of nP the margin is taken from, as typed ("3, 6"; empty: the blade
+    /// passages pP and 2pP of each rotor).
+    pub harmonics: String,
     /// The parameters the detuning varies.
     pub vary: Vec<DesignParameter>,
+    /// The bounds edited (any other varied parameter's: the map's range or its default span).
+    pub bounds: Vec<Bound>,
     #[serde(skip)]
     pub computed: Computed,
 }
@@ -105,10 +115,12 @@ impl Default for DesignMapView {
             resolution: 200,
             colouring: Colouring::Margin,
             target: 10.0,
+            harmonics: String::new(),
             vary: vec![
                 DesignParameter::FuselageFrequency,
                 DesignParameter::EngineFrequency,
             ],
+            bounds: Vec::new(),
             computed: Computed::default(),
         }
     }
@@ -180,6 +192,16 @@ impl DesignMapView {
         let y = self.axis(self.y, self.y_range, &design);
         let mut settings =
             MapSettings::blade_passages(inputs.helicopter, MARGIN_BAND, MAP_BAND_POINTS);
+        match parse_harmonics(&self.harmonics) {
+            Ok(Some(harmonics)) => settings.harmonics = harmonics,
+            Ok(None) => {}
+            // A bad entry keeps the last good map's harmonics (it is named under the field).
+            Err(_) => {
+                if let Some(job) = &self.computed.job {
+                    settings.harmonics.clone_from(&job.settings.harmonics);
+                }
+            }
+        }
         settings.response.case = inputs.state.case;
         settings.response.hub_forces = inputs.state.hub_forces;
         // The amplitude costs a whole solve a cell: only when it colours the map.
@@ -187,7 +209,10 @@ impl DesignMapView {
         self.restart_if_changed(inputs, &design, x, y, settings);
         self.advance(ui);
         let mut actions = self.map_ui(ui, inputs, &design);
+        // What is drawn below the plot, measured for the next frame's plot height.
+        let top = ui.cursor().top();
         actions.extend(self.detune_ui(ui, inputs, &design));
+        self.computed.below = ui.cursor().top() - top;
         actions
     }
 
@@ -222,6 +247,22 @@ impl DesignMapView {
                 }
             });
         }
+        ui.horizontal_wrapped(|ui| {
+            ui.label("harmonics nP:");
+            let field = ui.add(
+                egui::TextEdit::singleline(&mut self.harmonics)
+                    .hint_text("pP, 2pP")
+                    .desired_width(80.0),
+            );
+            let text = &self.harmonics;
+            field.widget_info(|| egui::WidgetInfo {
+                label: Some(HARMONICS.to_owned()),
+                ..egui::WidgetInfo::text_edit(true, text, text, "pP, 2pP")
+            });
+            if let Err(e) = parse_harmonics(&self.harmonics) {
+                ui.label(RichText::new(format!("{e}")).color(ui.visuals().error_fg_color));
+            }
+        });
         ui.horizontal_wrapped(|ui| {
             ui.radio_value(&mut self.colouring, Colouring::Margin, "margin");
             ui.radio_value(
@@ -344,7 +385,7 @@ impl DesignMapView {
             .allow_drag(false)
             .allow_zoom(false)
             .allow_scroll(false)
-            .height((ui.available_height() - 120.0).max(160.0))
+            .height((ui.available_height() - self.computed.below - 40.0).max(160.0))
             .show(ui, |plot| {
                 let centre = PlotPoint::new(0.5 * (x.from + x.to), 0.5 * (y.from + y.to));
                 let size = egui::vec2((x.to - x.from) as f32, (y.to - y.from) as f32);
@@ -481,98 +522,5 @@ impl DesignMapView {
                 ui.label(RichText::new(format!("computed in {ms:.0} ms")).weak());
             }
         });
-    }
-
-    /// The detuning's controls: the parameters varied, the target, Find, Apply and Undo.
-    fn detune_ui(&mut self, ui: &mut Ui, inputs: Inputs<'_>, design: &Design) -> Vec<Action> {
-        let mut actions = Vec::new();
-        ui.horizontal_wrapped(|ui| {
-            ui.label("vary:");
-            for p in DesignParameter::ALL {
-                let mut on = self.vary.contains(&p);
-                if ui.checkbox(&mut on, p.name()).changed() {
-                    self.vary.retain(|q| *q != p);
-                    if on {
-                        self.vary.push(p);
-                    }
-                }
-            }
-        });
-        ui.horizontal_wrapped(|ui| {
-            ui.label(TARGET);
-            let target = ui.add(
-                egui::DragValue::new(&mut self.target)
-                    .range(0.1..=50.0)
-                    .speed(0.1)
-                    .suffix(" %"),
-            );
-            target.widget_info(|| egui::WidgetInfo {
-                label: Some(TARGET.to_owned()),
-                ..egui::WidgetInfo::drag_value(true, self.target)
-            });
-            let find = ui.button(FIND).on_hover_text(FIND_HOVER);
-            layout::record(ui.ctx(), "map.find", find.rect);
-            if find.clicked() {
-                self.find(inputs, design);
-            }
-            if let Some((bounds, found, _)) = &self.computed.detuned
-                && found.found
-                && ui.button(APPLY).clicked()
-            {
-                let applied = bounds
-                    .iter()
-                    .zip(&found.values)
-                    .fold(design.clone(), |d, (b, v)| d.with(b.parameter, *v));
-                self.computed.undo = Some(design.clone());
-                actions.extend(design_actions(inputs, &applied));
-            }
-            if let Some(before) = &self.computed.undo
-                && ui.button(UNDO).clicked()
-            {
-                actions.extend(design_actions(inputs, before));
-                self.computed.undo = None;
-            }
-        });
-        if let Some((bounds, found, _)) = &self.computed.detuned {
-            ui.label(detuned_text(bounds, found, self.target));
-        }
-        actions
-    }
-
-    /// Runs the detuning from today's design over the ticked parameters.
-    fn find(&mut self, inputs: Inputs<'_>, design: &Design) {
-        let bounds: Vec<Bound> = self
-            .vary
-            .iter()
-            .map(|&parameter| {
-                let range = if parameter == self.x {
-                    self.x_range
-                } else if parameter == self.y {
-                    self.y_range
-                } else {
-                    None
-                };
-                let (low, high) =
-                    range.unwrap_or_else(|| parameter.default_span(design.value(parameter)));
-                Bound {
-                    parameter,
-                    low,
-                    high,
-                }
-            })
-            .collect();
-        let Some(settings) = self.computed.job.as_ref().map(|job| job.settings.clone()) else {
-            return;
-        };
-        let start: Vec<f64> = bounds.iter().map(|b| design.value(b.parameter)).collect();
-        let helicopter = inputs.helicopter;
-        let margin = |v: &[f64]| design.margin_with(helicopter, &bounds, v, &settings);
-        match nearest_with_margin(&start, &bounds, self.target, margin) {
-            Ok(found) => {
-                self.computed.detuned = Some((bounds, found, design.clone()));
-                self.computed.message = None;
-            }
-            Err(e) => self.computed.message = Some(format!("Not found: {e}")),
-        }
     }
 }

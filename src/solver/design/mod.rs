@@ -11,6 +11,7 @@ use super::campbell::{BandSpeeds, band_margin};
 use super::response::{ResponseSettings, response_at};
 use super::{Condition, Helicopter, Parameters, SolveError, elastic_frequencies, solve};
 use crate::model::{FieldError, ModelError, ModelFile};
+use crate::ranges::MAX_HARMONIC;
 
 mod job;
 
@@ -245,14 +246,45 @@ impl MapSettings {
                 format!("must be within [2, 101], got {}", self.band_points),
             );
         }
-        if self.harmonics.is_empty() || self.harmonics.contains(&0) {
+        if self.harmonics.is_empty()
+            || self
+                .harmonics
+                .iter()
+                .any(|n| !(1..=MAX_HARMONIC).contains(n))
+        {
             return bad(
                 "harmonics",
-                format!("must be positive integers, got {:?}", self.harmonics),
+                format!(
+                    "must be integers within [1, {MAX_HARMONIC}], got {:?}",
+                    self.harmonics
+                ),
             );
         }
         Ok(())
     }
+}
+
+/// The harmonics typed as "3, 6" or "3P 6P" (commas or spaces between; empty: none given,
+/// so the caller's default), sorted and each once.
+pub fn parse_harmonics(text: &str) -> Result<Option<Vec<u32>>, FieldError> {
+    let words = text.split(|c: char| c == ',' || c.is_whitespace());
+    let mut harmonics = Vec::new();
+    for word in words.filter(|w| !w.is_empty()) {
+        let number = word.strip_suffix(['P', 'p']).unwrap_or(word);
+        match number.parse::<u32>() {
+            Ok(n) if (1..=MAX_HARMONIC).contains(&n) => harmonics.push(n),
+            _ => {
+                let quoted: String = word.chars().take(12).collect();
+                return Err(FieldError {
+                    field: "harmonics".into(),
+                    message: format!("must be integers within [1, {MAX_HARMONIC}], got {quoted:?}"),
+                });
+            }
+        }
+    }
+    harmonics.sort_unstable();
+    harmonics.dedup();
+    Ok((!harmonics.is_empty()).then_some(harmonics))
 }
 
 /// One design's margin: the smallest distance of any elastic mode from any of the harmonics
@@ -502,6 +534,23 @@ impl Grid {
             }
         }
         evaluate(scratch, &parameters, settings).map_err(|e| e.to_string())
+    }
+
+    /// Every cell, on every core (rayon; each thread patches its own copy of `base`).
+    #[cfg(not(target_arch = "wasm32"))]
+    pub fn evaluate_all(
+        &self,
+        base: &Helicopter,
+        settings: &MapSettings,
+    ) -> Result<Vec<Cell>, String> {
+        use rayon::prelude::*;
+        (0..self.len())
+            .into_par_iter()
+            .map_init(
+                || base.clone(),
+                |scratch, i| self.evaluate_with(scratch, settings, i),
+            )
+            .collect()
     }
 }
 
