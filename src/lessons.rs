@@ -31,6 +31,10 @@ pub struct Step {
     pub title: String,
     /// What is happening and why, two or three sentences.
     pub text: String,
+    /// The text shortened for the projector view, at most [`BRIEF_CHARS`] characters (left
+    /// out: the text).
+    #[serde(default)]
+    pub brief: Option<String>,
     /// What to look at.
     pub look: String,
     /// The panels the step points at: the app frames them, and a narrow screen or the
@@ -229,9 +233,23 @@ impl Lesson {
         if lesson.steps.is_empty() {
             return Err(format!("lesson {:?} has no steps", lesson.name));
         }
+        for (k, step) in lesson.steps.iter().enumerate() {
+            if let Some(brief) = &step.brief
+                && brief.chars().count() > BRIEF_CHARS
+            {
+                return Err(format!(
+                    "step[{k}].brief: at most {BRIEF_CHARS} characters (it is the projector \
+                     view's), got {}",
+                    brief.chars().count()
+                ));
+            }
+        }
         Ok(lesson)
     }
 }
+
+/// The longest brief: two lines of the projector view's band at 1024 × 768.
+pub const BRIEF_CHARS: usize = 170;
 
 /// The shipped lessons.
 pub const SHIPPED: [&str; 2] = [

@@ -1591,3 +1591,127 @@ fn the_design_map_takes_its_axes_harmonics_and_bounds() {
     harness.run_steps(2);
     assert!(harness.state().views.lower.design_map.bounds.is_empty());
 }
+
+/// The app restored from `fragment` in a screen of `size` points, after its first frames.
+fn harness_from(fragment: &str, size: [f32; 2]) -> Harness<'static, TandemApp> {
+    let app = TandemApp::restore(Some(fragment), None).expect("starts");
+    let mut harness = Harness::builder()
+        .with_size(size)
+        .with_context_setup(tandem::app::install_fonts)
+        .build_ui_state(|ui, app: &mut TandemApp| app.ui(ui), app);
+    harness.run();
+    harness
+}
+
+/// The lesson's band and the panels it points at, this frame: the band and each highlighted
+/// panel inside the screen, and no highlighted panel under the band.
+fn assert_lesson_covers_nothing(harness: &Harness<'_, TandemApp>, what: &str) {
+    let rects = tandem::app::layout::rects(&harness.ctx);
+    let screen = harness.ctx.content_rect().expand(0.5);
+    let lesson = rects.get("lesson").expect("the lesson's band");
+    assert!(
+        screen.contains_rect(lesson),
+        "{what}: band {lesson:?} in {screen:?}"
+    );
+    let highlights: Vec<(&str, egui::Rect)> =
+        ["controls", "campbell", "mode_shape", "response", "lower"]
+            .into_iter()
+            .filter_map(|p| Some((p, rects.get(&format!("highlight.{p}"))?)))
+            .collect();
+    for (panel, rect) in highlights {
+        assert!(
+            screen.contains_rect(rect),
+            "{what}: {panel} {rect:?} in {screen:?}"
+        );
+        let overlap = rect.intersect(lesson);
+        assert!(
+            overlap.width() <= 0.5 || overlap.height() <= 0.5,
+            "{what}: the band {lesson:?} covers {panel} {rect:?}"
+        );
+        // A plot keeps room to be read (the sliders' bar is its own height).
+        assert!(
+            panel == "controls" || rect.height() >= 150.0,
+            "{what}: {panel} squeezed to {rect:?}"
+        );
+    }
+}
+
+/// At every size, in the normal and the projector view, at every step of every shipped
+/// lesson, the docked band covers no panel the step points at, and each lies on the screen.
+#[test]
+fn the_lesson_never_covers_what_it_points_at() {
+    use egui::Key;
+    let sizes = [
+        [1024.0, 768.0],
+        [1366.0, 768.0],
+        [1920.0, 1080.0],
+        [2560.0, 1440.0],
+        [390.0, 844.0],
+        [768.0, 1024.0],
+    ];
+    for name in tandem::lessons::NAMES {
+        let steps = tandem::lessons::find(name).expect("shipped").steps.len();
+        for size in sizes {
+            for projector in [false, true] {
+                let mut harness = harness_from(&format!("#lesson={name}"), size);
+                if projector {
+                    harness.key_press(Key::P);
+                    harness.run();
+                }
+                for step in 1..=steps {
+                    let what = format!("{name} step {step} at {size:?}, projector {projector}");
+                    assert_eq!(harness.state().lesson_step(), Some((name, step)), "{what}");
+                    assert_lesson_covers_nothing(&harness, &what);
+                    // The answer, shown, takes the brief's place or its column.
+                    harness.key_press(Key::A);
+                    harness.run();
+                    assert_lesson_covers_nothing(&harness, &format!("{what}, answered"));
+                    harness.key_press(Key::N);
+                    harness.run();
+                }
+            }
+        }
+    }
+}
+
+/// The projector view at 1024 × 768 with a lesson: the header one row; with the band hidden
+/// to its title line the two plots take at least 60 % of the screen, and "Show" brings the
+/// band back.
+#[test]
+fn the_projector_view_gives_the_plots_the_screen_when_the_lesson_is_hidden() {
+    use egui::Key;
+    let mut harness = harness_from("#lesson=tn3849&step=3", [1024.0, 768.0]);
+    harness.key_press(Key::P);
+    harness.run();
+    let height = |harness: &Harness<'_, TandemApp>, name: &str| {
+        tandem::app::layout::rects(&harness.ctx)
+            .get(name)
+            .unwrap_or_else(|| panic!("{name} recorded"))
+            .height()
+    };
+    let spacing = harness.ctx.style_of(harness.ctx.theme()).spacing.clone();
+    let row = spacing.interact_size.y + spacing.item_spacing.y;
+    assert!(
+        height(&harness, "tabs") < 1.5 * row,
+        "the header is one row"
+    );
+    let open = height(&harness, "lesson");
+    harness.get_by_label(tandem::app::lesson::HIDE).click();
+    harness.run();
+    let hidden = height(&harness, "lesson");
+    assert!(hidden < 1.5 * row && hidden < open, "{hidden} < {open}");
+    let rects = tandem::app::layout::rects(&harness.ctx);
+    let screen = harness.ctx.content_rect().area();
+    let plots: f32 = ["campbell", "mode_shape"]
+        .iter()
+        .map(|p| rects.get(p).expect("shown").area())
+        .sum();
+    assert!(
+        plots >= 0.6 * screen,
+        "plots {:.0} % of the screen",
+        100.0 * plots / screen
+    );
+    harness.get_by_label(tandem::app::lesson::SHOW).click();
+    harness.run();
+    assert_eq!(height(&harness, "lesson"), open);
+}

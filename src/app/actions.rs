@@ -75,6 +75,11 @@ impl TandemApp {
             Action::LessonStep(step) => self.go_to_lesson_step(step),
             Action::ShowAnswer => self.show_answer(),
             Action::CloseLesson => self.shell.lesson = None,
+            Action::CollapseLesson(collapsed) => {
+                if let Some(lesson) = &mut self.shell.lesson {
+                    lesson.collapsed = collapsed;
+                }
+            }
             Action::CopyLink => return Some(PlatformAction::CopyLink),
             Action::ImportModel => return Some(PlatformAction::ImportModel),
             Action::ImportStructureExample => return Some(PlatformAction::ImportStructureExample),

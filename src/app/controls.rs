@@ -228,19 +228,22 @@ pub fn compact_sliders_ui(
     let structural = analysis.is_some_and(from_structure);
     let mut parameters = state.parameters;
     let units = state.units;
-    ui.columns(2, |columns| {
+    // Two columns of two sliders, one column of four on a narrow screen.
+    let count = if ui.available_width() >= 500.0 { 2 } else { 1 };
+    let column = |k: usize| k * count / 4;
+    ui.columns(count, |columns| {
         for column in columns.iter_mut() {
             // Room for the number field and the label beside the rail.
             column.spacing_mut().slider_width = (column.available_width() - 190.0).max(60.0);
         }
-        rotor_speed_ui(&mut columns[0], units, &mut parameters);
-        given_only_ui(&mut columns[0], structural, |ui| {
+        rotor_speed_ui(&mut columns[column(0)], units, &mut parameters);
+        given_only_ui(&mut columns[column(1)], structural, |ui| {
             fuselage_ui(ui, units, &mut parameters);
         });
-        given_only_ui(&mut columns[1], structural, |ui| {
+        given_only_ui(&mut columns[column(2)], structural, |ui| {
             southwell_ui(ui, &mut parameters);
         });
-        damping_ui(&mut columns[1], &mut parameters);
+        damping_ui(&mut columns[column(3)], &mut parameters);
     });
     if parameters == state.parameters {
         Vec::new()

@@ -1,4 +1,4 @@
-//! The lesson window: a shipped lesson's steps one at a time. Entering a step sets its sliders,
+//! The lesson's band, docked beside the panels: a shipped lesson's steps one at a time. Entering a step sets its sliders,
 //! load case and mode; the answer is revealed on demand with the model's check of the step's
 //! claims.
 
@@ -11,8 +11,6 @@ use crate::lessons::{self, Checked, Lesson, Look};
 use crate::model::ModelFile;
 use crate::solver::{Helicopter, Parameters};
 
-/// Title prefix of the window (the tests find it by it).
-pub const TITLE: &str = "Lesson";
 
 /// A lesson being followed.
 #[derive(Debug, Clone)]
@@ -22,6 +20,8 @@ pub struct LessonState {
     pub step: usize,
     /// The answer of the current step is shown, with the claims' checks.
     pub answer: Option<Vec<Checked>>,
+    /// The band shows its title line alone.
+    pub collapsed: bool,
 }
 
 impl LessonState {
@@ -33,6 +33,7 @@ impl LessonState {
             lesson,
             step,
             answer: None,
+            collapsed: false,
         })
     }
 
@@ -114,72 +115,116 @@ pub fn highlight_ui(ui: &Ui, panels: &[Panel]) {
     }
 }
 
-/// The window, and what its buttons ask for.
-pub fn lesson_window(ctx: &egui::Context, lesson: &LessonState) -> Vec<Action> {
+/// The lesson's band, docked under the panels (beside the controls on a wide screen, above
+/// the sliders in the projector view): the panels shrink, none is covered. Its title line with
+/// Back, Next, Hide and Close; unless hidden, the step's text and what to look at beside (or,
+/// on a narrow band, above) the question and its answer; in the projector view the step's
+/// brief, then the answer in its place. Recorded as `lesson`.
+pub fn lesson_panel_ui(ui: &mut Ui, lesson: &LessonState, projector: bool) -> Vec<Action> {
     let mut actions = Vec::new();
-    let mut open = true;
-    let count = lesson.lesson.steps.len();
-    let Some(step) = lesson.lesson.steps.get(lesson.step).cloned() else {
+    let Some(step) = lesson.lesson.steps.get(lesson.step) else {
         return vec![Action::CloseLesson];
     };
-    egui::Window::new(format!("{TITLE}: {}", lesson.lesson.title))
-        .id(egui::Id::unique("lesson"))
-        .open(&mut open)
-        .default_width(420.0)
-        .default_pos([320.0, 420.0])
-        .show(ctx, |ui: &mut Ui| {
+    let panel = egui::Panel::bottom("lesson")
+        .resizable(false)
+        .show(ui, |ui| {
+            title_line_ui(ui, lesson, &step.title, &mut actions);
+            if lesson.collapsed {
+                return;
+            }
+            if projector {
+                // The brief and the question; once asked for, the answer in their place.
+                if lesson.answer.is_none() {
+                    ui.label(step.brief.as_deref().unwrap_or(&step.text));
+                }
+                question_ui(ui, lesson, step, &mut actions);
+            } else if ui.available_width() >= TWO_COLUMNS {
+                ui.columns(2, |columns| {
+                    text_ui(&mut columns[0], step);
+                    question_ui(&mut columns[1], lesson, step, &mut actions);
+                });
+            } else {
+                text_ui(ui, step);
+                question_ui(ui, lesson, step, &mut actions);
+            }
+        });
+    layout::record(ui.ctx(), "lesson", panel.response.rect);
+    actions
+}
+
+/// The band is split in two columns from this width (points).
+const TWO_COLUMNS: f32 = 520.0;
+
+/// "Step 3 of 9: title" (the lesson's title on hover), then Back, Next, Hide (or Show) and Close at the right.
+fn title_line_ui(ui: &mut Ui, lesson: &LessonState, title: &str, actions: &mut Vec<Action>) {
+    let count = lesson.lesson.steps.len();
+    egui::containers::Sides::new().shrink_left().wrap().show(
+        ui,
+        |ui| {
+            let title = format!("Step {} of {count}: {title}", lesson.step + 1);
+            ui.label(RichText::new(title).strong())
+                .on_hover_text(&lesson.lesson.title);
+        },
+        |ui| {
+            if ui.small_button("Close").clicked() {
+                actions.push(Action::CloseLesson);
+            }
+            let (label, hover) = if lesson.collapsed {
+                (SHOW, "Show the step's text and question")
+            } else {
+                (
+                    HIDE,
+                    "The lesson's title line alone: the plots take the space",
+                )
+            };
+            if ui.small_button(label).on_hover_text(hover).clicked() {
+                actions.push(Action::CollapseLesson(!lesson.collapsed));
+            }
+            let next = egui::Button::new("Next (N)").small();
+            if ui.add_enabled(lesson.step + 1 < count, next).clicked() {
+                actions.push(Action::LessonStep(lesson.step + 1));
+            }
+            let back = egui::Button::new("Back (B)").small();
+            if ui.add_enabled(lesson.step > 0, back).clicked() {
+                actions.push(Action::LessonStep(lesson.step - 1));
+            }
+        },
+    );
+}
+
+/// The labels of the band's Hide and Show buttons.
+pub const HIDE: &str = "Hide";
+pub const SHOW: &str = "Show";
+
+/// What is happening, and what to look at.
+fn text_ui(ui: &mut Ui, step: &lessons::Step) {
+    ui.label(&step.text);
+    ui.label(RichText::new(format!("Look at: {}", step.look)).italics());
+}
+
+/// The question; the answer on demand, with the model's check of the step's claims.
+fn question_ui(ui: &mut Ui, lesson: &LessonState, step: &lessons::Step, actions: &mut Vec<Action>) {
+    ui.label(RichText::new(&step.question).strong());
+    match &lesson.answer {
+        None => {
+            if ui.button("Show the answer").clicked() {
+                actions.push(Action::ShowAnswer);
+            }
+        }
+        Some(checks) => {
+            ui.label(&step.answer);
+            let holding = checks.iter().filter(|c| c.holds).count();
+            let details: Vec<&str> = checks.iter().map(|c| c.detail.as_str()).collect();
             ui.label(
                 RichText::new(format!(
-                    "Step {} of {count}: {}",
-                    lesson.step + 1,
-                    step.title
+                    "Checked against the model now: {holding} of {} claims hold.",
+                    checks.len()
                 ))
-                .strong(),
-            );
-            ui.label(&step.text);
-            ui.label(RichText::new(format!("Look at: {}", step.look)).italics());
-            ui.separator();
-            ui.label(RichText::new(&step.question).strong());
-            match &lesson.answer {
-                None => {
-                    if ui.button("Show the answer").clicked() {
-                        actions.push(Action::ShowAnswer);
-                    }
-                }
-                Some(checks) => {
-                    ui.label(&step.answer);
-                    let holding = checks.iter().filter(|c| c.holds).count();
-                    let details: Vec<&str> = checks.iter().map(|c| c.detail.as_str()).collect();
-                    ui.label(
-                        RichText::new(format!(
-                            "Checked against the model now: {holding} of {} claims hold.",
-                            checks.len()
-                        ))
-                        .weak(),
-                    )
-                    .on_hover_text(details.join("\n"));
-                }
-            }
-            ui.separator();
-            ui.horizontal(|ui| {
-                if ui
-                    .add_enabled(lesson.step > 0, egui::Button::new("Back (B)"))
-                    .clicked()
-                {
-                    actions.push(Action::LessonStep(lesson.step - 1));
-                }
-                if ui
-                    .add_enabled(lesson.step + 1 < count, egui::Button::new("Next (N)"))
-                    .clicked()
-                {
-                    actions.push(Action::LessonStep(lesson.step + 1));
-                }
-            });
-        });
-    if !open {
-        actions.push(Action::CloseLesson);
+                .weak(),
+            )
+            .on_hover_text(details.join("\n"));
+        }
     }
-    actions
 }
 
 /// The claims of the current step, checked on `helicopter`.

@@ -31,7 +31,7 @@ mod editor;
 mod export;
 pub mod keys;
 pub mod layout;
-mod lesson;
+pub mod lesson;
 mod lower;
 mod machine;
 mod mode_list;
@@ -321,23 +321,32 @@ impl TandemApp {
         } else {
             Arrangement::Wide
         };
+        // The chrome, then the lesson's band docked in what is left, before the panels.
         let mut actions = match arrangement {
-            Arrangement::Projector => self.presentation_chrome_ui(ui),
+            Arrangement::Projector => {
+                let mut actions = self.presentation_chrome_ui(ui);
+                actions.extend(self.keys_and_lesson_ui(ui));
+                actions
+            }
             Arrangement::Narrow => {
                 self.tabs_ui(ui);
+                let mut actions = self.keys_and_lesson_ui(ui);
                 if self.views.narrow == Panel::Controls {
-                    egui::CentralPanel::default()
-                        .show(ui, |ui| self.controls_panel_ui(ui, true))
-                        .inner
-                } else {
-                    Vec::new()
+                    actions.extend(
+                        egui::CentralPanel::default()
+                            .show(ui, |ui| self.controls_panel_ui(ui, true))
+                            .inner,
+                    );
                 }
+                actions
             }
             Arrangement::Wide => {
-                egui::Panel::left("controls")
+                let mut actions = egui::Panel::left("controls")
                     .exact_size(CONTROLS_WIDTH)
                     .show(ui, |ui| self.controls_panel_ui(ui, false))
-                    .inner
+                    .inner;
+                actions.extend(self.keys_and_lesson_ui(ui));
+                actions
             }
         };
         if arrangement != Arrangement::Projector {
@@ -348,7 +357,6 @@ impl TandemApp {
                 &self.document.helicopter,
             ));
         }
-        actions.extend(self.keys_and_lesson_ui(&ctx));
         self.apply(actions, &ctx);
         self.recompute_if_needed();
         let shown = self.shown_panels(arrangement);
@@ -397,7 +405,7 @@ impl TandemApp {
             ctx.set_theme(theme);
         }
         let factor = if self.views.presentation {
-            PRESENTATION_ZOOM
+            style::presentation_zoom(ctx)
         } else {
             style::screen_zoom(ctx)
         };
@@ -440,7 +448,11 @@ impl TandemApp {
                             }
                         });
                 }
-                if ui.button("Leave the projector view (P)").clicked() {
+                if ui
+                    .button("Leave (P)")
+                    .on_hover_text("Leave the projector view")
+                    .clicked()
+                {
                     actions.push(Action::TogglePresentation);
                 }
             });
@@ -455,22 +467,25 @@ impl TandemApp {
         actions
     }
 
-    /// The keys pressed, the list of keys and the lesson window.
-    fn keys_and_lesson_ui(&mut self, ctx: &egui::Context) -> Vec<Action> {
+    /// The keys pressed, the list of keys and the lesson's band (docked under the space the
+    /// panels share).
+    fn keys_and_lesson_ui(&mut self, ui: &mut Ui) -> Vec<Action> {
+        let ctx = ui.ctx().clone();
         let steps = self
             .shell
             .lesson
             .as_ref()
             .map(|l| (l.step, l.lesson.steps.len()));
         let mut actions = keys::key_actions(
-            ctx,
+            &ctx,
             self.compute.analysis.as_ref(),
             self.state.selected_mode,
             steps,
         );
-        keys::keys_window(ctx, &mut self.shell.keys_open);
+        keys::keys_window(&ctx, &mut self.shell.keys_open);
         if let Some(lesson) = &self.shell.lesson {
-            actions.extend(lesson::lesson_window(ctx, lesson));
+            let projector = self.views.presentation;
+            actions.extend(lesson::lesson_panel_ui(ui, lesson, projector));
         }
         actions
     }

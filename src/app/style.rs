@@ -3,6 +3,7 @@
 use egui::Color32;
 use egui_plot::LineStyle;
 
+use super::state::PRESENTATION_ZOOM;
 use crate::solver::sweep::TrackedCurve;
 
 use crate::units::FrequencyUnit;
@@ -252,6 +253,15 @@ pub fn key_ui<S: AsRef<str>>(ui: &mut egui::Ui, entries: &[(Sample, S)]) {
 pub fn screen_zoom(ctx: &egui::Context) -> f32 {
     let unzoomed = ctx.content_rect().width() * ctx.zoom_factor();
     ((unzoomed / SCREEN_ZOOM_FROM).clamp(1.0, 1.5) * 20.0).floor() / 20.0
+}
+
+/// The projector view's zoom: [`PRESENTATION_ZOOM`] on a screen of 1024 × 768 or more; a smaller
+/// screen (a phone, a tablet upright) gets as much as fits the view laid out for 1024 × 768, at
+/// least 1 (in steps of 1/20).
+pub fn presentation_zoom(ctx: &egui::Context) -> f32 {
+    let unzoomed = ctx.content_rect().size() * ctx.zoom_factor();
+    let fits = (unzoomed.x / 1024.0).min(unzoomed.y / 768.0) * PRESENTATION_ZOOM;
+    ((fits.clamp(1.0, PRESENTATION_ZOOM) * 20.0 + 1e-3).floor() / 20.0).min(PRESENTATION_ZOOM)
 }
 
 /// The width (pt at zoom 1) above which the type grows with the screen.

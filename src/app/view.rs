@@ -95,6 +95,8 @@ pub enum Action {
     /// Reveal the current step's answer.
     ShowAnswer,
     CloseLesson,
+    /// Show the lesson's band as its title line alone (true) or whole.
+    CollapseLesson(bool),
     SetTheme(Theme),
 }
 

@@ -414,6 +414,40 @@ try {
       if (i === 0) await lessonPage.screenshot({ path: join(out, 'lesson-step-1.png') });
     }
     check(`every lesson step opens and sets its values (${omegas.length} steps)`, omegas.length >= 8 && wrong.length === 0 && lessonErrors.length === 0, [...wrong, ...lessonErrors].join(' | '));
+    // The docked band covers no panel a step points at, at every size, in both views, at every
+    // step (stepped with N, back with B): each highlighted panel lies in the window, none
+    // under the band (#layout's `lesson`).
+    await loadedReadout(lessonPage, `${url}#lesson=tn3849&step=1`);
+    const covered = [];
+    const bandSizes = [[1024, 768], [1366, 768], [1920, 1080], [2560, 1440], [390, 844], [768, 1024]];
+    for (const [width, height] of bandSizes) {
+      await lessonPage.setViewportSize({ width, height });
+      await sleep(1000);
+      await lessonPage.focus('#tandem_canvas');
+      for (const projector of [false, true]) {
+        if (projector) await lessonPage.keyboard.press('p');
+        for (let step = 1; step <= omegas.length; step += 1) {
+          await sleep(400);
+          const layout = JSON.parse((await lessonPage.textContent('#layout')) || '{}');
+          const band = layout.lesson;
+          const where = `${width}×${height}${projector ? ' projector' : ''} step ${step}`;
+          if (!band) covered.push(`${where}: no band`);
+          for (const [name, r] of Object.entries(layout).filter(([n]) => n.startsWith('highlight.'))) {
+            const inside = r[0] >= -0.5 && r[1] >= -0.5 && r[0] + r[2] <= width + 0.5 && r[1] + r[3] <= height + 0.5;
+            if (!inside || (band && overlap(r, band))) covered.push(`${where}: ${name} ${JSON.stringify(r)} band ${JSON.stringify(band)}`);
+          }
+          if (projector && width === 1024 && step === 3) await lessonPage.screenshot({ path: join(out, 'lesson-projector-1024x768.png') });
+          if (!projector && width === 1366 && step === 8) await lessonPage.screenshot({ path: join(out, 'lesson-1366x768.png') });
+          if (step < omegas.length) await lessonPage.keyboard.press('n');
+        }
+        for (let step = omegas.length; step > 1; step -= 1) {
+          await lessonPage.keyboard.press('b');
+          await sleep(100);
+        }
+        if (projector) await lessonPage.keyboard.press('p');
+      }
+    }
+    check(`the lesson's band covers no highlighted panel (${bandSizes.length} sizes, both views, every step)`, covered.length === 0, covered.slice(0, 4).join(' | '));
     await lessonContext.close();
   }
 
