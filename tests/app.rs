@@ -1176,10 +1176,15 @@ fn the_n_mode_model_can_be_shown_in_every_plot() {
     assert!(!disabled(&harness));
 }
 
+/// A lesson followed to its end: each step sets its sliders and frames what it points at; the
+/// worked answer waits for an answer (A does nothing before); the model's answer, typed or
+/// picked, is judged right; then A shows the worked answer, its numbers the solver's. N and B
+/// step.
 #[test]
-fn the_lesson_can_be_followed_to_the_end_with_the_keyboard_alone() {
+fn the_lesson_can_be_followed_to_the_end_answering_each_question() {
     use egui::Key;
-    use tandem::lessons::Lesson;
+    use tandem::app::lesson::{CHECK, YOUR_ANSWER};
+    use tandem::lessons::{Expected, Lesson, render_step};
     let lesson = Lesson::from_toml(tandem::lessons::SHIPPED[0]).expect("the lesson");
     let mut harness = harness();
     harness.key_press(Key::L);
@@ -1217,9 +1222,34 @@ fn the_lesson_can_be_followed_to_the_end_with_the_keyboard_alone() {
             tandem::app::Motion::Mode
         };
         assert_eq!(app.views.mode_shape.motion, motion, "{}", step.title);
+        let shown = render_step(&preset(), step).expect("renders");
+        // Not before an answer.
         harness.key_press(Key::A);
         harness.run();
-        let _ = harness.get_by_label(&step.answer);
+        assert!(
+            harness.query_by_label(&shown.answer).is_none(),
+            "{}",
+            step.title
+        );
+        match shown.expected.as_ref().expect("a question") {
+            Expected::Number { value, .. } => {
+                harness.get_by_label(YOUR_ANSWER).click();
+                harness.run();
+                harness
+                    .get_by_label(YOUR_ANSWER)
+                    .type_text(&format!("{value:.4}"));
+                harness.run();
+                harness.get_by_label(CHECK).click();
+            }
+            Expected::Choice { options, right, .. } => {
+                harness.get_by_label(&options[*right]).click();
+            }
+        }
+        harness.run();
+        let _ = harness.get_by_label_contains("Right: ");
+        harness.key_press(Key::A);
+        harness.run();
+        let _ = harness.get_by_label(&shown.answer);
         let checked = format!(
             "Checked against the model now: {0} of {0} claims hold.",
             step.claims.len()
@@ -1232,12 +1262,53 @@ fn the_lesson_can_be_followed_to_the_end_with_the_keyboard_alone() {
         harness.state().lesson_step(),
         Some(("tn3849", lesson.steps.len()))
     );
+    let progress = &harness.state().views.lessons["tn3849"];
+    assert_eq!(progress.len(), lesson.steps.len());
+    assert!(progress.values().all(|a| a.right));
     harness.key_press(Key::B);
     harness.run();
     assert_eq!(
         harness.state().lesson_step(),
         Some(("tn3849", lesson.steps.len() - 1))
     );
+}
+
+/// A wrong answer is said wrong with the model's value, the step stays "not yet right" after
+/// leaving it and coming back (kept in the saved state), and Restart forgets the lesson's
+/// answers.
+#[test]
+fn a_wrong_answer_is_judged_kept_and_restart_clears_it() {
+    use egui::Key;
+    use tandem::app::lesson::{CHECK, YOUR_ANSWER};
+    let mut harness = harness_from("#lesson=tn3849&step=3", [1280.0, 800.0]);
+    harness.get_by_label(YOUR_ANSWER).click();
+    harness.run();
+    harness.get_by_label(YOUR_ANSWER).type_text("35 rad/s");
+    harness.run();
+    harness.get_by_label(CHECK).click();
+    harness.run();
+    let _ = harness.get_by_label_contains("Not quite: mode 5 reaches 3P at Ω = ");
+    let _ = harness.get_by_label_contains("rad/s; you said 35, ");
+    let attempt = harness.state().views.lessons["tn3849"][&2].clone();
+    assert_eq!(
+        (attempt.answer.as_str(), attempt.right),
+        ("35 rad/s", false)
+    );
+    let saved = harness.state().saved_state().expect("saves");
+    assert!(
+        saved.contains("35 rad/s"),
+        "the saved state keeps the answer"
+    );
+    harness.key_press(Key::N);
+    harness.run();
+    harness.key_press(Key::B);
+    harness.run();
+    let _ = harness.get_by_label_contains("(not yet right)");
+    let _ = harness.get_by_label_contains("Not quite: ");
+    harness.get_by_label("Restart").click();
+    harness.run();
+    assert_eq!(harness.state().lesson_step(), Some(("tn3849", 1)));
+    assert!(!harness.state().views.lessons.contains_key("tn3849"));
 }
 
 #[test]

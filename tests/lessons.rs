@@ -56,3 +56,147 @@ fn the_names_the_app_offers_are_the_shipped_lessons() {
         .collect();
     assert_eq!(names, tandem::lessons::NAMES);
 }
+
+/// Every step of every shipped lesson renders its numbers from the solver (no placeholder
+/// left; tests/app.rs draws every step, so a character the typeface lacks fails there), asks a
+/// question the solver answers, and its judge takes the model's answer as right and a wrong
+/// one as wrong.
+#[test]
+fn every_step_renders_its_numbers_and_judges_answers() {
+    use tandem::lessons::{Answer, Expected, judge, render_step};
+    for text in SHIPPED {
+        let lesson = Lesson::from_toml(text).expect("the lesson parses");
+        let preset = presets::find(&lesson.preset).expect("its preset exists");
+        let helicopter = Helicopter::from_toml(preset.toml).expect("preset");
+        for step in &lesson.steps {
+            let shown =
+                render_step(&helicopter, step).unwrap_or_else(|e| panic!("{}: {e}", step.title));
+            let words = [&shown.text, &shown.look, &shown.question, &shown.answer];
+            for words in words.into_iter().chain(shown.brief.as_ref()) {
+                assert!(
+                    !words.contains('{') && !words.contains('}'),
+                    "{}: {words}",
+                    step.title
+                );
+            }
+            let expected = shown
+                .expected
+                .unwrap_or_else(|| panic!("{}: no question to judge", step.title));
+            match &expected {
+                Expected::Number {
+                    value, tolerance, ..
+                } => {
+                    let right = judge(&expected, &Answer::Number(format!("{value}")));
+                    assert!(right.right, "{}: {}", step.title, right.says);
+                    let off = value * (1.0 + 2.0 * tolerance / 100.0);
+                    let wrong = judge(&expected, &Answer::Number(format!("{off} units")));
+                    assert!(
+                        !wrong.right && wrong.says.starts_with("Not quite"),
+                        "{}",
+                        wrong.says
+                    );
+                }
+                Expected::Choice { options, right, .. } => {
+                    assert!(
+                        judge(&expected, &Answer::Choice(*right)).right,
+                        "{}",
+                        step.title
+                    );
+                    let other = (right + 1) % options.len();
+                    assert!(
+                        !judge(&expected, &Answer::Choice(other)).right,
+                        "{}",
+                        step.title
+                    );
+                }
+            }
+        }
+    }
+}
+
+/// The numbers come from the solver: step 6's mode 4 at K = 7.2 is the solver's (86.05 rad/s,
+/// which the answer's prose once gave as 86.4), and a placeholder without its value, a bad
+/// format or an unmatched brace is named.
+#[test]
+fn a_steps_numbers_are_the_solvers() {
+    use std::collections::BTreeMap;
+    use tandem::lessons::{find, render, render_step};
+    let helicopter = Helicopter::from_toml(presets::TN3849.toml).expect("preset");
+    let lesson = find("tn3849").expect("shipped");
+    let step = &lesson.steps[5];
+    let p = tandem::solver::Parameters::of(&helicopter)
+        .with_rotor_speed(30.0)
+        .with_southwell(7.2);
+    let modes = tandem::solver::solve(&helicopter, &p).expect("solves");
+    let mode4 = modes
+        .elastic
+        .iter()
+        .find(|m| m.number == 4)
+        .expect("mode 4");
+    let shown = render_step(&helicopter, step).expect("renders");
+    assert!(
+        shown
+            .answer
+            .contains(&format!("to {:.2} rad/s", mode4.frequency)),
+        "{}",
+        shown.answer
+    );
+    let values = BTreeMap::from([("f".to_owned(), 0.000_145_5), ("g".to_owned(), 91.846)]);
+    assert_eq!(
+        render("{g} {g:.0} {f:e} {f} {{x}}", &values).unwrap(),
+        "91.8 92 1.5e-4 0.000146 {x}"
+    );
+    for (bad, said) in [
+        ("{h}", "no value named “h”"),
+        ("{g:%}", "the format “%”"),
+        ("{g", "without its `}`"),
+        ("g}", "without its `{`"),
+    ] {
+        let error = render(bad, &values).unwrap_err();
+        assert!(error.contains(said), "{bad}: {error}");
+    }
+}
+
+/// A lesson beyond the limits is refused with the step and field named, quoting at most 60
+/// characters of what it was given.
+#[test]
+fn bad_lessons_are_refused_by_step_and_field() {
+    let good = SHIPPED[0];
+    let long = "x".repeat(70_000);
+    for (text, said) in [
+        (
+            good.replacen("title = \"3.", &format!("title = \"{long}"), 1),
+            "step 3, title: at most 120",
+        ),
+        (
+            good.replacen("{p3:.0}", "{p4}", 1),
+            "step 3, text: no value named “p4”",
+        ),
+        (
+            good.replacen(
+                "quantity = \"crossing\"",
+                &format!("quantity = \"{long}\""),
+                1,
+            ),
+            "step 3: unknown variant",
+        ),
+        (
+            good.replacen("tolerance = 1.0", "tolerance = 0.0", 1),
+            "step 3, expect.tolerance",
+        ),
+        (
+            good.replacen("\n[[step]]\n", "\n[[step]]\nbogus = 1\n", 1),
+            "step 1: unknown field `bogus`",
+        ),
+    ] {
+        let error = Lesson::from_toml(&text).unwrap_err();
+        assert!(error.contains(said), "{error}");
+        assert!(
+            error.chars().count() < 500,
+            "{} characters",
+            error.chars().count()
+        );
+    }
+    let error = tandem::lessons::find(&long).unwrap_err();
+    assert!(error.chars().count() < 100, "{error}");
+}

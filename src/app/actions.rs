@@ -75,6 +75,13 @@ impl TandemApp {
             Action::LessonStep(step) => self.go_to_lesson_step(step),
             Action::ShowAnswer => self.show_answer(),
             Action::CloseLesson => self.shell.lesson = None,
+            Action::AnswerLesson(answer) => self.answer_lesson(&answer),
+            Action::RestartLesson => {
+                if let Some(lesson) = &self.shell.lesson {
+                    self.views.lessons.remove(&lesson.lesson.name);
+                }
+                self.go_to_lesson_step(0);
+            }
             Action::CollapseLesson(collapsed) => {
                 if let Some(lesson) = &mut self.shell.lesson {
                     lesson.collapsed = collapsed;
@@ -135,10 +142,32 @@ impl TandemApp {
         }
     }
 
-    /// Reveals the step's answer with the model's check of its claims.
+    /// Judges the student's answer, keeps it in the lesson's progress, shows the verdict.
+    fn answer_lesson(&mut self, answer: &crate::lessons::Answer) {
+        let Some(lesson) = &mut self.shell.lesson else {
+            return;
+        };
+        let Some(verdict) = lesson.judge(answer) else {
+            return;
+        };
+        let attempt = lesson.attempt(answer, &verdict);
+        self.views
+            .lessons
+            .entry(lesson.lesson.name.clone())
+            .or_default()
+            .insert(lesson.step, attempt);
+        lesson.verdict = Some(verdict);
+    }
+
+    /// Reveals the step's answer with the model's check of its claims (on the lesson's
+    /// preset), once the question is answered.
     fn show_answer(&mut self) {
-        if let Some(lesson) = &self.shell.lesson {
-            let checks = lesson::check_step(lesson, &self.document.helicopter);
+        if let Some(lesson) = &self.shell.lesson
+            && lesson.may_show_answer()
+        {
+            let preset = super::teaching::lesson_helicopter(lesson);
+            let helicopter = preset.as_ref().unwrap_or(&self.document.helicopter);
+            let checks = lesson::check_step(lesson, helicopter);
             if let Some(lesson) = &mut self.shell.lesson {
                 lesson.answer = Some(checks);
             }

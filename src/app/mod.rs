@@ -427,69 +427,6 @@ impl TandemApp {
         }
     }
 
-    /// The projector view's chrome: a bar to choose the two plots (or leave) and the sliders
-    /// along the bottom; `ui` draws the plots between them, side by side (stacked on an upright
-    /// screen).
-    fn presentation_chrome_ui(&mut self, ui: &mut Ui) -> Vec<Action> {
-        let ctx = ui.ctx().clone();
-        let mut actions = Vec::new();
-        let bar = egui::Panel::top("presentation_bar").show(ui, |ui| {
-            ui.horizontal_wrapped(|ui| {
-                ui.strong("Tandem");
-                for (label, chosen) in ["first plot", "second plot"]
-                    .into_iter()
-                    .zip(self.views.presented.iter_mut())
-                {
-                    egui::ComboBox::from_label(label)
-                        .selected_text(chosen.title())
-                        .show_ui(ui, |ui| {
-                            for panel in &Panel::ALL[1..] {
-                                ui.selectable_value(chosen, *panel, panel.title());
-                            }
-                        });
-                }
-                if ui
-                    .button("Leave (P)")
-                    .on_hover_text("Leave the projector view")
-                    .clicked()
-                {
-                    actions.push(Action::TogglePresentation);
-                }
-            });
-        });
-        layout::record(&ctx, "tabs", bar.response.rect);
-        let analysis = self.compute.analysis.as_ref();
-        let bottom = egui::Panel::bottom("presentation_sliders").show(ui, |ui| {
-            controls::compact_sliders_ui(ui, &self.state, analysis)
-        });
-        layout::record(&ctx, "controls", bottom.response.rect);
-        actions.extend(bottom.inner);
-        actions
-    }
-
-    /// The keys pressed, the list of keys and the lesson's band (docked under the space the
-    /// panels share).
-    fn keys_and_lesson_ui(&mut self, ui: &mut Ui) -> Vec<Action> {
-        let ctx = ui.ctx().clone();
-        let steps = self
-            .shell
-            .lesson
-            .as_ref()
-            .map(|l| (l.step, l.lesson.steps.len()));
-        let mut actions = keys::key_actions(
-            &ctx,
-            self.compute.analysis.as_ref(),
-            self.state.selected_mode,
-            steps,
-        );
-        keys::keys_window(&ctx, &mut self.shell.keys_open);
-        if let Some(lesson) = &self.shell.lesson {
-            let projector = self.views.presentation;
-            actions.extend(lesson::lesson_panel_ui(ui, lesson, projector));
-        }
-        actions
-    }
-
     /// The narrow screen's tabs, one per panel.
     fn tabs_ui(&mut self, ui: &mut Ui) {
         let tabs = egui::Panel::top("tabs").show(ui, |ui| {

@@ -1,13 +1,14 @@
-//! Following a lesson: its link, entering a step (its preset, its settings, the panels it
-//! points at brought into view), the frames around what it points at, and the controls'
-//! teaching buttons.
+//! Teaching: following a lesson (its link, entering a step — its preset, its settings, the
+//! panels it points at brought into view — its band and the frames around what it points at),
+//! the keys, the projector view's chrome and the controls' teaching buttons.
 
 use egui::Ui;
 
 use super::state::{Panel, Theme};
 use super::view::Action;
-use super::{TandemApp, lesson};
+use super::{TandemApp, controls, keys, layout, lesson};
 use crate::presets;
+use crate::solver::Helicopter;
 
 impl TandemApp {
     /// Opens a lesson's link, `lesson=NAME&step=N` (N from 1; the first step without it).
@@ -31,8 +32,20 @@ impl TandemApp {
         }
     }
 
-    /// Follows `lesson` from its current step: its preset's model, then the step's settings.
-    pub(super) fn enter_lesson(&mut self, lesson: lesson::LessonState) {
+    /// Follows `lesson` from its current step: its preset's model, then the step's settings;
+    /// the step rendered on the preset (its own absorber, if any, comes from its settings) with
+    /// the verdict on an answer given before.
+    pub(super) fn enter_lesson(&mut self, mut lesson: lesson::LessonState) {
+        let preset = lesson_helicopter(&lesson);
+        let attempt = self
+            .views
+            .lessons
+            .get(&lesson.lesson.name)
+            .and_then(|steps| steps.get(&lesson.step));
+        lesson.render(
+            preset.as_ref().unwrap_or(&self.document.helicopter),
+            attempt,
+        );
         if let Some(index) = presets::ALL
             .iter()
             .position(|p| p.name == lesson.lesson.preset)
@@ -72,12 +85,86 @@ impl TandemApp {
         self.views.presented = [first, second];
     }
 
+    /// The projector view's chrome: a bar to choose the two plots (or leave) and the sliders
+    /// along the bottom; `ui` draws the plots between them, side by side (stacked on an upright
+    /// screen).
+    pub(super) fn presentation_chrome_ui(&mut self, ui: &mut Ui) -> Vec<Action> {
+        let ctx = ui.ctx().clone();
+        let mut actions = Vec::new();
+        let bar = egui::Panel::top("presentation_bar").show(ui, |ui| {
+            ui.horizontal_wrapped(|ui| {
+                ui.strong("Tandem");
+                for (label, chosen) in ["first plot", "second plot"]
+                    .into_iter()
+                    .zip(self.views.presented.iter_mut())
+                {
+                    egui::ComboBox::from_label(label)
+                        .selected_text(chosen.title())
+                        .show_ui(ui, |ui| {
+                            for panel in &Panel::ALL[1..] {
+                                ui.selectable_value(chosen, *panel, panel.title());
+                            }
+                        });
+                }
+                if ui
+                    .button("Leave (P)")
+                    .on_hover_text("Leave the projector view")
+                    .clicked()
+                {
+                    actions.push(Action::TogglePresentation);
+                }
+            });
+        });
+        layout::record(&ctx, "tabs", bar.response.rect);
+        let analysis = self.compute.analysis.as_ref();
+        let bottom = egui::Panel::bottom("presentation_sliders").show(ui, |ui| {
+            controls::compact_sliders_ui(ui, &self.state, analysis)
+        });
+        layout::record(&ctx, "controls", bottom.response.rect);
+        actions.extend(bottom.inner);
+        actions
+    }
+
+    /// The keys pressed, the list of keys and the lesson's band (docked under the space the
+    /// panels share).
+    pub(super) fn keys_and_lesson_ui(&mut self, ui: &mut Ui) -> Vec<Action> {
+        let ctx = ui.ctx().clone();
+        let steps = self
+            .shell
+            .lesson
+            .as_ref()
+            .map(|l| (l.step, l.lesson.steps.len()));
+        let mut actions = keys::key_actions(
+            &ctx,
+            self.compute.analysis.as_ref(),
+            self.state.selected_mode,
+            steps,
+        );
+        keys::keys_window(&ctx, &mut self.shell.keys_open);
+        if let Some(lesson) = &mut self.shell.lesson {
+            let projector = self.views.presentation;
+            let attempt = self
+                .views
+                .lessons
+                .get(&lesson.lesson.name)
+                .and_then(|steps| steps.get(&lesson.step));
+            actions.extend(lesson::lesson_panel_ui(ui, lesson, attempt, projector));
+        }
+        actions
+    }
+
     /// The frames around what the lesson's step points at.
     pub(super) fn lesson_highlight_ui(&self, ui: &Ui) {
         if let Some(lesson) = &self.shell.lesson {
             lesson::highlight_ui(ui, &lesson.highlighted());
         }
     }
+}
+
+/// The model a lesson is about: its preset's (none if the preset is unknown or does not load).
+pub(super) fn lesson_helicopter(lesson: &lesson::LessonState) -> Option<Helicopter> {
+    let preset = presets::find(&lesson.lesson.preset)?;
+    Helicopter::from_toml(preset.toml).ok()
 }
 
 /// Keys, the lessons, the projector view and the theme.

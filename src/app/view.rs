@@ -97,6 +97,10 @@ pub enum Action {
     CloseLesson,
     /// Show the lesson's band as its title line alone (true) or whole.
     CollapseLesson(bool),
+    /// The student's answer to the lesson step's question.
+    AnswerLesson(crate::lessons::Answer),
+    /// Forget the lesson's answers and go back to its first step.
+    RestartLesson,
     SetTheme(Theme),
 }
 

@@ -4,6 +4,7 @@
 
 use serde::{Deserialize, Serialize};
 
+use super::lesson::{Progress, validate_progress};
 use super::lower::LowerView;
 use super::mode_shape::{AMPLITUDE_RANGE, ModeShapeView};
 use super::response::{FORCE_RANGE, ResponseView};
@@ -29,6 +30,9 @@ pub struct Views {
     pub presentation: bool,
     /// The two plots of the projector view.
     pub presented: [Panel; 2],
+    /// The answers given in each lesson, step by step ("Restart" clears a lesson's).
+    #[serde(default)]
+    pub lessons: Progress,
 }
 
 impl Default for Views {
@@ -42,6 +46,7 @@ impl Default for Views {
             zoom: 1.0,
             presentation: false,
             presented: [Panel::Campbell, Panel::ModeShape],
+            lessons: Progress::new(),
         }
     }
 }
@@ -71,6 +76,7 @@ impl Views {
                 "response.force: must be within [{low}, {high}] lb, got {force}"
             ));
         }
+        validate_progress(&self.lessons)?;
         if let Some(criterion) = self.response.criterion
             && !(criterion.is_finite() && criterion > 0.0)
         {

@@ -1,0 +1,199 @@
+//! The lesson's band, docked under the panels (beside the controls on a wide screen, above the
+//! sliders in the projector view, under the tab's panel on a phone): the panels shrink, none
+//! is covered. Its title line with Back, Next, Restart, Hide and Close; unless hidden, the
+//! step's text and what to look at beside (or, on a narrow band, above) the question, the
+//! student's answer and its verdict, then the worked answer; in the projector view the step's
+//! brief, then the answer in its place. Recorded as `lesson`.
+
+use egui::{RichText, Ui};
+
+use super::{Attempt, LessonState};
+use crate::app::layout;
+use crate::app::view::Action;
+use crate::lessons::{Answer, Expected, Rendered};
+
+/// The labels of the band's Hide and Show buttons, its answer field and its Check button.
+pub const HIDE: &str = "Hide";
+pub const SHOW: &str = "Show";
+pub const YOUR_ANSWER: &str = "your answer";
+pub const CHECK: &str = "Check";
+
+/// The band is split in two columns from this width (points).
+const TWO_COLUMNS: f32 = 520.0;
+
+/// The band, and what its buttons ask for. `attempt`: the current step's kept answer.
+pub fn lesson_panel_ui(
+    ui: &mut Ui,
+    lesson: &mut LessonState,
+    attempt: Option<&Attempt>,
+    projector: bool,
+) -> Vec<Action> {
+    let mut actions = Vec::new();
+    let panel = egui::Panel::bottom("lesson")
+        .resizable(false)
+        .show(ui, |ui| {
+            title_line_ui(ui, lesson, attempt, &mut actions);
+            if lesson.collapsed {
+                return;
+            }
+            let shown = match &lesson.shown {
+                Ok(shown) => shown.clone(),
+                Err(message) => {
+                    let said = format!("This step's numbers could not be evaluated: {message}");
+                    ui.label(RichText::new(said).color(ui.visuals().error_fg_color));
+                    return;
+                }
+            };
+            if projector {
+                // The brief and the question; once asked for, the answer in their place.
+                if lesson.answer.is_none() {
+                    ui.label(shown.brief.as_deref().unwrap_or(&shown.text));
+                }
+                question_ui(ui, lesson, &shown, &mut actions);
+            } else if ui.available_width() >= TWO_COLUMNS {
+                ui.columns(2, |columns| {
+                    text_ui(&mut columns[0], &shown);
+                    question_ui(&mut columns[1], lesson, &shown, &mut actions);
+                });
+            } else {
+                text_ui(ui, &shown);
+                question_ui(ui, lesson, &shown, &mut actions);
+            }
+        });
+    layout::record(ui.ctx(), "lesson", panel.response.rect);
+    actions
+}
+
+/// "Step 3 of 9: title" (the lesson's title on hover, and whether the step was answered
+/// right), then Back, Next, Restart, Hide (or Show) and Close at the right.
+fn title_line_ui(
+    ui: &mut Ui,
+    lesson: &LessonState,
+    attempt: Option<&Attempt>,
+    actions: &mut Vec<Action>,
+) {
+    let count = lesson.lesson.steps.len();
+    let title = lesson
+        .lesson
+        .steps
+        .get(lesson.step)
+        .map_or("", |s| s.title.as_str());
+    egui::containers::Sides::new().shrink_left().wrap().show(
+        ui,
+        |ui| {
+            let mut line = format!("Step {} of {count}: {title}", lesson.step + 1);
+            match attempt {
+                Some(Attempt { right: true, .. }) => line.push_str(" (answered right)"),
+                Some(_) => line.push_str(" (not yet right)"),
+                None => {}
+            }
+            ui.label(RichText::new(line).strong())
+                .on_hover_text(&lesson.lesson.title);
+        },
+        |ui| {
+            if ui.small_button("Close").clicked() {
+                actions.push(Action::CloseLesson);
+            }
+            let (label, hover) = if lesson.collapsed {
+                (SHOW, "Show the step's text and question")
+            } else {
+                (
+                    HIDE,
+                    "The lesson's title line alone: the plots take the space",
+                )
+            };
+            if ui.small_button(label).on_hover_text(hover).clicked() {
+                actions.push(Action::CollapseLesson(!lesson.collapsed));
+            }
+            let restart = ui
+                .small_button("Restart")
+                .on_hover_text("Forget this lesson's answers and go back to its first step");
+            if restart.clicked() {
+                actions.push(Action::RestartLesson);
+            }
+            let next = egui::Button::new("Next (N)").small();
+            if ui.add_enabled(lesson.step + 1 < count, next).clicked() {
+                actions.push(Action::LessonStep(lesson.step + 1));
+            }
+            let back = egui::Button::new("Back (B)").small();
+            if ui.add_enabled(lesson.step > 0, back).clicked() {
+                actions.push(Action::LessonStep(lesson.step - 1));
+            }
+        },
+    );
+}
+
+/// What is happening, and what to look at.
+fn text_ui(ui: &mut Ui, shown: &Rendered) {
+    ui.label(&shown.text);
+    ui.label(RichText::new(format!("Look at: {}", shown.look)).italics());
+}
+
+/// The question and the student's answer: a number typed and checked, or an option clicked;
+/// the verdict; then the worked answer on demand, with the model's check of the claims.
+fn question_ui(ui: &mut Ui, lesson: &mut LessonState, shown: &Rendered, actions: &mut Vec<Action>) {
+    ui.label(RichText::new(&shown.question).strong());
+    match &shown.expected {
+        Some(Expected::Number { unit, .. }) => {
+            ui.horizontal_wrapped(|ui| {
+                let typed = &mut lesson.typed;
+                let field = ui.add(
+                    egui::TextEdit::singleline(typed)
+                        .hint_text(format!("a number, {unit}"))
+                        .desired_width(110.0),
+                );
+                let text = typed.clone();
+                field.widget_info(|| egui::WidgetInfo {
+                    label: Some(YOUR_ANSWER.to_owned()),
+                    ..egui::WidgetInfo::text_edit(true, &text, &text, "")
+                });
+                ui.label(unit);
+                let entered = field.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter));
+                if ui.button(CHECK).clicked() || entered {
+                    actions.push(Action::AnswerLesson(Answer::Number(text)));
+                }
+            });
+        }
+        Some(Expected::Choice { options, .. }) => {
+            ui.horizontal_wrapped(|ui| {
+                for (k, option) in options.iter().enumerate() {
+                    if ui.button(option).clicked() {
+                        actions.push(Action::AnswerLesson(Answer::Choice(k)));
+                    }
+                }
+            });
+        }
+        None => {}
+    }
+    if let Some(verdict) = &lesson.verdict {
+        let text = RichText::new(&verdict.says);
+        ui.label(if verdict.right {
+            text.strong()
+        } else {
+            text.color(ui.visuals().warn_fg_color)
+        });
+    }
+    match &lesson.answer {
+        None if lesson.may_show_answer() => {
+            if ui.button("Show the answer (A)").clicked() {
+                actions.push(Action::ShowAnswer);
+            }
+        }
+        None => {
+            ui.label(RichText::new("Answer first: then the worked answer.").weak());
+        }
+        Some(checks) => {
+            ui.label(&shown.answer);
+            let holding = checks.iter().filter(|c| c.holds).count();
+            let details: Vec<&str> = checks.iter().map(|c| c.detail.as_str()).collect();
+            ui.label(
+                RichText::new(format!(
+                    "Checked against the model now: {holding} of {} claims hold.",
+                    checks.len()
+                ))
+                .weak(),
+            )
+            .on_hover_text(details.join("\n"));
+        }
+    }
+}
