@@ -1305,6 +1305,8 @@ fn a_wrong_answer_is_judged_kept_and_restart_clears_it() {
     harness.run();
     let _ = harness.get_by_label_contains("(not yet right)");
     let _ = harness.get_by_label_contains("Not quite: ");
+    harness.get_by_label(tandem::app::lesson::MORE).click();
+    harness.run();
     harness.get_by_label("Restart").click();
     harness.run();
     assert_eq!(harness.state().lesson_step(), Some(("tn3849", 1)));
@@ -1785,4 +1787,88 @@ fn the_projector_view_gives_the_plots_the_screen_when_the_lesson_is_hidden() {
     harness.get_by_label(tandem::app::lesson::SHOW).click();
     harness.run();
     assert_eq!(height(&harness, "lesson"), open);
+}
+
+/// A file dropped on the window, as the integration hands it over.
+#[derive(Debug)]
+struct Dropped {
+    path: std::path::PathBuf,
+    bytes: Vec<u8>,
+}
+
+impl egui::DroppedFile for Dropped {
+    fn path(&self) -> &std::path::Path {
+        &self.path
+    }
+    fn bytes(&self) -> Result<Vec<u8>, String> {
+        Ok(self.bytes.clone())
+    }
+}
+
+fn drop_file(harness: &mut Harness<'_, TandemApp>, name: &str, text: &str) {
+    let file = Dropped {
+        path: name.into(),
+        bytes: text.as_bytes().to_vec(),
+    };
+    harness
+        .input_mut()
+        .dropped_files
+        .push(std::sync::Arc::new(file));
+    harness.run();
+}
+
+/// A lecturer's own lesson: dropped on the page it opens, its claims checked against the model
+/// (one that the model does not bear out is said, naming the step and claim); "Share" makes a
+/// link that carries the lesson itself, and the link opens it at its step; a malformed file is
+/// refused with the step and field named, and the app keeps going.
+#[test]
+fn a_lesson_file_is_dropped_checked_and_shared_by_link() {
+    let own = tandem::lessons::SHIPPED[0]
+        .replacen("name = \"tn3849\"", "name = \"my-lesson\"", 1)
+        .replacen(
+            "title = \"What NACA TN 3849 found\"",
+            "title = \"My own lesson\"",
+            1,
+        );
+    let mut harness = harness();
+    drop_file(&mut harness, "my.lesson.toml", &own);
+    assert_eq!(harness.state().lesson_step(), Some(("my-lesson", 1)));
+    let notice = harness.state().notice().unwrap_or_default().to_owned();
+    assert!(notice.contains("its 8 steps' claims hold"), "{notice}");
+    // A link carrying it, at step 3.
+    harness.key_press(egui::Key::N);
+    harness.key_press(egui::Key::N);
+    harness.run();
+    harness.get_by_label(tandem::app::lesson::MORE).click();
+    harness.run();
+    harness.get_by_label("Share").click();
+    harness.run();
+    let link = harness.state().link().expect("a link").to_owned();
+    let fragment = link.split_once('#').map_or(link.as_str(), |(_, f)| f);
+    assert!(
+        fragment.starts_with("lesson-file=") && fragment.ends_with("&step=3"),
+        "{fragment}"
+    );
+    let opened = TandemApp::restore(Some(fragment), None).expect("starts");
+    assert_eq!(opened.lesson_step(), Some(("my-lesson", 3)));
+    // A claim the model does not bear out is shown, not accepted silently.
+    let false_claim = own.replacen("percent = 11.0", "percent = 0.01", 1);
+    drop_file(&mut harness, "false.lesson.toml", &false_claim);
+    let notice = harness.state().notice().unwrap_or_default().to_owned();
+    assert!(
+        notice.contains("step 3, claim 2: does not hold"),
+        "{notice}"
+    );
+    // A malformed one: refused by step and field, the lesson open before stays.
+    let bad = own.replacen("question = \"Raise", "questoin = \"Raise", 1);
+    drop_file(&mut harness, "bad.lesson.toml", &bad);
+    let notice = harness.state().notice().unwrap_or_default().to_owned();
+    assert!(
+        notice.contains("was not used: step 3: unknown field `questoin`"),
+        "{notice}"
+    );
+    assert_eq!(
+        harness.state().lesson_step().map(|(n, _)| n),
+        Some("my-lesson")
+    );
 }

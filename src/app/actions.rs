@@ -12,6 +12,7 @@ use crate::units::Units;
 /// `TandemApp::apply_state`.
 pub(super) enum PlatformAction {
     CopyLink,
+    ShareLesson,
     ImportModel,
     ImportStructureExample,
     ExportModel,
@@ -88,6 +89,7 @@ impl TandemApp {
                 }
             }
             Action::CopyLink => return Some(PlatformAction::CopyLink),
+            Action::ShareLesson => return Some(PlatformAction::ShareLesson),
             Action::ImportModel => return Some(PlatformAction::ImportModel),
             Action::ImportStructureExample => return Some(PlatformAction::ImportStructureExample),
             Action::ExportModel => return Some(PlatformAction::ExportModel),
@@ -178,6 +180,16 @@ impl TandemApp {
     fn apply_with_context(&mut self, action: PlatformAction, ctx: &egui::Context) {
         match action {
             PlatformAction::CopyLink => self.copy_link(ctx),
+            PlatformAction::ShareLesson => {
+                if let Some(fragment) = self
+                    .shell
+                    .lesson
+                    .as_ref()
+                    .map(lesson::LessonState::fragment)
+                {
+                    self.share(&fragment, ctx);
+                }
+            }
             PlatformAction::ImportStructureExample => self.import_model(
                 "tn3849-structure.toml",
                 presets::STRUCTURE_EXAMPLE.as_bytes(),
@@ -217,12 +229,23 @@ impl TandemApp {
 
     fn copy_link(&mut self, ctx: &egui::Context) {
         match session::to_fragment(&self.state) {
-            Ok(fragment) => {
-                let link = platform::share(&fragment).unwrap_or_else(|| format!("#{fragment}"));
-                ctx.copy_text(link.clone());
-                self.shell.link = Some(link);
-            }
+            Ok(fragment) => self.share(&fragment, ctx),
             Err(message) => self.shell.notices.push(format!("No link: {message}")),
         }
+    }
+
+    /// Copies the page's address with `fragment`, and shows it for copying by hand.
+    fn share(&mut self, fragment: &str, ctx: &egui::Context) {
+        if fragment.len() > session::MAX_FRAGMENT_LEN {
+            self.shell.notices.push(format!(
+                "No link: it would be {} characters long, more than a link may be ({})",
+                fragment.len(),
+                session::MAX_FRAGMENT_LEN
+            ));
+            return;
+        }
+        let link = platform::share(fragment).unwrap_or_else(|| format!("#{fragment}"));
+        ctx.copy_text(link.clone());
+        self.shell.link = Some(link);
     }
 }

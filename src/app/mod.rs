@@ -184,7 +184,9 @@ impl TandemApp {
         let fragment = fragment
             .map(|f| f.strip_prefix('#').unwrap_or(f))
             .filter(|f| !f.is_empty());
-        if let Some(fragment) = fragment.filter(|f| f.starts_with("lesson=")) {
+        if let Some(fragment) =
+            fragment.filter(|f| f.starts_with("lesson=") || f.starts_with("lesson-file="))
+        {
             app.open_lesson_link(fragment);
             return Ok(app);
         }
@@ -237,6 +239,11 @@ impl TandemApp {
     }
 
     /// Every message shown to the user, oldest first.
+    /// The last link made ("Copy link" or a lesson's "Share").
+    pub fn link(&self) -> Option<&str> {
+        self.shell.link.as_deref()
+    }
+
     pub fn notices(&self) -> &[Notice] {
         self.shell.notices.all()
     }
@@ -503,7 +510,11 @@ impl TandemApp {
         }
         let files: Vec<platform::Picked> = self.io.inbox.borrow_mut().drain(..).collect();
         for file in files {
-            self.import_model(&file.name, &file.bytes);
+            // A lesson (its steps) opens as one; anything else is a model.
+            match std::str::from_utf8(&file.bytes) {
+                Ok(text) if lesson::is_lesson(text) => self.import_lesson(&file.name, text),
+                _ => self.import_model(&file.name, &file.bytes),
+            }
         }
     }
 

@@ -208,16 +208,30 @@ pub fn to_fragment(state: &AppState) -> Result<String, String> {
 fn encode_model(model: &ModelFile) -> Result<String, String> {
     let json =
         serde_json::to_vec(model).map_err(|e| format!("the model could not be written: {e}"))?;
-    Ok(URL_SAFE_NO_PAD.encode(miniz_oxide::deflate::compress_to_vec(&json, 9)))
+    Ok(pack(&json))
 }
 
 fn decode_model(text: &str) -> Result<ModelFile, String> {
+    let json = unpack(text, MAX_MODEL_BYTES).map_err(|e| format!("model: {e}"))?;
+    serde_json::from_slice(&json).map_err(|e| format!("model: {e}"))
+}
+
+/// `bytes` compressed (deflate) and written in base64url, for a link.
+pub(super) fn pack(bytes: &[u8]) -> String {
+    URL_SAFE_NO_PAD.encode(miniz_oxide::deflate::compress_to_vec(bytes, 9))
+}
+
+/// What [`pack`] wrote, at most `limit` bytes of it.
+pub(super) fn unpack(text: &str, limit: usize) -> Result<Vec<u8>, String> {
     let deflated = URL_SAFE_NO_PAD
         .decode(text)
-        .map_err(|e| format!("model: not base64url ({e})"))?;
-    let json = miniz_oxide::inflate::decompress_to_vec_with_limit(&deflated, MAX_MODEL_BYTES)
-        .map_err(|e| format!("model: not a compressed model ({})", e.status as i32))?;
-    serde_json::from_slice(&json).map_err(|e| format!("model: {e}"))
+        .map_err(|e| format!("not base64url ({e})"))?;
+    miniz_oxide::inflate::decompress_to_vec_with_limit(&deflated, limit).map_err(|e| {
+        format!(
+            "not compressed data of at most {limit} bytes ({})",
+            e.status as i32
+        )
+    })
 }
 
 /// Opens a link's fragment (with or without the leading `#`). Everything not in a link takes

@@ -11,25 +11,82 @@ use crate::presets;
 use crate::solver::Helicopter;
 
 impl TandemApp {
-    /// Opens a lesson's link, `lesson=NAME&step=N` (N from 1; the first step without it).
+    /// Opens a lesson's link: `lesson=NAME&step=N` (a shipped lesson) or
+    /// `lesson-file=DATA&step=N` (a lesson's own file, compressed); N from 1, the first step
+    /// without it.
     pub(super) fn open_lesson_link(&mut self, fragment: &str) {
         #[derive(serde::Deserialize)]
         #[serde(deny_unknown_fields)]
         struct LessonLink {
-            lesson: String,
+            lesson: Option<String>,
+            #[serde(rename = "lesson-file")]
+            file: Option<String>,
             step: Option<usize>,
         }
-        let opened = serde_urlencoded::from_str::<LessonLink>(fragment)
-            .map_err(|e| e.to_string())
-            .and_then(|link| lesson::LessonState::open(&link.lesson, link.step.unwrap_or(1)));
+        let max = super::session::MAX_FRAGMENT_LEN;
+        let opened = (fragment.len() <= max)
+            .then_some(fragment)
+            .ok_or_else(|| format!("it is {} characters long, more than {max}", fragment.len()))
+            .and_then(|f| {
+                serde_urlencoded::from_str::<LessonLink>(f)
+                    .map_err(|e| crate::lessons::quote(&e.to_string()))
+            })
+            .and_then(|link| {
+                let step = link.step.unwrap_or(1);
+                match (link.lesson, link.file) {
+                    (Some(name), None) => lesson::LessonState::open(&name, step),
+                    (None, Some(file)) => {
+                        let bytes = super::session::unpack(&file, crate::lessons::MAX_LESSON_BYTES)
+                            .map_err(|e| format!("lesson-file: {e}"))?;
+                        let text = String::from_utf8(bytes)
+                            .map_err(|_| "lesson-file: not UTF-8 text".to_owned())?;
+                        lesson::LessonState::from_file(&text, step)
+                    }
+                    _ => Err("one of lesson and lesson-file".to_owned()),
+                }
+            });
         match opened {
-            Ok(lesson) => self.enter_lesson(lesson),
+            Ok(lesson) => self.open_checked(lesson),
             Err(message) => {
                 self.shell
                     .notices
                     .push(format!("The lesson link was not used ({message})."));
             }
         }
+    }
+
+    /// Opens a lesson file dropped on the page (or picked).
+    pub(super) fn import_lesson(&mut self, name: &str, text: &str) {
+        match lesson::LessonState::from_file(text, 1) {
+            Ok(lesson) => self.open_checked(lesson),
+            Err(message) => self.shell.notices.push(format!(
+                "The lesson {} was not used: {message}",
+                crate::lessons::quote(name)
+            )),
+        }
+    }
+
+    /// Enters `lesson` after checking every step against its preset: what the model does not
+    /// bear out is said (an imported lesson is never silently accepted).
+    fn open_checked(&mut self, lesson: lesson::LessonState) {
+        let title = crate::lessons::quote(&lesson.lesson.title);
+        let problems = lesson_helicopter(&lesson)
+            .map(|h| lesson::problems(&lesson.lesson, &h, 3))
+            .unwrap_or_default();
+        if lesson.source.is_some() || !problems.is_empty() {
+            self.shell.notices.push(if problems.is_empty() {
+                format!(
+                    "Opened the lesson {title}: its {} steps' claims hold in the model.",
+                    lesson.lesson.steps.len()
+                )
+            } else {
+                format!(
+                    "The lesson {title} says what the model does not show: {}",
+                    problems.join("; ")
+                )
+            });
+        }
+        self.enter_lesson(lesson);
     }
 
     /// Follows `lesson` from its current step: its preset's model, then the step's settings;

@@ -101,6 +101,8 @@ pub enum Action {
     AnswerLesson(crate::lessons::Answer),
     /// Forget the lesson's answers and go back to its first step.
     RestartLesson,
+    /// Copy a link that opens the lesson (carrying its file, if imported) at its step.
+    ShareLesson,
     SetTheme(Theme),
 }
 

@@ -448,6 +448,16 @@ try {
       }
     }
     check(`the lesson's band covers no highlighted panel (${bandSizes.length} sizes, both views, every step)`, covered.length === 0, covered.slice(0, 4).join(' | '));
+    // A lecturer's own lesson in a link (its file deflated, base64url): it opens at its step.
+    {
+      const own = lessonText.replace('name = "tn3849"', 'name = "my-lesson"');
+      const data = deflateRawSync(Buffer.from(own, 'utf8'), { level: 9 }).toString('base64url');
+      await lessonPage.setViewportSize({ width: 1280, height: 800 });
+      const shown = await loadedReadout(lessonPage, `${url}#lesson-file=${data}&step=2`);
+      await sleep(800);
+      const layout = JSON.parse((await lessonPage.textContent('#layout')) || '{}');
+      check(`a lesson carried by its link (${data.length} characters) opens at its step`, shown.startsWith(`Ω = ${omegas[1]} rad/s`) && layout.lesson && lessonErrors.length === 0, `${shown.split('\n')[0]} | ${lessonErrors.join(' | ')}`);
+    }
     await lessonContext.close();
   }
 

@@ -1,6 +1,7 @@
 //! The lesson's band, docked under the panels (beside the controls on a wide screen, above the
 //! sliders in the projector view, under the tab's panel on a phone): the panels shrink, none
-//! is covered. Its title line with Back, Next, Restart, Hide and Close; unless hidden, the
+//! is covered. Its title line with Back, Next, the lesson menu (Restart, Share, Save), Hide and
+//! Close; unless hidden, the
 //! step's text and what to look at beside (or, on a narrow band, above) the question, the
 //! student's answer and its verdict, then the worked answer; in the projector view the step's
 //! brief, then the answer in its place. Recorded as `lesson`.
@@ -9,7 +10,7 @@ use egui::{RichText, Ui};
 
 use super::{Attempt, LessonState};
 use crate::app::layout;
-use crate::app::view::Action;
+use crate::app::view::{Action, Export};
 use crate::lessons::{Answer, Expected, Rendered};
 
 /// The labels of the band's Hide and Show buttons, its answer field and its Check button.
@@ -17,6 +18,8 @@ pub const HIDE: &str = "Hide";
 pub const SHOW: &str = "Show";
 pub const YOUR_ANSWER: &str = "your answer";
 pub const CHECK: &str = "Check";
+/// The lesson menu's button (Restart, Share, Save).
+pub const MORE: &str = "Lesson…";
 
 /// The band is split in two columns from this width (points).
 const TWO_COLUMNS: f32 = 520.0;
@@ -65,7 +68,7 @@ pub fn lesson_panel_ui(
 }
 
 /// "Step 3 of 9: title" (the lesson's title on hover, and whether the step was answered
-/// right), then Back, Next, Restart, Hide (or Show) and Close at the right.
+/// right), then Back, Next, the lesson menu, Hide (or Show) and Close at the right.
 fn title_line_ui(
     ui: &mut Ui,
     lesson: &LessonState,
@@ -105,12 +108,9 @@ fn title_line_ui(
             if ui.small_button(label).on_hover_text(hover).clicked() {
                 actions.push(Action::CollapseLesson(!lesson.collapsed));
             }
-            let restart = ui
-                .small_button("Restart")
-                .on_hover_text("Forget this lesson's answers and go back to its first step");
-            if restart.clicked() {
-                actions.push(Action::RestartLesson);
-            }
+            egui::containers::menu::MenuButton::new(MORE).ui(ui, |ui| {
+                more_ui(ui, lesson, actions);
+            });
             let next = egui::Button::new("Next (N)").small();
             if ui.add_enabled(lesson.step + 1 < count, next).clicked() {
                 actions.push(Action::LessonStep(lesson.step + 1));
@@ -121,6 +121,35 @@ fn title_line_ui(
             }
         },
     );
+}
+
+/// The lesson menu: restart, share, save.
+fn more_ui(ui: &mut Ui, lesson: &LessonState, actions: &mut Vec<Action>) {
+    let restart = ui
+        .button("Restart")
+        .on_hover_text("Forget this lesson's answers and go back to its first step");
+    if restart.clicked() {
+        actions.push(Action::RestartLesson);
+    }
+    let share = ui.button("Share").on_hover_text(
+        "Copy a link that opens this lesson at this step (an imported lesson's link carries \
+         the lesson itself)",
+    );
+    if share.clicked() {
+        actions.push(Action::ShareLesson);
+    }
+    if let Some(text) = lesson.toml()
+        && ui
+            .button("Save")
+            .on_hover_text("Save the lesson as a TOML file (docs/LESSONS.md)")
+            .clicked()
+    {
+        actions.push(Action::Export(Export::Text {
+            name: format!("{}.lesson.toml", lesson.lesson.name),
+            mime: "application/toml",
+            text: text.to_owned(),
+        }));
+    }
 }
 
 /// What is happening, and what to look at.

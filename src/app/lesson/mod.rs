@@ -11,7 +11,7 @@ use std::collections::BTreeMap;
 use egui::Ui;
 use serde::{Deserialize, Serialize};
 
-pub use self::band::{CHECK, HIDE, SHOW, YOUR_ANSWER, lesson_panel_ui};
+pub use self::band::{CHECK, HIDE, MORE, SHOW, YOUR_ANSWER, lesson_panel_ui};
 use super::layout;
 use super::state::Panel;
 use super::view::{Action, Motion};
@@ -73,14 +73,32 @@ pub struct LessonState {
     pub typed: String,
     /// The verdict on the step's answer.
     pub verdict: Option<Verdict>,
+    /// An imported lesson's own file (a shipped one is found by its name).
+    pub source: Option<String>,
 }
 
 impl LessonState {
     /// The shipped lesson `name` at step `step` (1-based, clamped to the lesson's steps).
     pub fn open(name: &str, step: usize) -> Result<Self, String> {
-        let lesson = lessons::find(name)?;
-        let step = step.clamp(1, lesson.steps.len()) - 1;
-        Ok(Self {
+        Ok(Self::at(lessons::find(name)?, step, None))
+    }
+
+    /// A lesson file (dropped on the page, or carried by a link) at step `step`: read, checked
+    /// against the limits, its preset known.
+    pub fn from_file(text: &str, step: usize) -> Result<Self, String> {
+        let lesson = Lesson::from_toml(text)?;
+        if crate::presets::find(&lesson.preset).is_none() {
+            return Err(format!(
+                "preset: no preset named {}",
+                lessons::quote(&lesson.preset)
+            ));
+        }
+        Ok(Self::at(lesson, step, Some(text.to_owned())))
+    }
+
+    fn at(lesson: Lesson, step: usize, source: Option<String>) -> Self {
+        let step = step.clamp(1, lesson.steps.len().max(1)) - 1;
+        Self {
             lesson,
             step,
             answer: None,
@@ -88,7 +106,32 @@ impl LessonState {
             shown: Err("not yet evaluated".into()),
             typed: String::new(),
             verdict: None,
+            source,
+        }
+    }
+
+    /// The lesson's TOML: its own file, or the shipped text.
+    pub fn toml(&self) -> Option<&str> {
+        self.source.as_deref().or_else(|| {
+            lessons::NAMES
+                .iter()
+                .zip(lessons::SHIPPED)
+                .find_map(|(n, text)| (*n == self.lesson.name).then_some(text))
         })
+    }
+
+    /// The link's fragment that opens the lesson at its current step: a shipped lesson by its
+    /// name, an imported one carrying its file (compressed).
+    pub fn fragment(&self) -> String {
+        let step = self.step + 1;
+        match &self.source {
+            None => serde_urlencoded::to_string([("lesson", self.lesson.name.as_str())])
+                .map_or_else(|_| format!("step={step}"), |l| format!("{l}&step={step}")),
+            Some(text) => format!(
+                "lesson-file={}&step={step}",
+                super::session::pack(text.as_bytes())
+            ),
+        }
     }
 
     /// What entering the current step sets: the sliders (the others at the preset's values at
@@ -227,6 +270,39 @@ pub fn highlight_ui(ui: &Ui, panels: &[Panel]) {
             );
         }
     }
+}
+
+/// What in `lesson` the model on `helicopter` does not bear out: a step whose numbers or
+/// question do not evaluate, a claim that does not hold (at most `most` of them, in order).
+pub fn problems(lesson: &Lesson, helicopter: &Helicopter, most: usize) -> Vec<String> {
+    let mut found = Vec::new();
+    for (k, step) in lesson.steps.iter().enumerate() {
+        if let Err(e) = lessons::render_step(helicopter, step) {
+            found.push(format!("step {}: {e}", k + 1));
+        }
+        for (c, claim) in step.claims.iter().enumerate() {
+            match lessons::check(helicopter, &step.set, claim) {
+                Ok(checked) if checked.holds => {}
+                Ok(checked) => found.push(format!(
+                    "step {}, claim {}: does not hold ({})",
+                    k + 1,
+                    c + 1,
+                    checked.detail
+                )),
+                Err(e) => found.push(format!("step {}, claim {}: {e}", k + 1, c + 1)),
+            }
+        }
+        if found.len() >= most {
+            break;
+        }
+    }
+    found.truncate(most);
+    found
+}
+
+/// Whether a dropped text is a lesson (it has steps) rather than a model.
+pub fn is_lesson(text: &str) -> bool {
+    text.lines().any(|l| l.trim() == "[[step]]")
 }
 
 /// The claims of the current step, checked on `helicopter`.
