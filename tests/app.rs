@@ -1872,3 +1872,55 @@ fn a_lesson_file_is_dropped_checked_and_shared_by_link() {
         Some("my-lesson")
     );
 }
+
+/// "Pin this design" keeps today's design: after ω_f1 is raised the pin says what differs, the
+/// mode list gives each mode's pinned frequency and the change (the solver's), the Campbell
+/// diagram, the response and the trends key it; at most three pins; "Unpin" drops one.
+#[test]
+fn a_pinned_design_is_compared_with_todays() {
+    let mut harness = harness();
+    harness.get_by_label("Pin this design").click();
+    harness.run();
+    harness
+        .get_by_role_and_label(Role::Slider, FUSELAGE)
+        .set_value_accesskit(110.0);
+    harness.run();
+    let _ = harness.get_by_label("pin 1: ω_f1 89.2 (now 110.0)");
+    let before = solver::solve(&preset(), &Parameters::of(&preset())).expect("solves");
+    let after = solver::solve(
+        &preset(),
+        &Parameters::of(&preset()).with_fuselage_bending_frequency(110.0),
+    )
+    .expect("solves");
+    let f = |modes: &tandem::Modes, n: usize| {
+        modes
+            .elastic
+            .iter()
+            .find(|m| m.number == n)
+            .expect("mode")
+            .frequency
+    };
+    let change = 100.0 * (f(&after, 5) / f(&before, 5) - 1.0);
+    let _ = harness.get_by_label(&format!("pin 1: {:.2}, {change:+.1} %", f(&before, 5)));
+    // In the keys of the Campbell diagram, the response and the trends' plots.
+    assert!(harness.get_all_by_label("pin 1").count() >= 2);
+    harness.get_by_label("Pin this design").click();
+    harness.run();
+    harness.get_by_label("Pin this design").click();
+    harness.run();
+    let _ = harness.get_by_label("pin 3: as now");
+    assert!(
+        harness
+            .get_by_label("Pin this design")
+            .accesskit_node()
+            .is_disabled()
+    );
+    harness.get_by_label("Unpin 1").click();
+    harness.run();
+    assert!(
+        harness
+            .query_by_label("pin 1: ω_f1 89.2 (now 110.0)")
+            .is_none()
+    );
+    let _ = harness.get_by_label("pin 2: as now");
+}

@@ -77,6 +77,8 @@ impl TandemApp {
             Action::ShowAnswer => self.show_answer(),
             Action::CloseLesson => self.shell.lesson = None,
             Action::AnswerLesson(answer) => self.answer_lesson(&answer),
+            Action::PinDesign => self.pin_design(),
+            Action::Unpin(number) => self.shell.pins.retain(|p| p.number != number),
             Action::RestartLesson => {
                 if let Some(lesson) = &self.shell.lesson {
                     self.views.lessons.remove(&lesson.lesson.name);
@@ -142,6 +144,25 @@ impl TandemApp {
             lesson.answer = None;
             self.enter_lesson(lesson);
         }
+    }
+
+    /// Keeps the current design to compare with, numbered after the last pin.
+    fn pin_design(&mut self) {
+        let Some(analysis) = &self.compute.analysis else {
+            return;
+        };
+        if self.shell.pins.len() >= super::pins::MAX_PINS {
+            self.shell.notices.push(format!(
+                "Not pinned: at most {} pins, unpin one first.",
+                super::pins::MAX_PINS
+            ));
+            return;
+        }
+        let number = self.shell.pins.iter().map(|p| p.number).max().unwrap_or(0) + 1;
+        let model = &self.document.helicopter.model;
+        self.shell
+            .pins
+            .push(super::pins::Pin::of(analysis, model, number));
     }
 
     /// Judges the student's answer, keeps it in the lesson's progress, shows the verdict.

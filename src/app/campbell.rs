@@ -8,9 +8,9 @@ use egui_plot::{
 
 use super::export::ExportButtons;
 use super::layout;
+use super::pins::{Faint, faint_layers, faint_sample, faint_style};
 use super::style::{
-    GHOST, HARMONIC, Ink, Sample, curve_mode_number, frequency_ceiling, ghost_name, key_ui,
-    mode_color, mode_style,
+    HARMONIC, Ink, Sample, curve_mode_number, frequency_ceiling, key_ui, mode_color, mode_style,
 };
 use super::view::{Action, Inputs, View};
 use crate::analysis::{Analysis, Shown};
@@ -89,10 +89,12 @@ impl View for CampbellView {
             .inner;
         let forcing_top = analysis.settings.forcing_range.1;
         let ink = Ink::of(ui);
-        let mut key = campbell_key(ink).to_vec();
-        if analysis.ghost.is_some() {
-            key.push(ink.ghost_sample(ghost_name(analysis)));
-        }
+        let faint = faint_layers(analysis, inputs.pins, ink);
+        let mut key: Vec<(Sample, String)> = campbell_key(ink)
+            .into_iter()
+            .map(|(sample, name)| (sample, name.to_owned()))
+            .collect();
+        key.extend(faint.iter().map(faint_sample));
         if analysis
             .structure
             .as_ref()
@@ -100,9 +102,9 @@ impl View for CampbellView {
         {
             let [southwell, exact] = structure_key(ink);
             if analysis.shown == Shown::Given {
-                key.push(southwell);
+                key.push((southwell.0, southwell.1.to_owned()));
             }
-            key.push(exact);
+            key.push((exact.0, exact.1.to_owned()));
         }
         key_ui(ui, &key);
         let (plot, area) = layout::region(ui, |ui| {
@@ -123,8 +125,8 @@ impl View for CampbellView {
                 .allow_scroll(false)
                 .show(ui, |plot| {
                     band_items(plot, analysis, axes);
-                    if let Some(ghost) = &analysis.ghost {
-                        ghost_items(plot, &ghost.campbell, axes, ink);
+                    for layer in &faint {
+                        faint_items(plot, layer, axes, ink);
                     }
                     per_rev_items(plot, fan, axes, ink);
                     uncoupled_items(plot, fan, axes, ink);
@@ -361,12 +363,14 @@ fn curve_points(fan: &Campbell, curve: &TrackedCurve, axes: Axes) -> PlotPoints<
         .collect()
 }
 
-/// The paper model's coupled modes behind the N-mode model's, faint.
-fn ghost_items(plot: &mut PlotUi<'_>, fan: &Campbell, axes: Axes, ink: Ink) {
+/// A faint layer's coupled modes (the paper model's behind the N-mode model's, or a pin's).
+fn faint_items(plot: &mut PlotUi<'_>, layer: &Faint<'_>, axes: Axes, ink: Ink) {
+    let fan = &layer.outputs.campbell;
     for curve in &fan.tracked.curves {
         plot.line(
-            Line::new(GHOST, curve_points(fan, curve, axes))
-                .color(ink.ghost())
+            Line::new(layer.name.as_str(), curve_points(fan, curve, axes))
+                .color(layer.colour)
+                .style(faint_style(layer))
                 .width(ink.width(1.5)),
         );
     }

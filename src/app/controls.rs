@@ -5,8 +5,9 @@ use egui::{RichText, Slider, Ui};
 
 use super::absorbers::absorbers_ui;
 use super::layout;
-use super::mode_list::mode_list_ui;
+use super::mode_list::{mode_list_ui, pins_ui};
 use super::notices::Notice;
+use super::pins::Pin;
 use super::state::{AppState, Theme};
 use super::teaching::teaching_buttons_ui;
 use super::view::{Action, Inputs};
@@ -34,6 +35,8 @@ pub struct Status<'a> {
     pub narrow: bool,
     /// The theme shown.
     pub theme: Theme,
+    /// The designs pinned to compare with.
+    pub pins: &'a [Pin],
 }
 
 /// Labels of the sliders (the tests find the sliders by them).
@@ -158,6 +161,7 @@ pub fn controls_ui(ui: &mut Ui, state: &AppState, status: &Status<'_>) -> Vec<Ac
             state,
             analysis,
             helicopter,
+            pins: status.pins,
         };
         absorbers_ui(ui, inputs, &mut actions);
     }
@@ -170,7 +174,8 @@ pub fn controls_ui(ui: &mut Ui, state: &AppState, status: &Status<'_>) -> Vec<Ac
         );
     }
     if let Some(analysis) = status.analysis {
-        mode_list_ui(ui, state, analysis, &mut actions);
+        mode_list_ui(ui, state, (analysis, status.pins), &mut actions);
+        pins_ui(ui, status.pins, state, &mut actions);
     }
     ui.label(RichText::new(format!("recompute {:.2} ms", status.recompute_ms)).weak());
     ui.horizontal_wrapped(|ui| teaching_buttons_ui(ui, status.theme, &mut actions));

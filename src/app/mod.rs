@@ -38,6 +38,7 @@ mod mode_list;
 mod mode_shape;
 mod notices;
 pub mod persistence;
+mod pins;
 pub mod platform;
 mod readout;
 mod response;
@@ -139,6 +140,8 @@ struct Shell {
     applied_zoom: Option<f32>,
     /// The lesson being followed.
     lesson: Option<lesson::LessonState>,
+    /// The designs pinned to compare with (not saved: they are results).
+    pins: Vec<pins::Pin>,
 }
 
 /// The platform's side: files in, files out, the saved state, the page.
@@ -459,6 +462,7 @@ impl TandemApp {
             link: self.shell.link.as_deref(),
             narrow,
             theme: self.views.theme,
+            pins: &self.shell.pins,
         };
         egui::ScrollArea::vertical()
             .show(ui, |ui| controls::controls_ui(ui, &self.state, &status))
@@ -477,6 +481,7 @@ impl TandemApp {
             state: &self.state,
             analysis,
             helicopter: &self.document.helicopter,
+            pins: &self.shell.pins,
         };
         let area = ui.available_rect_before_wrap();
         let (columns, rows) = match shown.len() {

@@ -6,7 +6,8 @@ use serde::{Deserialize, Serialize};
 
 use super::export::ExportButtons;
 use super::layout;
-use super::style::{CRITERION, GHOST, HARMONIC, Ink, Sample, ghost_name, key_ui, mode_color};
+use super::pins::{Faint, faint_layers, faint_sample, faint_style};
+use super::style::{CRITERION, HARMONIC, Ink, Sample, key_ui, mode_color};
 use super::view::{Action, Inputs, View};
 use crate::analysis::Shown;
 use crate::report::{Format, response_report, significant};
@@ -131,9 +132,9 @@ impl View for ResponseView {
                         _ => {}
                     }
                     marker_items(plot, inputs, axes, ink);
-                    if let Some(ghost) = &analysis.ghost {
-                        let ghost = self.quantity.curve(&ghost.response, self.force);
-                        ghost_item(plot, &ghost, axes, ink);
+                    for layer in faint_layers(analysis, inputs.pins, ink) {
+                        let curve = self.quantity.curve(&layer.outputs.response, self.force);
+                        faint_item(plot, &layer, &curve, (axes, ink));
                     }
                     curve_items(plot, curve, axes, ink);
                     structural_items(plot, inputs, axes, ink, (self.quantity, self.force));
@@ -240,10 +241,8 @@ impl ResponseView {
         if let Some(coupled) = coupled(inputs) {
             key.push((line(ink.text, 2.5, true), structural_name(coupled)));
         }
-        if inputs.analysis.ghost.is_some() {
-            let (sample, name) = ink.ghost_sample(ghost_name(inputs.analysis));
-            key.push((sample, name.to_owned()));
-        }
+        let faint = faint_layers(inputs.analysis, inputs.pins, ink);
+        key.extend(faint.iter().map(faint_sample));
         key.push((line(HARMONIC, 2.0, false), "2P, blade passage".into()));
         if inputs.state.forcing_frequency.is_some() {
             key.push((line(ink.strong, 2.0, true), "forced motion ω".into()));
@@ -454,12 +453,21 @@ impl ResponseView {
     }
 }
 
-/// The paper model's amplitude behind the N-mode model's, faint.
-fn ghost_item(plot: &mut PlotUi<'_>, curve: &ResponseCurve, axes: Axes, ink: Ink) {
+/// A faint layer's amplitude (the paper model's behind the N-mode model's, or a pin's).
+fn faint_item(
+    plot: &mut PlotUi<'_>,
+    layer: &Faint<'_>,
+    curve: &ResponseCurve,
+    (axes, ink): (Axes, Ink),
+) {
     plot.line(
-        Line::new(GHOST, axes.series(curve, |i| curve.points[i].amplitude))
-            .width(ink.width(1.5))
-            .color(ink.ghost()),
+        Line::new(
+            layer.name.as_str(),
+            axes.series(curve, |i| curve.points[i].amplitude),
+        )
+        .width(ink.width(1.5))
+        .style(faint_style(layer))
+        .color(layer.colour),
     );
 }
 

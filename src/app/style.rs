@@ -113,18 +113,6 @@ impl Ink {
         self.weak.gamma_multiply(0.55)
     }
 
-    /// The ghost's key entry, named `name` ([`ghost_name`]).
-    pub fn ghost_sample(self, name: &'static str) -> (Sample, &'static str) {
-        (
-            Sample::Line {
-                color: self.ghost(),
-                width: 1.5,
-                dashed: false,
-            },
-            name,
-        )
-    }
-
     /// The theme's colours and the view's line thickness ([`set_line_thickness`]).
     pub fn of(ui: &egui::Ui) -> Self {
         let visuals = ui.visuals();

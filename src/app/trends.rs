@@ -6,9 +6,10 @@ use egui_plot::{Line, LineStyle, Plot, PlotPoints, PlotUi, VLine};
 
 use super::export::ExportButtons;
 use super::layout;
-use super::style::{GHOST, Ink, curve_mode_number, frequency_ceiling, mode_color, mode_style};
+use super::pins::{Faint, faint_layers, faint_style};
+use super::style::{Ink, curve_mode_number, frequency_ceiling, mode_color, mode_style};
 use super::view::{Action, Inputs};
-use crate::analysis::{Analysis, Model};
+use crate::analysis::{Analysis, Model, Outputs};
 use crate::solver::sweep::TrackedSweep;
 use crate::solver::trends::{HarmonicResponse, RotorSpeedTrends};
 use crate::units::Units;
@@ -33,15 +34,14 @@ pub fn trends_ui(ui: &mut Ui, inputs: Inputs<'_>) -> Vec<Action> {
     let area = ui.available_rect_before_wrap();
     let cells = layout::grid(area, 2, 2, layout::GAP);
     let trends = &analysis.outputs.rotor_speed_trends;
-    let ghost = analysis.ghost.as_deref();
+    let faint = faint_layers(analysis, inputs.pins, Ink::of(ui));
+    let faint: &[Faint<'_>] = &faint;
     let (current_fuselage, current_southwell, fig4) = swept_now(analysis);
     let fuselage_scale = units.frequency.absolute().scale(omega).unwrap_or(1.0);
     let plots: [Cell<'_>; 4] = [
         ("trends.fig4", fig4.to_owned(), None, &|ui| {
-            let sweeps = (
-                &analysis.outputs.fuselage_trend,
-                ghost.map(|g| &g.fuselage_trend),
-            );
+            let fuselage: Pick = |o| &o.fuselage_trend;
+            let sweeps = (&analysis.outputs.fuselage_trend, faint, fuselage);
             let scales = (fuselage_scale, y_scale);
             sweep_plot(ui, "fig4", sweeps, scales, current_fuselage, unit.symbol());
         }),
@@ -50,10 +50,8 @@ pub fn trends_ui(ui: &mut Ui, inputs: Inputs<'_>) -> Vec<Action> {
             "Fig. 5: against Southwell coefficient K".to_owned(),
             None,
             &|ui| {
-                let sweeps = (
-                    &analysis.outputs.southwell_trend,
-                    ghost.map(|g| &g.southwell_trend),
-                );
+                let southwell: Pick = |o| &o.southwell_trend;
+                let sweeps = (&analysis.outputs.southwell_trend, faint, southwell);
                 let scales = (1.0, y_scale);
                 sweep_plot(ui, "fig5", sweeps, scales, current_southwell, unit.symbol());
             },
@@ -73,8 +71,7 @@ pub fn trends_ui(ui: &mut Ui, inputs: Inputs<'_>) -> Vec<Action> {
             ),
             Some(BLADE_PASSAGE_HOVER),
             &|ui| {
-                let ghost = ghost.map(|g| &g.rotor_speed_trends.harmonic);
-                blade_passage_plot(ui, (&trends.harmonic, ghost), units, omega);
+                blade_passage_plot(ui, (&trends.harmonic, faint), units, omega);
             },
         ),
     ];
@@ -115,12 +112,15 @@ fn cursor(plot: &mut PlotUi<'_>, x: f64, ink: Ink) {
     plot.vline(VLine::new("current", x).stroke(Stroke::new(ink.width(1.5), ink.strong)));
 }
 
-/// Natural frequencies against a swept parameter, the paper model's faint behind the N-mode
-/// model's; `(x_scale, y_scale)` convert to the shown units.
+/// Which sweep of a faint layer's outputs a plot draws.
+type Pick = fn(&Outputs) -> &TrackedSweep;
+
+/// Natural frequencies against a swept parameter, the faint layers (the paper model's behind
+/// the N-mode model's, the pins) behind; `(x_scale, y_scale)` convert to the shown units.
 fn sweep_plot(
     ui: &mut Ui,
     id: &str,
-    (sweep, ghost): (&TrackedSweep, Option<&TrackedSweep>),
+    (sweep, faint, pick): (&TrackedSweep, &[Faint<'_>], Pick),
     (x_scale, y_scale): (f64, f64),
     current: f64,
     y_unit: &str,
@@ -131,18 +131,22 @@ fn sweep_plot(
         .allow_drag(false)
         .allow_scroll(false)
         .show(ui, |plot| {
-            for curve in ghost.iter().flat_map(|g| &g.curves) {
-                let values = ghost.map_or(&[][..], |g| &g.values);
-                let points: PlotPoints = values
-                    .iter()
-                    .zip(&curve.frequencies)
-                    .map(|(x, f)| [x * x_scale, f * y_scale])
-                    .collect();
-                plot.line(
-                    Line::new(GHOST, points)
-                        .color(ink.ghost())
-                        .width(ink.width(1.5)),
-                );
+            for layer in faint {
+                let swept = pick(layer.outputs);
+                for curve in &swept.curves {
+                    let points: PlotPoints = swept
+                        .values
+                        .iter()
+                        .zip(&curve.frequencies)
+                        .map(|(x, f)| [x * x_scale, f * y_scale])
+                        .collect();
+                    plot.line(
+                        Line::new(layer.name.as_str(), points)
+                            .color(layer.colour)
+                            .style(faint_style(layer))
+                            .width(ink.width(1.5)),
+                    );
+                }
             }
             for (c, curve) in sweep.curves.iter().enumerate() {
                 let points: PlotPoints = sweep
@@ -205,7 +209,7 @@ fn three_mode_plot(ui: &mut Ui, trends: &RotorSpeedTrends, units: Units, omega: 
 
 fn blade_passage_plot(
     ui: &mut Ui,
-    (h, ghost): (&HarmonicResponse, Option<&HarmonicResponse>),
+    (h, faint): (&HarmonicResponse, &[Faint<'_>]),
     units: Units,
     omega: f64,
 ) {
@@ -225,11 +229,15 @@ fn blade_passage_plot(
         .allow_drag(false)
         .allow_scroll(false)
         .show(ui, |plot| {
-            if let Some(ghost) = ghost {
+            for layer in faint {
                 plot.line(
-                    Line::new(GHOST, points(ghost))
-                        .color(ink.ghost())
-                        .width(ink.width(1.5)),
+                    Line::new(
+                        layer.name.as_str(),
+                        points(&layer.outputs.rotor_speed_trends.harmonic),
+                    )
+                    .color(layer.colour)
+                    .style(faint_style(layer))
+                    .width(ink.width(1.5)),
                 );
             }
             plot.line(

@@ -5,6 +5,7 @@
 use egui::{Rect, Ui};
 use serde::{Deserialize, Serialize};
 
+use super::pins::Pin;
 use super::state::{AppState, Theme};
 use crate::analysis::Analysis;
 use crate::model::ModelFile;
@@ -19,6 +20,8 @@ pub struct Inputs<'a> {
     pub analysis: &'a Analysis,
     /// The model solved (the last valid one).
     pub helicopter: &'a Helicopter,
+    /// The designs pinned to compare with, drawn faint.
+    pub pins: &'a [Pin],
 }
 
 impl Inputs<'_> {
@@ -103,6 +106,10 @@ pub enum Action {
     RestartLesson,
     /// Copy a link that opens the lesson (carrying its file, if imported) at its step.
     ShareLesson,
+    /// Keep the current design to compare with ([`super::pins`]).
+    PinDesign,
+    /// Drop the pin of this number.
+    Unpin(usize),
     SetTheme(Theme),
 }
 
