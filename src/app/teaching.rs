@@ -244,6 +244,11 @@ pub(super) fn teaching_buttons_ui(ui: &mut Ui, theme: Theme, actions: &mut Vec<A
                 "Mode 5 on the 3P blade passage: stiffen the fuselage, or hang a tuned \
                  absorber at the cockpit (and what it costs)",
             ),
+            "one-shaker" => (
+                "Lesson: why one shaker is not enough",
+                "A shake test at one point misses modes: close modes merge, forces in phase \
+                 miss the antisymmetric ones, and a mode whose hubs hardly move shows no peak",
+            ),
             other => (other, "A lesson"),
         };
         if ui.small_button(label).on_hover_text(hover).clicked() {

@@ -404,12 +404,13 @@ pub const MAX_LESSON_BYTES: usize = 200_000;
 pub const QUOTED_CHARS: usize = 60;
 
 /// The shipped lessons.
-pub const SHIPPED: [&str; 2] = [
+pub const SHIPPED: [&str; 3] = [
     include_str!("../../assets/lessons/tn3849.toml"),
     include_str!("../../assets/lessons/fixing-a-resonance.toml"),
+    include_str!("../../assets/lessons/one-shaker.toml"),
 ];
 /// Their names, in the same order (the app's buttons; a test checks they match).
-pub const NAMES: [&str; 2] = ["tn3849", "fixing-a-resonance"];
+pub const NAMES: [&str; 3] = ["tn3849", "fixing-a-resonance", "one-shaker"];
 
 /// A shipped lesson by name; one that does not parse says so (it is never skipped).
 pub fn find(name: &str) -> Result<Lesson, String> {
