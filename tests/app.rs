@@ -1924,3 +1924,29 @@ fn a_pinned_design_is_compared_with_todays() {
     );
     let _ = harness.get_by_label("pin 2: as now");
 }
+
+/// A step that sets the blade count changes both rotors' blades in the model (the plots follow:
+/// the mode list is the solver's with those blades), and a step of the preset's count puts them
+/// back.
+#[test]
+fn a_lessons_blade_count_is_the_models() {
+    use egui::Key;
+    let mut harness = harness_from("#lesson=blade-count&step=2", [1280.0, 800.0]);
+    let blades = |h: &Harness<'_, TandemApp>| {
+        let rotor = &h.state().helicopter().model.rotor;
+        (rotor.front.blades, rotor.rear.blades)
+    };
+    assert_eq!(blades(&harness), (4, 4));
+    let mut model = preset().model.clone();
+    model.rotor.front.blades = 4;
+    model.rotor.rear.blades = 4;
+    let four = Helicopter::new(&model).expect("valid");
+    let p = Parameters::of(&four).with_rotor_speed(30.0);
+    assert_readouts_of(&harness, &solver::solve(&four, &p).expect("solves"));
+    harness.key_press(Key::N);
+    harness.run();
+    assert_eq!(blades(&harness), (2, 2));
+    harness.key_press(Key::N);
+    harness.run();
+    assert_eq!(blades(&harness), (3, 3));
+}

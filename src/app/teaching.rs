@@ -111,7 +111,7 @@ impl TandemApp {
         {
             self.select_preset(index);
         }
-        let actions = lesson.enter(&self.document.helicopter);
+        let actions = lesson.enter(&self.document.helicopter, preset.as_ref());
         self.show_panels(&lesson.highlighted());
         self.shell.lesson = Some(lesson);
         for action in actions {
@@ -248,6 +248,11 @@ pub(super) fn teaching_buttons_ui(ui: &mut Ui, theme: Theme, actions: &mut Vec<A
                 "Lesson: why one shaker is not enough",
                 "A shake test at one point misses modes: close modes merge, forces in phase \
                  miss the antisymmetric ones, and a mode whose hubs hardly move shows no peak",
+            ),
+            "blade-count" => (
+                "Lesson: blade count and the harmonics",
+                "Two, three and four blades: only the multiples of pP reach the hub, and where \
+                 they fall among the modes",
             ),
             other => (other, "A lesson"),
         };

@@ -89,6 +89,9 @@ pub struct Settings {
     pub method: Option<Method>,
     /// A tuned absorber on the fuselage (PHYSICS.md §21); left out, the model has none.
     pub absorber: Option<Absorber>,
+    /// Blades on each rotor (p = q; each blade with the preset's mass and bending); left
+    /// out, the preset's.
+    pub blades: Option<u32>,
     /// A claim's quantity without the step's absorber (`at = { no_absorber = true }`).
     #[serde(default)]
     pub no_absorber: bool,
@@ -133,6 +136,7 @@ impl Settings {
             mode: self.mode.or(base.mode),
             forcing_frequency: self.forcing_frequency.or(base.forcing_frequency),
             method: self.method.or(base.method),
+            blades: self.blades.or(base.blades),
             absorber: if self.no_absorber {
                 None
             } else {
@@ -227,6 +231,28 @@ pub enum Quantity {
         #[serde(default)]
         at: Settings,
     },
+}
+
+impl Quantity {
+    /// The quantity's own changes to the step's settings, if it takes any.
+    pub fn at(&self) -> Option<&Settings> {
+        match self {
+            Self::Frequency { at, .. }
+            | Self::ThreeMode { at, .. }
+            | Self::Harmonic { at, .. }
+            | Self::UncoupledFuselage { at }
+            | Self::UncoupledBlade { at }
+            | Self::Response { at, .. }
+            | Self::Stroke { at, .. }
+            | Self::Crossing { at, .. }
+            | Self::Southwell { at }
+            | Self::EngineShare { at, .. } => Some(at),
+            Self::Value { .. }
+            | Self::UncoupledEngine
+            | Self::Ratio { .. }
+            | Self::PercentApart { .. } => None,
+        }
+    }
 }
 
 /// A slider a crossing varies.
@@ -404,13 +430,14 @@ pub const MAX_LESSON_BYTES: usize = 200_000;
 pub const QUOTED_CHARS: usize = 60;
 
 /// The shipped lessons.
-pub const SHIPPED: [&str; 3] = [
+pub const SHIPPED: [&str; 4] = [
     include_str!("../../assets/lessons/tn3849.toml"),
     include_str!("../../assets/lessons/fixing-a-resonance.toml"),
     include_str!("../../assets/lessons/one-shaker.toml"),
+    include_str!("../../assets/lessons/blade-count.toml"),
 ];
 /// Their names, in the same order (the app's buttons; a test checks they match).
-pub const NAMES: [&str; 3] = ["tn3849", "fixing-a-resonance", "one-shaker"];
+pub const NAMES: [&str; 4] = ["tn3849", "fixing-a-resonance", "one-shaker", "blade-count"];
 
 /// A shipped lesson by name; one that does not parse says so (it is never skipped).
 pub fn find(name: &str) -> Result<Lesson, String> {

@@ -33,6 +33,8 @@ pub fn check(helicopter: &Helicopter, step: &Settings, claim: &Claim) -> Result<
             }
         }
         Claim::Symmetry { pattern, at } => {
+            let other = with_blades(helicopter, at.blades.or(step.blades))?;
+            let helicopter = other.as_ref().unwrap_or(helicopter);
             let p = at.parameters(step.parameters(Parameters::of(helicopter)));
             let modes = solve(helicopter, &p).map_err(|e| e.to_string())?;
             let labels: String = modes
@@ -53,6 +55,10 @@ pub fn check(helicopter: &Helicopter, step: &Settings, claim: &Claim) -> Result<
 
 /// The number `q` is at the step's settings `step` (changed by its own `at`) on `helicopter`.
 pub fn value_of(helicopter: &Helicopter, step: &Settings, q: &Quantity) -> Result<f64, String> {
+    let blades = q.at().and_then(|at| at.blades).or(step.blades);
+    if let Some(other) = with_blades(helicopter, blades)? {
+        return value_of(&other, step, q);
+    }
     let base = step.parameters(Parameters::of(helicopter));
     let parameters = |at: &Settings| at.parameters(base);
     let mode_of = |at: &Settings, number: usize| {
@@ -256,4 +262,20 @@ fn crossing(
         }
     }
     Ok(0.5 * (low + high))
+}
+
+/// `helicopter` with `blades` on each rotor, if that is not what it has (None: it is).
+fn with_blades(helicopter: &Helicopter, blades: Option<u32>) -> Result<Option<Helicopter>, String> {
+    let rotor = &helicopter.model.rotor;
+    match blades {
+        Some(b) if rotor.front.blades != b || rotor.rear.blades != b => {
+            let mut model = helicopter.model.clone();
+            model.rotor.front.blades = b;
+            model.rotor.rear.blades = b;
+            Helicopter::new(&model)
+                .map(Some)
+                .map_err(|e| format!("blades = {b}: {e}"))
+        }
+        _ => Ok(None),
+    }
 }

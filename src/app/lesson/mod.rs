@@ -136,7 +136,7 @@ impl LessonState {
 
     /// What entering the current step sets: the sliders (the others at the preset's values at
     /// Ω = 30), the load case and the mode.
-    pub fn enter(&self, helicopter: &Helicopter) -> Vec<Action> {
+    pub fn enter(&self, helicopter: &Helicopter, preset: Option<&Helicopter>) -> Vec<Action> {
         let Some(step) = self.lesson.steps.get(self.step) else {
             return Vec::new();
         };
@@ -160,13 +160,17 @@ impl LessonState {
         if let Some(method) = step.set.method {
             actions.push(Action::SetMethod(method));
         }
-        // The step's absorber, or none.
-        let absorbers: Vec<_> = step.set.absorber.into_iter().collect();
-        if absorbers != helicopter.model.absorbers {
-            let model = ModelFile {
-                absorbers,
-                ..helicopter.model.clone()
-            };
+        // The step's absorber (or none) and blades (or the preset's).
+        let mut model = ModelFile {
+            absorbers: step.set.absorber.into_iter().collect(),
+            ..helicopter.model.clone()
+        };
+        let preset_blades = preset.map(|p| (p.model.rotor.front.blades, p.model.rotor.rear.blades));
+        if let Some((front, rear)) = step.set.blades.map(|b| (b, b)).or(preset_blades) {
+            model.rotor.front.blades = front;
+            model.rotor.rear.blades = rear;
+        }
+        if model != helicopter.model {
             actions.push(Action::EditModel(Box::new(model)));
         }
         actions
