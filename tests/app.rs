@@ -758,6 +758,8 @@ fn the_projector_view_shows_two_large_plots_and_the_sliders() {
 #[test]
 fn the_theme_and_the_zoom_are_kept_in_the_saved_state() {
     let mut harness = harness();
+    harness.get_by_label("Dark").scroll_to_me();
+    harness.run();
     harness.get_by_label("Dark").click();
     harness.run();
     assert_eq!(harness.ctx.theme(), egui::Theme::Dark);
@@ -1949,4 +1951,303 @@ fn a_lessons_blade_count_is_the_models() {
     harness.key_press(Key::N);
     harness.run();
     assert_eq!(blades(&harness), (3, 3));
+}
+
+/// The rotor speed in [15, 45] rad/s at which mode `number` meets 3Ω, by bisection on the
+/// solver (independent of the lessons' own search).
+fn crossing_of_3p(number: usize) -> f64 {
+    let h = preset();
+    let gap = |omega: f64| {
+        let modes = solver::solve(&h, &Parameters::of(&h).with_rotor_speed(omega)).unwrap();
+        let mode = modes.elastic.iter().find(|m| m.number == number).unwrap();
+        mode.frequency - 3.0 * omega
+    };
+    let (mut low, mut high) = (15.0, 45.0);
+    assert!(gap(low) > 0.0 && gap(high) < 0.0);
+    for _ in 0..60 {
+        let mid = 0.5 * (low + high);
+        if gap(mid) > 0.0 {
+            low = mid
+        } else {
+            high = mid
+        }
+    }
+    0.5 * (low + high)
+}
+
+/// A lecturer writes a lesson in the app: records steps from what the app shows, points one at
+/// the Campbell diagram by clicking the diagram, asks for the Ω at which mode 5 meets 3P,
+/// reorders and deletes steps, previews (the value from the solver, a student's answer judged
+/// by it) and shares it as a link that reopens the lesson; the draft is kept in the saved state.
+#[test]
+fn a_lesson_is_written_in_the_app_previewed_and_shared() {
+    use tandem::app::lesson::{CHECK, YOUR_ANSWER};
+    use tandem::app::writer;
+    let mut harness = harness_of_size([1366.0, 768.0]);
+    // Below the mode list: scrolled to, as a user would.
+    harness.get_by_label("Write a lesson").scroll_to_me();
+    harness.run();
+    harness.get_by_label("Write a lesson").click();
+    harness.run();
+    let _ = harness.get_by_label_contains("Not yet a lesson: step: 1 to 40 steps, got 0");
+    harness.get_by_label(writer::RECORD).click();
+    harness.run();
+    for (field, text) in [
+        ("step title", "Mode 5 and 3P"),
+        ("question", "At which Ω does mode 5 meet 3P?"),
+        (
+            "worked answer ({expected} prints the answer's value)",
+            "At {expected:.1} rad/s.",
+        ),
+    ] {
+        harness
+            .get_by_role_and_label(Role::TextInput, field)
+            .click();
+        harness.run();
+        harness
+            .get_by_role_and_label(Role::TextInput, field)
+            .type_text(text);
+        harness.run();
+    }
+    harness.run();
+    choose(
+        &mut harness,
+        "answer judged by",
+        "the Ω where a mode meets nP",
+    );
+    // Pointed at the Campbell diagram by clicking it.
+    harness.get_by_label(writer::PICK).click();
+    harness.run();
+    harness
+        .get_by_label("Campbell: click to point here")
+        .click();
+    harness.run();
+    let _ = harness.get_by_label("Campbell: pointed at (click: no longer)");
+    harness.get_by_label(writer::PICK).click();
+    harness.run();
+    // A second step at another Ω; moved up, then deleted.
+    harness.state_mut().state.parameters.rotor_speed = 25.0;
+    harness.run();
+    harness.get_by_label(writer::RECORD).click();
+    harness.run();
+    let _ = harness.get_by_label_contains("sets: Ω 25.0, ω_f1 ");
+    harness.get_all_by_label("Up").last().unwrap().click();
+    harness.run();
+    let draft = &harness.state().views.writer;
+    assert_eq!((draft.steps[0].recorded.omega, draft.selected), (25.0, 0));
+    harness.get_by_label("Delete step 1").click();
+    harness.run();
+    let draft = harness.state().views.writer.clone();
+    assert_eq!(draft.steps.len(), 1);
+    let step = &draft.steps[0];
+    assert!(step.title.ends_with("Mode 5 and 3P"), "{}", step.title);
+    assert_eq!(step.highlight, [tandem::app::state::Panel::Campbell]);
+    assert_eq!(step.recorded.omega, 30.0);
+    assert!(
+        harness
+            .state()
+            .saved_state()
+            .unwrap()
+            .contains("Mode 5 and 3P")
+    );
+    // Previewed: the lesson opens, its value is the solver's, an answer is judged by it.
+    harness.get_by_label(writer::PREVIEW).click();
+    harness.run();
+    assert_eq!(harness.state().lesson_step(), Some(("my-lesson", 1)));
+    let notice = harness.state().notice().unwrap_or_default().to_owned();
+    assert!(notice.contains("its 1 steps' claims hold"), "{notice}");
+    harness.get_by_label(YOUR_ANSWER).click();
+    harness.run();
+    harness.get_by_label(YOUR_ANSWER).type_text("35");
+    harness.run();
+    harness.get_by_label(CHECK).click();
+    harness.run();
+    let crossing = crossing_of_3p(5);
+    let said = format!("Not quite: mode 5 reaches 3P at Ω = {crossing:.2} rad/s; you said 35");
+    let _ = harness.get_by_label_contains(&said);
+    harness.get_by_label("Show the answer (A)").click();
+    harness.run();
+    let _ = harness.get_by_label_contains(&format!("At {crossing:.1} rad/s."));
+    // Shared: the link carries the lesson and reopens it.
+    harness.get_by_label("Share link").click();
+    harness.run();
+    let link = harness.state().link().expect("a link").to_owned();
+    let fragment = link.split_once('#').map_or(link.as_str(), |(_, f)| f);
+    let opened = TandemApp::restore(Some(fragment), None).expect("starts");
+    assert_eq!(opened.lesson_step(), Some(("my-lesson", 1)));
+}
+
+/// Everything a step records reads back from the draft's TOML as the lesson's settings, and
+/// each answer rule as the quantity the students are judged by (the writer's file and the
+/// lessons' reader agree field by field); a draft beyond a limit is refused by step and field.
+#[test]
+fn a_drafts_toml_reads_back_as_the_lesson_it_records() {
+    use tandem::app::writer::{Draft, DraftStep, Recorded, Rule};
+    use tandem::lessons::{Expect, Lesson, Quantity};
+    use tandem::model::Absorber;
+    use tandem::solver::response::{HubForces, Method};
+    let recorded = Recorded {
+        omega: 28.5,
+        fuselage_frequency: 95.25,
+        southwell: 7.125,
+        case: LoadCase::V,
+        hub_forces: Some(HubForces::DEFAULT),
+        mode: Some(4),
+        forcing_frequency: Some(85.5),
+        method: Method::Full,
+        absorber: Some(Absorber {
+            s_over_l: 0.1,
+            mass: 0.02,
+            frequency: 90.0,
+            damping_ratio: 0.05,
+        }),
+        blades: Some(4),
+    };
+    let rules = [
+        Rule::OnDemand,
+        Rule::Frequency {
+            mode: 3,
+            tolerance: 1.5,
+        },
+        Rule::Crossing {
+            mode: 5,
+            n: 3,
+            tolerance: 2.0,
+        },
+        Rule::Response {
+            frequency: 80.0,
+            tolerance: 10.0,
+        },
+    ];
+    let draft = Draft {
+        steps: rules
+            .iter()
+            .map(|rule| DraftStep {
+                title: "A step".into(),
+                brief: "Short.".into(),
+                answer: "It is {expected:.2}.".into(),
+                highlight: vec![tandem::app::state::Panel::Lower],
+                recorded,
+                rule: *rule,
+                ..DraftStep::default()
+            })
+            .collect(),
+        ..Draft::default()
+    };
+    let text = draft.to_toml().unwrap();
+    let lesson = Lesson::from_toml(&text);
+    // "{expected}" names nothing in a step judged on demand: refused by step and field.
+    assert_eq!(
+        lesson.as_ref().err().map(String::as_str),
+        Some("step 1, answer: no value named “expected”"),
+        "{text}"
+    );
+    let mut draft = draft;
+    draft.steps[0].answer = "Shown on demand.".into();
+    let lesson = Lesson::from_toml(&draft.to_toml().unwrap()).unwrap();
+    for (step, rule) in lesson.steps.iter().zip(rules) {
+        let set = step.set;
+        assert_eq!(
+            (set.omega, set.fuselage_frequency, set.southwell, set.case),
+            (Some(28.5), Some(95.25), Some(7.125), Some(LoadCase::V))
+        );
+        assert_eq!(
+            (set.hub_forces, set.mode, set.forcing_frequency, set.method),
+            (
+                Some(HubForces::DEFAULT),
+                Some(4),
+                Some(85.5),
+                Some(Method::Full)
+            )
+        );
+        assert_eq!((set.absorber, set.blades), (recorded.absorber, Some(4)));
+        assert_eq!(step.brief.as_deref(), Some("Short."));
+        assert_eq!(step.highlight, [tandem::lessons::Look::Trends]);
+        let value = match &step.expect {
+            None => None,
+            Some(Expect::Number {
+                value, tolerance, ..
+            }) => Some((value.as_ref().clone(), *tolerance)),
+            Some(other) => panic!("{other:?}"),
+        };
+        let frequency = |mode| Quantity::Frequency {
+            mode,
+            at: tandem::lessons::Settings::default(),
+        };
+        match rule {
+            Rule::OnDemand => assert_eq!(value, None),
+            Rule::Frequency { .. } => assert_eq!(value, Some((frequency(3), 1.5))),
+            Rule::Crossing { .. } => {
+                let Some((
+                    Quantity::Crossing {
+                        mode, n, from, to, ..
+                    },
+                    2.0,
+                )) = value
+                else {
+                    panic!("{value:?}")
+                };
+                assert_eq!((mode, n, from, to), (5, 3.0, 14.25, 42.75));
+            }
+            Rule::Response { .. } => {
+                let Some((
+                    Quantity::Response {
+                        case,
+                        frequency,
+                        hub_forces,
+                        ..
+                    },
+                    10.0,
+                )) = value
+                else {
+                    panic!("{value:?}")
+                };
+                assert_eq!(
+                    (case, frequency, hub_forces),
+                    (LoadCase::V, 80.0, HubForces::DEFAULT)
+                );
+            }
+        }
+    }
+    // Beyond a limit: named by step and field.
+    draft.steps[2].brief = "x".repeat(171);
+    let refused = Lesson::from_toml(&draft.to_toml().unwrap()).unwrap_err();
+    assert_eq!(refused, "step 3, brief: at most 170 characters, got 171");
+}
+
+/// The writer is docked beside the plots, never over them (they shrink), from 1024 × 768 up;
+/// on a phone it takes the screen in place of the plot, and Close gives it back.
+#[test]
+fn the_writer_sits_beside_the_plots_and_takes_a_phones_screen() {
+    use tandem::app::layout;
+    for size in [[1024.0, 768.0], [1920.0, 1080.0], [390.0, 844.0]] {
+        let mut harness = harness_of_size(size);
+        harness.state_mut().views.writer_open = true;
+        harness.run();
+        harness.get_by_label(tandem::app::writer::RECORD).click();
+        harness.run();
+        let rects = layout::rects(&harness.ctx);
+        let writer = rects.get("writer").expect("the writer's rectangle");
+        let screen = harness.ctx.content_rect();
+        assert!(screen.contains_rect(writer), "{size:?}: {writer:?}");
+        let plots = ["campbell", "mode_shape", "response", "lower"];
+        let shown: Vec<_> = plots.iter().filter_map(|p| rects.get(p)).collect();
+        if size[0] < 500.0 {
+            assert!(shown.is_empty(), "{size:?}: a phone shows the writer alone");
+        } else {
+            assert_eq!(shown.len(), 4, "{size:?}");
+            for plot in shown {
+                assert!(!plot.intersects(writer.shrink(1.0)), "{size:?}: {plot:?}");
+                assert!(plot.width() >= 150.0, "{size:?}: {plot:?}");
+            }
+        }
+        harness.get_by_label("Close").click();
+        harness.run();
+        assert!(!harness.state().views.writer_open);
+        assert_eq!(
+            harness.state().views.writer.steps.len(),
+            1,
+            "the draft is kept"
+        );
+    }
 }

@@ -13,6 +13,7 @@ use crate::units::Units;
 pub(super) enum PlatformAction {
     CopyLink,
     ShareLesson,
+    ShareLessonFile(String),
     ImportModel,
     ImportStructureExample,
     ExportModel,
@@ -77,6 +78,11 @@ impl TandemApp {
             Action::ShowAnswer => self.show_answer(),
             Action::CloseLesson => self.shell.lesson = None,
             Action::AnswerLesson(answer) => self.answer_lesson(&answer),
+            Action::ToggleWriter => {
+                self.views.writer_open = !self.views.writer_open;
+                self.views.writer.picking = false;
+            }
+            Action::PreviewLesson(text) => self.preview_lesson(&text),
             Action::PinDesign => self.pin_design(),
             Action::Unpin(number) => self.shell.pins.retain(|p| p.number != number),
             Action::RestartLesson => {
@@ -92,6 +98,7 @@ impl TandemApp {
             }
             Action::CopyLink => return Some(PlatformAction::CopyLink),
             Action::ShareLesson => return Some(PlatformAction::ShareLesson),
+            Action::ShareLessonFile(text) => return Some(PlatformAction::ShareLessonFile(text)),
             Action::ImportModel => return Some(PlatformAction::ImportModel),
             Action::ImportStructureExample => return Some(PlatformAction::ImportStructureExample),
             Action::ExportModel => return Some(PlatformAction::ExportModel),
@@ -211,6 +218,11 @@ impl TandemApp {
                     self.share(&fragment, ctx);
                 }
             }
+            PlatformAction::ShareLessonFile(text) => match lesson::LessonState::from_file(&text, 1)
+            {
+                Ok(lesson) => self.share(&lesson.fragment(), ctx),
+                Err(message) => self.shell.notices.push(format!("No link: {message}")),
+            },
             PlatformAction::ImportStructureExample => self.import_model(
                 "tn3849-structure.toml",
                 presets::STRUCTURE_EXAMPLE.as_bytes(),

@@ -51,6 +51,7 @@ mod teaching;
 mod trends;
 mod view;
 mod views;
+pub mod writer;
 
 use egui::Ui;
 
@@ -341,7 +342,9 @@ impl TandemApp {
             Arrangement::Narrow => {
                 self.tabs_ui(ui);
                 let mut actions = self.keys_and_lesson_ui(ui);
-                if self.views.narrow == Panel::Controls {
+                if self.views.writer_open {
+                    actions.extend(self.writer_ui(ui, true));
+                } else if self.views.narrow == Panel::Controls {
                     actions.extend(
                         egui::CentralPanel::default()
                             .show(ui, |ui| self.controls_panel_ui(ui, true))
@@ -355,6 +358,9 @@ impl TandemApp {
                     .exact_size(CONTROLS_WIDTH)
                     .show(ui, |ui| self.controls_panel_ui(ui, false))
                     .inner;
+                if self.views.writer_open {
+                    actions.extend(self.writer_ui(ui, false));
+                }
                 actions.extend(self.keys_and_lesson_ui(ui));
                 actions
             }
@@ -382,6 +388,9 @@ impl TandemApp {
             ctx.request_repaint();
             self.apply(actions, &ctx);
         }
+        if self.views.writer_open && self.views.writer.picking && arrangement == Arrangement::Wide {
+            writer::picking_ui(&ctx, &mut self.views.writer);
+        }
         self.lesson_highlight_ui(ui);
         self.publish(&ctx);
         self.persist();
@@ -391,7 +400,11 @@ impl TandemApp {
     fn shown_panels(&self, arrangement: Arrangement) -> Vec<Panel> {
         match arrangement {
             Arrangement::Wide => Panel::ALL[1..].to_vec(),
-            Arrangement::Narrow if self.views.narrow == Panel::Controls => Vec::new(),
+            Arrangement::Narrow
+                if self.views.narrow == Panel::Controls || self.views.writer_open =>
+            {
+                Vec::new()
+            }
             Arrangement::Narrow => vec![self.views.narrow],
             Arrangement::Projector => {
                 let [first, second] = self.views.presented;

@@ -66,6 +66,21 @@ impl TandemApp {
         }
     }
 
+    /// Opens the writer's draft (its TOML) as a dropped file, its earlier answers forgotten,
+    /// so its author sees what a student will.
+    pub(super) fn preview_lesson(&mut self, text: &str) {
+        match lesson::LessonState::from_file(text, 1) {
+            Ok(lesson) => {
+                self.views.lessons.remove(&lesson.lesson.name);
+                self.open_checked(lesson);
+            }
+            Err(message) => self
+                .shell
+                .notices
+                .push(format!("The lesson was not previewed: {message}")),
+        }
+    }
+
     /// Enters `lesson` after checking every step against its preset: what the model does not
     /// bear out is said (an imported lesson is never silently accepted).
     fn open_checked(&mut self, lesson: lesson::LessonState) {
@@ -210,6 +225,12 @@ impl TandemApp {
         actions
     }
 
+    /// The lesson writer: beside the plots, or the whole of a narrow screen.
+    pub(super) fn writer_ui(&mut self, ui: &mut Ui, narrow: bool) -> Vec<Action> {
+        let now = (&self.state, self.compute.analysis.as_ref());
+        super::writer::writer_panel_ui(ui, &mut self.views.writer, now, narrow)
+    }
+
     /// The frames around what the lesson's step points at.
     pub(super) fn lesson_highlight_ui(&self, ui: &Ui) {
         if let Some(lesson) = &self.shell.lesson {
@@ -259,6 +280,16 @@ pub(super) fn teaching_buttons_ui(ui: &mut Ui, theme: Theme, actions: &mut Vec<A
         if ui.small_button(label).on_hover_text(hover).clicked() {
             actions.push(Action::OpenLesson(name));
         }
+    }
+    if ui
+        .small_button("Write a lesson")
+        .on_hover_text(
+            "Record steps from what the app shows, point them at panels, ask a question the \
+             solver checks; preview, save or share the lesson as a link",
+        )
+        .clicked()
+    {
+        actions.push(Action::ToggleWriter);
     }
     if ui
         .small_button("Projector view (P)")

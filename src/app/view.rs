@@ -106,6 +106,13 @@ pub enum Action {
     RestartLesson,
     /// Copy a link that opens the lesson (carrying its file, if imported) at its step.
     ShareLesson,
+    /// Open or close the lesson writer.
+    ToggleWriter,
+    /// Open a lesson's TOML (the writer's draft) as a dropped file would be, its answers
+    /// forgotten.
+    PreviewLesson(String),
+    /// Copy a link that carries this lesson's TOML.
+    ShareLessonFile(String),
     /// Keep the current design to compare with ([`super::pins`]).
     PinDesign,
     /// Drop the pin of this number.

@@ -9,6 +9,7 @@ use super::lower::LowerView;
 use super::mode_shape::{AMPLITUDE_RANGE, ModeShapeView};
 use super::response::{FORCE_RANGE, ResponseView};
 use super::state::{Panel, Theme};
+use super::writer::Draft;
 
 /// The zooms a saved state may hold.
 pub const ZOOM_RANGE: (f32, f32) = (0.25, 4.0);
@@ -33,6 +34,12 @@ pub struct Views {
     /// The answers given in each lesson, step by step ("Restart" clears a lesson's).
     #[serde(default)]
     pub lessons: Progress,
+    /// The lesson being written ([`super::writer`]), kept while the writer is closed.
+    #[serde(default)]
+    pub writer: Draft,
+    /// The writer is shown (beside the plots; not in the projector view).
+    #[serde(default)]
+    pub writer_open: bool,
 }
 
 impl Default for Views {
@@ -47,6 +54,8 @@ impl Default for Views {
             presentation: false,
             presented: [Panel::Campbell, Panel::ModeShape],
             lessons: Progress::new(),
+            writer: Draft::default(),
+            writer_open: false,
         }
     }
 }
@@ -77,6 +86,7 @@ impl Views {
             ));
         }
         validate_progress(&self.lessons)?;
+        self.writer.validate()?;
         if let Some(criterion) = self.response.criterion
             && !(criterion.is_finite() && criterion > 0.0)
         {

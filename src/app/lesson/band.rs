@@ -155,7 +155,10 @@ fn more_ui(ui: &mut Ui, lesson: &LessonState, actions: &mut Vec<Action>) {
 /// What is happening, and what to look at.
 fn text_ui(ui: &mut Ui, shown: &Rendered) {
     ui.label(&shown.text);
-    ui.label(RichText::new(format!("Look at: {}", shown.look)).italics());
+    // A lesson written in the app may leave it out.
+    if !shown.look.trim().is_empty() {
+        ui.label(RichText::new(format!("Look at: {}", shown.look)).italics());
+    }
 }
 
 /// The question and the student's answer: a number typed and checked, or an option clicked;

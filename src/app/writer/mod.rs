@@ -1,0 +1,562 @@
+//! Writing a lesson in the app: a lecturer records a step from the current state (its sliders,
+//! load case, method, selected mode, forcing frequency, absorber and blades), picks the panels
+//! it points at by clicking them, types its title, text, question and worked answer, chooses
+//! the rule the students' answers are judged by, reorders and deletes steps, then previews the
+//! lesson (opened like a dropped file: every claim and answer checked by the solver first),
+//! saves its TOML (docs/LESSONS.md) or copies a link that carries it. The draft is kept in the
+//! saved state. Its TOML is built here ([`Draft::to_toml`]) and read back by the lessons' own
+//! reader, so a draft is refused exactly as a file would be.
+
+mod toml_out;
+
+use egui::{RichText, Ui};
+use serde::{Deserialize, Serialize};
+
+use super::layout;
+use super::state::{AppState, Panel};
+use super::view::{Action, Export};
+use crate::analysis::Analysis;
+use crate::model::Absorber;
+use crate::solver::response::{HubForces, LoadCase, Method};
+
+/// The labels the tests find.
+pub const RECORD: &str = "Record a step from the current state";
+pub const PICK: &str = "Pick the panels by clicking them";
+pub const PREVIEW: &str = "Preview";
+
+/// A lesson being written.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Draft {
+    /// As in a link, e.g. `my-lesson`.
+    pub name: String,
+    pub title: String,
+    /// The preset it is about (the one shown when its first step was recorded).
+    pub preset: String,
+    pub steps: Vec<DraftStep>,
+    /// The step being edited.
+    pub selected: usize,
+    /// Clicking a panel points the selected step at it (or no longer).
+    #[serde(skip)]
+    pub picking: bool,
+}
+
+impl Default for Draft {
+    fn default() -> Self {
+        Self {
+            name: "my-lesson".into(),
+            title: "My lesson".into(),
+            preset: "tn3849".into(),
+            steps: Vec::new(),
+            selected: 0,
+            picking: false,
+        }
+    }
+}
+
+/// One step being written.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct DraftStep {
+    pub title: String,
+    pub text: String,
+    pub brief: String,
+    pub look: String,
+    pub question: String,
+    pub answer: String,
+    pub highlight: Vec<Panel>,
+    pub recorded: Recorded,
+    pub rule: Rule,
+}
+
+/// What entering the step sets, as recorded from the app.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Recorded {
+    pub omega: f64,
+    pub fuselage_frequency: f64,
+    pub southwell: f64,
+    pub case: LoadCase,
+    /// Case V's forces.
+    pub hub_forces: Option<HubForces>,
+    /// The mode shown, by number.
+    pub mode: Option<usize>,
+    pub forcing_frequency: Option<f64>,
+    pub method: Method,
+    pub absorber: Option<Absorber>,
+    /// Blades on each rotor, if not the preset's.
+    pub blades: Option<u32>,
+}
+
+impl Default for Recorded {
+    fn default() -> Self {
+        Self {
+            omega: 30.0,
+            fuselage_frequency: 89.2,
+            southwell: 6.2,
+            case: LoadCase::I,
+            hub_forces: None,
+            mode: None,
+            forcing_frequency: None,
+            method: Method::Paper,
+            absorber: None,
+            blades: None,
+        }
+    }
+}
+
+impl Recorded {
+    /// The app's state now (its blades recorded only where they are not the preset's).
+    pub fn of(state: &AppState, analysis: &Analysis) -> Self {
+        let p = &state.parameters;
+        let rotor = &state.model.rotor;
+        let preset_blades = crate::presets::find(&state.preset)
+            .and_then(|preset| crate::model::ModelFile::from_toml(preset.toml).ok())
+            .map(|model| model.rotor.front.blades);
+        let blades = (rotor.front.blades == rotor.rear.blades
+            && Some(rotor.front.blades) != preset_blades)
+            .then_some(rotor.front.blades);
+        Self {
+            omega: p.rotor_speed,
+            fuselage_frequency: p.fuselage_bending_frequency,
+            southwell: p.southwell_front,
+            case: state.case,
+            hub_forces: (state.case == LoadCase::V).then_some(state.hub_forces),
+            mode: analysis
+                .shown_modes()
+                .get(state.selected_mode)
+                .map(|m| m.number),
+            forcing_frequency: state.forcing_frequency,
+            method: state.method,
+            absorber: state.model.absorbers.first().copied(),
+            blades,
+        }
+    }
+
+    /// "Ω 30, ω_f1 89.2, K 6.2, case III, mode 5".
+    fn summary(&self) -> String {
+        let mut parts = vec![
+            format!("Ω {:.1}", self.omega),
+            format!("ω_f1 {:.1}", self.fuselage_frequency),
+            format!("K {:.2}", self.southwell),
+            format!("case {}", self.case.name()),
+        ];
+        parts.extend(self.mode.map(|m| format!("mode {m}")));
+        parts.extend(self.forcing_frequency.map(|w| format!("forced at {w:.1}")));
+        if self.method == Method::Full {
+            parts.push("full method".into());
+        }
+        parts.extend(self.absorber.map(|_| "an absorber".to_owned()));
+        parts.extend(self.blades.map(|b| format!("{b} blades")));
+        parts.join(", ")
+    }
+}
+
+/// The rule a step's answer is judged by (its value, from the solver, is `{expected}` in the
+/// step's words).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
+pub enum Rule {
+    /// No question to judge: the worked answer on demand.
+    #[default]
+    OnDemand,
+    /// The natural frequency of a mode, rad/s.
+    Frequency { mode: usize, tolerance: f64 },
+    /// The rotor speed at which a mode meets nP (within half to one and a half times Ω).
+    Crossing { mode: usize, n: u32, tolerance: f64 },
+    /// The cockpit amplitude at a forcing frequency, in the step's load case, in/lb.
+    Response { frequency: f64, tolerance: f64 },
+}
+
+impl Rule {
+    const KINDS: [(&'static str, Self); 4] = [
+        ("shown on demand", Self::OnDemand),
+        (
+            "a mode's frequency",
+            Self::Frequency {
+                mode: 5,
+                tolerance: 2.0,
+            },
+        ),
+        (
+            "the Ω where a mode meets nP",
+            Self::Crossing {
+                mode: 5,
+                n: 3,
+                tolerance: 2.0,
+            },
+        ),
+        (
+            "the cockpit amplitude at ω",
+            Self::Response {
+                frequency: 90.0,
+                tolerance: 10.0,
+            },
+        ),
+    ];
+
+    fn kind(self) -> &'static str {
+        let same = |other: Self| std::mem::discriminant(&self) == std::mem::discriminant(&other);
+        Self::KINDS
+            .iter()
+            .find(|(_, r)| same(*r))
+            .map_or("", |(name, _)| name)
+    }
+}
+
+/// At most this many characters in a draft's text field (a lesson's longest, its text's).
+const MOST_CHARS: usize = 1500;
+
+impl DraftStep {
+    fn texts(&self) -> [&String; 6] {
+        [
+            &self.title,
+            &self.text,
+            &self.brief,
+            &self.look,
+            &self.question,
+            &self.answer,
+        ]
+    }
+}
+
+impl Draft {
+    /// `Err` naming what a saved draft holds beyond the lessons' limits.
+    pub fn validate(&self) -> Result<(), String> {
+        if self.steps.len() > crate::lessons::MAX_STEPS {
+            return Err(format!(
+                "writer.steps: at most {}, got {}",
+                crate::lessons::MAX_STEPS,
+                self.steps.len()
+            ));
+        }
+        let long = |s: &String| s.chars().count() > MOST_CHARS;
+        let mut texts = self.steps.iter().flat_map(DraftStep::texts);
+        if long(&self.name) || long(&self.title) || texts.any(long) {
+            return Err(format!("writer: a text over {MOST_CHARS} characters"));
+        }
+        Ok(())
+    }
+
+    fn step_mut(&mut self) -> Option<&mut DraftStep> {
+        self.steps.get_mut(self.selected)
+    }
+}
+
+/// The writer's panel: docked at the right (the plots shrink, none is covered), or the whole
+/// of a narrow screen.
+pub fn writer_panel_ui(
+    ui: &mut Ui,
+    draft: &mut Draft,
+    (state, analysis): (&AppState, Option<&Analysis>),
+    narrow: bool,
+) -> Vec<Action> {
+    let mut actions = Vec::new();
+    let contents = |ui: &mut Ui| {
+        egui::ScrollArea::vertical().show(ui, |ui| {
+            header_ui(ui, draft, &mut actions);
+            let room = draft.steps.len() < crate::lessons::MAX_STEPS;
+            if let Some(analysis) = analysis
+                && ui.add_enabled(room, egui::Button::new(RECORD)).clicked()
+            {
+                if draft.steps.is_empty() {
+                    draft.preset.clone_from(&state.preset);
+                }
+                let step = DraftStep {
+                    title: format!("{}. ", draft.steps.len() + 1),
+                    recorded: Recorded::of(state, analysis),
+                    ..DraftStep::default()
+                };
+                draft.steps.push(step);
+                draft.selected = draft.steps.len() - 1;
+            }
+            steps_ui(ui, draft);
+            ui.separator();
+            if let Some(analysis) = analysis {
+                step_ui(ui, draft, (state, analysis));
+            }
+            ui.separator();
+            finish_ui(ui, draft, &mut actions);
+        });
+    };
+    let rect = if narrow {
+        egui::CentralPanel::default()
+            .show(ui, contents)
+            .response
+            .rect
+    } else {
+        egui::Panel::right("writer")
+            .default_size(380.0)
+            .resizable(true)
+            .show(ui, contents)
+            .response
+            .rect
+    };
+    layout::record(ui.ctx(), "writer", rect);
+    actions
+}
+
+/// The lesson's name and title, and Close.
+fn header_ui(ui: &mut Ui, draft: &mut Draft, actions: &mut Vec<Action>) {
+    ui.horizontal(|ui| {
+        ui.strong("Write a lesson");
+        if ui.small_button("Close").clicked() {
+            draft.picking = false;
+            actions.push(Action::ToggleWriter);
+        }
+    });
+    field(ui, "name", &mut draft.name, false);
+    field(ui, "lesson title", &mut draft.title, false);
+    ui.label(RichText::new(format!("about the preset {}", draft.preset)).weak());
+}
+
+/// A labelled text field (the tests find it by `label`).
+fn field(ui: &mut Ui, label: &str, text: &mut String, multiline: bool) {
+    ui.label(label);
+    let edit = if multiline {
+        egui::TextEdit::multiline(text).desired_rows(3)
+    } else {
+        egui::TextEdit::singleline(text)
+    };
+    let response = ui.add(edit.desired_width(f32::INFINITY).char_limit(MOST_CHARS));
+    let value = text.clone();
+    response.widget_info(|| egui::WidgetInfo {
+        label: Some(label.to_owned()),
+        ..egui::WidgetInfo::text_edit(true, &value, &value, "")
+    });
+}
+
+/// The steps, one a row: select, Up, Down, Delete.
+fn steps_ui(ui: &mut Ui, draft: &mut Draft) {
+    let mut moved = None;
+    for k in 0..draft.steps.len() {
+        ui.horizontal(|ui| {
+            let title = draft.steps.get(k).map_or("", |s| s.title.as_str());
+            let label = format!("step {}: {title}", k + 1);
+            if ui.selectable_label(draft.selected == k, label).clicked() {
+                draft.selected = k;
+            }
+            if ui
+                .add_enabled(k > 0, egui::Button::new("Up").small())
+                .clicked()
+            {
+                moved = Some((k, k - 1));
+            }
+            let last = k + 1 == draft.steps.len();
+            if ui
+                .add_enabled(!last, egui::Button::new("Down").small())
+                .clicked()
+            {
+                moved = Some((k, k + 1));
+            }
+            if ui.small_button(format!("Delete step {}", k + 1)).clicked() {
+                moved = Some((k, usize::MAX));
+            }
+        });
+    }
+    match moved {
+        Some((k, usize::MAX)) => {
+            draft.steps.remove(k);
+            draft.selected = draft.selected.min(draft.steps.len().saturating_sub(1));
+        }
+        Some((a, b)) => {
+            draft.steps.swap(a, b);
+            draft.selected = b;
+        }
+        None => {}
+    }
+}
+
+/// The selected step: its words, the panels it points at, what it sets, its answer rule.
+fn step_ui(ui: &mut Ui, draft: &mut Draft, (state, analysis): (&AppState, &Analysis)) {
+    let picking = &mut draft.picking;
+    let Some(step) = draft.steps.get_mut(draft.selected) else {
+        ui.label(
+            RichText::new("Set the sliders, the load case and the mode, then record a step.")
+                .weak(),
+        );
+        return;
+    };
+    for (label, text, multiline) in [
+        ("step title", &mut step.title, false),
+        ("text", &mut step.text, true),
+        (
+            "brief (the projector view's two lines)",
+            &mut step.brief,
+            false,
+        ),
+        ("look at", &mut step.look, false),
+        ("question", &mut step.question, false),
+        (
+            "worked answer ({expected} prints the answer's value)",
+            &mut step.answer,
+            true,
+        ),
+    ] {
+        field(ui, label, text, multiline);
+    }
+    ui.horizontal_wrapped(|ui| {
+        ui.label("points at:");
+        for panel in Panel::ALL {
+            let mut on = step.highlight.contains(&panel);
+            if ui.checkbox(&mut on, highlight_name(panel)).changed() {
+                toggle(&mut step.highlight, panel);
+            }
+        }
+        ui.toggle_value(picking, PICK);
+    });
+    ui.horizontal_wrapped(|ui| {
+        ui.label(RichText::new(format!("sets: {}", step.recorded.summary())).small());
+        if ui.small_button("Record the current state again").clicked() {
+            step.recorded = Recorded::of(state, analysis);
+        }
+    });
+    rule_ui(ui, &mut step.rule);
+}
+
+/// The answer rule: its kind and its numbers.
+fn rule_ui(ui: &mut Ui, rule: &mut Rule) {
+    ui.horizontal_wrapped(|ui| {
+        egui::ComboBox::from_label("answer judged by")
+            .selected_text(rule.kind())
+            .show_ui(ui, |ui| {
+                for (name, kind) in Rule::KINDS {
+                    if ui.selectable_label(rule.kind() == name, name).clicked() {
+                        *rule = kind;
+                    }
+                }
+            });
+    });
+    ui.horizontal_wrapped(|ui| {
+        let number = |ui: &mut Ui, label: &str, value: &mut f64, range| {
+            let label = ui.label(label);
+            ui.add(egui::DragValue::new(value).range(range).speed(0.1))
+                .labelled_by(label.id);
+        };
+        let whole = |ui: &mut Ui, label: &str, value: &mut usize, range| {
+            let label = ui.label(label);
+            ui.add(egui::DragValue::new(value).range(range))
+                .labelled_by(label.id);
+        };
+        match rule {
+            Rule::OnDemand => {}
+            Rule::Frequency { mode, tolerance } => {
+                whole(ui, "mode", mode, 1..=64);
+                number(ui, "tolerance %", tolerance, 0.1..=50.0);
+            }
+            Rule::Crossing { mode, n, tolerance } => {
+                whole(ui, "mode", mode, 1..=64);
+                let label = ui.label("n");
+                ui.add(egui::DragValue::new(n).range(1..=crate::ranges::MAX_HARMONIC))
+                    .labelled_by(label.id);
+                number(ui, "tolerance %", tolerance, 0.1..=50.0);
+            }
+            Rule::Response {
+                frequency,
+                tolerance,
+            } => {
+                number(ui, "ω (rad/s)", frequency, 0.1..=1000.0);
+                number(ui, "tolerance %", tolerance, 0.1..=50.0);
+            }
+        }
+    });
+}
+
+/// Preview, Save and Share, and whether the draft reads as a lesson.
+fn finish_ui(ui: &mut Ui, draft: &Draft, actions: &mut Vec<Action>) {
+    let text = draft.to_toml();
+    let read = text
+        .as_ref()
+        .map_err(Clone::clone)
+        .and_then(|t| crate::lessons::Lesson::from_toml(t).map(|_| t.clone()));
+    match read {
+        Ok(text) => {
+            ui.horizontal_wrapped(|ui| {
+                if ui
+                    .button(PREVIEW)
+                    .on_hover_text("Open the lesson, every step checked against the model")
+                    .clicked()
+                {
+                    actions.push(Action::PreviewLesson(text.clone()));
+                }
+                if ui.button("Save TOML").clicked() {
+                    actions.push(Action::Export(Export::Text {
+                        name: format!("{}.lesson.toml", draft.name),
+                        mime: "application/toml",
+                        text: text.clone(),
+                    }));
+                }
+                if ui.button("Share link").clicked() {
+                    actions.push(Action::ShareLessonFile(text));
+                }
+            });
+        }
+        Err(message) => {
+            ui.label(
+                RichText::new(format!("Not yet a lesson: {message}"))
+                    .color(ui.visuals().warn_fg_color),
+            );
+        }
+    }
+}
+
+fn toggle(panels: &mut Vec<Panel>, panel: Panel) {
+    if let Some(k) = panels.iter().position(|p| *p == panel) {
+        panels.remove(k);
+    } else {
+        panels.push(panel);
+    }
+}
+
+/// A panel's name in a lesson's `highlight`.
+pub fn highlight_name(panel: Panel) -> &'static str {
+    match panel {
+        Panel::Lower => "trends",
+        other => other.layout_name(),
+    }
+}
+
+/// While picking: over each panel shown, a button that points the selected step at it (or no
+/// longer), those it points at filled deeper. Drawn above the panels, after them.
+pub fn picking_ui(ctx: &egui::Context, draft: &mut Draft) {
+    let rects = layout::rects(ctx);
+    let Some(step) = draft.step_mut() else {
+        return;
+    };
+    for panel in Panel::ALL {
+        let Some(rect) = rects.get(panel.layout_name()) else {
+            continue;
+        };
+        let on = step.highlight.contains(&panel);
+        let label = if on {
+            format!("{}: pointed at (click: no longer)", panel.title())
+        } else {
+            format!("{}: click to point here", panel.title())
+        };
+        egui::Area::new(egui::Id::unique(("writer.pick", panel.layout_name())))
+            .order(egui::Order::Foreground)
+            .fixed_pos(rect.min)
+            .show(ctx, |ui| {
+                let (rect, response) = ui.allocate_exact_size(rect.size(), egui::Sense::click());
+                let visuals = ui.visuals();
+                let fill = visuals
+                    .selection
+                    .bg_fill
+                    .gamma_multiply(if on { 0.45 } else { 0.15 });
+                let painter = ui.painter();
+                painter.rect_filled(rect.shrink(2.0), 6.0, fill);
+                painter.text(
+                    rect.center(),
+                    egui::Align2::CENTER_CENTER,
+                    &label,
+                    egui::FontId::proportional(16.0),
+                    visuals.strong_text_color(),
+                );
+                response
+                    .widget_info(|| egui::WidgetInfo::labeled(egui::Role::Button, true, &label));
+                if response.clicked() {
+                    toggle(&mut step.highlight, panel);
+                }
+            });
+    }
+}
