@@ -76,13 +76,21 @@ struct SavedRef<'a> {
     views: &'a Views,
 }
 
-/// The saved layout; the state is read only once the schema is known.
+/// The saved layout's version, read first (every other field skipped): the state is read only
+/// once the schema is known.
+#[derive(Deserialize)]
+struct Schema {
+    schema: u32,
+}
+
+/// The saved layout.
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct Saved {
-    schema: u32,
-    state: serde_json::Value,
-    views: serde_json::Value,
+    #[serde(rename = "schema")]
+    _schema: u32,
+    state: AppState,
+    views: Views,
 }
 
 /// The state and views as saved: JSON with its schema version. Fails only if they hold what
@@ -100,19 +108,19 @@ pub fn to_saved(state: &AppState, views: &Views) -> Result<String, String> {
 pub fn from_saved(text: &str) -> Result<Restored, String> {
     let fail =
         |why: String| format!("The saved state was not used ({why}); starting from the defaults.");
-    let saved: Saved = serde_json::from_str(text).map_err(|e| fail(format!("unreadable: {e}")))?;
-    if saved.schema != SCHEMA_VERSION {
+    // Read as bytes, like a link's model: one JSON reader in the bundle.
+    let bytes = text.as_bytes();
+    let Schema { schema } =
+        serde_json::from_slice(bytes).map_err(|e| fail(format!("unreadable: {e}")))?;
+    if schema != SCHEMA_VERSION {
         return Err(fail(format!(
-            "it was saved by another version of Tandem, schema {}; \
-             this one reads schema {SCHEMA_VERSION}",
-            saved.schema
+            "it was saved by another version of Tandem, schema {schema}; \
+             this one reads schema {SCHEMA_VERSION}"
         )));
     }
-    let state: AppState =
-        serde_json::from_value(saved.state).map_err(|e| fail(format!("unreadable: {e}")))?;
-    let views: Views =
-        serde_json::from_value(saved.views).map_err(|e| fail(format!("unreadable: {e}")))?;
-    restore(state, views).map_err(fail)
+    let saved: Saved =
+        serde_json::from_slice(bytes).map_err(|e| fail(format!("unreadable: {e}")))?;
+    restore(saved.state, saved.views).map_err(fail)
 }
 
 /// The link's fields: short keys, the model only when edited.

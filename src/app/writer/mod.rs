@@ -155,7 +155,9 @@ impl Recorded {
 /// The rule a step's answer is judged by (its value, from the solver, is `{expected}` in the
 /// step's words).
 #[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
-#[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
+// Externally tagged: an internally tagged enum's reader buffers its input, several kB more of
+// the web bundle.
+#[serde(rename_all = "snake_case", deny_unknown_fields)]
 pub enum Rule {
     /// No question to judge: the worked answer on demand.
     #[default]
