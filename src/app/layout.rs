@@ -91,23 +91,30 @@ impl Rects {
     /// As JSON for the page: `{"name": [left, top, width, height], …}` in CSS pixels (points
     /// times `zoom`, the page's pixels per point divided by the device's).
     pub fn to_json(&self, zoom: f32) -> String {
-        let entries: BTreeMap<&str, [f32; 4]> = self
+        // Written by hand: the names are the app's own identifiers (nothing to escape), and the
+        // web bundle carries no JSON writer for it.
+        let number = |x: f32| {
+            let x = (x * zoom * 10.0).round() / 10.0;
+            if x.is_finite() {
+                x.to_string()
+            } else {
+                "null".to_owned()
+            }
+        };
+        let entries: Vec<String> = self
             .0
             .iter()
             .map(|(name, r)| {
-                let round = |x: f32| (x * zoom * 10.0).round() / 10.0;
-                (
-                    name.as_str(),
-                    [
-                        round(r.min.x),
-                        round(r.min.y),
-                        round(r.width()),
-                        round(r.height()),
-                    ],
+                format!(
+                    "{name:?}:[{},{},{},{}]",
+                    number(r.min.x),
+                    number(r.min.y),
+                    number(r.width()),
+                    number(r.height())
                 )
             })
             .collect();
-        serde_json::to_string(&entries).unwrap_or_else(|e| format!("{{\"error\": \"{e}\"}}"))
+        format!("{{{}}}", entries.join(","))
     }
 }
 
