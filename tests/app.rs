@@ -2238,7 +2238,10 @@ fn the_writer_sits_beside_the_plots_and_takes_a_phones_screen() {
             assert_eq!(shown.len(), 4, "{size:?}");
             for plot in shown {
                 assert!(!plot.intersects(writer.shrink(1.0)), "{size:?}: {plot:?}");
-                assert!(plot.width() >= 150.0, "{size:?}: {plot:?}");
+                assert!(
+                    plot.width() >= 200.0,
+                    "{size:?}: {plot:?} beside {writer:?}"
+                );
             }
         }
         harness.get_by_label("Close").click();

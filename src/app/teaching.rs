@@ -281,14 +281,12 @@ pub(super) fn teaching_buttons_ui(ui: &mut Ui, theme: Theme, actions: &mut Vec<A
             actions.push(Action::OpenLesson(name));
         }
     }
-    if ui
-        .small_button("Write a lesson")
-        .on_hover_text(
-            "Record steps from what the app shows, point them at panels, ask a question the \
-             solver checks; preview, save or share the lesson as a link",
-        )
-        .clicked()
-    {
+    let write = ui.small_button("Write a lesson").on_hover_text(
+        "Record steps from what the app shows, point them at panels, ask a question the \
+         solver checks; preview, save or share the lesson as a link",
+    );
+    layout::record(ui.ctx(), "write_lesson", write.rect);
+    if write.clicked() {
         actions.push(Action::ToggleWriter);
     }
     if ui

@@ -461,6 +461,45 @@ try {
     await lessonContext.close();
   }
 
+  // The lesson writer: opened from the controls (scrolled to), docked beside the plots, never
+  // over them; a step recorded and the Campbell diagram picked by clicking it, with no error.
+  {
+    const writerContext = await launch();
+    const writerPage = writerContext.pages()[0] ?? (await writerContext.newPage());
+    const writerErrors = [];
+    watch(writerPage, writerErrors);
+    const overlaps = [];
+    for (const [width, height] of [[1366, 768], [1024, 768]]) {
+      await writerPage.setViewportSize({ width, height });
+      await loadedReadout(writerPage, url);
+      const controls = await centre(writerPage, 'controls');
+      await writerPage.mouse.move(controls.x, controls.y);
+      await writerPage.mouse.wheel(0, 3000);
+      await sleep(600);
+      // The saved state keeps the writer open from the last size.
+      const before = JSON.parse((await writerPage.textContent('#layout')) || '{}');
+      if (!before.writer) await click(writerPage, 'write_lesson');
+      await sleep(600);
+      await click(writerPage, 'writer.record');
+      await click(writerPage, 'writer.pick');
+      await click(writerPage, 'campbell');
+      await sleep(400);
+      const layout = JSON.parse((await writerPage.textContent('#layout')) || '{}');
+      const writer = layout.writer;
+      if (!writer) overlaps.push(`${width}x${height}: no writer`);
+      for (const name of ['campbell', 'mode_shape', 'response', 'lower']) {
+        const r = layout[name];
+        if (!writer || !r) continue;
+        const apart = r[0] + r[2] <= writer[0] + 1 || writer[0] + writer[2] <= r[0] + 1
+          || r[1] + r[3] <= writer[1] + 1 || writer[1] + writer[3] <= r[1] + 1;
+        if (!apart || r[2] < 200) overlaps.push(`${width}x${height}: ${name} ${r} under or squeezed by the writer ${writer}`);
+      }
+      await writerPage.screenshot({ path: join(out, `writer-${width}x${height}.png`) });
+    }
+    check('the lesson writer docks beside the plots at 1366×768 and 1024×768, none covered, a step recorded and a panel picked', overlaps.length === 0 && writerErrors.length === 0, [...overlaps, ...writerErrors].join(' | '));
+    await writerContext.close();
+  }
+
   // The structural tab: the example with structural tables opens in one click, and its
   // component modes, the convergence in N and the Campbell overlay are drawn, with no error.
   {

@@ -258,8 +258,10 @@ pub fn writer_panel_ui(
         egui::ScrollArea::vertical().show(ui, |ui| {
             header_ui(ui, draft, &mut actions);
             let room = draft.steps.len() < crate::lessons::MAX_STEPS;
+            let record = ui.add_enabled(room, egui::Button::new(RECORD));
+            layout::record(ui.ctx(), "writer.record", record.rect);
             if let Some(analysis) = analysis
-                && ui.add_enabled(room, egui::Button::new(RECORD)).clicked()
+                && record.clicked()
             {
                 if draft.steps.is_empty() {
                     draft.preset.clone_from(&state.preset);
@@ -287,8 +289,11 @@ pub fn writer_panel_ui(
             .response
             .rect
     } else {
+        // About a quarter of the screen: at 1024 × 768 the plots keep two columns.
+        let width = (ui.ctx().content_rect().width() * 0.26).clamp(260.0, 380.0);
         egui::Panel::right("writer")
-            .default_size(380.0)
+            .default_size(width)
+            .size_range(240.0..=2.0 * width)
             .resizable(true)
             .show(ui, contents)
             .response
@@ -332,7 +337,7 @@ fn field(ui: &mut Ui, label: &str, text: &mut String, multiline: bool) {
 fn steps_ui(ui: &mut Ui, draft: &mut Draft) {
     let mut moved = None;
     for k in 0..draft.steps.len() {
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             let title = draft.steps.get(k).map_or("", |s| s.title.as_str());
             let label = format!("step {}: {title}", k + 1);
             if ui.selectable_label(draft.selected == k, label).clicked() {
@@ -405,7 +410,8 @@ fn step_ui(ui: &mut Ui, draft: &mut Draft, (state, analysis): (&AppState, &Analy
                 toggle(&mut step.highlight, panel);
             }
         }
-        ui.toggle_value(picking, PICK);
+        let pick = ui.toggle_value(picking, PICK);
+        layout::record(ui.ctx(), "writer.pick", pick.rect);
     });
     ui.horizontal_wrapped(|ui| {
         ui.label(RichText::new(format!("sets: {}", step.recorded.summary())).small());
@@ -547,12 +553,19 @@ pub fn picking_ui(ctx: &egui::Context, draft: &mut Draft) {
                     .gamma_multiply(if on { 0.45 } else { 0.15 });
                 let painter = ui.painter();
                 painter.rect_filled(rect.shrink(2.0), 6.0, fill);
-                painter.text(
-                    rect.center(),
-                    egui::Align2::CENTER_CENTER,
-                    &label,
+                // On a card of its own: legible over the curves.
+                let galley = painter.layout(
+                    label.clone(),
                     egui::FontId::proportional(16.0),
                     visuals.strong_text_color(),
+                    (rect.width() - 24.0).max(40.0),
+                );
+                let card = egui::Rect::from_center_size(rect.center(), galley.size()).expand(6.0);
+                painter.rect_filled(card, 4.0, visuals.window_fill);
+                painter.galley(
+                    card.min + egui::vec2(6.0, 6.0),
+                    galley,
+                    egui::Color32::PLACEHOLDER,
                 );
                 response
                     .widget_info(|| egui::WidgetInfo::labeled(egui::Role::Button, true, &label));
