@@ -2234,6 +2234,9 @@ fn the_writer_sits_beside_the_plots_and_takes_a_phones_screen() {
         let shown: Vec<_> = plots.iter().filter_map(|p| rects.get(p)).collect();
         if size[0] < 500.0 {
             assert!(shown.is_empty(), "{size:?}: a phone shows the writer alone");
+            // No panel to click there: they are ticked.
+            assert!(harness.query_by_label(tandem::app::writer::PICK).is_none());
+            let _ = harness.get_by_label("campbell");
         } else {
             assert_eq!(shown.len(), 4, "{size:?}");
             for plot in shown {

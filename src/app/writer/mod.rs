@@ -277,7 +277,7 @@ pub fn writer_panel_ui(
             steps_ui(ui, draft);
             ui.separator();
             if let Some(analysis) = analysis {
-                step_ui(ui, draft, (state, analysis));
+                step_ui(ui, draft, (state, analysis), narrow);
             }
             ui.separator();
             finish_ui(ui, draft, &mut actions);
@@ -375,7 +375,13 @@ fn steps_ui(ui: &mut Ui, draft: &mut Draft) {
 }
 
 /// The selected step: its words, the panels it points at, what it sets, its answer rule.
-fn step_ui(ui: &mut Ui, draft: &mut Draft, (state, analysis): (&AppState, &Analysis)) {
+/// On a narrow screen the writer hides the panels: they are ticked, not clicked.
+fn step_ui(
+    ui: &mut Ui,
+    draft: &mut Draft,
+    (state, analysis): (&AppState, &Analysis),
+    narrow: bool,
+) {
     let picking = &mut draft.picking;
     let Some(step) = draft.steps.get_mut(draft.selected) else {
         ui.label(
@@ -410,8 +416,10 @@ fn step_ui(ui: &mut Ui, draft: &mut Draft, (state, analysis): (&AppState, &Analy
                 toggle(&mut step.highlight, panel);
             }
         }
-        let pick = ui.toggle_value(picking, PICK);
-        layout::record(ui.ctx(), "writer.pick", pick.rect);
+        if !narrow {
+            let pick = ui.toggle_value(picking, PICK);
+            layout::record(ui.ctx(), "writer.pick", pick.rect);
+        }
     });
     ui.horizontal_wrapped(|ui| {
         ui.label(RichText::new(format!("sets: {}", step.recorded.summary())).small());
