@@ -1539,16 +1539,7 @@ fn the_design_map_is_computed_clicked_and_detuned() {
         state.model.engine.mount_frequency
     );
     let before = (state.parameters, state.model.engine.mount_frequency);
-    harness.get_by_label("Find the nearest design").click();
-    harness.run_steps(2);
-    let found = harness
-        .state()
-        .views
-        .lower
-        .design_map
-        .detuned()
-        .cloned()
-        .unwrap_or_else(|| panic!("{:?}", harness.state().views.lower.design_map));
+    let found = find_nearest_design(&mut harness);
     assert!(found.found && found.margin >= 10.0, "{found:?}");
     harness.get_by_label("Apply").click();
     harness.run_steps(3);
@@ -1647,16 +1638,7 @@ fn the_design_map_takes_its_axes_harmonics_and_bounds() {
             high: 95.0,
         });
     harness.run_steps(2);
-    harness.get_by_label("Find the nearest design").click();
-    harness.run_steps(2);
-    let found = harness
-        .state()
-        .views
-        .lower
-        .design_map
-        .detuned()
-        .cloned()
-        .expect("run");
+    let found = find_nearest_design(&mut harness);
     assert!((90.0..=95.0).contains(&found.values[0]), "{found:?}");
     harness.get_by_label(tandem::app::design_map::VARY).click();
     harness.run_steps(2);
@@ -2256,4 +2238,12 @@ fn the_writer_sits_beside_the_plots_and_takes_a_phones_screen() {
             "the draft is kept"
         );
     }
+}
+
+/// Clicks "Find the nearest design" and returns what the detuning found.
+fn find_nearest_design(harness: &mut Harness<'_, TandemApp>) -> tandem::solver::detune::Detuned {
+    harness.get_by_label("Find the nearest design").click();
+    harness.run_steps(2);
+    let map = &harness.state().views.lower.design_map;
+    map.detuned().cloned().unwrap_or_else(|| panic!("{map:?}"))
 }

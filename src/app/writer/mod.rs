@@ -480,12 +480,7 @@ fn rule_ui(ui: &mut Ui, rule: &mut Rule) {
 
 /// Preview, Save and Share, and whether the draft reads as a lesson.
 fn finish_ui(ui: &mut Ui, draft: &Draft, actions: &mut Vec<Action>) {
-    let text = draft.to_toml();
-    let read = text
-        .as_ref()
-        .map_err(Clone::clone)
-        .and_then(|t| crate::lessons::Lesson::from_toml(t).map(|_| t.clone()));
-    match read {
+    match read_draft(ui.ctx(), draft) {
         Ok(text) => {
             ui.horizontal_wrapped(|ui| {
                 if ui
@@ -514,6 +509,23 @@ fn finish_ui(ui: &mut Ui, draft: &Draft, actions: &mut Vec<Action>) {
             );
         }
     }
+}
+
+/// The draft's TOML if the lessons' reader takes it, else why not. The reading is kept and
+/// done again only when the TOML changes (a keystroke), not at every frame.
+fn read_draft(ctx: &egui::Context, draft: &Draft) -> Result<String, String> {
+    let text = draft.to_toml()?;
+    let id = egui::Id::unique("writer.read");
+    let kept: Option<(String, Result<(), String>)> = ctx.data(|d| d.get_temp(id));
+    let read = match kept {
+        Some((kept, read)) if kept == text => read,
+        _ => {
+            let read = crate::lessons::Lesson::from_toml(&text).map(|_| ());
+            ctx.data_mut(|d| d.insert_temp(id, (text.clone(), read.clone())));
+            read
+        }
+    };
+    read.map(|()| text)
 }
 
 fn toggle(panels: &mut Vec<Panel>, panel: Panel) {
