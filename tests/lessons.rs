@@ -185,6 +185,14 @@ fn bad_lessons_are_refused_by_step_and_field() {
             "step 3, expect.tolerance",
         ),
         (
+            good.replacen("quantity = \"crossing\"", "quantity = \"southwell\"", 1),
+            "step 3: unknown field `mode`: this quantity does not take it",
+        ),
+        (
+            good.replacen("tolerance = 1.0", "", 1),
+            "step 3: missing field `tolerance`",
+        ),
+        (
             good.replacen("\n[[step]]\n", "\n[[step]]\nbogus = 1\n", 1),
             "step 1: unknown field `bogus`",
         ),

@@ -4,6 +4,7 @@
 //! [`check`] evaluates against the solver — a lesson cannot say what the model does not show
 //! (`tests/lessons.rs` checks every shipped step).
 
+mod forms;
 mod quantity;
 mod render;
 
@@ -149,7 +150,7 @@ impl Settings {
 
 /// A number the model gives, at the step's settings changed by `at`.
 #[derive(Debug, Clone, PartialEq, Deserialize)]
-#[serde(tag = "quantity", rename_all = "snake_case", deny_unknown_fields)]
+#[serde(try_from = "forms::QuantityForm")]
 pub enum Quantity {
     /// A number as written.
     Value { value: f64 },
@@ -270,7 +271,7 @@ pub enum Slider {
 
 /// The rule a student's answer is judged by.
 #[derive(Debug, Clone, PartialEq, Deserialize)]
-#[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
+#[serde(try_from = "forms::ExpectForm")]
 pub enum Expect {
     /// A number in `unit`, right within `tolerance` % of `value`. `what` leads the verdict:
     /// "mode 5 reaches 3P at" 31.1 rad/s.
@@ -294,7 +295,7 @@ pub struct Choice {
 
 /// What must hold.
 #[derive(Debug, Clone, PartialEq, Deserialize)]
-#[serde(tag = "claim", rename_all = "snake_case", deny_unknown_fields)]
+#[serde(try_from = "forms::ClaimForm")]
 pub enum Claim {
     /// a within `percent` of b.
     Within {
