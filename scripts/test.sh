@@ -11,8 +11,8 @@ trap 'rm -f "$log"' EXIT
 
 step "format"
 cargo fmt --all -- --check
-step "clippy (native, all targets)"
-cargo clippy --locked --all-targets -- -D warnings
+step "clippy (native, all targets, the workspace: Tandem and its eigenvalue kernels)"
+cargo clippy --locked --workspace --all-targets -- -D warnings
 step "clippy (wasm32: library, web binary, browser tests)"
 cargo clippy --locked --target wasm32-unknown-unknown --lib --bins --test wasm -- -D warnings
 

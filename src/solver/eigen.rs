@@ -18,10 +18,6 @@ use nalgebra::{Const, DMatrix, SMatrix, SVector};
 
 use super::SolveError;
 
-/// QL iterations allowed per eigenvalue before giving up (EISPACK uses 30; two or three are
-/// typical).
-const MAX_ITERATIONS_PER_VALUE: usize = 60;
-
 /// Eigenvalues in ascending order, with orthonormal eigenvectors as the columns of `vectors`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Eigen<const N: usize> {
@@ -183,7 +179,7 @@ fn diagonalize<const N: usize>(
     d: &mut [f64; N],
     e: &mut [f64; N],
 ) -> Result<(), SolveError> {
-    ql(d, e, |i, c, s| {
+    tandem_eigenvalues::ql(d, e, |i, c, s| {
         // Rows of the transposed vectors: contiguous, so this vectorizes.
         let (upper, lower) = vt.split_at_mut(i + 1);
         let (vi, vi1) = (&mut upper[i], &mut lower[0]);
@@ -193,6 +189,7 @@ fn diagonalize<const N: usize>(
             *x = c * *x - s * h;
         }
     })
+    .map_err(SolveError::from)
 }
 
 /// The eigenvalues of a symmetric matrix of any size, in ascending order, without
@@ -206,169 +203,21 @@ pub fn symmetric_eigenvalues(mut a: DMatrix<f64>) -> Result<Vec<f64>, SolveError
 }
 
 /// The eigenvalues of the symmetric n×n matrix `a` (row-major, both triangles given; it is
-/// overwritten), ascending: Householder reduction to tridiagonal form without accumulating the
-/// transformations (tred2 of Numerical Recipes with its eigenvector branch left out), then the
-/// implicit QL of [`symmetric_eigen`] with its iteration cap. No allocation but the result.
+/// overwritten), ascending, without eigenvectors: `tandem_eigenvalues`', built for speed.
 pub fn symmetric_eigenvalues_of(a: &mut [f64], n: usize) -> Result<Vec<f64>, SolveError> {
-    if a.len() != n * n {
-        return Err(SolveError::WrongSize("the matrix of the eigenproblem"));
-    }
-    if a.iter().any(|x| !x.is_finite()) {
-        return Err(SolveError::NonFinite("matrix of the eigenproblem"));
-    }
-    // Scaled to a largest entry of 1, as in `eigen_rows`.
-    let largest = a.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
-    let scale = if largest > 0.0 { largest } else { 1.0 };
-    let inverse_scale = 1.0 / scale;
-    for x in a.iter_mut() {
-        *x *= inverse_scale;
-    }
-    let mut d = vec![0.0; n];
-    let mut e = vec![0.0; n];
-    reduce_to_tridiagonal(a, n, &mut e);
-    for (i, x) in d.iter_mut().enumerate() {
-        *x = a[i * n + i];
-    }
-    ql(&mut d, &mut e, |_, _, _| {})?;
-    for x in &mut d {
-        *x *= scale;
-    }
-    d.sort_by(f64::total_cmp);
-    Ok(d)
+    tandem_eigenvalues::symmetric_eigenvalues_of(a, n).map_err(SolveError::from)
 }
 
-/// Householder reduction of the row-major symmetric `a` (n×n): on return its diagonal is the
-/// tridiagonal's and `e[1..]` the subdiagonal (e[0] = 0).
-fn reduce_to_tridiagonal(a: &mut [f64], n: usize, e: &mut [f64]) {
-    for i in (1..n).rev() {
-        let l = i - 1;
-        let row = i * n;
-        let scale: f64 = a[row..=row + l].iter().map(|x| x.abs()).sum();
-        if l == 0 || scale == 0.0 {
-            e[i] = a[row + l];
-            continue;
-        }
-        let mut h = 0.0;
-        for x in &mut a[row..=row + l] {
-            *x /= scale;
-            h += *x * *x;
-        }
-        let f = a[row + l];
-        let g = if f >= 0.0 { -h.sqrt() } else { h.sqrt() };
-        e[i] = scale * g;
-        h -= f * g;
-        a[row + l] = f - g;
-        let mut f = 0.0;
-        for j in 0..=l {
-            let mut g = 0.0;
-            for k in 0..=j {
-                g += a[j * n + k] * a[row + k];
+impl From<tandem_eigenvalues::Error> for SolveError {
+    fn from(error: tandem_eigenvalues::Error) -> Self {
+        match error {
+            tandem_eigenvalues::Error::WrongSize => {
+                Self::WrongSize("the matrix of the eigenproblem")
             }
-            for k in j + 1..=l {
-                g += a[k * n + j] * a[row + k];
-            }
-            e[j] = g / h;
-            f += e[j] * a[row + j];
-        }
-        let hh = f / (h + h);
-        for j in 0..=l {
-            let f = a[row + j];
-            let g = e[j] - hh * f;
-            e[j] = g;
-            for k in 0..=j {
-                a[j * n + k] -= f * e[k] + g * a[row + k];
-            }
+            tandem_eigenvalues::Error::NonFinite => Self::NonFinite("matrix of the eigenproblem"),
+            tandem_eigenvalues::Error::NoConvergence => Self::NoConvergence,
         }
     }
-    if let Some(first) = e.first_mut() {
-        *first = 0.0;
-    }
-}
-
-/// Implicit QL with shifts on the tridiagonal (d, e[1..]), d and e of one length:
-/// `rotate(i, c, s)` is told each plane rotation of rows i and i + 1, to accumulate
-/// eigenvectors (or not).
-fn ql(
-    d: &mut [f64],
-    e: &mut [f64],
-    mut rotate: impl FnMut(usize, f64, f64),
-) -> Result<(), SolveError> {
-    let n = d.len().min(e.len());
-    if n == 0 {
-        return Ok(());
-    }
-    for i in 1..n {
-        e[i - 1] = e[i];
-    }
-    e[n - 1] = 0.0;
-    let mut f = 0.0;
-    let mut tst1 = 0.0_f64;
-    for l in 0..n {
-        tst1 = tst1.max(d[l].abs() + e[l].abs());
-        // e[n-1] = 0 stops the search at the end.
-        let mut m = l;
-        while m < n - 1 && e[m].abs() > f64::EPSILON * tst1 {
-            m += 1;
-        }
-        if m > l {
-            let mut iterations = 0;
-            loop {
-                iterations += 1;
-                if iterations > MAX_ITERATIONS_PER_VALUE {
-                    return Err(SolveError::NoConvergence);
-                }
-                // Shift from the leading 2×2.
-                let g = d[l];
-                let mut p = (d[l + 1] - g) / (2.0 * e[l]);
-                // |p| is huge only for a vanishing e[l]: avoid p² overflowing there.
-                let mut r = if p.abs() < 1e100 {
-                    (p * p + 1.0).sqrt()
-                } else {
-                    p.abs()
-                };
-                if p < 0.0 {
-                    r = -r;
-                }
-                d[l] = e[l] / (p + r);
-                d[l + 1] = e[l] * (p + r);
-                let dl1 = d[l + 1];
-                let mut h = g - d[l];
-                for x in &mut d[l + 2..n] {
-                    *x -= h;
-                }
-                f += h;
-                // Implicit QL transformation.
-                p = d[m];
-                let (mut c, mut c2, mut c3) = (1.0, 1.0, 1.0);
-                let el1 = e[l + 1];
-                let (mut s, mut s2) = (0.0, 0.0);
-                for i in (l..m).rev() {
-                    c3 = c2;
-                    c2 = c;
-                    s2 = s;
-                    let g = c * e[i];
-                    h = c * p;
-                    r = (p * p + e[i] * e[i]).sqrt();
-                    e[i + 1] = s * r;
-                    let inverse = 1.0 / r;
-                    s = e[i] * inverse;
-                    c = p * inverse;
-                    p = c * d[i] - s * g;
-                    d[i + 1] = h + s * (c * g + s * d[i]);
-                    rotate(i, c, s);
-                }
-                p = -s * s2 * c3 * el1 * e[l] / dl1;
-                e[l] = s * p;
-                d[l] = c * p;
-                if e[l].abs() <= f64::EPSILON * tst1 {
-                    break;
-                }
-            }
-        }
-        d[l] += f;
-        e[l] = 0.0;
-    }
-    Ok(())
 }
 
 /// A symmetric positive-definite matrix with its Cholesky factor inverted once, so that each
@@ -399,6 +248,16 @@ impl<const N: usize> Factored<N> {
             inverse_factor,
             lower,
         })
+    }
+
+    /// The eigenvalues alone (ascending) of K x = λ M x with this M and K diagonal, given by
+    /// its diagonal: no shapes, for the design map's many solves.
+    pub fn eigenvalues_with_diagonal(&self, stiffness: &[f64; N]) -> Result<Vec<f64>, SolveError> {
+        tandem_eigenvalues::generalized_eigenvalues_diagonal(stiffness, self.lower.as_flattened())
+            .map_err(|e| match e {
+                tandem_eigenvalues::Error::NonFinite => SolveError::NonFinite("stiffness matrix K"),
+                other => other.into(),
+            })
     }
 }
 

@@ -5,9 +5,7 @@ use serde::Serialize;
 
 use super::condensed::Condensed;
 use super::coordinates::Coefficients;
-use super::eigen::{
-    Factored, generalized_eigen_diagonal, refine_modes, standard_form, symmetric_eigenvalues_of,
-};
+use super::eigen::{generalized_eigen_diagonal, refine_modes};
 use super::{Condition, Coordinate, DOF, Parameters, SolveError, stiffness_diagonal};
 use crate::solver::Helicopter;
 
@@ -100,28 +98,11 @@ pub fn elastic_frequencies(
         Condition::Rotating => {
             let rotating = &helicopter.condensed.rotating;
             let elastic = rotating.stiffness(&stiffness_diagonal(helicopter, parameters));
-            let values = generalized_eigenvalues_diagonal(&elastic, &rotating.mass)?;
+            let values = rotating.mass.eigenvalues_with_diagonal(&elastic)?;
             Ok(values.into_iter().map(|v| v.max(0.0).sqrt()).collect())
         }
         Condition::AtRest => Ok(solve(helicopter, parameters)?.frequencies()),
     }
-}
-
-/// The eigenvalues alone (ascending) of K x = λ M x with K diagonal: no shapes, for the design
-/// map's many solves.
-fn generalized_eigenvalues_diagonal<const N: usize>(
-    stiffness: &[f64; N],
-    mass: &Factored<N>,
-) -> Result<Vec<f64>, SolveError> {
-    let a = standard_form(stiffness, mass)?;
-    let mut full = vec![0.0; N * N];
-    for i in 0..N {
-        for j in 0..=i {
-            full[i * N + j] = a[i][j];
-            full[j * N + i] = a[i][j];
-        }
-    }
-    symmetric_eigenvalues_of(&mut full, N)
 }
 
 /// The S/A label of a modal vector (any scaling): symmetrical if both hubs move the same way.
