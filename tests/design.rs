@@ -250,3 +250,94 @@ fn bad_maps_are_refused_by_name() {
     settings.band = 1.5;
     assert_eq!(settings.validate().unwrap_err().field, "band");
 }
+
+/// PHYSICS.md §22: M does not depend on Ω and K(Ω) = K₀ + Ω² K₁ with K₀, K₁ ≥ 0, so each
+/// elastic frequency ω_i(w) is nondecreasing and ω_i(w)/w nonincreasing across the band, and a
+/// cell's margin from the band's two ends is the margin every speed across it gives. Checked on
+/// designs over every kind of parameter, with and without an absorber, against 41 speeds: the
+/// monotony itself, and the margin by the definition (a change of sign between two speeds: 0;
+/// else the smallest distance).
+#[test]
+fn the_bands_ends_give_the_margin_of_every_speed_across_it() {
+    use tandem::model::Absorber;
+    use tandem::solver::{elastic_frequencies, linspace};
+    let (_, mut design) = paper();
+    let mut nonzero = 0;
+    for absorbers in [vec![], vec![(0.0, 0.03, 90.0), (0.6, 0.08, 70.0)]] {
+        design.model.absorbers = absorbers
+            .iter()
+            .map(|&(s_over_l, mass, frequency)| Absorber {
+                s_over_l,
+                mass,
+                frequency,
+                damping_ratio: 0.05,
+            })
+            .collect();
+        let base = Helicopter::new(&design.model).expect("valid");
+        for (x, y) in [
+            ("fuselage-frequency:50:150:5", "engine-frequency:60:200:4"),
+            ("blade-frequency:15:40:4", "engine-mass:1:6:3"),
+            ("engine-position:0.1:0.95:4", "southwell:0:12:4"),
+            ("rotor-speed:10:45:6", "fuselage-frequency:80:110:2"),
+        ] {
+            let grid = Grid::new(design.clone(), x.parse().unwrap(), y.parse().unwrap(), 100)
+                .expect("grid");
+            for index in 0..grid.len() {
+                let cell_design = grid.design(index);
+                let helicopter = cell_design.helicopter(&base).expect("valid");
+                let p = cell_design.parameters;
+                for (band, harmonics) in [(0.05, vec![3, 6]), (0.25, vec![1, 2, 3, 4, 6])] {
+                    let settings = MapSettings {
+                        harmonics: harmonics.clone(),
+                        ..MapSettings::blade_passages(&helicopter, band, 5)
+                    };
+                    let cell = evaluate(&helicopter, &p, &settings).expect("cell");
+                    let omega = p.rotor_speed;
+                    let speeds = linspace(omega * (1.0 - band), omega * (1.0 + band), 41);
+                    let curves: Vec<Vec<f64>> = speeds
+                        .iter()
+                        .map(|w| elastic_frequencies(&helicopter, &p.with_rotor_speed(*w)).unwrap())
+                        .collect();
+                    for pair in curves.windows(2).zip(speeds.windows(2)) {
+                        let ([a, b], [wa, wb]) = pair else {
+                            unreachable!()
+                        };
+                        for (fa, fb) in a.iter().zip(b) {
+                            assert!(fb >= &(fa * (1.0 - 1e-12)), "{x} × {y} #{index}: ω falls");
+                            assert!(fb / wb <= fa / wa * (1.0 + 1e-12), "ω/Ω rises");
+                        }
+                    }
+                    let mut expected = f64::INFINITY;
+                    for i in 0..curves[0].len() {
+                        for &n in &harmonics {
+                            let n = f64::from(n);
+                            let excess: Vec<f64> = speeds
+                                .iter()
+                                .zip(&curves)
+                                .map(|(w, f)| f[i] - n * w)
+                                .collect();
+                            let margin = if excess.windows(2).any(|d| d[0] * d[1] <= 0.0) {
+                                0.0
+                            } else {
+                                speeds.iter().zip(&excess).fold(f64::INFINITY, |m, (w, d)| {
+                                    m.min(100.0 * d.abs() / (n * w))
+                                })
+                            };
+                            expected = expected.min(margin);
+                        }
+                    }
+                    assert!(
+                        (cell.margin - expected).abs() <= 1e-9 * expected.max(1.0),
+                        "{x} × {y} #{index}, band {band}: {} against {expected}",
+                        cell.margin
+                    );
+                    nonzero += usize::from(expected > 0.5);
+                }
+            }
+        }
+    }
+    assert!(
+        nonzero > 50,
+        "the designs have margins to compare, not only crossings: {nonzero}"
+    );
+}

@@ -7,7 +7,7 @@ use std::str::FromStr;
 
 use serde::{Deserialize, Serialize};
 
-use super::campbell::{BandSpeeds, band_margin};
+use super::campbell::band_margin;
 use super::response::{ResponseSettings, response_at};
 use super::{Condition, Helicopter, Parameters, SolveError, elastic_frequencies, solve};
 use crate::model::{FieldError, ModelError, ModelFile};
@@ -15,7 +15,7 @@ use crate::ranges::MAX_HARMONIC;
 
 mod job;
 
-pub use self::job::MapJob;
+pub use self::job::{CELL_RECORD, MapJob, MapRequest, decode_cell, encode_cell};
 
 /// A design parameter the map and the optimizer vary.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
@@ -320,19 +320,12 @@ pub fn evaluate(
             ),
         }));
     }
-    let speeds = BandSpeeds::new(
-        omega,
-        (low, omega * (1.0 + settings.band)),
-        settings.band_points,
-    )?;
-    let mut curves: Vec<Vec<f64>> = Vec::new();
-    for &w in &speeds.speeds {
-        let frequencies = elastic_frequencies(helicopter, &parameters.with_rotor_speed(w))?;
-        curves.resize(frequencies.len(), Vec::new());
-        for (curve, f) in curves.iter_mut().zip(frequencies) {
-            curve.push(f);
-        }
-    }
+    // Only the band's two ends are solved: each ω_i(w)/w is nonincreasing in w (PHYSICS.md
+    // §22), so each mode's distance from nP is monotone across the band, and its smallest
+    // value or its change of sign shows at the ends: the margin all `band_points` speeds give.
+    let ends = [low, omega * (1.0 + settings.band)];
+    let low_end = elastic_frequencies(helicopter, &parameters.with_rotor_speed(ends[0]))?;
+    let high_end = elastic_frequencies(helicopter, &parameters.with_rotor_speed(ends[1]))?;
     let first = Condition::Rotating.first_mode_number();
     let mut cell = Cell {
         margin: f64::INFINITY,
@@ -340,9 +333,9 @@ pub fn evaluate(
         harmonic: settings.harmonics.first().copied().unwrap_or(1),
         amplitude: 0.0,
     };
-    for (i, curve) in curves.iter().enumerate() {
+    for (i, (&low, &high)) in low_end.iter().zip(&high_end).enumerate() {
         for &n in &settings.harmonics {
-            let margin = band_margin(curve, &speeds.speeds, f64::from(n));
+            let margin = band_margin(&[low, high], &ends, f64::from(n));
             if margin < cell.margin {
                 (cell.margin, cell.mode, cell.harmonic) = (margin, first + i, n);
             }
