@@ -7,6 +7,7 @@ const FILES = [
   './index.html',
   './tandem.js',
   './tandem_bg.wasm',
+  './map-worker.js',
   './manifest.json',
   './icon.svg',
   './icon-192.png',

@@ -1,6 +1,8 @@
 //! The web entry: starts the app on the page's canvas and shows a message in the page if it
-//! fails to start or panics.
+//! fails to start or panics; in a design map's worker (`assets/map-worker.js`, no window) the
+//! module computes its share of a map instead ([`MapWorker`]).
 
+use tandem::solver::design::{MapJob, encode_cell};
 use wasm_bindgen::JsCast as _;
 
 /// Id of the canvas in `web/index.html`.
@@ -11,6 +13,10 @@ const CANVAS_ID: &str = "tandem_canvas";
 const PANIC_TRIGGER: &str = "#tandem-test-panic";
 
 pub fn start() {
+    // A worker runs the same module for the map's cells alone.
+    if web_sys::window().is_none() {
+        return;
+    }
     report_time("main");
     wasm_bindgen_futures::spawn_local(async {
         let runner = eframe::WebRunner::new();
@@ -71,6 +77,8 @@ impl eframe::App for FirstFrameTimed {
         eframe::App::ui(&mut self.app, ui, frame);
         report_time("first_frame_drawn");
         self.drawn = true;
+        // The design map's workers start now, idle until a map is asked for.
+        let _ = tandem::app::workers::shared(ui.ctx());
     }
 }
 
@@ -134,5 +142,47 @@ fn set_status(message: Option<&str>) {
             status.set_text_content(Some(text));
             let _ = status.set_attribute("class", "error");
         }
+    }
+}
+
+/// A design map's worker's share of a map (`assets/map-worker.js` calls it): the cells of
+/// its share, coarse first, a slice of time at a time, as records
+/// (`tandem::solver::design::encode_cell`).
+#[wasm_bindgen::prelude::wasm_bindgen]
+pub struct MapWorker {
+    job: MapJob,
+}
+
+#[wasm_bindgen::prelude::wasm_bindgen]
+impl MapWorker {
+    /// Share `share` of `of` of the map whose model (JSON) and numbers are given
+    /// (`tandem::app::workers::encode_request`).
+    #[wasm_bindgen::prelude::wasm_bindgen(constructor)]
+    pub fn new(
+        model: &[u8],
+        numbers: &[f64],
+        share: usize,
+        of: usize,
+    ) -> Result<MapWorker, wasm_bindgen::JsError> {
+        let job = tandem::app::workers::worker_job(model, numbers, share, of)
+            .map_err(|e| wasm_bindgen::JsError::new(&e))?;
+        Ok(Self { job })
+    }
+
+    /// The next cells of its share, computed for about `budget_ms`.
+    pub fn advance(&mut self, budget_ms: f64) -> Vec<f64> {
+        let start = web_time::Instant::now();
+        let mut records = Vec::new();
+        while !self.job.exhausted() && start.elapsed().as_secs_f64() * 1e3 < budget_ms {
+            for (index, cell) in self.job.advance(16) {
+                records.extend(encode_cell(index, &cell));
+            }
+        }
+        records
+    }
+
+    /// Whether its share is all computed.
+    pub fn exhausted(&self) -> bool {
+        self.job.exhausted()
     }
 }

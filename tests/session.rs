@@ -328,3 +328,75 @@ fn absurd_models_in_links_are_refused_naming_the_field() {
         }
     }
 }
+
+/// A design map's job as the page's workers are sent it (the model as the link's JSON, the
+/// rest as numbers) gives each worker's share exactly the cells the frames compute: every
+/// field of the request comes back, and the shares cover the map once.
+#[test]
+fn a_map_sent_to_the_workers_gives_the_same_cells() {
+    use tandem::app::workers::{encode_request, worker_job};
+    use tandem::model::Absorber;
+    use tandem::solver::design::{Design, Grid, MapJob, MapRequest, MapSettings};
+    use tandem::solver::response::ResponseSettings;
+    let mut model = edited_model();
+    model.absorbers.push(Absorber {
+        s_over_l: 0.28,
+        mass: 0.05,
+        frequency: 88.0,
+        damping_ratio: 0.02,
+    });
+    let helicopter = Helicopter::new(&model).expect("valid");
+    let design = Design {
+        model,
+        parameters: tandem::Parameters::of(&helicopter).with_rotor_speed(31.0 + 1.0 / 3.0),
+    };
+    let settings = MapSettings {
+        harmonics: vec![2, 3, 6],
+        amplitude: true,
+        response: ResponseSettings {
+            case: LoadCase::V,
+            hub_forces: HubForces {
+                front: HubForce::new(0.7, 10.0),
+                rear: HubForce::new(0.3, -45.0),
+            },
+            station: 0.3,
+            method: Method::Full,
+        },
+        ..MapSettings::blade_passages(&helicopter, 0.07, 7)
+    };
+    let x = "fuselage-frequency:70:130:9".parse().unwrap();
+    let y = "southwell:4:9:7".parse().unwrap();
+    let grid = Grid::new(design, x, y, 1000).expect("grid");
+    let mut here = MapJob::new(grid, settings, helicopter);
+    while !here.done() {
+        here.advance(50);
+    }
+    let request = here.request();
+    let (json, numbers) = encode_request(&request).expect("encoded");
+    let back = MapRequest::from_numbers(serde_json::from_slice(&json).unwrap(), &numbers).unwrap();
+    assert_eq!(back, request, "every field of the request comes back");
+    let mut sent = MapJob::new(
+        here.grid.clone(),
+        here.settings.clone(),
+        Helicopter::new(&request.model).unwrap(),
+    );
+    for share in 0..3 {
+        let mut worker = worker_job(&json, &numbers, share, 3).expect("the worker's job");
+        while !worker.exhausted() {
+            for (index, cell) in worker.advance(16) {
+                let record = tandem::solver::design::encode_cell(index, &cell);
+                let (index, cell) = tandem::solver::design::decode_cell(&record).unwrap();
+                sent.accept(index, cell);
+            }
+        }
+    }
+    assert!(sent.done(), "the shares cover the map");
+    assert_eq!(sent.cells, here.cells, "the workers' cells are the frames'");
+    assert!(MapRequest::from_numbers(request.model.clone(), &numbers[..10]).is_err());
+    let mut bad = numbers.clone();
+    bad[5] = 99.0;
+    assert!(
+        worker_job(&json, &bad, 0, 1).is_err(),
+        "an unknown parameter is refused"
+    );
+}

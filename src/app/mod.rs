@@ -51,6 +51,7 @@ mod teaching;
 mod trends;
 mod view;
 mod views;
+pub mod workers;
 pub mod writer;
 
 use egui::Ui;

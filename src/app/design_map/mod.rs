@@ -10,6 +10,8 @@ mod drawing;
 
 pub use self::detune::VARY;
 
+use std::rc::Rc;
+
 use egui::{Color32, RichText, Ui};
 use egui_plot::{Line, MarkerShape, Plot, PlotImage, PlotPoint, Points};
 use serde::{Deserialize, Serialize};
@@ -18,9 +20,11 @@ use self::drawing::{cell_at, contour_points, path_on};
 use super::layout;
 use super::style::Ink;
 use super::view::{Action, Inputs};
+use super::workers::MapWorkers;
 use crate::ranges::{MAP_BAND_POINTS, MARGIN_BAND, MAX_MAP_CELLS};
 use crate::solver::design::{
-    Axis, Cell, Design, DesignParameter, Grid, MapJob, MapSettings, parse_harmonics,
+    Axis, CELL_RECORD, Cell, Design, DesignParameter, Grid, MapJob, MapSettings, decode_cell,
+    parse_harmonics,
 };
 use crate::solver::detune::{Bound, Detuned};
 
@@ -61,6 +65,12 @@ pub struct Computed {
     started: Option<web_time::Instant>,
     pub took_ms: Option<f64>,
     longest_ms: f64,
+    /// Frames that computed or took in cells, and their work in all (ms).
+    frames: usize,
+    working_ms: f64,
+    /// The page's workers (none natively), and whether they compute the map shown.
+    workers: Option<Rc<MapWorkers>>,
+    remote: bool,
     /// The height of the detuning's controls below the plot last frame (points).
     below: f32,
 }
@@ -206,7 +216,7 @@ impl DesignMapView {
         settings.response.hub_forces = inputs.state.hub_forces;
         // The amplitude costs a whole solve a cell: only when it colours the map.
         settings.amplitude = self.colouring == Colouring::Amplitude;
-        self.restart_if_changed(inputs, &design, x, y, settings);
+        self.restart_if_changed(ui.ctx(), inputs, &design, x, y, settings);
         self.advance(ui);
         let mut actions = self.map_ui(ui, inputs, &design);
         // What is drawn below the plot, measured for the next frame's plot height.
@@ -284,6 +294,7 @@ impl DesignMapView {
     /// changed; a bad range keeps the last good map and says why.
     fn restart_if_changed(
         &mut self,
+        ctx: &egui::Context,
         inputs: Inputs<'_>,
         design: &Design,
         x: Axis,
@@ -301,19 +312,25 @@ impl DesignMapView {
         match Grid::new(key, x, y, MAX_MAP_CELLS) {
             Ok(grid) => {
                 let base = inputs.helicopter.clone();
-                self.computed.job = Some(Box::new(MapJob::new(grid, settings, base)));
+                let job = MapJob::new(grid, settings, base);
+                self.computed.workers = super::workers::shared(ctx);
+                let workers = self.computed.workers.as_deref();
+                self.computed.remote = workers.is_some_and(|w| w.submit(&job.request()));
+                self.computed.job = Some(Box::new(job));
                 self.computed.drawn = 0;
                 self.computed.message = None;
                 self.computed.started = Some(web_time::Instant::now());
                 self.computed.took_ms = None;
                 self.computed.longest_ms = 0.0;
+                self.computed.frames = 0;
+                self.computed.working_ms = 0.0;
             }
             Err(e) => self.computed.message = Some(format!("Not updated: {e}")),
         }
     }
 
-    /// Computes cells for at most ~40 ms this frame (under the 50 ms a frame may freeze), and
-    /// asks for the next frame until done.
+    /// Takes in the cells the workers sent, or (no workers) computes cells for at most ~40 ms
+    /// this frame (under the 50 ms a frame may freeze); asks for the next frame until done.
     fn advance(&mut self, ui: &Ui) {
         let Some(job) = self.computed.job.as_mut() else {
             return;
@@ -322,23 +339,43 @@ impl DesignMapView {
             return;
         }
         let start = web_time::Instant::now();
-        while !job.done() && start.elapsed().as_secs_f64() < 0.040 {
-            job.advance(32);
+        let workers = self.computed.workers.as_deref().filter(|w| !w.failed());
+        if let Some(workers) = workers.filter(|_| self.computed.remote) {
+            for record in workers.drain().chunks_exact(CELL_RECORD) {
+                if let Some((index, cell)) = decode_cell(record) {
+                    job.accept(index, cell);
+                }
+            }
+            // A worker's last cells ask for a frame at once; until then about three a second:
+            // where frames are drawn in software (a headless browser) each takes a core from the
+            // workers for ~150 ms, and a 200 × 200 map is done before the first of them.
+            ui.ctx()
+                .request_repaint_after(std::time::Duration::from_millis(300));
+        } else {
+            while !job.done() && start.elapsed().as_secs_f64() < 0.040 {
+                job.advance(32);
+            }
+            ui.ctx().request_repaint();
         }
         let frame = start.elapsed().as_secs_f64() * 1e3;
         self.computed.longest_ms = self.computed.longest_ms.max(frame);
+        self.computed.frames += 1;
+        self.computed.working_ms += frame;
         if job.done()
             && let Some(started) = self.computed.started
         {
             let ms = started.elapsed().as_secs_f64() * 1e3;
             self.computed.took_ms = Some(ms);
             super::platform::log(&format!(
-                "tandem map: cells={} ms={ms:.0} longest_frame_ms={:.1}",
+                "tandem map: cells={} ms={ms:.0} longest_frame_ms={:.1} frames={} working_ms={:.0} \
+                 workers={}",
                 job.grid.len(),
-                self.computed.longest_ms
+                self.computed.longest_ms,
+                self.computed.frames,
+                self.computed.working_ms,
+                self.computed.remote
             ));
         }
-        ui.ctx().request_repaint();
     }
 
     /// The coloured cells, the contour, today's design, the detuning's path; hover and click.
