@@ -6,12 +6,24 @@ import init, { MapWorker } from './tandem.js';
 
 let ready = null;
 let current = null;
-// Zero-delay turns between slices (setTimeout would wait 4 ms), so a new map gets in.
+// Zero-delay turns between slices (setTimeout would wait 4 ms), so a new map gets in; one
+// turn waits at a time, whichever map is current when it comes.
 const turn = new MessageChannel();
-turn.port1.onmessage = () => slice(current);
+let waiting = false;
+turn.port1.onmessage = () => {
+  waiting = false;
+  slice();
+};
+function next() {
+  if (!waiting) {
+    waiting = true;
+    turn.port2.postMessage(null);
+  }
+}
 
-function slice(task) {
-  if (!task || task !== current) return;
+function slice() {
+  const task = current;
+  if (!task) return;
   try {
     const records = new Float64Array(task.worker.advance(12));
     const last = task.worker.exhausted();
@@ -20,9 +32,10 @@ function slice(task) {
       task.worker.free();
       current = null;
     } else {
-      turn.port2.postMessage(null);
+      next();
     }
   } catch (error) {
+    current = null;
     self.postMessage({ job: task.job, error: String(error), last: true });
   }
 }
@@ -33,8 +46,9 @@ self.onmessage = ({ data }) => {
   ready
     .then(() => {
       if (current) current.worker.free();
+      current = null; // not the freed one, should the constructor throw
       current = { job: data.job, worker: new MapWorker(data.model, data.numbers, data.share, data.of) };
-      slice(current);
+      next();
     })
     .catch((error) => self.postMessage({ job: data.job, error: String(error), last: true }));
 };
