@@ -2,12 +2,19 @@
 # Every check and test of Tandem, from a fresh clone: installs what is missing first.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/setup.sh
-source scripts/env.sh
-
-step() { printf '\n== %s\n' "$*"; }
 log=$(mktemp)
 trap 'rm -f "$log"' EXIT
+# Each step's heading, and how long the one before it took (README: where the minutes go).
+started=$SECONDS last=""
+step() {
+  [ -n "$last" ] && printf 'took %d s: %s\n' "$((SECONDS - started))" "$last"
+  started=$SECONDS last=$*
+  printf '\n== %s\n' "$*"
+}
+
+step "set-up (scripts/setup.sh: installs what is missing)"
+bash scripts/setup.sh
+source scripts/env.sh
 
 step "format"
 cargo fmt --all -- --check
@@ -40,6 +47,7 @@ bash scripts/bundle-size.sh dist | tee -a "$log"
 step "end to end in headless Chromium (tests/e2e/e2e.mjs)"
 node tests/e2e/e2e.mjs dist 2>&1 | tee -a "$log"
 
+step "done"
 # One closing line over every test binary and the end-to-end run.
 awk '/^test result:/ { p += $4; f += $6 } /^(e2e|bundle|native): [0-9]+ passed/ { p += $2; f += $4 }
      END { printf "\ntests: %d passed, %d failed\n", p, f }' "$log"

@@ -1695,8 +1695,19 @@ fn assert_lesson_covers_nothing(harness: &Harness<'_, TandemApp>, what: &str) {
 
 /// At every size, in the normal and the projector view, at every step of every shipped
 /// lesson, the docked band covers no panel the step points at, and each lies on the screen.
+/// One test a view, so that the test threads share the work (the longest of the app's tests).
 #[test]
 fn the_lesson_never_covers_what_it_points_at() {
+    lesson_covers_nothing_at_every_size(false);
+}
+
+/// [`the_lesson_never_covers_what_it_points_at`] in the projector view.
+#[test]
+fn the_lesson_never_covers_what_it_points_at_in_the_projector_view() {
+    lesson_covers_nothing_at_every_size(true);
+}
+
+fn lesson_covers_nothing_at_every_size(projector: bool) {
     use egui::Key;
     let sizes = [
         [1024.0, 768.0],
@@ -1709,23 +1720,21 @@ fn the_lesson_never_covers_what_it_points_at() {
     for name in tandem::lessons::NAMES {
         let steps = tandem::lessons::find(name).expect("shipped").steps.len();
         for size in sizes {
-            for projector in [false, true] {
-                let mut harness = harness_from(&format!("#lesson={name}"), size);
-                if projector {
-                    harness.key_press(Key::P);
-                    harness.run();
-                }
-                for step in 1..=steps {
-                    let what = format!("{name} step {step} at {size:?}, projector {projector}");
-                    assert_eq!(harness.state().lesson_step(), Some((name, step)), "{what}");
-                    assert_lesson_covers_nothing(&harness, &what);
-                    // The answer, shown, takes the brief's place or its column.
-                    harness.key_press(Key::A);
-                    harness.run();
-                    assert_lesson_covers_nothing(&harness, &format!("{what}, answered"));
-                    harness.key_press(Key::N);
-                    harness.run();
-                }
+            let mut harness = harness_from(&format!("#lesson={name}"), size);
+            if projector {
+                harness.key_press(Key::P);
+                harness.run();
+            }
+            for step in 1..=steps {
+                let what = format!("{name} step {step} at {size:?}, projector {projector}");
+                assert_eq!(harness.state().lesson_step(), Some((name, step)), "{what}");
+                assert_lesson_covers_nothing(&harness, &what);
+                // The answer, shown, takes the brief's place or its column.
+                harness.key_press(Key::A);
+                harness.run();
+                assert_lesson_covers_nothing(&harness, &format!("{what}, answered"));
+                harness.key_press(Key::N);
+                harness.run();
             }
         }
     }

@@ -2,36 +2,10 @@
 // A failed expectation is the test failing; pedantic lints are for the library and binary.
 #![allow(clippy::expect_used, clippy::unwrap_used, clippy::pedantic)]
 
-use std::process::Command;
+mod common;
 
+use common::{json, tandem, tandem_fails, words};
 use serde_json::Value;
-
-fn tandem(args: &[&str]) -> String {
-    let output = Command::new(env!("CARGO_BIN_EXE_tandem"))
-        .args(args)
-        .output()
-        .expect("the binary runs");
-    assert!(
-        output.status.success(),
-        "{args:?}: {}",
-        String::from_utf8_lossy(&output.stderr)
-    );
-    String::from_utf8(output.stdout).expect("utf-8")
-}
-
-/// The message of a run that must fail.
-fn tandem_fails(args: &[&str]) -> String {
-    let output = Command::new(env!("CARGO_BIN_EXE_tandem"))
-        .args(args)
-        .output()
-        .expect("the binary runs");
-    assert!(!output.status.success(), "{args:?} succeeded");
-    String::from_utf8_lossy(&output.stderr).into_owned()
-}
-
-fn json(args: &[&str]) -> Value {
-    serde_json::from_str(&tandem(args)).expect("valid JSON")
-}
 
 fn frequencies(doc: &Value) -> Vec<f64> {
     doc["modes"]
@@ -361,7 +335,8 @@ fn bending_modes_and_convergence_tables() {
     ]);
     let rows = table["rows"].as_array().unwrap();
     assert_eq!(rows.len(), 3);
-    let first = |n: usize| rows[n]["mode1_rad_s"].as_f64().unwrap();
+    assert_eq!(rows[2]["modes_per_component"], 3);
+    let first = |n: usize| rows[n]["frequencies"][0].as_f64().unwrap();
     assert!(first(2) <= first(1) && first(1) <= first(0), "{rows:?}");
     let modes = json(&[
         "modes",
@@ -369,15 +344,18 @@ fn bending_modes_and_convergence_tables() {
         example,
         "--bending-modes",
         "2",
+        "--exact-blades",
         "--format",
         "json",
     ]);
-    let rows = modes["rows"].as_array().unwrap();
+    let rows = modes["modes"].as_array().unwrap();
     assert_eq!(
         rows.len(),
         9,
         "5 + 3·2 coordinates less the two rigid-body modes"
     );
+    assert_eq!(rows[0]["number"], 1);
+    assert!(rows[0]["exact_rad_s"].as_f64().unwrap() > 0.0);
     // Per component: one fuselage mode, three of each blade.
     let each = json(&[
         "modes",
@@ -388,8 +366,10 @@ fn bending_modes_and_convergence_tables() {
         "--format",
         "json",
     ]);
+    assert_eq!(each["model"]["kind"], "n_mode");
+    assert_eq!(each["model"]["bending_modes"]["front"], 3);
     assert_eq!(
-        each["rows"].as_array().unwrap().len(),
+        each["modes"].as_array().unwrap().len(),
         10,
         "5 + 1 + 3 + 3 − 2"
     );
@@ -516,7 +496,7 @@ fn forced_motion_and_the_harmonic_response_agree_with_the_response() {
             .as_array()
             .unwrap()
             .iter()
-            .map(|s| s[1].as_f64().unwrap())
+            .map(|s| s["share"].as_f64().unwrap())
             .sum();
         assert!(
             (shares - 1.0).abs() < 1e-12,
@@ -570,12 +550,33 @@ fn three_mode_is_fig_6() {
     }
 }
 
+/// `tandem three-mode`, `map` and `detune` are of the paper's model alone, and their JSON says
+/// so: an absorber or `--bending-modes` is refused naming the flag, not left out unsaid.
+#[test]
+fn the_paper_only_subcommands_refuse_another_model() {
+    let paper_only = [
+        "three-mode --points 2",
+        "map --x fuselage-frequency:80:90:2 --y southwell:5:6:2 --band-points 3",
+        "detune --vary fuselage-frequency --band-points 3",
+    ];
+    for line in paper_only {
+        let doc = json(&[words(line), words("--format json")].concat());
+        assert_eq!(doc["model"]["kind"], "paper", "{line}");
+        for (extra, flag) in [
+            ("--absorber 0:0.28:90", "--absorber"),
+            ("--bending-modes 2", "--bending-modes"),
+        ] {
+            let message = tandem_fails(&[words(line), words(extra)].concat());
+            assert!(message.contains(flag), "{line} {extra}: {message}");
+        }
+    }
+}
+
 /// `tandem response --quantity acceleration --force F --criterion X`: the amplitude is
 /// ω² F |x| / 386.09 of the displacement per unit force; a bad quantity or force is refused
 /// naming the flag.
 #[test]
 fn the_response_in_g_under_real_forces() {
-    let words = |line: &'static str| line.split_whitespace().collect::<Vec<_>>();
     let at_90 = "response --case III --from 90 --to 90 --points 1 --format json";
     let amplitude = |extra: &'static str| {
         let args = [words(at_90), words(extra)].concat();
@@ -605,11 +606,7 @@ fn the_response_in_g_under_real_forces() {
 /// coordinate z1, the N-mode model takes it too; a malformed or invalid one names the flag.
 #[test]
 fn an_absorber_from_the_command_line() {
-    let words = |line: &str| -> Vec<String> { line.split_whitespace().map(String::from).collect() };
-    let run = |line: &str| {
-        let args = words(line);
-        json(&args.iter().map(String::as_str).collect::<Vec<_>>())
-    };
+    let run = |line: &str| json(&words(line));
     let full = "response --case III --method full --from 90 --to 90 --points 1 --format json";
     let amplitude = |doc: Value| doc["points"][0]["amplitude"].as_f64().unwrap();
     let with = amplitude(run(&format!("{full} --absorber 0:0.28:90")));

@@ -1,6 +1,7 @@
 //! Every section the code cites ("PHYSICS.md §n", "§§a–b", "§n.m") is a heading of
 //! docs/PHYSICS.md, and nothing cites the old specification outside the repository by its
-//! lowercase name.
+//! lowercase name; the README states the size budget the script enforces, and the docs' links
+//! lead somewhere.
 // A failed expectation is the test failing; pedantic lints are for the library and binary.
 #![allow(clippy::expect_used, clippy::unwrap_used, clippy::pedantic)]
 
@@ -125,4 +126,66 @@ fn rustfmt_formatted_every_line() {
         })
         .collect();
     assert!(long.is_empty(), "lines over 100 characters: {long:?}");
+}
+
+fn read(path: &str) -> String {
+    std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{path}: {e}"))
+}
+
+/// The README's size budget is the one `scripts/bundle-size.sh` enforces, and it states no other
+/// size in MB: a budget changed in the script and not in the README fails here.
+#[test]
+fn the_readme_states_the_budget_the_size_script_enforces() {
+    let script = read("scripts/bundle-size.sh");
+    let bytes: f64 = script
+        .split("\"$gz\" -le ")
+        .nth(1)
+        .and_then(|rest| rest.split_whitespace().next())
+        .and_then(|n| n.parse().ok())
+        .expect("the gzip budget in scripts/bundle-size.sh ([ \"$gz\" -le BYTES ])");
+    let budget = format!("{:.2}", bytes / 1e6);
+    let readme = read("README.md");
+    let words: Vec<&str> = readme.split_whitespace().collect();
+    let sizes: Vec<&str> = words
+        .windows(2)
+        .filter(|w| w[1].starts_with("MB"))
+        .map(|w| w[0].trim_start_matches('('))
+        .collect();
+    assert!(
+        sizes.contains(&budget.as_str()),
+        "README.md does not state the budget {budget} MB"
+    );
+    assert!(
+        sizes.iter().all(|s| *s == budget),
+        "README.md states sizes {sizes:?}, the budget is {budget} MB"
+    );
+}
+
+/// Every relative link of the README and of the pages under docs/ names a file that exists.
+#[test]
+fn every_relative_link_of_the_docs_exists() {
+    let mut pages = vec![std::path::PathBuf::from("README.md")];
+    pages.extend(
+        std::fs::read_dir("docs")
+            .expect("docs/")
+            .flatten()
+            .map(|e| e.path())
+            .filter(|p| p.extension().is_some_and(|e| e == "md")),
+    );
+    let mut missing = Vec::new();
+    for page in &pages {
+        let text = read(&page.to_string_lossy());
+        let dir = page.parent().unwrap_or(Path::new(""));
+        for (at, _) in text.match_indices("](") {
+            let target: String = text[at + 2..].chars().take_while(|c| *c != ')').collect();
+            let path = target.split('#').next().unwrap_or("");
+            if path.is_empty() || path.contains("://") {
+                continue;
+            }
+            if !dir.join(path).exists() {
+                missing.push(format!("{}: {target}", page.display()));
+            }
+        }
+    }
+    assert!(missing.is_empty(), "links to nothing: {missing:?}");
 }

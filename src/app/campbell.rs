@@ -14,7 +14,7 @@ use super::style::{
 };
 use super::view::{Action, Inputs, View};
 use crate::analysis::{Analysis, Shown};
-use crate::report::{Format, campbell_report};
+use crate::report::campbell_csv;
 use crate::solver::campbell::Campbell;
 use crate::solver::sweep::TrackedCurve;
 use crate::units::{FrequencyUnit, Units};
@@ -142,7 +142,7 @@ impl View for CampbellView {
         });
         layout::record(ui.ctx(), "campbell.plot", plot.response.rect);
         record_positions(ui.ctx(), &plot.transform, analysis, axes);
-        let csv = || campbell_report(fan, Format::Csv);
+        let csv = || campbell_csv(fan);
         let mut actions = buttons.actions("tandem-campbell", area, Some(&csv));
         if let Some(pointer) = plot.inner {
             actions.extend(pointer_actions(&plot.response, analysis, axes, pointer));

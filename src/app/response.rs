@@ -10,7 +10,7 @@ use super::pins::{Faint, faint_layers, faint_sample, faint_style};
 use super::style::{CRITERION, HARMONIC, Ink, Sample, key_ui, mode_color};
 use super::view::{Action, Inputs, View};
 use crate::analysis::Shown;
-use crate::report::{Format, response_report, significant};
+use crate::report::{response_csv, significant};
 use crate::solver::quantity::{Quantity, above_criterion};
 use crate::solver::response::{Method, ResponseCurve};
 
@@ -158,7 +158,7 @@ impl View for ResponseView {
             .filter(|_| plot.response.clicked())
             .map(|pointer| pointer.x / axes.x_scale)
             .filter(|w| w.is_finite() && *w > 0.0);
-        let csv = || response_report(omega, curve, self.quantity.unit(), Format::Csv);
+        let csv = || response_csv(curve);
         let mut actions = buttons.actions(
             &format!("tandem-response-case-{}", curve.settings.case.name()),
             area,

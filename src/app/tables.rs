@@ -5,7 +5,7 @@ use egui::{Grid, RichText, Ui};
 use super::export::ExportButtons;
 use super::view::{Action, Inputs};
 use crate::analysis::{Analysis, Model};
-use crate::report::synthesis::coupled_modes_report;
+use crate::report::synthesis::coupled_modes_csv;
 use crate::report::{Format, hertz, modes_report, per_rev, significant};
 use crate::solver::synthesis::SynthesisModes;
 use crate::solver::{Condition, Coordinate, Layout};
@@ -30,7 +30,7 @@ pub fn modes_table_ui(ui: &mut Ui, inputs: Inputs<'_>) -> Vec<Action> {
         Model::Given(_) => None,
     };
     let csv = || match structural {
-        Some((layout, modes)) => coupled_modes_report(layout, modes, Format::Csv),
+        Some((layout, modes)) => coupled_modes_csv(layout, modes),
         None => modes_report("Tandem", &analysis.modes, Format::Csv),
     };
     let actions = buttons.actions("tandem-modes", ui.max_rect(), Some(&csv));

@@ -20,11 +20,32 @@ use super::error::CliError;
 pub struct ModesArgs {
     #[command(flatten)]
     pub common: Common,
-    /// Bending modes per component, from the structural tables (PHYSICS.md §19): the
-    /// frequencies with the blades by the Southwell form and exact [default: the model's own
-    /// one mode each].
+    /// Bending modes per component, from the structural tables (PHYSICS.md §19): that model's
+    /// modes (blades by the Southwell form) [default: the model's own one mode each].
     #[arg(long, value_name = "N|Nf,NF,NR", value_parser = parse_bending_modes)]
     pub bending_modes: Option<BendingModes>,
+    /// With --bending-modes: each coupled frequency with the blades by the Southwell form and
+    /// recomputed exactly at --omega, side by side.
+    #[arg(long, requires = "bending_modes")]
+    pub exact_blades: bool,
+}
+
+#[derive(Args)]
+pub struct MatrixArgs {
+    #[command(flatten)]
+    pub common: Common,
+    /// Bending modes per component from the structural tables: that synthesis's M, K₀ and K₂.
+    #[arg(long, value_name = "N|Nf,NF,NR", value_parser = parse_bending_modes)]
+    pub bending_modes: Option<BendingModes>,
+}
+
+#[derive(Args)]
+pub struct SchemaArgs {
+    /// The document: a subcommand's name, or modes-exact-blades, campbell-exact-blades.
+    #[arg(value_parser = clap::builder::PossibleValuesParser::new(
+        tandem::report::json::SCHEMAS.map(|(name, _)| name)
+    ))]
+    pub document: String,
 }
 
 #[derive(Args)]

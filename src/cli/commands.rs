@@ -5,33 +5,43 @@
 use tandem::Helicopter;
 use tandem::analysis::{Model, forced_motion};
 use tandem::ranges::{self, MAX_POINTS};
+use tandem::report::json::{self, ModelJson};
 use tandem::report::{self, Format, synthesis};
 use tandem::solver::campbell::campbell as campbell_diagram;
 use tandem::solver::response::response_curve;
 use tandem::solver::sweep::{Swept, sweep as swept};
 use tandem::solver::synthesis::{self as synthesis_model, BendingModes, ComponentModes, Synthesis};
 use tandem::solver::trends::rotor_speed_trends;
-use tandem::solver::{self, Parameters};
+use tandem::solver::{self, Layout, Parameters};
 
 use super::args::{
-    BladeArgs, CampbellArgs, ConvergenceArgs, ForcedArgs, FuselageArgs, HarmonicArgs, Loading,
-    MarginsArgs, ModesArgs, ResponseArgs, RotorName, SweepArgs, SweptName, ThreeModeArgs,
-    check_mode_count,
+    BladeArgs, CampbellArgs, Common, ConvergenceArgs, ForcedArgs, FuselageArgs, HarmonicArgs,
+    Loading, MarginsArgs, MatrixArgs, ModesArgs, ResponseArgs, RotorName, SchemaArgs, SweepArgs,
+    SweptName, ThreeModeArgs, check_mode_count,
 };
 use super::error::CliError;
 
 /// `tandem modes`.
 pub fn modes(args: &ModesArgs) -> Result<String, CliError> {
     let (helicopter, parameters) = args.common.load()?;
-    let format = args.common.format();
-    if let Some(n) = args.bending_modes {
-        return synthesis::modes_table(&helicopter, n, parameters.rotor_speed, format)
-            .map_err(CliError::bending_modes);
+    let (format, counts, omega) = (
+        args.common.format(),
+        args.bending_modes,
+        parameters.rotor_speed,
+    );
+    if let (true, Some(n)) = (args.exact_blades, counts) {
+        let model = model_json(&helicopter, counts);
+        let report = synthesis::exact_modes_report(&helicopter, model, n, omega, format)
+            .map_err(CliError::bending_modes)?;
+        return Ok(with_model(&helicopter, counts, format, report));
     }
-    if let Some(model) = synthesis_of(&helicopter, &parameters, None)? {
-        let modes = model.modes(parameters.rotor_speed)?;
-        let report = synthesis::coupled_modes_report(model.layout(), &modes, format);
-        return Ok(with_model(&helicopter, None, format, report));
+    if let Some(model) = synthesis_of(&helicopter, &parameters, counts)? {
+        let modes = model.modes(omega).map_err(CliError::bending_modes)?;
+        let given = counts.is_none().then_some(&parameters);
+        let title = &helicopter.model.title;
+        let model = model_json(&helicopter, counts);
+        let report = synthesis::coupled_modes_report(model, title, &modes, given, format);
+        return Ok(with_model(&helicopter, counts, format, report));
     }
     let modes = solver::solve(&helicopter, &parameters)?;
     Ok(report::modes_report(
@@ -41,18 +51,58 @@ pub fn modes(args: &ModesArgs) -> Result<String, CliError> {
     ))
 }
 
-/// `tandem matrix`.
-pub fn matrix(args: &ModesArgs) -> Result<String, CliError> {
+/// `tandem matrix`: the paper's A13 of its model, the synthesis's matrices of any other.
+pub fn matrix(args: &MatrixArgs) -> Result<String, CliError> {
     let (helicopter, parameters) = args.common.load()?;
-    if let Some(n) = args.bending_modes {
-        return synthesis::matrices_json(&helicopter, n).map_err(CliError::bending_modes);
+    let (format, counts, omega) = (
+        args.common.format(),
+        args.bending_modes,
+        parameters.rotor_speed,
+    );
+    if let Some(model) = synthesis_of(&helicopter, &parameters, counts)? {
+        let modes = model.component_modes();
+        let model = model_json(&helicopter, counts);
+        let report = synthesis::matrices_report(&helicopter, model, modes, omega, format);
+        return Ok(with_model(&helicopter, counts, format, report));
     }
     let matrix = solver::reduced_matrix(&helicopter, &parameters)?;
-    Ok(report::matrix_report(
-        parameters.rotor_speed,
-        &matrix,
-        args.common.format(),
+    Ok(report::matrix_report(omega, &matrix, format))
+}
+
+/// The JSON's description of the model a subcommand runs on (as [`synthesis_of`] chooses it).
+fn model_json(helicopter: &Helicopter, counts: Option<BendingModes>) -> ModelJson {
+    let layout = Layout {
+        absorbers: helicopter.model.absorbers.len(),
+        ..counts.map_or(Layout::PAPER, Layout::from)
+    };
+    ModelJson::new(layout, counts)
+}
+
+/// Refuses an absorber where `what` is of the paper's eight coordinates alone, which would
+/// leave it out unsaid; names the flag, or the model file's table, that added it.
+pub(super) fn paper_model_only(
+    helicopter: &Helicopter,
+    common: &Common,
+    what: &str,
+) -> Result<(), CliError> {
+    if helicopter.model.absorbers.is_empty() {
+        return Ok(());
+    }
+    let flag = if common.absorber.is_empty() {
+        "[[absorber]]"
+    } else {
+        "--absorber"
+    };
+    Err(CliError::flag(
+        flag,
+        format!("{what}, which have no absorbers: remove the absorbers"),
     ))
+}
+
+/// `tandem schema`.
+pub fn schema(args: &SchemaArgs) -> Result<String, CliError> {
+    json::schema_text(&args.document)
+        .ok_or_else(|| CliError::flag("schema", format!("no document {}", args.document)))
 }
 
 /// The synthesis a subcommand runs on: the N-mode model of `--bending-modes`, or the given
@@ -152,7 +202,8 @@ pub fn response(args: &ResponseArgs) -> Result<String, CliError> {
     }
     let curve = quantity.curve(&curve, force);
     let unit = format!("{} at {force} lb hub forces", quantity.unit());
-    let mut report = report::response_report(omega, &curve, &unit, format);
+    let model = model_json(&helicopter, counts);
+    let mut report = report::response_report(model, omega, &curve, &unit, format);
     if let Some(criterion) = args.criterion {
         if !(criterion.is_finite() && criterion > 0.0) {
             return Err(CliError::flag(
@@ -189,7 +240,8 @@ pub fn forced(args: &ForcedArgs) -> Result<String, CliError> {
         forced_motion(&helicopter, Model::Given(&modes), &settings, frequency)
     }
     .map_err(CliError::solve_for("--at"))?;
-    let report = report::forced_report(&motion, frequency, omega, format);
+    let model = model_json(&helicopter, counts);
+    let report = report::forced_report(model, &motion, frequency, omega, format);
     Ok(with_model(&helicopter, counts, format, report))
 }
 
@@ -221,13 +273,19 @@ pub fn harmonic(args: &HarmonicArgs) -> Result<String, CliError> {
         &helicopter,
         counts,
         format,
-        report::harmonic_report(&response, format),
+        report::harmonic_report(model_json(&helicopter, counts), &response, format),
     ))
 }
 
 /// `tandem three-mode`.
 pub fn three_mode(args: &ThreeModeArgs) -> Result<String, CliError> {
     let (helicopter, parameters) = args.common.load()?;
+    paper_model_only(
+        &helicopter,
+        &args.common,
+        "three-mode compares the paper's eight coordinates with their three-mode approximation \
+         (fig. 6)",
+    )?;
     let (from, to) = ranges::ROTOR_SPEED;
     let speeds = args.range.values((from, to, ranges::TREND_POINTS))?;
     let settings = tandem::solver::response::ResponseSettings::PAPER;
@@ -245,18 +303,20 @@ pub fn campbell(args: &CampbellArgs) -> Result<String, CliError> {
     let (from, to) = ranges::ROTOR_SPEED;
     let format = args.common.format();
     let speeds = args.range.values((from, to, ranges::CAMPBELL_POINTS))?;
-    let fan = match synthesis_of(&helicopter, &parameters, args.bending_modes)? {
-        Some(_) if args.exact_blades => {
-            let n = args.bending_modes.unwrap_or(BendingModes::all(1));
-            return synthesis::campbell_table(&helicopter, n, &speeds, format)
-                .map_err(CliError::bending_modes);
-        }
+    let counts = args.bending_modes;
+    let model = model_json(&helicopter, counts);
+    if let (true, Some(n)) = (args.exact_blades, counts) {
+        let report = synthesis::exact_campbell_report(&helicopter, model, n, &speeds, format)
+            .map_err(CliError::bending_modes)?;
+        return Ok(with_model(&helicopter, counts, format, report));
+    }
+    let fan = match synthesis_of(&helicopter, &parameters, counts)? {
         Some(model) => synthesis_model::synthesis_campbell(&helicopter, &model, &speeds)
             .map_err(CliError::bending_modes)?,
         None => campbell_diagram(&helicopter, &parameters, &speeds)?,
     };
-    let report = report::campbell_report(&fan, format);
-    Ok(with_model(&helicopter, args.bending_modes, format, report))
+    let report = report::campbell_report(model, &fan, format);
+    Ok(with_model(&helicopter, counts, format, report))
 }
 
 /// `tandem sweep`.
@@ -277,7 +337,8 @@ pub fn sweep(args: &SweepArgs) -> Result<String, CliError> {
         }
         None => swept(&helicopter, &parameters, parameter, &values)?,
     };
-    let report = report::sweep_report(parameter.name(), omega, &trend, format);
+    let model = model_json(&helicopter, args.bending_modes);
+    let report = report::sweep_report(model, parameter.name(), omega, &trend, format);
     Ok(with_model(&helicopter, args.bending_modes, format, report))
 }
 
@@ -313,7 +374,8 @@ pub fn margins(args: &MarginsArgs) -> Result<String, CliError> {
         }
         None => solver::campbell::margins(&helicopter, &parameters, band, args.points)?,
     };
-    let report = report::margins_report(&found, format);
+    let model = model_json(&helicopter, args.bending_modes);
+    let report = report::margins_report(model, &found, format);
     Ok(with_model(&helicopter, args.bending_modes, format, report))
 }
 

@@ -8,11 +8,17 @@ use tandem::solver::design::{Design, DesignParameter, Grid};
 use tandem::solver::detune::{Bound, nearest_with_margin};
 
 use super::args::{DetuneArgs, MapArgs};
+use super::commands::paper_model_only;
 use super::error::CliError;
 
 /// `tandem map`.
 pub fn map(args: &MapArgs) -> Result<String, CliError> {
     let (helicopter, parameters) = args.common.load()?;
+    paper_model_only(
+        &helicopter,
+        &args.common,
+        "the design map is of the paper's eight coordinates",
+    )?;
     let settings = args.margin.settings(&helicopter)?;
     let design = Design {
         model: helicopter.model.clone(),
@@ -83,6 +89,11 @@ fn bound(text: &str, design: &Design) -> Result<Bound, CliError> {
 /// `tandem detune`.
 pub fn detune(args: &DetuneArgs) -> Result<String, CliError> {
     let (helicopter, parameters) = args.common.load()?;
+    paper_model_only(
+        &helicopter,
+        &args.common,
+        "the detuning is of the paper's eight coordinates",
+    )?;
     let settings = args.settings.settings(&helicopter)?;
     let design = Design {
         model: helicopter.model.clone(),

@@ -13,7 +13,8 @@ use clap::{Parser, Subcommand};
 
 use self::args::{
     BladeArgs, CampbellArgs, ConvergenceArgs, DetuneArgs, ForcedArgs, FuselageArgs, HarmonicArgs,
-    MapArgs, MarginsArgs, ModesArgs, ResponseArgs, SweepArgs, ThreeModeArgs,
+    MapArgs, MarginsArgs, MatrixArgs, ModesArgs, ResponseArgs, SchemaArgs, SweepArgs,
+    ThreeModeArgs,
 };
 use self::error::CliError;
 
@@ -37,10 +38,10 @@ enum Command {
     #[command(allow_negative_numbers = true)]
     Modes(ModesArgs),
     /// The paper's reduced matrix A13 (printed as A16 at Omega = 30, A17 at Omega = 0).
-    /// With --bending-modes N: the synthesis's M and K(Ω) = K₀ + Ω² K₂ instead (JSON: the
-    /// matrices as rows), for another tool to solve.
+    /// With an absorber or --bending-modes N: the synthesis's M and K(Ω) = K₀ + Ω² K₂ instead,
+    /// for another tool to solve.
     #[command(allow_negative_numbers = true)]
-    Matrix(ModesArgs),
+    Matrix(MatrixArgs),
     /// Response at a fuselage station to a unit harmonic force, over forcing frequencies.
     #[command(allow_negative_numbers = true)]
     Response(ResponseArgs),
@@ -85,6 +86,8 @@ enum Command {
     /// --margin percent.
     #[command(allow_negative_numbers = true)]
     Detune(DetuneArgs),
+    /// The JSON Schema of a subcommand's --format json document (docs/schemas/).
+    Schema(SchemaArgs),
 }
 
 /// Runs one subcommand: its report, or why not.
@@ -104,6 +107,7 @@ fn run(command: &Command) -> Result<String, CliError> {
         Command::Convergence(args) => commands::convergence(args),
         Command::Map(args) => design::map(args),
         Command::Detune(args) => design::detune(args),
+        Command::Schema(args) => commands::schema(args),
     }
 }
 

@@ -2,16 +2,19 @@
 
 use std::fmt::Write as _;
 
+use schemars::JsonSchema;
 use serde::Serialize;
 
+use super::Format;
+use super::json::{self, ModelJson};
 use super::table::{Cell as TableCell, Table};
-use super::{Format, to_json};
 use crate::solver::design::{Axis, Cell, DesignParameter};
 use crate::solver::detune::{Bound, Detuned};
 
 /// A whole map: its axes' values and every cell, row by row (y outer).
-#[derive(Serialize)]
-struct MapJson<'a> {
+#[derive(Serialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct MapJson<'a> {
     x: AxisJson,
     y: AxisJson,
     harmonics: &'a [u32],
@@ -24,7 +27,8 @@ struct MapJson<'a> {
     amplitude: Vec<Vec<f64>>,
 }
 
-#[derive(Serialize)]
+#[derive(Serialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
 struct AxisJson {
     parameter: DesignParameter,
     label: &'static str,
@@ -59,22 +63,25 @@ pub fn map_report(
             .collect()
     };
     match format {
-        Format::Json => to_json(&MapJson {
-            x: x.into(),
-            y: y.into(),
-            harmonics,
-            band_percent: 100.0 * band,
-            margin: rows(&|c| c.margin),
-            mode: cells
-                .chunks(xs.len().max(1))
-                .map(|r| r.iter().map(|c| c.mode).collect())
-                .collect(),
-            harmonic: cells
-                .chunks(xs.len().max(1))
-                .map(|r| r.iter().map(|c| c.harmonic).collect())
-                .collect(),
-            amplitude: rows(&|c| c.amplitude),
-        }),
+        Format::Json => json::document(
+            ModelJson::paper(),
+            MapJson {
+                x: x.into(),
+                y: y.into(),
+                harmonics,
+                band_percent: 100.0 * band,
+                margin: rows(&|c| c.margin),
+                mode: cells
+                    .chunks(xs.len().max(1))
+                    .map(|r| r.iter().map(|c| c.mode).collect())
+                    .collect(),
+                harmonic: cells
+                    .chunks(xs.len().max(1))
+                    .map(|r| r.iter().map(|c| c.harmonic).collect())
+                    .collect(),
+                amplitude: rows(&|c| c.amplitude),
+            },
+        ),
         Format::Csv => {
             let mut table = Table::new([
                 x.parameter.name(),
@@ -122,8 +129,9 @@ pub fn map_report(
 }
 
 /// The detuning's outcome.
-#[derive(Serialize)]
-struct DetuneJson<'a> {
+#[derive(Serialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct DetuneJson<'a> {
     found: bool,
     target_percent: f64,
     margin_percent: f64,
@@ -135,7 +143,8 @@ struct DetuneJson<'a> {
     path: &'a [Vec<f64>],
 }
 
-#[derive(Serialize)]
+#[derive(Serialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
 struct VariedJson {
     parameter: DesignParameter,
     from: f64,
@@ -167,16 +176,19 @@ pub fn detune_report(
         })
         .collect();
     if format == Format::Json {
-        return to_json(&DetuneJson {
-            found: detuned.found,
-            target_percent: target,
-            margin_percent: detuned.margin,
-            parameters,
-            distance: detuned.distance,
-            evaluations: detuned.evaluations,
-            solves,
-            path: &detuned.path,
-        });
+        return json::document(
+            ModelJson::paper(),
+            DetuneJson {
+                found: detuned.found,
+                target_percent: target,
+                margin_percent: detuned.margin,
+                parameters,
+                distance: detuned.distance,
+                evaluations: detuned.evaluations,
+                solves,
+                path: &detuned.path,
+            },
+        );
     }
     let mut table = Table::new(["parameter", "today", "found", "low", "high"]);
     for p in &parameters {

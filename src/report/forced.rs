@@ -4,34 +4,23 @@
 
 use std::fmt::Write as _;
 
-use serde::Serialize;
-
+use super::Format;
+use super::json::{self, CoordinateJson, ForcedJson, ModelJson, ShareJson};
 use super::table::{Cell, Table};
-use super::{Format, to_json};
 use crate::analysis::ForcedMotion;
 use crate::solver::quantity::above_criterion;
 use crate::solver::response::ResponseCurve;
 use crate::solver::trends::{HarmonicResponse, ThreeModeComparison};
 
-#[derive(Serialize)]
-struct CoordinateJson {
-    coordinate: String,
-    amplitude: f64,
-    phase_degrees: f64,
-}
-
-#[derive(Serialize)]
-struct ForcedJson<'a> {
-    frequency: f64,
-    omega: f64,
-    station: &'a crate::solver::response::ResponsePoint,
-    coordinates: Vec<CoordinateJson>,
-    shares: Vec<(usize, f64)>,
-}
-
 /// The forced motion at `frequency` (rad/s) at rotor speed `omega`: each coordinate's
 /// amplitude and phase, the response at the station and each mode's share.
-pub fn forced_report(motion: &ForcedMotion, frequency: f64, omega: f64, format: Format) -> String {
+pub fn forced_report(
+    model: ModelJson,
+    motion: &ForcedMotion,
+    frequency: f64,
+    omega: f64,
+    format: Format,
+) -> String {
     let coordinates: Vec<CoordinateJson> = motion
         .coordinates
         .iter()
@@ -43,13 +32,21 @@ pub fn forced_report(motion: &ForcedMotion, frequency: f64, omega: f64, format: 
         })
         .collect();
     if format == Format::Json {
-        return to_json(&ForcedJson {
-            frequency,
-            omega,
-            station: &motion.station,
-            coordinates,
-            shares: motion.shares.clone(),
-        });
+        let shares = motion
+            .shares
+            .iter()
+            .map(|&(mode, share)| ShareJson { mode, share })
+            .collect();
+        return json::document(
+            model,
+            ForcedJson {
+                frequency,
+                omega,
+                station: &motion.station,
+                coordinates,
+                shares,
+            },
+        );
     }
     let mut table = Table::new(["coordinate", "amplitude", "phase_deg"]);
     for c in &coordinates {
@@ -78,9 +75,9 @@ pub fn forced_report(motion: &ForcedMotion, frequency: f64, omega: f64, format: 
 }
 
 /// The response at nΩ against rotor speed.
-pub fn harmonic_report(response: &HarmonicResponse, format: Format) -> String {
+pub fn harmonic_report(model: ModelJson, response: &HarmonicResponse, format: Format) -> String {
     if format == Format::Json {
-        return to_json(response);
+        return json::document(model, response);
     }
     let mut table = Table::new(["omega", "in_phase", "out_of_phase", "amplitude"]);
     for (w, p) in response.rotor_speeds.iter().zip(&response.points) {
@@ -106,7 +103,7 @@ pub fn harmonic_report(response: &HarmonicResponse, format: Format) -> String {
 /// approximate, and the difference, at each rotor speed.
 pub fn three_mode_report(comparison: &ThreeModeComparison, format: Format) -> String {
     if format == Format::Json {
-        return to_json(comparison);
+        return json::document(json::ModelJson::paper(), comparison);
     }
     let mut header = vec!["omega".to_owned()];
     for i in 1..=3 {

@@ -2,6 +2,7 @@
 
 pub mod design;
 mod forced;
+pub mod json;
 mod structure;
 mod sweeps;
 pub mod synthesis;
@@ -13,8 +14,10 @@ use serde::Serialize;
 
 pub use self::forced::{criterion_text, forced_report, harmonic_report, three_mode_report};
 pub use self::structure::{blade_report, frequency_table, fuselage_report};
-pub use self::sweeps::{campbell_report, margins_report, response_report, sweep_report};
-use crate::solver::{Coordinate, ElasticMode, Modes, ReducedMatrix};
+pub use self::sweeps::{
+    campbell_csv, campbell_report, margins_report, response_csv, response_report, sweep_report,
+};
+use crate::solver::{Coordinate, Modes, ReducedMatrix};
 
 /// Output format of a report.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -61,49 +64,14 @@ pub fn significant(x: f64, digits: usize) -> String {
     }
 }
 
-#[derive(Serialize)]
-struct ModeJson<'a> {
-    #[serde(flatten)]
-    mode: &'a ElasticMode,
-    frequency_hz: f64,
-    per_rev: Option<f64>,
-}
-
-#[derive(Serialize)]
-struct ModesJson<'a> {
-    title: &'a str,
-    omega: f64,
-    fuselage_bending_frequency: f64,
-    southwell_front: f64,
-    southwell_rear: f64,
-    rigid_body_modes: usize,
-    modes: Vec<ModeJson<'a>>,
-}
-
-/// The natural modes as text in `format`; `title` names the model.
+/// The paper's natural modes as text in `format`; `title` names the model.
 pub fn modes_report(title: &str, modes: &Modes, format: Format) -> String {
     let p = &modes.parameters;
     match format {
-        Format::Json => {
-            let doc = ModesJson {
-                title,
-                omega: p.rotor_speed,
-                fuselage_bending_frequency: p.fuselage_bending_frequency,
-                southwell_front: p.southwell_front,
-                southwell_rear: p.southwell_rear,
-                rigid_body_modes: modes.rigid_body_count(),
-                modes: modes
-                    .elastic
-                    .iter()
-                    .map(|mode| ModeJson {
-                        mode,
-                        frequency_hz: hertz(mode.frequency),
-                        per_rev: per_rev(mode.frequency, p.rotor_speed),
-                    })
-                    .collect(),
-            };
-            to_json(&doc)
-        }
+        Format::Json => json::document(
+            json::ModelJson::paper(),
+            json::ModesJson::paper(title, modes),
+        ),
         Format::Csv => {
             let mut out = String::from(
                 "mode,frequency_rad_s,frequency_hz,per_rev,symmetry,generalized_mass,normalized_by",
@@ -200,21 +168,19 @@ fn modes_table(title: &str, modes: &Modes) -> String {
     out
 }
 
-#[derive(Serialize)]
-struct MatrixJson<'a> {
-    omega: f64,
-    #[serde(flatten)]
-    matrix: &'a ReducedMatrix,
-}
-
 /// The reduced matrix A13 as text in `format`.
 pub fn matrix_report(rotor_speed: f64, matrix: &ReducedMatrix, format: Format) -> String {
     let names: Vec<&str> = matrix.order.iter().map(|c| c.name()).collect();
     match format {
-        Format::Json => to_json(&MatrixJson {
-            omega: rotor_speed,
-            matrix,
-        }),
+        Format::Json => json::document(
+            json::ModelJson::paper(),
+            json::MatrixJson {
+                omega: rotor_speed,
+                order: Some(names.iter().map(|&n| n.to_owned()).collect()),
+                rows: Some(matrix.rows.clone()),
+                ..json::MatrixJson::default()
+            },
+        ),
         Format::Csv => {
             let mut out = format!("row,{}\n", names.join(","));
             for (name, row) in names.iter().zip(&matrix.rows) {

@@ -90,27 +90,15 @@ pub fn fuselage_report(modes: &[FuselageBendingMode], stations: &[f64], format: 
     out
 }
 
-/// Rows of frequencies (rad/s) under named columns, after a title: the N-mode synthesis's
-/// tables (`tandem modes --bending-modes`, `campbell --bending-modes`, `convergence`).
+/// Rows of frequencies (rad/s) under named columns, after a title, as text or CSV (their JSON is
+/// the caller's, `report::json`): the N-mode synthesis's tables (`tandem modes --bending-modes
+/// N --exact-blades`, `campbell --exact-blades`, `convergence`).
 pub fn frequency_table(
     title: &str,
     header: &[String],
     rows: &[(f64, Vec<f64>)],
     format: Format,
 ) -> String {
-    if format == Format::Json {
-        let rows: Vec<serde_json::Value> = rows
-            .iter()
-            .map(|(first, values)| {
-                let mut row = serde_json::Map::new();
-                for (name, value) in header.iter().zip(std::iter::once(first).chain(values)) {
-                    row.insert(name.clone(), serde_json::json!(value));
-                }
-                serde_json::Value::Object(row)
-            })
-            .collect();
-        return to_json(&serde_json::json!({ "title": title, "rows": rows }));
-    }
     let mut table = Table::new(header.iter().cloned());
     for (first, values) in rows {
         // A count or a whole rotor speed prints as such.

@@ -2,37 +2,12 @@
 
 use std::fmt::Write as _;
 
-use serde::Serialize;
-
+use super::json::{self, ModelJson};
 use super::table::{Cell, Table};
-use super::{Format, significant, to_json};
+use super::{Format, significant};
 use crate::solver::campbell::{Campbell, Margins};
-use crate::solver::response::{ModalTerm, Peak, ResponseCurve, ResponsePoint, peaks};
+use crate::solver::response::{ResponseCurve, peaks};
 use crate::solver::sweep::{Crossing, TrackedCurve, TrackedSweep, Veering};
-
-#[derive(Serialize)]
-struct TermJson<'a> {
-    number: usize,
-    #[serde(flatten)]
-    term: &'a ModalTerm,
-}
-
-#[derive(Serialize)]
-struct PointJson<'a> {
-    #[serde(flatten)]
-    point: &'a ResponsePoint,
-    modes: Vec<TermJson<'a>>,
-}
-
-#[derive(Serialize)]
-struct ResponseJson<'a> {
-    case: &'static str,
-    omega: f64,
-    #[serde(flatten)]
-    curve: &'a ResponseCurve,
-    points: Vec<PointJson<'a>>,
-    peaks: Vec<Peak>,
-}
 
 /// The response's rows: ω, X, Y, amplitude, and with `csv` each mode's X and Y.
 fn response_table(curve: &ResponseCurve, csv: bool) -> Table {
@@ -67,37 +42,30 @@ fn response_table(curve: &ResponseCurve, csv: bool) -> Table {
     table
 }
 
-/// A response curve; `omega` is the rotor speed it was solved at, `unit` its values' (in/lb
-/// for the displacement per unit force).
-pub fn response_report(omega: f64, curve: &ResponseCurve, unit: &str, format: Format) -> String {
+/// A response curve as CSV: ω, X, Y, amplitude and each mode's X and Y (the app's export,
+/// which has no `model` to write, unlike [`response_report`]'s JSON).
+pub fn response_csv(curve: &ResponseCurve) -> String {
+    response_table(curve, true).render(Format::Csv)
+}
+
+/// A response curve of `model`; `omega` is the rotor speed it was solved at, `unit` its values'
+/// (in/lb for the displacement per unit force).
+pub fn response_report(
+    model: ModelJson,
+    omega: f64,
+    curve: &ResponseCurve,
+    unit: &str,
+    format: Format,
+) -> String {
     let found = peaks(curve);
     let s = &curve.settings;
     match format {
-        Format::Json => to_json(&ResponseJson {
-            case: s.case.name(),
-            omega,
-            curve,
-            points: curve
-                .points
-                .iter()
-                .enumerate()
-                .map(|(i, point)| PointJson {
-                    point,
-                    modes: curve
-                        .mode_numbers
-                        .iter()
-                        .zip(curve.terms_at(i))
-                        .map(|(&number, term)| TermJson { number, term })
-                        .collect(),
-                })
-                .collect(),
-            peaks: found,
-        }),
+        Format::Json => json::document(model, json::ResponseJson::new(omega, curve, found)),
         Format::Csv | Format::Table => {
-            let table = response_table(curve, format == Format::Csv);
             if format == Format::Csv {
-                return table.render(format);
+                return response_csv(curve);
             }
+            let table = response_table(curve, false);
             let mut out = format!(
                 "Response at s/l = {} to {}; Omega = {omega} rad/s, \
                  g = {}, {} modes\n{unit}; phi(t) = Re[(X - iY) e^(i w t)]\n\n",
@@ -179,13 +147,10 @@ pub(super) fn events_text(crossings: &[Crossing], veerings: &[Veering], axis: &s
     out
 }
 
-/// The Campbell diagram: tracked curves per rotor speed, uncoupled curves, events.
-pub fn campbell_report(campbell: &Campbell, format: Format) -> String {
-    if format == Format::Json {
-        return to_json(campbell);
-    }
+/// The Campbell diagram's rows: the tracked and the uncoupled curves per rotor speed.
+fn campbell_table(campbell: &Campbell) -> Table {
     let u = &campbell.uncoupled;
-    let table = curves_table(
+    curves_table(
         "omega",
         campbell.rotor_speeds(),
         &campbell.tracked.curves,
@@ -194,10 +159,24 @@ pub fn campbell_report(campbell: &Campbell, format: Format) -> String {
             ("front_bending", &u.front_bending),
             ("rear_bending", &u.rear_bending),
         ],
-    );
-    if format == Format::Csv {
-        return table.render(format);
+    )
+}
+
+/// The Campbell diagram as CSV (the app's export, which has no `model` to write, unlike
+/// [`campbell_report`]'s JSON).
+pub fn campbell_csv(campbell: &Campbell) -> String {
+    campbell_table(campbell).render(Format::Csv)
+}
+
+/// The Campbell diagram of `model`: tracked curves per rotor speed, uncoupled curves, events.
+pub fn campbell_report(model: ModelJson, campbell: &Campbell, format: Format) -> String {
+    match format {
+        Format::Json => return json::document(model, json::CampbellJson::from(campbell)),
+        Format::Csv => return campbell_csv(campbell),
+        Format::Table => {}
     }
+    let u = &campbell.uncoupled;
+    let table = campbell_table(campbell);
     let mut out = format!(
         "Campbell diagram: tracked coupled frequencies (rad/s) against rotor speed Omega; \
          uncoupled fuselage {} and engine {} rad/s\n\n",
@@ -223,22 +202,16 @@ pub fn campbell_report(campbell: &Campbell, format: Format) -> String {
     out
 }
 
-#[derive(Serialize)]
-struct SweepJson<'a> {
-    parameter: &'a str,
-    omega: f64,
-    #[serde(flatten)]
-    sweep: &'a TrackedSweep,
-}
-
 /// A trend: tracked curves against the swept `parameter` at rotor speed `omega`.
-pub fn sweep_report(parameter: &str, omega: f64, sweep: &TrackedSweep, format: Format) -> String {
+pub fn sweep_report(
+    model: ModelJson,
+    parameter: &str,
+    omega: f64,
+    sweep: &TrackedSweep,
+    format: Format,
+) -> String {
     if format == Format::Json {
-        return to_json(&SweepJson {
-            parameter,
-            omega,
-            sweep,
-        });
+        return json::document(model, json::SweepJson::new(parameter, omega, sweep));
     }
     let table = curves_table(parameter, &sweep.values, &sweep.curves, &[]);
     if format == Format::Csv {
@@ -253,9 +226,9 @@ pub fn sweep_report(parameter: &str, omega: f64, sweep: &TrackedSweep, format: F
 }
 
 /// Resonance margins per mode and harmonic.
-pub fn margins_report(margins: &Margins, format: Format) -> String {
+pub fn margins_report(model: ModelJson, margins: &Margins, format: Format) -> String {
     if format == Format::Json {
-        return to_json(margins);
+        return json::document(model, margins);
     }
     let mut header = vec!["mode".to_owned(), "frequency".to_owned()];
     header.extend(margins.per_rev.iter().map(|l| format!("{}P_%", l.harmonic)));

@@ -2,12 +2,16 @@
 //! the Southwell form and exact, its matrices, response, figs. 4–5 and Campbell diagram, and
 //! the convergence in N. Each solves what it prints; the CLI only chooses one.
 
+use super::json::{
+    self, ConvergenceJson, ConvergenceRow, ExactCampbellJson, ExactModesJson, MatrixJson,
+    ModelJson, ModesJson,
+};
 use super::table::{Cell, Table};
 use super::{Format, frequency_table, hertz, to_json};
 use crate::solver::synthesis::{
     self, BendingModes, BladeModeSource, ComponentModes, SynthesisModes, matrices,
 };
-use crate::solver::{Condition, Helicopter, Layout, SolveError};
+use crate::solver::{Condition, Helicopter, Layout, Parameters, SolveError};
 
 /// The lowest frequencies a table shows.
 const SHOWN: usize = 6;
@@ -25,19 +29,32 @@ fn columns(first: &str, name: impl Fn(usize) -> String) -> Vec<String> {
 }
 
 /// Each coupled frequency at Ω = `rotor_speed` by the Southwell form and exact, and the
-/// Southwell form's error.
-pub fn modes_table(
+/// Southwell form's error (`tandem modes --bending-modes N --exact-blades`).
+pub fn exact_modes_report(
     helicopter: &Helicopter,
+    model: ModelJson,
     counts: BendingModes,
     rotor_speed: f64,
     format: Format,
 ) -> Result<String, SolveError> {
     let [southwell, exact] = synthesis::southwell_and_exact(helicopter, counts, rotor_speed)?;
-    let rows: Vec<(f64, Vec<f64>)> = southwell
+    let title = format!(
+        "{counts} bending mode(s) per component from the structural tables, {} coordinates, \
+         Omega = {rotor_speed} rad/s; blades by the Southwell form and recomputed at Omega \
+         (exact)",
+        model.coordinates.len()
+    );
+    let doc = ExactModesJson::new(title, rotor_speed, &southwell, &exact);
+    if format == Format::Json {
+        return Ok(json::document(model, doc));
+    }
+    let rows: Vec<(f64, Vec<f64>)> = doc
+        .modes
         .iter()
-        .zip(&exact)
-        .enumerate()
-        .map(|(i, (s, x))| ((i + 1) as f64, vec![*s, *x, 100.0 * (s / x - 1.0)]))
+        .map(|m| {
+            let row = vec![m.southwell_rad_s, m.exact_rad_s, m.southwell_error_percent];
+            (m.number as f64, row)
+        })
         .collect();
     let header = [
         "mode",
@@ -46,48 +63,91 @@ pub fn modes_table(
         "southwell_error_percent",
     ]
     .map(str::to_owned);
-    let title = format!(
-        "{counts} bending mode(s) per component from the structural tables, {} coordinates, \
-         Omega = {rotor_speed} rad/s; blades by the Southwell form and recomputed at Omega \
-         (exact)",
-        Layout::from(counts).count()
-    );
-    Ok(frequency_table(&title, &header, &rows, format))
+    Ok(frequency_table(&doc.title, &header, &rows, format))
 }
 
-/// M, K₀ and K₂ (K(Ω) = K₀ + Ω² K₂) with the blades by the Southwell form, as JSON rows.
-pub fn matrices_json(helicopter: &Helicopter, counts: BendingModes) -> Result<String, SolveError> {
-    let modes =
-        ComponentModes::from_structure_each(helicopter, counts, BladeModeSource::Southwell, 0.0)?;
-    let (mass, at_rest) = matrices(helicopter, &modes, 0.0);
-    let (_, at_one) = matrices(helicopter, &modes, 1.0);
+/// M, K₀ and K₂ (K(Ω) = K₀ + Ω² K₂) of the synthesis of `modes`, for another tool to solve:
+/// JSON, or each matrix as rows under its name.
+pub fn matrices_report(
+    helicopter: &Helicopter,
+    model: ModelJson,
+    modes: &ComponentModes,
+    rotor_speed: f64,
+    format: Format,
+) -> String {
+    let (mass, at_rest) = matrices(helicopter, modes, 0.0);
+    let (_, at_one) = matrices(helicopter, modes, 1.0);
     let rows = |m: &nalgebra::DMatrix<f64>| -> Vec<Vec<f64>> {
         m.row_iter().map(|r| r.iter().copied().collect()).collect()
     };
-    Ok(to_json(&serde_json::json!({
-        "bending_modes": counts,
-        "coordinates": modes.layout().count(),
-        "mass": rows(&mass),
-        "stiffness_at_rest": rows(&at_rest),
-        "stiffness_per_omega_squared": rows(&(at_one - &at_rest)),
-    })))
+    let doc = MatrixJson {
+        omega: rotor_speed,
+        mass: Some(rows(&mass)),
+        stiffness_at_rest: Some(rows(&at_rest)),
+        stiffness_per_omega_squared: Some(rows(&(at_one - &at_rest))),
+        ..MatrixJson::default()
+    };
+    if format == Format::Json {
+        return json::document(model, doc);
+    }
+    let named = [
+        ("mass", &doc.mass),
+        ("stiffness_at_rest", &doc.stiffness_at_rest),
+        (
+            "stiffness_per_omega_squared",
+            &doc.stiffness_per_omega_squared,
+        ),
+    ];
+    let mut out = String::new();
+    for (name, matrix) in named {
+        let mut table =
+            Table::new(std::iter::once("row".to_owned()).chain(model.coordinates.iter().cloned()));
+        for (coordinate, row) in model.coordinates.iter().zip(matrix.iter().flatten()) {
+            let cells = row.iter().map(|&x| Cell::from(x));
+            table.row(std::iter::once(Cell::from(coordinate.as_str())).chain(cells));
+        }
+        if format == Format::Table {
+            out.push_str(name);
+            out.push('\n');
+        }
+        out.push_str(&table.render(format));
+        out.push('\n');
+    }
+    out
 }
 
 /// The lowest coupled frequencies against rotor speed, the blades by the Southwell form and
 /// exact.
-pub fn campbell_table(
+pub fn exact_campbell_report(
     helicopter: &Helicopter,
+    model: ModelJson,
     counts: BendingModes,
     rotor_speeds: &[f64],
     format: Format,
 ) -> Result<String, SolveError> {
-    let rows = rotor_speeds
+    let pairs = rotor_speeds
         .iter()
-        .map(|&omega| {
-            let [southwell, exact] = synthesis::southwell_and_exact(helicopter, counts, omega)?;
-            Ok((omega, lowest(&southwell).chain(lowest(&exact)).collect()))
-        })
+        .map(|&omega| synthesis::southwell_and_exact(helicopter, counts, omega))
         .collect::<Result<Vec<_>, SolveError>>()?;
+    if format == Format::Json {
+        let title = format!(
+            "Coupled frequencies (rad/s, ascending) against rotor speed, {counts} bending \
+             mode(s) per component: blades by the Southwell form and exact"
+        );
+        let (southwell, exact) = pairs.into_iter().map(|[s, x]| (s, x)).unzip();
+        let doc = ExactCampbellJson {
+            title,
+            rotor_speeds: rotor_speeds.to_vec(),
+            southwell,
+            exact,
+        };
+        return Ok(json::document(model, doc));
+    }
+    let rows: Vec<(f64, Vec<f64>)> = rotor_speeds
+        .iter()
+        .zip(&pairs)
+        .map(|(&omega, [s, x])| (omega, lowest(s).chain(lowest(x)).collect()))
+        .collect();
     let mut header = columns("omega", |i| format!("southwell{i}"));
     header.extend((1..=SHOWN).map(|i| format!("exact{i}")));
     let title = format!(
@@ -113,24 +173,39 @@ pub fn convergence_table(
                 rotor_speed,
             )?;
             let f = synthesis::frequencies(helicopter, &modes, rotor_speed)?;
-            Ok((n as f64, lowest(&f).collect()))
+            Ok(ConvergenceRow {
+                modes_per_component: n,
+                frequencies: f.into_iter().take(SHOWN).collect(),
+            })
         })
         .collect::<Result<Vec<_>, SolveError>>()?;
-    let header = columns("modes_per_component", |i| format!("mode{i}_rad_s"));
     let title = format!(
         "Coupled frequencies against the bending modes per component (from the structural \
          tables, Southwell form), Omega = {rotor_speed} rad/s"
     );
+    if format == Format::Json {
+        return Ok(to_json(&ConvergenceJson {
+            title,
+            omega: rotor_speed,
+            rows,
+        }));
+    }
+    let rows: Vec<(f64, Vec<f64>)> = rows
+        .iter()
+        .map(|r| {
+            (
+                r.modes_per_component as f64,
+                lowest(&r.frequencies).collect(),
+            )
+        })
+        .collect();
+    let header = columns("modes_per_component", |i| format!("mode{i}_rad_s"));
     Ok(frequency_table(&title, &header, &rows, format))
 }
 
-/// The N-mode model's elastic modes at its rotor speed: number, frequency (rad/s, Hz), S/A and
-/// each coordinate's coefficient (M-orthonormal, the largest positive), as text or CSV; JSON:
-/// the modes as solved.
-pub fn coupled_modes_report(layout: Layout, modes: &SynthesisModes, format: Format) -> String {
-    if format == Format::Json {
-        return to_json(modes);
-    }
+/// The synthesis's elastic modes at its rotor speed: number, frequency (rad/s, Hz), S/A and
+/// each coordinate's coefficient (M-orthonormal, the largest positive), one row a mode.
+fn coupled_modes_table(layout: Layout, modes: &SynthesisModes) -> Table {
     let mut header = vec![
         "mode".to_owned(),
         "rad_s".to_owned(),
@@ -153,5 +228,27 @@ pub fn coupled_modes_report(layout: Layout, modes: &SynthesisModes, format: Form
                 .chain(mode.coefficients.iter().map(|&x| x.into())),
         );
     }
-    table.render(format)
+    table
+}
+
+/// The synthesis's modes in `layout`'s coordinates as CSV (the app's export, which has no
+/// `model` to write, unlike [`coupled_modes_report`]'s JSON).
+pub fn coupled_modes_csv(layout: Layout, modes: &SynthesisModes) -> String {
+    coupled_modes_table(layout, modes).render(Format::Csv)
+}
+
+/// The modes of `model`'s synthesis, named `title`; `given` the parameters of the given modes
+/// (none for the N-mode model's, from the structure).
+pub fn coupled_modes_report(
+    model: ModelJson,
+    title: &str,
+    modes: &SynthesisModes,
+    given: Option<&Parameters>,
+    format: Format,
+) -> String {
+    let layout = model.layout;
+    if format == Format::Json {
+        return json::document(model, ModesJson::synthesis(title, layout, modes, given));
+    }
+    coupled_modes_table(layout, modes).render(format)
 }

@@ -2,6 +2,7 @@
 //! speed with the per-rev lines — and the resonance margins of the paper's design rule: keep
 //! the natural frequencies away from integral multiples of the rotor speed.
 
+use schemars::JsonSchema;
 use serde::Serialize;
 
 use super::sweep::{Swept, TrackedSweep, sweep};
@@ -10,7 +11,8 @@ use crate::model::FieldError;
 use crate::solver::Helicopter;
 
 /// The uncoupled component frequencies of fig. 2, rad/s, at each rotor speed.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+#[schemars(deny_unknown_fields)]
 pub struct UncoupledCurves {
     /// Rigid flapping of a blade hinged on the shaft axis: exactly Ω.
     pub flapping: Vec<f64>,
@@ -25,7 +27,8 @@ pub struct UncoupledCurves {
 }
 
 /// An n-per-rev line ω = nΩ.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, JsonSchema)]
+#[schemars(deny_unknown_fields)]
 pub struct PerRevLine {
     /// The harmonic n.
     pub harmonic: u32,
@@ -34,7 +37,8 @@ pub struct PerRevLine {
 }
 
 /// Where a tracked curve meets an nP line.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, JsonSchema)]
+#[schemars(deny_unknown_fields)]
 pub struct Intersection {
     /// The tracked curve.
     pub curve: usize,
@@ -177,7 +181,8 @@ pub(crate) fn intersections(sweep: &TrackedSweep, lines: &[PerRevLine]) -> Vec<I
 }
 
 /// One mode's distance from every nP line over the operating band.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+#[schemars(deny_unknown_fields)]
 pub struct ModeMargins {
     /// The paper's mode number at the operating rotor speed.
     pub number: usize,
@@ -193,7 +198,8 @@ pub struct ModeMargins {
 }
 
 /// Resonance margins of every elastic mode in a rotor-speed band around the operating point.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+#[schemars(deny_unknown_fields)]
 pub struct Margins {
     /// Operating rotor speed Ω, rad/s.
     pub rotor_speed: f64,

@@ -2,13 +2,14 @@
 //! with a force at each hub of its own amplitude and phase).
 
 use nalgebra::Complex;
+use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
 use crate::model::FieldError;
 
 /// Where the unit force acts. Cases I–IV have unit total magnitude; case V is a force at each
 /// hub with its own amplitude and phase ([`HubForces`]), of which I–IV are special cases.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize, JsonSchema)]
 pub enum LoadCase {
     /// At the front hub.
     I,
@@ -67,7 +68,7 @@ impl LoadCase {
 }
 
 /// An oscillating force at one hub, F = a e^{iθ} (the motion is Re[F e^{iωt}]).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct HubForce {
     /// a, in units of the unit force (may be 0).
@@ -89,7 +90,7 @@ impl HubForce {
 }
 
 /// Case V's forces at the two hubs.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct HubForces {
     /// At the front hub.

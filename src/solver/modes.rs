@@ -1,6 +1,7 @@
 //! Natural modes of the coupled system (PHYSICS.md §9) and the three-mode variant (§13).
 
 use nalgebra::SVector;
+use schemars::JsonSchema;
 use serde::Serialize;
 
 use super::condensed::Condensed;
@@ -14,7 +15,7 @@ use crate::solver::Helicopter;
 const NEGLIGIBLE_FRACTION: f64 = 1e-8;
 
 /// The paper's label: symmetrical if both hubs move in the same sense.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, JsonSchema)]
 pub enum Symmetry {
     /// Symmetrical: (front hub)(rear hub) > 0.
     S,

@@ -5,6 +5,7 @@
 //! whole of K, which makes the modal sum exact.
 
 use nalgebra::{Complex, SMatrix, SVector};
+use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
 pub use super::loads::{HubForce, HubForces, LoadCase};
@@ -39,7 +40,7 @@ pub fn station_row(helicopter: &Helicopter, s_over_l: f64) -> SVector<f64, DOF> 
 }
 
 /// Which modes the response sums.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize, JsonSchema)]
 #[serde(rename_all = "lowercase")]
 pub enum Method {
     /// The paper's: the elastic modes only (eqs. 22–28).
@@ -50,7 +51,8 @@ pub enum Method {
 }
 
 /// The response at one forcing frequency.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, JsonSchema)]
+#[schemars(deny_unknown_fields)]
 pub struct ResponsePoint {
     /// Forcing frequency ω, rad/s.
     pub frequency: f64,
@@ -76,7 +78,8 @@ impl ResponsePoint {
 
 /// One elastic mode's share of one point: the paper's P_r, Q_r and their products with the
 /// mode's deflection at the station (which sum to X and Y).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, JsonSchema)]
+#[schemars(deny_unknown_fields)]
 pub struct ModalTerm {
     /// P_r (eq. 25), in.
     pub p: f64,
@@ -96,7 +99,8 @@ impl ModalTerm {
 }
 
 /// What the response is computed for, besides the modes.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[schemars(deny_unknown_fields)]
 pub struct ResponseSettings {
     /// Load case.
     pub case: LoadCase,
@@ -491,7 +495,8 @@ pub fn direct_response(
 }
 
 /// A local maximum of the amplitude, with the elastic mode that resonates there.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, JsonSchema)]
+#[schemars(deny_unknown_fields)]
 pub struct Peak {
     /// Forcing frequency at the peak (the grid point), rad/s.
     pub frequency: f64,

@@ -2,6 +2,7 @@
 //! any rotor speed with their Southwell coefficients, the fuselage's free-free modes, and each
 //! mode's ordinates at the model's stations (what the given-mode model takes).
 
+use schemars::JsonSchema;
 use serde::Serialize;
 
 use super::SolveError;
@@ -64,7 +65,8 @@ pub fn fuselage_beam(fuselage: &Fuselage, l: f64) -> Option<Beam> {
 }
 
 /// One bending mode of a blade at one rotor speed.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+#[schemars(deny_unknown_fields)]
 pub struct BladeBendingMode {
     /// 1 for the first bending mode.
     pub number: usize,
@@ -82,7 +84,8 @@ pub struct BladeBendingMode {
 }
 
 /// A blade's modes at one rotor speed.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+#[schemars(deny_unknown_fields)]
 pub struct BladeModes {
     /// Rotor speed Ω, rad/s.
     pub rotor_speed: f64,
@@ -175,7 +178,8 @@ impl PreparedBlade {
 }
 
 /// One free-free bending mode of the fuselage.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+#[schemars(deny_unknown_fields)]
 pub struct FuselageBendingMode {
     pub number: usize,
     /// ω, rad/s.

@@ -9,6 +9,7 @@
 use nalgebra::SVector;
 use pathfinding::kuhn_munkres::kuhn_munkres_min;
 use pathfinding::matrix::Matrix;
+use schemars::JsonSchema;
 use serde::Serialize;
 
 use super::eigen::symmetric_eigen;
@@ -43,7 +44,8 @@ struct PointModes {
 }
 
 /// One tracked mode across a sweep.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+#[schemars(deny_unknown_fields)]
 pub struct TrackedCurve {
     /// Natural frequency at each point, rad/s (0 where the mode has none: flapping at rest).
     pub frequencies: Vec<f64>,
@@ -59,7 +61,8 @@ pub struct TrackedCurve {
 }
 
 /// Where two tracked curves pass through each other.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, JsonSchema)]
+#[schemars(deny_unknown_fields)]
 pub struct Crossing {
     /// The two curves (indices into `curves`).
     pub curves: (usize, usize),
@@ -70,7 +73,8 @@ pub struct Crossing {
 }
 
 /// Where two neighbouring curves approach and exchange their shapes.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, JsonSchema)]
+#[schemars(deny_unknown_fields)]
 pub struct Veering {
     /// The two curves, lower first at the closest approach.
     pub curves: (usize, usize),

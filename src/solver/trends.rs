@@ -1,5 +1,6 @@
 //! Trends at fixed parameters (figs. 4–6) and the vibration-against-rotor-speed curve.
 
+use schemars::JsonSchema;
 use serde::Serialize;
 
 use super::response::{ResponsePoint, ResponseSettings, response_at};
@@ -8,7 +9,8 @@ use crate::model::FieldError;
 use crate::solver::Helicopter;
 
 /// Three-mode against eight-mode frequencies across rotor speeds (fig. 6).
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+#[schemars(deny_unknown_fields)]
 pub struct ThreeModeComparison {
     /// Rotor speeds Ω, rad/s.
     pub rotor_speeds: Vec<f64>,
@@ -25,7 +27,8 @@ const COMPARED_MODES: [usize; 3] = [3, 4, 5];
 
 /// The response at the n-per-rev forcing frequency ω = nΩ at each rotor speed — the cockpit
 /// vibration against rotor speed a designer wants (n = blade count: blade passage).
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+#[schemars(deny_unknown_fields)]
 pub struct HarmonicResponse {
     /// The harmonic n.
     pub harmonic: u32,

@@ -4,8 +4,47 @@
 // Each test crate uses a part of this module.
 #![allow(dead_code)]
 
+use std::process::{Command, Output};
+
+use serde_json::Value;
 use tandem::model::{FuselageStation, ModelFile};
 use tandem::presets;
+
+/// The CLI run on `args`.
+fn run(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_tandem"))
+        .args(args)
+        .output()
+        .expect("the binary runs")
+}
+
+/// What `tandem args` prints; a failed run fails the test with its message.
+pub fn tandem(args: &[&str]) -> String {
+    let output = run(args);
+    assert!(
+        output.status.success(),
+        "{args:?}: {}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    String::from_utf8(output.stdout).expect("utf-8")
+}
+
+/// The message of a run that must be refused (exit code 2, as every refusal of the CLI).
+pub fn tandem_fails(args: &[&str]) -> String {
+    let output = run(args);
+    assert_eq!(output.status.code(), Some(2), "{args:?}");
+    String::from_utf8_lossy(&output.stderr).into_owned()
+}
+
+/// The JSON document `tandem args` prints.
+pub fn json(args: &[&str]) -> Value {
+    serde_json::from_str(&tandem(args)).expect("valid JSON")
+}
+
+/// A command line's words.
+pub fn words(line: &str) -> Vec<&str> {
+    line.split_whitespace().collect()
+}
 
 /// Identical rotors, a fuselage symmetric about s/l = 0.5 and the engine at mid-length:
 /// symmetric and antisymmetric modes decouple exactly.

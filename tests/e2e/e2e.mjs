@@ -12,7 +12,9 @@
 // never by pixel position. The crash screen is checked with the app's test trigger
 // (#tandem-test-panic), and absurd models in links and dropped files are refused with a
 // message (#notice) while the page keeps working.
-// Screenshots go to target/e2e/.
+// Screenshots go to target/e2e/. Every timing is recorded in target/e2e/timings.json and printed;
+// none is a pass/fail goal here: the run fails on a timing only past 20 times its goal
+// (tests/e2e/goals.json), a hang on any machine. scripts/bench-web.sh sets figures beside goals.
 import { spawn } from 'node:child_process';
 import { mkdirSync, mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
@@ -30,6 +32,13 @@ const out = 'target/e2e';
 mkdirSync(out, { recursive: true });
 
 const results = [];
+// The speed goals, and the figures measured against them (keys as in goals.json).
+const goals = JSON.parse(readFileSync(new URL('./goals.json', import.meta.url)));
+const HANG = 20;
+const timings = {};
+function record(prefix, figures) {
+  for (const [key, value] of Object.entries(figures)) timings[prefix ? `${prefix}.${key}` : key] = value;
+}
 function check(name, ok, detail = '') {
   results.push(ok);
   console.log(`${ok ? 'ok  ' : 'FAIL'} ${name}${detail ? ': ' + detail : ''}`);
@@ -197,6 +206,7 @@ try {
   // main: the module compiled and started; app: eframe is up and creates the app.
   Object.assign(startup, startTimes, { first_analysis_ms: recomputes[0]?.ms });
   console.log(`start-up: ${JSON.stringify(startup)}`);
+  record('', startup);
   const loaded = await page.screenshot({ path: join(out, 'loaded.png') });
   const first = await pixelStats(page, loaded);
   check('page loads without console errors', errors.length === 0, errors.join(' | '));
@@ -266,8 +276,8 @@ try {
   const times = recomputes.map((r) => r.ms).sort((a, b) => a - b);
   const median = times[Math.floor(times.length / 2)];
   const summary = { recomputes: times.length, median_ms: median, max_ms: times.at(-1), ...startup };
-  writeFileSync(join(out, 'recompute.json'), JSON.stringify(summary, null, 2));
   console.log(`per-frame recompute in wasm: ${JSON.stringify(summary)}`);
+  record('paper_drag', { recomputes: times.length, median_ms: median, max_ms: times.at(-1) });
   await context.close();
   context = null;
 
@@ -539,8 +549,8 @@ try {
     await sleep(1000);
     const dragTimes = structureRecomputes.slice(atN).map((r) => r.ms).sort((a, b) => a - b);
     const structureSummary = { overlay_ms: structureRecomputes[atN - 1]?.ms, recomputes: dragTimes.length, median_ms: dragTimes[Math.floor(dragTimes.length / 2)], max_ms: dragTimes.at(-1) };
-    writeFileSync(join(out, 'recompute-structure.json'), JSON.stringify(structureSummary, null, 2));
     console.log(`per-frame recompute in wasm, structural model, N = 3 overlay: ${JSON.stringify(structureSummary)}`);
+    record('structure_drag', structureSummary);
     check('dragging Ω with a structural model re-solves without error', dragTimes.length > 0 && structureErrors.length === 0, structureErrors.join(' | '));
     // The N = 3 coupled modes: open their table, draw one with its uncoupled component.
     const opened = JSON.parse((await structurePage.textContent('#layout')) || '{}');
@@ -551,10 +561,8 @@ try {
     await structurePage.screenshot({ path: join(out, 'structure-coupled-mode.png') });
     const drawn = JSON.parse((await structurePage.textContent('#layout')) || '{}');
     check('a coupled mode of the N = 3 model is drawn from the Structure tab', Boolean(drawn['structure.coupled_mode_9']) && structureErrors.length === 0, structureErrors.join(' | '));
-    // The N = 3 model in every plot, then Ω and g_h dragged: each frame's recompute within the
-    // issue's budget of 8 ms at the median, and no frame over one 60 Hz frame (16 ms) — the
-    // tail moves with the machine's load (90th percentile 6 ms on a quiet VM, 9 ms beside a
-    // build); the 90th percentile and the slowest are reported.
+    // The N = 3 model in every plot, then Ω and g_h dragged: each frame's recompute recorded
+    // (median, 90th percentile, slowest; the tail moves with the machine's load).
     await click(structurePage, 'controls.basis_structure');
     await sleep(2500);
     const readout = (await structurePage.textContent('#readout')) || '';
@@ -574,15 +582,14 @@ try {
     const modelTimes = structureRecomputes.slice(atModel).map((r) => r.ms).sort((a, b) => a - b);
     const at = (q) => modelTimes[Math.min(modelTimes.length - 1, Math.floor(q * modelTimes.length))];
     const modelSummary = { recomputes: modelTimes.length, median_ms: at(0.5), p90_ms: at(0.9), max_ms: modelTimes.at(-1) };
-    writeFileSync(join(out, 'recompute-n-mode-model.json'), JSON.stringify(modelSummary, null, 2));
     console.log(`per-frame recompute in wasm, the N = 3 model in every plot: ${JSON.stringify(modelSummary)}`);
-    check('the N = 3 model shows in every plot; a slider drag takes at most 8 ms a frame at the median, 16 ms at worst', readout.includes('N-mode model (3 per component)') && modelTimes.length > 10 && at(0.5) <= 8 && modelTimes.at(-1) <= 16 && structureErrors.length === 0, `${readout.split('\n')[0]} | ${JSON.stringify(modelSummary)} | ${structureErrors.join(' | ')}`);
+    record('n_mode_drag', modelSummary);
+    check('the N = 3 model shows in every plot and re-solves as the sliders are dragged', readout.includes('N-mode model (3 per component)') && modelTimes.length > 10 && structureErrors.length === 0, `${readout.split('\n')[0]} | ${JSON.stringify(modelSummary)} | ${structureErrors.join(' | ')}`);
     await structureContext.close();
   }
 
   // An absorber at the cockpit tuned to 3P, from a link: every plot with it (one mode more), the
-  // helicopter without it faint; Ω dragged, each frame's recompute timed against the same
-  // budget as the N-mode model's.
+  // helicopter without it faint; Ω dragged, each frame's recompute recorded.
   {
     const absorberContext = await launch();
     const absorberPage = absorberContext.pages()[0] ?? (await absorberContext.newPage());
@@ -609,20 +616,20 @@ try {
     await sleep(800);
     const times = absorberTimes.slice(atLoad).sort((a, b) => a - b);
     const absorberSummary = { recomputes: times.length, median_ms: times[Math.floor(times.length / 2)], max_ms: times.at(-1) };
-    writeFileSync(join(out, 'recompute-absorber.json'), JSON.stringify(absorberSummary, null, 2));
     console.log(`per-frame recompute in wasm, one absorber: ${JSON.stringify(absorberSummary)}`);
-    check('a link with an absorber shows the helicopter with it (seven modes) and re-solves within 8 ms a frame at the median', lines[0].includes('with the absorbers') && lines.length === 8 && times.length > 5 && absorberSummary.median_ms <= 8 && absorberErrors.length === 0, `${lines[0]} | ${lines.length - 1} modes | ${JSON.stringify(absorberSummary)} | ${absorberErrors.join(' | ')}`);
+    record('absorber_drag', absorberSummary);
+    check('a link with an absorber shows the helicopter with it (seven modes) and re-solves as Ω is dragged', lines[0].includes('with the absorbers') && lines.length === 8 && times.length > 5 && absorberErrors.length === 0, `${lines[0]} | ${lines.length - 1} modes | ${JSON.stringify(absorberSummary)} | ${absorberErrors.join(' | ')}`);
     await absorberContext.close();
   }
 
   // The design map at 200 × 200 in the lower panel, computed by the page's workers (coarse
   // first) while the frames only take the cells in: timed from the click on its tab to the
-  // frame that has the last cell, no frame's share of the work over 50 ms. The issue's 0.5 s
-  // is checked on the best of up to three fresh pages (this VM's timings are noisy; all are
-  // reported).
+  // frame that has the last cell, with the longest frame's share of the work. TANDEM_MAP_RUNS
+  // fresh pages (1; scripts/bench-web.sh asks for 3: timings are noisy), the best recorded.
   {
     const runs = [];
-    for (let attempt = 0; attempt < 3; attempt += 1) {
+    const mapRuns = Math.max(1, Number(process.env.TANDEM_MAP_RUNS ?? 1));
+    for (let attempt = 0; attempt < mapRuns; attempt += 1) {
       const mapContext = await launch();
       const mapPage = mapContext.pages()[0] ?? (await mapContext.newPage());
       const mapErrors = [];
@@ -647,14 +654,12 @@ try {
       if (attempt === 0) await mapPage.screenshot({ path: join(out, 'design-map.png') });
       runs.push({ ...mapDone, errors: mapErrors });
       await mapContext.close();
-      if (mapDone && mapDone.ms <= 500) break;
     }
-    writeFileSync(join(out, 'design-map.json'), JSON.stringify(runs, null, 2));
     console.log(`design map in wasm: ${JSON.stringify(runs)}`);
-    const whole = runs.every((r) => r.cells === 40000 && r.workers && r.ms <= 15000 && r.longest_frame_ms <= 50 && r.errors.length === 0);
-    check('the 200 × 200 design map is computed by the workers, no frame working over 50 ms', whole, JSON.stringify(runs));
-    const best = Math.min(...runs.map((r) => r.ms ?? Infinity));
-    check('the 200 × 200 design map is complete on screen within 0.5 s', best <= 500, `best ${best} ms of ${runs.map((r) => r.ms).join(', ')}`);
+    const whole = runs.every((r) => r.cells === 40000 && r.workers && r.errors.length === 0);
+    check('the 200 × 200 design map is computed by the workers and complete on screen', whole, JSON.stringify(runs));
+    const best = runs.filter((r) => r.ms !== undefined).sort((a, b) => a.ms - b.ms)[0];
+    if (best) record('design_map', { ms: best.ms, longest_frame_ms: best.longest_frame_ms, frames: best.frames, runs: runs.length });
   }
 
   // Whatever still stops the app shows a message and a way back, never a blank page.
@@ -695,6 +700,11 @@ try {
   if (context) await context.close();
   server.kill();
 }
+// Every goal's figure was measured, and none is past HANG times its goal.
+writeFileSync(join(out, 'timings.json'), JSON.stringify(timings, null, 2));
+const goalKeys = Object.keys(goals).filter((key) => !key.startsWith('/'));
+const hung = goalKeys.filter((key) => !(typeof timings[key] === 'number' && timings[key] >= 0 && timings[key] <= HANG * goals[key].goal));
+check(`every timing recorded (target/e2e/timings.json), none past ${HANG}× its goal`, hung.length === 0, hung.map((key) => `${key} = ${timings[key]} (goal ${goals[key].goal})`).join(', '));
 const failed = results.filter((ok) => !ok).length;
 console.log(`e2e: ${results.length - failed} passed, ${failed} failed`);
 process.exit(failed === 0 ? 0 : 1);

@@ -5,6 +5,7 @@
 use std::fmt;
 use std::str::FromStr;
 
+use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
 use super::campbell::band_margin;
@@ -18,7 +19,7 @@ mod job;
 pub use self::job::{CELL_RECORD, MapJob, MapRequest, decode_cell, encode_cell};
 
 /// A design parameter the map and the optimizer vary.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize, JsonSchema)]
 #[serde(rename_all = "kebab-case")]
 pub enum DesignParameter {
     /// ω_f1, rad/s.
