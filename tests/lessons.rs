@@ -3,11 +3,19 @@
 // A failed expectation is the test failing; pedantic lints are for the library and binary.
 #![allow(clippy::expect_used, clippy::unwrap_used, clippy::pedantic)]
 
-use tandem::lessons::{Claim, Lesson, Quantity, SHIPPED, check};
+use tandem::lessons::{Claim, Lesson, Quantity, SHIPPED, Step, check, render_step};
+use tandem::solver::response::Method;
 use tandem::{Helicopter, presets};
 
+/// The methods a step's claims must hold in: the one it sets, or both if it leaves it free.
+fn methods(step: &Step) -> Vec<Method> {
+    step.set
+        .method
+        .map_or_else(|| vec![Method::Paper, Method::Full], |m| vec![m])
+}
+
 #[test]
-fn every_claim_of_every_lesson_holds() {
+fn every_claim_of_every_lesson_holds_in_the_steps_method() {
     for text in SHIPPED {
         let lesson = Lesson::from_toml(text).expect("the lesson parses");
         let preset = presets::find(&lesson.preset).expect("its preset exists");
@@ -15,16 +23,171 @@ fn every_claim_of_every_lesson_holds() {
         assert!(lesson.steps.len() >= 4, "{} steps", lesson.steps.len());
         for step in &lesson.steps {
             assert!(!step.claims.is_empty(), "{}: no claims", step.title);
-            for claim in &step.claims {
-                let checked = check(&helicopter, &step.set, claim)
-                    .unwrap_or_else(|e| panic!("{}: {e}", step.title));
+            let mut shown = Vec::new();
+            for method in methods(step) {
+                let mut step = step.clone();
+                step.set.method = Some(method);
+                for claim in &step.claims {
+                    let checked = check(&helicopter, &step.set, claim)
+                        .unwrap_or_else(|e| panic!("{}: {e}", step.title));
+                    assert!(
+                        checked.holds,
+                        "{} ({method:?}): {claim:?}: {}",
+                        step.title, checked.detail
+                    );
+                }
+                shown.push(render_step(&helicopter, &step).expect("renders"));
+            }
+            // A step that leaves the method free says and asks the same in either.
+            assert!(
+                shown.windows(2).all(|w| w[0] == w[1]),
+                "{}: its words or answer depend on the method: pin it",
+                step.title
+            );
+        }
+    }
+}
+
+/// A step whose numbers depend on the method must set it: the reader refuses it otherwise.
+#[test]
+fn a_step_that_depends_on_the_method_must_set_it() {
+    let text = SHIPPED[0].replace(", method = \"paper\" }", " }");
+    let error = Lesson::from_toml(&text).unwrap_err();
+    assert!(error.contains("step 8, set.method"), "{error}");
+}
+
+/// No number is typed into a lesson's words: each is printed from a value the solver gives.
+#[test]
+fn no_lesson_types_a_number() {
+    use tandem::lessons::{Expect, typed_numbers};
+    for text in SHIPPED {
+        let lesson = Lesson::from_toml(text).expect("the lesson parses");
+        for step in &lesson.steps {
+            let mut words = vec![
+                ("title", step.title.as_str()),
+                ("text", &step.text),
+                ("look", &step.look),
+                ("question", &step.question),
+                ("answer", &step.answer),
+            ];
+            words.extend(step.brief.as_deref().map(|b| ("brief", b)));
+            match &step.expect {
+                Some(Expect::Number { what, unit, .. }) => {
+                    words.extend([("what", what.as_str()), ("unit", unit)]);
+                }
+                Some(Expect::Choice { what, options }) => {
+                    words.push(("what", what));
+                    words.extend(options.iter().map(|o| ("label", o.label.as_str())));
+                }
+                None => {}
+            }
+            for (field, words) in words {
+                let typed = typed_numbers(words);
                 assert!(
-                    checked.holds,
-                    "{}: {claim:?}: {}",
-                    step.title, checked.detail
+                    typed.is_empty(),
+                    "{} {}, {field}: {typed:?} typed in {words:?}",
+                    lesson.name,
+                    step.title
                 );
             }
         }
+    }
+}
+
+#[test]
+fn typed_numbers_are_found_and_names_are_not() {
+    use tandem::lessons::typed_numbers;
+    for (words, typed) in [
+        ("At Ω = 30 rad/s", vec!["30"]),
+        ("a mass of 0.28 lb and 2 % of it", vec!["0.28", "2"]),
+        ("at ω_f1 = 110", vec!["110"]),
+        ("modes 3, 4 and 5, mode 6 and 3P = {p3:.0} rad/s", vec![]),
+        ("figs. 7–12 and fig. 4; step 2 of TN 3849", vec![]),
+        ("{f:e} in/lb, {{30}}", vec!["30"]),
+        ("mode 1 (S) and 12 more", vec!["12"]),
+    ] {
+        assert_eq!(typed_numbers(words), typed, "{words}");
+    }
+}
+
+/// The statements the lessons once made, each as a claim of its kind: every one is false in
+/// the model (issue 29), so a lesson that said them again would fail `every_claim…` above.
+#[test]
+fn the_lessons_old_statements_are_false() {
+    let helicopter = Helicopter::from_toml(presets::TN3849.toml).expect("preset");
+    let at30 = r#"omega = 30.0, method = "paper""#;
+    for (said, set, claim) in [
+        (
+            "tn3849 step 5: the antisymmetric modes do not move with ω_f1 (mode 6 is one)",
+            at30,
+            r#"{ claim = "within", a = { quantity = "frequency", mode = 6, at = { fuselage_frequency = 60.0 } }, b = { quantity = "frequency", mode = 6, at = { fuselage_frequency = 120.0 } }, percent = 0.1 }"#,
+        ),
+        (
+            "tn3849 step 5: in the antisymmetric modes the fuselage hardly bends (mode 6)",
+            at30,
+            r#"{ claim = "less", a = { quantity = "share", mode = 6, coordinate = "b1" }, b = { quantity = "value", value = 0.01 } }"#,
+        ),
+        (
+            "tn3849 step 8: case III is more than 4 times case IV at 90 rad/s, in the full method",
+            r#"omega = 30.0, method = "full""#,
+            r#"{ claim = "greater", a = { quantity = "ratio", a = { quantity = "response", case = "III", frequency = 90.0 }, b = { quantity = "response", case = "IV", frequency = 90.0 } }, b = { quantity = "value", value = 4.0 } }"#,
+        ),
+        (
+            "one-shaker step 3: in case III, mode 1 shows, in the full method",
+            r#"omega = 30.0, method = "full""#,
+            r#"{ claim = "greater", a = { quantity = "response", case = "III", frequency = 30.33 }, b = { quantity = "response", case = "III", frequency = 31.49 } }"#,
+        ),
+        (
+            "one-shaker step 1: a force at a hub does almost no work on mode 4",
+            at30,
+            r#"{ claim = "less", a = { quantity = "ratio", a = { quantity = "participation", mode = 4, hub = "front" }, b = { quantity = "participation", mode = 2, hub = "front" } }, b = { quantity = "value", value = 0.1 } }"#,
+        ),
+        (
+            "one-shaker step 1: mode 4 shows no peak at any damping (none at g = 0.05)",
+            at30,
+            r#"{ claim = "peak", case = "I", between = [76.0, 86.0], present = false, at = { structural_damping = 0.05 } }"#,
+        ),
+        (
+            "one-shaker step 2: the peaks of modes 1 and 2 merge (mode 1 barely driven at the front hub)",
+            at30,
+            r#"{ claim = "greater", a = { quantity = "participation", mode = 1, hub = "front" }, b = { quantity = "ratio", a = { quantity = "participation", mode = 2, hub = "front" }, b = { quantity = "value", value = 4.0 } } }"#,
+        ),
+        (
+            "blade-count step 2: each blade adds mass, so the modes move (down, mode 5 too)",
+            r#"omega = 30.0, blades = 4"#,
+            r#"{ claim = "falls", quantity = { quantity = "frequency", mode = 5 }, from = { blades = 3 }, to = { blades = 4 } }"#,
+        ),
+        (
+            "blade-count step 3: 4P lies 24 % above mode 5 (the percentage measured from 4P)",
+            r#"omega = 30.0, blades = 2"#,
+            r#"{ claim = "within", a = { quantity = "percent_apart", a = { quantity = "frequency", mode = 5 }, b = { quantity = "harmonic", n = 4.0 } }, b = { quantity = "percent_apart", a = { quantity = "harmonic", n = 4.0 }, b = { quantity = "frequency", mode = 5 } }, percent = 0.5 }"#,
+        ),
+        (
+            "fixing step 2: every rad/s of margin costs more stiffness (the slope falls)",
+            r#"omega = 30.0, method = "full""#,
+            r#"{ claim = "falls", quantity = { quantity = "slope", of = { quantity = "frequency", mode = 5 }, vary = "fuselage_frequency" }, from = { fuselage_frequency = 89.2 }, to = { fuselage_frequency = 110.0 } }"#,
+        ),
+        (
+            "fixing step 4: mode 6 meets 3P at Ω = 34",
+            r#"omega = 30.0, method = "full", absorber = { s_over_l = 0.0, mass = 0.28, frequency = 90.0, damping_ratio = 0.0 }"#,
+            r#"{ claim = "within", a = { quantity = "crossing", mode = 6, n = 3.0, from = 31.0, to = 40.0 }, b = { quantity = "value", value = 34.0 }, percent = 0.5 }"#,
+        ),
+        (
+            "fixing step 5: the damped absorber lowers both peaks (the lower one rises)",
+            r#"omega = 30.0, method = "full", absorber = { s_over_l = 0.0, mass = 0.28, frequency = 90.0, damping_ratio = 0.1 }"#,
+            r#"{ claim = "greater", a = { quantity = "peak_response", case = "III", from = 80.0, to = 89.0, at = { absorber = { s_over_l = 0.0, mass = 0.28, frequency = 90.0, damping_ratio = 0.0 } } }, b = { quantity = "peak_response", case = "III", from = 80.0, to = 89.0 } }"#,
+        ),
+    ] {
+        let lesson = format!(
+            "name = \"old\"\ntitle = \"old\"\npreset = \"tn3849\"\n[[step]]\ntitle = \"t\"\n\
+             text = \"t\"\nlook = \"t\"\nquestion = \"t\"\nanswer = \"t\"\n\
+             set = {{ {set} }}\nclaims = [{claim}]\n"
+        );
+        let lesson = Lesson::from_toml(&lesson).unwrap_or_else(|e| panic!("{said}: {e}"));
+        let step = &lesson.steps[0];
+        let checked = check(&helicopter, &step.set, &step.claims[0])
+            .unwrap_or_else(|e| panic!("{said}: {e}"));
+        assert!(!checked.holds, "{said}: holds ({})", checked.detail);
     }
 }
 
@@ -63,7 +226,7 @@ fn the_names_the_app_offers_are_the_shipped_lessons() {
 /// one as wrong.
 #[test]
 fn every_step_renders_its_numbers_and_judges_answers() {
-    use tandem::lessons::{Answer, Expected, judge, render_step};
+    use tandem::lessons::{Answer, Expected, judge};
     for text in SHIPPED {
         let lesson = Lesson::from_toml(text).expect("the lesson parses");
         let preset = presets::find(&lesson.preset).expect("its preset exists");
@@ -120,7 +283,7 @@ fn every_step_renders_its_numbers_and_judges_answers() {
 #[test]
 fn a_steps_numbers_are_the_solvers() {
     use std::collections::BTreeMap;
-    use tandem::lessons::{find, render, render_step};
+    use tandem::lessons::{find, render};
     let helicopter = Helicopter::from_toml(presets::TN3849.toml).expect("preset");
     let lesson = find("tn3849").expect("shipped");
     let step = &lesson.steps[5];
@@ -165,7 +328,11 @@ fn bad_lessons_are_refused_by_step_and_field() {
     let long = "x".repeat(70_000);
     for (text, said) in [
         (
-            good.replacen("title = \"3.", &format!("title = \"{long}"), 1),
+            good.replacen(
+                "title = \"Three modes near",
+                &format!("title = \"{long}"),
+                1,
+            ),
             "step 3, title: at most 120",
         ),
         (

@@ -5,8 +5,9 @@
 
 use serde::Deserialize;
 
-use super::{Choice, Claim, Expect, Quantity, Settings, Slider};
+use super::{Choice, Claim, Expect, Hub, Quantity, Settings, Slider};
 use crate::solver::response::{HubForces, LoadCase};
+use crate::solver::{Coordinate, Symmetry};
 
 /// A field the kind needs.
 fn need<T>(field: Option<T>, name: &str) -> Result<T, String> {
@@ -39,10 +40,53 @@ enum QuantityKind {
     Response,
     Stroke,
     Crossing,
+    PeakResponse,
     Southwell,
     Ratio,
     PercentApart,
-    EngineShare,
+    PercentFrom,
+    Share,
+    Participation,
+    Slope,
+    RotorSpeed,
+    StructuralDamping,
+    AbsorberMass,
+    AbsorberTuning,
+    AbsorberDamping,
+    AbsorberMassShare,
+    Named,
+}
+
+impl QuantityKind {
+    /// The fields a quantity of this kind takes.
+    fn takes(self) -> &'static [&'static str] {
+        use QuantityKind as K;
+        match self {
+            K::Value => &["value"],
+            K::Frequency | K::ThreeMode => &["mode", "at"],
+            K::Share => &["mode", "coordinate", "at"],
+            K::Participation => &["mode", "hub", "at"],
+            K::Harmonic => &["n", "at"],
+            K::UncoupledFuselage
+            | K::UncoupledBlade
+            | K::Southwell
+            | K::RotorSpeed
+            | K::AbsorberMass
+            | K::AbsorberTuning
+            | K::AbsorberDamping
+            | K::AbsorberMassShare
+            | K::StructuralDamping => &["at"],
+            K::UncoupledEngine => &[],
+            K::PercentFrom => &["a", "reference"],
+            K::Slope => &["of", "vary"],
+            K::Named => &["name"],
+            K::Response => &["case", "hub_forces", "frequency", "at"],
+            K::Stroke => &["case", "frequency", "at"],
+            K::Crossing => &["mode", "n", "vary", "from", "to", "at"],
+            K::PeakResponse => &["case", "from", "to", "at"],
+            K::Ratio | K::PercentApart => &["a", "b"],
+        }
+    }
 }
 
 /// A [`Quantity`] as written.
@@ -61,7 +105,37 @@ pub(super) struct QuantityForm {
     to: Option<f64>,
     a: Option<Box<Quantity>>,
     b: Option<Box<Quantity>>,
+    reference: Option<Box<Quantity>>,
+    of: Option<Box<Quantity>>,
+    coordinate: Option<Coordinate>,
+    hub: Option<Hub>,
+    name: Option<String>,
     at: Option<Settings>,
+}
+
+impl QuantityForm {
+    /// Each field's name, and whether it is given.
+    fn given(&self) -> [(&'static str, bool); 17] {
+        [
+            ("value", self.value.is_some()),
+            ("mode", self.mode.is_some()),
+            ("n", self.n.is_some()),
+            ("case", self.case.is_some()),
+            ("hub_forces", self.hub_forces.is_some()),
+            ("frequency", self.frequency.is_some()),
+            ("vary", self.vary.is_some()),
+            ("from", self.from.is_some()),
+            ("to", self.to.is_some()),
+            ("a", self.a.is_some()),
+            ("b", self.b.is_some()),
+            ("reference", self.reference.is_some()),
+            ("of", self.of.is_some()),
+            ("coordinate", self.coordinate.is_some()),
+            ("hub", self.hub.is_some()),
+            ("name", self.name.is_some()),
+            ("at", self.at.is_some()),
+        ]
+    }
 }
 
 impl TryFrom<QuantityForm> for Quantity {
@@ -69,32 +143,8 @@ impl TryFrom<QuantityForm> for Quantity {
 
     fn try_from(f: QuantityForm) -> Result<Self, String> {
         use QuantityKind as K;
-        let given = [
-            ("value", f.value.is_some()),
-            ("mode", f.mode.is_some()),
-            ("n", f.n.is_some()),
-            ("case", f.case.is_some()),
-            ("hub_forces", f.hub_forces.is_some()),
-            ("frequency", f.frequency.is_some()),
-            ("vary", f.vary.is_some()),
-            ("from", f.from.is_some()),
-            ("to", f.to.is_some()),
-            ("a", f.a.is_some()),
-            ("b", f.b.is_some()),
-            ("at", f.at.is_some()),
-        ];
-        let takes: &[&str] = match f.quantity {
-            K::Value => &["value"],
-            K::Frequency | K::ThreeMode | K::EngineShare => &["mode", "at"],
-            K::Harmonic => &["n", "at"],
-            K::UncoupledFuselage | K::UncoupledBlade | K::Southwell => &["at"],
-            K::UncoupledEngine => &[],
-            K::Response => &["case", "hub_forces", "frequency", "at"],
-            K::Stroke => &["case", "frequency", "at"],
-            K::Crossing => &["mode", "n", "vary", "from", "to", "at"],
-            K::Ratio | K::PercentApart => &["a", "b"],
-        };
-        only("quantity", &given, takes)?;
+        let given = f.given();
+        only("quantity", &given, f.quantity.takes())?;
         let at = f.at.unwrap_or_default();
         Ok(match f.quantity {
             K::Value => Self::Value {
@@ -108,9 +158,32 @@ impl TryFrom<QuantityForm> for Quantity {
                 mode: need(f.mode, "mode")?,
                 at,
             },
-            K::EngineShare => Self::EngineShare {
+            K::Share => Self::Share {
                 mode: need(f.mode, "mode")?,
+                coordinate: need(f.coordinate, "coordinate")?,
                 at,
+            },
+            K::Participation => Self::Participation {
+                mode: need(f.mode, "mode")?,
+                hub: need(f.hub, "hub")?,
+                at,
+            },
+            K::PercentFrom => Self::PercentFrom {
+                a: need(f.a, "a")?,
+                reference: need(f.reference, "reference")?,
+            },
+            K::Slope => Self::Slope {
+                of: need(f.of, "of")?,
+                vary: need(f.vary, "vary")?,
+            },
+            K::RotorSpeed => Self::RotorSpeed { at },
+            K::StructuralDamping => Self::StructuralDamping { at },
+            K::AbsorberMass => Self::AbsorberMass { at },
+            K::AbsorberTuning => Self::AbsorberTuning { at },
+            K::AbsorberDamping => Self::AbsorberDamping { at },
+            K::AbsorberMassShare => Self::AbsorberMassShare { at },
+            K::Named => Self::Named {
+                name: need(f.name, "name")?,
             },
             K::Harmonic => Self::Harmonic {
                 n: need(f.n, "n")?,
@@ -139,14 +212,20 @@ impl TryFrom<QuantityForm> for Quantity {
                 to: need(f.to, "to")?,
                 at,
             },
-            K::Ratio => Self::Ratio {
-                a: need(f.a, "a")?,
-                b: need(f.b, "b")?,
+            K::PeakResponse => Self::PeakResponse {
+                case: need(f.case, "case")?,
+                from: need(f.from, "from")?,
+                to: need(f.to, "to")?,
+                at,
             },
-            K::PercentApart => Self::PercentApart {
-                a: need(f.a, "a")?,
-                b: need(f.b, "b")?,
-            },
+            K::Ratio | K::PercentApart => {
+                let (a, b) = (need(f.a, "a")?, need(f.b, "b")?);
+                if matches!(f.quantity, K::Ratio) {
+                    Self::Ratio { a, b }
+                } else {
+                    Self::PercentApart { a, b }
+                }
+            }
         })
     }
 }
@@ -207,6 +286,12 @@ enum ClaimKind {
     Within,
     Differs,
     Greater,
+    Less,
+    Rises,
+    Falls,
+    Dominant,
+    ModeSymmetry,
+    Peak,
     Symmetry,
 }
 
@@ -219,6 +304,15 @@ pub(super) struct ClaimForm {
     b: Option<Quantity>,
     percent: Option<f64>,
     pattern: Option<String>,
+    quantity: Option<Quantity>,
+    from: Option<Settings>,
+    to: Option<Settings>,
+    mode: Option<usize>,
+    coordinate: Option<Coordinate>,
+    symmetry: Option<Symmetry>,
+    case: Option<LoadCase>,
+    between: Option<[f64; 2]>,
+    present: Option<bool>,
     at: Option<Settings>,
 }
 
@@ -231,29 +325,74 @@ impl TryFrom<ClaimForm> for Claim {
             ("b", f.b.is_some()),
             ("percent", f.percent.is_some()),
             ("pattern", f.pattern.is_some()),
+            ("quantity", f.quantity.is_some()),
+            ("from", f.from.is_some()),
+            ("to", f.to.is_some()),
+            ("mode", f.mode.is_some()),
+            ("coordinate", f.coordinate.is_some()),
+            ("symmetry", f.symmetry.is_some()),
+            ("case", f.case.is_some()),
+            ("between", f.between.is_some()),
+            ("present", f.present.is_some()),
             ("at", f.at.is_some()),
         ];
         let takes: &[&str] = match f.claim {
             ClaimKind::Within | ClaimKind::Differs => &["a", "b", "percent"],
-            ClaimKind::Greater => &["a", "b"],
+            ClaimKind::Greater | ClaimKind::Less => &["a", "b"],
+            ClaimKind::Rises | ClaimKind::Falls => &["quantity", "from", "to"],
+            ClaimKind::Dominant => &["mode", "coordinate", "at"],
+            ClaimKind::ModeSymmetry => &["mode", "symmetry", "at"],
+            ClaimKind::Peak => &["case", "between", "present", "at"],
             ClaimKind::Symmetry => &["pattern", "at"],
         };
         only("claim", &given, takes)?;
         Ok(match f.claim {
-            ClaimKind::Within => Self::Within {
-                a: need(f.a, "a")?,
-                b: need(f.b, "b")?,
-                percent: need(f.percent, "percent")?,
+            ClaimKind::Within | ClaimKind::Differs => {
+                let (a, b) = (need(f.a, "a")?, need(f.b, "b")?);
+                let percent = need(f.percent, "percent")?;
+                if matches!(f.claim, ClaimKind::Within) {
+                    Self::Within { a, b, percent }
+                } else {
+                    Self::Differs { a, b, percent }
+                }
+            }
+            ClaimKind::Greater | ClaimKind::Less => {
+                let (a, b) = (need(f.a, "a")?, need(f.b, "b")?);
+                if matches!(f.claim, ClaimKind::Greater) {
+                    Self::Greater { a, b }
+                } else {
+                    Self::Less { a, b }
+                }
+            }
+            ClaimKind::Rises | ClaimKind::Falls => {
+                let quantity = need(f.quantity, "quantity")?;
+                let (from, to) = (need(f.from, "from")?, need(f.to, "to")?);
+                if matches!(f.claim, ClaimKind::Rises) {
+                    Self::Rises { quantity, from, to }
+                } else {
+                    Self::Falls { quantity, from, to }
+                }
+            }
+            ClaimKind::Dominant => Self::Dominant {
+                mode: need(f.mode, "mode")?,
+                coordinate: need(f.coordinate, "coordinate")?,
+                at: f.at.unwrap_or_default(),
             },
-            ClaimKind::Differs => Self::Differs {
-                a: need(f.a, "a")?,
-                b: need(f.b, "b")?,
-                percent: need(f.percent, "percent")?,
+            ClaimKind::ModeSymmetry => Self::ModeSymmetry {
+                mode: need(f.mode, "mode")?,
+                symmetry: need(f.symmetry, "symmetry")?,
+                at: f.at.unwrap_or_default(),
             },
-            ClaimKind::Greater => Self::Greater {
-                a: need(f.a, "a")?,
-                b: need(f.b, "b")?,
-            },
+            ClaimKind::Peak => {
+                let [from, to] = need(f.between, "between")?;
+                Self::Peak {
+                    case: need(f.case, "case")?,
+                    from,
+                    to,
+                    present: need(f.present, "present")?,
+                    at: f.at.unwrap_or_default(),
+                }
+            }
             ClaimKind::Symmetry => Self::Symmetry {
                 pattern: need(f.pattern, "pattern")?,
                 at: f.at.unwrap_or_default(),

@@ -10,14 +10,16 @@ mod render;
 
 use std::collections::BTreeMap;
 
-use serde::Deserialize;
+use serde::{Deserialize, Serialize};
 
 use crate::model::Absorber;
-use crate::solver::Parameters;
 use crate::solver::response::{HubForces, LoadCase, Method};
+use crate::solver::{Coordinate, Parameters, Symmetry};
 
 pub use self::quantity::{check, value_of};
-pub use self::render::{Answer, Expected, Rendered, Verdict, judge, quote, render, render_step};
+pub use self::render::{
+    Answer, Expected, Rendered, Verdict, judge, quote, render, render_step, typed_numbers,
+};
 
 /// A lesson as written.
 #[derive(Debug, Clone, PartialEq, Deserialize)]
@@ -78,6 +80,8 @@ pub struct Settings {
     pub fuselage_frequency: Option<f64>,
     /// Southwell coefficient K of both rotors.
     pub southwell: Option<f64>,
+    /// Structural damping g (left out: the preset's).
+    pub structural_damping: Option<f64>,
     /// Load case of the response.
     pub case: Option<LoadCase>,
     /// Case V's hub forces.
@@ -123,28 +127,54 @@ impl Settings {
         if let Some(k) = self.southwell {
             p = p.with_southwell(k);
         }
+        if let Some(g) = self.structural_damping {
+            p.structural_damping = g;
+        }
         p
     }
 
     /// These settings with `base`'s where these leave them out.
     fn or(self, base: &Self) -> Self {
+        // `no_absorber` holds through a merge unless these settings name an absorber.
+        let no_absorber = self.no_absorber || (base.no_absorber && self.absorber.is_none());
         Self {
             omega: self.omega.or(base.omega),
             fuselage_frequency: self.fuselage_frequency.or(base.fuselage_frequency),
             southwell: self.southwell.or(base.southwell),
+            structural_damping: self.structural_damping.or(base.structural_damping),
             case: self.case.or(base.case),
             hub_forces: self.hub_forces.or(base.hub_forces),
             mode: self.mode.or(base.mode),
             forcing_frequency: self.forcing_frequency.or(base.forcing_frequency),
             method: self.method.or(base.method),
             blades: self.blades.or(base.blades),
-            absorber: if self.no_absorber {
+            absorber: if no_absorber {
                 None
             } else {
                 self.absorber.or(base.absorber)
             },
-            no_absorber: self.no_absorber,
+            no_absorber,
         }
+    }
+
+    /// The value these settings (over `base`'s) give the slider `vary`.
+    fn slider(&self, base: Parameters, vary: Slider) -> f64 {
+        let p = self.parameters(base);
+        match vary {
+            Slider::Omega => p.rotor_speed,
+            Slider::FuselageFrequency => p.fuselage_bending_frequency,
+            Slider::Southwell => p.southwell_front,
+        }
+    }
+
+    /// These settings with the slider `vary` at `value`.
+    fn with_slider(mut self, vary: Slider, value: f64) -> Self {
+        match vary {
+            Slider::Omega => self.omega = Some(value),
+            Slider::FuselageFrequency => self.fuselage_frequency = Some(value),
+            Slider::Southwell => self.southwell = Some(value),
+        }
+        self
     }
 }
 
@@ -204,6 +234,15 @@ pub enum Quantity {
         #[serde(default)]
         at: Settings,
     },
+    /// The highest cockpit amplitude for `case` between forcing frequencies `from` and `to`,
+    /// in/lb (a peak's height), in the settings' method, with their absorber.
+    PeakResponse {
+        case: LoadCase,
+        from: f64,
+        to: f64,
+        #[serde(default)]
+        at: Settings,
+    },
     /// The value within [from, to] of the slider `vary` (Ω by default) at which mode `mode`
     /// meets n Ω (bisection): the rotor speed of a crossing, or the ω_f1 or K that puts a mode
     /// there.
@@ -226,33 +265,197 @@ pub enum Quantity {
     Ratio { a: Box<Quantity>, b: Box<Quantity> },
     /// 100 |a / b − 1|, %.
     PercentApart { a: Box<Quantity>, b: Box<Quantity> },
-    /// The engine's motion on its mount, w_f, over the mode's largest other coordinate.
-    EngineShare {
+    /// 100 (a / reference − 1), %: how far a lies above the reference (negative: below),
+    /// measured from the reference.
+    PercentFrom {
+        a: Box<Quantity>,
+        reference: Box<Quantity>,
+    },
+    /// |q_c| / max |q| of mode `mode`'s coefficients: 1 for its largest coordinate.
+    Share {
         mode: usize,
+        coordinate: Coordinate,
         #[serde(default)]
         at: Settings,
     },
+    /// A mode's participation at a hub, φ_r(hub)² / M_r (1/lb-sec²/in): how much a unit force
+    /// there drives the mode, and how much of it the hub's own motion shows.
+    Participation {
+        mode: usize,
+        hub: Hub,
+        #[serde(default)]
+        at: Settings,
+    },
+    /// d(of)/d(vary) at the step's settings (a central difference): how fast a quantity
+    /// moves with a slider.
+    Slope { of: Box<Quantity>, vary: Slider },
+    /// Rotor speed Ω, rad/s.
+    RotorSpeed {
+        #[serde(default)]
+        at: Settings,
+    },
+    /// The structural damping g.
+    StructuralDamping {
+        #[serde(default)]
+        at: Settings,
+    },
+    /// The step's absorber's mass, lb-sec²/in.
+    AbsorberMass {
+        #[serde(default)]
+        at: Settings,
+    },
+    /// The step's absorber's tuning frequency, rad/s.
+    AbsorberTuning {
+        #[serde(default)]
+        at: Settings,
+    },
+    /// The step's absorber's damping ratio ζ.
+    AbsorberDamping {
+        #[serde(default)]
+        at: Settings,
+    },
+    /// The absorber's mass over the helicopter's (without it).
+    AbsorberMassShare {
+        #[serde(default)]
+        at: Settings,
+    },
+    /// One of the step's own `values`, by name: a claim that checks the very number the
+    /// words print (resolved when the lesson is read; a value cannot name another).
+    Named { name: String },
+}
+
+/// A hub, where a participation is taken.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Hub {
+    Front,
+    Rear,
+}
+
+/// A quantity's own `at`, by reference or by mutable reference as the quantity is given
+/// (one list of the kinds that take one, for [`Quantity::at`] and its shift).
+macro_rules! own_at {
+    ($quantity:expr) => {
+        match $quantity {
+            Quantity::Frequency { at, .. }
+            | Quantity::ThreeMode { at, .. }
+            | Quantity::Harmonic { at, .. }
+            | Quantity::UncoupledFuselage { at }
+            | Quantity::UncoupledBlade { at }
+            | Quantity::Response { at, .. }
+            | Quantity::Stroke { at, .. }
+            | Quantity::Crossing { at, .. }
+            | Quantity::Southwell { at }
+            | Quantity::Share { at, .. }
+            | Quantity::Participation { at, .. }
+            | Quantity::RotorSpeed { at }
+            | Quantity::AbsorberMass { at }
+            | Quantity::AbsorberTuning { at }
+            | Quantity::AbsorberDamping { at }
+            | Quantity::AbsorberMassShare { at }
+            | Quantity::StructuralDamping { at }
+            | Quantity::PeakResponse { at, .. } => Some(at),
+            Quantity::Value { .. }
+            | Quantity::UncoupledEngine
+            | Quantity::Ratio { .. }
+            | Quantity::PercentApart { .. }
+            | Quantity::PercentFrom { .. }
+            | Quantity::Slope { .. }
+            | Quantity::Named { .. } => None,
+        }
+    };
 }
 
 impl Quantity {
     /// The quantity's own changes to the step's settings, if it takes any.
     pub fn at(&self) -> Option<&Settings> {
+        own_at!(self)
+    }
+
+    /// The quantity with `extra` over its own settings (and over those of each part of a
+    /// ratio, percentage or slope): the same quantity in another state.
+    #[must_use]
+    pub fn shifted(&self, extra: &Settings) -> Self {
+        let mut q = self.clone();
+        q.shift(extra);
+        q
+    }
+
+    fn shift(&mut self, extra: &Settings) {
         match self {
-            Self::Frequency { at, .. }
-            | Self::ThreeMode { at, .. }
-            | Self::Harmonic { at, .. }
-            | Self::UncoupledFuselage { at }
-            | Self::UncoupledBlade { at }
-            | Self::Response { at, .. }
-            | Self::Stroke { at, .. }
-            | Self::Crossing { at, .. }
-            | Self::Southwell { at }
-            | Self::EngineShare { at, .. } => Some(at),
-            Self::Value { .. }
-            | Self::UncoupledEngine
-            | Self::Ratio { .. }
-            | Self::PercentApart { .. } => None,
+            Self::Ratio { a, b } | Self::PercentApart { a, b } => {
+                a.shift(extra);
+                b.shift(extra);
+            }
+            Self::PercentFrom { a, reference } => {
+                a.shift(extra);
+                reference.shift(extra);
+            }
+            Self::Slope { of, .. } => of.shift(extra),
+            other => {
+                if let Some(at) = own_at!(other) {
+                    *at = extra.or(at);
+                }
+            }
         }
+    }
+
+    /// Each part of the quantity (itself first), for a search through it.
+    fn parts(&self) -> Vec<&Self> {
+        let mut all = vec![self];
+        match self {
+            Self::Ratio { a, b } | Self::PercentApart { a, b } => {
+                all.extend(a.parts());
+                all.extend(b.parts());
+            }
+            Self::PercentFrom { a, reference } => {
+                all.extend(a.parts());
+                all.extend(reference.parts());
+            }
+            Self::Slope { of, .. } => all.extend(of.parts()),
+            _ => {}
+        }
+        all
+    }
+
+    /// `Named` parts replaced by the step's values of those names.
+    fn resolve(&mut self, values: &BTreeMap<String, Quantity>) -> Result<(), String> {
+        match self {
+            Self::Named { name } => {
+                let value = values
+                    .get(name.as_str())
+                    .ok_or_else(|| format!("no value named {}", quote(name)))?;
+                if value
+                    .parts()
+                    .iter()
+                    .any(|q| matches!(q, Self::Named { .. }))
+                {
+                    return Err(format!("the value {} names another", quote(name)));
+                }
+                *self = value.clone();
+                Ok(())
+            }
+            Self::Ratio { a, b } | Self::PercentApart { a, b } => {
+                a.resolve(values)?;
+                b.resolve(values)
+            }
+            Self::PercentFrom { a, reference } => {
+                a.resolve(values)?;
+                reference.resolve(values)
+            }
+            Self::Slope { of, .. } => of.resolve(values),
+            _ => Ok(()),
+        }
+    }
+
+    /// Whether the number depends on the response's method (paper or full).
+    pub fn depends_on_method(&self) -> bool {
+        self.parts().iter().any(|q| {
+            matches!(
+                q,
+                Self::Response { .. } | Self::Stroke { .. } | Self::PeakResponse { .. }
+            )
+        })
     }
 }
 
@@ -309,14 +512,123 @@ pub enum Claim {
         b: Quantity,
         percent: f64,
     },
-    /// a greater than b.
+    /// a greater than b: a lies above b.
     Greater { a: Quantity, b: Quantity },
+    /// a less than b: a lies below b.
+    Less { a: Quantity, b: Quantity },
+    /// The quantity is larger in the state `to` than in the state `from` (each over the
+    /// step's settings and the quantity's own).
+    Rises {
+        quantity: Quantity,
+        from: Settings,
+        to: Settings,
+    },
+    /// The quantity is smaller in the state `to` than in the state `from`.
+    Falls {
+        quantity: Quantity,
+        from: Settings,
+        to: Settings,
+    },
+    /// Mode `mode`'s largest coefficient is that of `coordinate`.
+    Dominant {
+        mode: usize,
+        coordinate: Coordinate,
+        #[serde(default)]
+        at: Settings,
+    },
+    /// Mode `mode` is symmetric (`symmetry = "S"`) or antisymmetric (`"A"`).
+    ModeSymmetry {
+        mode: usize,
+        symmetry: Symmetry,
+        #[serde(default)]
+        at: Settings,
+    },
+    /// The cockpit response in `case` has a peak (a local maximum) between `from` and `to`
+    /// rad/s (`present = true`), or none (`false`): in the step's method, with its damping and
+    /// absorber.
+    Peak {
+        case: LoadCase,
+        from: f64,
+        to: f64,
+        present: bool,
+        #[serde(default)]
+        at: Settings,
+    },
     /// The modes' S/A labels in ascending order, e.g. "SASASA".
     Symmetry {
         pattern: String,
         #[serde(default)]
         at: Settings,
     },
+}
+
+impl Claim {
+    /// The quantities the claim compares (none for a mode's shape, symmetry or a peak).
+    fn quantities_mut(&mut self) -> Vec<&mut Quantity> {
+        match self {
+            Self::Within { a, b, .. }
+            | Self::Differs { a, b, .. }
+            | Self::Greater { a, b }
+            | Self::Less { a, b } => vec![a, b],
+            Self::Rises { quantity, .. } | Self::Falls { quantity, .. } => vec![quantity],
+            Self::Symmetry { .. }
+            | Self::Dominant { .. }
+            | Self::ModeSymmetry { .. }
+            | Self::Peak { .. } => Vec::new(),
+        }
+    }
+
+    /// Whether what the claim says depends on the response's method.
+    pub fn depends_on_method(&self) -> bool {
+        matches!(self, Self::Peak { .. })
+            || self
+                .clone()
+                .quantities_mut()
+                .iter()
+                .any(|q| q.depends_on_method())
+    }
+}
+
+impl Step {
+    /// Every claim of the step: its own, and those of its choice's options.
+    pub fn all_claims(&self) -> impl Iterator<Item = &Claim> {
+        let options = match &self.expect {
+            Some(Expect::Choice { options, .. }) => options.as_slice(),
+            _ => &[],
+        };
+        self.claims.iter().chain(options.iter().map(|o| &o.claim))
+    }
+
+    /// Whether the step's numbers, claims or answer depend on the response's method.
+    pub fn depends_on_method(&self) -> bool {
+        let number = match &self.expect {
+            Some(Expect::Number { value, .. }) => value.depends_on_method(),
+            _ => false,
+        };
+        number
+            || self.values.values().any(Quantity::depends_on_method)
+            || self.all_claims().any(Claim::depends_on_method)
+    }
+
+    /// `Named` quantities replaced by the step's values.
+    fn resolve(&mut self) -> Result<(), String> {
+        let values = &self.values;
+        let mut claims: Vec<&mut Claim> = self.claims.iter_mut().collect();
+        let mut number = None;
+        match &mut self.expect {
+            Some(Expect::Choice { options, .. }) => {
+                claims.extend(options.iter_mut().map(|o| &mut o.claim));
+            }
+            Some(Expect::Number { value, .. }) => number = Some(value.as_mut()),
+            None => {}
+        }
+        for claim in claims {
+            for q in claim.quantities_mut() {
+                q.resolve(values)?;
+            }
+        }
+        number.map_or(Ok(()), |q| q.resolve(values))
+    }
 }
 
 /// The outcome of one claim: whether it holds and what was compared.
@@ -352,7 +664,12 @@ impl Lesson {
             };
             format!("{place}{}", render::quote_within(e.message()))
         })?;
+        let mut lesson = lesson;
         lesson.validate()?;
+        for (k, step) in lesson.steps.iter_mut().enumerate() {
+            step.resolve()
+                .map_err(|e| format!("step {}, claims: {e}", k + 1))?;
+        }
         Ok(lesson)
     }
 
@@ -392,6 +709,13 @@ impl Lesson {
                 long(&at(field), text, most)?;
                 render::names_known(text, &step.values)
                     .map_err(|e| format!("{}: {e}", at(field)))?;
+            }
+            if step.set.method.is_none() && step.depends_on_method() {
+                return Err(format!(
+                    "{}: the step's numbers depend on the response's method: set it \
+                     (\"paper\" or \"full\")",
+                    at("set.method")
+                ));
             }
             match &step.expect {
                 Some(Expect::Number { tolerance, .. })

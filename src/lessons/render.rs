@@ -322,3 +322,74 @@ pub(super) fn quote_within(message: &str) -> String {
     }
     out
 }
+
+/// The numbers typed into `template` rather than printed from a value: every numeral outside
+/// its `{name}` placeholders except a harmonic's (3P), a mode's, figure's or step's number
+/// ("modes 3, 4 and 5", "figs. 7–12") and a symbol's subscript (ω_f1). A lesson's words say
+/// no number the solver does not give (docs/LESSONS.md).
+pub fn typed_numbers(template: &str) -> Vec<String> {
+    // The placeholders out first, each left as a word.
+    let mut words = String::with_capacity(template.len());
+    let mut inside = false;
+    let mut chars = template.chars().peekable();
+    while let Some(c) = chars.next() {
+        match c {
+            // `{{` and `}}` are braces as written, the rest of the words.
+            '{' | '}' if !inside && chars.peek() == Some(&c) => {
+                chars.next();
+                words.push(c);
+            }
+            '{' => inside = true,
+            '}' => {
+                inside = false;
+                words.push('x');
+            }
+            _ if !inside => words.push(c),
+            _ => {}
+        }
+    }
+    let mut typed = Vec::new();
+    let mut rest = words.as_str();
+    let mut offset = 0;
+    while let Some(start) = rest.find(|c: char| c.is_ascii_digit()) {
+        let after = &rest[start..];
+        let len = after
+            .char_indices()
+            .find(|&(k, c)| {
+                !(c.is_ascii_digit()
+                    || (c == '.' && after[k + 1..].starts_with(|d: char| d.is_ascii_digit())))
+            })
+            .map_or(after.len(), |(k, _)| k);
+        let at = offset + start;
+        if !numbered(&words[..at], &words[at + len..]) {
+            typed.push(words[at..at + len].to_owned());
+        }
+        offset = at + len;
+        rest = &words[offset..];
+    }
+    typed
+}
+
+/// Whether a numeral between `before` and `after` names something rather than measures it.
+fn numbered(before: &str, after: &str) -> bool {
+    let harmonic = after.starts_with('P') && !after[1..].starts_with(char::is_alphabetic);
+    let subscript = before.ends_with("_f") || before.ends_with('_');
+    // A list's earlier numbers and separators ("modes 3, 4 and 5", "figs. 7–12") back to its
+    // first.
+    let mut head = before;
+    while let Some(cut) = [", ", " and ", " or ", "–", "-"]
+        .iter()
+        .find_map(|sep| head.strip_suffix(sep))
+    {
+        let trimmed = cut.trim_end_matches(|c: char| c.is_ascii_digit());
+        if trimmed.len() == cut.len() {
+            break;
+        }
+        head = trimmed;
+    }
+    let head = head.to_lowercase();
+    let named = ["mode ", "modes ", "fig. ", "figs. ", "step ", "tn "]
+        .iter()
+        .any(|word| head.ends_with(word));
+    harmonic || subscript || named
+}

@@ -2,7 +2,7 @@
 
 use nalgebra::SVector;
 use schemars::JsonSchema;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use super::condensed::Condensed;
 use super::coordinates::Coefficients;
@@ -15,7 +15,7 @@ use crate::solver::Helicopter;
 const NEGLIGIBLE_FRACTION: f64 = 1e-8;
 
 /// The paper's label: symmetrical if both hubs move in the same sense.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, JsonSchema)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
 pub enum Symmetry {
     /// Symmetrical: (front hub)(rear hub) > 0.
     S,

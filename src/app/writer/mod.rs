@@ -267,7 +267,6 @@ pub fn writer_panel_ui(
                     draft.preset.clone_from(&state.preset);
                 }
                 let step = DraftStep {
-                    title: format!("{}. ", draft.steps.len() + 1),
                     recorded: Recorded::of(state, analysis),
                     ..DraftStep::default()
                 };
