@@ -1845,11 +1845,15 @@ fn a_lesson_file_is_dropped_checked_and_shared_by_link() {
     let opened = TandemApp::restore(Some(fragment), None).expect("starts");
     assert_eq!(opened.lesson_step(), Some(("my-lesson", 3)));
     // A claim the model does not bear out is shown, not accepted silently.
-    let false_claim = own.replacen("percent = 11.0", "percent = 0.01", 1);
+    let false_claim = own.replacen(
+        r#"{ claim = "mode_symmetry", mode = 5, symmetry = "S" }"#,
+        r#"{ claim = "mode_symmetry", mode = 5, symmetry = "A" }"#,
+        1,
+    );
     drop_file(&mut harness, "false.lesson.toml", &false_claim);
     let notice = harness.state().notice().unwrap_or_default().to_owned();
     assert!(
-        notice.contains("step 3, claim 2: does not hold"),
+        notice.contains("step 3, claim 4: does not hold"),
         "{notice}"
     );
     // A malformed one: refused by step and field, the lesson open before stays.
@@ -2073,10 +2077,13 @@ fn a_lesson_is_written_in_the_app_previewed_and_shared() {
 /// lessons' reader agree field by field); a draft beyond a limit is refused by step and field.
 #[test]
 fn a_drafts_toml_reads_back_as_the_lesson_it_records() {
-    use tandem::app::writer::{Draft, DraftStep, Recorded, Rule};
-    use tandem::lessons::{Expect, Lesson, Quantity};
+    use tandem::app::writer::{
+        Draft, DraftClaim, DraftOption, DraftQuantity, DraftStep, Recorded, Rule,
+    };
+    use tandem::lessons::{Claim, Expect, Hub, Lesson, Quantity, Slider};
     use tandem::model::Absorber;
     use tandem::solver::response::{HubForces, Method};
+    use tandem::solver::{Coordinate, Symmetry};
     let recorded = Recorded {
         omega: 28.5,
         fuselage_frequency: 95.25,
@@ -2109,6 +2116,103 @@ fn a_drafts_toml_reads_back_as_the_lesson_it_records() {
             frequency: 80.0,
             tolerance: 10.0,
         },
+        Rule::Choice {
+            what: "the engine moves most in".into(),
+            options: [5, 6]
+                .map(|mode| DraftOption {
+                    label: format!("mode {mode}"),
+                    claim: DraftClaim::Dominant {
+                        mode,
+                        coordinate: Coordinate::Wf,
+                    },
+                })
+                .to_vec(),
+        },
+    ];
+    // A claim of each kind the writer states, as it writes them and as a lesson reads them.
+    let frequency5 = DraftQuantity::Frequency { mode: 5 };
+    let drafted = vec![
+        DraftClaim::Within {
+            a: frequency5,
+            b: DraftQuantity::Response { frequency: 90.0 },
+            percent: 5.0,
+        },
+        DraftClaim::Less {
+            a: DraftQuantity::Participation {
+                mode: 4,
+                hub: Hub::Rear,
+            },
+            b: DraftQuantity::Share {
+                mode: 6,
+                coordinate: Coordinate::B1,
+            },
+        },
+        DraftClaim::Rises {
+            quantity: DraftQuantity::UncoupledBlade,
+            vary: Slider::Omega,
+            from: 20.0,
+            to: 30.0,
+        },
+        DraftClaim::ModeSymmetry {
+            mode: 5,
+            symmetry: Symmetry::S,
+        },
+        DraftClaim::Peak {
+            from: 85.0,
+            to: 95.0,
+            present: true,
+        },
+    ];
+    let settings = tandem::lessons::Settings::default;
+    let claims = vec![
+        Claim::Within {
+            a: Quantity::Frequency {
+                mode: 5,
+                at: settings(),
+            },
+            b: Quantity::Response {
+                case: LoadCase::V,
+                hub_forces: HubForces::DEFAULT,
+                frequency: 90.0,
+                at: settings(),
+            },
+            percent: 5.0,
+        },
+        Claim::Less {
+            a: Quantity::Participation {
+                mode: 4,
+                hub: Hub::Rear,
+                at: settings(),
+            },
+            b: Quantity::Share {
+                mode: 6,
+                coordinate: Coordinate::B1,
+                at: settings(),
+            },
+        },
+        Claim::Rises {
+            quantity: Quantity::UncoupledBlade { at: settings() },
+            from: tandem::lessons::Settings {
+                omega: Some(20.0),
+                ..settings()
+            },
+            to: tandem::lessons::Settings {
+                omega: Some(30.0),
+                ..settings()
+            },
+        },
+        Claim::ModeSymmetry {
+            mode: 5,
+            symmetry: Symmetry::S,
+            at: settings(),
+        },
+        Claim::Peak {
+            case: LoadCase::V,
+            from: 85.0,
+            to: 95.0,
+            present: true,
+            at: settings(),
+        },
     ];
     let draft = Draft {
         steps: rules
@@ -2119,7 +2223,8 @@ fn a_drafts_toml_reads_back_as_the_lesson_it_records() {
                 answer: "It is {expected:.2}.".into(),
                 highlight: vec![tandem::app::state::Panel::Lower],
                 recorded,
-                rule: *rule,
+                rule: rule.clone(),
+                claims: drafted.clone(),
                 ..DraftStep::default()
             })
             .collect(),
@@ -2135,6 +2240,7 @@ fn a_drafts_toml_reads_back_as_the_lesson_it_records() {
     );
     let mut draft = draft;
     draft.steps[0].answer = "Shown on demand.".into();
+    draft.steps[4].answer = "Mode 6.".into();
     let lesson = Lesson::from_toml(&draft.to_toml().unwrap()).unwrap();
     for (step, rule) in lesson.steps.iter().zip(rules) {
         let set = step.set;
@@ -2154,19 +2260,33 @@ fn a_drafts_toml_reads_back_as_the_lesson_it_records() {
         assert_eq!((set.absorber, set.blades), (recorded.absorber, Some(4)));
         assert_eq!(step.brief.as_deref(), Some("Short."));
         assert_eq!(step.highlight, [tandem::lessons::Look::Trends]);
+        assert_eq!(step.claims, claims);
         let value = match &step.expect {
             None => None,
             Some(Expect::Number {
                 value, tolerance, ..
             }) => Some((value.as_ref().clone(), *tolerance)),
-            Some(other) => panic!("{other:?}"),
+            Some(Expect::Choice { options, what }) => {
+                assert_eq!(what, "the engine moves most in");
+                let labels: Vec<&str> = options.iter().map(|o| o.label.as_str()).collect();
+                assert_eq!(labels, ["mode 5", "mode 6"]);
+                assert_eq!(
+                    options[1].claim,
+                    Claim::Dominant {
+                        mode: 6,
+                        coordinate: Coordinate::Wf,
+                        at: settings(),
+                    }
+                );
+                None
+            }
         };
         let frequency = |mode| Quantity::Frequency {
             mode,
             at: tandem::lessons::Settings::default(),
         };
         match rule {
-            Rule::OnDemand => assert_eq!(value, None),
+            Rule::OnDemand | Rule::Choice { .. } => assert_eq!(value, None),
             Rule::Frequency { .. } => assert_eq!(value, Some((frequency(3), 1.5))),
             Rule::Crossing { .. } => {
                 let Some((
@@ -2255,4 +2375,48 @@ fn find_nearest_design(harness: &mut Harness<'_, TandemApp>) -> tandem::solver::
     harness.run_steps(2);
     let map = &harness.state().views.lower.design_map;
     map.detuned().cloned().unwrap_or_else(|| panic!("{map:?}"))
+}
+
+/// A claim written in the app is checked by the solver as it is written: a true one holds, a
+/// false one says why and keeps the draft from Preview and Save, naming its step and claim; a
+/// choice's options are written with the claims that make each right, exactly one holding.
+#[test]
+fn the_writer_writes_claims_and_options_the_solver_checks() {
+    use tandem::app::writer;
+    let mut harness = harness_of_size([1366.0, 768.0]);
+    harness.get_by_label("Write a lesson").scroll_to_me();
+    harness.run();
+    harness.get_by_label("Write a lesson").click();
+    harness.run();
+    harness.get_by_label(writer::RECORD).click();
+    harness.run();
+    harness.get_by_label("Add a claim").click();
+    harness.run();
+    // The new claim: mode 5's frequency above 3P, which holds at Ω = 30.
+    let _ = harness.get_by_label("holds in the model");
+    let _ = harness.get_by_label(writer::PREVIEW);
+    choose(&mut harness, "claim", "is below");
+    let _ = harness.get_by_label_contains("does not hold: 9.1846e1 against 9.0000e1");
+    let _ = harness.get_by_label_contains("Not yet a lesson: step 1, claim 1: does not hold");
+    assert!(harness.query_by_label(writer::PREVIEW).is_none());
+    harness.get_by_label("Remove claim 1").click();
+    harness.run();
+    choose(&mut harness, "answer judged by", "one of a few options");
+    // Its options: the engine's motion the largest coordinate of mode 5 (no) or mode 6 (yes).
+    assert_eq!(harness.get_all_by_label("holds in the model").count(), 1);
+    let _ = harness.get_by_label_contains("does not hold: mode 5's largest coordinate is c1");
+    harness.get_by_label("Add an option").scroll_to_me();
+    harness.run();
+    harness.get_by_label("Add an option").click();
+    harness.run();
+    // Three options, two of them right: refused until one is changed.
+    let _ = harness.get_by_label_contains("exactly one option's claim must hold, 2 do");
+    harness.get_by_label("Remove option 3").click();
+    harness.run();
+    harness.get_by_label(writer::PREVIEW).scroll_to_me();
+    harness.run();
+    harness.get_by_label(writer::PREVIEW).click();
+    harness.run();
+    let notice = harness.state().notice().unwrap_or_default().to_owned();
+    assert!(notice.contains("its 1 steps' claims hold"), "{notice}");
 }

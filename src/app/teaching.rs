@@ -86,7 +86,7 @@ impl TandemApp {
     fn open_checked(&mut self, lesson: lesson::LessonState) {
         let title = crate::lessons::quote(&lesson.lesson.title);
         let problems = lesson_helicopter(&lesson)
-            .map(|h| lesson::problems(&lesson.lesson, &h, 3))
+            .map(|h| crate::lessons::problems(&lesson.lesson, &h, 3))
             .unwrap_or_default();
         if lesson.source.is_some() || !problems.is_empty() {
             self.shell.notices.push(if problems.is_empty() {

@@ -14,7 +14,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::model::Absorber;
 use crate::solver::response::{HubForces, LoadCase, Method};
-use crate::solver::{Coordinate, Parameters, Symmetry};
+use crate::solver::{Coordinate, Helicopter, Parameters, Symmetry};
 
 pub use self::quantity::{check, value_of};
 pub use self::render::{
@@ -460,7 +460,7 @@ impl Quantity {
 }
 
 /// A slider a crossing varies.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Deserialize)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Deserialize, Serialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Slider {
     /// Rotor speed Ω.
@@ -753,6 +753,34 @@ pub const MAX_STEPS: usize = 40;
 pub const MAX_LESSON_BYTES: usize = 200_000;
 /// The most characters of the input a refusal quotes.
 pub const QUOTED_CHARS: usize = 60;
+
+/// What in `lesson` the model on `helicopter` does not bear out: a step whose numbers or
+/// question do not evaluate, a claim that does not hold (at most `most` of them, in order).
+pub fn problems(lesson: &Lesson, helicopter: &Helicopter, most: usize) -> Vec<String> {
+    let mut found = Vec::new();
+    for (k, step) in lesson.steps.iter().enumerate() {
+        if let Err(e) = render_step(helicopter, step) {
+            found.push(format!("step {}: {e}", k + 1));
+        }
+        for (c, claim) in step.claims.iter().enumerate() {
+            match check(helicopter, &step.set, claim) {
+                Ok(checked) if checked.holds => {}
+                Ok(checked) => found.push(format!(
+                    "step {}, claim {}: does not hold ({})",
+                    k + 1,
+                    c + 1,
+                    checked.detail
+                )),
+                Err(e) => found.push(format!("step {}, claim {}: {e}", k + 1, c + 1)),
+            }
+        }
+        if found.len() >= most {
+            break;
+        }
+    }
+    found.truncate(most);
+    found
+}
 
 /// The shipped lessons.
 pub const SHIPPED: [&str; 4] = [

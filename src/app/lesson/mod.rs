@@ -276,34 +276,6 @@ pub fn highlight_ui(ui: &Ui, panels: &[Panel]) {
     }
 }
 
-/// What in `lesson` the model on `helicopter` does not bear out: a step whose numbers or
-/// question do not evaluate, a claim that does not hold (at most `most` of them, in order).
-pub fn problems(lesson: &Lesson, helicopter: &Helicopter, most: usize) -> Vec<String> {
-    let mut found = Vec::new();
-    for (k, step) in lesson.steps.iter().enumerate() {
-        if let Err(e) = lessons::render_step(helicopter, step) {
-            found.push(format!("step {}: {e}", k + 1));
-        }
-        for (c, claim) in step.claims.iter().enumerate() {
-            match lessons::check(helicopter, &step.set, claim) {
-                Ok(checked) if checked.holds => {}
-                Ok(checked) => found.push(format!(
-                    "step {}, claim {}: does not hold ({})",
-                    k + 1,
-                    c + 1,
-                    checked.detail
-                )),
-                Err(e) => found.push(format!("step {}, claim {}: {e}", k + 1, c + 1)),
-            }
-        }
-        if found.len() >= most {
-            break;
-        }
-    }
-    found.truncate(most);
-    found
-}
-
 /// Whether a dropped text is a lesson (it has steps) rather than a model.
 pub fn is_lesson(text: &str) -> bool {
     text.lines().any(|l| l.trim() == "[[step]]")

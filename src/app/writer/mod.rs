@@ -7,7 +7,10 @@
 //! saved state. Its TOML is built here ([`Draft::to_toml`]) and read back by the lessons' own
 //! reader, so a draft is refused exactly as a file would be.
 
+mod claims;
 mod toml_out;
+
+pub use self::claims::{DraftClaim, DraftQuantity};
 
 use egui::{RichText, Ui};
 use serde::{Deserialize, Serialize};
@@ -67,6 +70,8 @@ pub struct DraftStep {
     pub highlight: Vec<Panel>,
     pub recorded: Recorded,
     pub rule: Rule,
+    /// What must hold in the model for the words to be true.
+    pub claims: Vec<DraftClaim>,
 }
 
 /// What entering the step sets, as recorded from the app.
@@ -154,7 +159,7 @@ impl Recorded {
 
 /// The rule a step's answer is judged by (its value, from the solver, is `{expected}` in the
 /// step's words).
-#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 // Externally tagged: an internally tagged enum's reader buffers its input, several kB more of
 // the web bundle.
 #[serde(rename_all = "snake_case", deny_unknown_fields)]
@@ -168,41 +173,67 @@ pub enum Rule {
     Crossing { mode: usize, n: u32, tolerance: f64 },
     /// The cockpit amplitude at a forcing frequency, in the step's load case, in/lb.
     Response { frequency: f64, tolerance: f64 },
+    /// One of a few options, the right one the one whose claim holds (exactly one must).
+    Choice {
+        /// What the verdict begins with: "Right: the mode that shows is mode 1".
+        what: String,
+        options: Vec<DraftOption>,
+    },
+}
+
+/// An option of a choice, and the claim that makes it the right one.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct DraftOption {
+    pub label: String,
+    pub claim: DraftClaim,
 }
 
 impl Rule {
-    const KINDS: [(&'static str, Self); 4] = [
-        ("shown on demand", Self::OnDemand),
-        (
-            "a mode's frequency",
-            Self::Frequency {
-                mode: 5,
-                tolerance: 2.0,
+    fn kinds() -> [(&'static str, Self); 5] {
+        let option = |label: &str, mode| DraftOption {
+            label: label.into(),
+            claim: DraftClaim::Dominant {
+                mode,
+                coordinate: crate::solver::Coordinate::Wf,
             },
-        ),
-        (
-            "the Ω where a mode meets nP",
-            Self::Crossing {
-                mode: 5,
-                n: 3,
-                tolerance: 2.0,
-            },
-        ),
-        (
-            "the cockpit amplitude at ω",
-            Self::Response {
-                frequency: 90.0,
-                tolerance: 10.0,
-            },
-        ),
-    ];
+        };
+        [
+            ("shown on demand", Self::OnDemand),
+            (
+                "a mode's frequency",
+                Self::Frequency {
+                    mode: 5,
+                    tolerance: 2.0,
+                },
+            ),
+            (
+                "the Ω where a mode meets nP",
+                Self::Crossing {
+                    mode: 5,
+                    n: 3,
+                    tolerance: 2.0,
+                },
+            ),
+            (
+                "the cockpit amplitude at ω",
+                Self::Response {
+                    frequency: 90.0,
+                    tolerance: 10.0,
+                },
+            ),
+            (
+                "one of a few options",
+                Self::Choice {
+                    what: "the engine moves most in".into(),
+                    options: vec![option("mode 5", 5), option("mode 6", 6)],
+                },
+            ),
+        ]
+    }
 
-    fn kind(self) -> &'static str {
-        let same = |other: Self| std::mem::discriminant(&self) == std::mem::discriminant(&other);
-        Self::KINDS
-            .iter()
-            .find(|(_, r)| same(*r))
-            .map_or("", |(name, _)| name)
+    fn kind(&self) -> &'static str {
+        claims::kind_name(self, Self::kinds())
     }
 }
 
@@ -210,7 +241,13 @@ impl Rule {
 const MOST_CHARS: usize = 1500;
 
 impl DraftStep {
-    fn texts(&self) -> [&String; 6] {
+    fn texts(&self) -> impl Iterator<Item = &String> {
+        let options = match &self.rule {
+            Rule::Choice { what, options } => std::iter::once(what)
+                .chain(options.iter().map(|o| &o.label))
+                .collect(),
+            _ => Vec::new(),
+        };
         [
             &self.title,
             &self.text,
@@ -219,6 +256,8 @@ impl DraftStep {
             &self.question,
             &self.answer,
         ]
+        .into_iter()
+        .chain(options)
     }
 }
 
@@ -275,11 +314,12 @@ pub fn writer_panel_ui(
             }
             steps_ui(ui, draft);
             ui.separator();
+            let reading = read_draft(ui.ctx(), draft);
             if let Some(analysis) = analysis {
-                step_ui(ui, draft, (state, analysis), narrow);
+                step_ui(ui, draft, (state, analysis), narrow, &reading);
             }
             ui.separator();
-            finish_ui(ui, draft, &mut actions);
+            finish_ui(ui, draft, reading, &mut actions);
         });
     };
     let rect = if narrow {
@@ -380,8 +420,13 @@ fn step_ui(
     draft: &mut Draft,
     (state, analysis): (&AppState, &Analysis),
     narrow: bool,
+    reading: &Reading,
 ) {
     let picking = &mut draft.picking;
+    let at = |verdicts: &[Vec<Option<String>>]| {
+        verdicts.get(draft.selected).cloned().unwrap_or_default()
+    };
+    let (claims, options) = (at(&reading.claims), at(&reading.options));
     let Some(step) = draft.steps.get_mut(draft.selected) else {
         ui.label(
             RichText::new("Set the sliders, the load case and the mode, then record a step.")
@@ -426,60 +471,96 @@ fn step_ui(
             step.recorded = Recorded::of(state, analysis);
         }
     });
-    rule_ui(ui, &mut step.rule);
+    rule_ui(ui, &mut step.rule, &options);
+    claims::claims_ui(ui, &mut step.claims, &claims);
 }
 
-/// The answer rule: its kind and its numbers.
-fn rule_ui(ui: &mut Ui, rule: &mut Rule) {
+/// The answer rule: its kind and its numbers, or a choice's options with their claims and
+/// whether each holds (`verdicts`).
+fn rule_ui(ui: &mut Ui, rule: &mut Rule, verdicts: &[Option<String>]) {
     ui.horizontal_wrapped(|ui| {
         egui::ComboBox::from_label("answer judged by")
             .selected_text(rule.kind())
             .show_ui(ui, |ui| {
-                for (name, kind) in Rule::KINDS {
-                    if ui.selectable_label(rule.kind() == name, name).clicked() {
+                for (name, kind) in Rule::kinds() {
+                    if ui.selectable_label(rule.kind() == name, name).clicked()
+                        && rule.kind() != name
+                    {
                         *rule = kind;
                     }
                 }
             });
     });
     ui.horizontal_wrapped(|ui| {
-        let number = |ui: &mut Ui, label: &str, value: &mut f64, range| {
-            let label = ui.label(label);
-            ui.add(egui::DragValue::new(value).range(range).speed(0.1))
-                .labelled_by(label.id);
-        };
-        let whole = |ui: &mut Ui, label: &str, value: &mut usize, range| {
-            let label = ui.label(label);
-            ui.add(egui::DragValue::new(value).range(range))
-                .labelled_by(label.id);
+        let tolerance = |ui: &mut Ui, tolerance: &mut f64| {
+            claims::number(ui, "tolerance %", tolerance, 0.1..=50.0);
         };
         match rule {
-            Rule::OnDemand => {}
-            Rule::Frequency { mode, tolerance } => {
-                whole(ui, "mode", mode, 1..=64);
-                number(ui, "tolerance %", tolerance, 0.1..=50.0);
+            Rule::OnDemand | Rule::Choice { .. } => {}
+            Rule::Frequency { mode, tolerance: t } => {
+                claims::whole(ui, "mode", mode);
+                tolerance(ui, t);
             }
-            Rule::Crossing { mode, n, tolerance } => {
-                whole(ui, "mode", mode, 1..=64);
+            Rule::Crossing {
+                mode,
+                n,
+                tolerance: t,
+            } => {
+                claims::whole(ui, "mode", mode);
                 let label = ui.label("n");
                 ui.add(egui::DragValue::new(n).range(1..=crate::ranges::MAX_HARMONIC))
                     .labelled_by(label.id);
-                number(ui, "tolerance %", tolerance, 0.1..=50.0);
+                tolerance(ui, t);
             }
             Rule::Response {
                 frequency,
-                tolerance,
+                tolerance: t,
             } => {
-                number(ui, "ω (rad/s)", frequency, 0.1..=1000.0);
-                number(ui, "tolerance %", tolerance, 0.1..=50.0);
+                claims::number(ui, "ω (rad/s)", frequency, 0.1..=1000.0);
+                tolerance(ui, t);
             }
         }
     });
+    if let Rule::Choice { what, options } = rule {
+        field(ui, "the verdict begins (\"Right: … mode 6\")", what, false);
+        let mut removed = None;
+        for (k, option) in options.iter_mut().enumerate() {
+            ui.push_id(("option", k), |ui| {
+                field(
+                    ui,
+                    &format!("option {} label", k + 1),
+                    &mut option.label,
+                    false,
+                );
+                ui.horizontal_wrapped(|ui| {
+                    ui.label("right if:");
+                    claims::claim_ui(ui, &mut option.claim);
+                    if ui
+                        .small_button(format!("Remove option {}", k + 1))
+                        .clicked()
+                    {
+                        removed = Some(k);
+                    }
+                });
+                claims::verdict_ui(ui, verdicts.get(k));
+            });
+        }
+        if let Some(k) = removed {
+            options.remove(k);
+        }
+        if options.len() < 8 && ui.small_button("Add an option").clicked() {
+            options.push(DraftOption {
+                label: format!("option {}", options.len() + 1),
+                claim: DraftClaim::default(),
+            });
+        }
+    }
 }
 
-/// Preview, Save and Share, and whether the draft reads as a lesson.
-fn finish_ui(ui: &mut Ui, draft: &Draft, actions: &mut Vec<Action>) {
-    match read_draft(ui.ctx(), draft) {
+/// Preview, Save and Share, offered only once the draft reads as a lesson and the model bears
+/// out every claim and answer; else why not.
+fn finish_ui(ui: &mut Ui, draft: &Draft, reading: Reading, actions: &mut Vec<Action>) {
+    match reading.toml {
         Ok(text) => {
             ui.horizontal_wrapped(|ui| {
                 if ui
@@ -510,21 +591,98 @@ fn finish_ui(ui: &mut Ui, draft: &Draft, actions: &mut Vec<Action>) {
     }
 }
 
-/// The draft's TOML if the lessons' reader takes it, else why not. The reading is kept and
-/// done again only when the TOML changes (a keystroke), not at every frame.
-fn read_draft(ctx: &egui::Context, draft: &Draft) -> Result<String, String> {
-    let text = draft.to_toml()?;
-    let id = egui::Id::unique("writer.read");
-    let kept: Option<(String, Result<(), String>)> = ctx.data(|d| d.get_temp(id));
-    let read = match kept {
-        Some((kept, read)) if kept == text => read,
-        _ => {
-            let read = crate::lessons::Lesson::from_toml(&text).map(|_| ());
-            ctx.data_mut(|d| d.insert_temp(id, (text.clone(), read.clone())));
-            read
+/// The draft read as a lesson and checked on its preset's model.
+#[derive(Debug, Clone)]
+struct Reading {
+    /// Its TOML if the lessons' reader takes it and the model bears it out, else why not.
+    toml: Result<String, String>,
+    /// By step, by claim: `None` if it holds, else why not.
+    claims: Vec<Vec<Option<String>>>,
+    /// The same for each step's options.
+    options: Vec<Vec<Option<String>>>,
+}
+
+impl Reading {
+    fn refused(why: String) -> Self {
+        Self {
+            toml: Err(why),
+            claims: Vec::new(),
+            options: Vec::new(),
+        }
+    }
+}
+
+/// The draft read and checked. The reading is kept and done again only when the TOML changes
+/// (a keystroke, a drag), not at every frame.
+fn read_draft(ctx: &egui::Context, draft: &Draft) -> Reading {
+    let text = match draft.to_toml() {
+        Ok(text) => text,
+        Err(e) => {
+            return Reading::refused(e);
         }
     };
-    read.map(|()| text)
+    let id = egui::Id::unique("writer.read");
+    let kept: Option<(String, Reading)> = ctx.data(|d| d.get_temp(id));
+    match kept {
+        Some((kept, reading)) if kept == text => reading,
+        _ => {
+            let reading = check_draft(text.clone());
+            ctx.data_mut(|d| d.insert_temp(id, (text, reading.clone())));
+            reading
+        }
+    }
+}
+
+/// `text` read by the lessons' reader and every claim checked on the preset's model.
+fn check_draft(text: String) -> Reading {
+    use crate::lessons::{Expect, Lesson, check, problems};
+    let read = Lesson::from_toml(&text).and_then(|lesson| {
+        let preset = crate::presets::find(&lesson.preset)
+            .ok_or_else(|| format!("preset: no preset named {}", lesson.preset))?;
+        let helicopter =
+            crate::solver::Helicopter::from_toml(preset.toml).map_err(|e| e.to_string())?;
+        Ok((lesson, helicopter))
+    });
+    let (lesson, helicopter) = match read {
+        Ok(read) => read,
+        Err(e) => {
+            return Reading::refused(e);
+        }
+    };
+    let verdicts = |step: &crate::lessons::Step, claims: &mut dyn Iterator<Item = &_>| {
+        claims
+            .map(|claim| match check(&helicopter, &step.set, claim) {
+                Ok(checked) if checked.holds => None,
+                Ok(checked) => Some(checked.detail),
+                Err(e) => Some(e),
+            })
+            .collect::<Vec<_>>()
+    };
+    let claims = lesson
+        .steps
+        .iter()
+        .map(|step| verdicts(step, &mut step.claims.iter()))
+        .collect();
+    let options = lesson
+        .steps
+        .iter()
+        .map(|step| match &step.expect {
+            Some(Expect::Choice { options, .. }) => {
+                verdicts(step, &mut options.iter().map(|o| &o.claim))
+            }
+            _ => Vec::new(),
+        })
+        .collect();
+    let found = problems(&lesson, &helicopter, 3);
+    Reading {
+        toml: if found.is_empty() {
+            Ok(text)
+        } else {
+            Err(found.join("; "))
+        },
+        claims,
+        options,
+    }
 }
 
 fn toggle(panels: &mut Vec<Panel>, panel: Panel) {

@@ -5,9 +5,11 @@ use std::collections::BTreeMap;
 
 use serde::Serialize;
 
-use super::{Draft, DraftStep, Recorded, Rule, highlight_name};
+use super::{Draft, DraftClaim, DraftQuantity, DraftStep, Recorded, Rule, highlight_name};
+use crate::lessons::{Hub, Slider};
 use crate::model::Absorber;
 use crate::solver::response::{HubForces, LoadCase, Method};
+use crate::solver::{Coordinate, Symmetry};
 
 #[derive(Serialize)]
 struct LessonFile<'a> {
@@ -31,7 +33,9 @@ struct StepFile<'a> {
     #[serde(skip_serializing_if = "BTreeMap::is_empty")]
     values: BTreeMap<&'static str, QuantityFile>,
     #[serde(skip_serializing_if = "Option::is_none")]
-    expect: Option<ExpectFile>,
+    expect: Option<ExpectFile<'a>>,
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    claims: Vec<ClaimFile>,
 }
 
 /// A lesson step's `set` (the lessons' `Settings`), everything recorded.
@@ -73,16 +77,101 @@ enum QuantityFile {
         hub_forces: Option<HubForces>,
         frequency: f64,
     },
+    Harmonic {
+        n: f64,
+    },
+    UncoupledFuselage,
+    UncoupledBlade,
+    Participation {
+        mode: usize,
+        hub: Hub,
+    },
+    Share {
+        mode: usize,
+        coordinate: Coordinate,
+    },
+    Value {
+        value: f64,
+    },
+}
+
+/// A lesson's claim, of the kinds the writer states.
+#[derive(Serialize)]
+#[serde(tag = "claim", rename_all = "snake_case")]
+enum ClaimFile {
+    Within {
+        a: QuantityFile,
+        b: QuantityFile,
+        percent: f64,
+    },
+    Differs {
+        a: QuantityFile,
+        b: QuantityFile,
+        percent: f64,
+    },
+    Greater {
+        a: QuantityFile,
+        b: QuantityFile,
+    },
+    Less {
+        a: QuantityFile,
+        b: QuantityFile,
+    },
+    Rises {
+        quantity: QuantityFile,
+        from: SliderFile,
+        to: SliderFile,
+    },
+    Falls {
+        quantity: QuantityFile,
+        from: SliderFile,
+        to: SliderFile,
+    },
+    Dominant {
+        mode: usize,
+        coordinate: Coordinate,
+    },
+    ModeSymmetry {
+        mode: usize,
+        symmetry: Symmetry,
+    },
+    Peak {
+        case: LoadCase,
+        between: [f64; 2],
+        present: bool,
+    },
+}
+
+/// One slider's value, as a claim's state (`{ fuselage_frequency = 110.0 }`).
+#[derive(Serialize)]
+struct SliderFile {
+    #[serde(skip_serializing_if = "Option::is_none")]
+    omega: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    fuselage_frequency: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    southwell: Option<f64>,
+}
+
+/// A choice's option.
+#[derive(Serialize)]
+struct OptionFile<'a> {
+    label: &'a str,
+    claim: ClaimFile,
 }
 
 #[derive(Serialize)]
 #[serde(tag = "kind", rename_all = "snake_case")]
-enum ExpectFile {
+enum ExpectFile<'a> {
     Number {
         value: QuantityFile,
         unit: &'static str,
         tolerance: f64,
         what: String,
+    },
+    Choice {
+        what: &'a str,
+        options: Vec<OptionFile<'a>>,
     },
 }
 
@@ -105,10 +194,13 @@ impl Draft {
 
 impl<'a> StepFile<'a> {
     fn of(step: &'a DraftStep) -> Self {
-        let expect = expect_of(step.rule, &step.recorded);
+        let expect = expect_of(&step.rule, &step.recorded);
         let values = expect
             .iter()
-            .map(|ExpectFile::Number { value, .. }| (EXPECTED, value.clone()))
+            .filter_map(|e| match e {
+                ExpectFile::Number { value, .. } => Some((EXPECTED, value.clone())),
+                ExpectFile::Choice { .. } => None,
+            })
             .collect();
         Self {
             title: &step.title,
@@ -121,6 +213,95 @@ impl<'a> StepFile<'a> {
             set: SetFile::of(&step.recorded),
             values,
             expect,
+            claims: step
+                .claims
+                .iter()
+                .map(|c| ClaimFile::of(c, &step.recorded))
+                .collect(),
+        }
+    }
+}
+
+impl QuantityFile {
+    fn of(q: DraftQuantity, recorded: &Recorded) -> Self {
+        match q {
+            DraftQuantity::Frequency { mode } => Self::Frequency { mode },
+            DraftQuantity::Harmonic { n } => Self::Harmonic { n },
+            DraftQuantity::UncoupledFuselage => Self::UncoupledFuselage,
+            DraftQuantity::UncoupledBlade => Self::UncoupledBlade,
+            DraftQuantity::Response { frequency } => Self::Response {
+                case: recorded.case,
+                hub_forces: recorded.hub_forces,
+                frequency,
+            },
+            DraftQuantity::Participation { mode, hub } => Self::Participation { mode, hub },
+            DraftQuantity::Share { mode, coordinate } => Self::Share { mode, coordinate },
+            DraftQuantity::Value { value } => Self::Value { value },
+        }
+    }
+}
+
+impl SliderFile {
+    fn of(vary: Slider, value: f64) -> Self {
+        let only = |s: Slider| (s == vary).then_some(value);
+        Self {
+            omega: only(Slider::Omega),
+            fuselage_frequency: only(Slider::FuselageFrequency),
+            southwell: only(Slider::Southwell),
+        }
+    }
+}
+
+impl ClaimFile {
+    /// A drafted claim as the lesson's, its response in the step's load case.
+    fn of(claim: &DraftClaim, recorded: &Recorded) -> Self {
+        let q = |q: &DraftQuantity| QuantityFile::of(*q, recorded);
+        match claim {
+            DraftClaim::Within { a, b, percent } => Self::Within {
+                a: q(a),
+                b: q(b),
+                percent: *percent,
+            },
+            DraftClaim::Differs { a, b, percent } => Self::Differs {
+                a: q(a),
+                b: q(b),
+                percent: *percent,
+            },
+            DraftClaim::Greater { a, b } => Self::Greater { a: q(a), b: q(b) },
+            DraftClaim::Less { a, b } => Self::Less { a: q(a), b: q(b) },
+            DraftClaim::Rises {
+                quantity,
+                vary,
+                from,
+                to,
+            } => Self::Rises {
+                quantity: q(quantity),
+                from: SliderFile::of(*vary, *from),
+                to: SliderFile::of(*vary, *to),
+            },
+            DraftClaim::Falls {
+                quantity,
+                vary,
+                from,
+                to,
+            } => Self::Falls {
+                quantity: q(quantity),
+                from: SliderFile::of(*vary, *from),
+                to: SliderFile::of(*vary, *to),
+            },
+            DraftClaim::Dominant { mode, coordinate } => Self::Dominant {
+                mode: *mode,
+                coordinate: *coordinate,
+            },
+            DraftClaim::ModeSymmetry { mode, symmetry } => Self::ModeSymmetry {
+                mode: *mode,
+                symmetry: *symmetry,
+            },
+            DraftClaim::Peak { from, to, present } => Self::Peak {
+                case: recorded.case,
+                between: [*from, *to],
+                present: *present,
+            },
         }
     }
 }
@@ -144,9 +325,24 @@ impl SetFile {
 
 /// The rule as a lesson's `expect`: a crossing is looked for within half to one and a half
 /// times the recorded Ω; a response is in the step's load case.
-fn expect_of(rule: Rule, recorded: &Recorded) -> Option<ExpectFile> {
-    let (value, unit, what) = match rule {
+fn expect_of<'a>(rule: &'a Rule, recorded: &Recorded) -> Option<ExpectFile<'a>> {
+    let (value, unit, what) = match *rule {
         Rule::OnDemand => return None,
+        Rule::Choice {
+            ref what,
+            ref options,
+        } => {
+            return Some(ExpectFile::Choice {
+                what,
+                options: options
+                    .iter()
+                    .map(|o| OptionFile {
+                        label: &o.label,
+                        claim: ClaimFile::of(&o.claim, recorded),
+                    })
+                    .collect(),
+            });
+        }
         Rule::Frequency { mode, .. } => (
             QuantityFile::Frequency { mode },
             "rad/s",
@@ -182,9 +378,9 @@ fn expect_of(rule: Rule, recorded: &Recorded) -> Option<ExpectFile> {
 
 impl Rule {
     /// The tolerance of the answer, %.
-    fn tolerance(self) -> f64 {
-        match self {
-            Self::OnDemand => 0.0,
+    fn tolerance(&self) -> f64 {
+        match *self {
+            Self::OnDemand | Self::Choice { .. } => 0.0,
             Self::Frequency { tolerance, .. }
             | Self::Crossing { tolerance, .. }
             | Self::Response { tolerance, .. } => tolerance,
