@@ -250,6 +250,8 @@ impl fmt::Display for ModelError {
 
 impl std::error::Error for ModelError {}
 
+impl std::error::Error for FieldError {}
+
 impl ModelFile {
     /// Parses a model from TOML text. Only the shape is checked here; see [`Self::validate`].
     pub fn from_toml(text: &str) -> Result<Self, ModelError> {

@@ -118,7 +118,15 @@ fn the_optimizer_finds_a_closed_form_answer() {
     assert!(!none.found && (none.margin - 50.0).abs() < 1e-9, "{none:?}");
     // Bad input names the field.
     let bad = nearest_with_margin(&[1.0], &bounds, 0.0, |_| Ok(0.0)).unwrap_err();
-    assert!(bad.starts_with("margin"), "{bad}");
+    // Typed: the field is named, and the message says it.
+    assert!(
+        matches!(&bad, tandem::solver::design::DesignError::Field(f) if f.field == "margin"),
+        "{bad}"
+    );
+    assert!(
+        bad.to_string().starts_with("margin: must be within"),
+        "{bad}"
+    );
 }
 
 /// On the paper's helicopter, varying ω_f1 and ω_e for a 10 % margin from 3P and 6P: the
@@ -148,10 +156,8 @@ fn detuning_the_papers_helicopter() {
         let d = design
             .with(bounds[0].parameter, v[0])
             .with(bounds[1].parameter, v[1]);
-        let helicopter = d.helicopter(&h).map_err(|e| e.to_string())?;
-        evaluate(&helicopter, &d.parameters, &settings)
-            .map(|c| c.margin)
-            .map_err(|e| e.to_string())
+        let helicopter = d.helicopter(&h)?;
+        Ok(evaluate(&helicopter, &d.parameters, &settings)?.margin)
     };
     let found = nearest_with_margin(&start, &bounds, 10.0, margin).expect("found");
     assert!(found.found);
@@ -197,7 +203,7 @@ fn bad_maps_are_refused_by_name() {
         ("southwell:a:2:3", "the start `a` is not a number"),
     ] {
         let error = text.parse::<Axis>().unwrap_err();
-        assert!(error.contains(said), "{text}: {error}");
+        assert!(error.message.contains(said), "{text}: {error}");
     }
     let axis = |t: &str| t.parse::<Axis>().unwrap();
     for (x, y, field, said) in [

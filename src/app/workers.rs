@@ -23,8 +23,9 @@ pub fn worker_job(
     of: usize,
 ) -> Result<MapJob, String> {
     let model: ModelFile = serde_json::from_slice(model).map_err(|e| format!("model: {e}"))?;
-    let request = MapRequest::from_numbers(model, numbers)?;
-    Ok(MapJob::from_request(request, crate::ranges::MAX_MAP_CELLS)?.share(share, of))
+    let request = MapRequest::from_numbers(model, numbers).map_err(|e| e.to_string())?;
+    let job = MapJob::from_request(request, crate::ranges::MAX_MAP_CELLS);
+    Ok(job.map_err(|e| e.to_string())?.share(share, of))
 }
 
 #[cfg(not(target_arch = "wasm32"))]

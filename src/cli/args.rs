@@ -89,7 +89,9 @@ pub const MAX_COMPONENT_MODES: usize = 20;
 
 /// `--bending-modes`: N for every component, or N_f,N_F,N_R (fuselage, front, rear).
 pub fn parse_bending_modes(text: &str) -> Result<BendingModes, String> {
-    let modes: BendingModes = text.parse()?;
+    let modes: BendingModes = text
+        .parse()
+        .map_err(|e: tandem::model::FieldError| e.message)?;
     modes
         .validate(MAX_COMPONENT_MODES)
         .map_err(|e| e.to_string())?;

@@ -4,7 +4,7 @@
 use tandem::ranges::MAX_MAP_CELLS_CLI;
 use tandem::report::design::{detune_report, map_report};
 use tandem::solver::campbell::BandSpeeds;
-use tandem::solver::design::{Design, DesignParameter, Grid};
+use tandem::solver::design::{Design, DesignError, DesignParameter, Grid};
 use tandem::solver::detune::{Bound, nearest_with_margin};
 
 use super::args::{DetuneArgs, MapArgs};
@@ -50,7 +50,11 @@ pub fn map(args: &MapArgs) -> Result<String, CliError> {
 fn bound(text: &str, design: &Design) -> Result<Bound, CliError> {
     let bad = |message: String| CliError::flag("--vary", message);
     let mut fields = text.split(':');
-    let parameter: DesignParameter = fields.next().unwrap_or("").parse().map_err(bad)?;
+    let parameter: DesignParameter = fields
+        .next()
+        .unwrap_or("")
+        .parse()
+        .map_err(|e: tandem::model::FieldError| bad(e.message))?;
     let rest: Vec<&str> = fields.collect();
     let (low, high) = match rest[..] {
         [] => parameter.default_span(design.value(parameter)),
@@ -107,12 +111,11 @@ pub fn detune(args: &DetuneArgs) -> Result<String, CliError> {
     let start: Vec<f64> = bounds.iter().map(|b| design.value(b.parameter)).collect();
     let margin = |values: &[f64]| design.margin_with(&helicopter, &bounds, values, &settings);
     let detuned = nearest_with_margin(&start, &bounds, args.margin, margin).map_err(|e| {
-        let flag = if e.starts_with("margin") {
-            "--margin"
-        } else {
-            "--vary"
+        let flag = match &e {
+            DesignError::Field(field) if field.field == "margin" => "--margin",
+            _ => "--vary",
         };
-        CliError::flag(flag, e)
+        CliError::flag(flag, e.to_string())
     })?;
     let omega = parameters.rotor_speed;
     let band = (omega * (1.0 - settings.band), omega * (1.0 + settings.band));

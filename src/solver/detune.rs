@@ -8,17 +8,11 @@
 
 use argmin::core::{CostFunction, Error, Executor};
 use argmin::solver::neldermead::NelderMead;
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 
-use super::design::DesignParameter;
+pub use super::design::Bound;
+use super::design::DesignError;
 
-/// One varied parameter and its bounds.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub struct Bound {
-    pub parameter: DesignParameter,
-    pub low: f64,
-    pub high: f64,
-}
 
 /// What the search found.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -56,8 +50,8 @@ pub fn nearest_with_margin(
     start: &[f64],
     bounds: &[Bound],
     target: f64,
-    margin: impl FnMut(&[f64]) -> Result<f64, String>,
-) -> Result<Detuned, String> {
+    margin: impl FnMut(&[f64]) -> Result<f64, DesignError>,
+) -> Result<Detuned, DesignError> {
     check(start, bounds, target)?;
     let u0: Vec<f64> = start
         .iter()
@@ -89,20 +83,29 @@ pub fn nearest_with_margin(
 
 /// The search's input rules: as many values as bounds, increasing finite bounds, a target
 /// within (0, 100) %.
-fn check(start: &[f64], bounds: &[Bound], target: f64) -> Result<(), String> {
+fn check(start: &[f64], bounds: &[Bound], target: f64) -> Result<(), DesignError> {
     if bounds.is_empty() || start.len() != bounds.len() {
-        return Err("vary: at least one parameter, each with its bounds".into());
+        return Err(DesignError::field(
+            "vary",
+            "at least one parameter, each with its bounds",
+        ));
     }
     if !(target.is_finite() && target > 0.0 && target < 100.0) {
-        return Err(format!("margin: must be within (0, 100) %, got {target}"));
+        return Err(DesignError::field(
+            "margin",
+            format!("must be within (0, 100) %, got {target}"),
+        ));
     }
     for b in bounds {
         if !(b.low.is_finite() && b.high.is_finite() && b.low < b.high) {
-            return Err(format!(
-                "vary: {}'s bounds must be finite and increasing, got {} to {}",
-                b.parameter.name(),
-                b.low,
-                b.high
+            return Err(DesignError::field(
+                "vary",
+                format!(
+                    "{}'s bounds must be finite and increasing, got {} to {}",
+                    b.parameter.name(),
+                    b.low,
+                    b.high
+                ),
             ));
         }
     }
@@ -123,7 +126,7 @@ struct Search<'a, M> {
     path: Vec<Vec<f64>>,
 }
 
-impl<M: FnMut(&[f64]) -> Result<f64, String>> Search<'_, M> {
+impl<M: FnMut(&[f64]) -> Result<f64, DesignError>> Search<'_, M> {
     /// The parameters' values at u (clamped into the bounds).
     fn values(&self, u: &[f64]) -> Vec<f64> {
         u.iter()
@@ -133,7 +136,7 @@ impl<M: FnMut(&[f64]) -> Result<f64, String>> Search<'_, M> {
     }
 
     /// The margin at u, recorded.
-    fn evaluate(&mut self, u: &[f64]) -> Result<f64, String> {
+    fn evaluate(&mut self, u: &[f64]) -> Result<f64, DesignError> {
         let values = self.values(u);
         let margin = (self.margin)(&values)?;
         let distance = u
@@ -154,7 +157,7 @@ impl<M: FnMut(&[f64]) -> Result<f64, String>> Search<'_, M> {
     }
 
     /// Every point of a grid of `g` values per parameter over the bounds.
-    fn coarse_pass(&mut self, g: usize) -> Result<(), String> {
+    fn coarse_pass(&mut self, g: usize) -> Result<(), DesignError> {
         let d = self.bounds.len();
         let total = g.pow(u32::try_from(d).unwrap_or(u32::MAX));
         for index in 0..total {
@@ -173,7 +176,7 @@ impl<M: FnMut(&[f64]) -> Result<f64, String>> Search<'_, M> {
 
     /// Along the segment from today's design (clamped into the bounds) to the nearest feasible
     /// one: its first feasible point, by bisection.
-    fn bisect_towards_start(&mut self) -> Result<(), String> {
+    fn bisect_towards_start(&mut self) -> Result<(), DesignError> {
         let Some((feasible, _, _)) = self.best_feasible.clone() else {
             return Ok(());
         };
@@ -197,7 +200,7 @@ impl<M: FnMut(&[f64]) -> Result<f64, String>> Search<'_, M> {
 
     /// Nelder–Mead on the distance with a penalty for the missing margin, from the nearest
     /// feasible design so far, its simplex `step` wide.
-    fn nelder_mead(&mut self, step: f64) -> Result<(), String> {
+    fn nelder_mead(&mut self, step: f64) -> Result<(), DesignError> {
         let Some((from, _, _)) = self.best_feasible.clone() else {
             return Ok(());
         };
@@ -209,7 +212,7 @@ impl<M: FnMut(&[f64]) -> Result<f64, String>> Search<'_, M> {
         }
         let solver = NelderMead::new(simplex)
             .with_sd_tolerance(1e-9)
-            .map_err(|e| e.to_string())?;
+            .map_err(|e| DesignError::Search(e.to_string()))?;
         let problem = Penalized {
             search: std::cell::RefCell::new(self),
         };
@@ -218,7 +221,7 @@ impl<M: FnMut(&[f64]) -> Result<f64, String>> Search<'_, M> {
             .timer(false)
             .run()
             .map(|_| ())
-            .map_err(|e| e.to_string())
+            .map_err(|e| DesignError::Search(e.to_string()))
     }
 
     fn result(&self) -> Detuned {
@@ -243,7 +246,7 @@ struct Penalized<'s, 'a, M> {
     search: std::cell::RefCell<&'s mut Search<'a, M>>,
 }
 
-impl<M: FnMut(&[f64]) -> Result<f64, String>> CostFunction for Penalized<'_, '_, M> {
+impl<M: FnMut(&[f64]) -> Result<f64, DesignError>> CostFunction for Penalized<'_, '_, M> {
     type Param = Vec<f64>;
     type Output = f64;
 

@@ -195,7 +195,7 @@ fn assign(
     mac: &[[f64; CURVES]; CURVES],
     before: &[f64; CURVES],
     after: &[f64; CURVES],
-) -> Result<[usize; CURVES], String> {
+) -> Result<[usize; CURVES], &'static str> {
     if keeps_places(mac) && before.iter().chain(after).all(|f| f.is_finite()) {
         return Ok(std::array::from_fn(|i| i));
     }
@@ -215,10 +215,10 @@ pub(crate) fn assign_modes(
     mac: &[Vec<f64>],
     before: &[f64],
     after: &[f64],
-) -> Result<Vec<usize>, String> {
+) -> Result<Vec<usize>, &'static str> {
     let n = mac.len();
     if before.len() != n || after.len() != n || mac.iter().any(|row| row.len() != n) {
-        return Err("the modes before and after differ in number".into());
+        return Err("the modes before and after differ in number");
     }
     let cost: Vec<Vec<f64>> = (0..n)
         .map(|i| {
@@ -236,7 +236,7 @@ pub(crate) fn assign_modes(
         })
         .collect();
     if cost.iter().flatten().any(|c| !c.is_finite()) {
-        return Err("a mode's frequency or shape is not finite".into());
+        return Err("a mode's frequency or shape is not finite");
     }
     let cheapest: Vec<usize> = cost
         .iter()
@@ -260,7 +260,7 @@ pub(crate) fn assign_modes(
             .map(|c| (c * 1e12).round() as i64)
             .collect(),
     );
-    let weights = weights.map_err(|e| format!("the assignment's cost matrix: {e}"))?;
+    let weights = weights.map_err(|_| "the assignment's cost matrix is not square")?;
     let (_, columns) = kuhn_munkres_min(&weights);
     let mut used = vec![false; n];
     for &j in &columns {
@@ -268,13 +268,13 @@ pub(crate) fn assign_modes(
             .get_mut(j)
             .is_some_and(|seen| !std::mem::replace(seen, true));
         if !fresh {
-            return Err("the assignment is not one-to-one".into());
+            return Err("the assignment is not one-to-one");
         }
     }
     if columns.len() == n {
         Ok(columns)
     } else {
-        Err("the assignment is not one-to-one".into())
+        Err("the assignment is not one-to-one")
     }
 }
 

@@ -2,7 +2,7 @@
 //! freezes), or in web workers that each take a share of the cells and send them back as
 //! records ([`MapRequest`], [`MapJob::share`], [`encode_cell`], [`decode_cell`]).
 
-use super::{Axis, Cell, Design, DesignParameter, Grid, MapSettings};
+use super::{Axis, Cell, Design, DesignError, DesignParameter, Grid, MapSettings};
 use crate::model::ModelFile;
 use crate::solver::loads::{HubForce, HubForces, LoadCase};
 use crate::solver::response::{Method, ResponseSettings};
@@ -18,7 +18,7 @@ pub struct MapJob {
     order: Vec<usize>,
     next: usize,
     /// Each cell once computed (row-major, y outer); `Err` a design that does not solve.
-    pub cells: Vec<Option<Result<Cell, String>>>,
+    pub cells: Vec<Option<Result<Cell, DesignError>>>,
     /// How many of `cells` are there.
     filled: usize,
 }
@@ -57,7 +57,7 @@ impl MapJob {
 
     /// The job of `request` (its helicopter built from its model), refused with the field
     /// named as [`Grid::new`] and the model's reader do.
-    pub fn from_request(request: MapRequest, max_cells: usize) -> Result<Self, String> {
+    pub fn from_request(request: MapRequest, max_cells: usize) -> Result<Self, DesignError> {
         let MapRequest {
             model,
             parameters,
@@ -65,9 +65,9 @@ impl MapJob {
             y,
             settings,
         } = request;
-        let base = Helicopter::new(&model).map_err(|e| e.to_string())?;
+        let base = Helicopter::new(&model)?;
         let design = Design { model, parameters };
-        let grid = Grid::new(design, x, y, max_cells).map_err(|e| e.to_string())?;
+        let grid = Grid::new(design, x, y, max_cells)?;
         Ok(Self::new(grid, settings, base))
     }
 
@@ -92,7 +92,7 @@ impl MapJob {
     }
 
     /// Computes up to `count` more cells of its order, and returns them (index and cell).
-    pub fn advance(&mut self, count: usize) -> Vec<(usize, Result<Cell, String>)> {
+    pub fn advance(&mut self, count: usize) -> Vec<(usize, Result<Cell, DesignError>)> {
         let mut computed = Vec::with_capacity(count);
         for _ in 0..count {
             let Some(&index) = self.order.get(self.next) else {
@@ -110,7 +110,7 @@ impl MapJob {
 
     /// Cell `index` computed elsewhere (a worker); an index off the grid, or one already
     /// there, is left alone.
-    pub fn accept(&mut self, index: usize, cell: Result<Cell, String>) {
+    pub fn accept(&mut self, index: usize, cell: Result<Cell, DesignError>) {
         if let Some(slot) = self.cells.get_mut(index)
             && slot.is_none()
         {
@@ -197,12 +197,13 @@ impl MapRequest {
 
     /// The request of `model` and [`Self::numbers`]; refused if they are not such numbers
     /// (the values themselves are checked where the job is built and where a cell is solved).
-    pub fn from_numbers(model: ModelFile, numbers: &[f64]) -> Result<Self, String> {
+    pub fn from_numbers(model: ModelFile, numbers: &[f64]) -> Result<Self, DesignError> {
         let (Some(head), Some(harmonics)) =
             (numbers.get(..REQUEST_HEAD), numbers.get(REQUEST_HEAD..))
         else {
-            return Err(format!(
-                "a map request has {REQUEST_HEAD} numbers and the harmonics"
+            return Err(DesignError::field(
+                "request",
+                format!("a map request has {REQUEST_HEAD} numbers and the harmonics"),
             ));
         };
         let whole = |x: f64| (x.is_finite() && x >= 0.0 && x.fract() == 0.0).then_some(x as usize);
@@ -250,7 +251,7 @@ impl MapRequest {
                 model,
             })
         })();
-        parsed.ok_or_else(|| "a map request's numbers are not a map's".to_owned())
+        parsed.ok_or_else(|| DesignError::field("request", "its numbers are not a map's"))
     }
 }
 
@@ -258,7 +259,7 @@ impl MapRequest {
 pub const CELL_RECORD: usize = 5;
 
 /// Cell `index` as numbers (a design that does not solve: its margin NaN).
-pub fn encode_cell(index: usize, cell: &Result<Cell, String>) -> [f64; CELL_RECORD] {
+pub fn encode_cell(index: usize, cell: &Result<Cell, DesignError>) -> [f64; CELL_RECORD] {
     match cell {
         Ok(c) => [
             index as f64,
@@ -272,12 +273,12 @@ pub fn encode_cell(index: usize, cell: &Result<Cell, String>) -> [f64; CELL_RECO
 }
 
 /// A record back into its index and cell.
-pub fn decode_cell(record: &[f64]) -> Option<(usize, Result<Cell, String>)> {
+pub fn decode_cell(record: &[f64]) -> Option<(usize, Result<Cell, DesignError>)> {
     let &[index, margin, mode, harmonic, amplitude] = record else {
         return None;
     };
     let cell = if margin.is_nan() {
-        Err("this design does not solve".to_owned())
+        Err(DesignError::Unsolved)
     } else {
         Ok(Cell {
             margin,

@@ -14,8 +14,10 @@ use super::{Condition, Helicopter, Parameters, SolveError, elastic_frequencies, 
 use crate::model::{FieldError, ModelError, ModelFile};
 use crate::ranges::MAX_HARMONIC;
 
+mod error;
 mod job;
 
+pub use self::error::DesignError;
 pub use self::job::{CELL_RECORD, MapJob, MapRequest, decode_cell, encode_cell};
 
 /// A design parameter the map and the optimizer vary.
@@ -101,7 +103,7 @@ impl fmt::Display for DesignParameter {
 }
 
 impl FromStr for DesignParameter {
-    type Err = String;
+    type Err = FieldError;
 
     fn from_str(text: &str) -> Result<Self, Self::Err> {
         Self::ALL
@@ -110,12 +112,23 @@ impl FromStr for DesignParameter {
             .ok_or_else(|| {
                 let names: Vec<&str> = Self::ALL.iter().map(|p| p.name()).collect();
                 let quoted: String = text.chars().take(40).collect();
-                format!(
-                    "no design parameter `{quoted}`; one of {}",
-                    names.join(", ")
-                )
+                FieldError {
+                    field: "parameter".into(),
+                    message: format!(
+                        "no design parameter `{quoted}`; one of {}",
+                        names.join(", ")
+                    ),
+                }
             })
     }
+}
+
+/// One varied parameter and its bounds (the detuning's).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Bound {
+    pub parameter: DesignParameter,
+    pub low: f64,
+    pub high: f64,
 }
 
 /// A design: the model and the sliders' values.
@@ -399,21 +412,25 @@ impl Axis {
 }
 
 impl FromStr for Axis {
-    type Err = String;
+    type Err = FieldError;
 
     /// `NAME:FROM:TO:COUNT`, e.g. `fuselage-frequency:60:140:81`.
     fn from_str(text: &str) -> Result<Self, Self::Err> {
+        let bad = |message: String| FieldError {
+            field: "axis".into(),
+            message,
+        };
         let fields: Vec<&str> = text.split(':').collect();
         let [name, from, to, count] = fields[..] else {
-            return Err(format!(
+            return Err(bad(format!(
                 "expected NAME:FROM:TO:COUNT, got {} field(s)",
                 fields.len()
-            ));
+            )));
         };
         let number = |what: &str, field: &str| {
             field.parse::<f64>().map_err(|_| {
                 let quoted: String = field.chars().take(20).collect();
-                format!("the {what} `{quoted}` is not a number")
+                bad(format!("the {what} `{quoted}` is not a number"))
             })
         };
         Ok(Self {
@@ -422,7 +439,7 @@ impl FromStr for Axis {
             to: number("end", to)?,
             count: count.parse().map_err(|_| {
                 let quoted: String = count.chars().take(20).collect();
-                format!("the count `{quoted}` is not a whole number")
+                bad(format!("the count `{quoted}` is not a whole number"))
             })?,
         })
     }
@@ -495,7 +512,7 @@ impl Grid {
         base: &Helicopter,
         settings: &MapSettings,
         index: usize,
-    ) -> Result<Cell, String> {
+    ) -> Result<Cell, DesignError> {
         self.evaluate_with(&mut base.clone(), settings, index)
     }
 
@@ -508,7 +525,7 @@ impl Grid {
         scratch: &mut Helicopter,
         settings: &MapSettings,
         index: usize,
-    ) -> Result<Cell, String> {
+    ) -> Result<Cell, DesignError> {
         let (x, y) = self.point(index);
         let mut parameters = self.design.parameters;
         for (p, v) in [(self.x.parameter, x), (self.y.parameter, y)] {
@@ -520,14 +537,13 @@ impl Grid {
                 DesignParameter::EngineFrequency => scratch.engine.mount_frequency = v,
                 DesignParameter::EngineMass | DesignParameter::EnginePosition => {
                     let design = self.design(index);
-                    let helicopter = Helicopter::new(&design.model).map_err(|e| e.to_string())?;
-                    return evaluate(&helicopter, &design.parameters, settings)
-                        .map_err(|e| e.to_string());
+                    let helicopter = Helicopter::new(&design.model)?;
+                    return Ok(evaluate(&helicopter, &design.parameters, settings)?);
                 }
                 slider => parameters = with_slider(parameters, slider, v),
             }
         }
-        evaluate(scratch, &parameters, settings).map_err(|e| e.to_string())
+        Ok(evaluate(scratch, &parameters, settings)?)
     }
 
     /// Every cell, on every core (rayon; each thread patches its own copy of `base`).
@@ -536,7 +552,7 @@ impl Grid {
         &self,
         base: &Helicopter,
         settings: &MapSettings,
-    ) -> Result<Vec<Cell>, String> {
+    ) -> Result<Vec<Cell>, DesignError> {
         use rayon::prelude::*;
         (0..self.len())
             .into_par_iter()
@@ -554,17 +570,15 @@ impl Design {
     pub fn margin_with(
         &self,
         base: &Helicopter,
-        bounds: &[super::detune::Bound],
+        bounds: &[Bound],
         values: &[f64],
         settings: &MapSettings,
-    ) -> Result<f64, String> {
+    ) -> Result<f64, DesignError> {
         let varied = bounds
             .iter()
             .zip(values)
             .fold(self.clone(), |d, (b, v)| d.with(b.parameter, *v));
-        let helicopter = varied.helicopter(base).map_err(|e| e.to_string())?;
-        evaluate(&helicopter, &varied.parameters, settings)
-            .map(|cell| cell.margin)
-            .map_err(|e| e.to_string())
+        let helicopter = varied.helicopter(base)?;
+        Ok(evaluate(&helicopter, &varied.parameters, settings)?.margin)
     }
 }

@@ -125,12 +125,20 @@ impl std::fmt::Display for BendingModes {
 /// N for every component, or N_f,N_F,N_R (fuselage, front, rear; `,` or `/` between them),
 /// as [`BendingModes`]'s `Display` writes it; the counts are not range-checked here.
 impl std::str::FromStr for BendingModes {
-    type Err = String;
+    type Err = crate::model::FieldError;
 
-    fn from_str(text: &str) -> Result<Self, String> {
+    fn from_str(text: &str) -> Result<Self, Self::Err> {
+        let bad = |message: String| crate::model::FieldError {
+            field: "bending_modes".into(),
+            message,
+        };
         let counts = text
             .split([',', '/'])
-            .map(|n| n.trim().parse::<usize>().map_err(|e| format!("{n:?}: {e}")))
+            .map(|n| {
+                n.trim()
+                    .parse::<usize>()
+                    .map_err(|e| bad(format!("{n:?}: {e}")))
+            })
             .collect::<Result<Vec<_>, _>>()?;
         match counts.as_slice() {
             [n] => Ok(Self::all(*n)),
@@ -139,7 +147,9 @@ impl std::str::FromStr for BendingModes {
                 front: *front,
                 rear: *rear,
             }),
-            _ => Err("one count (every component) or three (fuselage,front,rear)".into()),
+            _ => Err(bad(
+                "one count (every component) or three (fuselage,front,rear)".into(),
+            )),
         }
     }
 }
