@@ -1,4 +1,8 @@
-//! The shipped models, embedded so that the CLI and the web app need no files.
+//! The shipped models, embedded so that the CLI and the web app need no files, and the one
+//! loader of them ([`named`], [`Preset::model`], [`Preset::helicopter`]).
+
+use crate::model::{ModelError, ModelFile};
+use crate::solver::Helicopter;
 
 /// A preset: its name (as on the command line) and its TOML text.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -32,4 +36,53 @@ pub const STRUCTURE_EXAMPLE: &str = include_str!("../assets/examples/tn3849-stru
 /// Looks a preset up by name.
 pub fn find(name: &str) -> Option<Preset> {
     ALL.into_iter().find(|p| p.name == name)
+}
+
+/// Why a preset could not be used: no preset of that name, or its model does not read (a
+/// defect of the build, never of the user's input, but said rather than hidden).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum PresetError {
+    Unknown(String),
+    Model {
+        name: &'static str,
+        error: ModelError,
+    },
+}
+
+impl std::fmt::Display for PresetError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Self::Unknown(name) => {
+                let quoted: String = name.chars().take(40).collect();
+                write!(f, "preset: no preset named {quoted:?}")
+            }
+            Self::Model { name, error } => write!(f, "preset {name}: {error}"),
+        }
+    }
+}
+
+impl std::error::Error for PresetError {}
+
+impl Preset {
+    /// Its model, read from its TOML.
+    pub fn model(&self) -> Result<ModelFile, PresetError> {
+        ModelFile::from_toml(self.toml).map_err(|error| self.failed(error))
+    }
+
+    /// Its helicopter, the model assembled.
+    pub fn helicopter(&self) -> Result<Helicopter, PresetError> {
+        Helicopter::new(&self.model()?).map_err(|error| self.failed(error))
+    }
+
+    fn failed(&self, error: ModelError) -> PresetError {
+        PresetError::Model {
+            name: self.name,
+            error,
+        }
+    }
+}
+
+/// The preset named `name`, or why not.
+pub fn named(name: &str) -> Result<Preset, PresetError> {
+    find(name).ok_or_else(|| PresetError::Unknown(name.to_owned()))
 }

@@ -513,3 +513,15 @@ fn parse_errors_quote_a_short_excerpt_of_the_line() {
         assert!(message.contains(needle), "{what}: {message}");
     }
 }
+
+/// The one preset loader: every shipped preset loads, and an unknown name is said, not
+/// swallowed.
+#[test]
+fn every_preset_loads_and_an_unknown_one_is_named() {
+    for preset in presets::ALL {
+        let helicopter = preset.helicopter().expect(preset.name);
+        assert_eq!(helicopter.model, preset.model().expect(preset.name));
+    }
+    let error = presets::named("tn3850").unwrap_err();
+    assert_eq!(error.to_string(), "preset: no preset named \"tn3850\"");
+}

@@ -4,7 +4,6 @@
 
 use super::view::{Action, Export};
 use super::{TandemApp, lesson, platform, session};
-use crate::model::ModelFile;
 use crate::presets;
 use crate::units::Units;
 
@@ -135,10 +134,7 @@ impl TandemApp {
 
     /// Back to the preset's own model.
     fn revert_model(&mut self) {
-        match presets::find(&self.state.preset)
-            .ok_or_else(|| format!("no preset named {:?}", self.state.preset))
-            .and_then(|p| ModelFile::from_toml(p.toml).map_err(|e| e.to_string()))
-        {
+        match presets::named(&self.state.preset).and_then(|p| p.model()) {
             Ok(model) => self.state.model = model,
             Err(message) => self.shell.notices.push(format!("Not reverted: {message}")),
         }
@@ -195,7 +191,7 @@ impl TandemApp {
         if let Some(lesson) = &self.shell.lesson
             && lesson.may_show_answer()
         {
-            let preset = super::teaching::lesson_helicopter(lesson);
+            let preset = super::teaching::lesson_helicopter(lesson).ok();
             let helicopter = preset.as_ref().unwrap_or(&self.document.helicopter);
             let checks = lesson::check_step(lesson, helicopter);
             if let Some(lesson) = &mut self.shell.lesson {

@@ -17,8 +17,7 @@ pub(super) struct Document {
 
 pub(super) fn load_preset(index: usize) -> Result<(presets::Preset, Helicopter), String> {
     let preset = presets::ALL.get(index).copied().ok_or("no such preset")?;
-    let helicopter =
-        Helicopter::from_toml(preset.toml).map_err(|e| format!("preset {}: {e}", preset.name))?;
+    let helicopter = preset.helicopter().map_err(|e| e.to_string())?;
     Ok((preset, helicopter))
 }
 

@@ -169,7 +169,7 @@ struct Link {
 
 /// The preset's own model, if the preset exists and parses.
 fn preset_model(name: &str) -> Option<ModelFile> {
-    ModelFile::from_toml(presets::find(name)?.toml).ok()
+    presets::named(name).and_then(|p| p.model()).ok()
 }
 
 /// The URL fragment (without `#`) that reopens this view: slider values, load case, method,
@@ -266,11 +266,10 @@ pub fn from_fragment(fragment: &str) -> Result<Restored, String> {
         )));
     }
     let link: Link = serde_urlencoded::from_str(fragment).map_err(|e| fail(e.to_string()))?;
-    let preset = presets::find(&link.preset)
-        .ok_or_else(|| fail(format!("preset: no preset named {:?}", link.preset)))?;
+    let preset = presets::named(&link.preset).map_err(|e| fail(e.to_string()))?;
     let mut model = match &link.model {
         Some(text) => decode_model(text).map_err(fail)?,
-        None => ModelFile::from_toml(preset.toml).map_err(|e| fail(e.to_string()))?,
+        None => preset.model().map_err(|e| fail(e.to_string()))?,
     };
     if let Some(text) = &link.ab {
         let absorbers: Result<Vec<Absorber>, String> =

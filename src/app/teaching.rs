@@ -85,9 +85,11 @@ impl TandemApp {
     /// bear out is said (an imported lesson is never silently accepted).
     fn open_checked(&mut self, lesson: lesson::LessonState) {
         let title = crate::lessons::quote(&lesson.lesson.title);
-        let problems = lesson_helicopter(&lesson)
-            .map(|h| crate::lessons::problems(&lesson.lesson, &h, 3))
-            .unwrap_or_default();
+        // A lesson whose model does not load is not said to hold: its preset's error is said.
+        let problems = match lesson_helicopter(&lesson) {
+            Ok(h) => crate::lessons::problems(&lesson.lesson, &h, 3),
+            Err(e) => vec![e.to_string()],
+        };
         if lesson.source.is_some() || !problems.is_empty() {
             self.shell.notices.push(if problems.is_empty() {
                 format!(
@@ -108,7 +110,8 @@ impl TandemApp {
     /// the step rendered on the preset (its own absorber, if any, comes from its settings) with
     /// the verdict on an answer given before.
     pub(super) fn enter_lesson(&mut self, mut lesson: lesson::LessonState) {
-        let preset = lesson_helicopter(&lesson);
+        // A preset that does not load was said when the lesson opened (`open_checked`).
+        let preset = lesson_helicopter(&lesson).ok();
         let attempt = self
             .views
             .lessons
@@ -239,10 +242,11 @@ impl TandemApp {
     }
 }
 
-/// The model a lesson is about: its preset's (none if the preset is unknown or does not load).
-pub(super) fn lesson_helicopter(lesson: &lesson::LessonState) -> Option<Helicopter> {
-    let preset = presets::find(&lesson.lesson.preset)?;
-    Helicopter::from_toml(preset.toml).ok()
+/// The model a lesson is about: its preset's, or why it does not load.
+pub(super) fn lesson_helicopter(
+    lesson: &lesson::LessonState,
+) -> Result<Helicopter, presets::PresetError> {
+    presets::named(&lesson.lesson.preset).and_then(|p| p.helicopter())
 }
 
 /// Keys, the lessons, the projector view and the theme.

@@ -115,8 +115,10 @@ impl Recorded {
     pub fn of(state: &AppState, analysis: &Analysis) -> Self {
         let p = &state.parameters;
         let rotor = &state.model.rotor;
-        let preset_blades = crate::presets::find(&state.preset)
-            .and_then(|preset| crate::model::ModelFile::from_toml(preset.toml).ok())
+        // Only to tell the preset's blades from the user's: a preset that does not read has none.
+        let preset_blades = crate::presets::named(&state.preset)
+            .and_then(|preset| preset.model())
+            .ok()
             .map(|model| model.rotor.front.blades);
         let blades = (rotor.front.blades == rotor.rear.blades
             && Some(rotor.front.blades) != preset_blades)
@@ -637,10 +639,9 @@ fn read_draft(ctx: &egui::Context, draft: &Draft) -> Reading {
 fn check_draft(text: String) -> Reading {
     use crate::lessons::{Expect, Lesson, check, problems};
     let read = Lesson::from_toml(&text).and_then(|lesson| {
-        let preset = crate::presets::find(&lesson.preset)
-            .ok_or_else(|| format!("preset: no preset named {}", lesson.preset))?;
-        let helicopter =
-            crate::solver::Helicopter::from_toml(preset.toml).map_err(|e| e.to_string())?;
+        let helicopter = crate::presets::named(&lesson.preset)
+            .and_then(|preset| preset.helicopter())
+            .map_err(|e| e.to_string())?;
         Ok((lesson, helicopter))
     });
     let (lesson, helicopter) = match read {
