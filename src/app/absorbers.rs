@@ -226,8 +226,12 @@ fn stroke_ui(ui: &mut Ui, inputs: Inputs<'_>, k: usize) {
         &analysis.settings.response,
         w,
     );
-    let Ok(motion) = motion else {
-        return;
+    let motion = match motion {
+        Ok(motion) => motion,
+        Err(e) => {
+            ui.label(RichText::new(format!("stroke not computed: {e}")).weak());
+            return;
+        }
     };
     let Some(stroke) = motion.coordinates.get(motion.layout.absorber(k)) else {
         return;

@@ -529,10 +529,20 @@ impl TandemApp {
         }
         let files: Vec<platform::Picked> = self.io.inbox.borrow_mut().drain(..).collect();
         for file in files {
+            let bytes = match file.bytes {
+                Ok(bytes) => bytes,
+                Err(why) => {
+                    let name = crate::lessons::quote(&file.name);
+                    self.shell
+                        .notices
+                        .push(format!("Not imported: {name} could not be read ({why})"));
+                    continue;
+                }
+            };
             // A lesson (its steps) opens as one; anything else is a model.
-            match std::str::from_utf8(&file.bytes) {
+            match std::str::from_utf8(&bytes) {
                 Ok(text) if lesson::is_lesson(text) => self.import_lesson(&file.name, text),
-                _ => self.import_model(&file.name, &file.bytes),
+                _ => self.import_model(&file.name, &bytes),
             }
         }
     }

@@ -15,7 +15,8 @@ pub const PAGE_ELEMENTS: [&str; 3] = ["readout", "notice", "layout"];
 #[derive(Debug, Clone)]
 pub struct Picked {
     pub name: String,
-    pub bytes: Vec<u8>,
+    /// Its contents, or why they could not be read.
+    pub bytes: Result<Vec<u8>, String>,
 }
 
 /// Files picked asynchronously (the browser's picker answers after the frame that asked).
@@ -75,7 +76,10 @@ mod imp {
             || path.display().to_string(),
             |n| n.to_string_lossy().into_owned(),
         );
-        inbox.borrow_mut().push(Picked { name, bytes });
+        inbox.borrow_mut().push(Picked {
+            name,
+            bytes: Ok(bytes),
+        });
         Ok(())
     }
 
@@ -97,7 +101,10 @@ mod imp {
             ));
         }
         let bytes = file.bytes().map_err(|e| format!("{name}: {e}"))?;
-        inbox.borrow_mut().push(Picked { name, bytes });
+        inbox.borrow_mut().push(Picked {
+            name,
+            bytes: Ok(bytes),
+        });
         Ok(())
     }
 
@@ -172,7 +179,7 @@ mod imp {
             let bytes = file.read().await;
             inbox.borrow_mut().push(Picked {
                 name: file.file_name(),
-                bytes,
+                bytes: Ok(bytes),
             });
             ctx.request_repaint();
         });
@@ -189,8 +196,8 @@ mod imp {
         let ctx = ctx.clone();
         wasm_bindgen_futures::spawn_local(async move {
             let name = file.path().display().to_string();
-            // A file that cannot be read arrives empty, and its import says it is not a model.
-            let bytes = file.bytes_async().await.unwrap_or_default();
+            // A file that cannot be read says so when it arrives.
+            let bytes = file.bytes_async().await;
             inbox.borrow_mut().push(Picked { name, bytes });
             ctx.request_repaint();
         });

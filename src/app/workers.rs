@@ -36,8 +36,8 @@ mod imp {
     pub struct MapWorkers(());
 
     impl MapWorkers {
-        pub fn start(_ctx: &egui::Context) -> Option<Self> {
-            None
+        pub fn start(_ctx: &egui::Context) -> Result<Self, String> {
+            Err("the desktop computes the map in its frames".into())
         }
 
         pub fn submit(&self, _request: &MapRequest) -> bool {
@@ -101,12 +101,12 @@ mod imp {
 
     impl MapWorkers {
         /// One worker per core but one (at least one, at most four), each sent the compiled
-        /// module; `None` if the page cannot start them. The page's own thread keeps a core:
+        /// module; why not if the page cannot start them. The page's own thread keeps a core:
         /// it draws the frame that asked for the map while the workers compute, and where
         /// frames are drawn in software (a headless browser) a worker on every core doubled
         /// that frame's ~200 ms and the map came later, not sooner.
-        pub fn start(ctx: &egui::Context) -> Option<Self> {
-            let window = web_sys::window()?;
+        pub fn start(ctx: &egui::Context) -> Result<Self, String> {
+            let window = web_sys::window().ok_or("no window")?;
             let cores = window.navigator().hardware_concurrency() as usize;
             let count = cores.saturating_sub(1).clamp(1, MAX_WORKERS);
             let inbox = Rc::new(RefCell::new(Inbox::default()));
@@ -142,13 +142,16 @@ mod imp {
             let module = message(&[("module", wasm_bindgen::module())]);
             let mut workers = Vec::with_capacity(count);
             for _ in 0..count {
-                let worker = web_sys::Worker::new_with_options(SCRIPT, &options).ok()?;
+                let worker = web_sys::Worker::new_with_options(SCRIPT, &options)
+                    .map_err(|e| format!("a map worker did not start: {e:?}"))?;
                 worker.set_onmessage(Some(on_message.as_ref().unchecked_ref()));
                 worker.set_onerror(Some(on_error.as_ref().unchecked_ref()));
-                worker.post_message(&module).ok()?;
+                worker
+                    .post_message(&module)
+                    .map_err(|e| format!("a map worker was not sent the module: {e:?}"))?;
                 workers.push(worker);
             }
-            Some(Self {
+            Ok(Self {
                 workers,
                 inbox,
                 _on_message: on_message,
@@ -205,10 +208,17 @@ thread_local! {
 }
 
 /// The page's workers, started at the first call (the web entry calls it after the first
-/// frame, so that they are ready when a map is asked for).
+/// frame, so that they are ready when a map is asked for). Workers that cannot start say why
+/// in the browser's console, once; the maps are then computed in the frames.
 pub fn shared(ctx: &egui::Context) -> Option<std::rc::Rc<MapWorkers>> {
     SHARED.with(|s| {
-        s.get_or_init(|| MapWorkers::start(ctx).map(std::rc::Rc::new))
-            .clone()
+        s.get_or_init(|| match MapWorkers::start(ctx) {
+            Ok(workers) => Some(std::rc::Rc::new(workers)),
+            Err(why) => {
+                super::platform::log(&format!("Tandem computes maps in its frames: {why}"));
+                None
+            }
+        })
+        .clone()
     })
 }

@@ -13,7 +13,6 @@ use serde::Serialize;
 pub use super::design::Bound;
 use super::design::DesignError;
 
-
 /// What the search found.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Detuned {
