@@ -110,84 +110,21 @@ fn typed_numbers_are_found_and_names_are_not() {
     }
 }
 
-/// The statements the lessons once made, each as a claim of its kind: every one is false in
-/// the model (issue 29), so a lesson that said them again would fail `every_claim…` above.
+/// The statements the lessons once made, each a claim of its kind
+/// (`tests/old-statements.lesson.toml`): every one is false in the model (issue 29), so a
+/// lesson that said them again would fail `every_claim…` above.
 #[test]
 fn the_lessons_old_statements_are_false() {
     let helicopter = Helicopter::from_toml(presets::TN3849.toml).expect("preset");
-    let at30 = r#"omega = 30.0, method = "paper""#;
-    for (said, set, claim) in [
-        (
-            "tn3849 step 5: the antisymmetric modes do not move with ω_f1 (mode 6 is one)",
-            at30,
-            r#"{ claim = "within", a = { quantity = "frequency", mode = 6, at = { fuselage_frequency = 60.0 } }, b = { quantity = "frequency", mode = 6, at = { fuselage_frequency = 120.0 } }, percent = 0.1 }"#,
-        ),
-        (
-            "tn3849 step 5: in the antisymmetric modes the fuselage hardly bends (mode 6)",
-            at30,
-            r#"{ claim = "less", a = { quantity = "share", mode = 6, coordinate = "b1" }, b = { quantity = "value", value = 0.01 } }"#,
-        ),
-        (
-            "tn3849 step 8: case III is more than 4 times case IV at 90 rad/s, in the full method",
-            r#"omega = 30.0, method = "full""#,
-            r#"{ claim = "greater", a = { quantity = "ratio", a = { quantity = "response", case = "III", frequency = 90.0 }, b = { quantity = "response", case = "IV", frequency = 90.0 } }, b = { quantity = "value", value = 4.0 } }"#,
-        ),
-        (
-            "one-shaker step 3: in case III, mode 1 shows, in the full method",
-            r#"omega = 30.0, method = "full""#,
-            r#"{ claim = "greater", a = { quantity = "response", case = "III", frequency = 30.33 }, b = { quantity = "response", case = "III", frequency = 31.49 } }"#,
-        ),
-        (
-            "one-shaker step 1: a force at a hub does almost no work on mode 4",
-            at30,
-            r#"{ claim = "less", a = { quantity = "ratio", a = { quantity = "participation", mode = 4, hub = "front" }, b = { quantity = "participation", mode = 2, hub = "front" } }, b = { quantity = "value", value = 0.1 } }"#,
-        ),
-        (
-            "one-shaker step 1: mode 4 shows no peak at any damping (none at g = 0.05)",
-            at30,
-            r#"{ claim = "peak", case = "I", between = [76.0, 86.0], present = false, at = { structural_damping = 0.05 } }"#,
-        ),
-        (
-            "one-shaker step 2: the peaks of modes 1 and 2 merge (mode 1 barely driven at the front hub)",
-            at30,
-            r#"{ claim = "greater", a = { quantity = "participation", mode = 1, hub = "front" }, b = { quantity = "ratio", a = { quantity = "participation", mode = 2, hub = "front" }, b = { quantity = "value", value = 4.0 } } }"#,
-        ),
-        (
-            "blade-count step 2: each blade adds mass, so the modes move (down, mode 5 too)",
-            r#"omega = 30.0, blades = 4"#,
-            r#"{ claim = "falls", quantity = { quantity = "frequency", mode = 5 }, from = { blades = 3 }, to = { blades = 4 } }"#,
-        ),
-        (
-            "blade-count step 3: 4P lies 24 % above mode 5 (the percentage measured from 4P)",
-            r#"omega = 30.0, blades = 2"#,
-            r#"{ claim = "within", a = { quantity = "percent_apart", a = { quantity = "frequency", mode = 5 }, b = { quantity = "harmonic", n = 4.0 } }, b = { quantity = "percent_apart", a = { quantity = "harmonic", n = 4.0 }, b = { quantity = "frequency", mode = 5 } }, percent = 0.5 }"#,
-        ),
-        (
-            "fixing step 2: every rad/s of margin costs more stiffness (the slope falls)",
-            r#"omega = 30.0, method = "full""#,
-            r#"{ claim = "falls", quantity = { quantity = "slope", of = { quantity = "frequency", mode = 5 }, vary = "fuselage_frequency" }, from = { fuselage_frequency = 89.2 }, to = { fuselage_frequency = 110.0 } }"#,
-        ),
-        (
-            "fixing step 4: mode 6 meets 3P at Ω = 34",
-            r#"omega = 30.0, method = "full", absorber = { s_over_l = 0.0, mass = 0.28, frequency = 90.0, damping_ratio = 0.0 }"#,
-            r#"{ claim = "within", a = { quantity = "crossing", mode = 6, n = 3.0, from = 31.0, to = 40.0 }, b = { quantity = "value", value = 34.0 }, percent = 0.5 }"#,
-        ),
-        (
-            "fixing step 5: the damped absorber lowers both peaks (the lower one rises)",
-            r#"omega = 30.0, method = "full", absorber = { s_over_l = 0.0, mass = 0.28, frequency = 90.0, damping_ratio = 0.1 }"#,
-            r#"{ claim = "greater", a = { quantity = "peak_response", case = "III", from = 80.0, to = 89.0, at = { absorber = { s_over_l = 0.0, mass = 0.28, frequency = 90.0, damping_ratio = 0.0 } } }, b = { quantity = "peak_response", case = "III", from = 80.0, to = 89.0 } }"#,
-        ),
-    ] {
-        let lesson = format!(
-            "name = \"old\"\ntitle = \"old\"\npreset = \"tn3849\"\n[[step]]\ntitle = \"t\"\n\
-             text = \"t\"\nlook = \"t\"\nquestion = \"t\"\nanswer = \"t\"\n\
-             set = {{ {set} }}\nclaims = [{claim}]\n"
-        );
-        let lesson = Lesson::from_toml(&lesson).unwrap_or_else(|e| panic!("{said}: {e}"));
-        let step = &lesson.steps[0];
-        let checked = check(&helicopter, &step.set, &step.claims[0])
-            .unwrap_or_else(|e| panic!("{said}: {e}"));
-        assert!(!checked.holds, "{said}: holds ({})", checked.detail);
+    let lesson = Lesson::from_toml(include_str!("old-statements.lesson.toml")).expect("reads");
+    assert!(lesson.steps.len() >= 8, "{} statements", lesson.steps.len());
+    for step in &lesson.steps {
+        let [claim] = &step.claims[..] else {
+            panic!("{}: one claim each", step.title)
+        };
+        let checked =
+            check(&helicopter, &step.set, claim).unwrap_or_else(|e| panic!("{}: {e}", step.title));
+        assert!(!checked.holds, "{}: holds ({})", step.title, checked.detail);
     }
 }
 
