@@ -5,21 +5,23 @@
 //! (`tests/lessons.rs` checks every shipped step).
 
 mod forms;
+mod parts;
 mod quantity;
 mod render;
+mod settings;
 
 use std::collections::BTreeMap;
 
-use serde::{Deserialize, Serialize};
+use serde::Deserialize;
 
-use crate::model::Absorber;
-use crate::solver::response::{HubForces, LoadCase, Method};
-use crate::solver::{Coordinate, Helicopter, Parameters, Symmetry};
+use crate::solver::response::{HubForces, LoadCase};
+use crate::solver::{Coordinate, Helicopter, Symmetry};
 
 pub use self::quantity::{check, value_of};
 pub use self::render::{
     Answer, Expected, Rendered, Verdict, judge, quote, render, render_step, typed_numbers,
 };
+pub use self::settings::{Hub, Look, Settings, Slider};
 
 /// A lesson as written.
 #[derive(Debug, Clone, PartialEq, Deserialize)]
@@ -68,114 +70,6 @@ pub struct Step {
     /// What the model must show for the text to be true.
     #[serde(default)]
     pub claims: Vec<Claim>,
-}
-
-/// Slider values and view a step sets; what it leaves out keeps the preset's value.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct Settings {
-    /// Rotor speed Ω, rad/s.
-    pub omega: Option<f64>,
-    /// Fuselage bending frequency ω_f1, rad/s.
-    pub fuselage_frequency: Option<f64>,
-    /// Southwell coefficient K of both rotors.
-    pub southwell: Option<f64>,
-    /// Structural damping g (left out: the preset's).
-    pub structural_damping: Option<f64>,
-    /// Load case of the response.
-    pub case: Option<LoadCase>,
-    /// Case V's hub forces.
-    pub hub_forces: Option<HubForces>,
-    /// The mode to show, by number.
-    pub mode: Option<usize>,
-    /// Show the forced motion at this forcing frequency, rad/s.
-    pub forcing_frequency: Option<f64>,
-    /// The response's method (left out: as it was; the claims' default, the paper's).
-    pub method: Option<Method>,
-    /// A tuned absorber on the fuselage (PHYSICS.md §21); left out, the model has none.
-    pub absorber: Option<Absorber>,
-    /// Blades on each rotor (p = q; each blade with the preset's mass and bending); left
-    /// out, the preset's.
-    pub blades: Option<u32>,
-    /// A claim's quantity without the step's absorber (`at = { no_absorber = true }`).
-    #[serde(default)]
-    pub no_absorber: bool,
-}
-
-/// A panel a step points at.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum Look {
-    Controls,
-    Campbell,
-    ModeShape,
-    Response,
-    /// Figs. 4–6 and the blade-passage trend.
-    Trends,
-}
-
-impl Settings {
-    /// The parameters of these settings, the others from `base`.
-    pub fn parameters(&self, base: Parameters) -> Parameters {
-        let mut p = base;
-        if let Some(omega) = self.omega {
-            p = p.with_rotor_speed(omega);
-        }
-        if let Some(w) = self.fuselage_frequency {
-            p = p.with_fuselage_bending_frequency(w);
-        }
-        if let Some(k) = self.southwell {
-            p = p.with_southwell(k);
-        }
-        if let Some(g) = self.structural_damping {
-            p.structural_damping = g;
-        }
-        p
-    }
-
-    /// These settings with `base`'s where these leave them out.
-    fn or(self, base: &Self) -> Self {
-        // `no_absorber` holds through a merge unless these settings name an absorber.
-        let no_absorber = self.no_absorber || (base.no_absorber && self.absorber.is_none());
-        Self {
-            omega: self.omega.or(base.omega),
-            fuselage_frequency: self.fuselage_frequency.or(base.fuselage_frequency),
-            southwell: self.southwell.or(base.southwell),
-            structural_damping: self.structural_damping.or(base.structural_damping),
-            case: self.case.or(base.case),
-            hub_forces: self.hub_forces.or(base.hub_forces),
-            mode: self.mode.or(base.mode),
-            forcing_frequency: self.forcing_frequency.or(base.forcing_frequency),
-            method: self.method.or(base.method),
-            blades: self.blades.or(base.blades),
-            absorber: if no_absorber {
-                None
-            } else {
-                self.absorber.or(base.absorber)
-            },
-            no_absorber,
-        }
-    }
-
-    /// The value these settings (over `base`'s) give the slider `vary`.
-    fn slider(&self, base: Parameters, vary: Slider) -> f64 {
-        let p = self.parameters(base);
-        match vary {
-            Slider::Omega => p.rotor_speed,
-            Slider::FuselageFrequency => p.fuselage_bending_frequency,
-            Slider::Southwell => p.southwell_front,
-        }
-    }
-
-    /// These settings with the slider `vary` at `value`.
-    fn with_slider(mut self, vary: Slider, value: f64) -> Self {
-        match vary {
-            Slider::Omega => self.omega = Some(value),
-            Slider::FuselageFrequency => self.fuselage_frequency = Some(value),
-            Slider::Southwell => self.southwell = Some(value),
-        }
-        self
-    }
 }
 
 /// A number the model gives, at the step's settings changed by `at`.
@@ -324,154 +218,6 @@ pub enum Quantity {
     Named { name: String },
 }
 
-/// A hub, where a participation is taken.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum Hub {
-    Front,
-    Rear,
-}
-
-/// A quantity's own `at`, by reference or by mutable reference as the quantity is given
-/// (one list of the kinds that take one, for [`Quantity::at`] and its shift).
-macro_rules! own_at {
-    ($quantity:expr) => {
-        match $quantity {
-            Quantity::Frequency { at, .. }
-            | Quantity::ThreeMode { at, .. }
-            | Quantity::Harmonic { at, .. }
-            | Quantity::UncoupledFuselage { at }
-            | Quantity::UncoupledBlade { at }
-            | Quantity::Response { at, .. }
-            | Quantity::Stroke { at, .. }
-            | Quantity::Crossing { at, .. }
-            | Quantity::Southwell { at }
-            | Quantity::Share { at, .. }
-            | Quantity::Participation { at, .. }
-            | Quantity::RotorSpeed { at }
-            | Quantity::AbsorberMass { at }
-            | Quantity::AbsorberTuning { at }
-            | Quantity::AbsorberDamping { at }
-            | Quantity::AbsorberMassShare { at }
-            | Quantity::StructuralDamping { at }
-            | Quantity::PeakResponse { at, .. } => Some(at),
-            Quantity::Value { .. }
-            | Quantity::UncoupledEngine
-            | Quantity::Ratio { .. }
-            | Quantity::PercentApart { .. }
-            | Quantity::PercentFrom { .. }
-            | Quantity::Slope { .. }
-            | Quantity::Named { .. } => None,
-        }
-    };
-}
-
-impl Quantity {
-    /// The quantity's own changes to the step's settings, if it takes any.
-    pub fn at(&self) -> Option<&Settings> {
-        own_at!(self)
-    }
-
-    /// The quantity with `extra` over its own settings (and over those of each part of a
-    /// ratio, percentage or slope): the same quantity in another state.
-    #[must_use]
-    pub fn shifted(&self, extra: &Settings) -> Self {
-        let mut q = self.clone();
-        q.shift(extra);
-        q
-    }
-
-    fn shift(&mut self, extra: &Settings) {
-        match self {
-            Self::Ratio { a, b } | Self::PercentApart { a, b } => {
-                a.shift(extra);
-                b.shift(extra);
-            }
-            Self::PercentFrom { a, reference } => {
-                a.shift(extra);
-                reference.shift(extra);
-            }
-            Self::Slope { of, .. } => of.shift(extra),
-            other => {
-                if let Some(at) = own_at!(other) {
-                    *at = extra.or(at);
-                }
-            }
-        }
-    }
-
-    /// Each part of the quantity (itself first), for a search through it.
-    fn parts(&self) -> Vec<&Self> {
-        let mut all = vec![self];
-        match self {
-            Self::Ratio { a, b } | Self::PercentApart { a, b } => {
-                all.extend(a.parts());
-                all.extend(b.parts());
-            }
-            Self::PercentFrom { a, reference } => {
-                all.extend(a.parts());
-                all.extend(reference.parts());
-            }
-            Self::Slope { of, .. } => all.extend(of.parts()),
-            _ => {}
-        }
-        all
-    }
-
-    /// `Named` parts replaced by the step's values of those names.
-    fn resolve(&mut self, values: &BTreeMap<String, Quantity>) -> Result<(), String> {
-        match self {
-            Self::Named { name } => {
-                let value = values
-                    .get(name.as_str())
-                    .ok_or_else(|| format!("no value named {}", quote(name)))?;
-                if value
-                    .parts()
-                    .iter()
-                    .any(|q| matches!(q, Self::Named { .. }))
-                {
-                    return Err(format!("the value {} names another", quote(name)));
-                }
-                *self = value.clone();
-                Ok(())
-            }
-            Self::Ratio { a, b } | Self::PercentApart { a, b } => {
-                a.resolve(values)?;
-                b.resolve(values)
-            }
-            Self::PercentFrom { a, reference } => {
-                a.resolve(values)?;
-                reference.resolve(values)
-            }
-            Self::Slope { of, .. } => of.resolve(values),
-            _ => Ok(()),
-        }
-    }
-
-    /// Whether the number depends on the response's method (paper or full).
-    pub fn depends_on_method(&self) -> bool {
-        self.parts().iter().any(|q| {
-            matches!(
-                q,
-                Self::Response { .. } | Self::Stroke { .. } | Self::PeakResponse { .. }
-            )
-        })
-    }
-}
-
-/// A slider a crossing varies.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Deserialize, Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum Slider {
-    /// Rotor speed Ω.
-    #[default]
-    Omega,
-    /// Fuselage bending frequency ω_f1.
-    FuselageFrequency,
-    /// Southwell coefficient K.
-    Southwell,
-}
-
 /// The rule a student's answer is judged by.
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(try_from = "forms::ExpectForm")]
@@ -560,75 +306,6 @@ pub enum Claim {
         #[serde(default)]
         at: Settings,
     },
-}
-
-impl Claim {
-    /// The quantities the claim compares (none for a mode's shape, symmetry or a peak).
-    fn quantities_mut(&mut self) -> Vec<&mut Quantity> {
-        match self {
-            Self::Within { a, b, .. }
-            | Self::Differs { a, b, .. }
-            | Self::Greater { a, b }
-            | Self::Less { a, b } => vec![a, b],
-            Self::Rises { quantity, .. } | Self::Falls { quantity, .. } => vec![quantity],
-            Self::Symmetry { .. }
-            | Self::Dominant { .. }
-            | Self::ModeSymmetry { .. }
-            | Self::Peak { .. } => Vec::new(),
-        }
-    }
-
-    /// Whether what the claim says depends on the response's method.
-    pub fn depends_on_method(&self) -> bool {
-        matches!(self, Self::Peak { .. })
-            || self
-                .clone()
-                .quantities_mut()
-                .iter()
-                .any(|q| q.depends_on_method())
-    }
-}
-
-impl Step {
-    /// Every claim of the step: its own, and those of its choice's options.
-    pub fn all_claims(&self) -> impl Iterator<Item = &Claim> {
-        let options = match &self.expect {
-            Some(Expect::Choice { options, .. }) => options.as_slice(),
-            _ => &[],
-        };
-        self.claims.iter().chain(options.iter().map(|o| &o.claim))
-    }
-
-    /// Whether the step's numbers, claims or answer depend on the response's method.
-    pub fn depends_on_method(&self) -> bool {
-        let number = match &self.expect {
-            Some(Expect::Number { value, .. }) => value.depends_on_method(),
-            _ => false,
-        };
-        number
-            || self.values.values().any(Quantity::depends_on_method)
-            || self.all_claims().any(Claim::depends_on_method)
-    }
-
-    /// `Named` quantities replaced by the step's values.
-    fn resolve(&mut self) -> Result<(), String> {
-        let values = &self.values;
-        let mut claims: Vec<&mut Claim> = self.claims.iter_mut().collect();
-        let mut number = None;
-        match &mut self.expect {
-            Some(Expect::Choice { options, .. }) => {
-                claims.extend(options.iter_mut().map(|o| &mut o.claim));
-            }
-            Some(Expect::Number { value, .. }) => number = Some(value.as_mut()),
-            None => {}
-        }
-        for claim in claims {
-            for q in claim.quantities_mut() {
-                q.resolve(values)?;
-            }
-        }
-        number.map_or(Ok(()), |q| q.resolve(values))
-    }
 }
 
 /// The outcome of one claim: whether it holds and what was compared.

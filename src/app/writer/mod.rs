@@ -8,9 +8,13 @@
 //! reader, so a draft is refused exactly as a file would be.
 
 mod claims;
+mod reading;
+mod rule;
 mod toml_out;
 
 pub use self::claims::{DraftClaim, DraftQuantity};
+use self::reading::{Reading, read_draft};
+pub use self::rule::{DraftOption, Rule};
 
 use egui::{RichText, Ui};
 use serde::{Deserialize, Serialize};
@@ -156,86 +160,6 @@ impl Recorded {
         parts.extend(self.absorber.map(|_| "an absorber".to_owned()));
         parts.extend(self.blades.map(|b| format!("{b} blades")));
         parts.join(", ")
-    }
-}
-
-/// The rule a step's answer is judged by (its value, from the solver, is `{expected}` in the
-/// step's words).
-#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
-// Externally tagged: an internally tagged enum's reader buffers its input, several kB more of
-// the web bundle.
-#[serde(rename_all = "snake_case", deny_unknown_fields)]
-pub enum Rule {
-    /// No question to judge: the worked answer on demand.
-    #[default]
-    OnDemand,
-    /// The natural frequency of a mode, rad/s.
-    Frequency { mode: usize, tolerance: f64 },
-    /// The rotor speed at which a mode meets nP (within half to one and a half times Ω).
-    Crossing { mode: usize, n: u32, tolerance: f64 },
-    /// The cockpit amplitude at a forcing frequency, in the step's load case, in/lb.
-    Response { frequency: f64, tolerance: f64 },
-    /// One of a few options, the right one the one whose claim holds (exactly one must).
-    Choice {
-        /// What the verdict begins with: "Right: the mode that shows is mode 1".
-        what: String,
-        options: Vec<DraftOption>,
-    },
-}
-
-/// An option of a choice, and the claim that makes it the right one.
-#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
-#[serde(default, deny_unknown_fields)]
-pub struct DraftOption {
-    pub label: String,
-    pub claim: DraftClaim,
-}
-
-impl Rule {
-    fn kinds() -> [(&'static str, Self); 5] {
-        let option = |label: &str, mode| DraftOption {
-            label: label.into(),
-            claim: DraftClaim::Dominant {
-                mode,
-                coordinate: crate::solver::Coordinate::Wf,
-            },
-        };
-        [
-            ("shown on demand", Self::OnDemand),
-            (
-                "a mode's frequency",
-                Self::Frequency {
-                    mode: 5,
-                    tolerance: 2.0,
-                },
-            ),
-            (
-                "the Ω where a mode meets nP",
-                Self::Crossing {
-                    mode: 5,
-                    n: 3,
-                    tolerance: 2.0,
-                },
-            ),
-            (
-                "the cockpit amplitude at ω",
-                Self::Response {
-                    frequency: 90.0,
-                    tolerance: 10.0,
-                },
-            ),
-            (
-                "one of a few options",
-                Self::Choice {
-                    what: "the engine moves most in".into(),
-                    options: vec![option("mode 5", 5), option("mode 6", 6)],
-                },
-            ),
-        ]
-    }
-
-    fn kind(&self) -> &'static str {
-        claims::kind_name(self, Self::kinds())
     }
 }
 
@@ -473,90 +397,8 @@ fn step_ui(
             step.recorded = Recorded::of(state, analysis);
         }
     });
-    rule_ui(ui, &mut step.rule, &options);
+    rule::rule_ui(ui, &mut step.rule, &options);
     claims::claims_ui(ui, &mut step.claims, &claims);
-}
-
-/// The answer rule: its kind and its numbers, or a choice's options with their claims and
-/// whether each holds (`verdicts`).
-fn rule_ui(ui: &mut Ui, rule: &mut Rule, verdicts: &[Option<String>]) {
-    ui.horizontal_wrapped(|ui| {
-        egui::ComboBox::from_label("answer judged by")
-            .selected_text(rule.kind())
-            .show_ui(ui, |ui| {
-                for (name, kind) in Rule::kinds() {
-                    if ui.selectable_label(rule.kind() == name, name).clicked()
-                        && rule.kind() != name
-                    {
-                        *rule = kind;
-                    }
-                }
-            });
-    });
-    ui.horizontal_wrapped(|ui| {
-        let tolerance = |ui: &mut Ui, tolerance: &mut f64| {
-            claims::number(ui, "tolerance %", tolerance, 0.1..=50.0);
-        };
-        match rule {
-            Rule::OnDemand | Rule::Choice { .. } => {}
-            Rule::Frequency { mode, tolerance: t } => {
-                claims::whole(ui, "mode", mode);
-                tolerance(ui, t);
-            }
-            Rule::Crossing {
-                mode,
-                n,
-                tolerance: t,
-            } => {
-                claims::whole(ui, "mode", mode);
-                let label = ui.label("n");
-                ui.add(egui::DragValue::new(n).range(1..=crate::ranges::MAX_HARMONIC))
-                    .labelled_by(label.id);
-                tolerance(ui, t);
-            }
-            Rule::Response {
-                frequency,
-                tolerance: t,
-            } => {
-                claims::number(ui, "ω (rad/s)", frequency, 0.1..=1000.0);
-                tolerance(ui, t);
-            }
-        }
-    });
-    if let Rule::Choice { what, options } = rule {
-        field(ui, "the verdict begins (\"Right: … mode 6\")", what, false);
-        let mut removed = None;
-        for (k, option) in options.iter_mut().enumerate() {
-            ui.push_id(("option", k), |ui| {
-                field(
-                    ui,
-                    &format!("option {} label", k + 1),
-                    &mut option.label,
-                    false,
-                );
-                ui.horizontal_wrapped(|ui| {
-                    ui.label("right if:");
-                    claims::claim_ui(ui, &mut option.claim);
-                    if ui
-                        .small_button(format!("Remove option {}", k + 1))
-                        .clicked()
-                    {
-                        removed = Some(k);
-                    }
-                });
-                claims::verdict_ui(ui, verdicts.get(k));
-            });
-        }
-        if let Some(k) = removed {
-            options.remove(k);
-        }
-        if options.len() < 8 && ui.small_button("Add an option").clicked() {
-            options.push(DraftOption {
-                label: format!("option {}", options.len() + 1),
-                claim: DraftClaim::default(),
-            });
-        }
-    }
 }
 
 /// Preview, Save and Share, offered only once the draft reads as a lesson and the model bears
@@ -590,99 +432,6 @@ fn finish_ui(ui: &mut Ui, draft: &Draft, reading: Reading, actions: &mut Vec<Act
                     .color(ui.visuals().warn_fg_color),
             );
         }
-    }
-}
-
-/// The draft read as a lesson and checked on its preset's model.
-#[derive(Debug, Clone)]
-struct Reading {
-    /// Its TOML if the lessons' reader takes it and the model bears it out, else why not.
-    toml: Result<String, String>,
-    /// By step, by claim: `None` if it holds, else why not.
-    claims: Vec<Vec<Option<String>>>,
-    /// The same for each step's options.
-    options: Vec<Vec<Option<String>>>,
-}
-
-impl Reading {
-    fn refused(why: String) -> Self {
-        Self {
-            toml: Err(why),
-            claims: Vec::new(),
-            options: Vec::new(),
-        }
-    }
-}
-
-/// The draft read and checked. The reading is kept and done again only when the TOML changes
-/// (a keystroke, a drag), not at every frame.
-fn read_draft(ctx: &egui::Context, draft: &Draft) -> Reading {
-    let text = match draft.to_toml() {
-        Ok(text) => text,
-        Err(e) => {
-            return Reading::refused(e);
-        }
-    };
-    let id = egui::Id::unique("writer.read");
-    let kept: Option<(String, Reading)> = ctx.data(|d| d.get_temp(id));
-    match kept {
-        Some((kept, reading)) if kept == text => reading,
-        _ => {
-            let reading = check_draft(text.clone());
-            ctx.data_mut(|d| d.insert_temp(id, (text, reading.clone())));
-            reading
-        }
-    }
-}
-
-/// `text` read by the lessons' reader and every claim checked on the preset's model.
-fn check_draft(text: String) -> Reading {
-    use crate::lessons::{Expect, Lesson, check, problems};
-    let read = Lesson::from_toml(&text).and_then(|lesson| {
-        let helicopter = crate::presets::named(&lesson.preset)
-            .and_then(|preset| preset.helicopter())
-            .map_err(|e| e.to_string())?;
-        Ok((lesson, helicopter))
-    });
-    let (lesson, helicopter) = match read {
-        Ok(read) => read,
-        Err(e) => {
-            return Reading::refused(e);
-        }
-    };
-    let verdicts = |step: &crate::lessons::Step, claims: &mut dyn Iterator<Item = &_>| {
-        claims
-            .map(|claim| match check(&helicopter, &step.set, claim) {
-                Ok(checked) if checked.holds => None,
-                Ok(checked) => Some(checked.detail),
-                Err(e) => Some(e),
-            })
-            .collect::<Vec<_>>()
-    };
-    let claims = lesson
-        .steps
-        .iter()
-        .map(|step| verdicts(step, &mut step.claims.iter()))
-        .collect();
-    let options = lesson
-        .steps
-        .iter()
-        .map(|step| match &step.expect {
-            Some(Expect::Choice { options, .. }) => {
-                verdicts(step, &mut options.iter().map(|o| &o.claim))
-            }
-            _ => Vec::new(),
-        })
-        .collect();
-    let found = problems(&lesson, &helicopter, 3);
-    Reading {
-        toml: if found.is_empty() {
-            Ok(text)
-        } else {
-            Err(found.join("; "))
-        },
-        claims,
-        options,
     }
 }
 
