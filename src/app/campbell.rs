@@ -81,12 +81,11 @@ impl View for CampbellView {
             ceiling: frequency_ceiling(state.units.frequency),
             top: analysis.settings.rotor_speed_range.1,
         };
-        let buttons = ui
-            .horizontal_wrapped(|ui| {
-                ui.label(title(analysis.shown)).on_hover_text(HOVER);
-                ExportButtons::ui(ui, "campbell", "the Campbell diagram", true)
-            })
-            .inner;
+        let chrome = layout::Chrome::of(ui, "campbell", inputs.projector, 1);
+        let heading = title(analysis.shown);
+        let buttons = chrome.title_ui(ui, ("campbell", &heading, Some(HOVER)), |ui| {
+            ExportButtons::ui(ui, "campbell", "the Campbell diagram", true)
+        });
         let forcing_top = analysis.settings.forcing_range.1;
         let ink = Ink::of(ui);
         let faint = faint_layers(analysis, inputs.pins, ink);
@@ -106,7 +105,7 @@ impl View for CampbellView {
             }
             key.push((exact.0, exact.1.to_owned()));
         }
-        key_ui(ui, &key);
+        key_ui(ui, &key, chrome.compact());
         let (plot, area) = layout::region(ui, |ui| {
             Plot::new("campbell")
                 .x_axis_label(format!(
@@ -141,6 +140,7 @@ impl View for CampbellView {
                 })
         });
         layout::record(ui.ctx(), "campbell.plot", plot.response.rect);
+        chrome.measured(ui, plot.response.rect);
         record_positions(ui.ctx(), &plot.transform, analysis, axes);
         let csv = || campbell_csv(fan);
         let mut actions = buttons.actions("tandem-campbell", area, Some(&csv));

@@ -162,6 +162,7 @@ pub fn controls_ui(ui: &mut Ui, state: &AppState, status: &Status<'_>) -> Vec<Ac
             analysis,
             helicopter,
             pins: status.pins,
+            projector: false,
         };
         absorbers_ui(ui, inputs, &mut actions);
     }

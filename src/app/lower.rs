@@ -32,6 +32,9 @@ pub struct LowerView {
     pub tab: LowerTab,
     #[serde(default)]
     pub design_map: DesignMapView,
+    /// The trend plot shown alone where the four do not fit.
+    #[serde(default)]
+    pub trend: trends::Trend,
 }
 
 const TABS: [(LowerTab, &str, &str); 5] = [
@@ -67,17 +70,31 @@ const TABS: [(LowerTab, &str, &str); 5] = [
 
 impl View for LowerView {
     fn ui(&mut self, ui: &mut Ui, inputs: Inputs<'_>) -> Vec<Action> {
-        // Wrapped: on a phone the five tabs take two rows rather than widen the panel.
-        ui.horizontal_wrapped(|ui| {
-            for (tab, name, hover) in TABS {
-                let button = ui
-                    .selectable_value(&mut self.tab, tab, name)
-                    .on_hover_text(hover);
-                layout::record(ui.ctx(), &format!("lower.{name}"), button.rect);
-            }
-        });
+        if inputs.projector {
+            // One line: the plot takes the room.
+            let shown = TABS
+                .iter()
+                .find(|(t, ..)| *t == self.tab)
+                .map_or("", |t| t.1);
+            egui::containers::menu::MenuButton::new(format!("{shown}…")).ui(ui, |ui| {
+                for (tab, name, hover) in TABS {
+                    ui.selectable_value(&mut self.tab, tab, name)
+                        .on_hover_text(hover);
+                }
+            });
+        } else {
+            // Wrapped: on a phone the five tabs take two rows rather than widen the panel.
+            ui.horizontal_wrapped(|ui| {
+                for (tab, name, hover) in TABS {
+                    let button = ui
+                        .selectable_value(&mut self.tab, tab, name)
+                        .on_hover_text(hover);
+                    layout::record(ui.ctx(), &format!("lower.{name}"), button.rect);
+                }
+            });
+        }
         match self.tab {
-            LowerTab::Trends => trends::trends_ui(ui, inputs),
+            LowerTab::Trends => trends::trends_ui(ui, inputs, &mut self.trend),
             LowerTab::Modes => tables::modes_table_ui(ui, inputs),
             LowerTab::Matrix => {
                 tables::matrix_ui(ui, inputs.analysis);

@@ -496,12 +496,12 @@ impl TandemApp {
             analysis,
             helicopter: &self.document.helicopter,
             pins: &self.shell.pins,
+            projector: self.views.presentation,
         };
         let area = ui.available_rect_before_wrap();
         let (columns, rows) = match shown.len() {
             4 => (2, 2),
-            2 if area.width() >= area.height() => (2, 1),
-            2 => (1, 2),
+            2 => two_panels(area, layout::min_panel(ui.ctx())),
             _ => (1, 1),
         };
         let cells = layout::grid(area, columns, rows, layout::GAP);
@@ -515,7 +515,7 @@ impl TandemApp {
                 Panel::Controls => continue,
             };
             let name = panel.layout_name();
-            actions.extend(layout::cell(ui, cell, name, |ui| view.ui(ui, inputs)));
+            actions.extend(layout::panel(ui, cell, name, |ui| view.ui(ui, inputs)));
         }
         actions
     }
@@ -570,6 +570,26 @@ impl TandemApp {
             }
         }
     }
+}
+
+/// Two panels in `area`: side by side on a wide area, stacked on a tall one, whichever gives
+/// each at least `least` (the other way if only it does); the first alone if neither does.
+fn two_panels(area: egui::Rect, least: egui::Vec2) -> (usize, usize) {
+    let fits = |(columns, rows): (usize, usize)| {
+        layout::grid(area, columns, rows, layout::GAP)
+            .first()
+            .is_some_and(|cell| cell.width() >= least.x && cell.height() >= least.y)
+    };
+    let (beside, stacked) = ((2, 1), (1, 2));
+    let (first, second) = if area.width() >= area.height() {
+        (beside, stacked)
+    } else {
+        (stacked, beside)
+    };
+    [first, second]
+        .into_iter()
+        .find(|&way| fits(way))
+        .unwrap_or((1, 1))
 }
 
 /// Tells the page how long the last recompute took (the browser test reads it).

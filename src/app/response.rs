@@ -96,15 +96,16 @@ impl View for ResponseView {
         } = inputs;
         let shown = self.quantity.curve(&analysis.outputs.response, self.force);
         let curve = &shown;
-        let buttons = ui
-            .horizontal_wrapped(|ui| {
-                ui.label(title(curve, analysis.shown)).on_hover_text(HOVER);
-                ui.checkbox(&mut self.log_amplitude, "log")
-                    .on_hover_text("Amplitude on a logarithmic scale");
-                ExportButtons::ui(ui, "response", "the response curves", true)
-            })
-            .inner;
-        self.quantity_ui(ui);
+        let chrome = layout::Chrome::of(ui, "response", inputs.projector, 1);
+        let heading = title(curve, analysis.shown);
+        let buttons = chrome.title_ui(ui, ("response", &heading, Some(HOVER)), |ui| {
+            ui.checkbox(&mut self.log_amplitude, "log")
+                .on_hover_text("Amplitude on a logarithmic scale");
+            let buttons = ExportButtons::ui(ui, "response", "the response curves", true);
+            ui.end_row();
+            self.quantity_ui(ui);
+            buttons
+        });
         let omega = analysis.parameters.rotor_speed;
         // Forcing frequency in the chosen unit (per-rev: of the current Ω).
         let unit = state.units.frequency.at(omega);
@@ -116,7 +117,7 @@ impl View for ResponseView {
         let elastic_range = elastic_range(curve, axes);
         let before = std::mem::replace(&mut self.elastic_range, elastic_range);
         let ink = Ink::of(ui);
-        key_ui(ui, &self.key(inputs, ink));
+        key_ui(ui, &self.key(inputs, ink), chrome.compact());
         let (plot, area) = layout::region(ui, |ui| {
             Plot::new("response")
                 .x_axis_label(format!("forcing frequency ω ({})", unit.symbol()))
@@ -148,10 +149,12 @@ impl View for ResponseView {
                     plot.pointer_coordinate()
                 })
         });
-        layout::record(ui.ctx(), "response.plot", area);
+        layout::record(ui.ctx(), "response.plot", plot.response.rect);
         if let Some(criterion) = self.criterion {
-            ui.label(criterion_text(curve, criterion, self.quantity, unit, omega));
+            let text = criterion_text(curve, criterion, self.quantity, unit, omega);
+            chrome.notes_ui(ui, |ui| ui.label(text));
         }
+        chrome.measured(ui, plot.response.rect);
         record_forcing_range(ui, &plot.transform, analysis.settings.forcing_range, axes);
         let picked = plot
             .inner

@@ -162,26 +162,42 @@ pub enum Sample {
     },
 }
 
-/// A plot's key as one wrapped row above it (a legend inside the plot covers curves): each
-/// entry a small sample and its name.
-pub fn key_ui<S: AsRef<str>>(ui: &mut egui::Ui, entries: &[(Sample, S)]) {
+/// A plot's key as a wrapped row above it (a legend inside the plot covers curves): each
+/// entry a small sample and its name. On `one_line` the entries that do not fit the line are
+/// counted at its end ("+3"), named on hover.
+pub fn key_ui<S: AsRef<str>>(ui: &mut egui::Ui, entries: &[(Sample, S)], one_line: bool) {
     use egui_plot::MarkerShape;
     ui.horizontal_wrapped(|ui| {
         ui.spacing_mut().item_spacing.x = 4.0;
         let spacing = ui.spacing().item_spacing.x;
+        let small = |ui: &egui::Ui, text: &str| {
+            egui::WidgetText::from(egui::RichText::new(text).small()).into_galley(
+                ui,
+                Some(egui::TextWrapMode::Extend),
+                f32::INFINITY,
+                egui::TextStyle::Small,
+            )
+        };
         for (k, (sample, name)) in entries.iter().enumerate() {
             let height = ui.text_style_height(&egui::TextStyle::Small);
-            let label = egui::WidgetText::from(egui::RichText::new(name.as_ref()).small())
-                .into_galley(
-                    ui,
-                    Some(egui::TextWrapMode::Extend),
-                    f32::INFINITY,
-                    egui::TextStyle::Small,
-                );
+            let label = small(ui, name.as_ref());
             // A sample and its name stay on one line, 6 pt apart from the previous entry.
             let gap = if k == 0 { 0.0 } else { 6.0 + spacing };
             let needed = gap + 20.0 + spacing + label.size().x;
-            if k > 0 && ui.available_size_before_wrap().x < needed {
+            let rest = entries.len() - k - 1;
+            let more = if one_line && rest > 0 {
+                6.0 + spacing + small(ui, &format!("+{rest}")).size().x
+            } else {
+                0.0
+            };
+            if k > 0 && ui.available_size_before_wrap().x < needed + more {
+                if one_line {
+                    let names: Vec<&str> = entries[k..].iter().map(|(_, n)| n.as_ref()).collect();
+                    ui.add_space(6.0);
+                    ui.label(small(ui, &format!("+{}", entries.len() - k)))
+                        .on_hover_text(names.join(", "));
+                    break;
+                }
                 ui.end_row();
             } else if k > 0 {
                 ui.add_space(6.0);

@@ -5,6 +5,7 @@
 use egui::Ui;
 
 use super::state::{Panel, Theme};
+use super::trends::Trend;
 use super::view::Action;
 use super::{TandemApp, controls, keys, layout, lesson};
 use crate::presets;
@@ -131,6 +132,15 @@ impl TandemApp {
         }
         let actions = lesson.enter(&self.document.helicopter, preset.as_ref());
         self.show_panels(&lesson.highlighted());
+        if lesson.highlighted().contains(&Panel::Lower) {
+            self.views.lower.tab = super::LowerTab::Trends;
+            let step = lesson.lesson.steps.get(lesson.step);
+            if let Some(trend) =
+                step.and_then(|s| trend_named(&s.look).or_else(|| trend_named(&s.text)))
+            {
+                self.views.lower.trend = trend;
+            }
+        }
         self.shell.lesson = Some(lesson);
         for action in actions {
             // A step sets only the state: nothing is left over for the context.
@@ -240,6 +250,24 @@ impl TandemApp {
             lesson::highlight_ui(ui, &lesson.highlighted());
         }
     }
+}
+
+/// The trend plot a step's words name ("Fig. 5 in the trends", "the 3P response"), shown
+/// where the four do not fit.
+fn trend_named(words: &str) -> Option<Trend> {
+    let words = words.to_ascii_lowercase();
+    let named = |names: &[&str]| names.iter().any(|n| words.contains(n));
+    [
+        (Trend::Fuselage, &["fig. 4"][..]),
+        (Trend::Southwell, &["fig. 5"]),
+        (Trend::ThreeMode, &["fig. 6"]),
+        (
+            Trend::BladePassage,
+            &["blade passage", "blade-passage", "p response"],
+        ),
+    ]
+    .into_iter()
+    .find_map(|(trend, names)| named(names).then_some(trend))
 }
 
 /// The model a lesson is about: its preset's, or why it does not load.

@@ -1,8 +1,10 @@
-//! Figs. 4–6 and the vibration at the blade-passage frequency against rotor speed, in a 2×2
-//! grid of cells.
+//! Figs. 4–6 and the vibration at the blade-passage frequency against rotor speed: in a 2×2
+//! grid of cells, or one of them at a time where four do not fit (the projector view, a
+//! small panel), chosen in the panel's menu.
 
-use egui::{Stroke, Ui};
+use egui::{Rect, Stroke, Ui};
 use egui_plot::{Line, LineStyle, Plot, PlotPoints, PlotUi, VLine};
+use serde::{Deserialize, Serialize};
 
 use super::export::ExportButtons;
 use super::layout;
@@ -17,10 +19,52 @@ use crate::units::Units;
 const BLADE_PASSAGE_HOVER: &str = "The vibration a designer sees across the rpm range: the \
     response at the blade-passage frequency nΩ";
 
-/// One cell of the grid: its layout name, title, the title's hover text and its plot.
-type Cell<'a> = (&'a str, String, Option<&'a str>, &'a dyn Fn(&mut Ui));
+/// The trend plots, in the grid's order; the one shown alone where four do not fit.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Trend {
+    /// Fig. 4: against the fuselage frequency.
+    #[default]
+    Fuselage,
+    /// Fig. 5: against the Southwell coefficient.
+    Southwell,
+    /// Fig. 6: three-mode against eight-mode.
+    ThreeMode,
+    /// The cockpit's amplitude at the blade passage against Ω.
+    BladePassage,
+}
 
-pub fn trends_ui(ui: &mut Ui, inputs: Inputs<'_>) -> Vec<Action> {
+impl Trend {
+    pub const ALL: [Self; 4] = [
+        Self::Fuselage,
+        Self::Southwell,
+        Self::ThreeMode,
+        Self::BladePassage,
+    ];
+
+    /// Its name in the panel's menu.
+    const fn label(self) -> &'static str {
+        match self {
+            Self::Fuselage => "Fig. 4: ω_f1",
+            Self::Southwell => "Fig. 5: K",
+            Self::ThreeMode => "Fig. 6: three modes",
+            Self::BladePassage => "blade passage against Ω",
+        }
+    }
+}
+
+/// One cell of the grid: its layout name, title, the title's hover text and its plot (which
+/// returns its frame inside the axes).
+type Cell<'a> = (
+    &'a str,
+    String,
+    Option<&'a str>,
+    &'a dyn Fn(&mut Ui) -> Rect,
+);
+
+/// The trend plots; `shown`, the one shown alone where four do not fit, is recorded (its
+/// frame) as `lower.plot`.
+pub fn trends_ui(ui: &mut Ui, inputs: Inputs<'_>, shown: &mut Trend) -> Vec<Action> {
     let Inputs {
         state, analysis, ..
     } = inputs;
@@ -30,9 +74,7 @@ pub fn trends_ui(ui: &mut Ui, inputs: Inputs<'_>) -> Vec<Action> {
     // Figs. 4 and 5 are at the current Ω; fig. 6 divides by each point's own Ω in per-rev.
     let unit = units.frequency.at(omega);
     let y_scale = unit.scale(omega).unwrap_or(1.0);
-    let buttons = ExportButtons::ui(ui, "trends", "the trend plots", false);
-    let area = ui.available_rect_before_wrap();
-    let cells = layout::grid(area, 2, 2, layout::GAP);
+    let chrome = layout::Chrome::of(ui, "trends", inputs.projector, 2);
     let trends = &analysis.outputs.rotor_speed_trends;
     let faint = faint_layers(analysis, inputs.pins, Ink::of(ui));
     let faint: &[Faint<'_>] = &faint;
@@ -43,7 +85,7 @@ pub fn trends_ui(ui: &mut Ui, inputs: Inputs<'_>) -> Vec<Action> {
             let fuselage: Pick = |o| &o.fuselage_trend;
             let sweeps = (&analysis.outputs.fuselage_trend, faint, fuselage);
             let scales = (fuselage_scale, y_scale);
-            sweep_plot(ui, "fig4", sweeps, scales, current_fuselage, unit.symbol());
+            sweep_plot(ui, "fig4", sweeps, scales, current_fuselage, unit.symbol())
         }),
         (
             "trends.fig5",
@@ -53,7 +95,7 @@ pub fn trends_ui(ui: &mut Ui, inputs: Inputs<'_>) -> Vec<Action> {
                 let southwell: Pick = |o| &o.southwell_trend;
                 let sweeps = (&analysis.outputs.southwell_trend, faint, southwell);
                 let scales = (1.0, y_scale);
-                sweep_plot(ui, "fig5", sweeps, scales, current_southwell, unit.symbol());
+                sweep_plot(ui, "fig5", sweeps, scales, current_southwell, unit.symbol())
             },
         ),
         (
@@ -70,19 +112,46 @@ pub fn trends_ui(ui: &mut Ui, inputs: Inputs<'_>) -> Vec<Action> {
                 analysis.settings.response.case.name()
             ),
             Some(BLADE_PASSAGE_HOVER),
-            &|ui| {
-                blade_passage_plot(ui, (&trends.harmonic, faint), units, omega);
-            },
+            &|ui| blade_passage_plot(ui, (&trends.harmonic, faint), units, omega),
         ),
     ];
+    let chosen = Trend::ALL.iter().position(|t| t == shown).unwrap_or(0);
+    if chrome.compact() {
+        let (name, title, hover, plot) = &plots[chosen];
+        let buttons = chrome.title_ui(ui, ("trends", title, *hover), |ui| {
+            for trend in Trend::ALL {
+                ui.selectable_value(shown, trend, trend.label());
+            }
+            ExportButtons::ui(ui, "trends", "the trend plot", false)
+        });
+        let area = ui.available_rect_before_wrap();
+        let frame = layout::cell(ui, area, name, |ui| plot(ui));
+        layout::record(ui.ctx(), "lower.plot", frame);
+        ui.advance_cursor_after_rect(area);
+        return buttons.actions("tandem-trends", area, None);
+    }
+    let buttons = ExportButtons::ui(ui, "trends", "the trend plots", false);
+    let area = ui.available_rect_before_wrap();
+    let cells = layout::grid(area, 2, 2, layout::GAP);
+    let mut frames = Vec::new();
     for (cell, (name, title, hover, plot)) in cells.into_iter().zip(plots) {
-        layout::cell(ui, cell, name, |ui| {
+        frames.push(layout::cell(ui, cell, name, |ui| {
             let label = ui.add(egui::Label::new(title).truncate());
             if let Some(hover) = hover {
                 label.on_hover_text(hover);
             }
-            plot(ui);
-        });
+            plot(ui)
+        }));
+    }
+    if let Some(frame) = frames.get(chosen) {
+        layout::record(ui.ctx(), "lower.plot", *frame);
+    }
+    let smallest = frames.iter().copied().reduce(|a, b| {
+        let least = |r: Rect| r.width().min(r.height());
+        if least(b) < least(a) { b } else { a }
+    });
+    if let Some(frame) = smallest {
+        chrome.measured(ui, frame);
     }
     ui.advance_cursor_after_rect(area);
     buttons.actions("tandem-trends", area, None)
@@ -124,7 +193,7 @@ fn sweep_plot(
     (x_scale, y_scale): (f64, f64),
     current: f64,
     y_unit: &str,
-) {
+) -> Rect {
     let ink = Ink::of(ui);
     Plot::new(id)
         .y_axis_label(y_unit)
@@ -164,10 +233,12 @@ fn sweep_plot(
                 );
             }
             cursor(plot, current * x_scale, ink);
-        });
+        })
+        .response
+        .rect
 }
 
-fn three_mode_plot(ui: &mut Ui, trends: &RotorSpeedTrends, units: Units, omega: f64) {
+fn three_mode_plot(ui: &mut Ui, trends: &RotorSpeedTrends, units: Units, omega: f64) -> Rect {
     let ink = Ink::of(ui);
     let speed = units.rotor_speed;
     Plot::new("fig6")
@@ -204,7 +275,9 @@ fn three_mode_plot(ui: &mut Ui, trends: &RotorSpeedTrends, units: Units, omega: 
                 );
             }
             cursor(plot, omega * speed.scale(), ink);
-        });
+        })
+        .response
+        .rect
 }
 
 fn blade_passage_plot(
@@ -212,7 +285,7 @@ fn blade_passage_plot(
     (h, faint): (&HarmonicResponse, &[Faint<'_>]),
     units: Units,
     omega: f64,
-) {
+) -> Rect {
     let ink = Ink::of(ui);
     let speed = units.rotor_speed;
     // Log scale: near rest the soft flapping modes make the response huge.
@@ -246,5 +319,7 @@ fn blade_passage_plot(
                     .width(ink.width(2.0)),
             );
             cursor(plot, omega * speed.scale(), ink);
-        });
+        })
+        .response
+        .rect
 }

@@ -22,6 +22,8 @@ pub struct Inputs<'a> {
     pub helicopter: &'a Helicopter,
     /// The designs pinned to compare with, drawn faint.
     pub pins: &'a [Pin],
+    /// The projector view: the panels' chrome compact ([`super::layout::Chrome`]).
+    pub projector: bool,
 }
 
 impl Inputs<'_> {

@@ -4,7 +4,8 @@
 //! Close; unless hidden, the
 //! step's text and what to look at beside (or, on a narrow band, above) the question, the
 //! student's answer and its verdict, then the worked answer; in the projector view the step's
-//! brief, then the answer in its place. Recorded as `lesson`.
+//! brief, then the answer in its place. Recorded as `lesson`, its title as `lesson.step<N>` (N
+//! from 1) and its Hide (or Show) button as `lesson.hide` (`lesson.show`).
 
 use egui::{RichText, Ui};
 
@@ -23,6 +24,9 @@ pub const MORE: &str = "Lesson…";
 
 /// The band is split in two columns from this width (points).
 const TWO_COLUMNS: f32 = 520.0;
+/// On a band narrower than this (points: a phone) the step's title gets a row of its own; the
+/// buttons beside it would leave it a word a line.
+const TITLE_ROW: f32 = 420.0;
 
 /// The band, and what its buttons ask for. `attempt`: the current step's kept answer.
 pub fn lesson_panel_ui(
@@ -68,7 +72,9 @@ pub fn lesson_panel_ui(
 }
 
 /// "Step 3 of 9: title" (the lesson's title on hover, and whether the step was answered
-/// right), then Back, Next, the lesson menu, Hide (or Show) and Close at the right.
+/// right), then Back, Next, the lesson menu, Hide (or Show) and Close: at the right of the
+/// title, or on a band narrower than [`TITLE_ROW`] (a phone) in a row under it, the title
+/// taking the band's width.
 fn title_line_ui(
     ui: &mut Ui,
     lesson: &LessonState,
@@ -81,22 +87,78 @@ fn title_line_ui(
         .steps
         .get(lesson.step)
         .map_or("", |s| s.title.as_str());
-    egui::containers::Sides::new().shrink_left().wrap().show(
-        ui,
-        |ui| {
-            let mut line = format!("Step {} of {count}: {title}", lesson.step + 1);
-            match attempt {
-                Some(Attempt { right: true, .. }) => line.push_str(" (answered right)"),
-                Some(_) => line.push_str(" (not yet right)"),
-                None => {}
+    let mut line = format!("Step {} of {count}: {title}", lesson.step + 1);
+    match attempt {
+        Some(Attempt { right: true, .. }) => line.push_str(" (answered right)"),
+        Some(_) => line.push_str(" (not yet right)"),
+        None => {}
+    }
+    let title_ui = |ui: &mut Ui| {
+        let title = ui
+            .label(RichText::new(line).strong())
+            .on_hover_text(&lesson.lesson.title);
+        layout::record(
+            ui.ctx(),
+            &format!("lesson.step{}", lesson.step + 1),
+            title.rect,
+        );
+    };
+    if ui.available_width() < TITLE_ROW {
+        title_ui(ui);
+        ui.horizontal_wrapped(|ui| {
+            for button in Button::IN_ORDER {
+                button_ui(ui, button, lesson, actions);
             }
-            ui.label(RichText::new(line).strong())
-                .on_hover_text(&lesson.lesson.title);
-        },
-        |ui| {
-            if ui.small_button("Close").clicked() {
-                actions.push(Action::CloseLesson);
+        });
+        return;
+    }
+    egui::containers::Sides::new()
+        .shrink_left()
+        .wrap()
+        .show(ui, title_ui, |ui| {
+            // Laid out from the right.
+            for button in Button::IN_ORDER.into_iter().rev() {
+                button_ui(ui, button, lesson, actions);
             }
+        });
+}
+
+/// The buttons of the band's title line.
+#[derive(Debug, Clone, Copy)]
+enum Button {
+    Back,
+    Next,
+    More,
+    Hide,
+    Close,
+}
+
+impl Button {
+    /// From left to right.
+    const IN_ORDER: [Self; 5] = [Self::Back, Self::Next, Self::More, Self::Hide, Self::Close];
+}
+
+fn button_ui(ui: &mut Ui, button: Button, lesson: &LessonState, actions: &mut Vec<Action>) {
+    let count = lesson.lesson.steps.len();
+    match button {
+        Button::Back => {
+            let back = egui::Button::new("Back (B)").small();
+            if ui.add_enabled(lesson.step > 0, back).clicked() {
+                actions.push(Action::LessonStep(lesson.step - 1));
+            }
+        }
+        Button::Next => {
+            let next = egui::Button::new("Next (N)").small();
+            if ui.add_enabled(lesson.step + 1 < count, next).clicked() {
+                actions.push(Action::LessonStep(lesson.step + 1));
+            }
+        }
+        Button::More => {
+            egui::containers::menu::MenuButton::new(MORE).ui(ui, |ui| {
+                more_ui(ui, lesson, actions);
+            });
+        }
+        Button::Hide => {
             let (label, hover) = if lesson.collapsed {
                 (SHOW, "Show the step's text and question")
             } else {
@@ -105,22 +167,19 @@ fn title_line_ui(
                     "The lesson's title line alone: the plots take the space",
                 )
             };
-            if ui.small_button(label).on_hover_text(hover).clicked() {
+            let shown = ui.small_button(label).on_hover_text(hover);
+            let name = if lesson.collapsed { "show" } else { "hide" };
+            layout::record(ui.ctx(), &format!("lesson.{name}"), shown.rect);
+            if shown.clicked() {
                 actions.push(Action::CollapseLesson(!lesson.collapsed));
             }
-            egui::containers::menu::MenuButton::new(MORE).ui(ui, |ui| {
-                more_ui(ui, lesson, actions);
-            });
-            let next = egui::Button::new("Next (N)").small();
-            if ui.add_enabled(lesson.step + 1 < count, next).clicked() {
-                actions.push(Action::LessonStep(lesson.step + 1));
+        }
+        Button::Close => {
+            if ui.small_button("Close").clicked() {
+                actions.push(Action::CloseLesson);
             }
-            let back = egui::Button::new("Back (B)").small();
-            if ui.add_enabled(lesson.step > 0, back).clicked() {
-                actions.push(Action::LessonStep(lesson.step - 1));
-            }
-        },
-    );
+        }
+    }
 }
 
 /// The lesson menu: restart, share, save.

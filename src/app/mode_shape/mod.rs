@@ -109,41 +109,40 @@ impl View for ModeShapeView {
             }
             (Motion::Forced, _, _) => forced_title(inputs),
         };
-        let buttons = ui
-            .horizontal_wrapped(|ui| {
-                ui.label(title);
-                ExportButtons::ui(ui, "mode_shape", "the mode shape", false)
-            })
-            .inner;
-        let mut actions = Vec::new();
-        ui.horizontal_wrapped(|ui| {
+        let chrome = layout::Chrome::of(ui, "mode_shape", inputs.projector, 1);
+        let (buttons, again) = chrome.title_ui(ui, ("mode_shape", &title, None), |ui| {
+            let buttons = ExportButtons::ui(ui, "mode_shape", "the mode shape", false);
+            ui.end_row();
             self.controls_ui(ui);
-            if self.motion == Motion::Forced
+            let again = self.motion == Motion::Forced
                 && inputs.state.forcing_frequency.is_some()
                 && ui
                     .button("at blade passage")
                     .on_hover_text("Force at the front rotor's blade-passage frequency again")
-                    .clicked()
-            {
-                actions.push(Action::SetForcingFrequency(None));
-            }
+                    .clicked();
+            (buttons, again)
         });
+        let mut actions = Vec::new();
+        if again {
+            actions.push(Action::SetForcingFrequency(None));
+        }
         let time = ui.input(|i| i.time);
-        let shapes = match (self.motion, &structural, selected) {
+        let shapes = chrome.notes_ui(ui, |ui| match (self.motion, &structural, selected) {
             (Motion::Mode, Some((modes, i)), _) => {
                 self.structural_shapes_ui(ui, inputs, modes, *i, time)
             }
             (Motion::Mode, None, Some(mode)) => self.mode_shapes_ui(ui, inputs, mode, time),
             (Motion::Mode, None, None) => Vec::new(),
             (Motion::Forced, _, _) => self.forced_shapes_ui(ui, inputs, time),
-        };
+        });
         if self.playing {
             ui.ctx().request_repaint();
         }
         let neutral = mode_shape(inputs.helicopter, &Coefficients([0.0; DOF]));
         let rest = ui.visuals().weak_text_color().gamma_multiply(0.5);
-        let area = self.plot_ui(ui, &shapes, &neutral, rest);
-        layout::record(ui.ctx(), "mode_shape.plot", area);
+        let (frame, area) = self.plot_ui(ui, &shapes, &neutral, rest);
+        layout::record(ui.ctx(), "mode_shape.plot", frame);
+        chrome.measured(ui, frame);
         actions.extend(buttons.actions("tandem-mode-shape", area, None));
         actions
     }
@@ -329,18 +328,19 @@ impl ModeShapeView {
         }]
     }
 
-    /// The plot of the drawn shapes over the machine at rest; its region (for a PNG).
+    /// The plot of the drawn shapes over the machine at rest: its frame inside the axes, and
+    /// its region (for a PNG).
     fn plot_ui(
         &self,
         ui: &mut Ui,
         shapes: &[Drawn],
         neutral: &ModeShape,
         rest: Color32,
-    ) -> egui::Rect {
+    ) -> (egui::Rect, egui::Rect) {
         let amplitude = self.amplitude;
         let view = self.view;
         let ink = Ink::of(ui);
-        let (_, area) = layout::region(ui, |ui| {
+        let (plot, area) = layout::region(ui, |ui| {
             let plot = Plot::new("mode_shape")
                 .y_axis_label("deflection (in)")
                 .allow_drag(false)
@@ -371,7 +371,7 @@ impl ModeShapeView {
                     }),
             }
         });
-        area
+        (plot.response.rect, area)
     }
 
     fn controls_ui(&mut self, ui: &mut Ui) {
