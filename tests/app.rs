@@ -1690,11 +1690,59 @@ fn assert_lesson_covers_nothing(harness: &Harness<'_, TandemApp>, what: &str) {
             panel == "controls" || rect.height() >= 150.0,
             "{what}: {panel} squeezed to {rect:?}"
         );
+        if panel != "controls" {
+            assert_plot_shown(harness, panel, lesson, what);
+        }
+    }
+}
+
+/// The plot of `panel`, a panel a lesson's step points at: inside its panel and on the screen,
+/// not under the band (`lesson`), at least 200 × 120 px; in the projector view the panel's
+/// chrome above the plot (title, buttons, key) at most a third of its height.
+fn assert_plot_shown(
+    harness: &Harness<'_, TandemApp>,
+    panel: &str,
+    lesson: egui::Rect,
+    what: &str,
+) {
+    let rects = tandem::app::layout::rects(&harness.ctx);
+    let screen = harness.ctx.content_rect().expand(0.5);
+    let around = rects
+        .get(panel)
+        .unwrap_or_else(|| panic!("{what}: {panel} shown"));
+    let plot = rects
+        .get(&format!("{panel}.plot"))
+        .unwrap_or_else(|| panic!("{what}: {panel}.plot drawn"));
+    assert!(
+        around.expand(0.5).contains_rect(plot) && screen.contains_rect(plot),
+        "{what}: {panel}.plot {plot:?} in {around:?} and {screen:?}"
+    );
+    let overlap = plot.intersect(lesson);
+    assert!(
+        overlap.width() <= 0.5 || overlap.height() <= 0.5,
+        "{what}: the band {lesson:?} covers {panel}.plot {plot:?}"
+    );
+    let px = harness.ctx.zoom_factor();
+    assert!(
+        plot.width() * px >= 199.5 && plot.height() * px >= 119.5,
+        "{what}: {panel}.plot {:.0} × {:.0} px",
+        plot.width() * px,
+        plot.height() * px
+    );
+    if harness.state().views.presentation {
+        let chrome = plot.min.y - around.min.y;
+        assert!(
+            chrome <= around.height() / 3.0 + 0.5,
+            "{what}: {panel}'s chrome {:.0} px of {:.0}",
+            chrome * px,
+            around.height() * px
+        );
     }
 }
 
 /// At every size, in the normal and the projector view, at every step of every shipped
-/// lesson, the docked band covers no panel the step points at, and each lies on the screen.
+/// lesson, with the band shown (the question, then the answer) and hidden, the docked band
+/// covers no panel the step points at, and each lies on the screen with its plot readable.
 /// One test a view, so that the test threads share the work (the longest of the app's tests).
 #[test]
 fn the_lesson_never_covers_what_it_points_at() {
@@ -1734,6 +1782,16 @@ fn lesson_covers_nothing_at_every_size(projector: bool) {
                 harness.run();
                 assert_lesson_covers_nothing(&harness, &format!("{what}, answered"));
                 harness.key_press(Key::N);
+                harness.run();
+            }
+            // Hidden to its title line, back through the steps.
+            harness.get_by_label(tandem::app::lesson::HIDE).click();
+            harness.run();
+            for step in (1..=steps).rev() {
+                let what = format!("{name} step {step} at {size:?}, projector {projector}, hidden");
+                assert_eq!(harness.state().lesson_step(), Some((name, step)), "{what}");
+                assert_lesson_covers_nothing(&harness, &what);
+                harness.key_press(Key::B);
                 harness.run();
             }
         }

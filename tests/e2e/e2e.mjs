@@ -16,7 +16,7 @@
 // none is a pass/fail goal here: the run fails on a timing only past 20 times its goal
 // (tests/e2e/goals.json), a hang on any machine. scripts/bench-web.sh sets figures beside goals.
 import { spawn } from 'node:child_process';
-import { mkdirSync, mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
+import { mkdirSync, mkdtempSync, readdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { deflateRawSync, inflateRawSync } from 'node:zlib';
@@ -26,7 +26,7 @@ import { createRequire } from 'node:module';
 const { chromium } = createRequire(new URL('../../web/package.json', import.meta.url))('playwright-core');
 
 const dist = process.argv[2] ?? 'dist';
-const port = 8091;
+const port = Number(process.env.TANDEM_E2E_PORT ?? 8091); // another port beside a running e2e
 const url = `http://127.0.0.1:${port}/`;
 const out = 'target/e2e';
 mkdirSync(out, { recursive: true });
@@ -143,10 +143,35 @@ async function centre(page, name) {
   const [x, y, w, h] = await rect(page, name);
   return { x: x + w / 2, y: y + h / 2 };
 }
-async function click(page, name) {
+async function click(page, name, wait = 400) {
   const { x, y } = await centre(page, name);
   await page.mouse.click(x, y);
-  await sleep(400);
+  if (wait) await sleep(wait);
+}
+// The published layout once the app has drawn what was asked: every name of `names` in it,
+// unlike `before` (its JSON) if given, and the same for two frames running.
+let layoutWaits = 0;
+async function publishedLayout(page, names, before = null) {
+  layoutWaits += 1;
+  await page.waitForFunction(
+    ([names, before, call]) => {
+      const text = document.getElementById('layout')?.textContent || '{}';
+      const seen = window.tandemLayoutWait ?? {};
+      if (seen.call !== call) Object.assign(seen, { call, last: null, same: 0 });
+      window.tandemLayoutWait = seen;
+      const layout = JSON.parse(text);
+      const ready = names.every((n) => n in layout) && (before === null || JSON.stringify(layout) !== before);
+      seen.same = ready && text === seen.last ? seen.same + 1 : 0;
+      seen.last = text;
+      return seen.same >= 2;
+    },
+    [names, before, layoutWaits],
+    { polling: 'raf', timeout: 20_000 },
+  ).catch(async (error) => {
+    const shown = Object.keys(JSON.parse((await page.textContent('#layout')) || '{}'));
+    throw new Error(`no layout with ${names.join(', ')}${before ? ', changed' : ''}: ${shown.join(', ')} (${error.message})`);
+  });
+  return JSON.parse((await page.textContent('#layout')) || '{}');
 }
 // Types into a slider's number field: a click opens it for editing.
 async function typeInto(page, slider, text) {
@@ -228,7 +253,7 @@ try {
     const disjoint = shown.every(([a, ra], i) => shown.every(([b, rb], j) => i === j || !overlap(ra, rb)));
     // Each plot shown lies within its panel: a header that does not wrap pushes it out.
     const within = (r, c) => r[0] >= c[0] - 0.5 && r[1] >= c[1] - 0.5 && r[0] + r[2] <= c[0] + c[2] + 0.5 && r[1] + r[3] <= c[1] + c[3] + 0.5;
-    const plots = ['campbell', 'mode_shape', 'response'].filter((n) => layout[n] && layout[`${n}.plot`]);
+    const plots = ['campbell', 'mode_shape', 'response', 'lower'].filter((n) => layout[n] && layout[`${n}.plot`]);
     const plotsWithin = plots.every((n) => within(layout[`${n}.plot`], layout[n]));
     await page.screenshot({ path: join(out, `size-${width}x${height}.png`) });
     check(`at ${width}×${height} the panels fit the window without overlapping, each plot in its panel`, shown.length === expected && inside && disjoint && plotsWithin, JSON.stringify(shown.concat(plots.map((n) => [`${n}.plot`, layout[`${n}.plot`]]))));
@@ -424,40 +449,78 @@ try {
       if (i === 0) await lessonPage.screenshot({ path: join(out, 'lesson-step-1.png') });
     }
     check(`every lesson step opens and sets its values (${omegas.length} steps)`, omegas.length >= 8 && wrong.length === 0 && lessonErrors.length === 0, [...wrong, ...lessonErrors].join(' | '));
-    // The docked band covers no panel a step points at, at every size, in both views, at every
-    // step (stepped with N, back with B): each highlighted panel lies in the window, none
-    // under the band (#layout's `lesson`).
-    await loadedReadout(lessonPage, `${url}#lesson=tn3849&step=1`);
+    // Every step of every shipped lesson, at every size, in both views, with the band shown
+    // (and hidden at the tightest sizes; tests/app.rs hides it at every size): the band covers
+    // no panel the step points at, each lies in the window, and each one's plot
+    // (`<panel>.plot`) is there to read — inside its panel and the window, not under the band,
+    // at least 200 × 120 px, and in the projector view under a chrome of at most a third of the
+    // panel. The steps are walked with N and B, each checked on the frame that shows it (its
+    // title is published as `lesson.step<N>`), never after a fixed time.
+    const bandStarted = Date.now();
     const covered = [];
     const bandSizes = [[1024, 768], [1366, 768], [1920, 1080], [2560, 1440], [390, 844], [768, 1024]];
-    for (const [width, height] of bandSizes) {
-      await lessonPage.setViewportSize({ width, height });
-      await sleep(1000);
-      await lessonPage.focus('#tandem_canvas');
-      for (const projector of [false, true]) {
-        if (projector) await lessonPage.keyboard.press('p');
-        for (let step = 1; step <= omegas.length; step += 1) {
-          await sleep(400);
-          const layout = JSON.parse((await lessonPage.textContent('#layout')) || '{}');
-          const band = layout.lesson;
-          const where = `${width}×${height}${projector ? ' projector' : ''} step ${step}`;
-          if (!band) covered.push(`${where}: no band`);
-          for (const [name, r] of Object.entries(layout).filter(([n]) => n.startsWith('highlight.'))) {
-            const inside = r[0] >= -0.5 && r[1] >= -0.5 && r[0] + r[2] <= width + 0.5 && r[1] + r[3] <= height + 0.5;
-            if (!inside || (band && overlap(r, band))) covered.push(`${where}: ${name} ${JSON.stringify(r)} band ${JSON.stringify(band)}`);
-          }
-          if (projector && width === 1024 && step === 3) await lessonPage.screenshot({ path: join(out, 'lesson-projector-1024x768.png') });
-          if (!projector && width === 1366 && step === 8) await lessonPage.screenshot({ path: join(out, 'lesson-1366x768.png') });
-          if (step < omegas.length) await lessonPage.keyboard.press('n');
-        }
-        for (let step = omegas.length; step > 1; step -= 1) {
-          await lessonPage.keyboard.press('b');
-          await sleep(100);
-        }
-        if (projector) await lessonPage.keyboard.press('p');
+    const hiddenAt = ['1024×768', '390×844'];
+    const lessonsDir = new URL('../../assets/lessons/', import.meta.url);
+    const shipped = readdirSync(lessonsDir).filter((f) => f.endsWith('.toml')).sort().map((file) => {
+      const text = readFileSync(new URL(file, lessonsDir), 'utf8');
+      return { name: /^name = "([^"]+)"/m.exec(text)[1], steps: text.match(/^\[\[step\]\]$/gm).length };
+    });
+    let checked = 0;
+    const checkStep = (layout, where, width, height, projector) => {
+      checked += 1;
+      const band = layout.lesson;
+      if (!band) covered.push(`${where}: no band`);
+      const inWindow = (r) => r[0] >= -0.5 && r[1] >= -0.5 && r[0] + r[2] <= width + 0.5 && r[1] + r[3] <= height + 0.5;
+      const within = (r, c) => r[0] >= c[0] - 0.5 && r[1] >= c[1] - 0.5 && r[0] + r[2] <= c[0] + c[2] + 0.5 && r[1] + r[3] <= c[1] + c[3] + 0.5;
+      for (const [name, r] of Object.entries(layout).filter(([n]) => n.startsWith('highlight.'))) {
+        if (!inWindow(r) || (band && overlap(r, band))) covered.push(`${where}: ${name} ${JSON.stringify(r)} band ${JSON.stringify(band)}`);
+        const panel = name.slice('highlight.'.length);
+        if (panel === 'controls') continue;
+        const plot = layout[`${panel}.plot`];
+        const around = layout[panel];
+        const readable = plot && around && within(plot, around) && inWindow(plot) && !(band && overlap(plot, band))
+          && plot[2] >= 199.5 && plot[3] >= 119.5 && (!projector || plot[1] - around[1] <= around[3] / 3 + 0.5);
+        if (!readable) covered.push(`${where}: ${panel}.plot ${JSON.stringify(plot)} in ${JSON.stringify(around)} band ${JSON.stringify(band)}`);
       }
-    }
-    check(`the lesson's band covers no highlighted panel (${bandSizes.length} sizes, both views, every step)`, covered.length === 0, covered.slice(0, 4).join(' | '));
+    };
+    const walk = async (page, lessons) => {
+      for (const { name, steps } of lessons) {
+        await loadedReadout(page, `${url}#lesson=${name}&step=1`);
+        await page.focus('#tandem_canvas');
+        // Each pass walks from the step shown to the other end, checking every step.
+        let step = 1;
+        const changed = async (act, names) => {
+          const before = JSON.stringify(JSON.parse((await page.textContent('#layout')) || '{}'));
+          await act();
+          return publishedLayout(page, [`lesson.step${step}`, ...names], before);
+        };
+        for (const [width, height] of bandSizes) {
+          const size = `${width}×${height}`;
+          let layout = await changed(() => page.setViewportSize({ width, height }), []);
+          for (const projector of [false, true]) {
+            if (projector) layout = await changed(() => page.keyboard.press('p'), []);
+            for (const hidden of hiddenAt.includes(size) ? [false, true] : [false]) {
+              if (hidden) layout = await changed(() => click(page, 'lesson.hide', 0), ['lesson.show']);
+              const [key, by, last] = step === 1 ? ['n', 1, steps] : ['b', -1, 1];
+              for (;;) {
+                checkStep(layout, `${name} ${size}${projector ? ' projector' : ''}${hidden ? ' hidden' : ''} step ${step}`, width, height, projector);
+                if (projector && width === 1024 && step === 3 && !hidden) await page.screenshot({ path: join(out, `lesson-${name}-projector-1024x768.png`) });
+                if (!projector && width === 1366 && step === 3) await page.screenshot({ path: join(out, `lesson-${name}-1366x768.png`) });
+                if (step === last) break;
+                step += by;
+                layout = await changed(() => page.keyboard.press(key), []);
+              }
+              if (hidden) layout = await changed(() => click(page, 'lesson.show', 0), ['lesson.hide']);
+            }
+            if (projector) layout = await changed(() => page.keyboard.press('p'), []);
+          }
+        }
+      }
+    };
+    await walk(lessonPage, shipped);
+    const bandSeconds = (Date.now() - bandStarted) / 1000;
+    record('lesson_plots', { seconds: bandSeconds, checks: checked });
+    check(`the lesson's band covers no highlighted panel and each one's plot is readable (${shipped.map((l) => `${l.name} ${l.steps}`).join(', ')} steps; ${bandSizes.length} sizes, both views, hidden at ${hiddenAt.join(' and ')}; ${checked} checks in ${bandSeconds.toFixed(0)} s)`, covered.length === 0 && shipped.length >= 4, covered.slice(0, 4).join(' | '));
     // A lecturer's own lesson in a link (its file deflated, base64url): it opens at its step.
     {
       const own = lessonText.replace('name = "tn3849"', 'name = "my-lesson"');
