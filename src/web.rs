@@ -78,7 +78,7 @@ impl eframe::App for FirstFrameTimed {
         report_time("first_frame_drawn");
         self.drawn = true;
         // The design map's workers start now, idle until a map is asked for.
-        let _ = tandem::app::workers::shared(ui.ctx());
+        let _ = tandem::app::io::workers::shared(ui.ctx());
     }
 }
 
@@ -115,7 +115,7 @@ fn page_state() -> (Option<String>, Option<String>) {
         return (None, None);
     };
     let fragment = window.location().hash().ok();
-    let saved = tandem::app::persistence::load_from_browser();
+    let saved = tandem::app::io::persistence::load_from_browser();
     (fragment, saved)
 }
 
@@ -156,7 +156,7 @@ pub struct MapWorker {
 #[wasm_bindgen::prelude::wasm_bindgen]
 impl MapWorker {
     /// Share `share` of `of` of the map whose model (JSON) and numbers are given
-    /// (`tandem::app::workers::encode_request`).
+    /// (`tandem::app::io::workers::encode_request`).
     #[wasm_bindgen::prelude::wasm_bindgen(constructor)]
     pub fn new(
         model: &[u8],
@@ -164,7 +164,7 @@ impl MapWorker {
         share: usize,
         of: usize,
     ) -> Result<MapWorker, wasm_bindgen::JsError> {
-        let job = tandem::app::workers::worker_job(model, numbers, share, of)
+        let job = tandem::app::io::workers::worker_job(model, numbers, share, of)
             .map_err(|e| wasm_bindgen::JsError::new(&e))?;
         Ok(Self { job })
     }

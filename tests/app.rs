@@ -504,7 +504,7 @@ fn absurd_models_imported_or_dropped_are_refused_and_the_app_keeps_drawing() {
 
 /// A point the app recorded in its layout this frame.
 fn recorded(harness: &Harness<'_, TandemApp>, name: &str) -> egui::Pos2 {
-    tandem::app::layout::rects(&harness.ctx)
+    tandem::app::shell::layout::rects(&harness.ctx)
         .get(name)
         .unwrap_or_else(|| panic!("{name} is recorded"))
         .center()
@@ -662,7 +662,7 @@ fn the_keyboard_moves_the_rotor_speed_and_the_mode_and_plays() {
     assert!(!harness.state().views.mode_shape.playing);
 
     press(&mut harness, Key::Questionmark);
-    for (key, _) in tandem::app::keys::KEYS {
+    for (key, _) in tandem::app::shell::keys::KEYS {
         let _ = harness.get_by_label(key);
     }
 }
@@ -672,7 +672,7 @@ fn keys_leave_a_field_being_typed_into_alone() {
     use egui::Key;
     let mut harness = harness();
     // Click into the rotor speed's number field: the arrows are the field's now.
-    let field = tandem::app::layout::rects(&harness.ctx)
+    let field = tandem::app::shell::layout::rects(&harness.ctx)
         .get("Rotor speed Ω.field")
         .expect("recorded")
         .center();
@@ -691,7 +691,7 @@ fn keys_leave_a_field_being_typed_into_alone() {
 #[test]
 fn a_narrow_screen_shows_one_panel_at_a_time_under_tabs() {
     let mut harness = harness_of_size([390.0, 844.0]);
-    let rects = tandem::app::layout::rects(&harness.ctx);
+    let rects = tandem::app::shell::layout::rects(&harness.ctx);
     assert!(rects.get("campbell").is_some() && rects.get("response").is_none());
     harness.get_by_label("Response").click();
     harness.run();
@@ -703,7 +703,7 @@ fn a_narrow_screen_shows_one_panel_at_a_time_under_tabs() {
         .set_value_accesskit(20.0);
     harness.run();
     assert_eq!(harness.state().state.parameters.rotor_speed, 20.0);
-    let rects = tandem::app::layout::rects(&harness.ctx);
+    let rects = tandem::app::shell::layout::rects(&harness.ctx);
     let controls = rects.get("controls").expect("the controls fill the screen");
     assert!(controls.width() > 350.0 && controls.max.x <= 390.5);
 }
@@ -716,7 +716,7 @@ fn the_projector_view_shows_two_large_plots_and_the_sliders() {
     harness.run();
     assert!(harness.state().views.presentation);
     assert_eq!(harness.ctx.zoom_factor(), tandem::app::PRESENTATION_ZOOM);
-    let rects = tandem::app::layout::rects(&harness.ctx);
+    let rects = tandem::app::shell::layout::rects(&harness.ctx);
     let (campbell, shape) = (
         rects.get("campbell").expect("Campbell shown"),
         rects.get("mode_shape").expect("mode shape shown"),
@@ -824,7 +824,7 @@ fn the_structure_tab_fits_its_panel_at_every_size_and_on_a_phone() {
         }
         harness.get_by_label("Structure").click();
         harness.run_steps(3);
-        let rects = tandem::app::layout::rects(&harness.ctx);
+        let rects = tandem::app::shell::layout::rects(&harness.ctx);
         let lower = rects.get("lower").expect("lower panel");
         for name in [
             "structure.convergence",
@@ -847,7 +847,7 @@ fn the_structure_tab_fits_its_panel_at_every_size_and_on_a_phone() {
             harness.run_steps(2);
         }
         let _ = harness.get_by_label("mode 1");
-        let rects = tandem::app::layout::rects(&harness.ctx);
+        let rects = tandem::app::shell::layout::rects(&harness.ctx);
         for name in ["structure.convergence", "structure.component_modes"] {
             let rect = rects.get(name).unwrap_or_else(|| panic!("{name} drawn"));
             assert!(
@@ -861,7 +861,7 @@ fn the_structure_tab_fits_its_panel_at_every_size_and_on_a_phone() {
 /// Every panel inside the screen, and each plot inside its panel: a header row that overflows
 /// would push the plot out.
 fn assert_panels_and_plots_fit(harness: &Harness<'_, TandemApp>) {
-    let rects = tandem::app::layout::rects(&harness.ctx);
+    let rects = tandem::app::shell::layout::rects(&harness.ctx);
     let screen = harness.ctx.content_rect();
     for name in ["controls", "campbell", "mode_shape", "response", "lower"] {
         let rect = rects.get(name).unwrap_or_else(|| panic!("{name} shown"));
@@ -961,7 +961,7 @@ fn the_structure_tab_opens_the_example_and_shows_its_modes() {
         .and_then(|a| a.structure.as_ref())
         .expect("analysed");
     assert!(structure.convergence.is_some());
-    let rects = tandem::app::layout::rects(&harness.ctx);
+    let rects = tandem::app::shell::layout::rects(&harness.ctx);
     for name in ["structure.convergence", "structure.component_modes"] {
         assert!(rects.get(name).is_some(), "{name} drawn");
     }
@@ -1185,7 +1185,7 @@ fn the_n_mode_model_can_be_shown_in_every_plot() {
 #[test]
 fn the_lesson_can_be_followed_to_the_end_answering_each_question() {
     use egui::Key;
-    use tandem::app::lesson::{CHECK, YOUR_ANSWER};
+    use tandem::app::teaching::lesson::{CHECK, YOUR_ANSWER};
     use tandem::lessons::{Expected, Lesson, render_step};
     let lesson = Lesson::from_toml(tandem::lessons::SHIPPED[0]).expect("the lesson");
     let mut harness = harness();
@@ -1208,7 +1208,7 @@ fn the_lesson_can_be_followed_to_the_end_answering_each_question() {
             step.title
         );
         // What the step points at is framed, and only that.
-        let rects = tandem::app::layout::rects(&harness.ctx);
+        let rects = tandem::app::shell::layout::rects(&harness.ctx);
         let framed: Vec<&str> = ["controls", "campbell", "mode_shape", "response", "lower"]
             .into_iter()
             .filter(|name| rects.get(&format!("highlight.{name}")).is_some())
@@ -1281,7 +1281,7 @@ fn the_lesson_can_be_followed_to_the_end_answering_each_question() {
 #[test]
 fn a_wrong_answer_is_judged_kept_and_restart_clears_it() {
     use egui::Key;
-    use tandem::app::lesson::{CHECK, YOUR_ANSWER};
+    use tandem::app::teaching::lesson::{CHECK, YOUR_ANSWER};
     let mut harness = harness_from("#lesson=tn3849&step=3", [1280.0, 800.0]);
     harness.get_by_label(YOUR_ANSWER).click();
     harness.run();
@@ -1307,7 +1307,9 @@ fn a_wrong_answer_is_judged_kept_and_restart_clears_it() {
     harness.run();
     let _ = harness.get_by_label_contains("(not yet right)");
     let _ = harness.get_by_label_contains("Not quite: ");
-    harness.get_by_label(tandem::app::lesson::MORE).click();
+    harness
+        .get_by_label(tandem::app::teaching::lesson::MORE)
+        .click();
     harness.run();
     harness.get_by_label("Restart").click();
     harness.run();
@@ -1515,7 +1517,7 @@ fn the_design_map_is_computed_clicked_and_detuned() {
     let expected = evaluate(&h, &design.parameters, &settings).expect("margin");
     assert!((cell.margin - expected.margin).abs() <= 1e-9 * expected.margin.max(1.0));
     // A click at three quarters of the plot's width and height.
-    let rect = tandem::app::layout::rects(&harness.ctx)
+    let rect = tandem::app::shell::layout::rects(&harness.ctx)
         .get("map.plot")
         .expect("the plot is recorded");
     let at = egui::pos2(
@@ -1574,11 +1576,11 @@ fn the_design_map_takes_its_axes_harmonics_and_bounds() {
     harness.run_steps(2);
     let type_harmonics = |harness: &mut Harness<'_, TandemApp>, text: &str| {
         harness
-            .get_by_label(tandem::app::design_map::HARMONICS)
+            .get_by_label(tandem::app::panels::design_map::HARMONICS)
             .click();
         harness.run_steps(2);
         harness
-            .get_by_label(tandem::app::design_map::HARMONICS)
+            .get_by_label(tandem::app::panels::design_map::HARMONICS)
             .type_text(text);
     };
     type_harmonics(&mut harness, "3P");
@@ -1611,7 +1613,7 @@ fn the_design_map_takes_its_axes_harmonics_and_bounds() {
     assert_eq!(view.progress(), Some(1.0));
     assert_eq!(view.cell(20, 40).expect("kept").1, cell);
     // The hover readout names the cell under the pointer.
-    let rect = tandem::app::layout::rects(&harness.ctx)
+    let rect = tandem::app::shell::layout::rects(&harness.ctx)
         .get("map.plot")
         .expect("the plot is recorded");
     harness.hover_at(rect.center());
@@ -1640,7 +1642,9 @@ fn the_design_map_takes_its_axes_harmonics_and_bounds() {
     harness.run_steps(2);
     let found = find_nearest_design(&mut harness);
     assert!((90.0..=95.0).contains(&found.values[0]), "{found:?}");
-    harness.get_by_label(tandem::app::design_map::VARY).click();
+    harness
+        .get_by_label(tandem::app::panels::design_map::VARY)
+        .click();
     harness.run_steps(2);
     let from = harness.get_by_label("fuselage-frequency bounds from");
     assert_eq!(from.value().as_deref(), Some("from 90.00"));
@@ -1663,7 +1667,7 @@ fn harness_from(fragment: &str, size: [f32; 2]) -> Harness<'static, TandemApp> {
 /// The lesson's band and the panels it points at, this frame: the band and each highlighted
 /// panel inside the screen, and no highlighted panel under the band.
 fn assert_lesson_covers_nothing(harness: &Harness<'_, TandemApp>, what: &str) {
-    let rects = tandem::app::layout::rects(&harness.ctx);
+    let rects = tandem::app::shell::layout::rects(&harness.ctx);
     let screen = harness.ctx.content_rect().expand(0.5);
     let lesson = rects.get("lesson").expect("the lesson's band");
     assert!(
@@ -1705,7 +1709,7 @@ fn assert_plot_shown(
     lesson: egui::Rect,
     what: &str,
 ) {
-    let rects = tandem::app::layout::rects(&harness.ctx);
+    let rects = tandem::app::shell::layout::rects(&harness.ctx);
     let screen = harness.ctx.content_rect().expand(0.5);
     let around = rects
         .get(panel)
@@ -1785,7 +1789,9 @@ fn lesson_covers_nothing_at_every_size(projector: bool) {
                 harness.run();
             }
             // Hidden to its title line, back through the steps.
-            harness.get_by_label(tandem::app::lesson::HIDE).click();
+            harness
+                .get_by_label(tandem::app::teaching::lesson::HIDE)
+                .click();
             harness.run();
             for step in (1..=steps).rev() {
                 let what = format!("{name} step {step} at {size:?}, projector {projector}, hidden");
@@ -1808,7 +1814,7 @@ fn the_projector_view_gives_the_plots_the_screen_when_the_lesson_is_hidden() {
     harness.key_press(Key::P);
     harness.run();
     let height = |harness: &Harness<'_, TandemApp>, name: &str| {
-        tandem::app::layout::rects(&harness.ctx)
+        tandem::app::shell::layout::rects(&harness.ctx)
             .get(name)
             .unwrap_or_else(|| panic!("{name} recorded"))
             .height()
@@ -1820,11 +1826,13 @@ fn the_projector_view_gives_the_plots_the_screen_when_the_lesson_is_hidden() {
         "the header is one row"
     );
     let open = height(&harness, "lesson");
-    harness.get_by_label(tandem::app::lesson::HIDE).click();
+    harness
+        .get_by_label(tandem::app::teaching::lesson::HIDE)
+        .click();
     harness.run();
     let hidden = height(&harness, "lesson");
     assert!(hidden < 1.5 * row && hidden < open, "{hidden} < {open}");
-    let rects = tandem::app::layout::rects(&harness.ctx);
+    let rects = tandem::app::shell::layout::rects(&harness.ctx);
     let screen = harness.ctx.content_rect().area();
     let plots: f32 = ["campbell", "mode_shape"]
         .iter()
@@ -1835,7 +1843,9 @@ fn the_projector_view_gives_the_plots_the_screen_when_the_lesson_is_hidden() {
         "plots {:.0} % of the screen",
         100.0 * plots / screen
     );
-    harness.get_by_label(tandem::app::lesson::SHOW).click();
+    harness
+        .get_by_label(tandem::app::teaching::lesson::SHOW)
+        .click();
     harness.run();
     assert_eq!(height(&harness, "lesson"), open);
 }
@@ -1890,7 +1900,9 @@ fn a_lesson_file_is_dropped_checked_and_shared_by_link() {
     harness.key_press(egui::Key::N);
     harness.key_press(egui::Key::N);
     harness.run();
-    harness.get_by_label(tandem::app::lesson::MORE).click();
+    harness
+        .get_by_label(tandem::app::teaching::lesson::MORE)
+        .click();
     harness.run();
     harness.get_by_label("Share").click();
     harness.run();
@@ -2034,8 +2046,8 @@ fn crossing_of_3p(number: usize) -> f64 {
 /// by it) and shares it as a link that reopens the lesson; the draft is kept in the saved state.
 #[test]
 fn a_lesson_is_written_in_the_app_previewed_and_shared() {
-    use tandem::app::lesson::{CHECK, YOUR_ANSWER};
-    use tandem::app::writer;
+    use tandem::app::teaching::lesson::{CHECK, YOUR_ANSWER};
+    use tandem::app::teaching::writer;
     let mut harness = harness_of_size([1366.0, 768.0]);
     // Below the mode list: scrolled to, as a user would.
     harness.get_by_label("Write a lesson").scroll_to_me();
@@ -2094,7 +2106,7 @@ fn a_lesson_is_written_in_the_app_previewed_and_shared() {
     assert_eq!(draft.steps.len(), 1);
     let step = &draft.steps[0];
     assert!(step.title.ends_with("Mode 5 and 3P"), "{}", step.title);
-    assert_eq!(step.highlight, [tandem::app::state::Panel::Campbell]);
+    assert_eq!(step.highlight, [tandem::app::flow::state::Panel::Campbell]);
     assert_eq!(step.recorded.omega, 30.0);
     assert!(
         harness
@@ -2135,7 +2147,7 @@ fn a_lesson_is_written_in_the_app_previewed_and_shared() {
 /// lessons' reader agree field by field); a draft beyond a limit is refused by step and field.
 #[test]
 fn a_drafts_toml_reads_back_as_the_lesson_it_records() {
-    use tandem::app::writer::{
+    use tandem::app::teaching::writer::{
         Draft, DraftClaim, DraftOption, DraftQuantity, DraftStep, Recorded, Rule,
     };
     use tandem::lessons::{Claim, Expect, Hub, Lesson, Quantity, Slider};
@@ -2279,7 +2291,7 @@ fn a_drafts_toml_reads_back_as_the_lesson_it_records() {
                 title: "A step".into(),
                 brief: "Short.".into(),
                 answer: "It is {expected:.2}.".into(),
-                highlight: vec![tandem::app::state::Panel::Lower],
+                highlight: vec![tandem::app::flow::state::Panel::Lower],
                 recorded,
                 rule: rule.clone(),
                 claims: drafted.clone(),
@@ -2388,12 +2400,14 @@ fn a_drafts_toml_reads_back_as_the_lesson_it_records() {
 /// on a phone it takes the screen in place of the plot, and Close gives it back.
 #[test]
 fn the_writer_sits_beside_the_plots_and_takes_a_phones_screen() {
-    use tandem::app::layout;
+    use tandem::app::shell::layout;
     for size in [[1024.0, 768.0], [1920.0, 1080.0], [390.0, 844.0]] {
         let mut harness = harness_of_size(size);
         harness.state_mut().views.writer_open = true;
         harness.run();
-        harness.get_by_label(tandem::app::writer::RECORD).click();
+        harness
+            .get_by_label(tandem::app::teaching::writer::RECORD)
+            .click();
         harness.run();
         let rects = layout::rects(&harness.ctx);
         let writer = rects.get("writer").expect("the writer's rectangle");
@@ -2404,7 +2418,11 @@ fn the_writer_sits_beside_the_plots_and_takes_a_phones_screen() {
         if size[0] < 500.0 {
             assert!(shown.is_empty(), "{size:?}: a phone shows the writer alone");
             // No panel to click there: they are ticked.
-            assert!(harness.query_by_label(tandem::app::writer::PICK).is_none());
+            assert!(
+                harness
+                    .query_by_label(tandem::app::teaching::writer::PICK)
+                    .is_none()
+            );
             let _ = harness.get_by_label("campbell");
         } else {
             assert_eq!(shown.len(), 4, "{size:?}");
@@ -2440,7 +2458,7 @@ fn find_nearest_design(harness: &mut Harness<'_, TandemApp>) -> tandem::solver::
 /// choice's options are written with the claims that make each right, exactly one holding.
 #[test]
 fn the_writer_writes_claims_and_options_the_solver_checks() {
-    use tandem::app::writer;
+    use tandem::app::teaching::writer;
     let mut harness = harness_of_size([1366.0, 768.0]);
     harness.get_by_label("Write a lesson").scroll_to_me();
     harness.run();

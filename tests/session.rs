@@ -6,7 +6,7 @@
 mod common;
 
 use base64::Engine as _;
-use tandem::app::session::{self, MAX_FRAGMENT_LEN};
+use tandem::app::io::session::{self, MAX_FRAGMENT_LEN};
 use tandem::app::{AppState, LowerTab, TandemApp, Views};
 use tandem::model::{BladeStation, ModelFile};
 use tandem::solver::response::{HubForce, HubForces, LoadCase, Method};
@@ -334,7 +334,7 @@ fn absurd_models_in_links_are_refused_naming_the_field() {
 /// field of the request comes back, and the shares cover the map once.
 #[test]
 fn a_map_sent_to_the_workers_gives_the_same_cells() {
-    use tandem::app::workers::{encode_request, worker_job};
+    use tandem::app::io::workers::{encode_request, worker_job};
     use tandem::model::Absorber;
     use tandem::solver::design::{Design, Grid, MapJob, MapRequest, MapSettings};
     use tandem::solver::response::ResponseSettings;

@@ -21,53 +21,32 @@
 //! turns the state into a saved state or a link and back; `platform` holds what differs between
 //! desktop and web; `export` writes files; `style` is the look.
 
-pub mod absorbers;
-mod actions;
-mod campbell;
-mod controls;
-pub mod design_map;
-mod document;
-mod editor;
-mod export;
-pub mod keys;
-pub mod layout;
-pub mod lesson;
-mod lower;
-mod machine;
-mod mode_list;
-mod mode_shape;
-mod notices;
-pub mod persistence;
-mod pins;
-pub mod platform;
-mod readout;
-mod response;
-pub mod session;
-pub mod state;
-mod structure;
-mod style;
-mod tables;
-mod teaching;
-mod trends;
-mod view;
-mod views;
-pub mod workers;
-pub mod writer;
+pub mod controls;
+pub mod flow;
+pub mod io;
+pub mod panels;
+pub mod shell;
+pub mod teaching;
 
 use egui::Ui;
 
-use self::document::Document;
+use self::controls::editor;
+use self::flow::document::{self, Document};
+use self::io::{export, platform, session};
+use self::panels::campbell;
+use self::shell::{layout, style};
+use self::teaching::{lesson, writer};
 
-pub use self::lower::{LowerTab, LowerView};
-pub use self::mode_shape::{ModeShapeView, ShapeView};
-pub use self::notices::{Notice, Notices, SHOWN_SECONDS as NOTICE_SECONDS};
-pub use self::readout::{mode_label, readout};
-pub use self::response::ResponseView;
-pub use self::state::{AppState, PRESENTATION_ZOOM, Panel, Theme};
-pub use self::style::line_thickness;
-pub use self::style::{curve_mode_number, install_fonts, mode_color};
-pub use self::view::{Action, Export, Inputs, Motion, View};
-pub use self::views::{Views, ZOOM_RANGE};
+pub use self::flow::actions::{Action, Export, Inputs, Motion, View};
+pub use self::flow::state::{AppState, PRESENTATION_ZOOM, Panel, Theme};
+pub use self::flow::views::{Views, ZOOM_RANGE};
+pub use self::panels::lower::{LowerTab, LowerView};
+pub use self::panels::mode_shape::{ModeShapeView, ShapeView};
+pub use self::panels::response::ResponseView;
+pub use self::shell::notices::{Notice, Notices, SHOWN_SECONDS as NOTICE_SECONDS};
+pub use self::shell::readout::{mode_label, readout};
+pub use self::shell::style::line_thickness;
+pub use self::shell::style::{curve_mode_number, install_fonts, mode_color};
 use crate::analysis::{self, Analysis, AnalysisSettings};
 use crate::model::FieldError;
 use crate::solver::response::{HubForces, LoadCase, Method, ResponseSettings};
@@ -143,7 +122,7 @@ struct Shell {
     /// The lesson being followed.
     lesson: Option<lesson::LessonState>,
     /// The designs pinned to compare with (not saved: they are results).
-    pins: Vec<pins::Pin>,
+    pins: Vec<controls::pins::Pin>,
 }
 
 /// The platform's side: files in, files out, the saved state, the page.

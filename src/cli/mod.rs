@@ -142,7 +142,7 @@ fn open_window(link: Option<&str>) -> Result<(), CliError> {
         options,
         Box::new(|cc| {
             tandem::app::install_fonts(&cc.egui_ctx);
-            let saved = cc.storage.and_then(tandem::app::persistence::load_from);
+            let saved = cc.storage.and_then(tandem::app::io::persistence::load_from);
             Ok(Box::new(tandem::app::TandemApp::restore(
                 fragment.as_deref(),
                 saved.as_deref(),

@@ -1,0 +1,154 @@
+//! What a panel is: a [`View`] draws from read-only inputs and its own view state, and asks for
+//! any change of the shared state by returning [`Action`]s, which the app carries out once the
+//! frame's panels are drawn.
+
+use egui::{Rect, Ui};
+use serde::{Deserialize, Serialize};
+
+use crate::analysis::Analysis;
+use crate::app::controls::pins::Pin;
+use crate::app::flow::state::{AppState, Theme};
+use crate::model::ModelFile;
+use crate::solver::response::{HubForces, LoadCase, Method};
+use crate::solver::{Helicopter, Parameters};
+use crate::units::Units;
+
+/// What every panel reads.
+#[derive(Clone, Copy)]
+pub struct Inputs<'a> {
+    pub state: &'a AppState,
+    pub analysis: &'a Analysis,
+    /// The model solved (the last valid one).
+    pub helicopter: &'a Helicopter,
+    /// The designs pinned to compare with, drawn faint.
+    pub pins: &'a [Pin],
+    /// The projector view: the panels' chrome compact ([`crate::app::shell::layout::Chrome`]).
+    pub projector: bool,
+}
+
+impl Inputs<'_> {
+    /// The forced motion's frequency, rad/s: the one picked on the response plot, else the
+    /// front rotor's blade passage (p Ω; 0 at rest).
+    pub fn forcing_frequency(&self) -> f64 {
+        self.state.forcing_frequency.unwrap_or_else(|| {
+            f64::from(self.helicopter.model.rotor.front.blades)
+                * self.analysis.parameters.rotor_speed
+        })
+    }
+}
+
+/// A change a panel asks for.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Action {
+    /// New slider values Ω, ω_f1, K, g_h.
+    SetParameters(Parameters),
+    /// Rotor speed Ω alone (the Campbell cursor), rad/s.
+    SetRotorSpeed(f64),
+    /// Select the elastic mode with this index (ascending frequency).
+    SelectMode(usize),
+    /// Draw the N-mode synthesis's elastic mode with this index instead.
+    SelectStructuralMode(usize),
+    SetCase(LoadCase),
+    /// Case V's forces at the hubs.
+    SetHubForces(HubForces),
+    /// The forced motion's frequency, rad/s (none: the blade passage).
+    SetForcingFrequency(Option<f64>),
+    /// Bending modes per component of the structural overlay.
+    SetBendingModes(crate::solver::synthesis::BendingModes),
+    /// Case V's rear phase from the rotors' index angle ψ_i, degrees.
+    SetIndexAngle(f64),
+    /// Show the paper's model or the N-mode model in every plot.
+    SetBasis(crate::analysis::Basis),
+    /// The mode shape shows a mode or the forced motion.
+    ShowMotion(Motion),
+    SetMethod(Method),
+    SetUnits(Units),
+    SelectPreset(usize),
+    /// The preset's defaults and the paper's units.
+    Reset,
+    CopyLink,
+    /// The user's "OK" on the message with this id.
+    DismissNotice(u64),
+    /// Open or close the component data editor.
+    ShowEditor(bool),
+    /// The editor's changed model (perhaps invalid).
+    EditModel(Box<ModelFile>),
+    /// Ask for a model file to import.
+    ImportModel,
+    /// Import the example model with structural tables.
+    ImportStructureExample,
+    /// Save the edited model as TOML.
+    ExportModel,
+    /// Back to the preset's own model.
+    RevertModel,
+    /// Write a file.
+    Export(Export),
+    /// Play or pause the mode shape.
+    TogglePlay,
+    /// Full screen on or off (the browser's Fullscreen API on the web).
+    ToggleFullscreen,
+    /// Show or hide the list of keys.
+    ToggleKeys,
+    /// Into the projector view or out of it.
+    TogglePresentation,
+    /// Select the elastic mode numbered so (1–6 as in the paper), if there is one.
+    SelectModeNumber(usize),
+    /// Open a shipped lesson by name at its first step.
+    OpenLesson(&'static str),
+    /// Go to the lesson's step (index).
+    LessonStep(usize),
+    /// Reveal the current step's answer.
+    ShowAnswer,
+    CloseLesson,
+    /// Show the lesson's band as its title line alone (true) or whole.
+    CollapseLesson(bool),
+    /// The student's answer to the lesson step's question.
+    AnswerLesson(crate::lessons::Answer),
+    /// Forget the lesson's answers and go back to its first step.
+    RestartLesson,
+    /// Copy a link that opens the lesson (carrying its file, if imported) at its step.
+    ShareLesson,
+    /// Open or close the lesson writer.
+    ToggleWriter,
+    /// Open a lesson's TOML (the writer's draft) as a dropped file would be, its answers
+    /// forgotten.
+    PreviewLesson(String),
+    /// Copy a link that carries this lesson's TOML.
+    ShareLessonFile(String),
+    /// Keep the current design to compare with ([`crate::app::controls::pins`]).
+    PinDesign,
+    /// Drop the pin of this number.
+    Unpin(usize),
+    SetTheme(Theme),
+}
+
+/// What the mode-shape panel moves.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Motion {
+    /// The selected natural mode (or all of them).
+    #[default]
+    Mode,
+    /// The forced response to the load case at the forcing frequency: every mode with its
+    /// complex amplitude.
+    Forced,
+}
+
+/// A file a panel asked for.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Export {
+    /// A text file (CSV, TOML).
+    Text {
+        name: String,
+        mime: &'static str,
+        text: String,
+    },
+    /// A picture of the screen region `rect` (a plot with its axes), as PNG.
+    Png { name: String, rect: Rect },
+}
+
+/// A panel of the app.
+pub trait View {
+    /// Draws the panel in `ui` (its cell) and returns what it asks of the app.
+    fn ui(&mut self, ui: &mut Ui, inputs: Inputs<'_>) -> Vec<Action>;
+}
