@@ -87,7 +87,7 @@ fn edited_state() -> tandem::app::AppState {
 fn saved_state(bencher: divan::Bencher) {
     let state = edited_state();
     bencher.bench(|| {
-        tandem::app::io::session::to_saved(divan::black_box(&state), &tandem::app::Views::default())
+        tandem::app::session::to_saved(divan::black_box(&state), &tandem::app::Views::default())
     });
 }
 
@@ -95,7 +95,7 @@ fn saved_state(bencher: divan::Bencher) {
 #[divan::bench]
 fn link(bencher: divan::Bencher) {
     let state = edited_state();
-    bencher.bench(|| tandem::app::io::session::to_fragment(divan::black_box(&state)));
+    bencher.bench(|| tandem::app::session::to_fragment(divan::black_box(&state)));
 }
 
 fn structure_example() -> Helicopter {

@@ -662,7 +662,7 @@ fn the_keyboard_moves_the_rotor_speed_and_the_mode_and_plays() {
     assert!(!harness.state().views.mode_shape.playing);
 
     press(&mut harness, Key::Questionmark);
-    for (key, _) in tandem::app::shell::keys::KEYS {
+    for (key, _) in tandem::app::controls::keys::KEYS {
         let _ = harness.get_by_label(key);
     }
 }

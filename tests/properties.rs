@@ -14,7 +14,7 @@ use std::time::Duration;
 use proptest::prelude::*;
 use proptest::test_runner::{Config, RngSeed};
 use tandem::analysis::{AnalysisSettings, analyse};
-use tandem::app::io::session;
+use tandem::app::session;
 use tandem::app::{AppState, Views};
 use tandem::lessons::Lesson;
 use tandem::model::{BladeStation, FuselageStation, ModelError, ModelFile};

@@ -7,7 +7,7 @@
 mod common;
 
 use serde_json::Value;
-use tandem::report::json::{SCHEMAS, schema_text};
+use tandem::report::schemas::{SCHEMAS, schema_text};
 
 const EXAMPLE: &str = concat!(
     env!("CARGO_MANIFEST_DIR"),

@@ -6,7 +6,7 @@
 mod common;
 
 use base64::Engine as _;
-use tandem::app::io::session::{self, MAX_FRAGMENT_LEN};
+use tandem::app::session::{self, MAX_FRAGMENT_LEN};
 use tandem::app::{AppState, LowerTab, TandemApp, Views};
 use tandem::model::{BladeStation, ModelFile};
 use tandem::solver::response::{HubForce, HubForces, LoadCase, Method};

@@ -59,9 +59,9 @@ fn an_edited_model_travels_in_a_link() {
     let mut state = tandem::app::AppState::for_preset(&presets::TN3849, &h);
     state.model.engine.mass = 0.1 + 0.2;
     state.parameters = state.parameters.with_rotor_speed(21.7);
-    let fragment = tandem::app::io::session::to_fragment(&state).expect("a link");
+    let fragment = tandem::app::session::to_fragment(&state).expect("a link");
     assert!(fragment.contains("&model="), "{fragment}");
-    let restored = tandem::app::io::session::from_fragment(&fragment).expect("opens");
+    let restored = tandem::app::session::from_fragment(&fragment).expect("opens");
     assert_eq!(restored.state, state);
     assert_eq!(restored.helicopter.model.engine.mass, 0.1 + 0.2);
 }

@@ -25,28 +25,31 @@ pub mod controls;
 pub mod flow;
 pub mod io;
 pub mod panels;
+pub mod session;
 pub mod shell;
 pub mod teaching;
+pub mod views;
 
 use egui::Ui;
 
 use self::controls::editor;
 use self::flow::document::{self, Document};
-use self::io::{export, platform, session};
+use self::io::{export, platform};
 use self::panels::campbell;
 use self::shell::{layout, style};
 use self::teaching::{lesson, writer};
 
-pub use self::flow::actions::{Action, Export, Inputs, Motion, View};
-pub use self::flow::state::{AppState, PRESENTATION_ZOOM, Panel, Theme};
-pub use self::flow::views::{Views, ZOOM_RANGE};
+pub use self::flow::actions::{Action, Export, Motion};
+pub use self::flow::state::{AppState, Panel, Theme};
 pub use self::panels::lower::{LowerTab, LowerView};
 pub use self::panels::mode_shape::{ModeShapeView, ShapeView};
 pub use self::panels::response::ResponseView;
+pub use self::panels::{Inputs, View};
 pub use self::shell::notices::{Notice, Notices, SHOWN_SECONDS as NOTICE_SECONDS};
 pub use self::shell::readout::{mode_label, readout};
-pub use self::shell::style::line_thickness;
+pub use self::shell::style::{PRESENTATION_ZOOM, line_thickness};
 pub use self::shell::style::{curve_mode_number, install_fonts, mode_color};
+pub use self::views::{Views, ZOOM_RANGE};
 use crate::analysis::{self, Analysis, AnalysisSettings};
 use crate::model::FieldError;
 use crate::solver::response::{HubForces, LoadCase, Method, ResponseSettings};
@@ -122,7 +125,7 @@ struct Shell {
     /// The lesson being followed.
     lesson: Option<lesson::LessonState>,
     /// The designs pinned to compare with (not saved: they are results).
-    pins: Vec<controls::pins::Pin>,
+    pins: Vec<flow::pins::Pin>,
 }
 
 /// The platform's side: files in, files out, the saved state, the page.

@@ -43,7 +43,7 @@ pub struct MatrixArgs {
 pub struct SchemaArgs {
     /// The document: a subcommand's name, or modes-exact-blades, campbell-exact-blades.
     #[arg(value_parser = clap::builder::PossibleValuesParser::new(
-        tandem::report::json::SCHEMAS.map(|(name, _)| name)
+        tandem::report::schemas::SCHEMAS.map(|(name, _)| name)
     ))]
     pub document: String,
 }

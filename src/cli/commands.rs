@@ -5,7 +5,7 @@
 use tandem::Helicopter;
 use tandem::analysis::{Model, forced_motion};
 use tandem::ranges::{self, MAX_POINTS};
-use tandem::report::json::{self, ModelJson};
+use tandem::report::json::ModelJson;
 use tandem::report::{self, Format, synthesis};
 use tandem::solver::campbell::campbell as campbell_diagram;
 use tandem::solver::response::response_curve;
@@ -101,7 +101,7 @@ pub(super) fn paper_model_only(
 
 /// `tandem schema`.
 pub fn schema(args: &SchemaArgs) -> Result<String, CliError> {
-    json::schema_text(&args.document)
+    report::schemas::schema_text(&args.document)
         .ok_or_else(|| CliError::flag("schema", format!("no document {}", args.document)))
 }
 

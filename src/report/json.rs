@@ -2,25 +2,21 @@
 //! paper's eight coordinates, the given modes with absorbers, the N-mode synthesis), so that a
 //! script written against one model reads the next. What a richer model adds is an optional
 //! key; `model` says which model it is. The JSON Schemas in docs/schemas/ are generated from
-//! these types ([`schema_text`]).
+//! these types ([`super::schemas::schema_text`]).
 //!
 //! The solver's own records (a response point, a tracked curve …) are written as the solver
 //! serializes them, and their schemas are derived on the solver's types themselves (with
 //! `#[schemars(deny_unknown_fields)]`, so the schema refuses a key serde does not write without
 //! changing what the app's saved state accepts); tests/schemas.rs holds them to the output.
 
-use schemars::generate::SchemaSettings;
 use schemars::{JsonSchema, Schema, SchemaGenerator, json_schema};
 use serde::Serialize;
 use serde::ser::SerializeMap as _;
-use serde_json::Value;
 
-use crate::solver::campbell::{Campbell, Intersection, Margins, PerRevLine, UncoupledCurves};
+use crate::solver::campbell::{Campbell, Intersection, PerRevLine, UncoupledCurves};
 use crate::solver::response::{ModalTerm, Peak, ResponseCurve, ResponsePoint, ResponseSettings};
-use crate::solver::structure::{BladeModes, FuselageBendingMode};
 use crate::solver::sweep::{Crossing, TrackedCurve, TrackedSweep, Veering};
 use crate::solver::synthesis::{BendingModes, SynthesisModes};
-use crate::solver::trends::{HarmonicResponse, ThreeModeComparison};
 use crate::solver::{Condition, Layout, Modes, Parameters, Symmetry};
 
 /// A subcommand's document: the model it was solved on, then its own keys (its schema:
@@ -531,68 +527,4 @@ impl<'a> SweepJson<'a> {
             veerings: &sweep.veerings,
         }
     }
-}
-
-/// The schema of a document type, as it is serialized.
-fn schema_of<T: JsonSchema>() -> Schema {
-    SchemaSettings::draft2020_12()
-        .for_serialize()
-        .into_generator()
-        .into_root_schema_for::<T>()
-}
-
-/// The schema of [`Document<T>`]: `T`'s keys and the required `model`, no other key.
-fn document_schema<T: JsonSchema>() -> Schema {
-    let mut generator = SchemaSettings::draft2020_12()
-        .for_serialize()
-        .into_generator();
-    let model = generator.subschema_for::<ModelJson>().to_value();
-    let mut root = generator.into_root_schema_for::<T>();
-    if let Some(Value::Object(properties)) = root.get_mut("properties") {
-        properties.insert("model".to_owned(), model);
-    }
-    if let Some(Value::Array(required)) = root.get_mut("required") {
-        required.insert(0, "model".into());
-    }
-    root.insert("additionalProperties".to_owned(), Value::Bool(false));
-    root
-}
-
-/// What makes a document's schema.
-pub type SchemaOf = fn() -> Schema;
-
-/// Each document's name (docs/schemas/<name>.json) and schema: one a subcommand, and the
-/// exact-blade comparisons under their own names.
-pub const SCHEMAS: [(&str, SchemaOf); 16] = [
-    ("modes", document_schema::<ModesJson>),
-    ("modes-exact-blades", document_schema::<ExactModesJson>),
-    ("matrix", document_schema::<MatrixJson>),
-    ("response", document_schema::<ResponseJson>),
-    ("forced", document_schema::<ForcedJson>),
-    ("harmonic", document_schema::<HarmonicResponse>),
-    ("campbell", document_schema::<CampbellJson>),
-    (
-        "campbell-exact-blades",
-        document_schema::<ExactCampbellJson>,
-    ),
-    ("sweep", document_schema::<SweepJson>),
-    ("margins", document_schema::<Margins>),
-    ("three-mode", document_schema::<ThreeModeComparison>),
-    ("blade", schema_of::<BladeModes>),
-    ("fuselage", schema_of::<Vec<FuselageBendingMode>>),
-    ("convergence", schema_of::<ConvergenceJson>),
-    ("map", document_schema::<super::design::MapJson>),
-    ("detune", document_schema::<super::design::DetuneJson>),
-];
-
-/// The JSON Schema of document `name` (see [`SCHEMAS`]), pretty-printed.
-pub fn schema_text(name: &str) -> Option<String> {
-    let (_, schema) = SCHEMAS.iter().find(|(n, _)| *n == name)?;
-    let mut schema = schema();
-    let command = name.replace("-exact-blades", " --exact-blades");
-    schema.insert(
-        "title".to_owned(),
-        format!("tandem {command} --format json").into(),
-    );
-    Some(super::to_json(&schema))
 }

@@ -3,6 +3,7 @@
 pub mod design;
 mod forced;
 pub mod json;
+pub mod schemas;
 mod structure;
 mod sweeps;
 pub mod synthesis;

@@ -7,7 +7,8 @@ use egui::{RichText, Ui};
 
 use crate::analysis::forced_motion;
 use crate::app::controls::named_field_ui;
-use crate::app::flow::actions::{Action, Inputs};
+use crate::app::flow::actions::Action;
+use crate::app::panels::Inputs;
 use crate::app::shell::layout;
 use crate::model::{Absorber, MAX_ABSORBERS};
 use crate::solver::absorber::{ModeTuning, tune_to_mode};

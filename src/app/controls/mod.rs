@@ -2,21 +2,23 @@
 //! editor; the mode list.
 
 pub mod absorbers;
+mod buttons;
 pub(crate) mod editor;
+pub mod keys;
 pub(crate) mod mode_list;
-pub(crate) mod pins;
 
 use egui::{RichText, Slider, Ui};
 
+use self::buttons::teaching_buttons_ui;
 use crate::analysis::{Analysis, Basis, Shown};
 use crate::app::controls::absorbers::absorbers_ui;
 use crate::app::controls::mode_list::{mode_list_ui, pins_ui};
-use crate::app::controls::pins::Pin;
-use crate::app::flow::actions::{Action, Inputs};
+use crate::app::flow::actions::Action;
+use crate::app::flow::pins::Pin;
 use crate::app::flow::state::{AppState, Theme};
+use crate::app::panels::Inputs;
 use crate::app::shell::layout;
 use crate::app::shell::notices::Notice;
-use crate::app::teaching::teaching_buttons_ui;
 use crate::report::hertz;
 use crate::solver::response::{LoadCase, Method};
 use crate::solver::{Helicopter, Parameters};

@@ -4,8 +4,8 @@
 use egui::{RichText, Ui};
 
 use crate::analysis::Analysis;
-use crate::app::controls::pins::{MAX_PINS, Pin, mode_changes, pin_colour};
 use crate::app::flow::actions::Action;
+use crate::app::flow::pins::{MAX_PINS, Pin, mode_changes, pin_colour};
 use crate::app::flow::state::AppState;
 use crate::app::mode_label;
 use crate::app::shell::style::mode_color;

@@ -1,41 +1,14 @@
-//! What a panel is: a [`View`] draws from read-only inputs and its own view state, and asks for
-//! any change of the shared state by returning [`Action`]s, which the app carries out once the
-//! frame's panels are drawn.
+//! What a panel or a control asks of the app: an [`Action`], carried out once the frame's
+//! panels are drawn (`flow::apply`).
 
-use egui::{Rect, Ui};
+use egui::Rect;
 use serde::{Deserialize, Serialize};
 
-use crate::analysis::Analysis;
-use crate::app::controls::pins::Pin;
-use crate::app::flow::state::{AppState, Theme};
+use crate::app::flow::state::Theme;
 use crate::model::ModelFile;
+use crate::solver::Parameters;
 use crate::solver::response::{HubForces, LoadCase, Method};
-use crate::solver::{Helicopter, Parameters};
 use crate::units::Units;
-
-/// What every panel reads.
-#[derive(Clone, Copy)]
-pub struct Inputs<'a> {
-    pub state: &'a AppState,
-    pub analysis: &'a Analysis,
-    /// The model solved (the last valid one).
-    pub helicopter: &'a Helicopter,
-    /// The designs pinned to compare with, drawn faint.
-    pub pins: &'a [Pin],
-    /// The projector view: the panels' chrome compact ([`crate::app::shell::layout::Chrome`]).
-    pub projector: bool,
-}
-
-impl Inputs<'_> {
-    /// The forced motion's frequency, rad/s: the one picked on the response plot, else the
-    /// front rotor's blade passage (p Ω; 0 at rest).
-    pub fn forcing_frequency(&self) -> f64 {
-        self.state.forcing_frequency.unwrap_or_else(|| {
-            f64::from(self.helicopter.model.rotor.front.blades)
-                * self.analysis.parameters.rotor_speed
-        })
-    }
-}
 
 /// A change a panel asks for.
 #[derive(Debug, Clone, PartialEq)]
@@ -115,7 +88,7 @@ pub enum Action {
     PreviewLesson(String),
     /// Copy a link that carries this lesson's TOML.
     ShareLessonFile(String),
-    /// Keep the current design to compare with ([`crate::app::controls::pins`]).
+    /// Keep the current design to compare with ([`crate::app::flow::pins`]).
     PinDesign,
     /// Drop the pin of this number.
     Unpin(usize),
@@ -145,10 +118,4 @@ pub enum Export {
     },
     /// A picture of the screen region `rect` (a plot with its axes), as PNG.
     Png { name: String, rect: Rect },
-}
-
-/// A panel of the app.
-pub trait View {
-    /// Draws the panel in `ui` (its cell) and returns what it asks of the app.
-    fn ui(&mut self, ui: &mut Ui, inputs: Inputs<'_>) -> Vec<Action>;
 }

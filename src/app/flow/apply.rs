@@ -3,7 +3,7 @@
 //! variant, so a new action cannot be silently ignored.
 
 use crate::app::flow::actions::{Action, Export};
-use crate::app::{TandemApp, io::platform, io::session, teaching::lesson};
+use crate::app::{TandemApp, io::platform, session, teaching::lesson};
 use crate::presets;
 use crate::units::Units;
 
@@ -154,10 +154,10 @@ impl TandemApp {
         let Some(analysis) = &self.compute.analysis else {
             return;
         };
-        if self.shell.pins.len() >= crate::app::controls::pins::MAX_PINS {
+        if self.shell.pins.len() >= crate::app::flow::pins::MAX_PINS {
             self.shell.notices.push(format!(
                 "Not pinned: at most {} pins, unpin one first.",
-                crate::app::controls::pins::MAX_PINS
+                crate::app::flow::pins::MAX_PINS
             ));
             return;
         }
@@ -165,7 +165,7 @@ impl TandemApp {
         let model = &self.document.helicopter.model;
         self.shell
             .pins
-            .push(crate::app::controls::pins::Pin::of(analysis, model, number));
+            .push(crate::app::flow::pins::Pin::of(analysis, model, number));
     }
 
     /// Judges the student's answer, keeps it in the lesson's progress, shows the verdict.

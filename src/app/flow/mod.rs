@@ -1,9 +1,9 @@
 //! How the app's state changes: the actions a panel or a control returns ([`actions`]),
 //! carrying them out ([`apply`]), the model being edited and the one solved ([`document`]), and
-//! the state itself — what the analysis depends on ([`state`]) and each panel's own ([`views`]).
+//! the state itself, what the analysis depends on ([`state`]).
 
 pub mod actions;
 pub(crate) mod apply;
 pub(crate) mod document;
+pub(crate) mod pins;
 pub mod state;
-pub mod views;

@@ -99,9 +99,6 @@ pub enum Theme {
     Dark,
 }
 
-/// How much larger the projector view draws everything: egui's 13-point text becomes 24.7 px.
-pub const PRESENTATION_ZOOM: f32 = 1.9;
-
 /// The app's panels, as the narrow screen's tabs name them.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]

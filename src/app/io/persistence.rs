@@ -3,7 +3,7 @@
 //! eframe's storage when the window closes and reads it when the window opens (`cli`). What is
 //! saved, and how it is checked when read, is `session`'s.
 
-use crate::app::{TandemApp, io::session};
+use crate::app::{TandemApp, session};
 
 /// Key of the saved state in browser storage and eframe's storage.
 pub const STORAGE_KEY: &str = "tandem.state";

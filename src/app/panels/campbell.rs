@@ -7,9 +7,10 @@ use egui_plot::{
 };
 
 use crate::analysis::{Analysis, Shown};
-use crate::app::controls::pins::{Faint, faint_layers, faint_sample, faint_style};
-use crate::app::flow::actions::{Action, Inputs, View};
+use crate::app::flow::actions::Action;
+use crate::app::flow::pins::{Faint, faint_layers, faint_sample, faint_style};
 use crate::app::io::export::ExportButtons;
+use crate::app::panels::{Inputs, View};
 use crate::app::shell::layout;
 use crate::app::shell::style::{
     HARMONIC, Ink, Sample, curve_mode_number, frequency_ceiling, key_ui, mode_color, mode_style,

@@ -3,8 +3,9 @@
 use egui::Ui;
 use serde::{Deserialize, Serialize};
 
-use crate::app::flow::actions::{Action, Inputs, View};
+use crate::app::flow::actions::Action;
 use crate::app::panels::design_map::DesignMapView;
+use crate::app::panels::{Inputs, View};
 use crate::app::{panels::structure, panels::tables, panels::trends, shell::layout};
 
 /// Which view the lower right panel shows.

@@ -11,3 +11,41 @@ pub(crate) mod response;
 pub(crate) mod structure;
 pub(crate) mod tables;
 pub(crate) mod trends;
+
+use egui::Ui;
+
+use crate::analysis::Analysis;
+use crate::app::flow::actions::Action;
+use crate::app::flow::pins::Pin;
+use crate::app::flow::state::AppState;
+use crate::solver::Helicopter;
+
+/// What every panel reads.
+#[derive(Clone, Copy)]
+pub struct Inputs<'a> {
+    pub state: &'a AppState,
+    pub analysis: &'a Analysis,
+    /// The model solved (the last valid one).
+    pub helicopter: &'a Helicopter,
+    /// The designs pinned to compare with, drawn faint.
+    pub pins: &'a [Pin],
+    /// The projector view: the panels' chrome compact ([`crate::app::shell::layout::Chrome`]).
+    pub projector: bool,
+}
+
+impl Inputs<'_> {
+    /// The forced motion's frequency, rad/s: the one picked on the response plot, else the
+    /// front rotor's blade passage (p Ω; 0 at rest).
+    pub fn forcing_frequency(&self) -> f64 {
+        self.state.forcing_frequency.unwrap_or_else(|| {
+            f64::from(self.helicopter.model.rotor.front.blades)
+                * self.analysis.parameters.rotor_speed
+        })
+    }
+}
+
+/// A panel of the app.
+pub trait View {
+    /// Draws the panel in `ui` (its cell) and returns what it asks of the app.
+    fn ui(&mut self, ui: &mut Ui, inputs: Inputs<'_>) -> Vec<Action>;
+}

@@ -5,9 +5,10 @@ use egui_plot::{HLine, Line, LineStyle, Plot, PlotPoints, PlotUi, VLine};
 use serde::{Deserialize, Serialize};
 
 use crate::analysis::Shown;
-use crate::app::controls::pins::{Faint, faint_layers, faint_sample, faint_style};
-use crate::app::flow::actions::{Action, Inputs, View};
+use crate::app::flow::actions::Action;
+use crate::app::flow::pins::{Faint, faint_layers, faint_sample, faint_style};
 use crate::app::io::export::ExportButtons;
+use crate::app::panels::{Inputs, View};
 use crate::app::shell::layout;
 use crate::app::shell::style::{CRITERION, HARMONIC, Ink, Sample, key_ui, mode_color};
 use crate::report::{response_csv, significant};

@@ -6,7 +6,8 @@ use egui::{Grid, RichText, Ui};
 use egui_plot::{Line, Plot, Points};
 
 use crate::analysis::{Basis, CONVERGENCE_MODES, CoupledModes, StructureAnalysis};
-use crate::app::flow::actions::{Action, Inputs};
+use crate::app::flow::actions::Action;
+use crate::app::panels::Inputs;
 use crate::app::shell::layout;
 use crate::app::shell::style::{Ink, mode_color, mode_style};
 use crate::report::significant;

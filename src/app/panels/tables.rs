@@ -3,8 +3,9 @@
 use egui::{Grid, RichText, Ui};
 
 use crate::analysis::{Analysis, Model};
-use crate::app::flow::actions::{Action, Inputs};
+use crate::app::flow::actions::Action;
 use crate::app::io::export::ExportButtons;
+use crate::app::panels::Inputs;
 use crate::report::synthesis::coupled_modes_csv;
 use crate::report::{Format, hertz, modes_report, per_rev, significant};
 use crate::solver::synthesis::SynthesisModes;

@@ -7,9 +7,10 @@ use egui_plot::{Line, LineStyle, Plot, PlotPoints, PlotUi, VLine};
 use serde::{Deserialize, Serialize};
 
 use crate::analysis::{Analysis, Model, Outputs};
-use crate::app::controls::pins::{Faint, faint_layers, faint_style};
-use crate::app::flow::actions::{Action, Inputs};
+use crate::app::flow::actions::Action;
+use crate::app::flow::pins::{Faint, faint_layers, faint_style};
 use crate::app::io::export::ExportButtons;
+use crate::app::panels::Inputs;
 use crate::app::shell::layout;
 use crate::app::shell::style::{Ink, curve_mode_number, frequency_ceiling, mode_color, mode_style};
 use crate::solver::sweep::TrackedSweep;

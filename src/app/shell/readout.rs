@@ -3,8 +3,8 @@
 
 use std::fmt::Write as _;
 
+use crate::analysis::Analysis;
 use crate::analysis::{ModeSummary, Shown};
-use crate::app::Analysis;
 use crate::units::{FrequencyUnit, Units};
 
 /// The current result as text: the parameters and each mode's label.

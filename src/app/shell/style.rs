@@ -3,7 +3,6 @@
 use egui::Color32;
 use egui_plot::LineStyle;
 
-use crate::app::flow::state::PRESENTATION_ZOOM;
 use crate::solver::sweep::TrackedCurve;
 
 use crate::units::FrequencyUnit;
@@ -258,6 +257,9 @@ pub fn screen_zoom(ctx: &egui::Context) -> f32 {
     let unzoomed = ctx.content_rect().width() * ctx.zoom_factor();
     ((unzoomed / SCREEN_ZOOM_FROM).clamp(1.0, 1.5) * 20.0).floor() / 20.0
 }
+
+/// How much larger the projector view draws everything: egui's 13-point text becomes 24.7 px.
+pub const PRESENTATION_ZOOM: f32 = 1.9;
 
 /// The projector view's zoom: [`PRESENTATION_ZOOM`] on a screen of 1024 × 768 or more; a smaller
 /// screen (a phone, a tablet upright) gets as much as fits the view laid out for 1024 × 768, at

@@ -8,9 +8,9 @@ pub mod writer;
 use egui::Ui;
 
 use crate::app::flow::actions::Action;
-use crate::app::flow::state::{Panel, Theme};
+use crate::app::flow::state::Panel;
 use crate::app::panels::trends::Trend;
-use crate::app::{TandemApp, controls, shell::keys, shell::layout};
+use crate::app::{TandemApp, controls, controls::keys, shell::layout};
 use crate::presets;
 use crate::solver::Helicopter;
 
@@ -27,7 +27,7 @@ impl TandemApp {
             file: Option<String>,
             step: Option<usize>,
         }
-        let max = crate::app::io::session::MAX_FRAGMENT_LEN;
+        let max = crate::app::session::MAX_FRAGMENT_LEN;
         let opened = (fragment.len() <= max)
             .then_some(fragment)
             .ok_or_else(|| format!("it is {} characters long, more than {max}", fragment.len()))
@@ -40,11 +40,9 @@ impl TandemApp {
                 match (link.lesson, link.file) {
                     (Some(name), None) => lesson::LessonState::open(&name, step),
                     (None, Some(file)) => {
-                        let bytes = crate::app::io::session::unpack(
-                            &file,
-                            crate::lessons::MAX_LESSON_BYTES,
-                        )
-                        .map_err(|e| format!("lesson-file: {e}"))?;
+                        let bytes =
+                            crate::app::io::codec::unpack(&file, crate::lessons::MAX_LESSON_BYTES)
+                                .map_err(|e| format!("lesson-file: {e}"))?;
                         let text = String::from_utf8(bytes)
                             .map_err(|_| "lesson-file: not UTF-8 text".to_owned())?;
                         lesson::LessonState::from_file(&text, step)
@@ -281,68 +279,4 @@ pub(crate) fn lesson_helicopter(
     lesson: &lesson::LessonState,
 ) -> Result<Helicopter, presets::PresetError> {
     presets::named(&lesson.lesson.preset).and_then(|p| p.helicopter())
-}
-
-/// Keys, the lessons, the projector view and the theme.
-pub(crate) fn teaching_buttons_ui(ui: &mut Ui, theme: Theme, actions: &mut Vec<Action>) {
-    if ui
-        .small_button("Keys (?)")
-        .on_hover_text("The keyboard: Ω, modes, play, full screen, projector view")
-        .clicked()
-    {
-        actions.push(Action::ToggleKeys);
-    }
-    for name in crate::lessons::NAMES {
-        let (label, hover) = match name {
-            "tn3849" => (
-                "Lesson: what the paper found",
-                "A guided walk through NACA TN 3849's findings, step by step",
-            ),
-            "fixing-a-resonance" => (
-                "Lesson: fixing a resonance",
-                "Mode 5 on the 3P blade passage: stiffen the fuselage, or hang a tuned \
-                 absorber at the cockpit (and what it costs)",
-            ),
-            "one-shaker" => (
-                "Lesson: why one shaker is not enough",
-                "A shake test at one point misses modes: close modes merge, forces in phase \
-                 miss the antisymmetric ones, and a mode whose hubs hardly move shows no peak",
-            ),
-            "blade-count" => (
-                "Lesson: blade count and the harmonics",
-                "Two, three and four blades: only the multiples of pP reach the hub, and where \
-                 they fall among the modes",
-            ),
-            other => (other, "A lesson"),
-        };
-        if ui.small_button(label).on_hover_text(hover).clicked() {
-            actions.push(Action::OpenLesson(name));
-        }
-    }
-    let write = ui.small_button("Write a lesson").on_hover_text(
-        "Record steps from what the app shows, point them at panels, ask a question the \
-         solver checks; preview, save or share the lesson as a link",
-    );
-    layout::record(ui.ctx(), "write_lesson", write.rect);
-    if write.clicked() {
-        actions.push(Action::ToggleWriter);
-    }
-    if ui
-        .small_button("Projector view (P)")
-        .on_hover_text("Large type and two big plots, for a lecture hall")
-        .clicked()
-    {
-        actions.push(Action::TogglePresentation);
-    }
-    let (other, name) = match theme {
-        Theme::Light => (Theme::Dark, "Dark"),
-        Theme::Dark => (Theme::Light, "Light"),
-    };
-    if ui
-        .small_button(name)
-        .on_hover_text("Switch the colour theme")
-        .clicked()
-    {
-        actions.push(Action::SetTheme(other));
-    }
 }

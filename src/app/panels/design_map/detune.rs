@@ -5,7 +5,8 @@ use egui::Ui;
 
 use super::drawing::detuned_text;
 use super::{APPLY, DesignMapView, FIND, TARGET, UNDO, design_actions};
-use crate::app::flow::actions::{Action, Inputs};
+use crate::app::flow::actions::Action;
+use crate::app::panels::Inputs;
 use crate::app::shell::layout;
 use crate::solver::design::{Design, DesignParameter};
 use crate::solver::detune::{Bound, nearest_with_margin};

@@ -17,8 +17,9 @@ use egui_plot::{Line, MarkerShape, Plot, PlotImage, PlotPoint, Points};
 use serde::{Deserialize, Serialize};
 
 use self::drawing::{cell_at, contour_points, path_on};
-use crate::app::flow::actions::{Action, Inputs};
+use crate::app::flow::actions::Action;
 use crate::app::io::workers::MapWorkers;
+use crate::app::panels::Inputs;
 use crate::app::shell::layout;
 use crate::app::shell::style::Ink;
 use crate::ranges::{MAP_BAND_POINTS, MARGIN_BAND, MAX_MAP_CELLS};

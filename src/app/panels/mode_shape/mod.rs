@@ -8,9 +8,10 @@ mod structural;
 
 use self::structural::{StructuralModes, structural_title};
 use crate::analysis::{ForcedMotion, forced_motion};
-use crate::app::flow::actions::{Action, Inputs, Motion, View};
+use crate::app::flow::actions::{Action, Motion};
 use crate::app::io::export::ExportButtons;
 use crate::app::panels::machine::{Drawn, REAR_MAST, machine_items, marks_items, shape_items};
+use crate::app::panels::{Inputs, View};
 use crate::app::shell::layout;
 use crate::app::shell::style::{Ink, mode_color};
 use crate::solver::shape::{

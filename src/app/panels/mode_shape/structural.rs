@@ -6,7 +6,7 @@ use egui::Ui;
 
 use super::{ModeShapeView, UNCOUPLED_HOVER, energy_ui, slowed_ui};
 use crate::analysis::{Model, Shown};
-use crate::app::flow::actions::Inputs;
+use crate::app::panels::Inputs;
 use crate::app::panels::machine::Drawn;
 use crate::app::shell::style::mode_color;
 use crate::solver::Condition;

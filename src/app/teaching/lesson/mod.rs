@@ -129,7 +129,7 @@ impl LessonState {
                 .map_or_else(|_| format!("step={step}"), |l| format!("{l}&step={step}")),
             Some(text) => format!(
                 "lesson-file={}&step={step}",
-                crate::app::io::session::pack(text.as_bytes())
+                crate::app::io::codec::pack(text.as_bytes())
             ),
         }
     }

@@ -2,13 +2,12 @@
 //! shareable link's URL fragment. Both decode into a state that is checked as a whole before it
 //! replaces anything; on any doubt the caller keeps the defaults and shows the message.
 
-use base64::Engine as _;
-use base64::engine::general_purpose::URL_SAFE_NO_PAD;
 use serde::{Deserialize, Serialize};
 
 use crate::analysis::Basis;
 use crate::app::flow::state::AppState;
-use crate::app::flow::views::Views;
+use crate::app::io::codec::{pack, unpack};
+use crate::app::views::Views;
 use crate::model::{Absorber, ModelFile};
 use crate::presets;
 use crate::solver::Helicopter;
@@ -222,24 +221,6 @@ fn encode_model(model: &ModelFile) -> Result<String, String> {
 fn decode_model(text: &str) -> Result<ModelFile, String> {
     let json = unpack(text, MAX_MODEL_BYTES).map_err(|e| format!("model: {e}"))?;
     serde_json::from_slice(&json).map_err(|e| format!("model: {e}"))
-}
-
-/// `bytes` compressed (deflate) and written in base64url, for a link.
-pub(crate) fn pack(bytes: &[u8]) -> String {
-    URL_SAFE_NO_PAD.encode(miniz_oxide::deflate::compress_to_vec(bytes, 9))
-}
-
-/// What [`pack`] wrote, at most `limit` bytes of it.
-pub(crate) fn unpack(text: &str, limit: usize) -> Result<Vec<u8>, String> {
-    let deflated = URL_SAFE_NO_PAD
-        .decode(text)
-        .map_err(|e| format!("not base64url ({e})"))?;
-    miniz_oxide::inflate::decompress_to_vec_with_limit(&deflated, limit).map_err(|e| {
-        format!(
-            "not compressed data of at most {limit} bytes ({})",
-            e.status as i32
-        )
-    })
 }
 
 /// Opens a link's fragment (with or without the leading `#`). Everything not in a link takes
