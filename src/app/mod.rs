@@ -2,14 +2,14 @@
 //!
 //! How a slider reaches the plots, in one frame of [`TandemApp::ui`]:
 //! 1. `controls::controls_ui` draws the sliders from [`AppState`] (read only) and returns an
-//!    [`Action::SetParameters`] when one moves; the editor window returns its edits the same way.
+//!    [`Action::State(StateAction::SetParameters)`] when one moves; the editor window returns its edits the same way.
 //! 2. [`TandemApp::apply`] carries the actions out on the state; an edited model is validated.
 //! 3. `TandemApp::recompute_if_needed` sees that the parameters differ from those of the last
 //!    [`analysis::Analysis`] and calls [`analysis::analyse_from`] once.
 //! 4. The four panels — `campbell::CampbellView`, [`ModeShapeView`],
 //!    [`ResponseView`], [`LowerView`] (trends and tables) — each draw in their
 //!    own cell of [`layout::grid`] from that one result and return actions (the Campbell
-//!    cursor's [`Action::SetRotorSpeed`], a clicked mode), applied after them.
+//!    cursor's [`Action::State(StateAction::SetRotorSpeed)`], a clicked mode), applied after them.
 //!
 //! A model with structural tables takes the same path: the analysis's
 //! [`analysis::StructureAnalysis`] then also holds the coupled modes at Ω with N modes per
@@ -25,63 +25,41 @@ pub mod controls;
 pub mod flow;
 pub mod io;
 pub mod panels;
+pub mod screen;
 pub mod session;
 pub mod shell;
 pub mod teaching;
 pub mod views;
 
+use std::collections::VecDeque;
+
 use egui::Ui;
 
-use self::controls::editor;
+pub use self::flow::actions::{Action, Export, LessonAction, Motion, PlatformAction, StateAction};
+use self::flow::apply::Desk;
+use self::flow::compute::Compute;
 use self::flow::document::{self, Document};
-use self::io::{export, platform};
-use self::panels::campbell;
-use self::shell::{layout, style};
-use self::teaching::{lesson, writer};
-
-pub use self::flow::actions::{Action, Export, Motion};
 pub use self::flow::state::{AppState, Panel, Theme};
+use self::io::{export, persistence, platform};
+use self::panels::campbell::CampbellView;
 pub use self::panels::lower::{LowerTab, LowerView};
 pub use self::panels::mode_shape::{ModeShapeView, ShapeView};
 pub use self::panels::response::ResponseView;
 pub use self::panels::{Inputs, View};
+use self::screen::Arrangement;
+pub use self::screen::NARROW_WIDTH;
 pub use self::shell::notices::{Notice, Notices, SHOWN_SECONDS as NOTICE_SECONDS};
 pub use self::shell::readout::{mode_label, readout};
 pub use self::shell::style::{PRESENTATION_ZOOM, line_thickness};
 pub use self::shell::style::{curve_mode_number, install_fonts, mode_color};
+use self::shell::{Shell, layout};
+use self::teaching::lesson::{self, LessonState};
+use self::teaching::{Classroom, writer};
 pub use self::views::{Views, ZOOM_RANGE};
-use crate::analysis::{self, Analysis, AnalysisSettings};
+use crate::analysis::Analysis;
 use crate::model::FieldError;
-use crate::solver::response::{HubForces, LoadCase, Method, ResponseSettings};
-use crate::solver::{Helicopter, Parameters};
-
-/// Below this width (points) the panels are shown one at a time: a phone, a tablet upright.
-pub const NARROW_WIDTH: f32 = 900.0;
-/// Width of the controls at the left of a wide screen, points.
-const CONTROLS_WIDTH: f32 = 300.0;
-
-/// How the screen is arranged this frame.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-enum Arrangement {
-    /// The controls at the left, the four panels in a grid.
-    Wide,
-    /// Tabs, one panel at a time (a phone, a tablet upright).
-    Narrow,
-    /// The projector view: a bar, two large plots, the sliders along the bottom.
-    Projector,
-}
-
-/// What the last analysis was computed for.
-#[derive(Debug, Clone, Copy, PartialEq)]
-struct Solved {
-    model_revision: u64,
-    parameters: Parameters,
-    case: LoadCase,
-    hub_forces: HubForces,
-    method: Method,
-    bending_modes: crate::solver::synthesis::BendingModes,
-    basis: analysis::Basis,
-}
+use crate::presets;
+use crate::solver::Helicopter;
 
 /// The app: state, the current model and the analysis of the current state.
 pub struct TandemApp {
@@ -89,43 +67,17 @@ pub struct TandemApp {
     pub state: AppState,
     /// The panels' own view state.
     pub views: Views,
-    campbell: campbell::CampbellView,
-    /// The model solved, beside the edited one in `state`.
+    campbell: CampbellView,
+    /// The model solved, beside the edited one in `state`, and the designs pinned.
     document: Document,
     /// The analysis drawn and what it was made from.
     compute: Compute,
-    /// What surrounds the panels: messages, the keys' list, the lesson, the zoom.
+    /// The lesson being followed.
+    lesson: Option<LessonState>,
+    /// What surrounds the panels: messages, the keys' list, the zoom.
     shell: Shell,
     /// What comes in and goes out: files, downloads, the saved state, the page's elements.
     io: Io,
-}
-
-/// The analysis and what it was computed for.
-#[derive(Default)]
-struct Compute {
-    analysis: Option<Analysis>,
-    computed: Option<Solved>,
-    /// Last solver error, shown instead of updating the plots.
-    error: Option<String>,
-    /// Wall time of the last recompute, ms.
-    recompute_ms: f64,
-}
-
-/// The app's chrome.
-#[derive(Default)]
-struct Shell {
-    /// The messages for the user (a refused link, an import, a saved file).
-    notices: Notices,
-    /// The last link made with "Copy link", shown for copying by hand.
-    link: Option<String>,
-    /// The list of keys is shown.
-    keys_open: bool,
-    /// The zoom factor last set on the context (None before the first frame).
-    applied_zoom: Option<f32>,
-    /// The lesson being followed.
-    lesson: Option<lesson::LessonState>,
-    /// The designs pinned to compare with (not saved: they are results).
-    pins: Vec<flow::pins::Pin>,
 }
 
 /// The platform's side: files in, files out, the saved state, the page.
@@ -149,17 +101,14 @@ impl TandemApp {
         let mut app = Self {
             state: AppState::for_preset(&preset, &helicopter),
             views: Views::default(),
-            campbell: campbell::CampbellView,
-            document: Document {
-                helicopter,
-                model_revision: 0,
-                model_errors: Vec::new(),
-            },
+            campbell: CampbellView,
+            document: Document::new(helicopter),
             compute: Compute::default(),
+            lesson: None,
             shell: Shell::default(),
             io: Io::default(),
         };
-        app.recompute_if_needed();
+        app.settle();
         Ok(app)
     }
 
@@ -174,7 +123,9 @@ impl TandemApp {
         if let Some(fragment) =
             fragment.filter(|f| f.starts_with("lesson=") || f.starts_with("lesson-file="))
         {
-            app.open_lesson_link(fragment);
+            let actions = app.classroom().open_link(fragment);
+            app.apply_states(actions);
+            app.settle();
             return Ok(app);
         }
         let restored = match (fragment, saved) {
@@ -185,7 +136,9 @@ impl TandemApp {
         match restored {
             Ok(restored) => {
                 app.views = restored.views;
-                app.replace(restored.state, restored.helicopter);
+                app.document
+                    .replace(&mut app.state, restored.state, restored.helicopter);
+                app.settle();
             }
             Err(message) => app.shell.notices.push(message),
         }
@@ -194,15 +147,14 @@ impl TandemApp {
 
     /// The lesson being followed: its name and current step (1-based).
     pub fn lesson_step(&self) -> Option<(&str, usize)> {
-        self.shell
-            .lesson
+        self.lesson
             .as_ref()
             .map(|l| (l.lesson.name.as_str(), l.step + 1))
     }
 
     /// The analysis currently drawn.
     pub fn analysis(&self) -> Option<&Analysis> {
-        self.compute.analysis.as_ref()
+        self.compute.analysis()
     }
 
     /// The model currently solved (the last valid one).
@@ -212,7 +164,7 @@ impl TandemApp {
 
     /// The message of the last failed recompute, if the plots show an older state.
     pub fn error(&self) -> Option<&str> {
-        self.compute.error.as_deref()
+        self.compute.error()
     }
 
     /// Why the edited model is not solved: empty when it is.
@@ -225,78 +177,151 @@ impl TandemApp {
         self.shell.notices.latest()
     }
 
-    /// Every message shown to the user, oldest first.
     /// The last link made ("Copy link" or a lesson's "Share").
     pub fn link(&self) -> Option<&str> {
         self.shell.link.as_deref()
     }
 
+    /// Every message shown to the user, oldest first.
     pub fn notices(&self) -> &[Notice] {
         self.shell.notices.all()
     }
 
-    /// Recomputes the analysis when the inputs changed since the last one; on failure keeps
-    /// the last good analysis and records the message.
-    fn recompute_if_needed(&mut self) {
-        let inputs = Solved {
-            model_revision: self.document.model_revision,
-            parameters: self.state.parameters,
-            case: self.state.case,
-            hub_forces: self.state.hub_forces,
-            bending_modes: self.state.bending_modes,
-            basis: self.state.basis,
-            method: self.state.method,
-        };
-        if self.compute.computed == Some(inputs) {
-            return;
-        }
-        let settings = AnalysisSettings {
-            response: ResponseSettings {
-                case: inputs.case,
-                hub_forces: inputs.hub_forces,
-                station: 0.0,
-                method: inputs.method,
-            },
-            structure_modes: inputs.bending_modes,
-            basis: inputs.basis,
-            ..AnalysisSettings::default()
-        };
-        let start = web_time::Instant::now();
-        // Parts that do not depend on what changed are kept, never across models.
-        let previous = self.compute.analysis.as_ref().filter(|_| {
-            self.compute.computed.map(|c| c.model_revision) == Some(self.document.model_revision)
-        });
-        let result = analysis::analyse_from(
-            &self.document.helicopter,
-            &inputs.parameters,
-            &settings,
-            previous,
-        );
-        self.compute.recompute_ms = start.elapsed().as_secs_f64() * 1e3;
-        self.compute.computed = Some(inputs);
-        match result {
-            Ok(analysis) => {
-                let modes = analysis.shown_modes().len();
-                self.state.selected_mode = self.state.selected_mode.min(modes.saturating_sub(1));
-                // A structural mode stays drawn while the synthesis has one at that index.
-                let structural = analysis
-                    .structure
-                    .as_ref()
-                    .and_then(|s| s.coupled.as_ref())
-                    .map_or(0, |c| c.modes.elastic.len());
-                self.state.structural_mode = self.state.structural_mode.filter(|i| *i < structural);
-                self.compute.analysis = Some(analysis);
-                self.compute.error = None;
+    /// Carries out what the controls and panels asked for, in order, each by its kind; then
+    /// the edited model and the one analysis follow.
+    pub fn apply(&mut self, actions: Vec<Action>, ctx: &egui::Context) {
+        let mut queue = VecDeque::from(actions);
+        while let Some(action) = queue.pop_front() {
+            match action {
+                Action::State(action) => self.apply_states([action]),
+                Action::Lesson(action) => {
+                    let actions = self.classroom().apply(action);
+                    self.apply_states(actions);
+                }
+                Action::Platform(action) => self.apply_platform(action, ctx),
             }
-            Err(e) => self.compute.error = Some(e.to_string()),
         }
-        report_recompute(inputs.parameters.rotor_speed, self.compute.recompute_ms);
+        self.settle();
     }
 
-    /// The whole screen, one frame: the chrome of the arrangement (on a wide screen the
-    /// controls at the left; on a narrow one, under [`NARROW_WIDTH`], tabs and one panel at a
-    /// time; in the projector view a bar, the sliders along the bottom and two plots), its
-    /// actions carried out, one analysis, then the panels and theirs.
+    /// Carries out state actions: the screen's and panels' view state follows each.
+    fn apply_states(&mut self, actions: impl IntoIterator<Item = StateAction>) {
+        for action in actions {
+            self.views.follow(&action);
+            Desk {
+                state: &mut self.state,
+                document: &mut self.document,
+                compute: &mut self.compute,
+                shell: &mut self.shell,
+            }
+            .apply(action);
+        }
+    }
+
+    /// The one place the analysis is made: the edited model taken if valid, then the analysis
+    /// of the state (when it changed since the last).
+    fn settle(&mut self) {
+        self.document.apply_edit(&mut self.state);
+        if self.compute.update(&mut self.state, &self.document) {
+            // The browser test reads it.
+            platform::log(&format!(
+                "tandem recompute: omega={} ms={:.3}",
+                self.state.parameters.rotor_speed,
+                self.compute.recompute_ms()
+            ));
+        }
+    }
+
+    /// Following a lesson, over the parts of the app it reads and changes.
+    fn classroom(&mut self) -> Classroom<'_> {
+        Classroom {
+            lesson: &mut self.lesson,
+            progress: &mut self.views.lessons,
+            lower: &mut self.views.lower,
+            narrow: &mut self.views.narrow,
+            presented: &mut self.views.presented,
+            state: &self.state,
+            helicopter: &self.document.helicopter,
+            notices: &mut self.shell.notices,
+        }
+    }
+
+    /// Carries out an action that needs the platform: files, the clipboard, full screen.
+    fn apply_platform(&mut self, action: PlatformAction, ctx: &egui::Context) {
+        let notices = &mut self.shell.notices;
+        match action {
+            PlatformAction::CopyLink => match session::to_fragment(&self.state) {
+                Ok(fragment) => self.share(&fragment, ctx),
+                Err(message) => notices.push(format!("No link: {message}")),
+            },
+            PlatformAction::ShareLesson => {
+                if let Some(fragment) = self.lesson.as_ref().map(LessonState::fragment) {
+                    self.share(&fragment, ctx);
+                }
+            }
+            PlatformAction::ShareLessonFile(text) => match LessonState::from_file(&text, 1) {
+                Ok(lesson) => self.share(&lesson.fragment(), ctx),
+                Err(message) => notices.push(format!("No link: {message}")),
+            },
+            PlatformAction::ImportStructureExample => self.import_model(
+                "tn3849-structure.toml",
+                presets::STRUCTURE_EXAMPLE.as_bytes(),
+            ),
+            PlatformAction::ImportModel => {
+                if let Err(message) = platform::pick_model_file(&self.io.inbox, ctx) {
+                    notices.push(format!("Not imported: {message}"));
+                }
+            }
+            PlatformAction::ExportModel => match self.state.model.to_toml() {
+                Ok(text) => self.export(
+                    Export::Text {
+                        name: "tandem-model.toml".into(),
+                        mime: "application/toml",
+                        text,
+                    },
+                    ctx,
+                ),
+                Err(e) => notices.push(format!("Not exported: {e}")),
+            },
+            PlatformAction::Export(export) => self.export(export, ctx),
+            PlatformAction::ToggleFullscreen => {
+                if let Err(message) = platform::toggle_fullscreen(ctx) {
+                    notices.push(format!("No full screen: {message}"));
+                }
+            }
+        }
+    }
+
+    fn export(&mut self, export: Export, ctx: &egui::Context) {
+        if let Some(message) = self.io.exporter.export(export, ctx) {
+            self.shell.notices.push(message);
+        }
+    }
+
+    /// Copies the page's address with `fragment`, and shows it for copying by hand.
+    fn share(&mut self, fragment: &str, ctx: &egui::Context) {
+        if fragment.len() > session::MAX_FRAGMENT_LEN {
+            self.shell.notices.push(format!(
+                "No link: it would be {} characters long, more than a link may be ({})",
+                fragment.len(),
+                session::MAX_FRAGMENT_LEN
+            ));
+            return;
+        }
+        let link = platform::share(fragment).unwrap_or_else(|| format!("#{fragment}"));
+        ctx.copy_text(link.clone());
+        self.shell.link = Some(link);
+    }
+
+    /// Reads a model file (picked or dropped) into the editor (see [`Document::import`]).
+    pub fn import_model(&mut self, name: &str, bytes: &[u8]) {
+        let message = self.document.import(&mut self.state, name, bytes);
+        self.shell.notices.push(message);
+        self.settle();
+    }
+
+    /// The whole screen, one frame: the chrome of the arrangement (see [`screen`]), its
+    /// actions carried out and the analysis made, then the panels and theirs.
     pub fn ui(&mut self, ui: &mut Ui) {
         let ctx = ui.ctx().clone();
         layout::begin(&ctx);
@@ -307,49 +332,48 @@ impl TandemApp {
         if let Some(seconds) = self.shell.notices.expire(ctx.input(|i| i.time)) {
             ctx.request_repaint_after_secs(seconds as f32);
         }
-        self.apply_look(&ctx);
-        let arrangement = if self.views.presentation {
-            Arrangement::Projector
-        } else if ctx.content_rect().width() < NARROW_WIDTH {
-            Arrangement::Narrow
-        } else {
-            Arrangement::Wide
-        };
+        screen::apply_look(&ctx, &mut self.views, &mut self.shell);
+        let arrangement = Arrangement::of(&ctx, &self.views);
         // The chrome, then the lesson's band docked in what is left, before the panels.
         let mut actions = match arrangement {
-            Arrangement::Projector => {
-                let mut actions = self.presentation_chrome_ui(ui);
-                actions.extend(self.keys_and_lesson_ui(ui));
-                actions
-            }
+            Arrangement::Projector => screen::presentation_chrome_ui(
+                ui,
+                &mut self.views.presented,
+                &self.state,
+                self.compute.analysis(),
+            ),
             Arrangement::Narrow => {
-                self.tabs_ui(ui);
-                let mut actions = self.keys_and_lesson_ui(ui);
-                if self.views.writer_open {
-                    actions.extend(self.writer_ui(ui, true));
-                } else if self.views.narrow == Panel::Controls {
-                    actions.extend(
-                        egui::CentralPanel::default()
-                            .show(ui, |ui| self.controls_panel_ui(ui, true))
-                            .inner,
-                    );
-                }
-                actions
+                screen::tabs_ui(ui, &mut self.views.narrow);
+                Vec::new()
             }
             Arrangement::Wide => {
-                let mut actions = egui::Panel::left("controls")
-                    .exact_size(CONTROLS_WIDTH)
+                egui::Panel::left("controls")
+                    .exact_size(screen::CONTROLS_WIDTH)
                     .show(ui, |ui| self.controls_panel_ui(ui, false))
-                    .inner;
-                if self.views.writer_open {
-                    actions.extend(self.writer_ui(ui, false));
-                }
-                actions.extend(self.keys_and_lesson_ui(ui));
-                actions
+                    .inner
             }
         };
+        if arrangement == Arrangement::Wide && self.views.writer_open {
+            actions.extend(self.writer_ui(ui, false));
+        }
+        actions.extend(screen::keys_and_lesson_ui(
+            ui,
+            self.compute.analysis(),
+            &self.state,
+            &self.views,
+            &mut self.shell.keys_open,
+            self.lesson.as_mut(),
+        ));
+        if arrangement == Arrangement::Narrow {
+            if self.views.writer_open {
+                actions.extend(self.writer_ui(ui, true));
+            } else if self.views.narrow == Panel::Controls {
+                let panel = egui::CentralPanel::default();
+                actions.extend(panel.show(ui, |ui| self.controls_panel_ui(ui, true)).inner);
+            }
+        }
         if arrangement != Arrangement::Projector {
-            actions.extend(editor::editor_window(
+            actions.extend(controls::editor::editor_window(
                 &ctx,
                 &self.state,
                 &self.document.model_errors,
@@ -357,14 +381,29 @@ impl TandemApp {
             ));
         }
         self.apply(actions, &ctx);
-        self.recompute_if_needed();
-        let shown = self.shown_panels(arrangement);
-        let actions = if shown.is_empty() {
-            Vec::new()
-        } else {
-            egui::CentralPanel::default()
-                .show(ui, |ui| self.panels_ui(ui, &shown))
-                .inner
+        let shown = arrangement.shown(&self.views);
+        let actions = match self.compute.analysis() {
+            _ if shown.is_empty() => Vec::new(),
+            None => {
+                let error = self.compute.error().unwrap_or("No analysis yet");
+                egui::CentralPanel::default().show(ui, |ui| ui.label(error));
+                Vec::new()
+            }
+            Some(analysis) => {
+                let inputs = Inputs {
+                    state: &self.state,
+                    analysis,
+                    helicopter: &self.document.helicopter,
+                    pins: &self.document.pins,
+                    projector: self.views.presentation,
+                };
+                let (views, campbell) = (&mut self.views, &mut self.campbell);
+                egui::CentralPanel::default()
+                    .show(ui, |ui| {
+                        screen::panels_ui(ui, &shown, inputs, views, campbell)
+                    })
+                    .inner
+            }
         };
         if !actions.is_empty() {
             // What the panels asked for shows in the next frame.
@@ -374,135 +413,38 @@ impl TandemApp {
         if self.views.writer_open && self.views.writer.picking && arrangement == Arrangement::Wide {
             writer::picking_ui(&ctx, &mut self.views.writer);
         }
-        self.lesson_highlight_ui(ui);
+        if let Some(lesson) = &self.lesson {
+            lesson::highlight_ui(ui, &lesson.highlighted());
+        }
         self.publish(&ctx);
         self.persist();
     }
 
-    /// The plots an arrangement shows (none: the narrow screen's controls tab).
-    fn shown_panels(&self, arrangement: Arrangement) -> Vec<Panel> {
-        match arrangement {
-            Arrangement::Wide => Panel::ALL[1..].to_vec(),
-            Arrangement::Narrow
-                if self.views.narrow == Panel::Controls || self.views.writer_open =>
-            {
-                Vec::new()
-            }
-            Arrangement::Narrow => vec![self.views.narrow],
-            Arrangement::Projector => {
-                let [first, second] = self.views.presented;
-                if first == second {
-                    vec![first]
-                } else {
-                    vec![first, second]
-                }
-            }
-        }
-    }
-
-    /// The theme, and the zoom: the user's (kept when they zoom with Ctrl + / −), times the
-    /// projector view's.
-    fn apply_look(&mut self, ctx: &egui::Context) {
-        let theme = match self.views.theme {
-            Theme::Light => egui::Theme::Light,
-            Theme::Dark => egui::Theme::Dark,
-        };
-        if ctx.theme() != theme {
-            ctx.set_theme(theme);
-        }
-        let factor = if self.views.presentation {
-            style::presentation_zoom(ctx)
-        } else {
-            style::screen_zoom(ctx)
-        };
-        // Lines thicker again than the zoom makes them: read from the back of a hall.
-        style::set_line_thickness(ctx, if self.views.presentation { 1.5 } else { 1.0 });
-        match self.shell.applied_zoom {
-            // The user zoomed since: that is their zoom now.
-            Some(applied) if ctx.zoom_factor() != applied => {
-                let (low, high) = ZOOM_RANGE;
-                self.views.zoom = (ctx.zoom_factor() / factor).clamp(low, high);
-                self.shell.applied_zoom = Some(ctx.zoom_factor());
-            }
-            Some(applied) if applied == self.views.zoom * factor => {}
-            _ => {
-                let zoom = self.views.zoom * factor;
-                ctx.set_zoom_factor(zoom);
-                self.shell.applied_zoom = Some(zoom);
-            }
-        }
-    }
-
-    /// The narrow screen's tabs, one per panel.
-    fn tabs_ui(&mut self, ui: &mut Ui) {
-        let tabs = egui::Panel::top("tabs").show(ui, |ui| {
-            ui.horizontal_wrapped(|ui| {
-                for panel in Panel::ALL {
-                    ui.selectable_value(&mut self.views.narrow, panel, panel.title());
-                }
-            });
-        });
-        layout::record(ui.ctx(), "tabs", tabs.response.rect);
-    }
-
-    /// The controls, scrolling; on a narrow screen the sliders take the width, for a thumb.
-    fn controls_panel_ui(&mut self, ui: &mut Ui, narrow: bool) -> Vec<Action> {
-        layout::record(ui.ctx(), "controls", ui.max_rect());
+    /// The controls, from the state and what the app knows of it.
+    fn controls_panel_ui(&self, ui: &mut Ui, narrow: bool) -> Vec<Action> {
         let status = controls::Status {
-            analysis: self.compute.analysis.as_ref(),
-            error: self.compute.error.as_deref(),
+            analysis: self.compute.analysis(),
+            error: self.compute.error(),
             model_errors: self.document.model_errors.len(),
-            recompute_ms: self.compute.recompute_ms,
+            recompute_ms: self.compute.recompute_ms(),
             notices: self.shell.notices.all(),
             helicopter: &self.document.helicopter,
             link: self.shell.link.as_deref(),
             narrow,
             theme: self.views.theme,
-            pins: &self.shell.pins,
+            pins: &self.document.pins,
         };
-        egui::ScrollArea::vertical()
-            .show(ui, |ui| controls::controls_ui(ui, &self.state, &status))
-            .inner
+        screen::controls_panel_ui(ui, &self.state, &status)
     }
 
-    /// The panels `shown` in a grid of cells: four in 2×2 (Campbell and mode shape above,
-    /// response and the lower tabs below), two side by side (stacked on an upright screen),
-    /// one filling the space.
-    fn panels_ui(&mut self, ui: &mut Ui, shown: &[Panel]) -> Vec<Action> {
-        let Some(analysis) = self.compute.analysis.as_ref() else {
-            ui.label(self.compute.error.as_deref().unwrap_or("No analysis yet"));
-            return Vec::new();
-        };
-        let inputs = Inputs {
-            state: &self.state,
-            analysis,
-            helicopter: &self.document.helicopter,
-            pins: &self.shell.pins,
-            projector: self.views.presentation,
-        };
-        let area = ui.available_rect_before_wrap();
-        let (columns, rows) = match shown.len() {
-            4 => (2, 2),
-            2 => two_panels(area, layout::min_panel(ui.ctx())),
-            _ => (1, 1),
-        };
-        let cells = layout::grid(area, columns, rows, layout::GAP);
-        let mut actions = Vec::new();
-        for (cell, panel) in cells.into_iter().zip(shown) {
-            let view: &mut dyn View = match panel {
-                Panel::Campbell => &mut self.campbell,
-                Panel::ModeShape => &mut self.views.mode_shape,
-                Panel::Response => &mut self.views.response,
-                Panel::Lower => &mut self.views.lower,
-                Panel::Controls => continue,
-            };
-            let name = panel.layout_name();
-            actions.extend(layout::panel(ui, cell, name, |ui| view.ui(ui, inputs)));
-        }
-        actions
+    /// The lesson writer: beside the plots, or the whole of a narrow screen.
+    fn writer_ui(&mut self, ui: &mut Ui, narrow: bool) -> Vec<Action> {
+        let now = (&self.state, self.compute.analysis());
+        writer::writer_panel_ui(ui, &mut self.views.writer, now, narrow)
     }
 
-    /// Files dropped on the window or picked become imports.
+    /// Files dropped on the window or picked become imports: a lesson opens as one, anything
+    /// else is a model.
     fn receive_files(&mut self, ctx: &egui::Context) {
         for file in ctx.input(|i| i.raw.dropped_files.clone()) {
             if let Err(message) = platform::read_dropped(file, &self.io.inbox, ctx) {
@@ -521,9 +463,12 @@ impl TandemApp {
                     continue;
                 }
             };
-            // A lesson (its steps) opens as one; anything else is a model.
             match std::str::from_utf8(&bytes) {
-                Ok(text) if lesson::is_lesson(text) => self.import_lesson(&file.name, text),
+                Ok(text) if lesson::is_lesson(text) => {
+                    let actions = self.classroom().import(&file.name, text);
+                    self.apply_states(actions);
+                    self.settle();
+                }
                 _ => self.import_model(&file.name, &bytes),
             }
         }
@@ -534,8 +479,7 @@ impl TandemApp {
     fn publish(&mut self, ctx: &egui::Context) {
         let texts = [
             self.compute
-                .analysis
-                .as_ref()
+                .analysis()
                 .map(|a| readout(a, self.state.units))
                 .unwrap_or_default(),
             self.shell.notices.text(),
@@ -552,31 +496,49 @@ impl TandemApp {
             }
         }
     }
-}
 
-/// Two panels in `area`: side by side on a wide area, stacked on a tall one, whichever gives
-/// each at least `least` (the other way if only it does); the first alone if neither does.
-fn two_panels(area: egui::Rect, least: egui::Vec2) -> (usize, usize) {
-    let fits = |(columns, rows): (usize, usize)| {
-        layout::grid(area, columns, rows, layout::GAP)
-            .first()
-            .is_some_and(|cell| cell.width() >= least.x && cell.height() >= least.y)
-    };
-    let (beside, stacked) = ((2, 1), (1, 2));
-    let (first, second) = if area.width() >= area.height() {
-        (beside, stacked)
-    } else {
-        (stacked, beside)
-    };
-    [first, second]
-        .into_iter()
-        .find(|&way| fits(way))
-        .unwrap_or((1, 1))
-}
+    /// The state to save (JSON with its schema version).
+    pub fn saved_state(&self) -> Result<String, String> {
+        session::to_saved(&self.state, &self.views)
+    }
 
-/// Tells the page how long the last recompute took (the browser test reads it).
-fn report_recompute(rotor_speed: f64, ms: f64) {
-    platform::log(&format!("tandem recompute: omega={rotor_speed} ms={ms:.3}"));
+    /// Whether the state was solved: an invalid model or value is not worth returning to after
+    /// a reload (it would be refused), so the last good save stays.
+    fn solved(&self) -> bool {
+        self.document.model_errors.is_empty() && self.compute.error().is_none()
+    }
+
+    /// Saves the state when it changed and was solved.
+    fn persist(&mut self) {
+        let current = (&self.state, &self.views);
+        if !self.solved()
+            || self
+                .io
+                .saved
+                .as_ref()
+                .is_some_and(|(s, v)| (s, v) == current)
+        {
+            return;
+        }
+        match self
+            .saved_state()
+            .and_then(|json| persistence::store(&json))
+        {
+            Ok(()) => {
+                self.io.saved = Some((self.state.clone(), self.views.clone()));
+                self.io.save_failed = None;
+            }
+            // Said once: the state stays unsaved, and is tried again when it changes.
+            Err(message) => {
+                if self.io.save_failed.as_deref() != Some(message.as_str()) {
+                    self.shell
+                        .notices
+                        .push(format!("Not saved in the browser: {message}"));
+                    self.io.save_failed = Some(message);
+                }
+            }
+        }
+    }
 }
 
 impl eframe::App for TandemApp {
@@ -584,8 +546,14 @@ impl eframe::App for TandemApp {
         TandemApp::ui(self, ui);
     }
 
-    /// The desktop's saved state (the web saves on change, see `persist`).
+    /// The desktop's saved state (the web saves on change, see `persist`), if it was solved.
     fn save(&mut self, storage: &mut dyn eframe::Storage) {
-        self.save_to(storage);
+        if self.solved() {
+            match self.saved_state() {
+                Ok(json) => storage.set_string(persistence::STORAGE_KEY, json),
+                // The window is closing: the log is the only place left to say it.
+                Err(message) => eprintln!("tandem: the state was not saved: {message}"),
+            }
+        }
     }
 }

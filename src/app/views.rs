@@ -4,6 +4,8 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::app::flow::actions::StateAction;
+
 use crate::app::flow::state::{Panel, Theme};
 use crate::app::panels::lower::LowerView;
 use crate::app::panels::mode_shape::{AMPLITUDE_RANGE, ModeShapeView};
@@ -61,6 +63,22 @@ impl Default for Views {
 }
 
 impl Views {
+    /// Follows the state actions that concern the screen or a panel's view state: a panel's
+    /// view state has one writer, the panel, which follows them here as its own controls
+    /// change it while it draws.
+    pub fn follow(&mut self, action: &StateAction) {
+        self.mode_shape.follow(action);
+        match action {
+            StateAction::TogglePresentation => self.presentation = !self.presentation,
+            StateAction::SetTheme(theme) => self.theme = *theme,
+            StateAction::ToggleWriter => {
+                self.writer_open = !self.writer_open;
+                self.writer.picking = false;
+            }
+            _ => {}
+        }
+    }
+
     /// `Err` naming the first value outside its control's range (a saved state or a link
     /// can hold anything).
     pub fn validate(&self) -> Result<(), String> {

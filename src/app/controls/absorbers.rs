@@ -7,7 +7,7 @@ use egui::{RichText, Ui};
 
 use crate::analysis::forced_motion;
 use crate::app::controls::named_field_ui;
-use crate::app::flow::actions::Action;
+use crate::app::flow::actions::{Action, StateAction};
 use crate::app::panels::Inputs;
 use crate::app::shell::layout;
 use crate::model::{Absorber, MAX_ABSORBERS};
@@ -65,7 +65,7 @@ pub fn absorbers_ui(ui: &mut Ui, inputs: Inputs<'_>, actions: &mut Vec<Action>) 
             }
         });
     if model != inputs.state.model {
-        actions.push(Action::EditModel(Box::new(model)));
+        actions.push(Action::State(StateAction::EditModel(Box::new(model))));
     }
 }
 

@@ -3,7 +3,7 @@
 
 use egui::Ui;
 
-use crate::app::flow::actions::Action;
+use crate::app::flow::actions::{Action, LessonAction, StateAction};
 use crate::app::flow::state::Theme;
 use crate::app::shell::layout;
 
@@ -14,7 +14,7 @@ pub fn teaching_buttons_ui(ui: &mut Ui, theme: Theme, actions: &mut Vec<Action>)
         .on_hover_text("The keyboard: Ω, modes, play, full screen, projector view")
         .clicked()
     {
-        actions.push(Action::ToggleKeys);
+        actions.push(Action::State(StateAction::ToggleKeys));
     }
     for name in crate::lessons::NAMES {
         let (label, hover) = match name {
@@ -40,7 +40,7 @@ pub fn teaching_buttons_ui(ui: &mut Ui, theme: Theme, actions: &mut Vec<Action>)
             other => (other, "A lesson"),
         };
         if ui.small_button(label).on_hover_text(hover).clicked() {
-            actions.push(Action::OpenLesson(name));
+            actions.push(Action::Lesson(LessonAction::OpenLesson(name)));
         }
     }
     let write = ui.small_button("Write a lesson").on_hover_text(
@@ -49,14 +49,14 @@ pub fn teaching_buttons_ui(ui: &mut Ui, theme: Theme, actions: &mut Vec<Action>)
     );
     layout::record(ui.ctx(), "write_lesson", write.rect);
     if write.clicked() {
-        actions.push(Action::ToggleWriter);
+        actions.push(Action::State(StateAction::ToggleWriter));
     }
     if ui
         .small_button("Projector view (P)")
         .on_hover_text("Large type and two big plots, for a lecture hall")
         .clicked()
     {
-        actions.push(Action::TogglePresentation);
+        actions.push(Action::State(StateAction::TogglePresentation));
     }
     let (other, name) = match theme {
         Theme::Light => (Theme::Dark, "Dark"),
@@ -67,6 +67,6 @@ pub fn teaching_buttons_ui(ui: &mut Ui, theme: Theme, actions: &mut Vec<Action>)
         .on_hover_text("Switch the colour theme")
         .clicked()
     {
-        actions.push(Action::SetTheme(other));
+        actions.push(Action::State(StateAction::SetTheme(other)));
     }
 }

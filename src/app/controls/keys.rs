@@ -5,7 +5,7 @@
 use egui::{Key, Ui};
 
 use crate::analysis::Analysis;
-use crate::app::flow::actions::Action;
+use crate::app::flow::actions::{Action, LessonAction, PlatformAction, StateAction};
 use crate::ranges;
 
 /// Steps of Ω, rad/s: ← / → and PgDn / PgUp.
@@ -50,26 +50,28 @@ pub fn key_actions(
         actions.extend(rotor_speed_and_mode_keys(&pressed, analysis, selected));
     }
     if pressed(Key::Space) {
-        actions.push(Action::TogglePlay);
+        actions.push(Action::State(StateAction::TogglePlay));
     }
     if pressed(Key::F) {
-        actions.push(Action::ToggleFullscreen);
+        actions.push(Action::Platform(PlatformAction::ToggleFullscreen));
     }
     if pressed(Key::P) {
-        actions.push(Action::TogglePresentation);
+        actions.push(Action::State(StateAction::TogglePresentation));
     }
     if lesson.is_none() && pressed(Key::L) {
-        actions.push(Action::OpenLesson(crate::lessons::NAMES[0]));
+        actions.push(Action::Lesson(LessonAction::OpenLesson(
+            crate::lessons::NAMES[0],
+        )));
     }
     if let Some((step, count)) = lesson {
         if pressed(Key::N) && step + 1 < count {
-            actions.push(Action::LessonStep(step + 1));
+            actions.push(Action::Lesson(LessonAction::LessonStep(step + 1)));
         }
         if pressed(Key::B) && step > 0 {
-            actions.push(Action::LessonStep(step - 1));
+            actions.push(Action::Lesson(LessonAction::LessonStep(step - 1)));
         }
         if pressed(Key::A) {
-            actions.push(Action::ShowAnswer);
+            actions.push(Action::Lesson(LessonAction::ShowAnswer));
         }
     }
     let question = ctx.input_mut(|i| {
@@ -78,7 +80,7 @@ pub fn key_actions(
             || i.consume_key(egui::Modifiers::SHIFT, Key::Slash)
     });
     if question {
-        actions.push(Action::ToggleKeys);
+        actions.push(Action::State(StateAction::ToggleKeys));
     }
     actions
 }
@@ -120,15 +122,17 @@ fn rotor_speed_and_mode_keys(
         if pressed(key) {
             // Rounded to the step, so that repeated presses land on round values.
             let speed = ((omega + step) / FINE_STEP).round() * FINE_STEP;
-            actions.push(Action::SetRotorSpeed(speed.clamp(low, high)));
+            actions.push(Action::State(StateAction::SetRotorSpeed(
+                speed.clamp(low, high),
+            )));
         }
     }
     let modes = &analysis.modes.elastic;
     if pressed(Key::ArrowUp) && selected > 0 {
-        actions.push(Action::SelectMode(selected - 1));
+        actions.push(Action::State(StateAction::SelectMode(selected - 1)));
     }
     if pressed(Key::ArrowDown) && selected + 1 < modes.len() {
-        actions.push(Action::SelectMode(selected + 1));
+        actions.push(Action::State(StateAction::SelectMode(selected + 1)));
     }
     let digits = [
         Key::Num1,
@@ -142,7 +146,7 @@ fn rotor_speed_and_mode_keys(
         if pressed(key)
             && let Some(index) = modes.iter().position(|m| m.number == number)
         {
-            actions.push(Action::SelectMode(index));
+            actions.push(Action::State(StateAction::SelectMode(index)));
         }
     }
     actions

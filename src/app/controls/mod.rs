@@ -13,7 +13,7 @@ use self::buttons::teaching_buttons_ui;
 use crate::analysis::{Analysis, Basis, Shown};
 use crate::app::controls::absorbers::absorbers_ui;
 use crate::app::controls::mode_list::{mode_list_ui, pins_ui};
-use crate::app::flow::actions::Action;
+use crate::app::flow::actions::{Action, PlatformAction, StateAction};
 use crate::app::flow::pins::Pin;
 use crate::app::flow::state::{AppState, Theme};
 use crate::app::panels::Inputs;
@@ -133,7 +133,7 @@ pub fn controls_ui(ui: &mut Ui, state: &AppState, status: &Status<'_>) -> Vec<Ac
         ui.horizontal_wrapped(|ui| {
             ui.label(RichText::new(&notice.text).color(ui.visuals().warn_fg_color));
             if ui.small_button("OK").clicked() {
-                actions.push(Action::DismissNotice(notice.id));
+                actions.push(Action::State(StateAction::DismissNotice(notice.id)));
             }
         });
     }
@@ -150,7 +150,7 @@ pub fn controls_ui(ui: &mut Ui, state: &AppState, status: &Status<'_>) -> Vec<Ac
     let structural = status.analysis.is_some_and(from_structure);
     sliders_ui(ui, state.units, &mut parameters, structural);
     if parameters != state.parameters {
-        actions.push(Action::SetParameters(parameters));
+        actions.push(Action::State(StateAction::SetParameters(parameters)));
     }
     if let Some(analysis) = status.analysis {
         basis_ui(ui, state, analysis, &mut actions);
@@ -158,7 +158,7 @@ pub fn controls_ui(ui: &mut Ui, state: &AppState, status: &Status<'_>) -> Vec<Ac
     let mut units = state.units;
     units_ui(ui, &mut units);
     if units != state.units {
-        actions.push(Action::SetUnits(units));
+        actions.push(Action::State(StateAction::SetUnits(units)));
     }
     ui.separator();
     case_and_method_ui(ui, state, &mut actions);
@@ -228,7 +228,7 @@ fn basis_ui(ui: &mut Ui, state: &AppState, analysis: &Analysis, actions: &mut Ve
         structure.on_hover_text(BASIS_HOVER);
     });
     if basis != state.basis {
-        actions.push(Action::SetBasis(basis));
+        actions.push(Action::State(StateAction::SetBasis(basis)));
     }
 }
 
@@ -261,7 +261,7 @@ pub fn compact_sliders_ui(
     if parameters == state.parameters {
         Vec::new()
     } else {
-        vec![Action::SetParameters(parameters)]
+        vec![Action::State(StateAction::SetParameters(parameters))]
     }
 }
 
@@ -384,7 +384,7 @@ fn case_and_method_ui(ui: &mut Ui, state: &AppState, actions: &mut Vec<Action>) 
                 .on_hover_text(case.description());
             layout::record(ui.ctx(), &format!("case {}", case.name()), radio.rect);
             if radio.clicked() {
-                actions.push(Action::SetCase(case));
+                actions.push(Action::State(StateAction::SetCase(case)));
             }
         }
     });
@@ -409,7 +409,7 @@ fn case_and_method_ui(ui: &mut Ui, state: &AppState, actions: &mut Vec<Action>) 
             .on_hover_text(hover)
             .clicked()
         {
-            actions.push(Action::SetMethod(method));
+            actions.push(Action::State(StateAction::SetMethod(method)));
         }
     }
 }
@@ -444,7 +444,7 @@ fn hub_forces_ui(ui: &mut Ui, state: &AppState, actions: &mut Vec<Action>) {
         }
     });
     if edited != forces {
-        actions.push(Action::SetHubForces(edited));
+        actions.push(Action::State(StateAction::SetHubForces(edited)));
     }
     let mut index = state.index_angle;
     ui.horizontal(|ui| {
@@ -458,7 +458,7 @@ fn hub_forces_ui(ui: &mut Ui, state: &AppState, actions: &mut Vec<Action>) {
         );
     });
     if index != state.index_angle {
-        actions.push(Action::SetIndexAngle(index));
+        actions.push(Action::State(StateAction::SetIndexAngle(index)));
     }
 }
 
@@ -494,7 +494,7 @@ fn model_buttons_ui(ui: &mut Ui, state: &AppState, status: &Status<'_>, actions:
                     .on_hover_text(preset.description)
                     .clicked()
                 {
-                    actions.push(Action::SelectPreset(i));
+                    actions.push(Action::State(StateAction::SelectPreset(i)));
                 }
             }
         })
@@ -508,7 +508,7 @@ fn model_buttons_ui(ui: &mut Ui, state: &AppState, status: &Status<'_>, actions:
             )
             .clicked()
         {
-            actions.push(Action::Reset);
+            actions.push(Action::State(StateAction::Reset));
         }
         let editor = if status.model_errors > 0 {
             format!("Component data ({} invalid)", status.model_errors)
@@ -521,13 +521,13 @@ fn model_buttons_ui(ui: &mut Ui, state: &AppState, status: &Status<'_>, actions:
             .on_hover_text("Edit the rotors, fuselage and engine; import or export them as TOML")
             .changed()
         {
-            actions.push(Action::ShowEditor(open));
+            actions.push(Action::State(StateAction::ShowEditor(open)));
         }
     });
     let copy = ui.button("Copy link").on_hover_text(LINK_HOVER);
     layout::record(ui.ctx(), "copy_link", copy.rect);
     if copy.clicked() {
-        actions.push(Action::CopyLink);
+        actions.push(Action::Platform(PlatformAction::CopyLink));
     }
     if let Some(link) = status.link {
         let mut text = link.to_owned();

@@ -4,7 +4,7 @@
 use egui::{RichText, Ui};
 
 use crate::analysis::Analysis;
-use crate::app::flow::actions::Action;
+use crate::app::flow::actions::{Action, StateAction};
 use crate::app::flow::pins::{MAX_PINS, Pin, mode_changes, pin_colour};
 use crate::app::flow::state::AppState;
 use crate::app::mode_label;
@@ -39,7 +39,7 @@ pub fn mode_list_ui(
                 )
                 .clicked()
             {
-                actions.push(Action::SelectMode(i));
+                actions.push(Action::State(StateAction::SelectMode(i)));
             }
         });
         if let Some(changes) = mode_changes(pins, &mode) {
@@ -84,7 +84,7 @@ pub fn pins_ui(ui: &mut Ui, pins: &[Pin], state: &AppState, actions: &mut Vec<Ac
             .on_disabled_hover_text(hover)
             .clicked()
         {
-            actions.push(Action::PinDesign);
+            actions.push(Action::State(StateAction::PinDesign));
         }
     });
     for (k, pin) in pins.iter().enumerate() {
@@ -95,7 +95,7 @@ pub fn pins_ui(ui: &mut Ui, pins: &[Pin], state: &AppState, actions: &mut Vec<Ac
                 RichText::new(pin.label(&state.parameters, &state.model, state.units)).small(),
             );
             if ui.small_button(format!("Unpin {}", pin.number)).clicked() {
-                actions.push(Action::Unpin(pin.number));
+                actions.push(Action::State(StateAction::Unpin(pin.number)));
             }
         });
     }

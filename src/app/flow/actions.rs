@@ -10,9 +10,20 @@ use crate::solver::Parameters;
 use crate::solver::response::{HubForces, LoadCase, Method};
 use crate::units::Units;
 
-/// A change a panel asks for.
+/// A change a panel or a control asks for, by what carries it out.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Action {
+    /// The state alone (`flow::apply`).
+    State(StateAction),
+    /// The lesson being followed (`teaching::apply`).
+    Lesson(LessonAction),
+    /// The platform: files, the clipboard, full screen (`TandemApp::apply`).
+    Platform(PlatformAction),
+}
+
+/// A change of the state: the sliders, the model, what is shown, the pins.
+#[derive(Debug, Clone, PartialEq)]
+pub enum StateAction {
     /// New slider values Ω, ω_f1, K, g_h.
     SetParameters(Parameters),
     /// Rotor speed Ω alone (the Campbell cursor), rad/s.
@@ -39,33 +50,40 @@ pub enum Action {
     SelectPreset(usize),
     /// The preset's defaults and the paper's units.
     Reset,
-    CopyLink,
     /// The user's "OK" on the message with this id.
     DismissNotice(u64),
     /// Open or close the component data editor.
     ShowEditor(bool),
     /// The editor's changed model (perhaps invalid).
     EditModel(Box<ModelFile>),
-    /// Ask for a model file to import.
-    ImportModel,
-    /// Import the example model with structural tables.
-    ImportStructureExample,
-    /// Save the edited model as TOML.
-    ExportModel,
     /// Back to the preset's own model.
     RevertModel,
-    /// Write a file.
-    Export(Export),
     /// Play or pause the mode shape.
     TogglePlay,
-    /// Full screen on or off (the browser's Fullscreen API on the web).
-    ToggleFullscreen,
     /// Show or hide the list of keys.
     ToggleKeys,
     /// Into the projector view or out of it.
     TogglePresentation,
     /// Select the elastic mode numbered so (1–6 as in the paper), if there is one.
     SelectModeNumber(usize),
+    /// Open or close the lesson writer.
+    ToggleWriter,
+    /// Keep the current design to compare with ([`crate::app::flow::pins`]).
+    PinDesign,
+    /// Drop the pin of this number.
+    Unpin(usize),
+    SetTheme(Theme),
+}
+
+impl From<StateAction> for Action {
+    fn from(action: StateAction) -> Self {
+        Self::State(action)
+    }
+}
+
+/// A step in the lesson being followed.
+#[derive(Debug, Clone, PartialEq)]
+pub enum LessonAction {
     /// Open a shipped lesson by name at its first step.
     OpenLesson(&'static str),
     /// Go to the lesson's step (index).
@@ -79,20 +97,41 @@ pub enum Action {
     AnswerLesson(crate::lessons::Answer),
     /// Forget the lesson's answers and go back to its first step.
     RestartLesson,
-    /// Copy a link that opens the lesson (carrying its file, if imported) at its step.
-    ShareLesson,
-    /// Open or close the lesson writer.
-    ToggleWriter,
     /// Open a lesson's TOML (the writer's draft) as a dropped file would be, its answers
     /// forgotten.
     PreviewLesson(String),
+}
+
+impl From<LessonAction> for Action {
+    fn from(action: LessonAction) -> Self {
+        Self::Lesson(action)
+    }
+}
+
+/// What needs the platform: files, the clipboard, full screen.
+#[derive(Debug, Clone, PartialEq)]
+pub enum PlatformAction {
+    CopyLink,
+    /// Ask for a model file to import.
+    ImportModel,
+    /// Import the example model with structural tables.
+    ImportStructureExample,
+    /// Save the edited model as TOML.
+    ExportModel,
+    /// Write a file.
+    Export(Export),
+    /// Full screen on or off (the browser's Fullscreen API on the web).
+    ToggleFullscreen,
+    /// Copy a link that opens the lesson (carrying its file, if imported) at its step.
+    ShareLesson,
     /// Copy a link that carries this lesson's TOML.
     ShareLessonFile(String),
-    /// Keep the current design to compare with ([`crate::app::flow::pins`]).
-    PinDesign,
-    /// Drop the pin of this number.
-    Unpin(usize),
-    SetTheme(Theme),
+}
+
+impl From<PlatformAction> for Action {
+    fn from(action: PlatformAction) -> Self {
+        Self::Platform(action)
+    }
 }
 
 /// What the mode-shape panel moves.

@@ -4,6 +4,7 @@
 
 pub mod actions;
 pub(crate) mod apply;
+pub(crate) mod compute;
 pub(crate) mod document;
 pub(crate) mod pins;
 pub mod state;

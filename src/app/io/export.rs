@@ -8,7 +8,7 @@ use std::sync::mpsc::{Receiver, Sender, channel};
 
 use egui::{ColorImage, Rect, Ui};
 
-use crate::app::flow::actions::{Action, Export};
+use crate::app::flow::actions::{Action, Export, PlatformAction};
 use crate::app::{io::platform, shell::layout};
 
 /// The "CSV" and "PNG" buttons of a panel, and what was clicked.
@@ -43,17 +43,17 @@ impl ExportButtons {
     pub fn actions(self, name: &str, rect: Rect, csv: Option<&dyn Fn() -> String>) -> Vec<Action> {
         let mut actions = Vec::new();
         if let Some(csv) = csv.filter(|_| self.csv) {
-            actions.push(Action::Export(Export::Text {
+            actions.push(Action::Platform(PlatformAction::Export(Export::Text {
                 name: format!("{name}.csv"),
                 mime: "text/csv",
                 text: csv(),
-            }));
+            })));
         }
         if self.png {
-            actions.push(Action::Export(Export::Png {
+            actions.push(Action::Platform(PlatformAction::Export(Export::Png {
                 name: format!("{name}.png"),
                 rect,
-            }));
+            })));
         }
         actions
     }

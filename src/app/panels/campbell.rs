@@ -7,7 +7,7 @@ use egui_plot::{
 };
 
 use crate::analysis::{Analysis, Shown};
-use crate::app::flow::actions::Action;
+use crate::app::flow::actions::{Action, StateAction};
 use crate::app::flow::pins::{Faint, faint_layers, faint_sample, faint_style};
 use crate::app::io::export::ExportButtons;
 use crate::app::panels::{Inputs, View};
@@ -457,7 +457,7 @@ fn pointer_actions(
         let speed = (speed * 10.0).round().clamp(0.0, axes.top * 10.0) / 10.0;
         // Only a change is asked for: a held drag asks nothing and the app can idle.
         if speed != analysis.parameters.rotor_speed {
-            actions.push(Action::SetRotorSpeed(speed));
+            actions.push(Action::State(StateAction::SetRotorSpeed(speed)));
         }
         // The curve's rank among the elastic modes (the flapping pair has none at rest).
         let missing = crate::solver::sweep::CURVES - analysis.modes.elastic.len();
@@ -465,7 +465,7 @@ fn pointer_actions(
             && let Some((curve, k)) = nearest
             && let Some(index) = fan.tracked.curves[curve].sorted_index[k].checked_sub(missing)
         {
-            actions.push(Action::SelectMode(index));
+            actions.push(Action::State(StateAction::SelectMode(index)));
         }
     } else if response.hovered()
         && let Some((c, k)) = nearest

@@ -5,7 +5,7 @@ use egui_plot::{HLine, Line, LineStyle, Plot, PlotPoints, PlotUi, VLine};
 use serde::{Deserialize, Serialize};
 
 use crate::analysis::Shown;
-use crate::app::flow::actions::Action;
+use crate::app::flow::actions::{Action, StateAction};
 use crate::app::flow::pins::{Faint, faint_layers, faint_sample, faint_style};
 use crate::app::io::export::ExportButtons;
 use crate::app::panels::{Inputs, View};
@@ -170,7 +170,9 @@ impl View for ResponseView {
         );
         if let Some(w) = picked {
             // To 0.1 rad/s, as the rotor speed is picked on the Campbell diagram.
-            actions.push(Action::SetForcingFrequency(Some((w * 10.0).round() / 10.0)));
+            actions.push(Action::State(StateAction::SetForcingFrequency(Some(
+                (w * 10.0).round() / 10.0,
+            ))));
         }
         actions
     }

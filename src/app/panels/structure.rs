@@ -6,7 +6,7 @@ use egui::{Grid, RichText, Ui};
 use egui_plot::{Line, Plot, Points};
 
 use crate::analysis::{Basis, CONVERGENCE_MODES, CoupledModes, StructureAnalysis};
-use crate::app::flow::actions::Action;
+use crate::app::flow::actions::{Action, PlatformAction, StateAction};
 use crate::app::panels::Inputs;
 use crate::app::shell::layout;
 use crate::app::shell::style::{Ink, mode_color, mode_style};
@@ -36,7 +36,7 @@ pub fn structure_ui(ui: &mut Ui, inputs: Inputs<'_>) -> Vec<Action> {
             );
         layout::record(ui.ctx(), "structure.open_example", open.rect);
         return if open.clicked() {
-            vec![Action::ImportStructureExample]
+            vec![Action::Platform(PlatformAction::ImportStructureExample)]
         } else {
             Vec::new()
         };
@@ -45,7 +45,7 @@ pub fn structure_ui(ui: &mut Ui, inputs: Inputs<'_>) -> Vec<Action> {
     let mut n = inputs.state.bending_modes;
     bending_modes_ui(ui, &mut n);
     if n != inputs.state.bending_modes {
-        actions.push(Action::SetBendingModes(n));
+        actions.push(Action::State(StateAction::SetBendingModes(n)));
     }
     if structure.model().is_some() {
         let mut everywhere = inputs.state.basis == Basis::Structure;
@@ -61,7 +61,7 @@ pub fn structure_ui(ui: &mut Ui, inputs: Inputs<'_>) -> Vec<Action> {
             } else {
                 Basis::Given
             };
-            actions.push(Action::SetBasis(basis));
+            actions.push(Action::State(StateAction::SetBasis(basis)));
         }
     }
     // Both ways: the table may be wider than a narrow panel; the plots never are.
@@ -195,7 +195,7 @@ fn coupled_table_ui(
                 cell.rect,
             );
             if cell.clicked() {
-                actions.push(Action::SelectStructuralMode(i));
+                actions.push(Action::State(StateAction::SelectStructuralMode(i)));
             }
             ui.label(format!("{:?}", mode.symmetry));
             ui.label(unit.format(mode.frequency, omega, 2));

@@ -1,24 +1,69 @@
-//! Teaching: following a lesson (its link, entering a step — its preset, its settings, the
-//! panels it points at brought into view — its band and the frames around what it points at),
-//! the keys, the projector view's chrome and the controls' teaching buttons.
+//! Teaching: following a lesson — its link, a lesson file, entering a step (its preset, its
+//! settings, the panels it points at brought into view), answering, the answer — as a
+//! [`Classroom`] that returns the state actions a step sets; the lesson's band ([`lesson`])
+//! and the writer ([`writer`]).
 
 pub mod lesson;
 pub mod writer;
 
-use egui::Ui;
-
-use crate::app::flow::actions::Action;
-use crate::app::flow::state::Panel;
+use crate::app::flow::actions::{LessonAction, StateAction};
+use crate::app::flow::state::{AppState, Panel};
+use crate::app::panels::lower::{LowerTab, LowerView};
 use crate::app::panels::trends::Trend;
-use crate::app::{TandemApp, controls, controls::keys, shell::layout};
+use crate::app::shell::notices::Notices;
 use crate::presets;
 use crate::solver::Helicopter;
 
-impl TandemApp {
+use self::lesson::{LessonState, Progress};
+
+/// What following a lesson reads and changes: the lesson, the answers given, the panels it
+/// brings into view; the state and model it starts from.
+pub struct Classroom<'a> {
+    pub lesson: &'a mut Option<LessonState>,
+    pub progress: &'a mut Progress,
+    pub lower: &'a mut LowerView,
+    /// The narrow screen's panel.
+    pub narrow: &'a mut Panel,
+    /// The projector view's two plots.
+    pub presented: &'a mut [Panel; 2],
+    pub state: &'a AppState,
+    /// The model solved.
+    pub helicopter: &'a Helicopter,
+    pub notices: &'a mut Notices,
+}
+
+impl Classroom<'_> {
+    /// Carries out `action`; returns what the step entered sets.
+    pub fn apply(&mut self, action: LessonAction) -> Vec<StateAction> {
+        match action {
+            LessonAction::OpenLesson(name) => match LessonState::open(name, 1) {
+                Ok(lesson) => return self.enter(lesson),
+                Err(message) => self.notices.push(message),
+            },
+            LessonAction::LessonStep(step) => return self.go_to_step(step),
+            LessonAction::ShowAnswer => self.show_answer(),
+            LessonAction::CloseLesson => *self.lesson = None,
+            LessonAction::AnswerLesson(answer) => self.answer(&answer),
+            LessonAction::PreviewLesson(text) => return self.preview(&text),
+            LessonAction::RestartLesson => {
+                if let Some(lesson) = self.lesson.as_ref() {
+                    self.progress.remove(&lesson.lesson.name);
+                }
+                return self.go_to_step(0);
+            }
+            LessonAction::CollapseLesson(collapsed) => {
+                if let Some(lesson) = self.lesson.as_mut() {
+                    lesson.collapsed = collapsed;
+                }
+            }
+        }
+        Vec::new()
+    }
+
     /// Opens a lesson's link: `lesson=NAME&step=N` (a shipped lesson) or
     /// `lesson-file=DATA&step=N` (a lesson's own file, compressed); N from 1, the first step
     /// without it.
-    pub(crate) fn open_lesson_link(&mut self, fragment: &str) {
+    pub fn open_link(&mut self, fragment: &str) -> Vec<StateAction> {
         #[derive(serde::Deserialize)]
         #[serde(deny_unknown_fields)]
         struct LessonLink {
@@ -38,14 +83,14 @@ impl TandemApp {
             .and_then(|link| {
                 let step = link.step.unwrap_or(1);
                 match (link.lesson, link.file) {
-                    (Some(name), None) => lesson::LessonState::open(&name, step),
+                    (Some(name), None) => LessonState::open(&name, step),
                     (None, Some(file)) => {
                         let bytes =
                             crate::app::io::codec::unpack(&file, crate::lessons::MAX_LESSON_BYTES)
                                 .map_err(|e| format!("lesson-file: {e}"))?;
                         let text = String::from_utf8(bytes)
                             .map_err(|_| "lesson-file: not UTF-8 text".to_owned())?;
-                        lesson::LessonState::from_file(&text, step)
+                        LessonState::from_file(&text, step)
                     }
                     _ => Err("one of lesson and lesson-file".to_owned()),
                 }
@@ -53,42 +98,46 @@ impl TandemApp {
         match opened {
             Ok(lesson) => self.open_checked(lesson),
             Err(message) => {
-                self.shell
-                    .notices
+                self.notices
                     .push(format!("The lesson link was not used ({message})."));
+                Vec::new()
             }
         }
     }
 
     /// Opens a lesson file dropped on the page (or picked).
-    pub(crate) fn import_lesson(&mut self, name: &str, text: &str) {
-        match lesson::LessonState::from_file(text, 1) {
+    pub fn import(&mut self, name: &str, text: &str) -> Vec<StateAction> {
+        match LessonState::from_file(text, 1) {
             Ok(lesson) => self.open_checked(lesson),
-            Err(message) => self.shell.notices.push(format!(
-                "The lesson {} was not used: {message}",
-                crate::lessons::quote(name)
-            )),
+            Err(message) => {
+                self.notices.push(format!(
+                    "The lesson {} was not used: {message}",
+                    crate::lessons::quote(name)
+                ));
+                Vec::new()
+            }
         }
     }
 
     /// Opens the writer's draft (its TOML) as a dropped file, its earlier answers forgotten,
     /// so its author sees what a student will.
-    pub(crate) fn preview_lesson(&mut self, text: &str) {
-        match lesson::LessonState::from_file(text, 1) {
+    fn preview(&mut self, text: &str) -> Vec<StateAction> {
+        match LessonState::from_file(text, 1) {
             Ok(lesson) => {
-                self.views.lessons.remove(&lesson.lesson.name);
-                self.open_checked(lesson);
+                self.progress.remove(&lesson.lesson.name);
+                self.open_checked(lesson)
             }
-            Err(message) => self
-                .shell
-                .notices
-                .push(format!("The lesson was not previewed: {message}")),
+            Err(message) => {
+                self.notices
+                    .push(format!("The lesson was not previewed: {message}"));
+                Vec::new()
+            }
         }
     }
 
     /// Enters `lesson` after checking every step against its preset: what the model does not
     /// bear out is said (an imported lesson is never silently accepted).
-    fn open_checked(&mut self, lesson: lesson::LessonState) {
+    fn open_checked(&mut self, lesson: LessonState) -> Vec<StateAction> {
         let title = crate::lessons::quote(&lesson.lesson.title);
         // A lesson whose model does not load is not said to hold: its preset's error is said.
         let problems = match lesson_helicopter(&lesson) {
@@ -96,7 +145,7 @@ impl TandemApp {
             Err(e) => vec![e.to_string()],
         };
         if lesson.source.is_some() || !problems.is_empty() {
-            self.shell.notices.push(if problems.is_empty() {
+            self.notices.push(if problems.is_empty() {
                 format!(
                     "Opened the lesson {title}: its {} steps' claims hold in the model.",
                     lesson.lesson.steps.len()
@@ -108,51 +157,87 @@ impl TandemApp {
                 )
             });
         }
-        self.enter_lesson(lesson);
+        self.enter(lesson)
     }
 
-    /// Follows `lesson` from its current step: its preset's model, then the step's settings;
-    /// the step rendered on the preset (its own absorber, if any, comes from its settings) with
-    /// the verdict on an answer given before.
-    pub(crate) fn enter_lesson(&mut self, mut lesson: lesson::LessonState) {
+    /// Follows `lesson` from its current step: its preset's model (when another is shown),
+    /// then the step's settings; the step rendered on the preset (its own absorber, if any,
+    /// comes from its settings) with the verdict on an answer given before.
+    fn enter(&mut self, mut lesson: LessonState) -> Vec<StateAction> {
         // A preset that does not load was said when the lesson opened (`open_checked`).
         let preset = lesson_helicopter(&lesson).ok();
         let attempt = self
-            .views
-            .lessons
+            .progress
             .get(&lesson.lesson.name)
             .and_then(|steps| steps.get(&lesson.step));
-        lesson.render(
-            preset.as_ref().unwrap_or(&self.document.helicopter),
-            attempt,
-        );
-        if let Some(index) = presets::ALL
+        lesson.render(preset.as_ref().unwrap_or(self.helicopter), attempt);
+        let switch = presets::ALL
             .iter()
             .position(|p| p.name == lesson.lesson.preset)
-            && (self.state.preset != lesson.lesson.preset
-                || self.state.model != self.document.helicopter.model)
-        {
-            self.select_preset(index);
-        }
-        let actions = lesson.enter(&self.document.helicopter, preset.as_ref());
+            .filter(|_| {
+                self.state.preset != lesson.lesson.preset
+                    || self.state.model != self.helicopter.model
+            });
+        let mut actions = Vec::new();
+        // The step's settings are on the model it is shown on.
+        let base = match (switch, &preset) {
+            (Some(index), Some(preset)) => {
+                actions.push(StateAction::SelectPreset(index));
+                preset
+            }
+            _ => self.helicopter,
+        };
+        actions.extend(lesson.enter(base, preset.as_ref()));
         self.show_panels(&lesson.highlighted());
         if lesson.highlighted().contains(&Panel::Lower) {
-            self.views.lower.tab = crate::app::LowerTab::Trends;
+            self.lower.tab = LowerTab::Trends;
             let step = lesson.lesson.steps.get(lesson.step);
             if let Some(trend) =
                 step.and_then(|s| trend_named(&s.look).or_else(|| trend_named(&s.text)))
             {
-                self.views.lower.trend = trend;
+                self.lower.trend = trend;
             }
         }
-        self.shell.lesson = Some(lesson);
-        for action in actions {
-            // A step sets only the state: nothing is left over for the context.
-            let _ = self.apply_state(action);
+        *self.lesson = Some(lesson);
+        actions
+    }
+
+    /// To the lesson's step `step` (clamped to its last), the answer hidden.
+    fn go_to_step(&mut self, step: usize) -> Vec<StateAction> {
+        let Some(mut lesson) = self.lesson.take() else {
+            return Vec::new();
+        };
+        lesson.step = step.min(lesson.lesson.steps.len().saturating_sub(1));
+        lesson.answer = None;
+        self.enter(lesson)
+    }
+
+    /// Judges the student's answer, keeps it in the lesson's progress, shows the verdict.
+    fn answer(&mut self, answer: &crate::lessons::Answer) {
+        let Some(lesson) = self.lesson.as_mut() else {
+            return;
+        };
+        let Some(verdict) = lesson.judge(answer) else {
+            return;
+        };
+        let attempt = lesson.attempt(answer, &verdict);
+        self.progress
+            .entry(lesson.lesson.name.clone())
+            .or_default()
+            .insert(lesson.step, attempt);
+        lesson.verdict = Some(verdict);
+    }
+
+    /// Reveals the step's answer with the model's check of its claims (on the lesson's
+    /// preset), once the question is answered.
+    fn show_answer(&mut self) {
+        if let Some(lesson) = self.lesson.as_mut()
+            && lesson.may_show_answer()
+        {
+            let preset = lesson_helicopter(lesson).ok();
+            let helicopter = preset.as_ref().unwrap_or(self.helicopter);
+            lesson.answer = Some(lesson::check_step(lesson, helicopter));
         }
-        // A step's absorber is a model edit.
-        self.apply_model_edit();
-        self.recompute_if_needed();
     }
 
     /// Brings the plots among `panels` into view on a narrow screen (the first) and in the
@@ -166,93 +251,12 @@ impl TandemApp {
         let Some(&first) = plots.first() else {
             return;
         };
-        self.views.narrow = first;
+        *self.narrow = first;
         let second = plots.get(1).copied().unwrap_or_else(|| {
-            let [a, b] = self.views.presented;
+            let [a, b] = *self.presented;
             if a == first { b } else { a }
         });
-        self.views.presented = [first, second];
-    }
-
-    /// The projector view's chrome: a bar to choose the two plots (or leave) and the sliders
-    /// along the bottom; `ui` draws the plots between them, side by side (stacked on an upright
-    /// screen).
-    pub(crate) fn presentation_chrome_ui(&mut self, ui: &mut Ui) -> Vec<Action> {
-        let ctx = ui.ctx().clone();
-        let mut actions = Vec::new();
-        let bar = egui::Panel::top("presentation_bar").show(ui, |ui| {
-            ui.horizontal_wrapped(|ui| {
-                ui.strong("Tandem");
-                for (label, chosen) in ["first plot", "second plot"]
-                    .into_iter()
-                    .zip(self.views.presented.iter_mut())
-                {
-                    egui::ComboBox::from_label(label)
-                        .selected_text(chosen.title())
-                        .show_ui(ui, |ui| {
-                            for panel in &Panel::ALL[1..] {
-                                ui.selectable_value(chosen, *panel, panel.title());
-                            }
-                        });
-                }
-                if ui
-                    .button("Leave (P)")
-                    .on_hover_text("Leave the projector view")
-                    .clicked()
-                {
-                    actions.push(Action::TogglePresentation);
-                }
-            });
-        });
-        layout::record(&ctx, "tabs", bar.response.rect);
-        let analysis = self.compute.analysis.as_ref();
-        let bottom = egui::Panel::bottom("presentation_sliders").show(ui, |ui| {
-            controls::compact_sliders_ui(ui, &self.state, analysis)
-        });
-        layout::record(&ctx, "controls", bottom.response.rect);
-        actions.extend(bottom.inner);
-        actions
-    }
-
-    /// The keys pressed, the list of keys and the lesson's band (docked under the space the
-    /// panels share).
-    pub(crate) fn keys_and_lesson_ui(&mut self, ui: &mut Ui) -> Vec<Action> {
-        let ctx = ui.ctx().clone();
-        let steps = self
-            .shell
-            .lesson
-            .as_ref()
-            .map(|l| (l.step, l.lesson.steps.len()));
-        let mut actions = keys::key_actions(
-            &ctx,
-            self.compute.analysis.as_ref(),
-            self.state.selected_mode,
-            steps,
-        );
-        keys::keys_window(&ctx, &mut self.shell.keys_open);
-        if let Some(lesson) = &mut self.shell.lesson {
-            let projector = self.views.presentation;
-            let attempt = self
-                .views
-                .lessons
-                .get(&lesson.lesson.name)
-                .and_then(|steps| steps.get(&lesson.step));
-            actions.extend(lesson::lesson_panel_ui(ui, lesson, attempt, projector));
-        }
-        actions
-    }
-
-    /// The lesson writer: beside the plots, or the whole of a narrow screen.
-    pub(crate) fn writer_ui(&mut self, ui: &mut Ui, narrow: bool) -> Vec<Action> {
-        let now = (&self.state, self.compute.analysis.as_ref());
-        crate::app::teaching::writer::writer_panel_ui(ui, &mut self.views.writer, now, narrow)
-    }
-
-    /// The frames around what the lesson's step points at.
-    pub(crate) fn lesson_highlight_ui(&self, ui: &Ui) {
-        if let Some(lesson) = &self.shell.lesson {
-            lesson::highlight_ui(ui, &lesson.highlighted());
-        }
+        *self.presented = [first, second];
     }
 }
 

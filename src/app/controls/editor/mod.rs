@@ -8,7 +8,7 @@ use egui::{DragValue, Grid, RichText, Stroke, Ui};
 use self::structure::{blade_structure_ui, fuselage_structure_ui};
 
 use crate::analysis::CONVERGENCE_MODES;
-use crate::app::flow::actions::Action;
+use crate::app::flow::actions::{Action, PlatformAction, StateAction};
 use crate::app::flow::state::AppState;
 use crate::model::{
     Absorber, BladeStation, Engine, FieldError, Fuselage, FuselageStation, MAX_ABSORBERS,
@@ -91,13 +91,13 @@ pub fn editor_window(
                 .show(ui, |ui| absorbers_ui(ui, &fields, &mut model.absorbers));
         });
     if !open {
-        actions.push(Action::ShowEditor(false));
+        actions.push(Action::State(StateAction::ShowEditor(false)));
     }
     if edited != state.model {
-        actions.push(Action::EditModel(Box::new(edited)));
+        actions.push(Action::State(StateAction::EditModel(Box::new(edited))));
     }
     if counts != state.bending_modes {
-        actions.push(Action::SetBendingModes(counts));
+        actions.push(Action::State(StateAction::SetBendingModes(counts)));
     }
     actions
 }
@@ -109,7 +109,7 @@ fn file_buttons_ui(ui: &mut Ui, valid: bool, actions: &mut Vec<Action>) {
         .on_hover_text("Load a model file in the presets' format (or drop one on the window)")
         .clicked()
     {
-        actions.push(Action::ImportModel);
+        actions.push(Action::Platform(PlatformAction::ImportModel));
     }
     if ui
         .add_enabled(valid, egui::Button::new("Export TOML…"))
@@ -117,14 +117,14 @@ fn file_buttons_ui(ui: &mut Ui, valid: bool, actions: &mut Vec<Action>) {
         .on_disabled_hover_text("Correct the marked values first")
         .clicked()
     {
-        actions.push(Action::ExportModel);
+        actions.push(Action::Platform(PlatformAction::ExportModel));
     }
     if ui
         .button("Revert to preset")
         .on_hover_text("Discard the edits: the preset's own data")
         .clicked()
     {
-        actions.push(Action::RevertModel);
+        actions.push(Action::State(StateAction::RevertModel));
     }
 }
 

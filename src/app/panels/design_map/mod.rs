@@ -17,7 +17,7 @@ use egui_plot::{Line, MarkerShape, Plot, PlotImage, PlotPoint, Points};
 use serde::{Deserialize, Serialize};
 
 use self::drawing::{cell_at, contour_points, path_on};
-use crate::app::flow::actions::Action;
+use crate::app::flow::actions::{Action, StateAction};
 use crate::app::io::workers::MapWorkers;
 use crate::app::panels::Inputs;
 use crate::app::shell::layout;
@@ -149,10 +149,12 @@ fn current(inputs: Inputs<'_>) -> Design {
 fn design_actions(inputs: Inputs<'_>, design: &Design) -> Vec<Action> {
     let mut actions = Vec::new();
     if design.parameters != inputs.state.parameters {
-        actions.push(Action::SetParameters(design.parameters));
+        actions.push(Action::State(StateAction::SetParameters(design.parameters)));
     }
     if design.model != inputs.helicopter.model {
-        actions.push(Action::EditModel(Box::new(design.model.clone())));
+        actions.push(Action::State(StateAction::EditModel(Box::new(
+            design.model.clone(),
+        ))));
     }
     actions
 }

@@ -8,7 +8,7 @@ mod structural;
 
 use self::structural::{StructuralModes, structural_title};
 use crate::analysis::{ForcedMotion, forced_motion};
-use crate::app::flow::actions::{Action, Motion};
+use crate::app::flow::actions::{Action, Motion, StateAction};
 use crate::app::io::export::ExportButtons;
 use crate::app::panels::machine::{Drawn, REAR_MAST, machine_items, marks_items, shape_items};
 use crate::app::panels::{Inputs, View};
@@ -80,14 +80,14 @@ pub const AMPLITUDE_RANGE: (f64, f64) = (5.0, 120.0);
 
 impl ModeShapeView {
     /// Follows an action that concerns this panel (its only other writer is its own `ui`).
-    pub fn follow(&mut self, action: &Action) {
+    pub fn follow(&mut self, action: &StateAction) {
         match action {
-            Action::ShowMotion(motion) => self.motion = *motion,
-            Action::TogglePlay => self.playing = !self.playing,
+            StateAction::ShowMotion(motion) => self.motion = *motion,
+            StateAction::TogglePlay => self.playing = !self.playing,
             // A structural mode picked is to be seen.
-            Action::SelectStructuralMode(_) => self.motion = Motion::Mode,
+            StateAction::SelectStructuralMode(_) => self.motion = Motion::Mode,
             // Picking ω is asking to see the motion there.
-            Action::SetForcingFrequency(Some(_)) => self.motion = Motion::Forced,
+            StateAction::SetForcingFrequency(Some(_)) => self.motion = Motion::Forced,
             _ => {}
         }
     }
@@ -125,7 +125,7 @@ impl View for ModeShapeView {
         });
         let mut actions = Vec::new();
         if again {
-            actions.push(Action::SetForcingFrequency(None));
+            actions.push(Action::State(StateAction::SetForcingFrequency(None)));
         }
         let time = ui.input(|i| i.time);
         let shapes = chrome.notes_ui(ui, |ui| match (self.motion, &structural, selected) {

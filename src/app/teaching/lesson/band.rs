@@ -10,7 +10,7 @@
 use egui::{RichText, Ui};
 
 use super::{Attempt, LessonState};
-use crate::app::flow::actions::{Action, Export};
+use crate::app::flow::actions::{Action, Export, LessonAction, PlatformAction};
 use crate::app::shell::layout;
 use crate::lessons::{Answer, Expected, Rendered};
 
@@ -144,13 +144,13 @@ fn button_ui(ui: &mut Ui, button: Button, lesson: &LessonState, actions: &mut Ve
         Button::Back => {
             let back = egui::Button::new("Back (B)").small();
             if ui.add_enabled(lesson.step > 0, back).clicked() {
-                actions.push(Action::LessonStep(lesson.step - 1));
+                actions.push(Action::Lesson(LessonAction::LessonStep(lesson.step - 1)));
             }
         }
         Button::Next => {
             let next = egui::Button::new("Next (N)").small();
             if ui.add_enabled(lesson.step + 1 < count, next).clicked() {
-                actions.push(Action::LessonStep(lesson.step + 1));
+                actions.push(Action::Lesson(LessonAction::LessonStep(lesson.step + 1)));
             }
         }
         Button::More => {
@@ -171,12 +171,14 @@ fn button_ui(ui: &mut Ui, button: Button, lesson: &LessonState, actions: &mut Ve
             let name = if lesson.collapsed { "show" } else { "hide" };
             layout::record(ui.ctx(), &format!("lesson.{name}"), shown.rect);
             if shown.clicked() {
-                actions.push(Action::CollapseLesson(!lesson.collapsed));
+                actions.push(Action::Lesson(LessonAction::CollapseLesson(
+                    !lesson.collapsed,
+                )));
             }
         }
         Button::Close => {
             if ui.small_button("Close").clicked() {
-                actions.push(Action::CloseLesson);
+                actions.push(Action::Lesson(LessonAction::CloseLesson));
             }
         }
     }
@@ -188,14 +190,14 @@ fn more_ui(ui: &mut Ui, lesson: &LessonState, actions: &mut Vec<Action>) {
         .button("Restart")
         .on_hover_text("Forget this lesson's answers and go back to its first step");
     if restart.clicked() {
-        actions.push(Action::RestartLesson);
+        actions.push(Action::Lesson(LessonAction::RestartLesson));
     }
     let share = ui.button("Share").on_hover_text(
         "Copy a link that opens this lesson at this step (an imported lesson's link carries \
          the lesson itself)",
     );
     if share.clicked() {
-        actions.push(Action::ShareLesson);
+        actions.push(Action::Platform(PlatformAction::ShareLesson));
     }
     if let Some(text) = lesson.toml()
         && ui
@@ -203,11 +205,11 @@ fn more_ui(ui: &mut Ui, lesson: &LessonState, actions: &mut Vec<Action>) {
             .on_hover_text("Save the lesson as a TOML file (docs/LESSONS.md)")
             .clicked()
     {
-        actions.push(Action::Export(Export::Text {
+        actions.push(Action::Platform(PlatformAction::Export(Export::Text {
             name: format!("{}.lesson.toml", lesson.lesson.name),
             mime: "application/toml",
             text: text.to_owned(),
-        }));
+        })));
     }
 }
 
@@ -241,7 +243,9 @@ fn question_ui(ui: &mut Ui, lesson: &mut LessonState, shown: &Rendered, actions:
                 ui.label(unit);
                 let entered = field.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter));
                 if ui.button(CHECK).clicked() || entered {
-                    actions.push(Action::AnswerLesson(Answer::Number(text)));
+                    actions.push(Action::Lesson(LessonAction::AnswerLesson(Answer::Number(
+                        text,
+                    ))));
                 }
             });
         }
@@ -249,7 +253,9 @@ fn question_ui(ui: &mut Ui, lesson: &mut LessonState, shown: &Rendered, actions:
             ui.horizontal_wrapped(|ui| {
                 for (k, option) in options.iter().enumerate() {
                     if ui.button(option).clicked() {
-                        actions.push(Action::AnswerLesson(Answer::Choice(k)));
+                        actions.push(Action::Lesson(LessonAction::AnswerLesson(Answer::Choice(
+                            k,
+                        ))));
                     }
                 }
             });
@@ -267,7 +273,7 @@ fn question_ui(ui: &mut Ui, lesson: &mut LessonState, shown: &Rendered, actions:
     match &lesson.answer {
         None if lesson.may_show_answer() => {
             if ui.button("Show the answer (A)").clicked() {
-                actions.push(Action::ShowAnswer);
+                actions.push(Action::Lesson(LessonAction::ShowAnswer));
             }
         }
         None => {

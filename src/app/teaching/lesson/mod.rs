@@ -12,7 +12,7 @@ use egui::Ui;
 use serde::{Deserialize, Serialize};
 
 pub use self::band::{CHECK, HIDE, MORE, SHOW, YOUR_ANSWER, lesson_panel_ui};
-use crate::app::flow::actions::{Action, Motion};
+use crate::app::flow::actions::{Motion, StateAction};
 use crate::app::flow::state::Panel;
 use crate::app::shell::layout;
 use crate::lessons::{self, Answer, Checked, Expected, Lesson, Look, Rendered, Verdict};
@@ -136,29 +136,29 @@ impl LessonState {
 
     /// What entering the current step sets: the sliders (the others at the preset's values at
     /// Ω = 30), the load case and the mode.
-    pub fn enter(&self, helicopter: &Helicopter, preset: Option<&Helicopter>) -> Vec<Action> {
+    pub fn enter(&self, helicopter: &Helicopter, preset: Option<&Helicopter>) -> Vec<StateAction> {
         let Some(step) = self.lesson.steps.get(self.step) else {
             return Vec::new();
         };
-        let mut actions = vec![Action::SetParameters(
+        let mut actions = vec![StateAction::SetParameters(
             step.set.parameters(Parameters::of(helicopter)),
         )];
         if let Some(case) = step.set.case {
-            actions.push(Action::SetCase(case));
+            actions.push(StateAction::SetCase(case));
         }
         if let Some(forces) = step.set.hub_forces {
-            actions.push(Action::SetHubForces(forces));
+            actions.push(StateAction::SetHubForces(forces));
         }
         if let Some(number) = step.set.mode {
-            actions.push(Action::SelectModeNumber(number));
+            actions.push(StateAction::SelectModeNumber(number));
         }
         // A step without a forcing frequency shows the mode, not a motion left from another.
-        actions.push(Action::SetForcingFrequency(step.set.forcing_frequency));
+        actions.push(StateAction::SetForcingFrequency(step.set.forcing_frequency));
         if step.set.forcing_frequency.is_none() {
-            actions.push(Action::ShowMotion(Motion::Mode));
+            actions.push(StateAction::ShowMotion(Motion::Mode));
         }
         if let Some(method) = step.set.method {
-            actions.push(Action::SetMethod(method));
+            actions.push(StateAction::SetMethod(method));
         }
         // The step's absorber (or none) and blades (or the preset's).
         let mut model = ModelFile {
@@ -171,7 +171,7 @@ impl LessonState {
             model.rotor.rear.blades = rear;
         }
         if model != helicopter.model {
-            actions.push(Action::EditModel(Box::new(model)));
+            actions.push(StateAction::EditModel(Box::new(model)));
         }
         actions
     }

@@ -20,7 +20,7 @@ use egui::{RichText, Ui};
 use serde::{Deserialize, Serialize};
 
 use crate::analysis::Analysis;
-use crate::app::flow::actions::{Action, Export};
+use crate::app::flow::actions::{Action, Export, LessonAction, PlatformAction, StateAction};
 use crate::app::flow::state::{AppState, Panel};
 use crate::app::shell::layout;
 use crate::model::Absorber;
@@ -274,7 +274,7 @@ fn header_ui(ui: &mut Ui, draft: &mut Draft, actions: &mut Vec<Action>) {
         ui.strong("Write a lesson");
         if ui.small_button("Close").clicked() {
             draft.picking = false;
-            actions.push(Action::ToggleWriter);
+            actions.push(Action::State(StateAction::ToggleWriter));
         }
     });
     field(ui, "name", &mut draft.name, false);
@@ -412,17 +412,17 @@ fn finish_ui(ui: &mut Ui, draft: &Draft, reading: Reading, actions: &mut Vec<Act
                     .on_hover_text("Open the lesson, every step checked against the model")
                     .clicked()
                 {
-                    actions.push(Action::PreviewLesson(text.clone()));
+                    actions.push(Action::Lesson(LessonAction::PreviewLesson(text.clone())));
                 }
                 if ui.button("Save TOML").clicked() {
-                    actions.push(Action::Export(Export::Text {
+                    actions.push(Action::Platform(PlatformAction::Export(Export::Text {
                         name: format!("{}.lesson.toml", draft.name),
                         mime: "application/toml",
                         text: text.clone(),
-                    }));
+                    })));
                 }
                 if ui.button("Share link").clicked() {
-                    actions.push(Action::ShareLessonFile(text));
+                    actions.push(Action::Platform(PlatformAction::ShareLessonFile(text)));
                 }
             });
         }
