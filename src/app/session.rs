@@ -6,6 +6,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::analysis::Basis;
 use crate::app::flow::state::AppState;
+pub use crate::app::io::codec::MAX_FRAGMENT_LEN;
 use crate::app::io::codec::{pack, unpack};
 use crate::app::views::Views;
 use crate::model::{Absorber, ModelFile};
@@ -21,8 +22,6 @@ use crate::units::{FrequencyUnit, RotorSpeedUnit, Units};
 pub const SCHEMA_VERSION: u32 = 2;
 /// Version of the link's layout (`v=` in the fragment).
 pub const LINK_VERSION: u32 = 1;
-/// Longest fragment read; a longer one is refused before it is parsed.
-pub const MAX_FRAGMENT_LEN: usize = 64 * 1024;
 /// Largest model a link may inflate to (a compression bomb stops here).
 const MAX_MODEL_BYTES: usize = 1 << 20;
 

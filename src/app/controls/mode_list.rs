@@ -7,7 +7,7 @@ use crate::analysis::Analysis;
 use crate::app::flow::actions::{Action, StateAction};
 use crate::app::flow::pins::{MAX_PINS, Pin, mode_changes, pin_colour};
 use crate::app::flow::state::AppState;
-use crate::app::mode_label;
+use crate::app::shell::readout::mode_label;
 use crate::app::shell::style::mode_color;
 
 /// The label of the button that pins (the tests find it by it).

@@ -3,10 +3,12 @@
 
 use crate::app::flow::pins::Pin;
 use crate::app::flow::state::AppState;
-use crate::app::io::platform;
 use crate::model::{FieldError, ModelError, ModelFile};
 use crate::presets;
 use crate::solver::Helicopter;
+
+/// Largest file the app imports.
+pub const MAX_IMPORT_BYTES: usize = 1 << 20;
 
 /// The valid model, which the plots show while the edited one (`AppState.model`) is invalid.
 pub struct Document {
@@ -97,7 +99,7 @@ impl Document {
     /// file that does not parse changes nothing; one that parses but has invalid values opens
     /// in the editor, marked.
     pub fn import(&mut self, state: &mut AppState, name: &str, bytes: &[u8]) -> String {
-        let max = platform::MAX_IMPORT_BYTES;
+        let max = MAX_IMPORT_BYTES;
         let parsed = if bytes.len() > max {
             Err(format!(
                 "{} bytes, more than the {max} an import may have",

@@ -4,6 +4,9 @@
 use base64::Engine as _;
 use base64::engine::general_purpose::URL_SAFE_NO_PAD;
 
+/// Longest fragment read; a longer one is refused before it is parsed.
+pub const MAX_FRAGMENT_LEN: usize = 64 * 1024;
+
 /// `bytes` compressed (deflate) and written in base64url, for a link.
 pub fn pack(bytes: &[u8]) -> String {
     URL_SAFE_NO_PAD.encode(miniz_oxide::deflate::compress_to_vec(bytes, 9))

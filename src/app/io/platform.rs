@@ -4,9 +4,6 @@
 use std::cell::RefCell;
 use std::rc::Rc;
 
-/// Largest file the app imports.
-pub const MAX_IMPORT_BYTES: usize = 1 << 20;
-
 /// The page's elements the app writes (see [`publish`]): the text readout of the result, the
 /// message shown to the user, and the layout's rectangles as JSON.
 pub const PAGE_ELEMENTS: [&str; 3] = ["readout", "notice", "layout"];
@@ -43,7 +40,8 @@ pub fn encode_png(image: &egui::ColorImage) -> Result<Vec<u8>, String> {
 
 #[cfg(not(target_arch = "wasm32"))]
 mod imp {
-    use super::{Inbox, MAX_IMPORT_BYTES, Picked};
+    use super::{Inbox, Picked};
+    use crate::app::flow::document::MAX_IMPORT_BYTES;
 
     /// Asks where to save and writes the file; `Ok(None)` when the user cancels.
     pub fn save_file(name: &str, _mime: &str, bytes: &[u8]) -> Result<Option<String>, String> {

@@ -72,7 +72,7 @@ impl Classroom<'_> {
             file: Option<String>,
             step: Option<usize>,
         }
-        let max = crate::app::session::MAX_FRAGMENT_LEN;
+        let max = crate::app::io::codec::MAX_FRAGMENT_LEN;
         let opened = (fragment.len() <= max)
             .then_some(fragment)
             .ok_or_else(|| format!("it is {} characters long, more than {max}", fragment.len()))
