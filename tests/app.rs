@@ -899,6 +899,41 @@ fn the_mode_shape_is_the_machine_or_the_papers_line_and_says_how_slow_it_plays()
     ));
 }
 
+/// Playing the forced motion with an absorber draws every frame and solves nothing: the
+/// analysis, the forced motion and the absorber's tuning and stroke are the compute layer's,
+/// made again only when what they depend on changes (a slider moved).
+#[test]
+fn playing_the_forced_motion_solves_nothing() {
+    use tandem::app::Motion;
+    let mut harness = harness();
+    harness.get_by_label("Absorbers (none)").click();
+    harness.run();
+    harness
+        .get_by_label(tandem::app::controls::absorbers::ADD)
+        .click();
+    harness.run_steps(3);
+    assert_eq!(harness.state().helicopter().model.absorbers.len(), 1);
+    harness.state_mut().views.mode_shape.motion = Motion::Forced;
+    harness.state_mut().views.mode_shape.playing = true;
+    harness.run_steps(3);
+    let before = harness.state().made();
+    harness.run_steps(30);
+    assert_eq!(
+        harness.state().made(),
+        before,
+        "nothing solved while playing"
+    );
+    let _ = harness.get_by_label_contains("stroke at ω = ");
+    // A slider moved is one analysis and one set of queries.
+    let mut parameters = harness.state().state.parameters;
+    parameters.rotor_speed += 1.0;
+    harness.state_mut().state.parameters = parameters;
+    harness.run_steps(3);
+    let after = harness.state().made();
+    assert_eq!(after.analyses, before.analyses + 1);
+    assert_eq!(after.queries, before.queries + 1);
+}
+
 #[test]
 fn clicking_the_response_shows_the_forced_motion_there() {
     use tandem::app::Motion;
@@ -1505,13 +1540,13 @@ fn the_design_map_is_computed_clicked_and_detuned() {
     harness.get_by_label("Design map").click();
     for _ in 0..400 {
         harness.run_steps(1);
-        if harness.state().views.lower.design_map.progress() == Some(1.0) {
+        if harness.state().design_map().progress() == Some(1.0) {
             break;
         }
     }
-    let view = &harness.state().views.lower.design_map;
-    assert_eq!(view.progress(), Some(1.0));
-    let (design, cell) = view.cell(10, 30).expect("a cell");
+    let map = harness.state().design_map();
+    assert_eq!(map.progress(), Some(1.0));
+    let (design, cell) = map.cell(10, 30).expect("a cell");
     let h = Helicopter::new(&design.model).expect("valid");
     let settings = MapSettings::blade_passages(&h, 0.05, 5);
     let expected = evaluate(&h, &design.parameters, &settings).expect("margin");
@@ -1587,17 +1622,20 @@ fn the_design_map_takes_its_axes_harmonics_and_bounds() {
     let computed = |harness: &mut Harness<'_, TandemApp>| {
         for _ in 0..400 {
             harness.run_steps(1);
-            if harness.state().views.lower.design_map.progress() == Some(1.0) {
+            if harness.state().design_map().progress() == Some(1.0) {
                 return;
             }
         }
         panic!("the map was not computed");
     };
     computed(&mut harness);
-    let view = &harness.state().views.lower.design_map;
-    assert_eq!(view.y, DesignParameter::Southwell);
-    let (low, _) = view.cell(0, 0).expect("a cell");
-    let (design, cell) = view.cell(20, 40).expect("a cell");
+    assert_eq!(
+        harness.state().views.lower.design_map.y,
+        DesignParameter::Southwell
+    );
+    let map = harness.state().design_map();
+    let (low, _) = map.cell(0, 0).expect("a cell");
+    let (design, cell) = map.cell(20, 40).expect("a cell");
     assert!(design.value(DesignParameter::Southwell) > low.value(DesignParameter::Southwell));
     let h = Helicopter::new(&design.model).expect("valid");
     let mut settings = MapSettings::blade_passages(&h, 0.05, 5);
@@ -1609,9 +1647,9 @@ fn the_design_map_takes_its_axes_harmonics_and_bounds() {
     type_harmonics(&mut harness, ", x");
     harness.run_steps(3);
     let _ = harness.get_by_label_contains("harmonics: must be integers within [1, 64]");
-    let view = &harness.state().views.lower.design_map;
-    assert_eq!(view.progress(), Some(1.0));
-    assert_eq!(view.cell(20, 40).expect("kept").1, cell);
+    let map = harness.state().design_map();
+    assert_eq!(map.progress(), Some(1.0));
+    assert_eq!(map.cell(20, 40).expect("kept").1, cell);
     // The hover readout names the cell under the pointer.
     let rect = tandem::app::shell::layout::rects(&harness.ctx)
         .get("map.plot")
@@ -2449,7 +2487,7 @@ fn the_writer_sits_beside_the_plots_and_takes_a_phones_screen() {
 fn find_nearest_design(harness: &mut Harness<'_, TandemApp>) -> tandem::solver::detune::Detuned {
     harness.get_by_label("Find the nearest design").click();
     harness.run_steps(2);
-    let map = &harness.state().views.lower.design_map;
+    let map = harness.state().design_map();
     map.detuned().cloned().unwrap_or_else(|| panic!("{map:?}"))
 }
 

@@ -39,6 +39,7 @@ pub use self::flow::actions::{Action, Export, LessonAction, Motion, PlatformActi
 use self::flow::apply::Desk;
 use self::flow::compute::Compute;
 use self::flow::document::{self, Document};
+use self::flow::map::{Advanced, CellWorkers, MapWork};
 pub use self::flow::state::{AppState, Panel, Theme};
 use self::io::{export, persistence, platform};
 use self::panels::campbell::CampbellView;
@@ -155,6 +156,16 @@ impl TandemApp {
     /// The analysis currently drawn.
     pub fn analysis(&self) -> Option<&Analysis> {
         self.compute.analysis()
+    }
+
+    /// How much has been solved since the app started (see [`flow::compute::Made`]).
+    pub fn made(&self) -> flow::compute::Made {
+        self.compute.made()
+    }
+
+    /// The design map's job and the detuning.
+    pub fn design_map(&self) -> &MapWork {
+        self.compute.map()
     }
 
     /// The model currently solved (the last valid one).
@@ -325,6 +336,7 @@ impl TandemApp {
     pub fn ui(&mut self, ui: &mut Ui) {
         let ctx = ui.ctx().clone();
         layout::begin(&ctx);
+        self.compute.start_frame();
         self.receive_files(&ctx);
         for message in self.io.exporter.receive() {
             self.shell.notices.push(message);
@@ -382,6 +394,9 @@ impl TandemApp {
         }
         self.apply(actions, &ctx);
         let shown = arrangement.shown(&self.views);
+        if shown.contains(&Panel::Lower) && self.views.lower.tab == LowerTab::DesignMap {
+            self.advance_map(&ctx);
+        }
         let actions = match self.compute.analysis() {
             _ if shown.is_empty() => Vec::new(),
             None => {
@@ -395,6 +410,8 @@ impl TandemApp {
                     analysis,
                     helicopter: &self.document.helicopter,
                     pins: &self.document.pins,
+                    at_forcing: self.compute.at_forcing(),
+                    map: self.compute.map(),
                     projector: self.views.presentation,
                 };
                 let (views, campbell) = (&mut self.views, &mut self.campbell);
@@ -420,6 +437,25 @@ impl TandemApp {
         self.persist();
     }
 
+    /// More of the design map shown, computed in the frame or taken in from the page's
+    /// workers; the next frame asked for until it is done.
+    fn advance_map(&mut self, ctx: &egui::Context) {
+        let workers = io::workers::shared(ctx);
+        let workers = workers.as_deref().map(|w| w as &dyn CellWorkers);
+        match self.compute.advance_map(workers) {
+            Advanced::Idle => {}
+            // Until a worker's last cells ask for a frame at once, about three a second: where
+            // frames are drawn in software (a headless browser) each takes a core from the
+            // workers for ~150 ms, and a 200 × 200 map is done before the first of them.
+            Advanced::Waiting => ctx.request_repaint_after(std::time::Duration::from_millis(300)),
+            Advanced::Computing => ctx.request_repaint(),
+            Advanced::Done(line) => {
+                platform::log(&line);
+                ctx.request_repaint();
+            }
+        }
+    }
+
     /// The controls, from the state and what the app knows of it.
     fn controls_panel_ui(&self, ui: &mut Ui, narrow: bool) -> Vec<Action> {
         let status = controls::Status {
@@ -433,6 +469,8 @@ impl TandemApp {
             narrow,
             theme: self.views.theme,
             pins: &self.document.pins,
+            at_forcing: self.compute.at_forcing(),
+            map: self.compute.map(),
         };
         screen::controls_panel_ui(ui, &self.state, &status)
     }

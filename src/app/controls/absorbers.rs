@@ -5,13 +5,11 @@
 
 use egui::{RichText, Ui};
 
-use crate::analysis::forced_motion;
 use crate::app::controls::named_field_ui;
 use crate::app::flow::actions::{Action, StateAction};
 use crate::app::panels::Inputs;
 use crate::app::shell::layout;
 use crate::model::{Absorber, MAX_ABSORBERS};
-use crate::solver::absorber::{ModeTuning, tune_to_mode};
 
 /// The fields' names (the tests and `#layout` find them by these, with the absorber's number).
 pub const STATION: &str = "station s/l";
@@ -91,25 +89,6 @@ fn new_absorber(inputs: Inputs<'_>) -> Absorber {
     }
 }
 
-/// The paper model's elastic mode nearest the blade passage, tuned against at `absorber`'s
-/// station.
-fn optimal_tuning(inputs: Inputs<'_>, absorber: &Absorber) -> Option<ModeTuning> {
-    let passage = blade_passage(inputs);
-    let modes = &inputs.analysis.modes;
-    let nearest = modes.elastic.iter().min_by(|a, b| {
-        (a.frequency - passage)
-            .abs()
-            .total_cmp(&(b.frequency - passage).abs())
-    })?;
-    tune_to_mode(
-        inputs.helicopter,
-        modes,
-        nearest.number,
-        absorber.s_over_l,
-        absorber.mass,
-    )
-}
-
 /// One absorber's fields and buttons; true if "Remove" was clicked.
 fn absorber_ui(ui: &mut Ui, inputs: Inputs<'_>, k: usize, absorber: &mut Absorber) -> bool {
     let number = k + 1;
@@ -119,7 +98,7 @@ fn absorber_ui(ui: &mut Ui, inputs: Inputs<'_>, k: usize, absorber: &mut Absorbe
     fields_ui(ui, k, absorber, total);
     let blades = inputs.helicopter.model.rotor.front.blades;
     let passage = blade_passage(inputs);
-    let tuning = optimal_tuning(inputs, absorber);
+    let tuning = inputs.at_forcing.tunings.get(k).copied().flatten();
     let mut removed = false;
     ui.horizontal_wrapped(|ui| {
         let tune = ui.add_enabled(
@@ -220,16 +199,10 @@ fn stroke_ui(ui: &mut Ui, inputs: Inputs<'_>, k: usize) {
     if w <= 0.0 || solved.get(k) != inputs.state.model.absorbers.get(k) {
         return;
     }
-    let analysis = inputs.analysis;
-    let motion = forced_motion(
-        inputs.helicopter,
-        analysis.model(),
-        &analysis.settings.response,
-        w,
-    );
-    let motion = match motion {
-        Ok(motion) => motion,
-        Err(e) => {
+    let motion = match &inputs.at_forcing.motion {
+        None => return,
+        Some(Ok(motion)) => motion,
+        Some(Err(e)) => {
             ui.label(RichText::new(format!("stroke not computed: {e}")).weak());
             return;
         }

@@ -14,6 +14,8 @@ use crate::analysis::{Analysis, Basis, Shown};
 use crate::app::controls::absorbers::absorbers_ui;
 use crate::app::controls::mode_list::{mode_list_ui, pins_ui};
 use crate::app::flow::actions::{Action, PlatformAction, StateAction};
+use crate::app::flow::compute::AtForcing;
+use crate::app::flow::map::MapWork;
 use crate::app::flow::pins::Pin;
 use crate::app::flow::state::{AppState, Theme};
 use crate::app::panels::Inputs;
@@ -44,6 +46,10 @@ pub struct Status<'a> {
     pub theme: Theme,
     /// The designs pinned to compare with.
     pub pins: &'a [Pin],
+    /// The queries at the forcing frequency.
+    pub at_forcing: &'a AtForcing,
+    /// The design map's job.
+    pub map: &'a MapWork,
 }
 
 /// Labels of the sliders (the tests find the sliders by them).
@@ -169,6 +175,8 @@ pub fn controls_ui(ui: &mut Ui, state: &AppState, status: &Status<'_>) -> Vec<Ac
             analysis,
             helicopter,
             pins: status.pins,
+            at_forcing: status.at_forcing,
+            map: status.map,
             projector: false,
         };
         absorbers_ui(ui, inputs, &mut actions);

@@ -4,6 +4,7 @@
 use egui::Rect;
 use serde::{Deserialize, Serialize};
 
+use crate::app::flow::map::{DetuneQuery, MapQuery};
 use crate::app::flow::state::Theme;
 use crate::model::ModelFile;
 use crate::solver::Parameters;
@@ -72,6 +73,10 @@ pub enum StateAction {
     PinDesign,
     /// Drop the pin of this number.
     Unpin(usize),
+    /// Compute the design map of this query ([`crate::app::flow::map`]).
+    AskMap(Box<MapQuery>),
+    /// Find the nearest design with the margin target ([`crate::app::flow::map`]).
+    Detune(Box<DetuneQuery>),
     SetTheme(Theme),
 }
 

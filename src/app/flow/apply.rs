@@ -60,6 +60,8 @@ impl Desk<'_> {
             StateAction::ToggleKeys => self.shell.keys_open = !self.shell.keys_open,
             StateAction::PinDesign => self.pin_design(),
             StateAction::Unpin(number) => self.document.pins.retain(|p| p.number != number),
+            StateAction::AskMap(query) => self.compute.ask_map(*query, &self.document.helicopter),
+            StateAction::Detune(query) => self.compute.detune(*query, &self.document.helicopter),
         }
     }
 

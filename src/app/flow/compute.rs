@@ -1,10 +1,15 @@
 //! The compute layer: the one analysis the panels draw, made again only when what it depends
-//! on changed ([`Compute::update`]), keeping the parts of the last one that still hold.
+//! on changed ([`Compute::update`]), keeping the parts of the last one that still hold; and
+//! the queries at the forcing frequency ([`AtForcing`]), made again only when the analysis,
+//! the frequency or the absorbers tuned change. No panel solves: they read these.
 
-use crate::analysis::{self, Analysis, AnalysisSettings, Basis};
+use crate::analysis::{self, Analysis, AnalysisSettings, Basis, ForcedMotion, forced_motion};
 use crate::app::flow::document::Document;
+use crate::app::flow::map::{Advanced, CellWorkers, DetuneQuery, MapQuery, MapWork};
 use crate::app::flow::state::AppState;
+use crate::model::Absorber;
 use crate::solver::Parameters;
+use crate::solver::absorber::{ModeTuning, tune_to_mode};
 use crate::solver::response::{HubForces, LoadCase, Method, ResponseSettings};
 use crate::solver::synthesis::BendingModes;
 
@@ -34,14 +39,122 @@ impl Solved {
     }
 }
 
+/// What the queries were made for: the analysis (its count), ω, each absorber's station and
+/// mass.
+type MadeFor = (u64, f64, Vec<(f64, f64)>);
+
+/// What the panels and the controls show at the forcing frequency, from the analysis.
+#[derive(Debug, Default)]
+pub struct AtForcing {
+    /// The forcing frequency ω, rad/s: the one picked on the response plot, else the front
+    /// rotor's blade passage p Ω (0 at rest).
+    pub frequency: f64,
+    /// The shown model's forced motion at ω (none at rest), or why it was not computed.
+    pub motion: Option<Result<ForcedMotion, String>>,
+    /// Each edited absorber's equal-peaks tuning against the paper model's elastic mode
+    /// nearest the blade passage, at its station and with its mass (none: no such mode, or a
+    /// node there).
+    pub tunings: Vec<Option<ModeTuning>>,
+    /// What they were computed for.
+    made_for: Option<MadeFor>,
+    /// How many times they were computed.
+    made: u64,
+}
+
+impl AtForcing {
+    /// Makes the queries again if what they depend on changed (true then).
+    fn update(
+        &mut self,
+        state: &AppState,
+        document: &Document,
+        analysis: (u64, &Analysis),
+    ) -> bool {
+        let (count, analysis) = analysis;
+        let helicopter = &document.helicopter;
+        let passage =
+            f64::from(helicopter.model.rotor.front.blades) * analysis.parameters.rotor_speed;
+        let frequency = state.forcing_frequency.unwrap_or(passage);
+        let tuned: Vec<(f64, f64)> = state
+            .model
+            .absorbers
+            .iter()
+            .map(|a| (a.s_over_l, a.mass))
+            .collect();
+        let made_for = Some((count, frequency, tuned));
+        if self.made_for == made_for {
+            return false;
+        }
+        self.frequency = frequency;
+        self.motion = (frequency > 0.0).then(|| {
+            forced_motion(
+                helicopter,
+                analysis.model(),
+                &analysis.settings.response,
+                frequency,
+            )
+            .map_err(|e| e.to_string())
+        });
+        self.tunings = state
+            .model
+            .absorbers
+            .iter()
+            .map(|absorber| optimal_tuning(document, analysis, passage, absorber))
+            .collect();
+        self.made_for = made_for;
+        self.made += 1;
+        true
+    }
+}
+
+/// The paper model's elastic mode nearest the blade passage `passage`, tuned against at
+/// `absorber`'s station.
+fn optimal_tuning(
+    document: &Document,
+    analysis: &Analysis,
+    passage: f64,
+    absorber: &Absorber,
+) -> Option<ModeTuning> {
+    let modes = &analysis.modes;
+    let nearest = modes.elastic.iter().min_by(|a, b| {
+        (a.frequency - passage)
+            .abs()
+            .total_cmp(&(b.frequency - passage).abs())
+    })?;
+    tune_to_mode(
+        &document.helicopter,
+        modes,
+        nearest.number,
+        absorber.s_over_l,
+        absorber.mass,
+    )
+}
+
+/// How much the compute layer has solved since the app started.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Made {
+    /// Analyses made (each an eigen solve of the shown model, at least).
+    pub analyses: u64,
+    /// Times the queries at the forcing frequency were made.
+    pub queries: u64,
+}
+
 /// The analysis and what it was computed for.
 #[derive(Default)]
 pub struct Compute {
     analysis: Option<Analysis>,
+    /// Counts the analyses made, so that a query knows when its analysis changed.
+    analyses: u64,
     computed: Option<Solved>,
+    /// The queries at the forcing frequency, of the analysis drawn.
+    at_forcing: AtForcing,
+    /// The design map's job and the detuning.
+    map: MapWork,
+    /// Counts the frames ([`Self::start_frame`]), and the last that did any work.
+    frame: u64,
+    worked_in: u64,
     /// Last solver error, shown instead of updating the plots.
     error: Option<String>,
-    /// Wall time of the last recompute, ms.
+    /// Wall time of the compute layer's work in the last frame that had any, ms.
     recompute_ms: f64,
     /// The elastic mode to select by its number (as in the paper) once the analysis has it.
     wanted_mode: Option<usize>,
@@ -58,7 +171,67 @@ impl Compute {
         self.error.as_deref()
     }
 
-    /// Wall time of the last recompute, ms.
+    /// How much the compute layer has solved: analyses, and the queries at the forcing
+    /// frequency.
+    pub fn made(&self) -> Made {
+        Made {
+            analyses: self.analyses,
+            queries: self.at_forcing.made,
+        }
+    }
+
+    /// The queries at the forcing frequency.
+    pub fn at_forcing(&self) -> &AtForcing {
+        &self.at_forcing
+    }
+
+    /// The design map's job and the detuning.
+    pub fn map(&self) -> &MapWork {
+        &self.map
+    }
+
+    /// A frame begins: [`Self::recompute_ms`] then counts its work.
+    pub fn start_frame(&mut self) {
+        self.frame += 1;
+    }
+
+    /// Adds `ms` of work to this frame's.
+    fn worked(&mut self, ms: f64) {
+        if self.worked_in == self.frame {
+            self.recompute_ms += ms;
+        } else {
+            self.recompute_ms = ms;
+            self.worked_in = self.frame;
+        }
+    }
+
+    /// Asks for the design map of `query` (see [`MapWork::ask`]).
+    pub fn ask_map(&mut self, query: MapQuery, helicopter: &crate::solver::Helicopter) {
+        let start = web_time::Instant::now();
+        self.map.ask(query, helicopter);
+        self.worked(start.elapsed().as_secs_f64() * 1e3);
+    }
+
+    /// Runs the detuning of `query` (see [`MapWork::detune`]).
+    pub fn detune(&mut self, query: DetuneQuery, helicopter: &crate::solver::Helicopter) {
+        let start = web_time::Instant::now();
+        self.map.detune(query, helicopter);
+        self.worked(start.elapsed().as_secs_f64() * 1e3);
+    }
+
+    /// Computes more of the design map, or takes in the workers' cells (see
+    /// [`MapWork::advance`]); the frame shows the map.
+    pub fn advance_map(&mut self, workers: Option<&dyn CellWorkers>) -> Advanced {
+        let start = web_time::Instant::now();
+        let advanced = self.map.advance(workers);
+        if !matches!(advanced, Advanced::Idle) {
+            self.worked(start.elapsed().as_secs_f64() * 1e3);
+        }
+        advanced
+    }
+
+    /// Wall time of the compute layer's work (the analysis, the queries at the forcing
+    /// frequency, the design map) in the last frame that had any, ms.
     pub fn recompute_ms(&self) -> f64 {
         self.recompute_ms
     }
@@ -73,10 +246,18 @@ impl Compute {
     /// failure keeps the last good analysis and records the message. The state's selected
     /// modes are kept within the analysis's.
     pub fn update(&mut self, state: &mut AppState, document: &Document) -> bool {
+        let start = web_time::Instant::now();
         let inputs = Solved::of(state, document);
         let changed = self.computed != Some(inputs);
         if changed {
             self.solve(inputs, document);
+        }
+        let queried = self
+            .analysis
+            .as_ref()
+            .is_some_and(|a| self.at_forcing.update(state, document, (self.analyses, a)));
+        if changed || queried {
+            self.worked(start.elapsed().as_secs_f64() * 1e3);
         }
         if let Some(analysis) = &self.analysis {
             let shown = analysis.shown_modes();
@@ -97,7 +278,7 @@ impl Compute {
                 state.structural_mode = state.structural_mode.filter(|i| *i < structural);
             }
         }
-        changed
+        changed || queried
     }
 
     fn solve(&mut self, inputs: Solved, document: &Document) {
@@ -112,7 +293,6 @@ impl Compute {
             basis: inputs.basis,
             ..AnalysisSettings::default()
         };
-        let start = web_time::Instant::now();
         // Parts that do not depend on what changed are kept, never across models.
         let same_model = self.computed.map(|c| c.model_revision) == Some(inputs.model_revision);
         let previous = self.analysis.as_ref().filter(|_| same_model);
@@ -122,11 +302,11 @@ impl Compute {
             &settings,
             previous,
         );
-        self.recompute_ms = start.elapsed().as_secs_f64() * 1e3;
         self.computed = Some(inputs);
         match result {
             Ok(analysis) => {
                 self.analysis = Some(analysis);
+                self.analyses += 1;
                 self.error = None;
             }
             Err(e) => {

@@ -6,5 +6,6 @@ pub mod actions;
 pub(crate) mod apply;
 pub(crate) mod compute;
 pub(crate) mod document;
+pub mod map;
 pub(crate) mod pins;
 pub mod state;

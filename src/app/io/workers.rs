@@ -5,6 +5,7 @@
 //!
 //! [`MapJob::share`]: crate::solver::design::MapJob::share
 
+use crate::app::flow::map::CellWorkers;
 use crate::model::ModelFile;
 use crate::solver::design::{MapJob, MapRequest};
 
@@ -201,6 +202,20 @@ mod imp {
 }
 
 pub use imp::MapWorkers;
+
+impl CellWorkers for MapWorkers {
+    fn submit(&self, request: &MapRequest) -> bool {
+        MapWorkers::submit(self, request)
+    }
+
+    fn drain(&self) -> Vec<f64> {
+        MapWorkers::drain(self)
+    }
+
+    fn failed(&self) -> bool {
+        MapWorkers::failed(self)
+    }
+}
 
 thread_local! {
     static SHARED: std::cell::OnceCell<Option<std::rc::Rc<MapWorkers>>> =

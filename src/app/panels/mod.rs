@@ -16,6 +16,8 @@ use egui::Ui;
 
 use crate::analysis::Analysis;
 use crate::app::flow::actions::Action;
+use crate::app::flow::compute::AtForcing;
+use crate::app::flow::map::MapWork;
 use crate::app::flow::pins::Pin;
 use crate::app::flow::state::AppState;
 use crate::solver::Helicopter;
@@ -29,6 +31,10 @@ pub struct Inputs<'a> {
     pub helicopter: &'a Helicopter,
     /// The designs pinned to compare with, drawn faint.
     pub pins: &'a [Pin],
+    /// The queries at the forcing frequency, made with the analysis.
+    pub at_forcing: &'a AtForcing,
+    /// The design map's job and the detuning.
+    pub map: &'a MapWork,
     /// The projector view: the panels' chrome compact ([`crate::app::shell::layout::Chrome`]).
     pub projector: bool,
 }
@@ -37,10 +43,7 @@ impl Inputs<'_> {
     /// The forced motion's frequency, rad/s: the one picked on the response plot, else the
     /// front rotor's blade passage (p Ω; 0 at rest).
     pub fn forcing_frequency(&self) -> f64 {
-        self.state.forcing_frequency.unwrap_or_else(|| {
-            f64::from(self.helicopter.model.rotor.front.blades)
-                * self.analysis.parameters.rotor_speed
-        })
+        self.at_forcing.frequency
     }
 }
 

@@ -4,12 +4,13 @@
 use egui::Ui;
 
 use super::drawing::detuned_text;
-use super::{APPLY, DesignMapView, FIND, TARGET, UNDO, design_actions};
-use crate::app::flow::actions::Action;
+use super::{APPLY, DesignMapView, FIND, MapDrawing, TARGET, UNDO, design_actions};
+use crate::app::flow::actions::{Action, StateAction};
+use crate::app::flow::map::DetuneQuery;
 use crate::app::panels::Inputs;
 use crate::app::shell::layout;
 use crate::solver::design::{Design, DesignParameter};
-use crate::solver::detune::{Bound, nearest_with_margin};
+use crate::solver::detune::Bound;
 
 /// The menu of the parameters varied and their bounds.
 pub const VARY: &str = "vary…";
@@ -47,6 +48,7 @@ impl DesignMapView {
         ui: &mut Ui,
         inputs: Inputs<'_>,
         design: &Design,
+        drawing: &mut MapDrawing,
     ) -> Vec<Action> {
         let mut actions = Vec::new();
         ui.horizontal_wrapped(|ui| {
@@ -71,9 +73,14 @@ impl DesignMapView {
             let find = ui.button(FIND).on_hover_text(FIND_HOVER);
             layout::record(ui.ctx(), "map.find", find.rect);
             if find.clicked() {
-                self.find(inputs, design);
+                let bounds = self.vary.iter().map(|&p| self.bound(p, design)).collect();
+                actions.push(Action::State(StateAction::Detune(Box::new(DetuneQuery {
+                    design: design.clone(),
+                    bounds,
+                    target: self.target,
+                }))));
             }
-            if let Some((bounds, found, _)) = &self.computed.detuned
+            if let Some((bounds, found, _)) = inputs.map.detuning()
                 && found.found
                 && ui.button(APPLY).clicked()
             {
@@ -81,17 +88,17 @@ impl DesignMapView {
                     .iter()
                     .zip(&found.values)
                     .fold(design.clone(), |d, (b, v)| d.with(b.parameter, *v));
-                self.computed.undo = Some(design.clone());
+                drawing.undo = Some(design.clone());
                 actions.extend(design_actions(inputs, &applied));
             }
-            if let Some(before) = &self.computed.undo
+            if let Some(before) = &drawing.undo
                 && ui.button(UNDO).clicked()
             {
                 actions.extend(design_actions(inputs, before));
-                self.computed.undo = None;
+                drawing.undo = None;
             }
         });
-        if let Some((bounds, found, _)) = &self.computed.detuned {
+        if let Some((bounds, found, _)) = inputs.map.detuning() {
             ui.label(detuned_text(bounds, found, self.target));
         }
         actions
@@ -144,24 +151,6 @@ impl DesignMapView {
             });
         } else if edited && ui.small_button("reset").clicked() {
             self.bounds.retain(|b| b.parameter != parameter);
-        }
-    }
-
-    /// Runs the detuning from today's design over the ticked parameters within their bounds.
-    fn find(&mut self, inputs: Inputs<'_>, design: &Design) {
-        let bounds: Vec<Bound> = self.vary.iter().map(|&p| self.bound(p, design)).collect();
-        let Some(settings) = self.computed.job.as_ref().map(|job| job.settings.clone()) else {
-            return;
-        };
-        let start: Vec<f64> = bounds.iter().map(|b| design.value(b.parameter)).collect();
-        let helicopter = inputs.helicopter;
-        let margin = |v: &[f64]| design.margin_with(helicopter, &bounds, v, &settings);
-        match nearest_with_margin(&start, &bounds, self.target, margin) {
-            Ok(found) => {
-                self.computed.detuned = Some((bounds, found, design.clone()));
-                self.computed.message = None;
-            }
-            Err(e) => self.computed.message = Some(format!("Not found: {e}")),
         }
     }
 }

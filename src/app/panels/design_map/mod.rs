@@ -10,24 +10,19 @@ mod drawing;
 
 pub use self::detune::VARY;
 
-use std::rc::Rc;
-
 use egui::{Color32, RichText, Ui};
 use egui_plot::{Line, MarkerShape, Plot, PlotImage, PlotPoint, Points};
 use serde::{Deserialize, Serialize};
 
 use self::drawing::{cell_at, contour_points, path_on};
 use crate::app::flow::actions::{Action, StateAction};
-use crate::app::io::workers::MapWorkers;
+use crate::app::flow::map::MapQuery;
 use crate::app::panels::Inputs;
 use crate::app::shell::layout;
 use crate::app::shell::style::Ink;
-use crate::ranges::{MAP_BAND_POINTS, MARGIN_BAND, MAX_MAP_CELLS};
-use crate::solver::design::{
-    Axis, CELL_RECORD, Cell, Design, DesignParameter, Grid, MapJob, MapSettings, decode_cell,
-    parse_harmonics,
-};
-use crate::solver::detune::{Bound, Detuned};
+use crate::ranges::{MAP_BAND_POINTS, MARGIN_BAND};
+use crate::solver::design::{Axis, Design, DesignParameter, MapJob, MapSettings, parse_harmonics};
+use crate::solver::detune::Bound;
 
 /// The labels the tests find.
 pub const FIND: &str = "Find the nearest design";
@@ -50,44 +45,30 @@ pub enum Colouring {
     Amplitude,
 }
 
-/// The computation of the map shown, kept between frames (not saved; every two equal).
+/// What the panel keeps of its drawing between frames, in egui's memory (not saved): the
+/// texture of the cells drawn and of which job, the design before the last move (for "Undo")
+/// and the height of the detuning's controls below the plot (points).
 #[derive(Clone, Default)]
-pub struct Computed {
-    job: Option<Box<MapJob>>,
+struct MapDrawing {
     texture: Option<egui::TextureHandle>,
-    /// Cells drawn into the texture.
-    drawn: usize,
-    /// The detuning found, with the design it started from (for "Undo").
-    detuned: Option<(Vec<Bound>, Detuned, Design)>,
+    /// The job (its number) and how many of its cells the texture shows.
+    drawn: (u64, usize),
     undo: Option<Design>,
-    message: Option<String>,
-    /// When the map was asked for, how long it took (ms, once done) and its longest frame's
-    /// share of the work (ms).
-    started: Option<web_time::Instant>,
-    pub took_ms: Option<f64>,
-    longest_ms: f64,
-    /// Frames that computed or took in cells, and their work in all (ms).
-    frames: usize,
-    working_ms: f64,
-    /// The page's workers (none natively), and whether they compute the map shown.
-    workers: Option<Rc<MapWorkers>>,
-    remote: bool,
-    /// The height of the detuning's controls below the plot last frame (points).
     below: f32,
 }
 
-impl PartialEq for Computed {
-    fn eq(&self, _: &Self) -> bool {
-        true
+impl MapDrawing {
+    fn id() -> egui::Id {
+        egui::Id::unique("tandem.design_map.drawing")
     }
-}
 
-impl std::fmt::Debug for Computed {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("Computed")
-            .field("drawn", &self.drawn)
-            .field("took_ms", &self.took_ms)
-            .finish_non_exhaustive()
+    fn load(ctx: &egui::Context) -> Self {
+        ctx.data_mut(|d| d.get_temp::<Self>(Self::id()))
+            .unwrap_or_default()
+    }
+
+    fn store(self, ctx: &egui::Context) {
+        ctx.data_mut(|d| d.insert_temp(Self::id(), self));
     }
 }
 
@@ -112,8 +93,6 @@ pub struct DesignMapView {
     pub vary: Vec<DesignParameter>,
     /// The bounds edited (any other varied parameter's: the map's range or its default span).
     pub bounds: Vec<Bound>,
-    #[serde(skip)]
-    pub computed: Computed,
 }
 
 impl Default for DesignMapView {
@@ -132,7 +111,6 @@ impl Default for DesignMapView {
                 DesignParameter::EngineFrequency,
             ],
             bounds: Vec::new(),
-            computed: Computed::default(),
         }
     }
 }
@@ -180,29 +158,30 @@ impl DesignMapView {
         }
     }
 
-    /// How much of the map is computed (none before it is asked for), 0 to 1.
-    pub fn progress(&self) -> Option<f64> {
-        self.computed.job.as_ref().map(|job| job.progress())
-    }
-
-    /// The last detuning's outcome.
-    pub fn detuned(&self) -> Option<&Detuned> {
-        self.computed.detuned.as_ref().map(|(_, found, _)| found)
-    }
-
-    /// The map's cell at (i, j), once computed.
-    pub fn cell(&self, i: usize, j: usize) -> Option<(Design, Cell)> {
-        let job = self.computed.job.as_ref()?;
-        let index = j * job.grid.x.count + i;
-        let cell = job.cells.get(index)?.as_ref()?.as_ref().ok()?;
-        Some((job.grid.design(index), *cell))
-    }
-
+    /// The controls, the map and the detuning; the map asked for when it is not the one the
+    /// compute layer has.
     pub fn ui(&mut self, ui: &mut Ui, inputs: Inputs<'_>) -> Vec<Action> {
         let design = current(inputs);
         self.controls_ui(ui, &design);
-        let x = self.axis(self.x, self.x_range, &design);
-        let y = self.axis(self.y, self.y_range, &design);
+        let query = self.query(inputs, &design);
+        let mut actions = Vec::new();
+        if !inputs.map.asked(&query) {
+            actions.push(Action::State(StateAction::AskMap(Box::new(query))));
+        }
+        let mut drawing = MapDrawing::load(ui.ctx());
+        actions.extend(self.map_ui(ui, inputs, &design, &mut drawing));
+        // What is drawn below the plot, measured for the next frame's plot height.
+        let top = ui.cursor().top();
+        actions.extend(self.detune_ui(ui, inputs, &design, &mut drawing));
+        drawing.below = ui.cursor().top() - top;
+        drawing.store(ui.ctx());
+        actions
+    }
+
+    /// The map these controls show of `design`: the axes, and what a cell measures.
+    fn query(&self, inputs: Inputs<'_>, design: &Design) -> MapQuery {
+        let x = self.axis(self.x, self.x_range, design);
+        let y = self.axis(self.y, self.y_range, design);
         let mut settings =
             MapSettings::blade_passages(inputs.helicopter, MARGIN_BAND, MAP_BAND_POINTS);
         match parse_harmonics(&self.harmonics) {
@@ -210,7 +189,7 @@ impl DesignMapView {
             Ok(None) => {}
             // A bad entry keeps the last good map's harmonics (it is named under the field).
             Err(_) => {
-                if let Some(job) = &self.computed.job {
+                if let Some(job) = inputs.map.job() {
                     settings.harmonics.clone_from(&job.settings.harmonics);
                 }
             }
@@ -219,14 +198,13 @@ impl DesignMapView {
         settings.response.hub_forces = inputs.state.hub_forces;
         // The amplitude costs a whole solve a cell: only when it colours the map.
         settings.amplitude = self.colouring == Colouring::Amplitude;
-        self.restart_if_changed(ui.ctx(), inputs, &design, x, y, settings);
-        self.advance(ui);
-        let mut actions = self.map_ui(ui, inputs, &design);
-        // What is drawn below the plot, measured for the next frame's plot height.
-        let top = ui.cursor().top();
-        actions.extend(self.detune_ui(ui, inputs, &design));
-        self.computed.below = ui.cursor().top() - top;
-        actions
+        MapQuery {
+            // The map does not depend on today's values of its own axes.
+            design: design.with(x.parameter, x.from).with(y.parameter, y.from),
+            x,
+            y,
+            settings,
+        }
     }
 
     /// The axes, their ranges, the colouring and the resolution.
@@ -293,126 +271,42 @@ impl DesignMapView {
         });
     }
 
-    /// A new job when the design (its parameters off the axes), the axes or the settings
-    /// changed; a bad range keeps the last good map and says why.
-    fn restart_if_changed(
-        &mut self,
-        ctx: &egui::Context,
+    /// The coloured cells, the contour, today's design, the detuning's path; hover and click.
+    fn map_ui(
+        &self,
+        ui: &mut Ui,
         inputs: Inputs<'_>,
         design: &Design,
-        x: Axis,
-        y: Axis,
-        settings: MapSettings,
-    ) {
-        // The map does not depend on today's values of its own axes.
-        let key = design.with(x.parameter, x.from).with(y.parameter, y.from);
-        let same = self.computed.job.as_ref().is_some_and(|job| {
-            job.grid.design == key && job.grid.x == x && job.grid.y == y && job.settings == settings
-        });
-        if same {
-            return;
-        }
-        match Grid::new(key, x, y, MAX_MAP_CELLS) {
-            Ok(grid) => {
-                let base = inputs.helicopter.clone();
-                let job = MapJob::new(grid, settings, base);
-                self.computed.workers = crate::app::io::workers::shared(ctx);
-                let workers = self.computed.workers.as_deref();
-                self.computed.remote = workers.is_some_and(|w| w.submit(&job.request()));
-                self.computed.job = Some(Box::new(job));
-                self.computed.drawn = 0;
-                self.computed.message = None;
-                self.computed.started = Some(web_time::Instant::now());
-                self.computed.took_ms = None;
-                self.computed.longest_ms = 0.0;
-                self.computed.frames = 0;
-                self.computed.working_ms = 0.0;
-            }
-            Err(e) => self.computed.message = Some(format!("Not updated: {e}")),
-        }
-    }
-
-    /// Takes in the cells the workers sent, or (no workers) computes cells for at most ~40 ms
-    /// this frame (under the 50 ms a frame may freeze); asks for the next frame until done.
-    fn advance(&mut self, ui: &Ui) {
-        let Some(job) = self.computed.job.as_mut() else {
-            return;
-        };
-        if job.done() {
-            return;
-        }
-        let start = web_time::Instant::now();
-        let workers = self.computed.workers.as_deref().filter(|w| !w.failed());
-        if let Some(workers) = workers.filter(|_| self.computed.remote) {
-            for record in workers.drain().chunks_exact(CELL_RECORD) {
-                if let Some((index, cell)) = decode_cell(record) {
-                    job.accept(index, cell);
-                }
-            }
-            // A worker's last cells ask for a frame at once; until then about three a second:
-            // where frames are drawn in software (a headless browser) each takes a core from the
-            // workers for ~150 ms, and a 200 × 200 map is done before the first of them.
-            ui.ctx()
-                .request_repaint_after(std::time::Duration::from_millis(300));
-        } else {
-            while !job.done() && start.elapsed().as_secs_f64() < 0.040 {
-                job.advance(32);
-            }
-            ui.ctx().request_repaint();
-        }
-        let frame = start.elapsed().as_secs_f64() * 1e3;
-        self.computed.longest_ms = self.computed.longest_ms.max(frame);
-        self.computed.frames += 1;
-        self.computed.working_ms += frame;
-        if job.done()
-            && let Some(started) = self.computed.started
-        {
-            let ms = started.elapsed().as_secs_f64() * 1e3;
-            self.computed.took_ms = Some(ms);
-            crate::app::io::platform::log(&format!(
-                "tandem map: cells={} ms={ms:.0} longest_frame_ms={:.1} frames={} working_ms={:.0} \
-                 workers={}",
-                job.grid.len(),
-                self.computed.longest_ms,
-                self.computed.frames,
-                self.computed.working_ms,
-                self.computed.remote
-            ));
-        }
-    }
-
-    /// The coloured cells, the contour, today's design, the detuning's path; hover and click.
-    fn map_ui(&mut self, ui: &mut Ui, inputs: Inputs<'_>, design: &Design) -> Vec<Action> {
-        if let Some(message) = &self.computed.message {
+        drawing: &mut MapDrawing,
+    ) -> Vec<Action> {
+        if let Some(message) = inputs.map.message() {
             ui.label(RichText::new(message).color(ui.visuals().error_fg_color));
         }
-        let Some(job) = self.computed.job.take() else {
+        let Some(job) = inputs.map.job() else {
             return Vec::new();
         };
-        let actions = self.plot_ui(ui, inputs, design, &job);
-        self.computed.job = Some(job);
-        actions
+        self.plot_ui(ui, inputs, design, (job, inputs.map.job_number()), drawing)
     }
 
     /// The map of `job` drawn, its hover and click.
     fn plot_ui(
-        &mut self,
+        &self,
         ui: &mut Ui,
         inputs: Inputs<'_>,
         design: &Design,
-        job: &MapJob,
+        (job, number): (&MapJob, u64),
+        drawing: &mut MapDrawing,
     ) -> Vec<Action> {
         let (x, y) = (job.grid.x, job.grid.y);
         let progress = job.progress();
-        let texture = self.texture(ui, job);
+        let texture = self.texture(ui, (job, number), drawing);
         let ink = Ink::of(ui);
         let target = self.target;
         let (cx, cy) = (design.value(x.parameter), design.value(y.parameter));
         let contour = contour_points(job, target);
-        let path: Vec<[f64; 2]> = self
-            .computed
-            .detuned
-            .as_ref()
+        let path: Vec<[f64; 2]> = inputs
+            .map
+            .detuning()
             .map(|(bounds, found, _)| path_on(bounds, found, x.parameter, y.parameter, (cx, cy)))
             .unwrap_or_default();
         let plot = Plot::new("design_map")
@@ -425,7 +319,7 @@ impl DesignMapView {
             .allow_drag(false)
             .allow_zoom(false)
             .allow_scroll(false)
-            .height((ui.available_height() - self.computed.below - 40.0).max(160.0))
+            .height((ui.available_height() - drawing.below - 40.0).max(160.0))
             .show(ui, |plot| {
                 let centre = PlotPoint::new(0.5 * (x.from + x.to), 0.5 * (y.from + y.to));
                 let size = egui::vec2((x.to - x.from) as f32, (y.to - y.from) as f32);
@@ -447,7 +341,7 @@ impl DesignMapView {
                 plot.pointer_coordinate()
             });
         layout::record(ui.ctx(), "map.plot", plot.response.rect);
-        self.colour_bar_ui(ui, progress);
+        self.colour_bar_ui(ui, progress, inputs.map.took_ms());
         let mut actions = Vec::new();
         if let Some(pointer) = plot.inner {
             let cell = cell_at(job, pointer.x, pointer.y);
@@ -467,7 +361,7 @@ impl DesignMapView {
                 plot.response.clone().on_hover_text(text);
                 if plot.response.clicked() {
                     let moved = design.with(x.parameter, value.0).with(y.parameter, value.1);
-                    self.computed.undo = Some(design.clone());
+                    drawing.undo = Some(design.clone());
                     actions.extend(design_actions(inputs, &moved));
                 }
             }
@@ -477,10 +371,15 @@ impl DesignMapView {
 
     /// The texture of the cells computed so far (the rest from the coarser pass), redrawn when
     /// more cells came in.
-    fn texture(&mut self, ui: &Ui, job: &MapJob) -> egui::TextureHandle {
+    fn texture(
+        &self,
+        ui: &Ui,
+        (job, number): (&MapJob, u64),
+        drawing: &mut MapDrawing,
+    ) -> egui::TextureHandle {
         let computed = (job.progress() * job.grid.len() as f64) as usize;
-        if let Some(texture) = &self.computed.texture
-            && self.computed.drawn == computed
+        if let Some(texture) = &drawing.texture
+            && drawing.drawn == (number, computed)
             && computed > 0
         {
             return texture.clone();
@@ -520,20 +419,20 @@ impl DesignMapView {
             pixels,
         };
         let options = egui::TextureOptions::NEAREST;
-        let texture = match self.computed.texture.take() {
+        let texture = match drawing.texture.take() {
             Some(mut texture) => {
                 texture.set(image, options);
                 texture
             }
             None => ui.ctx().load_texture("design_map", image, options),
         };
-        self.computed.drawn = computed;
-        self.computed.texture = Some(texture.clone());
+        drawing.drawn = (number, computed);
+        drawing.texture = Some(texture.clone());
         texture
     }
 
     /// The colour bar with its units, and the progress while the map is computed.
-    fn colour_bar_ui(&self, ui: &mut Ui, progress: f64) {
+    fn colour_bar_ui(&self, ui: &mut Ui, progress: f64, took_ms: Option<f64>) {
         ui.horizontal(|ui| {
             let (rect, _) = ui.allocate_exact_size(egui::vec2(160.0, 12.0), egui::Sense::hover());
             let painter = ui.painter_at(rect);
@@ -558,7 +457,7 @@ impl DesignMapView {
             .on_hover_text(HOVER);
             if progress < 1.0 {
                 ui.label(format!("computing {:.0} %", 100.0 * progress));
-            } else if let Some(ms) = self.computed.took_ms {
+            } else if let Some(ms) = took_ms {
                 ui.label(RichText::new(format!("computed in {ms:.0} ms")).weak());
             }
         });

@@ -7,7 +7,7 @@ use serde::{Deserialize, Serialize};
 mod structural;
 
 use self::structural::{StructuralModes, structural_title};
-use crate::analysis::{ForcedMotion, forced_motion};
+use crate::analysis::ForcedMotion;
 use crate::app::flow::actions::{Action, Motion, StateAction};
 use crate::app::io::export::ExportButtons;
 use crate::app::panels::machine::{Drawn, REAR_MAST, machine_items, marks_items, shape_items};
@@ -265,30 +265,25 @@ impl ModeShapeView {
 
     /// The forced motion Re[q e^{iωt}] of every coordinate, with the modes' shares.
     fn forced_shapes_ui(&self, ui: &mut Ui, inputs: Inputs<'_>, time: f64) -> Vec<Drawn> {
-        let Inputs {
-            analysis,
-            helicopter,
-            ..
-        } = inputs;
+        let helicopter = inputs.helicopter;
         let w = inputs.forcing_frequency();
         if w <= 0.0 {
             ui.label("At rest there is no blade passage: click the response plot to pick ω.");
             return Vec::new();
         }
-        let settings = &analysis.settings.response;
-        let motion = forced_motion(helicopter, analysis.model(), settings, w);
         let ForcedMotion {
             coordinates: q,
             deflections: [real, imaginary],
             station: cockpit,
             shares,
             ..
-        } = match motion {
-            Ok(motion) => motion,
-            Err(e) => {
+        } = match &inputs.at_forcing.motion {
+            Some(Ok(motion)) => motion,
+            Some(Err(e)) => {
                 ui.label(format!("No forced motion: {e}"));
                 return Vec::new();
             }
+            None => return Vec::new(),
         };
         let leading: Vec<String> = shares
             .iter()
@@ -324,7 +319,7 @@ impl ModeShapeView {
         vec![Drawn {
             name: "forced motion".into(),
             color,
-            shape: shape_of(helicopter, &real.combined(cos, &imaginary, -sin)),
+            shape: shape_of(helicopter, &real.combined(cos, imaginary, -sin)),
             overlay: false,
         }]
     }
