@@ -189,3 +189,46 @@ fn every_relative_link_of_the_docs_exists() {
     }
     assert!(missing.is_empty(), "links to nothing: {missing:?}");
 }
+
+/// Every folder under `dir`, as written in the docs ("src/app/flow/").
+fn folders(dir: &Path, found: &mut Vec<String>) {
+    for entry in std::fs::read_dir(dir).expect("a folder").flatten() {
+        let path = entry.path();
+        if path.is_dir() {
+            found.push(format!("{}/", path.display()));
+            folders(&path, found);
+        }
+    }
+}
+
+/// docs/ARCHITECTURE.md is true of the tree: every path it writes in backticks (a name under
+/// one of the repository's folders) exists, and it names every folder of `src/`.
+#[test]
+fn the_architecture_names_what_exists_and_every_source_folder() {
+    const ROOTS: [&str; 8] = [
+        "src/", "tests/", "benches/", "docs/", "assets/", "web/", "crates/", "scripts/",
+    ];
+    let text = read("docs/ARCHITECTURE.md");
+    let quoted: Vec<&str> = text.split('`').skip(1).step_by(2).collect();
+    let paths: Vec<&str> = quoted
+        .iter()
+        .copied()
+        .filter(|q| ROOTS.iter().any(|root| q.starts_with(root)))
+        .collect();
+    assert!(paths.len() > 30, "too few paths read: {paths:?}");
+    let missing: Vec<&&str> = paths.iter().filter(|p| !Path::new(p).exists()).collect();
+    assert!(
+        missing.is_empty(),
+        "docs/ARCHITECTURE.md names what is not there: {missing:?}"
+    );
+    let mut source_folders = Vec::new();
+    folders(Path::new("src"), &mut source_folders);
+    let unnamed: Vec<&String> = source_folders
+        .iter()
+        .filter(|f| !paths.contains(&f.as_str()))
+        .collect();
+    assert!(
+        unnamed.is_empty(),
+        "docs/ARCHITECTURE.md leaves out {unnamed:?}"
+    );
+}

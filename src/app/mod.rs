@@ -1,25 +1,17 @@
-//! The Tandem app: one screen of panels over the solver library.
+//! The Tandem app: one screen of panels over the solver library (docs/ARCHITECTURE.md).
 //!
-//! How a slider reaches the plots, in one frame of [`TandemApp::ui`]:
-//! 1. `controls::controls_ui` draws the sliders from [`AppState`] (read only) and returns an
-//!    [`Action::State(StateAction::SetParameters)`] when one moves; the editor window returns its edits the same way.
-//! 2. [`TandemApp::apply`] carries the actions out on the state; an edited model is validated.
-//! 3. `TandemApp::recompute_if_needed` sees that the parameters differ from those of the last
-//!    [`analysis::Analysis`] and calls [`analysis::analyse_from`] once.
-//! 4. The four panels — `campbell::CampbellView`, [`ModeShapeView`],
-//!    [`ResponseView`], [`LowerView`] (trends and tables) — each draw in their
-//!    own cell of [`layout::grid`] from that one result and return actions (the Campbell
-//!    cursor's [`Action::State(StateAction::SetRotorSpeed)`], a clicked mode), applied after them.
+//! Its rooms: `flow` (the state, the actions, carrying them out, the document, the compute
+//! layer), `panels` (each a [`View`]), `controls`, `teaching` (lessons and the writer),
+//! `screen` (the arrangement), `shell` (layout, look, messages), `io` (files, storage, the
+//! page, the map's workers), `session` (the saved state and the link) and `views` (the panels'
+//! own state). [`TandemApp`] holds them and runs the frame ([`TandemApp::ui`]).
 //!
-//! A model with structural tables takes the same path: the analysis's
-//! [`analysis::StructureAnalysis`] then also holds the coupled modes at Ω with N modes per
-//! component ([`analysis::CoupledModes`]), which the Structure tab lists, the mode-shape panel
-//! draws when one is chosen there (`AppState::structural_mode`) and the response panel adds.
-//!
-//! No panel solves anything or writes the state; each keeps its own view state ([`Views`]).
-//! Nothing changes and nothing animates: no repaint is requested, the app idles. `session`
-//! turns the state into a saved state or a link and back; `platform` holds what differs between
-//! desktop and web; `export` writes files; `style` is the look.
+//! How a slider reaches the plots: `controls::controls_ui` draws the sliders from
+//! [`AppState`] (read only) and returns `StateAction::SetParameters` when one moves;
+//! [`TandemApp::apply`] carries it out (`flow::apply`); `TandemApp::settle` has
+//! `flow::compute::Compute::update` make the one analysis ([`crate::analysis::analyse_from`])
+//! and the queries at the forcing frequency; the panels draw from them and return their own
+//! actions. No panel solves; nothing animates or changes, so the app idles.
 
 pub mod controls;
 pub mod flow;
@@ -87,10 +79,8 @@ struct Io {
     /// Files picked in the browser, arriving after the frame that asked.
     inbox: platform::Inbox,
     exporter: export::Exporter,
-    /// The state and views as last saved (the web saves on change).
-    saved: Option<(AppState, Views)>,
-    /// Why the last save failed, said once until it changes.
-    save_failed: Option<String>,
+    /// The state last saved.
+    saved: session::LastSave,
     /// What was last published to the page: readout, notice, layout.
     published: [String; 3],
 }
@@ -331,8 +321,14 @@ impl TandemApp {
         self.settle();
     }
 
-    /// The whole screen, one frame: the chrome of the arrangement (see [`screen`]), its
-    /// actions carried out and the analysis made, then the panels and theirs.
+    /// The whole screen, one frame:
+    /// 1. what arrived: files dropped or picked, downloads done, messages expired;
+    /// 2. the look (theme, zoom) and the arrangement (see [`screen`]);
+    /// 3. the chrome — controls, tabs or the projector's bar, the keys, the lesson's band, the
+    ///    writer, the editor — and its actions carried out, the analysis made ([`Self::apply`]);
+    /// 4. the design map computed a little further, if it is shown;
+    /// 5. the panels, from that analysis, and their actions carried out;
+    /// 6. what goes out: the lesson's frames, the page's readout, the saved state.
     pub fn ui(&mut self, ui: &mut Ui) {
         let ctx = ui.ctx().clone();
         layout::begin(&ctx);
@@ -346,7 +342,35 @@ impl TandemApp {
         }
         screen::apply_look(&ctx, &mut self.views, &mut self.shell);
         let arrangement = Arrangement::of(&ctx, &self.views);
-        // The chrome, then the lesson's band docked in what is left, before the panels.
+        let actions = self.chrome_ui(ui, arrangement);
+        self.apply(actions, &ctx);
+        let shown = arrangement.shown(&self.views);
+        if shown.contains(&Panel::Lower) && self.views.lower.tab == LowerTab::DesignMap {
+            self.advance_map(&ctx);
+        }
+        let actions = self.panels_ui(ui, &shown);
+        if !actions.is_empty() {
+            // What the panels asked for shows in the next frame.
+            ctx.request_repaint();
+            self.apply(actions, &ctx);
+        }
+        if self.views.writer_open && self.views.writer.picking && arrangement == Arrangement::Wide {
+            writer::picking_ui(&ctx, &mut self.views.writer);
+        }
+        if let Some(lesson) = &self.lesson {
+            lesson::highlight_ui(ui, &lesson.highlighted());
+        }
+        self.publish(&ctx);
+        if self.solved()
+            && let Some(message) = self.io.saved.save(&self.state, &self.views)
+        {
+            self.shell.notices.push(message);
+        }
+    }
+
+    /// The arrangement's chrome, then the lesson's band docked in what is left, before the
+    /// panels; and the editor's window.
+    fn chrome_ui(&mut self, ui: &mut Ui, arrangement: Arrangement) -> Vec<Action> {
         let mut actions = match arrangement {
             Arrangement::Projector => screen::presentation_chrome_ui(
                 ui,
@@ -386,55 +410,41 @@ impl TandemApp {
         }
         if arrangement != Arrangement::Projector {
             actions.extend(controls::editor::editor_window(
-                &ctx,
+                ui.ctx(),
                 &self.state,
                 &self.document.model_errors,
                 &self.document.helicopter,
             ));
         }
-        self.apply(actions, &ctx);
-        let shown = arrangement.shown(&self.views);
-        if shown.contains(&Panel::Lower) && self.views.lower.tab == LowerTab::DesignMap {
-            self.advance_map(&ctx);
+        actions
+    }
+
+    /// The plots `shown`, each a [`View`] drawing from the one analysis (or the reason there
+    /// is none).
+    fn panels_ui(&mut self, ui: &mut Ui, shown: &[Panel]) -> Vec<Action> {
+        if shown.is_empty() {
+            return Vec::new();
         }
-        let actions = match self.compute.analysis() {
-            _ if shown.is_empty() => Vec::new(),
-            None => {
-                let error = self.compute.error().unwrap_or("No analysis yet");
-                egui::CentralPanel::default().show(ui, |ui| ui.label(error));
-                Vec::new()
-            }
-            Some(analysis) => {
-                let inputs = Inputs {
-                    state: &self.state,
-                    analysis,
-                    helicopter: &self.document.helicopter,
-                    pins: &self.document.pins,
-                    at_forcing: self.compute.at_forcing(),
-                    map: self.compute.map(),
-                    projector: self.views.presentation,
-                };
-                let (views, campbell) = (&mut self.views, &mut self.campbell);
-                egui::CentralPanel::default()
-                    .show(ui, |ui| {
-                        screen::panels_ui(ui, &shown, inputs, views, campbell)
-                    })
-                    .inner
-            }
+        let Some(analysis) = self.compute.analysis() else {
+            let error = self.compute.error().unwrap_or("No analysis yet");
+            egui::CentralPanel::default().show(ui, |ui| ui.label(error));
+            return Vec::new();
         };
-        if !actions.is_empty() {
-            // What the panels asked for shows in the next frame.
-            ctx.request_repaint();
-            self.apply(actions, &ctx);
-        }
-        if self.views.writer_open && self.views.writer.picking && arrangement == Arrangement::Wide {
-            writer::picking_ui(&ctx, &mut self.views.writer);
-        }
-        if let Some(lesson) = &self.lesson {
-            lesson::highlight_ui(ui, &lesson.highlighted());
-        }
-        self.publish(&ctx);
-        self.persist();
+        let inputs = Inputs {
+            state: &self.state,
+            analysis,
+            helicopter: &self.document.helicopter,
+            pins: &self.document.pins,
+            at_forcing: self.compute.at_forcing(),
+            map: self.compute.map(),
+            projector: self.views.presentation,
+        };
+        let (views, campbell) = (&mut self.views, &mut self.campbell);
+        egui::CentralPanel::default()
+            .show(ui, |ui| {
+                screen::panels_ui(ui, shown, inputs, views, campbell)
+            })
+            .inner
     }
 
     /// More of the design map shown, computed in the frame or taken in from the page's
@@ -545,38 +555,6 @@ impl TandemApp {
     fn solved(&self) -> bool {
         self.document.model_errors.is_empty() && self.compute.error().is_none()
     }
-
-    /// Saves the state when it changed and was solved.
-    fn persist(&mut self) {
-        let current = (&self.state, &self.views);
-        if !self.solved()
-            || self
-                .io
-                .saved
-                .as_ref()
-                .is_some_and(|(s, v)| (s, v) == current)
-        {
-            return;
-        }
-        match self
-            .saved_state()
-            .and_then(|json| persistence::store(&json))
-        {
-            Ok(()) => {
-                self.io.saved = Some((self.state.clone(), self.views.clone()));
-                self.io.save_failed = None;
-            }
-            // Said once: the state stays unsaved, and is tried again when it changes.
-            Err(message) => {
-                if self.io.save_failed.as_deref() != Some(message.as_str()) {
-                    self.shell
-                        .notices
-                        .push(format!("Not saved in the browser: {message}"));
-                    self.io.save_failed = Some(message);
-                }
-            }
-        }
-    }
 }
 
 impl eframe::App for TandemApp {
@@ -584,7 +562,8 @@ impl eframe::App for TandemApp {
         TandemApp::ui(self, ui);
     }
 
-    /// The desktop's saved state (the web saves on change, see `persist`), if it was solved.
+    /// The desktop's saved state (the web saves on change, see `session::LastSave`), if it was
+    /// solved.
     fn save(&mut self, storage: &mut dyn eframe::Storage) {
         if self.solved() {
             match self.saved_state() {

@@ -91,6 +91,40 @@ struct Saved {
     views: Views,
 }
 
+/// The state and views as last saved (the web saves on change), and why the last save failed.
+#[derive(Default)]
+pub struct LastSave {
+    saved: Option<(AppState, Views)>,
+    failed: Option<String>,
+}
+
+impl LastSave {
+    /// Saves the state (into the browser's storage) when it changed since the last save;
+    /// returns the message to show when that fails, once until the reason changes (the state
+    /// stays unsaved, and is tried again when it changes).
+    pub fn save(&mut self, state: &AppState, views: &Views) -> Option<String> {
+        if self
+            .saved
+            .as_ref()
+            .is_some_and(|(s, v)| (s, v) == (state, views))
+        {
+            return None;
+        }
+        match to_saved(state, views).and_then(|json| crate::app::io::persistence::store(&json)) {
+            Ok(()) => {
+                self.saved = Some((state.clone(), views.clone()));
+                self.failed = None;
+                None
+            }
+            Err(message) if self.failed.as_deref() == Some(message.as_str()) => None,
+            Err(message) => {
+                self.failed = Some(message.clone());
+                Some(format!("Not saved in the browser: {message}"))
+            }
+        }
+    }
+}
+
 /// The state and views as saved: JSON with its schema version. Fails only if they hold what
 /// JSON cannot (a non-finite number), and says so.
 pub fn to_saved(state: &AppState, views: &Views) -> Result<String, String> {

@@ -36,7 +36,8 @@ pub struct Views {
     /// The answers given in each lesson, step by step ("Restart" clears a lesson's).
     #[serde(default)]
     pub lessons: Progress,
-    /// The lesson being written ([`crate::app::teaching::writer`]), kept while the writer is closed.
+    /// The lesson being written ([`crate::app::teaching::writer`]), kept while the writer is
+    /// closed.
     #[serde(default)]
     pub writer: Draft,
     /// The writer is shown (beside the plots; not in the projector view).
