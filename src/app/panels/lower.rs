@@ -94,15 +94,13 @@ impl View for LowerView {
                 }
             });
         }
-        match self.tab {
-            LowerTab::Trends => trends::trends_ui(ui, inputs, &mut self.trend),
-            LowerTab::Modes => tables::modes_table_ui(ui, inputs),
-            LowerTab::Matrix => {
-                tables::matrix_ui(ui, inputs.analysis);
-                Vec::new()
-            }
-            LowerTab::Structure => structure::structure_ui(ui, inputs),
-            LowerTab::DesignMap => self.design_map.ui(ui, inputs),
-        }
+        let view: &mut dyn View = match self.tab {
+            LowerTab::Trends => &mut self.trend,
+            LowerTab::Modes => &mut tables::ModalTable,
+            LowerTab::Matrix => &mut tables::MatrixTable,
+            LowerTab::Structure => &mut structure::StructureView,
+            LowerTab::DesignMap => &mut self.design_map,
+        };
+        view.ui(ui, inputs)
     }
 }

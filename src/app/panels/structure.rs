@@ -7,7 +7,7 @@ use egui_plot::{Line, Plot, Points};
 
 use crate::analysis::{Basis, CONVERGENCE_MODES, CoupledModes, StructureAnalysis};
 use crate::app::flow::actions::{Action, PlatformAction, StateAction};
-use crate::app::panels::Inputs;
+use crate::app::panels::{Inputs, View};
 use crate::app::shell::layout;
 use crate::app::shell::style::{Ink, mode_color, mode_style};
 use crate::report::significant;
@@ -26,7 +26,16 @@ const ONE_ROW_WIDTH: f32 = 560.0;
 /// The narrowest tab with the two plots side by side, pt.
 const SIDE_BY_SIDE_WIDTH: f32 = 560.0;
 
-pub fn structure_ui(ui: &mut Ui, inputs: Inputs<'_>) -> Vec<Action> {
+/// The Structure tab.
+pub struct StructureView;
+
+impl View for StructureView {
+    fn ui(&mut self, ui: &mut Ui, inputs: Inputs<'_>) -> Vec<Action> {
+        structure_ui(ui, inputs)
+    }
+}
+
+fn structure_ui(ui: &mut Ui, inputs: Inputs<'_>) -> Vec<Action> {
     let Some(structure) = &inputs.analysis.structure else {
         ui.label(NO_STRUCTURE);
         let open = ui

@@ -5,14 +5,33 @@ use egui::{Grid, RichText, Ui};
 use crate::analysis::{Analysis, Model};
 use crate::app::flow::actions::Action;
 use crate::app::io::export::ExportButtons;
-use crate::app::panels::Inputs;
+use crate::app::panels::{Inputs, View};
 use crate::report::synthesis::coupled_modes_csv;
 use crate::report::{Format, hertz, modes_report, per_rev, significant};
 use crate::solver::synthesis::SynthesisModes;
 use crate::solver::{Condition, Coordinate, Layout};
 use crate::units::FrequencyUnit;
 
-pub fn modes_table_ui(ui: &mut Ui, inputs: Inputs<'_>) -> Vec<Action> {
+/// The modal table (the CLI's `modes`).
+pub struct ModalTable;
+
+impl View for ModalTable {
+    fn ui(&mut self, ui: &mut Ui, inputs: Inputs<'_>) -> Vec<Action> {
+        modes_table_ui(ui, inputs)
+    }
+}
+
+/// The reduced matrix A13.
+pub struct MatrixTable;
+
+impl View for MatrixTable {
+    fn ui(&mut self, ui: &mut Ui, inputs: Inputs<'_>) -> Vec<Action> {
+        matrix_ui(ui, inputs.analysis);
+        Vec::new()
+    }
+}
+
+fn modes_table_ui(ui: &mut Ui, inputs: Inputs<'_>) -> Vec<Action> {
     let Inputs {
         state, analysis, ..
     } = inputs;
@@ -127,7 +146,7 @@ fn coupled_table_ui(ui: &mut Ui, layout: Layout, modes: &SynthesisModes, omega: 
         });
 }
 
-pub fn matrix_ui(ui: &mut Ui, analysis: &Analysis) {
+fn matrix_ui(ui: &mut Ui, analysis: &Analysis) {
     let matrix = &analysis.reduced;
     ui.label(format!(
         "S = ε^-½ (δ − β'α^-1β) ε^-½ at Ω = {} rad/s; the paper prints S − I/ω² ({}). \

@@ -10,7 +10,7 @@ use crate::analysis::{Analysis, Model, Outputs};
 use crate::app::flow::actions::Action;
 use crate::app::flow::pins::{Faint, faint_layers, faint_style};
 use crate::app::io::export::ExportButtons;
-use crate::app::panels::Inputs;
+use crate::app::panels::{Inputs, View};
 use crate::app::shell::layout;
 use crate::app::shell::style::{Ink, curve_mode_number, frequency_ceiling, mode_color, mode_style};
 use crate::solver::sweep::TrackedSweep;
@@ -63,9 +63,16 @@ type Cell<'a> = (
     &'a dyn Fn(&mut Ui) -> Rect,
 );
 
+/// The trend plots: the view state is the one shown alone where four do not fit.
+impl View for Trend {
+    fn ui(&mut self, ui: &mut Ui, inputs: Inputs<'_>) -> Vec<Action> {
+        trends_ui(ui, inputs, self)
+    }
+}
+
 /// The trend plots; `shown`, the one shown alone where four do not fit, is recorded (its
 /// frame) as `lower.plot`.
-pub fn trends_ui(ui: &mut Ui, inputs: Inputs<'_>, shown: &mut Trend) -> Vec<Action> {
+fn trends_ui(ui: &mut Ui, inputs: Inputs<'_>, shown: &mut Trend) -> Vec<Action> {
     let Inputs {
         state, analysis, ..
     } = inputs;

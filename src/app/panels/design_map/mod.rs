@@ -17,7 +17,7 @@ use serde::{Deserialize, Serialize};
 use self::drawing::{cell_at, contour_points, path_on};
 use crate::app::flow::actions::{Action, StateAction};
 use crate::app::flow::map::MapQuery;
-use crate::app::panels::Inputs;
+use crate::app::panels::{Inputs, View};
 use crate::app::shell::layout;
 use crate::app::shell::style::Ink;
 use crate::ranges::{MAP_BAND_POINTS, MARGIN_BAND};
@@ -157,10 +157,12 @@ impl DesignMapView {
             count: self.resolution,
         }
     }
+}
 
+impl View for DesignMapView {
     /// The controls, the map and the detuning; the map asked for when it is not the one the
     /// compute layer has.
-    pub fn ui(&mut self, ui: &mut Ui, inputs: Inputs<'_>) -> Vec<Action> {
+    fn ui(&mut self, ui: &mut Ui, inputs: Inputs<'_>) -> Vec<Action> {
         let design = current(inputs);
         self.controls_ui(ui, &design);
         let query = self.query(inputs, &design);
@@ -177,7 +179,9 @@ impl DesignMapView {
         drawing.store(ui.ctx());
         actions
     }
+}
 
+impl DesignMapView {
     /// The map these controls show of `design`: the axes, and what a cell measures.
     fn query(&self, inputs: Inputs<'_>, design: &Design) -> MapQuery {
         let x = self.axis(self.x, self.x_range, design);
