@@ -203,6 +203,10 @@ impl TandemApp {
             }
         }
         self.settle();
+        // The writer's draft, read and checked when it changed, is shown in the next frame.
+        if self.views.writer_open && self.compute.read_draft(self.views.writer.to_toml()) {
+            ctx.request_repaint();
+        }
     }
 
     /// Carries out state actions: the screen's and panels' view state follows each.
@@ -487,7 +491,7 @@ impl TandemApp {
 
     /// The lesson writer: beside the plots, or the whole of a narrow screen.
     fn writer_ui(&mut self, ui: &mut Ui, narrow: bool) -> Vec<Action> {
-        let now = (&self.state, self.compute.analysis());
+        let now = (&self.state, self.compute.analysis(), self.compute.reading());
         writer::writer_panel_ui(ui, &mut self.views.writer, now, narrow)
     }
 

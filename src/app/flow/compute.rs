@@ -6,6 +6,7 @@
 use crate::analysis::{self, Analysis, AnalysisSettings, Basis, ForcedMotion, forced_motion};
 use crate::app::flow::document::Document;
 use crate::app::flow::map::{Advanced, CellWorkers, DetuneQuery, MapQuery, MapWork};
+use crate::app::flow::reading::Reading;
 use crate::app::flow::state::AppState;
 use crate::model::Absorber;
 use crate::solver::Parameters;
@@ -149,6 +150,8 @@ pub struct Compute {
     at_forcing: AtForcing,
     /// The design map's job and the detuning.
     map: MapWork,
+    /// The lesson writer's draft, read and checked.
+    reading: Option<Reading>,
     /// Counts the frames ([`Self::start_frame`]), and the last that did any work.
     frame: u64,
     worked_in: u64,
@@ -188,6 +191,21 @@ impl Compute {
     /// The design map's job and the detuning.
     pub fn map(&self) -> &MapWork {
         &self.map
+    }
+
+    /// The lesson writer's draft as last read and checked.
+    pub fn reading(&self) -> Option<&Reading> {
+        self.reading.as_ref()
+    }
+
+    /// Reads and checks the writer's draft (its TOML `text`) if it changed (true then).
+    pub fn read_draft(&mut self, text: Result<String, String>) -> bool {
+        let start = web_time::Instant::now();
+        let read = Reading::update(&mut self.reading, text);
+        if read {
+            self.worked(start.elapsed().as_secs_f64() * 1e3);
+        }
+        read
     }
 
     /// A frame begins: [`Self::recompute_ms`] then counts its work.

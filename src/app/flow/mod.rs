@@ -8,4 +8,5 @@ pub(crate) mod compute;
 pub(crate) mod document;
 pub mod map;
 pub(crate) mod pins;
+pub mod reading;
 pub mod state;

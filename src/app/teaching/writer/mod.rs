@@ -8,13 +8,12 @@
 //! reader, so a draft is refused exactly as a file would be.
 
 mod claims;
-mod reading;
 mod rule;
 mod toml_out;
 
 pub use self::claims::{DraftClaim, DraftQuantity};
-use self::reading::{Reading, read_draft};
 pub use self::rule::{DraftOption, Rule};
+use crate::app::flow::reading::Reading;
 
 use egui::{RichText, Ui};
 use serde::{Deserialize, Serialize};
@@ -215,7 +214,7 @@ impl Draft {
 pub fn writer_panel_ui(
     ui: &mut Ui,
     draft: &mut Draft,
-    (state, analysis): (&AppState, Option<&Analysis>),
+    (state, analysis, reading): (&AppState, Option<&Analysis>, Option<&Reading>),
     narrow: bool,
 ) -> Vec<Action> {
     let mut actions = Vec::new();
@@ -240,12 +239,20 @@ pub fn writer_panel_ui(
             }
             steps_ui(ui, draft);
             ui.separator();
-            let reading = read_draft(ui.ctx(), draft);
-            if let Some(analysis) = analysis {
-                step_ui(ui, draft, (state, analysis), narrow, &reading);
+            // The compute layer's reading of this very draft; while it is read (the next
+            // frame) the last one's verdicts stay and nothing is offered.
+            let text = draft.to_toml();
+            let current = reading.filter(|r| r.text == text);
+            if current.is_none() {
+                ui.ctx().request_repaint();
+            }
+            if let (Some(analysis), Some(shown)) = (analysis, current.or(reading)) {
+                step_ui(ui, draft, (state, analysis), narrow, shown);
             }
             ui.separator();
-            finish_ui(ui, draft, reading, &mut actions);
+            let toml =
+                current.map_or_else(|| Err("checking the draft…".to_owned()), |r| r.toml.clone());
+            finish_ui(ui, draft, toml, &mut actions);
         });
     };
     let rect = if narrow {
@@ -403,8 +410,8 @@ fn step_ui(
 
 /// Preview, Save and Share, offered only once the draft reads as a lesson and the model bears
 /// out every claim and answer; else why not.
-fn finish_ui(ui: &mut Ui, draft: &Draft, reading: Reading, actions: &mut Vec<Action>) {
-    match reading.toml {
+fn finish_ui(ui: &mut Ui, draft: &Draft, toml: Result<String, String>, actions: &mut Vec<Action>) {
+    match toml {
         Ok(text) => {
             ui.horizontal_wrapped(|ui| {
                 if ui

@@ -1,47 +1,40 @@
-//! The draft read by the lessons' own reader and every claim and option checked by the solver
-//! on its preset's model, kept until the draft's TOML changes.
-
-use super::Draft;
+//! The lesson writer's draft read by the lessons' own reader and every claim and option
+//! checked by the solver on its preset's model: the compute layer's, kept until the draft's
+//! TOML changes (a keystroke, a drag), not made at every frame.
 
 /// The draft read as a lesson and checked on its preset's model.
 #[derive(Debug, Clone)]
-pub(super) struct Reading {
+pub struct Reading {
+    /// The draft's TOML as read (or why it has none).
+    pub text: Result<String, String>,
     /// Its TOML if the lessons' reader takes it and the model bears it out, else why not.
-    pub(super) toml: Result<String, String>,
+    pub toml: Result<String, String>,
     /// By step, by claim: `None` if it holds, else why not.
-    pub(super) claims: Vec<Vec<Option<String>>>,
+    pub claims: Vec<Vec<Option<String>>>,
     /// The same for each step's options.
-    pub(super) options: Vec<Vec<Option<String>>>,
+    pub options: Vec<Vec<Option<String>>>,
 }
 
 impl Reading {
-    fn refused(why: String) -> Self {
+    fn refused(text: Result<String, String>, why: String) -> Self {
         Self {
+            text,
             toml: Err(why),
             claims: Vec::new(),
             options: Vec::new(),
         }
     }
-}
 
-/// The draft read and checked. The reading is kept and done again only when the TOML changes
-/// (a keystroke, a drag), not at every frame.
-pub(super) fn read_draft(ctx: &egui::Context, draft: &Draft) -> Reading {
-    let text = match draft.to_toml() {
-        Ok(text) => text,
-        Err(e) => {
-            return Reading::refused(e);
+    /// Reads the draft's TOML `text` again if it changed since this reading (true then).
+    pub fn update(kept: &mut Option<Self>, text: Result<String, String>) -> bool {
+        if kept.as_ref().is_some_and(|r| r.text == text) {
+            return false;
         }
-    };
-    let id = egui::Id::unique("writer.read");
-    let kept: Option<(String, Reading)> = ctx.data(|d| d.get_temp(id));
-    match kept {
-        Some((kept, reading)) if kept == text => reading,
-        _ => {
-            let reading = check_draft(text.clone());
-            ctx.data_mut(|d| d.insert_temp(id, (text, reading.clone())));
-            reading
-        }
+        *kept = Some(match text {
+            Ok(toml) => check_draft(toml),
+            Err(e) => Self::refused(Err(e.clone()), e),
+        });
+        true
     }
 }
 
@@ -57,7 +50,7 @@ fn check_draft(text: String) -> Reading {
     let (lesson, helicopter) = match read {
         Ok(read) => read,
         Err(e) => {
-            return Reading::refused(e);
+            return Reading::refused(Ok(text), e);
         }
     };
     let verdicts = |step: &crate::lessons::Step, claims: &mut dyn Iterator<Item = &_>| {
@@ -86,6 +79,7 @@ fn check_draft(text: String) -> Reading {
         .collect();
     let found = problems(&lesson, &helicopter, 3);
     Reading {
+        text: Ok(text.clone()),
         toml: if found.is_empty() {
             Ok(text)
         } else {
