@@ -193,6 +193,24 @@ impl TryFrom<QuantityForm> for Quantity {
             K::UncoupledBlade => Self::UncoupledBlade { at },
             K::Southwell => Self::Southwell { at },
             K::UncoupledEngine => Self::UncoupledEngine,
+            K::Response | K::Stroke | K::Crossing | K::PeakResponse => Self::swept(f, at)?,
+            K::Ratio | K::PercentApart => {
+                let (a, b) = (need(f.a, "a")?, need(f.b, "b")?);
+                if matches!(f.quantity, K::Ratio) {
+                    Self::Ratio { a, b }
+                } else {
+                    Self::PercentApart { a, b }
+                }
+            }
+        })
+    }
+}
+
+impl Quantity {
+    /// The quantities taken over a load case's response or a sweep.
+    fn swept(f: QuantityForm, at: Settings) -> Result<Self, String> {
+        use QuantityKind as K;
+        Ok(match f.quantity {
             K::Response => Self::Response {
                 case: need(f.case, "case")?,
                 hub_forces: f.hub_forces.unwrap_or_default(),
@@ -218,14 +236,7 @@ impl TryFrom<QuantityForm> for Quantity {
                 to: need(f.to, "to")?,
                 at,
             },
-            K::Ratio | K::PercentApart => {
-                let (a, b) = (need(f.a, "a")?, need(f.b, "b")?);
-                if matches!(f.quantity, K::Ratio) {
-                    Self::Ratio { a, b }
-                } else {
-                    Self::PercentApart { a, b }
-                }
-            }
+            _ => return Err("quantity: not a response or a sweep".to_owned()),
         })
     }
 }

@@ -30,17 +30,14 @@ pub fn check(helicopter: &Helicopter, step: &Settings, claim: &Claim) -> Result<
                 detail: format!("{a:.4} against {b:.4}: {off:.2} % apart (limit {percent} %)"),
             }
         }
-        Claim::Greater { a, b } => {
+        Claim::Greater { a, b } | Claim::Less { a, b } => {
             let (a, b) = (value(a)?, value(b)?);
             Checked {
-                holds: a > b,
-                detail: format!("{a:.4e} against {b:.4e}"),
-            }
-        }
-        Claim::Less { a, b } => {
-            let (a, b) = (value(a)?, value(b)?);
-            Checked {
-                holds: a < b,
+                holds: if matches!(claim, Claim::Greater { .. }) {
+                    a > b
+                } else {
+                    a < b
+                },
                 detail: format!("{a:.4e} against {b:.4e}"),
             }
         }
@@ -93,24 +90,33 @@ pub fn check(helicopter: &Helicopter, step: &Settings, claim: &Claim) -> Result<
                 ),
             }
         }
-        Claim::Symmetry { pattern, at } => {
-            let other = with_blades(helicopter, at.blades.or(step.blades))?;
-            let helicopter = other.as_ref().unwrap_or(helicopter);
-            let p = at.parameters(step.parameters(Parameters::of(helicopter)));
-            let modes = solve(helicopter, &p).map_err(|e| e.to_string())?;
-            let labels: String = modes
-                .elastic
-                .iter()
-                .map(|m| match m.symmetry {
-                    Symmetry::S => 'S',
-                    Symmetry::A => 'A',
-                })
-                .collect();
-            Checked {
-                holds: labels == *pattern,
-                detail: format!("{labels} against {pattern}"),
-            }
-        }
+        Claim::Symmetry { pattern, at } => symmetry_pattern(helicopter, step, at, pattern)?,
+    })
+}
+
+/// Whether the elastic modes' symmetries, lowest first, read `pattern` ("SASA…") at the
+/// step's settings changed by `at`.
+fn symmetry_pattern(
+    helicopter: &Helicopter,
+    step: &Settings,
+    at: &Settings,
+    pattern: &str,
+) -> Result<Checked, String> {
+    let other = with_blades(helicopter, at.blades.or(step.blades))?;
+    let helicopter = other.as_ref().unwrap_or(helicopter);
+    let p = at.parameters(step.parameters(Parameters::of(helicopter)));
+    let modes = solve(helicopter, &p).map_err(|e| e.to_string())?;
+    let labels: String = modes
+        .elastic
+        .iter()
+        .map(|m| match m.symmetry {
+            Symmetry::S => 'S',
+            Symmetry::A => 'A',
+        })
+        .collect();
+    Ok(Checked {
+        holds: labels == pattern,
+        detail: format!("{labels} against {pattern}"),
     })
 }
 

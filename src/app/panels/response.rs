@@ -90,6 +90,36 @@ impl Axes {
     }
 }
 
+impl ResponseView {
+    /// The plot's curves: the harmonics' markers, the pins' and the ghost's faint curves, the
+    /// modal terms and their sum, the structural overlay, the criterion, the selected mode.
+    fn items(
+        &self,
+        plot: &mut egui_plot::PlotUi<'_>,
+        inputs: Inputs<'_>,
+        curve: &ResponseCurve,
+        (axes, ink): (Axes, Ink),
+    ) {
+        let Inputs {
+            state, analysis, ..
+        } = inputs;
+        marker_items(plot, inputs, axes, ink);
+        for layer in faint_layers(analysis, inputs.pins, ink) {
+            let curve = self.quantity.curve(&layer.outputs.response, self.force);
+            faint_item(plot, &layer, &curve, (axes, ink));
+        }
+        curve_items(plot, curve, axes, ink);
+        structural_items(plot, inputs, axes, ink, (self.quantity, self.force));
+        if let Some(criterion) = self.criterion {
+            criterion_item(plot, axes.y(criterion), ink);
+        }
+        if let Some(mode) = analysis.shown_modes().get(state.selected_mode) {
+            let number = mode.number;
+            selected_mode_item(plot, curve, axes, ink, (state.selected_mode, number));
+        }
+    }
+}
+
 impl View for ResponseView {
     fn ui(&mut self, ui: &mut Ui, inputs: Inputs<'_>) -> Vec<Action> {
         let Inputs {
@@ -114,7 +144,6 @@ impl View for ResponseView {
             x_scale: unit.scale(omega).unwrap_or(1.0),
             log: self.log_amplitude,
         };
-        let selected = analysis.shown_modes().get(state.selected_mode).copied();
         let elastic_range = elastic_range(curve, axes);
         let before = std::mem::replace(&mut self.elastic_range, elastic_range);
         let ink = Ink::of(ui);
@@ -133,20 +162,7 @@ impl View for ResponseView {
                         None if before.is_some() => plot.set_auto_bounds(true),
                         _ => {}
                     }
-                    marker_items(plot, inputs, axes, ink);
-                    for layer in faint_layers(analysis, inputs.pins, ink) {
-                        let curve = self.quantity.curve(&layer.outputs.response, self.force);
-                        faint_item(plot, &layer, &curve, (axes, ink));
-                    }
-                    curve_items(plot, curve, axes, ink);
-                    structural_items(plot, inputs, axes, ink, (self.quantity, self.force));
-                    if let Some(criterion) = self.criterion {
-                        criterion_item(plot, axes.y(criterion), ink);
-                    }
-                    if let Some(mode) = selected {
-                        let number = mode.number;
-                        selected_mode_item(plot, curve, axes, ink, (state.selected_mode, number));
-                    }
+                    self.items(plot, inputs, curve, (axes, ink));
                     plot.pointer_coordinate()
                 })
         });

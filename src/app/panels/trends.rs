@@ -138,6 +138,17 @@ fn trends_ui(ui: &mut Ui, inputs: Inputs<'_>, shown: &mut Trend) -> Vec<Action> 
         ui.advance_cursor_after_rect(area);
         return buttons.actions("tandem-trends", area, None);
     }
+    grid_ui(ui, &chrome, plots, chosen)
+}
+
+/// The four trend plots in a 2 × 2 grid; the `chosen` one's frame is recorded as
+/// `lower.plot`.
+fn grid_ui(
+    ui: &mut Ui,
+    chrome: &layout::Chrome,
+    plots: [Cell<'_>; 4],
+    chosen: usize,
+) -> Vec<Action> {
     let buttons = ExportButtons::ui(ui, "trends", "the trend plots", false);
     let area = ui.available_rect_before_wrap();
     let cells = layout::grid(area, 2, 2, layout::GAP);

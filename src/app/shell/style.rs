@@ -165,7 +165,6 @@ pub enum Sample {
 /// entry a small sample and its name. On `one_line` the entries that do not fit the line are
 /// counted at its end ("+3"), named on hover.
 pub fn key_ui<S: AsRef<str>>(ui: &mut egui::Ui, entries: &[(Sample, S)], one_line: bool) {
-    use egui_plot::MarkerShape;
     ui.horizontal_wrapped(|ui| {
         ui.spacing_mut().item_spacing.x = 4.0;
         let spacing = ui.spacing().item_spacing.x;
@@ -202,52 +201,56 @@ pub fn key_ui<S: AsRef<str>>(ui: &mut egui::Ui, entries: &[(Sample, S)], one_lin
                 ui.add_space(6.0);
             }
             let (rect, _) = ui.allocate_exact_size(egui::vec2(20.0, height), egui::Sense::hover());
-            let painter = ui.painter();
-            let (c, r) = (rect.center(), 0.3 * height);
-            match *sample {
-                Sample::Line {
-                    color,
-                    width,
-                    dashed,
-                } => {
-                    let ends = [rect.left_center(), rect.right_center()];
-                    let stroke = egui::Stroke::new(width, color);
-                    if dashed {
-                        painter.extend(egui::Shape::dashed_line(&ends, stroke, 5.0, 3.0));
-                    } else {
-                        painter.line_segment(ends, stroke);
-                    }
-                }
-                Sample::Marker { color, shape } => {
-                    let stroke = egui::Stroke::new(1.5, color);
-                    let v = egui::vec2;
-                    match shape {
-                        MarkerShape::Cross => {
-                            painter.line_segment([c - v(r, r), c + v(r, r)], stroke);
-                            painter.line_segment([c + v(-r, r), c + v(r, -r)], stroke);
-                        }
-                        MarkerShape::Plus => {
-                            painter.line_segment([c - v(r, 0.0), c + v(r, 0.0)], stroke);
-                            painter.line_segment([c - v(0.0, r), c + v(0.0, r)], stroke);
-                        }
-                        MarkerShape::Square => {
-                            let square = egui::Rect::from_center_size(c, v(1.4 * r, 1.4 * r));
-                            painter.rect_stroke(square, 0.0, stroke, egui::StrokeKind::Middle);
-                        }
-                        MarkerShape::Diamond => {
-                            let points =
-                                vec![c - v(0.0, r), c + v(r, 0.0), c + v(0.0, r), c - v(r, 0.0)];
-                            painter.add(egui::Shape::convex_polygon(points, color, stroke));
-                        }
-                        _ => {
-                            painter.circle_filled(c, 0.6 * r, color);
-                        }
-                    }
-                }
-            }
+            paint_sample(ui.painter(), rect, *sample);
             ui.label(label);
         }
     });
+}
+
+/// A key entry's sample drawn in `rect`: a short line as the plot draws it, or a marker.
+fn paint_sample(painter: &egui::Painter, rect: egui::Rect, sample: Sample) {
+    use egui_plot::MarkerShape;
+    let (c, r) = (rect.center(), 0.3 * rect.height());
+    match sample {
+        Sample::Line {
+            color,
+            width,
+            dashed,
+        } => {
+            let ends = [rect.left_center(), rect.right_center()];
+            let stroke = egui::Stroke::new(width, color);
+            if dashed {
+                painter.extend(egui::Shape::dashed_line(&ends, stroke, 5.0, 3.0));
+            } else {
+                painter.line_segment(ends, stroke);
+            }
+        }
+        Sample::Marker { color, shape } => {
+            let stroke = egui::Stroke::new(1.5, color);
+            let v = egui::vec2;
+            match shape {
+                MarkerShape::Cross => {
+                    painter.line_segment([c - v(r, r), c + v(r, r)], stroke);
+                    painter.line_segment([c + v(-r, r), c + v(r, -r)], stroke);
+                }
+                MarkerShape::Plus => {
+                    painter.line_segment([c - v(r, 0.0), c + v(r, 0.0)], stroke);
+                    painter.line_segment([c - v(0.0, r), c + v(0.0, r)], stroke);
+                }
+                MarkerShape::Square => {
+                    let square = egui::Rect::from_center_size(c, v(1.4 * r, 1.4 * r));
+                    painter.rect_stroke(square, 0.0, stroke, egui::StrokeKind::Middle);
+                }
+                MarkerShape::Diamond => {
+                    let points = vec![c - v(0.0, r), c + v(r, 0.0), c + v(0.0, r), c - v(r, 0.0)];
+                    painter.add(egui::Shape::convex_polygon(points, color, stroke));
+                }
+                _ => {
+                    painter.circle_filled(c, 0.6 * r, color);
+                }
+            }
+        }
+    }
 }
 
 /// Screens wider than 1440 pt (at zoom 1) get larger type, up to 1.5× at 2160 pt: 17 px text
