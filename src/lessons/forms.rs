@@ -193,7 +193,7 @@ impl TryFrom<QuantityForm> for Quantity {
             K::UncoupledBlade => Self::UncoupledBlade { at },
             K::Southwell => Self::Southwell { at },
             K::UncoupledEngine => Self::UncoupledEngine,
-            K::Response | K::Stroke | K::Crossing | K::PeakResponse => Self::swept(f, at)?,
+            K::Response | K::Stroke | K::Crossing | K::PeakResponse => Self::swept(&f, at)?,
             K::Ratio | K::PercentApart => {
                 let (a, b) = (need(f.a, "a")?, need(f.b, "b")?);
                 if matches!(f.quantity, K::Ratio) {
@@ -208,7 +208,7 @@ impl TryFrom<QuantityForm> for Quantity {
 
 impl Quantity {
     /// The quantities taken over a load case's response or a sweep.
-    fn swept(f: QuantityForm, at: Settings) -> Result<Self, String> {
+    fn swept(f: &QuantityForm, at: Settings) -> Result<Self, String> {
         use QuantityKind as K;
         Ok(match f.quantity {
             K::Response => Self::Response {
