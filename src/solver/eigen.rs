@@ -14,9 +14,29 @@
 // over 80 lines.
 #![allow(clippy::needless_range_loop)]
 
+use std::cell::Cell;
+
 use nalgebra::{Const, DMatrix, SMatrix, SVector};
 
 use super::SolveError;
+
+thread_local! {
+    /// Eigenproblems solved on this thread so far ([`eigen_solves`]).
+    static SOLVES: Cell<u64> = const { Cell::new(0) };
+}
+
+/// How many eigenproblems this thread has solved so far: every solve of the solver's, cold or
+/// warm-started, with or without eigenvectors, of any size (the paper's, the syntheses', the
+/// blades' finite elements). The difference across a call is what the call solved
+/// ([`crate::analysis::Analysis::eigen_solves`]); it counts work, and is no result.
+pub fn eigen_solves() -> u64 {
+    SOLVES.with(Cell::get)
+}
+
+/// Counts one eigenproblem solved ([`eigen_solves`]).
+pub(crate) fn count_solve() {
+    SOLVES.with(|n| n.set(n.get() + 1));
+}
 
 /// Eigenvalues in ascending order, with orthonormal eigenvectors as the columns of `vectors`.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -37,6 +57,7 @@ pub fn symmetric_eigen<const N: usize>(a: &SMatrix<f64, N, N>) -> Result<Eigen<N
 
 /// The eigen-decomposition on arrays: ascending eigenvalues and the eigenvectors as rows.
 fn eigen_rows<const N: usize>(a: &[[f64; N]; N]) -> Result<([f64; N], [[f64; N]; N]), SolveError> {
+    count_solve();
     // NaN would keep the QL iteration from converging: refuse it before starting.
     if a.iter().flatten().any(|x| !x.is_finite()) {
         return Err(SolveError::NonFinite("matrix of the eigenproblem"));
@@ -192,6 +213,151 @@ fn diagonalize<const N: usize>(
     .map_err(SolveError::from)
 }
 
+/// The eigen-decomposition of a symmetric n×n matrix of any size (the N-mode syntheses, the
+/// blades' finite elements): `a` row-major with both triangles given (it is overwritten).
+/// Returns the eigenvalues ascending and the orthonormal eigenvectors as rows (eigenvector j
+/// is `vectors[j * n..(j + 1) * n]`). The same algorithm as the fixed-size [`symmetric_eigen`]
+/// (tred2, then the implicit QL of `tandem_eigenvalues`), on flat buffers.
+pub fn symmetric_eigen_rows(a: &mut [f64], n: usize) -> Result<(Vec<f64>, Vec<f64>), SolveError> {
+    count_solve();
+    if a.len() != n * n {
+        return Err(SolveError::WrongSize("the matrix of the eigenproblem"));
+    }
+    if a.iter().any(|x| !x.is_finite()) {
+        return Err(SolveError::NonFinite("matrix of the eigenproblem"));
+    }
+    if n == 0 {
+        return Ok((Vec::new(), Vec::new()));
+    }
+    let largest = a.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+    let scale = if largest > 0.0 { largest } else { 1.0 };
+    let inverse_scale = 1.0 / scale;
+    // Symmetric: the lower triangle mirrored, as the fixed-size solver reads it.
+    for i in 0..n {
+        for j in 0..=i {
+            let x = a[i * n + j] * inverse_scale;
+            a[i * n + j] = x;
+            a[j * n + i] = x;
+        }
+    }
+    let mut d = vec![0.0; n];
+    let mut e = vec![0.0; n];
+    tridiagonalize_flat(a, n, &mut d, &mut e);
+    // The transformation's transpose: its rows become the eigenvectors.
+    let mut vt = vec![0.0; n * n];
+    for i in 0..n {
+        for j in 0..n {
+            vt[j * n + i] = a[i * n + j];
+        }
+    }
+    tandem_eigenvalues::ql(&mut d, &mut e, |i, c, s| {
+        let (upper, lower) = vt.split_at_mut((i + 1) * n);
+        let (vi, vi1) = (&mut upper[i * n..], &mut lower[..n]);
+        for (x, y) in vi.iter_mut().zip(vi1.iter_mut()) {
+            let h = *y;
+            *y = s * *x + c * h;
+            *x = c * *x - s * h;
+        }
+    })?;
+    // Ascending, each vector with its value (stable: ties keep QL's order).
+    let mut order: Vec<usize> = (0..n).collect();
+    order.sort_by(|&i, &j| d[i].total_cmp(&d[j]));
+    let values = order.iter().map(|&i| d[i] * scale).collect();
+    let mut vectors = Vec::with_capacity(n * n);
+    for &i in &order {
+        vectors.extend_from_slice(&vt[i * n..(i + 1) * n]);
+    }
+    Ok((values, vectors))
+}
+
+/// [`tridiagonalize`] on a flat row-major n×n `v`.
+fn tridiagonalize_flat(v: &mut [f64], n: usize, d: &mut [f64], e: &mut [f64]) {
+    d.copy_from_slice(&v[(n - 1) * n..n * n]);
+    for i in (1..n).rev() {
+        let scale: f64 = d[..i].iter().map(|x| x.abs()).sum();
+        let mut h = 0.0;
+        if scale == 0.0 {
+            e[i] = d[i - 1];
+            for j in 0..i {
+                d[j] = v[(i - 1) * n + j];
+                v[i * n + j] = 0.0;
+                v[j * n + i] = 0.0;
+            }
+        } else {
+            let inverse_scale = 1.0 / scale;
+            for x in &mut d[..i] {
+                *x *= inverse_scale;
+                h += *x * *x;
+            }
+            let f = d[i - 1];
+            let g = if f > 0.0 { -h.sqrt() } else { h.sqrt() };
+            e[i] = scale * g;
+            h -= f * g;
+            d[i - 1] = f - g;
+            e[..i].fill(0.0);
+            for j in 0..i {
+                let f = d[j];
+                v[j * n + i] = f;
+                let mut g = e[j] + v[j * n + j] * f;
+                for k in j + 1..i {
+                    g += v[k * n + j] * d[k];
+                    e[k] += v[k * n + j] * f;
+                }
+                e[j] = g;
+            }
+            let mut f = 0.0;
+            let inverse_h = 1.0 / h;
+            for j in 0..i {
+                e[j] *= inverse_h;
+                f += e[j] * d[j];
+            }
+            let hh = f / (h + h);
+            for j in 0..i {
+                e[j] -= hh * d[j];
+            }
+            for j in 0..i {
+                let (f, g) = (d[j], e[j]);
+                for k in j..i {
+                    v[k * n + j] -= f * e[k] + g * d[k];
+                }
+                d[j] = v[(i - 1) * n + j];
+                v[i * n + j] = 0.0;
+            }
+        }
+        d[i] = h;
+    }
+    // Accumulate the transformations.
+    for i in 0..n - 1 {
+        v[(n - 1) * n + i] = v[i * n + i];
+        v[i * n + i] = 1.0;
+        let h = d[i + 1];
+        if h != 0.0 {
+            let inverse_h = 1.0 / h;
+            for k in 0..=i {
+                d[k] = v[k * n + i + 1] * inverse_h;
+            }
+            for j in 0..=i {
+                let mut g = 0.0;
+                for k in 0..=i {
+                    g += v[k * n + i + 1] * v[k * n + j];
+                }
+                for k in 0..=i {
+                    v[k * n + j] -= g * d[k];
+                }
+            }
+        }
+        for k in 0..=i {
+            v[k * n + i + 1] = 0.0;
+        }
+    }
+    for j in 0..n {
+        d[j] = v[(n - 1) * n + j];
+        v[(n - 1) * n + j] = 0.0;
+    }
+    v[(n - 1) * n + n - 1] = 1.0;
+    e[0] = 0.0;
+}
+
 /// The eigenvalues of a symmetric matrix of any size, in ascending order, without
 /// eigenvectors (the N-mode synthesis's sweeps): see [`symmetric_eigenvalues_of`].
 pub fn symmetric_eigenvalues(mut a: DMatrix<f64>) -> Result<Vec<f64>, SolveError> {
@@ -205,6 +371,7 @@ pub fn symmetric_eigenvalues(mut a: DMatrix<f64>) -> Result<Vec<f64>, SolveError
 /// The eigenvalues of the symmetric n×n matrix `a` (row-major, both triangles given; it is
 /// overwritten), ascending, without eigenvectors: `tandem_eigenvalues`', built for speed.
 pub fn symmetric_eigenvalues_of(a: &mut [f64], n: usize) -> Result<Vec<f64>, SolveError> {
+    count_solve();
     tandem_eigenvalues::symmetric_eigenvalues_of(a, n).map_err(SolveError::from)
 }
 
@@ -253,6 +420,7 @@ impl<const N: usize> Factored<N> {
     /// The eigenvalues alone (ascending) of K x = λ M x with this M and K diagonal, given by
     /// its diagonal: no shapes, for the design map's many solves.
     pub fn eigenvalues_with_diagonal(&self, stiffness: &[f64; N]) -> Result<Vec<f64>, SolveError> {
+        count_solve();
         tandem_eigenvalues::generalized_eigenvalues_diagonal(stiffness, self.lower.as_flattened())
             .map_err(|e| match e {
                 tandem_eigenvalues::Error::NonFinite => SolveError::NonFinite("stiffness matrix K"),
@@ -347,6 +515,7 @@ pub(crate) fn refine_modes<const N: usize>(
     previous: &[[f64; N]; N],
     stiffness: &[f64; N],
 ) -> Option<Refined<N>> {
+    count_solve();
     let mut rows = *previous;
     let mut rotation = [[0.0; N]; N];
     for (i, row) in rotation.iter_mut().enumerate() {
