@@ -14,9 +14,9 @@
 //! subspace mass-orthogonal to them, so they are orthogonal to the rigid modes as the paper
 //! assumes of its given modes.
 
-use nalgebra::{DMatrix, DVector, SymmetricEigen};
+use nalgebra::{DMatrix, DVector};
 
-use super::SolveError;
+use super::{SolveError, symmetric_eigen_rows};
 
 /// Mass per length and bending stiffness at one position along the beam.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -404,21 +404,20 @@ impl BeamSystem {
         if a.iter().any(|x| !x.is_finite()) {
             return Err(SolveError::NonFinite("beam matrices"));
         }
-        let eigen = SymmetricEigen::try_new(a, 1e-14, 10_000).ok_or(SolveError::NoConvergence)?;
-        let values = &eigen.eigenvalues;
-        let mut order: Vec<usize> = (0..values.len()).collect();
-        order.sort_by(|&a, &b| values[a].total_cmp(&values[b]));
-        let elastic = order
-            .into_iter()
+        let n = a.nrows();
+        // Symmetric: its column-major entries are its row-major ones.
+        let (values, vectors) = symmetric_eigen_rows(&mut a.as_slice().to_vec(), n)?;
+        let elastic = (values.iter().enumerate())
             .take(count)
-            .map(|k| {
-                let reduced = &self.back * eigen.eigenvectors.column(k);
+            .map(|(k, value)| {
+                let v = DVector::from_column_slice(&vectors[k * n..(k + 1) * n]);
+                let reduced = &self.back * v;
                 let mut dofs = vec![0.0; self.dofs];
                 for (value, &i) in reduced.iter().zip(&self.free) {
                     dofs[i] = *value;
                 }
                 BeamMode {
-                    frequency: values[k].max(0.0).sqrt(),
+                    frequency: value.max(0.0).sqrt(),
                     dofs: normalized(dofs),
                 }
             })

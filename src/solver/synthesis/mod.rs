@@ -29,7 +29,7 @@ use super::components::{FuselageProperties, RotorProperties, interpolate_along};
 use super::layout::Layout;
 use super::modes::Symmetry;
 use super::shape::{Component, Deflections};
-use super::{Condition, Helicopter, SolveError, symmetric_eigenvalues_of};
+use super::{Condition, Helicopter, SolveError, symmetric_eigen_rows, symmetric_eigenvalues_of};
 use crate::model::{Absorber, FuselageStation, Rotor};
 
 /// Each component mode's integrals by the component code (§4), its ordinates swapped in for
@@ -107,15 +107,13 @@ pub fn matrices(
 }
 
 /// The synthesis prepared for solving at any rotor speed: M does not depend on Ω, and K(Ω) =
-/// K₀ + Ω² K₂ is diagonal, so each solve is one product with M's inverse Cholesky factor and
-/// one symmetric eigenproblem.
+/// K₀ + Ω² K₂ is diagonal, so each solve is one product with the condensed M's inverse
+/// Cholesky factor and one symmetric eigenproblem of the stiffened coordinates.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Synthesis {
     /// Where each coordinate sits.
     layout: Layout,
     mass: DMatrix<f64>,
-    /// L⁻¹ with M = L Lᵀ.
-    inverse_factor: DMatrix<f64>,
     /// The fuselage's stations, where its modes' ordinates are given.
     stations: Vec<FuselageStation>,
     /// The component modes, to read the deflections of a coupled mode.
@@ -129,6 +127,8 @@ pub struct Synthesis {
     per_omega_squared: Vec<f64>,
     /// The frequencies' standard problem A(Ω) = A₀ + Ω² A₂ on the stiffened coordinates.
     elastic: ElasticProblem,
+    /// The deflection rows of the front and rear hubs ([`Self::station_row`] at 0 and 1).
+    hub_rows: [DVector<f64>; 2],
 }
 
 impl Synthesis {
@@ -142,24 +142,18 @@ impl Synthesis {
         if mass.iter().chain(&at_one).any(|x| !x.is_finite()) {
             return Err(SolveError::NonFinite("synthesis matrices"));
         }
-        let factor = mass
-            .clone()
-            .cholesky()
-            .ok_or(SolveError::NotPositiveDefinite("synthesis mass matrix"))?
-            .l();
-        let inverse_factor = factor
-            .try_inverse()
-            .ok_or(SolveError::Singular("synthesis mass matrix"))?;
+        if mass.clone().cholesky().is_none() {
+            return Err(SolveError::NotPositiveDefinite("synthesis mass matrix"));
+        }
         let per_omega_squared: Vec<f64> = at_one
             .iter()
             .zip(&at_rest)
             .map(|(one, rest)| one - rest)
             .collect();
         let elastic = ElasticProblem::new(&mass, [&at_rest, &per_omega_squared])?;
-        Ok(Self {
+        let mut synthesis = Self {
             layout: components.layout(),
             mass,
-            inverse_factor,
             absorbers: components.absorbers.to_vec(),
             dashpots: components.dashpots(),
             stations: helicopter.fuselage.stations.clone(),
@@ -167,7 +161,10 @@ impl Synthesis {
             at_rest,
             per_omega_squared,
             elastic,
-        })
+            hub_rows: [DVector::zeros(0), DVector::zeros(0)],
+        };
+        synthesis.hub_rows = [synthesis.station_row(0.0), synthesis.station_row(1.0)];
+        Ok(synthesis)
     }
 
     /// Where each coordinate sits.
@@ -226,6 +223,7 @@ impl Synthesis {
             size,
             at_rest,
             per_omega_squared,
+            ..
         } = &self.elastic;
         let w2 = rotor_speed * rotor_speed;
         let mut a: Vec<f64> = at_rest
@@ -245,35 +243,6 @@ impl Synthesis {
             .collect())
     }
 
-    /// L⁻¹ K(Ω) L⁻ᵀ's eigen-decomposition: its eigenvalues are ω², its eigenvectors v give
-    /// the M-orthonormal modes L⁻ᵀ v.
-    fn eigen(
-        &self,
-        stiffness: &Stiffness,
-        rotor_speed: f64,
-    ) -> Result<nalgebra::SymmetricEigen<f64, nalgebra::Dyn>, SolveError> {
-        let w2 = rotor_speed * rotor_speed;
-        let l = &self.inverse_factor;
-        let n = l.nrows();
-        // L⁻¹ diag(k) L⁻ᵀ, lower triangle (L⁻¹ is lower triangular).
-        let k: Vec<f64> = stiffness
-            .at_rest
-            .iter()
-            .zip(&stiffness.per_omega_squared)
-            .map(|(k0, k2)| k0 + w2 * k2)
-            .collect();
-        if k.len() != n {
-            return Err(SolveError::WrongSize("synthesis stiffness"));
-        }
-        let a = DMatrix::<f64>::from_fn(n, n, |i, j| {
-            (0..=i.min(j)).map(|m| l[(i, m)] * k[m] * l[(j, m)]).sum()
-        });
-        if a.iter().any(|x| !x.is_finite()) {
-            return Err(SolveError::NonFinite("synthesis eigenproblem"));
-        }
-        nalgebra::SymmetricEigen::try_new(a, 1e-14, 10_000).ok_or(SolveError::NoConvergence)
-    }
-
     /// The coupled modes at `rotor_speed`, M-orthonormal, each with its largest coefficient
     /// positive; elastic ones ascending.
     pub fn modes(&self, rotor_speed: f64) -> Result<SynthesisModes, SolveError> {
@@ -285,56 +254,70 @@ impl Synthesis {
     }
 
     /// [`Self::modes`] with another K₀ and K₂ of the same coordinates
-    /// ([`Self::stiffness_of`]): figs. 4–5 without a new synthesis per point.
+    /// ([`Self::stiffness_of`]): figs. 4–5 without a new synthesis per point. The rigid
+    /// translation and pitch are condensed out exactly ([`ElasticProblem`]): one symmetric
+    /// eigenproblem of n − 2 coordinates, L_s⁻¹ K_e(Ω) L_s⁻ᵀ, its vectors taken back.
     pub(crate) fn modes_with(
         &self,
         stiffness: &Stiffness,
         rotor_speed: f64,
     ) -> Result<SynthesisModes, SolveError> {
-        let eigen = self.eigen(stiffness, rotor_speed)?;
-        let back = self.inverse_factor.transpose();
-        let (front, rear) = (self.station_row(0.0), self.station_row(1.0));
-        let mut all: Vec<(f64, SynthesisMode)> = eigen
-            .eigenvalues
-            .iter()
-            .zip(eigen.eigenvectors.column_iter())
-            .map(|(&value, v)| {
-                let mut q = &back * v;
-                let largest = q
-                    .iter()
-                    .fold(0.0_f64, |a, x| if x.abs() > a.abs() { *x } else { a });
-                if largest < 0.0 {
-                    q.neg_mut();
-                }
-                let symmetry = if front.dot(&q) * rear.dot(&q) > 0.0 {
-                    Symmetry::S
-                } else {
-                    Symmetry::A
-                };
-                let dominant = (0..q.len())
-                    .map(|i| (i, self.mass[(i, i)] * q[i] * q[i]))
-                    .fold(
-                        (0, f64::NEG_INFINITY),
-                        |best, c| if c.1 > best.1 { c } else { best },
-                    )
-                    .0;
-                let mode = SynthesisMode {
-                    frequency: value.max(0.0).sqrt(),
-                    symmetry,
-                    dominant,
-                    coefficients: q.iter().copied().collect(),
-                };
-                (value, mode)
-            })
+        let n = self.layout.count();
+        if stiffness.at_rest.len() != n || stiffness.per_omega_squared.len() != n {
+            return Err(SolveError::WrongSize("synthesis stiffness"));
+        }
+        let ElasticProblem {
+            size: m,
+            inverse_factor: l,
+            coupling,
+            rigid_modes,
+            ..
+        } = &self.elastic;
+        let (m, rigid) = (*m, n - *m);
+        let w2 = rotor_speed * rotor_speed;
+        let k: Vec<f64> = (stiffness.at_rest.iter().zip(&stiffness.per_omega_squared))
+            .skip(rigid)
+            .map(|(k0, k2)| k0 + w2 * k2)
             .collect();
-        all.sort_by(|a, b| a.0.total_cmp(&b.0));
-        // The free helicopter's two (and at rest the flapping) are the lowest: which they are
-        // is the condition's, not a threshold's (PHYSICS.md §10).
-        let mut elastic: Vec<SynthesisMode> = all.into_iter().map(|(_, m)| m).collect();
-        let rigid = Condition::of(rotor_speed)
-            .rigid_body_count()
+        // L_s⁻¹ diag(k) L_s⁻ᵀ (L_s⁻¹ lower triangular), both triangles.
+        let mut a = vec![0.0; m * m];
+        for i in 0..m {
+            for j in 0..=i {
+                let sum: f64 = (0..=j).map(|p| l[i * m + p] * k[p] * l[j * m + p]).sum();
+                a[i * m + j] = sum;
+                a[j * m + i] = sum;
+            }
+        }
+        if a.iter().any(|x| !x.is_finite()) {
+            return Err(SolveError::NonFinite("synthesis eigenproblem"));
+        }
+        let (values, vectors) = symmetric_eigen_rows(&mut a, m)?;
+        let modes = values.iter().enumerate().map(|(j, &value)| {
+            let v = &vectors[j * m..(j + 1) * m];
+            let mut q = vec![0.0; n];
+            // q_e = L_s⁻ᵀ v, then q_r = −M_rr⁻¹ M_re q_e.
+            for p in 0..m {
+                q[rigid + p] = (p..m).map(|i| l[i * m + p] * v[i]).sum();
+            }
+            for r in 0..rigid {
+                q[r] = -(0..m)
+                    .map(|p| coupling[r * m + p] * q[rigid + p])
+                    .sum::<f64>();
+            }
+            self.finished(q, value)
+        });
+        // The free helicopter's two are the rigid translation and pitch; at rest the flapping
+        // pair, the condensed problem's two lowest, joins them: which they are is the
+        // condition's, not a threshold's (PHYSICS.md §10).
+        let mut rigid_body: Vec<SynthesisMode> = rigid_modes
+            .iter()
+            .map(|q| self.finished(q.clone(), 0.0))
+            .collect();
+        let mut elastic: Vec<SynthesisMode> = modes.collect();
+        let flapping = (Condition::of(rotor_speed).rigid_body_count())
+            .saturating_sub(rigid)
             .min(elastic.len());
-        let mut rigid_body: Vec<SynthesisMode> = elastic.drain(..rigid).collect();
+        rigid_body.extend(elastic.drain(..flapping));
         for mode in &mut rigid_body {
             mode.frequency = 0.0;
         }
@@ -343,6 +326,39 @@ impl Synthesis {
             rigid_body,
             elastic,
         })
+    }
+
+    /// A mode from its coefficients `q` (M-normalized) and eigenvalue ω²: its largest
+    /// coefficient made positive, its symmetry and dominant coordinate.
+    fn finished(&self, mut q: Vec<f64>, value: f64) -> SynthesisMode {
+        let largest = q
+            .iter()
+            .fold(0.0_f64, |a, x| if x.abs() > a.abs() { *x } else { a });
+        if largest < 0.0 {
+            for x in &mut q {
+                *x = -*x;
+            }
+        }
+        let dot = |row: &DVector<f64>| -> f64 { row.iter().zip(&q).map(|(a, b)| a * b).sum() };
+        let [front, rear] = &self.hub_rows;
+        let symmetry = if dot(front) * dot(rear) > 0.0 {
+            Symmetry::S
+        } else {
+            Symmetry::A
+        };
+        let dominant = (0..q.len())
+            .map(|i| (i, self.mass[(i, i)] * q[i] * q[i]))
+            .fold(
+                (0, f64::NEG_INFINITY),
+                |best, c| if c.1 > best.1 { c } else { best },
+            )
+            .0;
+        SynthesisMode {
+            frequency: value.max(0.0).sqrt(),
+            symmetry,
+            dominant,
+            coefficients: q,
+        }
     }
 
     /// The uncoupled component mode a modal vector `q` is mostly made of, as

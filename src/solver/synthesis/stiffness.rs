@@ -81,6 +81,11 @@ pub(crate) struct Stiffness {
 /// condensed onto the rest, M_s = M_ee − M_er M_rr⁻¹ M_re = L_s L_sᵀ (PHYSICS.md §10 with the
 /// synthesis's coordinates); then ω² are the eigenvalues of L_s⁻¹ K_e(Ω) L_s⁻ᵀ = A₀ + Ω² A₂,
 /// both formed once. The flapping at rest stays as two zero eigenvalues.
+///
+/// The modes come from the same condensation: an eigenvector v gives q_e = L_s⁻ᵀ v and q_r =
+/// −M_rr⁻¹ M_re q_e (the rigid coordinates' rows of K q = ω² M q, which have no stiffness), and
+/// q is M-orthonormal because v is orthonormal (qᵀ M q = q_eᵀ M_s q_e); the rigid translation
+/// and pitch are [L_rr⁻ᵀ; 0], M-orthonormal and M-orthogonal to every such q.
 #[derive(Debug, Clone, PartialEq)]
 pub(super) struct ElasticProblem {
     /// The stiffened coordinates' count, n − 2.
@@ -88,6 +93,12 @@ pub(super) struct ElasticProblem {
     /// A₀ and A₂, row-major.
     pub at_rest: Vec<f64>,
     pub per_omega_squared: Vec<f64>,
+    /// L_s⁻¹, row-major, lower triangular.
+    pub inverse_factor: Vec<f64>,
+    /// M_rr⁻¹ M_re, row-major (2 × size).
+    pub coupling: Vec<f64>,
+    /// The rigid translation and pitch, M-orthonormal, in all n coordinates.
+    pub rigid_modes: Vec<Vec<f64>>,
 }
 
 impl ElasticProblem {
@@ -97,11 +108,15 @@ impl ElasticProblem {
         let size = n.saturating_sub(rigid);
         let m_rr = mass.view((0, 0), (rigid, rigid)).into_owned();
         let m_re = mass.view((0, rigid), (rigid, size)).into_owned();
-        let coupling = m_rr
+        let rigid_factor = m_rr
             .cholesky()
-            .ok_or(SolveError::NotPositiveDefinite("synthesis rigid-body mass"))?
-            .solve(&m_re);
-        let condensed = mass.view((rigid, rigid), (size, size)) - m_re.transpose() * coupling;
+            .ok_or(SolveError::NotPositiveDefinite("synthesis rigid-body mass"))?;
+        let coupling = rigid_factor.solve(&m_re);
+        let rigid_inverse = rigid_factor
+            .l()
+            .try_inverse()
+            .ok_or(SolveError::Singular("synthesis rigid-body mass"))?;
+        let condensed = mass.view((rigid, rigid), (size, size)) - m_re.transpose() * &coupling;
         let inverse_factor = condensed
             .cholesky()
             .ok_or(SolveError::NotPositiveDefinite("synthesis condensed mass"))?
@@ -114,10 +129,23 @@ impl ElasticProblem {
             // Symmetric: its column-major entries are its row-major ones.
             (&scaled * inverse_factor.transpose()).as_slice().to_vec()
         });
+        // Column k of L_rr⁻ᵀ is row k of L_rr⁻¹.
+        let rigid_modes = (0..rigid)
+            .map(|k| {
+                let mut q = vec![0.0; n];
+                for (i, x) in q.iter_mut().take(rigid).enumerate() {
+                    *x = rigid_inverse[(k, i)];
+                }
+                q
+            })
+            .collect();
         Ok(Self {
             size,
             at_rest,
             per_omega_squared,
+            inverse_factor: inverse_factor.transpose().as_slice().to_vec(),
+            coupling: coupling.transpose().as_slice().to_vec(),
+            rigid_modes,
         })
     }
 }
