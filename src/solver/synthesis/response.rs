@@ -210,6 +210,9 @@ impl Sum<'_> {
         if self.absorbers.is_empty() {
             return uncoupled.collect();
         }
+        if let Some(eta) = self.low_rank_amplitudes(frequency, damping) {
+            return eta;
+        }
         let n = self.factors.len();
         let w2 = frequency * frequency;
         let lambda = |f: &ModalFactor| f.natural * f.natural;
@@ -233,6 +236,63 @@ impl Sum<'_> {
         }
     }
 
+    /// The modal system of [`Self::amplitudes`] is diagonal, D = Λ(1 + ig) − ω², plus one
+    /// rank-one term i σ_a u_a u_aᵀ per absorber (σ_a = ω c_a − g k_a): by the
+    /// Sherman–Morrison–Woodbury identity η = y − W t with y = D⁻¹ f, W = D⁻¹ U and
+    /// (I + i Σ Uᵀ W) t = i Σ Uᵀ y, a system of one equation per absorber instead of one per
+    /// mode. The same solution to rounding where every mode is away from its own resonance
+    /// (|D_r| ≥ 10⁻³ λ_r, so that no term of y − W t is more than 10³ times η's); `None`
+    /// otherwise, or with more absorbers than [`LOW_RANK_ABSORBERS`], or if the small system is
+    /// singular: then the whole system is solved.
+    fn low_rank_amplitudes(&self, frequency: f64, damping: f64) -> Option<Vec<Complex<f64>>> {
+        let a = self.absorbers.len();
+        if a > LOW_RANK_ABSORBERS {
+            return None;
+        }
+        let w2 = frequency * frequency;
+        let mut diagonal = Vec::with_capacity(self.factors.len());
+        for f in &self.factors {
+            let l = f.natural * f.natural;
+            let d = Complex::new(l - w2, l * damping);
+            let norm = d.norm();
+            if norm.is_nan() || norm < 1e-3 * l.abs() || norm == 0.0 {
+                return None;
+            }
+            diagonal.push(d);
+        }
+        let y: Vec<Complex<f64>> = (self.factors.iter().zip(&diagonal))
+            .map(|(f, d)| f.force * (f.natural * f.natural) / d)
+            .collect();
+        let sigma: Vec<f64> = (self.absorbers.iter())
+            .map(|(k, c, _)| frequency * c - damping * k)
+            .collect();
+        // G = I + i Σ Uᵀ D⁻¹ U and z = i Σ Uᵀ y, a × a and a.
+        let mut g = [[Complex::new(0.0, 0.0); LOW_RANK_ABSORBERS]; LOW_RANK_ABSORBERS];
+        let mut z = [Complex::new(0.0, 0.0); LOW_RANK_ABSORBERS];
+        for (i, (_, _, ui)) in self.absorbers.iter().enumerate() {
+            let s = Complex::new(0.0, sigma[i]);
+            for (j, (_, _, uj)) in self.absorbers.iter().enumerate() {
+                let product: Complex<f64> = (ui.iter().zip(uj).zip(&diagonal))
+                    .map(|((x, y), d)| x * y / d)
+                    .sum();
+                g[i][j] = s * product + if i == j { 1.0 } else { 0.0 };
+            }
+            let product: Complex<f64> = ui.iter().zip(&y).map(|(x, y)| y * x).sum();
+            z[i] = s * product;
+        }
+        let t = solve_small(&mut g, &mut z, a)?;
+        Some(
+            (y.iter().enumerate().zip(&diagonal))
+                .map(|((r, y), d)| {
+                    let correction: Complex<f64> = (self.absorbers.iter().zip(t))
+                        .map(|((_, _, u), t)| u[r] * t)
+                        .sum();
+                    y - correction / d
+                })
+                .collect(),
+        )
+    }
+
     /// The response at the station at ω, each mode's term pushed onto `terms`.
     fn station(&self, frequency: f64, damping: f64, terms: &mut Vec<ModalTerm>) -> ResponsePoint {
         let amplitudes = self.amplitudes(frequency, damping);
@@ -244,6 +304,45 @@ impl Sum<'_> {
             terms,
         )
     }
+}
+
+/// Most absorbers the modal sum solves by the Sherman–Morrison–Woodbury identity
+/// ([`Sum::low_rank_amplitudes`]); more take the whole modal system.
+const LOW_RANK_ABSORBERS: usize = 4;
+
+/// Solves the first `n` rows and columns of g t = z in place by Gaussian elimination with
+/// partial pivoting: `None` if a pivot is zero or not finite.
+fn solve_small(
+    g: &mut [[Complex<f64>; LOW_RANK_ABSORBERS]; LOW_RANK_ABSORBERS],
+    z: &mut [Complex<f64>; LOW_RANK_ABSORBERS],
+    n: usize,
+) -> Option<[Complex<f64>; LOW_RANK_ABSORBERS]> {
+    for col in 0..n {
+        let pivot = (col..n).max_by(|&a, &b| g[a][col].norm().total_cmp(&g[b][col].norm()))?;
+        let p = g[pivot][col];
+        if !(p.norm() > 0.0 && p.norm().is_finite()) {
+            return None;
+        }
+        g.swap(col, pivot);
+        z.swap(col, pivot);
+        let pivot_row = g[col];
+        for row in col + 1..n {
+            let f = g[row][col] / p;
+            for (x, y) in g[row][col..n].iter_mut().zip(&pivot_row[col..n]) {
+                *x -= f * y;
+            }
+            let x = z[col];
+            z[row] -= f * x;
+        }
+    }
+    let mut t = [Complex::new(0.0, 0.0); LOW_RANK_ABSORBERS];
+    for row in (0..n).rev() {
+        let known: Complex<f64> = (row + 1..n).map(|k| g[row][k] * t[k]).sum();
+        t[row] = (z[row] - known) / g[row][row];
+    }
+    t.iter()
+        .all(|x| x.re.is_finite() && x.im.is_finite())
+        .then_some(t)
 }
 
 /// The N-mode model's forced motion at one frequency.
