@@ -49,6 +49,43 @@ pub struct AnalysisSettings {
     /// The coupled model the plots show.
     #[serde(default)]
     pub basis: Basis,
+    /// The optional parts to compute: the app asks only for those it shows.
+    #[serde(default)]
+    pub parts: Parts,
+}
+
+/// The parts of an analysis computed only when asked for: what the app draws in one tab
+/// only, and which costs most of a frame dragging Ω. Every part is asked for by default.
+/// A part not asked for is left empty, never kept from an earlier analysis, so that an
+/// analysis depends only on its inputs.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct Parts {
+    /// Figs. 4–5 ([`Outputs::fuselage_trend`], [`Outputs::southwell_trend`]) of the shown
+    /// model and of its ghost: two sweeps of the coupled modes at Ω, recomputed whenever Ω
+    /// moves. Without them both are empty sweeps (no values, no curves).
+    pub trends: bool,
+    /// The Structure tab's parts at Ω ([`StructureAnalysis::front`], `rear`, `convergence`,
+    /// `coupled`): each blade's finite elements re-solved at Ω, the four convergence
+    /// syntheses' frequencies and the coupled modes with exact blades (with their response).
+    /// Without them all four are `None`; the N-mode model the plots may show
+    /// ([`StructureAnalysis::model`]), the component modes and the Campbell overlay do not
+    /// depend on Ω and are there either way.
+    pub structure_at_speed: bool,
+}
+
+impl Parts {
+    /// Every part.
+    pub const ALL: Self = Self {
+        trends: true,
+        structure_at_speed: true,
+    };
+}
+
+impl Default for Parts {
+    fn default() -> Self {
+        Self::ALL
+    }
 }
 
 /// Which coupled model the plots show.
@@ -80,13 +117,14 @@ impl AnalysisSettings {
         forcing
     }
 
-    /// The same ranges and resolutions (everything but the response settings and the
-    /// model's choice).
+    /// The same ranges and resolutions (everything but the response settings, the model's
+    /// choice and the parts asked for).
     pub fn same_grids(&self, other: &Self) -> bool {
         Self {
             response: other.response,
             structure_modes: other.structure_modes,
             basis: other.basis,
+            parts: other.parts,
             ..*self
         } == *other
     }
@@ -106,6 +144,7 @@ impl Default for AnalysisSettings {
             band: ranges::MARGIN_BAND,
             structure_modes: BendingModes::all(1),
             basis: Basis::Given,
+            parts: Parts::ALL,
         }
     }
 }
@@ -151,7 +190,7 @@ impl From<&ElasticMode> for ModeSummary {
 }
 
 /// The whole numerical content of the app at one set of parameters.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, Serialize)]
 pub struct Analysis {
     /// The parameters solved for.
     pub parameters: Parameters,
@@ -175,6 +214,40 @@ pub struct Analysis {
     pub ghost: Option<Box<Outputs>>,
     /// What the structural tables give, if the model has them (PHYSICS.md §18–§19).
     pub structure: Option<StructureAnalysis>,
+    /// The eigenproblems this analysis solved ([`crate::solver::eigen_solves`]), the parts
+    /// kept from the previous analysis not counted: bookkeeping, not a result, so two analyses
+    /// of the same inputs are equal whatever each reused.
+    #[serde(skip)]
+    pub eigen_solves: u64,
+}
+
+impl PartialEq for Analysis {
+    /// Every result; not [`Self::eigen_solves`].
+    fn eq(&self, other: &Self) -> bool {
+        let Self {
+            parameters,
+            settings,
+            shown,
+            modes,
+            structural_modes,
+            absorbed,
+            reduced,
+            outputs,
+            ghost,
+            structure,
+            eigen_solves: _,
+        } = self;
+        *parameters == other.parameters
+            && *settings == other.settings
+            && *shown == other.shown
+            && *modes == other.modes
+            && *structural_modes == other.structural_modes
+            && *absorbed == other.absorbed
+            && *reduced == other.reduced
+            && *outputs == other.outputs
+            && *ghost == other.ghost
+            && *structure == other.structure
+    }
 }
 
 impl Analysis {
@@ -350,6 +423,7 @@ pub fn analyse_from(
 ) -> Result<Analysis, SolveError> {
     // A changed load case or method only recomputes what depends on them.
     let previous = previous.filter(|a| a.settings.same_grids(settings));
+    let solves_before = crate::solver::eigen_solves();
     let modes = solve(helicopter, parameters)?;
     let forcing = settings.forcing_frequencies();
     let paper = Outputs::given(
@@ -367,13 +441,24 @@ pub fn analyse_from(
         previous.and_then(|a| a.structure.as_ref()),
     )?;
     let model = structure.as_ref().and_then(StructureAnalysis::model);
+    // The given modes' synthesis depends on ω_f1 and K, not on Ω or g_h.
+    let kept_absorbed = previous
+        .filter(|a| {
+            [Input::FuselageFrequency, Input::Southwell]
+                .iter()
+                .all(|i| i.same(a, parameters, settings))
+        })
+        .and_then(|a| a.absorbed.clone());
     let absorbed = match (settings.basis, model) {
         (Basis::Structure, Some(_)) => None,
         _ if helicopter.model.absorbers.is_empty() => None,
-        _ => Some(Synthesis::new(
-            helicopter,
-            &ComponentModes::given(helicopter, parameters),
-        )?),
+        _ => match kept_absorbed {
+            Some(synthesis) => Some(synthesis),
+            None => Some(Synthesis::new(
+                helicopter,
+                &ComponentModes::given(helicopter, parameters),
+            )?),
+        },
     };
     let shown_synthesis = match (settings.basis, model, &absorbed) {
         (Basis::Structure, Some(synthesis), _) => Some((
@@ -398,16 +483,18 @@ pub fn analyse_from(
         }
         None => (Shown::Given, paper, None, None),
     };
+    let reduced = reduced_matrix(helicopter, parameters)?;
     Ok(Analysis {
         parameters: *parameters,
         settings: *settings,
         shown,
-        reduced: reduced_matrix(helicopter, parameters)?,
+        reduced,
         modes,
         structural_modes,
         absorbed,
         outputs,
         ghost,
         structure,
+        eigen_solves: crate::solver::eigen_solves() - solves_before,
     })
 }

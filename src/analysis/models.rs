@@ -54,6 +54,8 @@ fn band_around(parameters: &Parameters, band: f64) -> Option<(f64, f64)> {
 trait Maker {
     /// What each output depends on, for this model.
     fn depends(&self) -> Dependencies;
+    /// The coordinates of its modes.
+    fn layout(&self) -> Layout;
     /// Points of figs. 4–5, of the trends' `points`.
     fn trend_points(points: usize) -> usize {
         points
@@ -75,6 +77,10 @@ struct Given<'a> {
 impl Maker for Given<'_> {
     fn depends(&self) -> Dependencies {
         Input::GIVEN
+    }
+
+    fn layout(&self) -> Layout {
+        Layout::PAPER
     }
 
     fn campbell(&self, rotor_speeds: &[f64]) -> Result<Campbell, SolveError> {
@@ -124,6 +130,10 @@ struct Structural<'a> {
 impl Maker for Structural<'_> {
     fn depends(&self) -> Dependencies {
         self.depends
+    }
+
+    fn layout(&self) -> Layout {
+        self.synthesis.layout()
     }
 
     /// Each point of figs. 4–5 is an eigenproblem with vectors of 5 + 3N coordinates, redone
@@ -251,15 +261,23 @@ impl Outputs {
             None => maker.campbell(&linspace(lo, hi, settings.campbell_points))?,
         };
         let n = settings.trend_points;
-        let trend = |swept, (from, to)| maker.trend(swept, &linspace(from, to, M::trend_points(n)));
-        let fuselage_trend = match reuse(depends.fuselage_trend) {
-            Some(a) => a.fuselage_trend.clone(),
-            None => trend(Swept::FuselageFrequency, settings.fuselage_range)?,
+        // Figs. 4–5 if asked for: kept if their inputs did not change and they were made.
+        let wanted = settings.parts.trends;
+        let trend = |swept, (from, to), kept: Option<&TrackedSweep>| match kept {
+            _ if !wanted => Ok(TrackedSweep::empty(maker.layout())),
+            Some(sweep) if !(sweep.values.is_empty() && n > 0) => Ok(sweep.clone()),
+            _ => maker.trend(swept, &linspace(from, to, M::trend_points(n))),
         };
-        let southwell_trend = match reuse(depends.southwell_trend) {
-            Some(a) => a.southwell_trend.clone(),
-            None => trend(Swept::Southwell, settings.southwell_range)?,
-        };
+        let fuselage_trend = trend(
+            Swept::FuselageFrequency,
+            settings.fuselage_range,
+            reuse(depends.fuselage_trend).map(|a| &a.fuselage_trend),
+        )?;
+        let southwell_trend = trend(
+            Swept::Southwell,
+            settings.southwell_range,
+            reuse(depends.southwell_trend).map(|a| &a.southwell_trend),
+        )?;
         let rotor_speed_trends = match reuse(depends.rotor_speed_trends) {
             Some(a) => a.rotor_speed_trends.clone(),
             None => maker.rotor_speed_trends(&linspace(lo, hi, n))?,

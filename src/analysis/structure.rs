@@ -23,7 +23,8 @@ pub const STRUCTURE_CAMPBELL_POINTS: usize = 21;
 /// model makes of them.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct StructureAnalysis {
-    /// Each rotor's blade modes at Ω, if it has a structure.
+    /// Each rotor's blade modes at Ω, if it has a structure and
+    /// [`super::Parts::structure_at_speed`] is asked for.
     pub front: Option<BladeModes>,
     pub rear: Option<BladeModes>,
     /// The blades at rest, kept for the next Ω.
@@ -38,7 +39,8 @@ pub struct StructureAnalysis {
     #[serde(skip)]
     syntheses: Vec<Synthesis>,
     /// With every component's structure: the coupled frequencies at Ω for 1 …
-    /// [`CONVERGENCE_MODES`] modes per component (Southwell form), `convergence[n - 1]`.
+    /// [`CONVERGENCE_MODES`] modes per component (Southwell form), `convergence[n - 1]`; with
+    /// [`super::Parts::structure_at_speed`] only.
     pub convergence: Option<Vec<Vec<f64>>>,
     /// With every component's structure: Southwell form against exact blades over Ω.
     pub campbell: Option<StructureCampbell>,
@@ -46,7 +48,8 @@ pub struct StructureAnalysis {
     #[serde(skip)]
     southwell: Option<Synthesis>,
     /// With every component's structure: the coupled modes at Ω with
-    /// [`AnalysisSettings::structure_modes`] per component.
+    /// [`AnalysisSettings::structure_modes`] per component; with
+    /// [`super::Parts::structure_at_speed`] only.
     pub coupled: Option<CoupledModes>,
 }
 
@@ -118,8 +121,15 @@ impl StructureAnalysis {
             Some(p) => p.prepared.clone(),
             None => [prepare(&model.rotor.front)?, prepare(&model.rotor.rear)?],
         };
-        let at_omega =
-            |blade: &Option<PreparedBlade>| blade.as_ref().map(|b| b.at(omega)).transpose();
+        // The blades at Ω only for the Structure tab (and its coupled modes).
+        let at_speed = settings.parts.structure_at_speed;
+        let at_omega = |blade: &Option<PreparedBlade>| {
+            blade
+                .as_ref()
+                .filter(|_| at_speed)
+                .map(|b| b.at(omega))
+                .transpose()
+        };
         let fuselage = match previous {
             Some(p) => p.fuselage.clone(),
             None => structural_fuselage_modes(helicopter)?,
@@ -142,10 +152,10 @@ impl StructureAnalysis {
             Some(p) => (
                 Some(p.modes),
                 p.syntheses,
-                Some(p.convergence),
+                p.convergence,
                 Some(p.campbell),
                 Some(p.southwell),
-                Some(p.coupled),
+                p.coupled,
             ),
             None => (None, Vec::new(), None, None, None, None),
         };
@@ -180,11 +190,14 @@ pub(super) fn structural_fuselage_modes(
 /// that need all three.
 struct Synthesized {
     modes: ComponentModes,
+    /// The convergence's syntheses, once made (when first asked for).
     syntheses: Vec<Synthesis>,
-    convergence: Vec<Vec<f64>>,
+    /// With [`super::Parts::structure_at_speed`] only.
+    convergence: Option<Vec<Vec<f64>>>,
     campbell: StructureCampbell,
     southwell: Synthesis,
-    coupled: CoupledModes,
+    /// With [`super::Parts::structure_at_speed`] only.
+    coupled: Option<CoupledModes>,
 }
 
 impl Synthesized {
@@ -210,17 +223,6 @@ impl Synthesized {
                 0.0,
             )?,
         };
-        // The syntheses for N = 1 … do not depend on Ω: prepared once per model.
-        let syntheses = match previous.filter(|p| !p.syntheses.is_empty()) {
-            Some(p) => p.syntheses.clone(),
-            None => (1..=CONVERGENCE_MODES)
-                .map(|n| Synthesis::new(helicopter, &modes.truncated(n)))
-                .collect::<Result<Vec<_>, _>>()?,
-        };
-        let convergence = syntheses
-            .iter()
-            .map(|s| s.frequencies(omega))
-            .collect::<Result<Vec<_>, _>>()?;
         let (campbell, southwell) =
             if let Some(kept) = previous.and_then(|p| p.campbell_of(bending_modes)) {
                 kept
@@ -232,6 +234,30 @@ impl Synthesized {
                     Synthesis::new(helicopter, &modes.truncated_each(bending_modes))?,
                 )
             };
+        let kept_syntheses = previous
+            .filter(|p| !p.syntheses.is_empty())
+            .map(|p| p.syntheses.clone());
+        if !settings.parts.structure_at_speed {
+            return Ok(Self {
+                modes,
+                syntheses: kept_syntheses.unwrap_or_default(),
+                convergence: None,
+                campbell,
+                southwell,
+                coupled: None,
+            });
+        }
+        // The syntheses for N = 1 … do not depend on Ω: prepared once per model.
+        let syntheses = match kept_syntheses {
+            Some(s) => s,
+            None => (1..=CONVERGENCE_MODES)
+                .map(|n| Synthesis::new(helicopter, &modes.truncated(n)))
+                .collect::<Result<Vec<_>, _>>()?,
+        };
+        let convergence = syntheses
+            .iter()
+            .map(|s| s.frequencies(omega))
+            .collect::<Result<Vec<_>, _>>()?;
         // The blades at Ω are the Structure tab's, solved once for both.
         let solved =
             blades.and_then(|(front, rear)| modes.turning_from(front, rear, bending_modes, omega));
@@ -257,10 +283,10 @@ impl Synthesized {
         Ok(Self {
             modes,
             syntheses,
-            convergence,
+            convergence: Some(convergence),
             campbell,
             southwell,
-            coupled,
+            coupled: Some(coupled),
         })
     }
 }

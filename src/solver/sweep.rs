@@ -105,6 +105,20 @@ pub struct TrackedSweep {
     pub veerings: Vec<Veering>,
 }
 
+impl TrackedSweep {
+    /// A sweep of no values (one not computed), of the modes of `layout`.
+    pub fn empty(layout: Layout) -> Self {
+        Self {
+            layout,
+            values: Vec::new(),
+            curves: Vec::new(),
+            sorted: Vec::new(),
+            crossings: Vec::new(),
+            veerings: Vec::new(),
+        }
+    }
+}
+
 /// Solves at each of `parameters` and tracks the modes; `values` are what the plots show on
 /// their horizontal axis.
 pub fn track(
