@@ -163,18 +163,46 @@ fn frame_structure(bencher: divan::Bencher, frame: &str) {
     structure_frame(bencher, frame, tandem::analysis::Basis::Given);
 }
 
-/// A frame with the N-mode model (N = 3) in every plot, the paper's as its ghost.
+/// A frame with the N-mode model (N = 3) in every plot, the paper's as its ghost, every part
+/// asked for (`AnalysisSettings::default()`'s `Parts::ALL`).
 #[divan::bench(args = ["bundle", "rotor_speed_drag", "damping_drag"])]
 fn frame_n_mode_model(bencher: divan::Bencher, frame: &str) {
     structure_frame(bencher, frame, tandem::analysis::Basis::Structure);
 }
 
+/// The N-mode model's Ω drag with only the parts of the lower panel's tab asked for: the
+/// Structure tab (its blades at Ω, convergence, coupled modes; no figs. 4–5), as in the e2e,
+/// or the Trends tab (figs. 4–5, not the Structure tab's), or neither.
+#[divan::bench(args = ["structure_tab", "trends_tab", "neither"])]
+fn frame_n_mode_model_drag(bencher: divan::Bencher, tab: &str) {
+    let parts = tandem::analysis::Parts {
+        trends: tab == "trends_tab",
+        structure_at_speed: tab == "structure_tab",
+    };
+    structure_frame_with(
+        bencher,
+        "rotor_speed_drag",
+        tandem::analysis::Basis::Structure,
+        parts,
+    );
+}
+
 fn structure_frame(bencher: divan::Bencher, frame: &str, basis: tandem::analysis::Basis) {
+    structure_frame_with(bencher, frame, basis, tandem::analysis::Parts::ALL);
+}
+
+fn structure_frame_with(
+    bencher: divan::Bencher,
+    frame: &str,
+    basis: tandem::analysis::Basis,
+    parts: tandem::analysis::Parts,
+) {
     let h = structure_example();
     let p = tandem::solver::Parameters::of(&h);
     let settings = AnalysisSettings {
         structure_modes: tandem::solver::synthesis::BendingModes::all(3),
         basis,
+        parts,
         ..AnalysisSettings::default()
     };
     let before = match frame {
@@ -218,6 +246,49 @@ fn frame_with_absorber(bencher: divan::Bencher, frame: &str) {
     let previous = before.map(|q| analyse(&h, &q, &settings).unwrap_or_else(|e| panic!("{e}")));
     bencher.bench(|| {
         tandem::analysis::analyse_from(divan::black_box(&h), &p, &settings, previous.as_ref())
+    });
+}
+
+/// The e2e's absorber frame as the app asks it: the link
+/// `preset=tn3849&omega=30&wf=89.2&kf=6.2&kr=6.2&g=0.1&case=III&method=full&ab=0:0.28:90:0`
+/// (one undamped absorber at the cockpit tuned to 3P, load case III, the full method, g_h =
+/// 0.1), the settings `TandemApp::recompute_if_needed` passes, the previous frame at Ω − 0.1;
+/// every part asked for (the Trends tab shown, as the link opens), or figs. 4–5 not.
+#[divan::bench(args = ["rotor_speed_drag", "rotor_speed_drag_no_trends"])]
+fn frame_absorber_link(bencher: divan::Bencher, frame: &str) {
+    use tandem::solver::response::Method;
+    let mut model = tandem::model::ModelFile::from_toml(tandem::presets::TN3849.toml)
+        .unwrap_or_else(|e| panic!("{e}"));
+    model.absorbers = vec![tandem::model::Absorber {
+        s_over_l: 0.0,
+        mass: 0.28,
+        frequency: 90.0,
+        damping_ratio: 0.0,
+    }];
+    let h = Helicopter::new(&model).unwrap_or_else(|e| panic!("{e}"));
+    let p = Parameters {
+        rotor_speed: 30.0,
+        fuselage_bending_frequency: 89.2,
+        southwell_front: 6.2,
+        southwell_rear: 6.2,
+        structural_damping: 0.1,
+    };
+    let settings = AnalysisSettings {
+        response: ResponseSettings {
+            case: LoadCase::III,
+            method: Method::Full,
+            ..ResponseSettings::PAPER
+        },
+        parts: tandem::analysis::Parts {
+            trends: frame == "rotor_speed_drag",
+            ..tandem::analysis::Parts::ALL
+        },
+        ..AnalysisSettings::default()
+    };
+    let before = p.with_rotor_speed(29.9);
+    let previous = analyse(&h, &before, &settings).unwrap_or_else(|e| panic!("{e}"));
+    bencher.bench(|| {
+        tandem::analysis::analyse_from(divan::black_box(&h), &p, &settings, Some(&previous))
     });
 }
 
