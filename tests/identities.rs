@@ -447,6 +447,71 @@ fn symmetric_eigen_agrees_with_nalgebra() {
     );
 }
 
+/// The solvers of any size with vectors (the syntheses' and the blades' finite elements'):
+/// all pairs, and the lowest few by inverse iteration, against nalgebra on random, graded (a
+/// stiff beam's spectrum spans many decades) and degenerate matrices.
+#[test]
+fn dynamic_eigen_solvers_agree_with_nalgebra() {
+    let check = |a: &nalgebra::DMatrix<f64>, lowest: usize| {
+        let n = a.nrows();
+        let mut reference: Vec<f64> = a.symmetric_eigenvalues().iter().copied().collect();
+        reference.sort_by(f64::total_cmp);
+        let scale = a.norm().max(1e-300);
+        let row_major = |a: &nalgebra::DMatrix<f64>| a.transpose().as_slice().to_vec();
+        let all = solver::symmetric_eigen_rows(&mut row_major(a), n).expect("converges");
+        let few =
+            solver::lowest_symmetric_eigen_rows(&mut row_major(a), n, lowest).expect("converges");
+        assert_eq!(all.0.len(), n);
+        assert_eq!(few.0.len(), lowest.min(n));
+        for (values, vectors) in [&all, &few] {
+            for (j, (x, y)) in values.iter().zip(&reference).enumerate() {
+                assert!((x - y).abs() <= 1e-13 * scale, "{j}: {x} vs {y}");
+                let v = nalgebra::DVector::from_column_slice(&vectors[j * n..(j + 1) * n]);
+                assert!((v.norm() - 1.0).abs() < 1e-13);
+                let residual = (a * &v - &v * *x).norm();
+                assert!(residual <= 1e-12 * scale, "{j}: residual {residual:e}");
+            }
+        }
+        // The few are the same vectors as the all, up to sign.
+        for j in 0..lowest.min(n) {
+            let v = &all.1[j * n..(j + 1) * n];
+            let w = &few.1[j * n..(j + 1) * n];
+            let dot: f64 = v.iter().zip(w).map(|(a, b)| a * b).sum();
+            let gap = [j.checked_sub(1), Some(j + 1)]
+                .into_iter()
+                .flatten()
+                .filter_map(|k| reference.get(k))
+                .map(|y| (y - reference[j]).abs())
+                .fold(f64::INFINITY, f64::min);
+            if gap > 1e-6 * scale {
+                assert!(1.0 - dot.abs() < 1e-12, "{j}: |v·w| = {}", dot.abs());
+            }
+        }
+    };
+    let mut seed = 11;
+    for n in [1, 2, 5, 12, 15, 40] {
+        for _ in 0..5 {
+            let b = nalgebra::DMatrix::from_fn(n, n, |_, _| pseudo_random(&mut seed));
+            check(&(&b + b.transpose()), 4);
+            check(&(&b * b.transpose() * 1e6), 4);
+        }
+        // Graded: eigenvalues from 1 to 10^(n/2 … ) in a random basis.
+        let b = nalgebra::DMatrix::from_fn(n, n, |_, _| pseudo_random(&mut seed));
+        let q = b.qr().q();
+        let spectrum = nalgebra::DVector::from_fn(n, |i, _| 10f64.powf(8.0 * i as f64 / n as f64));
+        check(
+            &(&q * nalgebra::DMatrix::from_diagonal(&spectrum) * q.transpose()),
+            4,
+        );
+    }
+    check(&(nalgebra::DMatrix::identity(6, 6) * 3.0), 3);
+    check(&nalgebra::DMatrix::zeros(4, 4), 2);
+    assert!(
+        solver::lowest_symmetric_eigen_rows(&mut [f64::NAN; 4], 2, 1).is_err()
+            && solver::symmetric_eigen_rows(&mut [f64::NAN; 4], 2).is_err()
+    );
+}
+
 #[test]
 fn condensed_solve_equals_the_plain_eight_by_eight_problem() {
     for model in [preset_model(), unequal_rotors()] {

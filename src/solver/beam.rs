@@ -16,7 +16,7 @@
 
 use nalgebra::{DMatrix, DVector};
 
-use super::{SolveError, symmetric_eigen_rows};
+use super::{SolveError, lowest_symmetric_eigen_rows};
 
 /// Mass per length and bending stiffness at one position along the beam.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -406,7 +406,7 @@ impl BeamSystem {
         }
         let n = a.nrows();
         // Symmetric: its column-major entries are its row-major ones.
-        let (values, vectors) = symmetric_eigen_rows(&mut a.as_slice().to_vec(), n)?;
+        let (values, vectors) = lowest_symmetric_eigen_rows(&mut a.as_slice().to_vec(), n, count)?;
         let elastic = (values.iter().enumerate())
             .take(count)
             .map(|(k, value)| {

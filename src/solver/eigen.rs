@@ -270,6 +270,209 @@ pub fn symmetric_eigen_rows(a: &mut [f64], n: usize) -> Result<(Vec<f64>, Vec<f6
     Ok((values, vectors))
 }
 
+/// The `count` lowest eigenpairs of a symmetric n×n matrix (the blades' finite elements, of
+/// which a frame needs four modes out of forty): `a` row-major with both triangles given (it
+/// is overwritten). Householder reduction to tridiagonal form without accumulating it, every
+/// eigenvalue by the implicit QL without vectors, then each wanted eigenvector by inverse
+/// iteration on the tridiagonal, orthogonalized against the lower ones, and taken back through
+/// the reflections: about a sixth of [`symmetric_eigen_rows`]'s work at n = 40. The values
+/// ascending; the vectors as rows, unit length.
+pub fn lowest_symmetric_eigen_rows(
+    a: &mut [f64],
+    n: usize,
+    count: usize,
+) -> Result<(Vec<f64>, Vec<f64>), SolveError> {
+    count_solve();
+    if a.len() != n * n {
+        return Err(SolveError::WrongSize("the matrix of the eigenproblem"));
+    }
+    if a.iter().any(|x| !x.is_finite()) {
+        return Err(SolveError::NonFinite("matrix of the eigenproblem"));
+    }
+    let count = count.min(n);
+    if count == 0 {
+        return Ok((Vec::new(), Vec::new()));
+    }
+    let largest = a.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+    let scale = if largest > 0.0 { largest } else { 1.0 };
+    let inverse_scale = 1.0 / scale;
+    for i in 0..n {
+        for j in 0..=i {
+            let x = a[i * n + j] * inverse_scale;
+            a[i * n + j] = x;
+            a[j * n + i] = x;
+        }
+    }
+    // Row i keeps its reflection's vector u_i in columns 0..i; h[i] = |u_i|²/2 (0: none).
+    let mut e = vec![0.0; n];
+    let mut h = vec![0.0; n];
+    reflect_to_tridiagonal(a, n, &mut e, &mut h);
+    let d: Vec<f64> = (0..n).map(|i| a[i * n + i]).collect();
+    let (mut values, mut sub) = (d.clone(), e.clone());
+    tandem_eigenvalues::ql(&mut values, &mut sub, |_, _, _| {})?;
+    values.sort_by(f64::total_cmp);
+    values.truncate(count);
+    // ‖T‖ bounds the perturbation that keeps a shifted pivot from vanishing.
+    let norm = (0..n).fold(0.0_f64, |m, i| {
+        m.max(d[i].abs() + e[i].abs() + e.get(i + 1).map_or(0.0, |x| x.abs()))
+    });
+    let mut vectors: Vec<f64> = Vec::with_capacity(count * n);
+    for &value in &values {
+        // A start with a share of every eigenvector (no symmetry to be orthogonal to).
+        let mut y: Vec<f64> = (0..n).map(|i| 1.0 + (i as f64 * 0.618).fract()).collect();
+        for _ in 0..INVERSE_ITERATIONS {
+            solve_shifted_tridiagonal(&d, &e, value, norm, &mut y);
+            // Orthogonal to the lower modes' (in the tridiagonal's basis, kept below).
+            for lower in vectors.chunks(n) {
+                let dot: f64 = lower.iter().zip(&y).map(|(a, b)| a * b).sum();
+                for (x, l) in y.iter_mut().zip(lower) {
+                    *x -= dot * l;
+                }
+            }
+            let length = y.iter().map(|x| x * x).sum::<f64>().sqrt();
+            if !(length.is_finite() && length > 0.0) {
+                return Err(SolveError::NoConvergence);
+            }
+            for x in &mut y {
+                *x /= length;
+            }
+        }
+        vectors.extend_from_slice(&y);
+    }
+    // x = P_{n−1} ⋯ P_1 y, P_i = I − u_i u_iᵀ / h_i.
+    for x in vectors.chunks_mut(n) {
+        for i in 1..n {
+            if h[i] == 0.0 {
+                continue;
+            }
+            let u = &a[i * n..i * n + i];
+            let dot: f64 = u.iter().zip(&x[..i]).map(|(u, x)| u * x).sum();
+            let f = dot / h[i];
+            for (x, u) in x[..i].iter_mut().zip(u) {
+                *x -= f * u;
+            }
+        }
+    }
+    for v in &mut values {
+        *v *= scale;
+    }
+    Ok((values, vectors))
+}
+
+/// Inverse iterations per eigenvector of [`lowest_symmetric_eigen_rows`]: each multiplies the
+/// other modes' share by (λ̂ − λ_k) / (λ̂ − λ_j), about ε ‖T‖ / gap; two reach rounding.
+const INVERSE_ITERATIONS: usize = 3;
+
+/// Overwrites `y` with (T − λ I)⁻¹ y for the tridiagonal T of diagonal `d` and subdiagonal
+/// `e[1..]`: Gaussian elimination with partial pivoting, a zero pivot replaced by ε ‖T‖ (λ is
+/// an eigenvalue to rounding, so T − λ I is singular to rounding: the solution is then the
+/// eigenvector, scaled).
+fn solve_shifted_tridiagonal(d: &[f64], e: &[f64], value: f64, norm: f64, y: &mut [f64]) {
+    let n = d.len();
+    let tiny = f64::EPSILON * norm.max(1.0);
+    // Row i of U: diagonal[i], first[i] (column i + 1), second[i] (column i + 2).
+    let mut diagonal: Vec<f64> = d.iter().map(|x| x - value).collect();
+    let mut first: Vec<f64> = (0..n)
+        .map(|i| e.get(i + 1).copied().unwrap_or(0.0))
+        .collect();
+    let mut second = vec![0.0; n];
+    for i in 0..n.saturating_sub(1) {
+        let below = e[i + 1];
+        if below.abs() > diagonal[i].abs() {
+            // Swap rows i and i + 1.
+            let next_first = first.get(i + 1).copied().unwrap_or(0.0);
+            let (di, fi) = (diagonal[i], first[i]);
+            diagonal[i] = below;
+            first[i] = diagonal[i + 1];
+            second[i] = next_first;
+            y.swap(i, i + 1);
+            let m = di / below;
+            diagonal[i + 1] = fi - m * first[i];
+            if i + 1 < n - 1 {
+                first[i + 1] = -m * second[i];
+            }
+            y[i + 1] -= m * y[i];
+        } else {
+            let pivot = if diagonal[i] == 0.0 {
+                tiny
+            } else {
+                diagonal[i]
+            };
+            diagonal[i] = pivot;
+            let m = below / pivot;
+            diagonal[i + 1] -= m * first[i];
+            y[i + 1] -= m * y[i];
+        }
+    }
+    for i in (0..n).rev() {
+        let pivot = if diagonal[i] == 0.0 {
+            tiny
+        } else {
+            diagonal[i]
+        };
+        let mut x = y[i];
+        if i + 1 < n {
+            x -= first[i] * y[i + 1];
+        }
+        if i + 2 < n {
+            x -= second[i] * y[i + 2];
+        }
+        y[i] = x / pivot;
+    }
+}
+
+/// Householder reduction of the row-major symmetric `a` (n×n) to tridiagonal form, as
+/// `tandem_eigenvalues::reduce_to_tridiagonal`, keeping each reflection: its diagonal is the
+/// tridiagonal's, `e[1..]` the subdiagonal; row i's columns 0..i the vector u_i of the
+/// reflection I − u_i u_iᵀ / h_i applied at step i, and `h[i]` (0 where none was).
+fn reflect_to_tridiagonal(a: &mut [f64], n: usize, e: &mut [f64], h_of: &mut [f64]) {
+    for i in (1..n).rev() {
+        let l = i - 1;
+        let row = i * n;
+        let scale: f64 = a[row..=row + l].iter().map(|x| x.abs()).sum();
+        if l == 0 || scale == 0.0 {
+            e[i] = a[row + l];
+            h_of[i] = 0.0;
+            continue;
+        }
+        let mut h = 0.0;
+        for x in &mut a[row..=row + l] {
+            *x /= scale;
+            h += *x * *x;
+        }
+        let f = a[row + l];
+        let g = if f >= 0.0 { -h.sqrt() } else { h.sqrt() };
+        e[i] = scale * g;
+        h -= f * g;
+        a[row + l] = f - g;
+        h_of[i] = h;
+        let mut f = 0.0;
+        for j in 0..=l {
+            let mut g = 0.0;
+            for k in 0..=j {
+                g += a[j * n + k] * a[row + k];
+            }
+            for k in j + 1..=l {
+                g += a[k * n + j] * a[row + k];
+            }
+            e[j] = g / h;
+            f += e[j] * a[row + j];
+        }
+        let hh = f / (h + h);
+        for j in 0..=l {
+            let f = a[row + j];
+            let g = e[j] - hh * f;
+            e[j] = g;
+            for k in 0..=j {
+                a[j * n + k] -= f * e[k] + g * a[row + k];
+            }
+        }
+    }
+    if let Some(first) = e.first_mut() {
+        *first = 0.0;
+    }
+}
+
 /// [`tridiagonalize`] on a flat row-major n×n `v`.
 fn tridiagonalize_flat(v: &mut [f64], n: usize, d: &mut [f64], e: &mut [f64]) {
     d.copy_from_slice(&v[(n - 1) * n..n * n]);

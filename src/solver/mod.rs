@@ -37,8 +37,9 @@ pub use self::components::{FuselageProperties, RotorProperties};
 pub use self::condensed::{Condensations, Condensed};
 pub use self::coordinates::{Coefficients, Coordinate, DOF, Matrix8};
 pub use self::eigen::{
-    Eigen, Factored, eigen_solves, generalized_eigen, generalized_eigen_diagonal, symmetric_eigen,
-    symmetric_eigen_rows, symmetric_eigenvalues, symmetric_eigenvalues_of,
+    Eigen, Factored, eigen_solves, generalized_eigen, generalized_eigen_diagonal,
+    lowest_symmetric_eigen_rows, symmetric_eigen, symmetric_eigen_rows, symmetric_eigenvalues,
+    symmetric_eigenvalues_of,
 };
 pub use self::layout::Layout;
 pub use self::modes::{

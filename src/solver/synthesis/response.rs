@@ -254,8 +254,9 @@ impl Sum<'_> {
         for f in &self.factors {
             let l = f.natural * f.natural;
             let d = Complex::new(l - w2, l * damping);
-            let norm = d.norm();
-            if norm.is_nan() || norm < 1e-3 * l.abs() || norm == 0.0 {
+            // |D_r|² against (10⁻³ λ_r)², without hypot's cost.
+            let size = d.norm_sqr();
+            if size.is_nan() || size < 1e-6 * l * l || size == 0.0 {
                 return None;
             }
             diagonal.push(d);
@@ -318,9 +319,10 @@ fn solve_small(
     n: usize,
 ) -> Option<[Complex<f64>; LOW_RANK_ABSORBERS]> {
     for col in 0..n {
-        let pivot = (col..n).max_by(|&a, &b| g[a][col].norm().total_cmp(&g[b][col].norm()))?;
+        let size = |z: Complex<f64>| z.re.abs() + z.im.abs();
+        let pivot = (col..n).max_by(|&a, &b| size(g[a][col]).total_cmp(&size(g[b][col])))?;
         let p = g[pivot][col];
-        if !(p.norm() > 0.0 && p.norm().is_finite()) {
+        if !(size(p) > 0.0 && size(p).is_finite()) {
             return None;
         }
         g.swap(col, pivot);
