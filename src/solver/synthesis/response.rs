@@ -296,8 +296,13 @@ impl Sum<'_> {
 
     /// The response at the station at ω, each mode's term pushed onto `terms`.
     fn station(&self, frequency: f64, damping: f64, terms: &mut Vec<ModalTerm>) -> ResponsePoint {
-        let amplitudes = self.amplitudes(frequency, damping);
         let deflections = self.factors.iter().map(|f| f.deflection);
+        if self.absorbers.is_empty() {
+            // Each mode's own factor, as `amplitudes` gives it, without a vector a point.
+            let amplitudes = self.factors.iter().map(|f| f.factor(frequency, damping));
+            return station_point(self.rigid, amplitudes.zip(deflections), frequency, terms);
+        }
+        let amplitudes = self.amplitudes(frequency, damping);
         station_point(
             self.rigid,
             amplitudes.into_iter().zip(deflections),
