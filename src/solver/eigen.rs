@@ -421,6 +421,21 @@ fn solve_shifted_tridiagonal(d: &[f64], e: &[f64], value: f64, norm: f64, y: &mu
     }
 }
 
+/// Σ x_k y_k in four interleaved sums (a dependent chain of additions would wait on each).
+fn dot(x: &[f64], y: &[f64]) -> f64 {
+    let mut sums = [0.0; 4];
+    let (xs, ys) = (x.chunks_exact(4), y.chunks_exact(4));
+    let tail: f64 = (xs.remainder().iter().zip(ys.remainder()))
+        .map(|(a, b)| a * b)
+        .sum();
+    for (a, b) in xs.zip(ys) {
+        for k in 0..4 {
+            sums[k] += a[k] * b[k];
+        }
+    }
+    (sums[0] + sums[1]) + (sums[2] + sums[3]) + tail
+}
+
 /// Householder reduction of the row-major symmetric `a` (n×n) to tridiagonal form, as
 /// `tandem_eigenvalues::reduce_to_tridiagonal`, keeping each reflection: its diagonal is the
 /// tridiagonal's, `e[1..]` the subdiagonal; row i's columns 0..i the vector u_i of the
@@ -446,25 +461,34 @@ fn reflect_to_tridiagonal(a: &mut [f64], n: usize, e: &mut [f64], h_of: &mut [f6
         h -= f * g;
         a[row + l] = f - g;
         h_of[i] = h;
+        // p = A u / h over the leading block from its lower triangle, row by row: row j's
+        // dot with u, and its entries times u_j added to the p_k of the columns before
+        // (both along contiguous rows, four sums at a time).
+        let u: Vec<f64> = a[row..=row + l].to_vec();
+        e[..=l].fill(0.0);
+        for j in 0..=l {
+            let row_j = &a[j * n..j * n + j];
+            let uj = u[j];
+            for (p, x) in e[..j].iter_mut().zip(row_j) {
+                *p += x * uj;
+            }
+            e[j] += dot(row_j, &u[..j]) + a[j * n + j] * uj;
+        }
         let mut f = 0.0;
         for j in 0..=l {
-            let mut g = 0.0;
-            for k in 0..=j {
-                g += a[j * n + k] * a[row + k];
-            }
-            for k in j + 1..=l {
-                g += a[k * n + j] * a[row + k];
-            }
-            e[j] = g / h;
-            f += e[j] * a[row + j];
+            e[j] /= h;
+            f += e[j] * u[j];
         }
         let hh = f / (h + h);
         for j in 0..=l {
-            let f = a[row + j];
-            let g = e[j] - hh * f;
-            e[j] = g;
-            for k in 0..=j {
-                a[j * n + k] -= f * e[k] + g * a[row + k];
+            e[j] -= hh * u[j];
+        }
+        // A −= u qᵀ + q uᵀ on the lower triangle, q = p − (pᵀu / 2h) u.
+        for j in 0..=l {
+            let (f, g) = (u[j], e[j]);
+            let row_j = &mut a[j * n..=j * n + j];
+            for ((x, q), w) in row_j.iter_mut().zip(&e[..=j]).zip(&u[..=j]) {
+                *x -= f * q + g * w;
             }
         }
     }
