@@ -360,6 +360,8 @@ fn a_blade_s_given_mode_can_come_from_its_structure() {
     harness
         .get_by_role_and_label(Role::SpinButton, "front blade modes N")
         .set_value_accesskit(3.0);
+    // The coupled modes at Ω are computed where they are shown: the Structure tab.
+    harness.state_mut().views.lower.tab = tandem::app::LowerTab::Structure;
     harness.run_steps(2);
     let app = harness.state();
     assert_eq!(app.state.bending_modes.front, 3);
@@ -897,6 +899,38 @@ fn the_mode_shape_is_the_machine_or_the_papers_line_and_says_how_slow_it_plays()
         "slowed {:.0}×: mode 1 ({hertz:.2} Hz) takes 2 s a cycle",
         hertz * 2.0
     ));
+}
+
+/// The analysis computes the optional parts the panels shown draw, and no more: figs. 4–5
+/// with the Trends tab, the blades re-solved at Ω with the Structure tab; a design pinned on
+/// another tab still keeps its figs. 4–5.
+#[test]
+fn the_analysis_computes_what_is_shown() {
+    use tandem::app::LowerTab;
+    let mut harness = harness();
+    let parts = |harness: &Harness<'_, TandemApp>| {
+        let analysis = harness.state().analysis().expect("analysis");
+        (
+            analysis.settings.parts,
+            analysis.outputs.fuselage_trend.values.len(),
+        )
+    };
+    let (shown, points) = parts(&harness);
+    assert!(shown.trends && !shown.structure_at_speed, "{shown:?}");
+    assert!(points > 0);
+    harness.state_mut().views.lower.tab = LowerTab::Modes;
+    harness.run_steps(2);
+    let (shown, points) = parts(&harness);
+    assert!(!shown.trends && !shown.structure_at_speed, "{shown:?}");
+    assert_eq!(points, 0, "no fig. 4 off the Trends tab");
+    harness.get_by_label("Pin this design").click();
+    harness.run_steps(2);
+    let pins = harness.state().pins();
+    assert_eq!(pins.len(), 1);
+    assert!(
+        !pins[0].outputs.fuselage_trend.values.is_empty(),
+        "the pin keeps fig. 4"
+    );
 }
 
 /// Playing the forced motion with an absorber draws every frame and solves nothing: the

@@ -49,7 +49,7 @@ use self::shell::{Shell, layout};
 use self::teaching::lesson::{self, LessonState};
 use self::teaching::{Classroom, writer};
 pub use self::views::{Views, ZOOM_RANGE};
-use crate::analysis::Analysis;
+use crate::analysis::{Analysis, Parts};
 use crate::model::FieldError;
 use crate::presets;
 use crate::solver::Helicopter;
@@ -71,6 +71,9 @@ pub struct TandemApp {
     shell: Shell,
     /// What comes in and goes out: files, downloads, the saved state, the page's elements.
     io: Io,
+    /// How the screen was last arranged (wide until the first frame): what it shows decides
+    /// which optional parts the analysis computes.
+    arrangement: Arrangement,
 }
 
 /// The platform's side: files in, files out, the saved state, the page.
@@ -98,6 +101,7 @@ impl TandemApp {
             lesson: None,
             shell: Shell::default(),
             io: Io::default(),
+            arrangement: Arrangement::Wide,
         };
         app.settle();
         Ok(app)
@@ -146,6 +150,11 @@ impl TandemApp {
     /// The analysis currently drawn.
     pub fn analysis(&self) -> Option<&Analysis> {
         self.compute.analysis()
+    }
+
+    /// The designs pinned to compare with.
+    pub fn pins(&self) -> &[flow::pins::Pin] {
+        &self.document.pins
     }
 
     /// How much has been solved since the app started (see [`flow::compute::Made`]).
@@ -202,6 +211,7 @@ impl TandemApp {
                 Action::Platform(action) => self.apply_platform(action, ctx),
             }
         }
+        self.arrangement = Arrangement::of(ctx, &self.views);
         self.settle();
         // The writer's draft, read and checked when it changed, is shown in the next frame.
         if self.views.writer_open && self.compute.read_draft(self.views.writer.to_toml()) {
@@ -226,6 +236,7 @@ impl TandemApp {
     /// The one place the analysis is made: the edited model taken if valid, then the analysis
     /// of the state (when it changed since the last).
     fn settle(&mut self) {
+        self.compute.want(self.wanted_parts());
         self.document.apply_edit(&mut self.state);
         if self.compute.update(&mut self.state, &self.document) {
             // The browser test reads it.
@@ -234,6 +245,18 @@ impl TandemApp {
                 self.state.parameters.rotor_speed,
                 self.compute.recompute_ms()
             ));
+        }
+    }
+
+    /// The analysis's optional parts that the panels shown draw: figs. 4–5 on the Trends tab,
+    /// the blades re-solved at Ω (and the coupled modes with them) on the Structure tab or
+    /// while one of those modes is drawn.
+    fn wanted_parts(&self) -> Parts {
+        let shown = self.arrangement.shown(&self.views);
+        let lower = |tab| shown.contains(&Panel::Lower) && self.views.lower.tab == tab;
+        Parts {
+            trends: lower(LowerTab::Trends),
+            structure_at_speed: lower(LowerTab::Structure) || self.state.structural_mode.is_some(),
         }
     }
 
@@ -346,6 +369,7 @@ impl TandemApp {
         }
         screen::apply_look(&ctx, &mut self.views, &mut self.shell);
         let arrangement = Arrangement::of(&ctx, &self.views);
+        self.arrangement = arrangement;
         let actions = self.chrome_ui(ui, arrangement);
         self.apply(actions, &ctx);
         let shown = arrangement.shown(&self.views);

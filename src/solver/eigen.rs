@@ -106,91 +106,7 @@ fn eigen_rows<const N: usize>(a: &[[f64; N]; N]) -> Result<([f64; N], [[f64; N];
 /// Householder reduction to tridiagonal form: on return `d` is the diagonal, `e[1..]` the
 /// subdiagonal and `v` the accumulated orthogonal transformation.
 fn tridiagonalize<const N: usize>(v: &mut [[f64; N]; N], d: &mut [f64; N], e: &mut [f64; N]) {
-    let n = N;
-    d.copy_from_slice(&v[n - 1]);
-    for i in (1..n).rev() {
-        let scale: f64 = d[..i].iter().map(|x| x.abs()).sum();
-        let mut h = 0.0;
-        if scale == 0.0 {
-            e[i] = d[i - 1];
-            for j in 0..i {
-                d[j] = v[i - 1][j];
-                v[i][j] = 0.0;
-                v[j][i] = 0.0;
-            }
-        } else {
-            let inverse_scale = 1.0 / scale;
-            for x in &mut d[..i] {
-                *x *= inverse_scale;
-                h += *x * *x;
-            }
-            let f = d[i - 1];
-            let g = if f > 0.0 { -h.sqrt() } else { h.sqrt() };
-            e[i] = scale * g;
-            h -= f * g;
-            d[i - 1] = f - g;
-            e[..i].fill(0.0);
-            for j in 0..i {
-                let f = d[j];
-                v[j][i] = f;
-                let mut g = e[j] + v[j][j] * f;
-                for k in j + 1..i {
-                    g += v[k][j] * d[k];
-                    e[k] += v[k][j] * f;
-                }
-                e[j] = g;
-            }
-            let mut f = 0.0;
-            let inverse_h = 1.0 / h;
-            for j in 0..i {
-                e[j] *= inverse_h;
-                f += e[j] * d[j];
-            }
-            let hh = f / (h + h);
-            for j in 0..i {
-                e[j] -= hh * d[j];
-            }
-            for j in 0..i {
-                let (f, g) = (d[j], e[j]);
-                for k in j..i {
-                    v[k][j] -= f * e[k] + g * d[k];
-                }
-                d[j] = v[i - 1][j];
-                v[i][j] = 0.0;
-            }
-        }
-        d[i] = h;
-    }
-    // Accumulate the transformations.
-    for i in 0..n - 1 {
-        v[n - 1][i] = v[i][i];
-        v[i][i] = 1.0;
-        let h = d[i + 1];
-        if h != 0.0 {
-            let inverse_h = 1.0 / h;
-            for k in 0..=i {
-                d[k] = v[k][i + 1] * inverse_h;
-            }
-            for j in 0..=i {
-                let mut g = 0.0;
-                for k in 0..=i {
-                    g += v[k][i + 1] * v[k][j];
-                }
-                for k in 0..=i {
-                    v[k][j] -= g * d[k];
-                }
-            }
-        }
-        for row in v.iter_mut().take(i + 1) {
-            row[i + 1] = 0.0;
-        }
-    }
-    for j in 0..n {
-        d[j] = v[n - 1][j];
-        v[n - 1][j] = 0.0;
-    }
-    v[n - 1][n - 1] = 1.0;
-    e[0] = 0.0;
+    tridiagonalize_flat(v.as_flattened_mut(), N, d, e);
 }
 
 /// Implicit QL with shifts on the tridiagonal (d, e); eigenvectors accumulate into the rows
@@ -497,7 +413,8 @@ fn reflect_to_tridiagonal(a: &mut [f64], n: usize, e: &mut [f64], h_of: &mut [f6
     }
 }
 
-/// [`tridiagonalize`] on a flat row-major n×n `v`.
+/// [`tridiagonalize`] on a flat row-major n×n `v` (any n: the fixed sizes are its rows).
+#[inline]
 fn tridiagonalize_flat(v: &mut [f64], n: usize, d: &mut [f64], e: &mut [f64]) {
     d.copy_from_slice(&v[(n - 1) * n..n * n]);
     for i in (1..n).rev() {
@@ -553,7 +470,13 @@ fn tridiagonalize_flat(v: &mut [f64], n: usize, d: &mut [f64], e: &mut [f64]) {
         }
         d[i] = h;
     }
-    // Accumulate the transformations.
+    accumulate_flat(v, n, d, e);
+}
+
+/// The Householder transformations of [`tridiagonalize_flat`] accumulated into `v`; `d` the
+/// diagonal again.
+#[inline]
+fn accumulate_flat(v: &mut [f64], n: usize, d: &mut [f64], e: &mut [f64]) {
     for i in 0..n - 1 {
         v[(n - 1) * n + i] = v[i * n + i];
         v[i * n + i] = 1.0;

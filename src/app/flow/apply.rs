@@ -2,6 +2,7 @@
 //! lists every variant, so a new action cannot be silently ignored; those that change only a
 //! panel's view state are the panel's (`Views::follow`).
 
+use crate::analysis::{AnalysisSettings, Parts, analyse_from};
 use crate::app::flow::actions::StateAction;
 use crate::app::flow::compute::Compute;
 use crate::app::flow::document::Document;
@@ -102,7 +103,18 @@ impl Desk<'_> {
             return;
         }
         let number = pins.iter().map(|p| p.number).max().unwrap_or(0) + 1;
-        let pin = Pin::of(analysis, &self.document.helicopter.model, number);
-        pins.push(pin);
+        let helicopter = &self.document.helicopter;
+        // A pin keeps every curve, also those the panels shown did not need (figs. 4–5).
+        let whole = AnalysisSettings {
+            parts: Parts::ALL,
+            ..analysis.settings
+        };
+        let full = (analysis.settings.parts != Parts::ALL)
+            .then(|| analyse_from(helicopter, &analysis.parameters, &whole, Some(analysis)));
+        match full {
+            None => pins.push(Pin::of(analysis, &helicopter.model, number)),
+            Some(Ok(full)) => pins.push(Pin::of(&full, &helicopter.model, number)),
+            Some(Err(e)) => self.shell.notices.push(format!("Not pinned: {e}")),
+        }
     }
 }

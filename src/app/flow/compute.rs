@@ -3,7 +3,9 @@
 //! the queries at the forcing frequency ([`AtForcing`]), made again only when the analysis,
 //! the frequency or the absorbers tuned change. No panel solves: they read these.
 
-use crate::analysis::{self, Analysis, AnalysisSettings, Basis, ForcedMotion, forced_motion};
+use crate::analysis::{
+    self, Analysis, AnalysisSettings, Basis, ForcedMotion, Parts, forced_motion,
+};
 use crate::app::flow::document::Document;
 use crate::app::flow::map::{Advanced, CellWorkers, DetuneQuery, MapQuery, MapWork};
 use crate::app::flow::reading::Reading;
@@ -24,11 +26,14 @@ struct Solved {
     method: Method,
     bending_modes: BendingModes,
     basis: Basis,
+    /// The optional parts the shown panels need.
+    parts: Parts,
 }
 
 impl Solved {
-    fn of(state: &AppState, document: &Document) -> Self {
+    fn of(state: &AppState, document: &Document, parts: Parts) -> Self {
         Self {
+            parts,
             model_revision: document.model_revision,
             parameters: state.parameters,
             case: state.case,
@@ -161,6 +166,8 @@ pub struct Compute {
     recompute_ms: f64,
     /// The elastic mode to select by its number (as in the paper) once the analysis has it.
     wanted_mode: Option<usize>,
+    /// The optional parts of the analysis the panels shown need (every part until told).
+    parts: Parts,
 }
 
 impl Compute {
@@ -254,6 +261,13 @@ impl Compute {
         self.recompute_ms
     }
 
+    /// The optional parts the panels shown need, for the next [`Self::update`]: what no panel
+    /// shows is not computed (figs. 4–5 off the Trends tab, the blades re-solved at Ω off the
+    /// Structure tab).
+    pub fn want(&mut self, parts: Parts) {
+        self.parts = parts;
+    }
+
     /// Selects the elastic mode numbered `number` at the next [`Self::update`], if the
     /// analysis then has one.
     pub fn select_mode_number(&mut self, number: usize) {
@@ -265,7 +279,7 @@ impl Compute {
     /// modes are kept within the analysis's.
     pub fn update(&mut self, state: &mut AppState, document: &Document) -> bool {
         let start = web_time::Instant::now();
-        let inputs = Solved::of(state, document);
+        let inputs = Solved::of(state, document, self.parts);
         let changed = self.computed != Some(inputs);
         if changed {
             self.solve(inputs, document);
@@ -287,13 +301,16 @@ impl Compute {
             }
             if changed {
                 state.selected_mode = state.selected_mode.min(shown.len().saturating_sub(1));
-                // A structural mode stays drawn while the synthesis has one at that index.
-                let structural = analysis
-                    .structure
-                    .as_ref()
-                    .and_then(|s| s.coupled.as_ref())
-                    .map_or(0, |c| c.modes.elastic.len());
-                state.structural_mode = state.structural_mode.filter(|i| *i < structural);
+                // A structural mode stays drawn while the synthesis has one at that index
+                // (known only where the coupled modes at Ω were asked for).
+                if analysis.settings.parts.structure_at_speed {
+                    let structural = analysis
+                        .structure
+                        .as_ref()
+                        .and_then(|s| s.coupled.as_ref())
+                        .map_or(0, |c| c.modes.elastic.len());
+                    state.structural_mode = state.structural_mode.filter(|i| *i < structural);
+                }
             }
         }
         changed || queried
@@ -309,6 +326,7 @@ impl Compute {
             },
             structure_modes: inputs.bending_modes,
             basis: inputs.basis,
+            parts: inputs.parts,
             ..AnalysisSettings::default()
         };
         // Parts that do not depend on what changed are kept, never across models.
