@@ -129,12 +129,10 @@ fn diagonalize<const N: usize>(
     .map_err(SolveError::from)
 }
 
-/// The eigen-decomposition of a symmetric n×n matrix of any size (the N-mode syntheses, the
-/// blades' finite elements): `a` row-major with both triangles given (it is overwritten).
-/// Returns the eigenvalues ascending and the orthonormal eigenvectors as rows (eigenvector j
-/// is `vectors[j * n..(j + 1) * n]`). The same algorithm as the fixed-size [`symmetric_eigen`]
-/// (tred2, then the implicit QL of `tandem_eigenvalues`), on flat buffers.
-pub fn symmetric_eigen_rows(a: &mut [f64], n: usize) -> Result<(Vec<f64>, Vec<f64>), SolveError> {
+/// Counts the solve, checks the row-major n×n `a` (its size, no NaN or infinity), and scales
+/// it by its largest entry with the lower triangle mirrored, as the solvers read it. The scale
+/// (none for an empty matrix).
+fn scaled_symmetric(a: &mut [f64], n: usize) -> Result<Option<f64>, SolveError> {
     count_solve();
     if a.len() != n * n {
         return Err(SolveError::WrongSize("the matrix of the eigenproblem"));
@@ -143,12 +141,11 @@ pub fn symmetric_eigen_rows(a: &mut [f64], n: usize) -> Result<(Vec<f64>, Vec<f6
         return Err(SolveError::NonFinite("matrix of the eigenproblem"));
     }
     if n == 0 {
-        return Ok((Vec::new(), Vec::new()));
+        return Ok(None);
     }
     let largest = a.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
     let scale = if largest > 0.0 { largest } else { 1.0 };
     let inverse_scale = 1.0 / scale;
-    // Symmetric: the lower triangle mirrored, as the fixed-size solver reads it.
     for i in 0..n {
         for j in 0..=i {
             let x = a[i * n + j] * inverse_scale;
@@ -156,6 +153,18 @@ pub fn symmetric_eigen_rows(a: &mut [f64], n: usize) -> Result<(Vec<f64>, Vec<f6
             a[j * n + i] = x;
         }
     }
+    Ok(Some(scale))
+}
+
+/// The eigen-decomposition of a symmetric n×n matrix of any size (the N-mode syntheses, the
+/// blades' finite elements): `a` row-major with both triangles given (it is overwritten).
+/// Returns the eigenvalues ascending and the orthonormal eigenvectors as rows (eigenvector j
+/// is `vectors[j * n..(j + 1) * n]`). The same algorithm as the fixed-size [`symmetric_eigen`]
+/// (tred2, then the implicit QL of `tandem_eigenvalues`), on flat buffers.
+pub fn symmetric_eigen_rows(a: &mut [f64], n: usize) -> Result<(Vec<f64>, Vec<f64>), SolveError> {
+    let Some(scale) = scaled_symmetric(a, n)? else {
+        return Ok((Vec::new(), Vec::new()));
+    };
     let mut d = vec![0.0; n];
     let mut e = vec![0.0; n];
     tridiagonalize_flat(a, n, &mut d, &mut e);
@@ -198,31 +207,14 @@ pub fn lowest_symmetric_eigen_rows(
     n: usize,
     count: usize,
 ) -> Result<(Vec<f64>, Vec<f64>), SolveError> {
-    count_solve();
-    if a.len() != n * n {
-        return Err(SolveError::WrongSize("the matrix of the eigenproblem"));
-    }
-    if a.iter().any(|x| !x.is_finite()) {
-        return Err(SolveError::NonFinite("matrix of the eigenproblem"));
-    }
     let count = count.min(n);
-    if count == 0 {
+    let Some(scale) = scaled_symmetric(a, n)?.filter(|_| count > 0) else {
         return Ok((Vec::new(), Vec::new()));
-    }
-    let largest = a.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
-    let scale = if largest > 0.0 { largest } else { 1.0 };
-    let inverse_scale = 1.0 / scale;
-    for i in 0..n {
-        for j in 0..=i {
-            let x = a[i * n + j] * inverse_scale;
-            a[i * n + j] = x;
-            a[j * n + i] = x;
-        }
-    }
+    };
     // Row i keeps its reflection's vector u_i in columns 0..i; h[i] = |u_i|²/2 (0: none).
     let mut e = vec![0.0; n];
     let mut h = vec![0.0; n];
-    reflect_to_tridiagonal(a, n, &mut e, &mut h);
+    tandem_eigenvalues::reduce_keeping_reflections(a, n, &mut e, Some(&mut h));
     let d: Vec<f64> = (0..n).map(|i| a[i * n + i]).collect();
     let (mut values, mut sub) = (d.clone(), e.clone());
     tandem_eigenvalues::ql(&mut values, &mut sub, |_, _, _| {})?;
@@ -334,82 +326,6 @@ fn solve_shifted_tridiagonal(d: &[f64], e: &[f64], value: f64, norm: f64, y: &mu
             x -= second[i] * y[i + 2];
         }
         y[i] = x / pivot;
-    }
-}
-
-/// Σ x_k y_k in four interleaved sums (a dependent chain of additions would wait on each).
-fn dot(x: &[f64], y: &[f64]) -> f64 {
-    let mut sums = [0.0; 4];
-    let (xs, ys) = (x.chunks_exact(4), y.chunks_exact(4));
-    let tail: f64 = (xs.remainder().iter().zip(ys.remainder()))
-        .map(|(a, b)| a * b)
-        .sum();
-    for (a, b) in xs.zip(ys) {
-        for k in 0..4 {
-            sums[k] += a[k] * b[k];
-        }
-    }
-    (sums[0] + sums[1]) + (sums[2] + sums[3]) + tail
-}
-
-/// Householder reduction of the row-major symmetric `a` (n×n) to tridiagonal form, as
-/// `tandem_eigenvalues::reduce_to_tridiagonal`, keeping each reflection: its diagonal is the
-/// tridiagonal's, `e[1..]` the subdiagonal; row i's columns 0..i the vector u_i of the
-/// reflection I − u_i u_iᵀ / h_i applied at step i, and `h[i]` (0 where none was).
-fn reflect_to_tridiagonal(a: &mut [f64], n: usize, e: &mut [f64], h_of: &mut [f64]) {
-    for i in (1..n).rev() {
-        let l = i - 1;
-        let row = i * n;
-        let scale: f64 = a[row..=row + l].iter().map(|x| x.abs()).sum();
-        if l == 0 || scale == 0.0 {
-            e[i] = a[row + l];
-            h_of[i] = 0.0;
-            continue;
-        }
-        let mut h = 0.0;
-        for x in &mut a[row..=row + l] {
-            *x /= scale;
-            h += *x * *x;
-        }
-        let f = a[row + l];
-        let g = if f >= 0.0 { -h.sqrt() } else { h.sqrt() };
-        e[i] = scale * g;
-        h -= f * g;
-        a[row + l] = f - g;
-        h_of[i] = h;
-        // p = A u / h over the leading block from its lower triangle, row by row: row j's
-        // dot with u, and its entries times u_j added to the p_k of the columns before
-        // (both along contiguous rows, four sums at a time).
-        let u: Vec<f64> = a[row..=row + l].to_vec();
-        e[..=l].fill(0.0);
-        for j in 0..=l {
-            let row_j = &a[j * n..j * n + j];
-            let uj = u[j];
-            for (p, x) in e[..j].iter_mut().zip(row_j) {
-                *p += x * uj;
-            }
-            e[j] += dot(row_j, &u[..j]) + a[j * n + j] * uj;
-        }
-        let mut f = 0.0;
-        for j in 0..=l {
-            e[j] /= h;
-            f += e[j] * u[j];
-        }
-        let hh = f / (h + h);
-        for j in 0..=l {
-            e[j] -= hh * u[j];
-        }
-        // A −= u qᵀ + q uᵀ on the lower triangle, q = p − (pᵀu / 2h) u.
-        for j in 0..=l {
-            let (f, g) = (u[j], e[j]);
-            let row_j = &mut a[j * n..=j * n + j];
-            for ((x, q), w) in row_j.iter_mut().zip(&e[..=j]).zip(&u[..=j]) {
-                *x -= f * q + g * w;
-            }
-        }
-    }
-    if let Some(first) = e.first_mut() {
-        *first = 0.0;
     }
 }
 

@@ -105,12 +105,27 @@ pub fn symmetric_eigenvalues_of(a: &mut [f64], n: usize) -> Result<Vec<f64>, Err
 /// Householder reduction of the row-major symmetric `a` (n×n): on return its diagonal is the
 /// tridiagonal's and `e[1..]` the subdiagonal (e[0] = 0).
 pub fn reduce_to_tridiagonal(a: &mut [f64], n: usize, e: &mut [f64]) {
+    reduce_keeping_reflections(a, n, e, None);
+}
+
+/// [`reduce_to_tridiagonal`], keeping each reflection (for eigenvectors taken back through
+/// them): row i's columns 0..i hold the vector u_i of the reflection I − u_i u_iᵀ / h_i
+/// applied at step i, and `h_of[i]` its h_i (0 where none was), if asked for.
+pub fn reduce_keeping_reflections(
+    a: &mut [f64],
+    n: usize,
+    e: &mut [f64],
+    mut h_of: Option<&mut [f64]>,
+) {
     for i in (1..n).rev() {
         let l = i - 1;
         let row = i * n;
         let scale: f64 = a[row..=row + l].iter().map(|x| x.abs()).sum();
         if l == 0 || scale == 0.0 {
             e[i] = a[row + l];
+            if let Some(h_of) = h_of.as_deref_mut() {
+                h_of[i] = 0.0;
+            }
             continue;
         }
         let mut h = 0.0;
@@ -123,31 +138,58 @@ pub fn reduce_to_tridiagonal(a: &mut [f64], n: usize, e: &mut [f64]) {
         e[i] = scale * g;
         h -= f * g;
         a[row + l] = f - g;
+        if let Some(h_of) = h_of.as_deref_mut() {
+            h_of[i] = h;
+        }
+        // p = A u / h over the leading block from its lower triangle, row by row: row j's
+        // dot with u, and its entries times u_j added to the p_k of the columns before
+        // (both along contiguous rows, four sums at a time).
+        let u: Vec<f64> = a[row..=row + l].to_vec();
+        e[..=l].fill(0.0);
+        for j in 0..=l {
+            let row_j = &a[j * n..j * n + j];
+            let uj = u[j];
+            for (p, x) in e[..j].iter_mut().zip(row_j) {
+                *p += x * uj;
+            }
+            e[j] += dot(row_j, &u[..j]) + a[j * n + j] * uj;
+        }
         let mut f = 0.0;
         for j in 0..=l {
-            let mut g = 0.0;
-            for k in 0..=j {
-                g += a[j * n + k] * a[row + k];
-            }
-            for k in j + 1..=l {
-                g += a[k * n + j] * a[row + k];
-            }
-            e[j] = g / h;
-            f += e[j] * a[row + j];
+            e[j] /= h;
+            f += e[j] * u[j];
         }
         let hh = f / (h + h);
         for j in 0..=l {
-            let f = a[row + j];
-            let g = e[j] - hh * f;
-            e[j] = g;
-            for k in 0..=j {
-                a[j * n + k] -= f * e[k] + g * a[row + k];
+            e[j] -= hh * u[j];
+        }
+        // A −= u qᵀ + q uᵀ on the lower triangle, q = p − (pᵀu / 2h) u.
+        for j in 0..=l {
+            let (f, g) = (u[j], e[j]);
+            let row_j = &mut a[j * n..=j * n + j];
+            for ((x, q), w) in row_j.iter_mut().zip(&e[..=j]).zip(&u[..=j]) {
+                *x -= f * q + g * w;
             }
         }
     }
     if let Some(first) = e.first_mut() {
         *first = 0.0;
     }
+}
+
+/// Σ x_k y_k in four interleaved sums (a dependent chain of additions would wait on each).
+fn dot(x: &[f64], y: &[f64]) -> f64 {
+    let mut sums = [0.0; 4];
+    let (xs, ys) = (x.chunks_exact(4), y.chunks_exact(4));
+    let tail: f64 = (xs.remainder().iter().zip(ys.remainder()))
+        .map(|(a, b)| a * b)
+        .sum();
+    for (a, b) in xs.zip(ys) {
+        for k in 0..4 {
+            sums[k] += a[k] * b[k];
+        }
+    }
+    (sums[0] + sums[1]) + (sums[2] + sums[3]) + tail
 }
 
 /// Implicit QL with shifts on the tridiagonal (d, e[1..]), d and e of one length:
