@@ -43,6 +43,19 @@ function check(name, ok, detail = '') {
   results.push(ok);
   console.log(`${ok ? 'ok  ' : 'FAIL'} ${name}${detail ? ': ' + detail : ''}`);
 }
+// Where the run's time goes: each part's wall-clock seconds, printed as it ends and recorded
+// under `e2e_seconds` in timings.json (none is a goal).
+const sections = {};
+let section = null;
+function part(name) {
+  const now = Date.now();
+  if (section) {
+    sections[section.name] = Math.round((now - section.started) / 100) / 10;
+    console.log(`  (${section.name}: ${sections[section.name]} s)`);
+  }
+  section = name ? { name, started: now } : null;
+}
+const runStarted = Date.now();
 
 const server = spawn('python3', ['-m', 'http.server', '--bind', '127.0.0.1', String(port), '--directory', dist], {
   stdio: 'ignore',
@@ -190,6 +203,7 @@ const encodeModel = (model) => deflateRawSync(Buffer.from(JSON.stringify(model))
 
 let context;
 try {
+  part('start-up, sizes, projector, drag');
   await waitForServer();
   context = await launch();
   const page = context.pages()[0] ?? (await context.newPage());
@@ -306,6 +320,7 @@ try {
   await context.close();
   context = null;
 
+  part('no WebGL');
   // Without WebGL the page says so instead of staying blank.
   context = await launch(['--disable-webgl', '--disable-3d-apis']);
   const bare = context.pages()[0] ?? (await context.newPage());
@@ -317,6 +332,7 @@ try {
   await context.close();
   context = null;
 
+  part('by hand, links, downloads, hostile input');
   // By hand: Ω = 25, ω_f1 = 100, load case III.
   context = await launch();
   const laterErrors = [];
@@ -434,6 +450,7 @@ try {
   check('1000 stations in every table and 64 blades are solved', saidBig.startsWith('Imported big.toml.') && bigReadout !== dropped, `${saidBig} / ${bigReadout.split('\n')[1]}`);
   await other.close();
 
+  part('lesson steps from links');
   // Every step of the lesson opens from its link and sets its rotor speed, with no error.
   {
     const lessonText = readFileSync(new URL('../../assets/lessons/tn3849.toml', import.meta.url), 'utf8');
@@ -456,6 +473,7 @@ try {
     // at least 200 × 120 px, and in the projector view under a chrome of at most a third of the
     // panel. The steps are walked with N and B, each checked on the frame that shows it (its
     // title is published as `lesson.step<N>`), never after a fixed time.
+    part('lesson plots');
     const bandStarted = Date.now();
     const covered = [];
     const bandSizes = [[1024, 768], [1366, 768], [1920, 1080], [2560, 1440], [390, 844], [768, 1024]];
@@ -521,6 +539,7 @@ try {
     const bandSeconds = (Date.now() - bandStarted) / 1000;
     record('lesson_plots', { seconds: bandSeconds, checks: checked });
     check(`the lesson's band covers no highlighted panel and each one's plot is readable (${shipped.map((l) => `${l.name} ${l.steps}`).join(', ')} steps; ${bandSizes.length} sizes, both views, hidden at ${hiddenAt.join(' and ')}; ${checked} checks in ${bandSeconds.toFixed(0)} s)`, covered.length === 0 && shipped.length >= 4, covered.slice(0, 4).join(' | '));
+    part('lesson in a link');
     // A lecturer's own lesson in a link (its file deflated, base64url): it opens at its step.
     {
       const own = lessonText.replace('name = "tn3849"', 'name = "my-lesson"');
@@ -534,6 +553,7 @@ try {
     await lessonContext.close();
   }
 
+  part('lesson writer');
   // The lesson writer: opened from the controls (scrolled to), docked beside the plots, never
   // over them; a step recorded and the Campbell diagram picked by clicking it, with no error.
   {
@@ -573,6 +593,7 @@ try {
     await writerContext.close();
   }
 
+  part('structure, N = 3');
   // The structural tab: the example with structural tables opens in one click, and its
   // component modes, the convergence in N and the Campbell overlay are drawn, with no error.
   {
@@ -651,6 +672,7 @@ try {
     await structureContext.close();
   }
 
+  part('absorber');
   // An absorber at the cockpit tuned to 3P, from a link: every plot with it (one mode more), the
   // helicopter without it faint; Ω dragged, each frame's recompute recorded.
   {
@@ -685,6 +707,7 @@ try {
     await absorberContext.close();
   }
 
+  part('design map');
   // The design map at 200 × 200 in the lower panel, computed by the page's workers (coarse
   // first) while the frames only take the cells in: timed from the click on its tab to the
   // frame that has the last cell, with the longest frame's share of the work. TANDEM_MAP_RUNS
@@ -725,6 +748,7 @@ try {
     if (best) record('design_map', { ms: best.ms, longest_frame_ms: best.longest_frame_ms, frames: best.frames, runs: runs.length });
   }
 
+  part('crash screen');
   // Whatever still stops the app shows a message and a way back, never a blank page.
   const crashContext = await launch();
   const crashPage = crashContext.pages()[0] ?? (await crashContext.newPage());
@@ -744,6 +768,7 @@ try {
   const foreign = requests.filter((r) => !r.startsWith(url) && !/^(data|blob|about):/.test(r));
   check('no request leaves the origin', foreign.length === 0 && requests.length > 0, foreign.join(' '));
 
+  part('offline');
   // Offline: the service worker answers once the server is gone.
   const ready = await hand.evaluate(async () => {
     const registration = await navigator.serviceWorker.ready;
@@ -763,6 +788,10 @@ try {
   if (context) await context.close();
   server.kill();
 }
+part(null);
+sections.total = Math.round((Date.now() - runStarted) / 100) / 10;
+console.log(`  (the run: ${sections.total} s)`);
+record('e2e_seconds', sections);
 // Every goal's figure was measured, and none is past HANG times its goal.
 writeFileSync(join(out, 'timings.json'), JSON.stringify(timings, null, 2));
 const goalKeys = Object.keys(goals).filter((key) => !key.startsWith('/'));
