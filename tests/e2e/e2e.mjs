@@ -137,12 +137,16 @@ function watch(page, errors) {
   page.on('pageerror', (error) => errors.push(error.message));
 }
 
+// The page at `address`, loaded, once its readout is there and its layout has settled (the
+// same for two frames running), instead of a fixed wait.
 async function loadedReadout(page, address) {
   // From a blank page: a change of fragment alone would not reload the app.
   await page.goto('about:blank');
   await page.goto(address);
   await page.waitForSelector('#status', { state: 'detached', timeout: 90_000 });
-  await sleep(1500);
+  await page.waitForFunction(() => document.getElementById('readout')?.textContent, null, { timeout: 20_000 });
+  await publishedLayout(page, []);
+  await sleep(300);
   return page.textContent('#readout');
 }
 
@@ -389,9 +393,13 @@ try {
   await linked.screenshot({ path: join(out, 'hostile-link.png') });
   check('a hostile link opens the defaults', hostile === initial, hostile.split('\n')[0]);
 
-  // A model file dropped on the page is imported: the preset with ω_f1 = 120 rad/s.
-  const drop = (name, text) =>
-    linked.evaluate(
+  // A model file dropped on the page is imported: the preset with ω_f1 = 120 rad/s. Each drop
+  // is read once the app has said what it made of the file (a new line in #notice) and its
+  // layout has settled, not after a fixed time (at most 20 s: the checks then say what is
+  // shown).
+  const drop = async (name, text) => {
+    const before = (await linked.textContent('#notice')) ?? '';
+    await linked.evaluate(
       ([name, text]) => {
         const data = new DataTransfer();
         data.items.add(new File([text], name, { type: 'application/toml' }));
@@ -402,13 +410,15 @@ try {
       },
       [name, text],
     );
+    await linked.waitForFunction((before) => (document.getElementById('notice')?.textContent ?? '') !== before, before, { timeout: 20_000 }).catch(() => {});
+    await publishedLayout(linked, []);
+    await sleep(300);
+  };
   const preset = readFileSync(new URL('../../assets/presets/tn3849.toml', import.meta.url), 'utf8');
   await drop('broken.toml', preset.replace('[engine]', '[engine]\nmass = "heavy"'));
-  await sleep(1500);
   const refused = await linked.textContent('#readout');
   check('a broken dropped file changes nothing', refused === hostile, refused.split('\n')[0]);
   await drop('stiffer.toml', preset.replace('bending_frequency = 89.2', 'bending_frequency = 120.0'));
-  await sleep(1500);
   const dropped = await linked.textContent('#readout');
   await linked.screenshot({ path: join(out, 'dropped.png') });
   check('a model file dropped on the page is imported', dropped.includes('ω_f1 = 120 rad/s') && dropped !== hostile, dropped.split('\n')[0]);
@@ -427,7 +437,6 @@ try {
     check(`a link with ${what} opens the defaults and says why`, opened === initial && said.includes('rotor.front.blades'), said);
   }
   await drop('blades.toml', preset.replace('blades = 3', 'blades = 1000000'));
-  await sleep(1500);
   const saidDrop = await notice(linked);
   check('a dropped file with a million blades is refused by name', saidDrop.includes('rotor.front.blades') && (await linked.textContent('#readout')) === initial, saidDrop);
   // 1000 stations in every table and 64 blades: at the bounds, so it is solved.
@@ -443,15 +452,16 @@ try {
     .replaceAll('blades = 3 ', 'blades = 64 ')
     .replace(/stations = \[[^\]]*\]/g, (_, offset) => `stations = [\n${offset < preset.indexOf('[fuselage]') ? bladeTable : fuselageTable}\n]`);
   await drop('big.toml', big);
-  await sleep(3000);
   const saidBig = await notice(linked);
   const bigReadout = await linked.textContent('#readout');
   await linked.screenshot({ path: join(out, 'thousand-stations.png') });
   check('1000 stations in every table and 64 blades are solved', saidBig.startsWith('Imported big.toml.') && bigReadout !== dropped, `${saidBig} / ${bigReadout.split('\n')[1]}`);
   await other.close();
 
-  part('lesson steps from links');
-  // Every step of the lesson opens from its link and sets its rotor speed, with no error.
+  part('lessons');
+  // Every step of every shipped lesson opens and sets its values: walked below with N and B
+  // (the rotor speed each step sets is checked on the frame that shows it), from links that
+  // open a lesson at its first step and, here, one that opens the tn3849 lesson at its last.
   {
     const lessonText = readFileSync(new URL('../../assets/lessons/tn3849.toml', import.meta.url), 'utf8');
     const omegas = [...lessonText.matchAll(/^set = \{ omega = ([\d.]+)/gm)].map((m) => Number(m[1]));
@@ -459,29 +469,32 @@ try {
     const lessonPage = lessonContext.pages()[0] ?? (await lessonContext.newPage());
     const lessonErrors = [];
     watch(lessonPage, lessonErrors);
-    const wrong = [];
-    for (const [i, omega] of omegas.entries()) {
-      const shown = await loadedReadout(lessonPage, `${url}#lesson=tn3849&step=${i + 1}`);
-      if (!shown.startsWith(`Ω = ${omega} rad/s`)) wrong.push(`step ${i + 1}: ${shown.split('\n')[0]}`);
-      if (i === 0) await lessonPage.screenshot({ path: join(out, 'lesson-step-1.png') });
-    }
-    check(`every lesson step opens and sets its values (${omegas.length} steps)`, omegas.length >= 8 && wrong.length === 0 && lessonErrors.length === 0, [...wrong, ...lessonErrors].join(' | '));
-    // Every step of every shipped lesson, at every size, in both views, with the band shown
-    // (and hidden at the tightest sizes; tests/app.rs hides it at every size): the band covers
-    // no panel the step points at, each lies in the window, and each one's plot
-    // (`<panel>.plot`) is there to read — inside its panel and the window, not under the band,
-    // at least 200 × 120 px, and in the projector view under a chrome of at most a third of the
-    // panel. The steps are walked with N and B, each checked on the frame that shows it (its
-    // title is published as `lesson.step<N>`), never after a fixed time.
+    const last = await loadedReadout(lessonPage, `${url}#lesson=tn3849&step=${omegas.length}`);
+    const lastLayout = JSON.parse((await lessonPage.textContent('#layout')) || '{}');
+    check(`a link opens the lesson at its last step and sets its values (step ${omegas.length})`, omegas.length >= 8 && last.startsWith(`Ω = ${omegas.at(-1)} rad/s`) && Boolean(lastLayout[`lesson.step${omegas.length}`]) && lessonErrors.length === 0, `${last.split('\n')[0]} | ${lessonErrors.join(' | ')}`);
+    // Every step of every shipped lesson where a browser can go wrong and the native kittest
+    // cannot (tests/app.rs walks every step at six sizes, 1024 × 768 to 2560 × 1440, both
+    // views, shown and hidden, with the same checks): the canvas resized by the page, the keys
+    // and clicks through the browser. At the projector's 1024 × 768 in both views, the band
+    // hidden in the projector view (how a lecture shows the plots); on a phone upright, the
+    // band shown and hidden (it takes much of the height). The band covers no panel the step
+    // points at, each lies in the window, and each one's plot (`<panel>.plot`) is there to read —
+    // inside its panel and the window, not under the band, at least 200 × 120 px, and in the
+    // projector view under a chrome of at most a third of the panel. The steps are walked with
+    // N and B, each checked on the frame that shows it (its title is published as
+    // `lesson.step<N>`), never after a fixed time; on the first pass, that it set its rotor
+    // speed. The larger sizes cost the most here (each frame drawn in software, about 0.4 s
+    // at 2560 × 1440) and are the kittest's (docs/PERFORMANCE.md, 2026-12-22).
     part('lesson plots');
     const bandStarted = Date.now();
     const covered = [];
-    const bandSizes = [[1024, 768], [1366, 768], [1920, 1080], [2560, 1440], [390, 844], [768, 1024]];
-    const hiddenAt = ['1024×768', '390×844'];
+    // [width, height, views: [projector, [hidden…]]…]
+    const bandSizes = [[1024, 768, [[false, [false]], [true, [false, true]]]], [390, 844, [[false, [false, true]]]]];
     const lessonsDir = new URL('../../assets/lessons/', import.meta.url);
     const shipped = readdirSync(lessonsDir).filter((f) => f.endsWith('.toml')).sort().map((file) => {
       const text = readFileSync(new URL(file, lessonsDir), 'utf8');
-      return { name: /^name = "([^"]+)"/m.exec(text)[1], steps: text.match(/^\[\[step\]\]$/gm).length };
+      const omegas = [...text.matchAll(/^set = \{ omega = ([\d.]+)/gm)].map((m) => Number(m[1]));
+      return { name: /^name = "([^"]+)"/m.exec(text)[1], steps: text.match(/^\[\[step\]\]$/gm).length, omegas };
     });
     let checked = 0;
     const checkStep = (layout, where, width, height, projector) => {
@@ -501,8 +514,11 @@ try {
         if (!readable) covered.push(`${where}: ${panel}.plot ${JSON.stringify(plot)} in ${JSON.stringify(around)} band ${JSON.stringify(band)}`);
       }
     };
+    const unset = [];
+    const bySize = {};
     const walk = async (page, lessons) => {
-      for (const { name, steps } of lessons) {
+      for (const { name, steps, omegas } of lessons) {
+        if (omegas.length !== steps) unset.push(`${name}: ${omegas.length} of ${steps} steps set the rotor speed`);
         await loadedReadout(page, `${url}#lesson=${name}&step=1`);
         await page.focus('#tandem_canvas');
         // Each pass walks from the step shown to the other end, checking every step.
@@ -512,18 +528,25 @@ try {
           await act();
           return publishedLayout(page, [`lesson.step${step}`, ...names], before);
         };
-        for (const [width, height] of bandSizes) {
+        for (const [sizeIndex, [width, height, views]] of bandSizes.entries()) {
           const size = `${width}×${height}`;
+          const sizeStarted = Date.now();
           let layout = await changed(() => page.setViewportSize({ width, height }), []);
-          for (const projector of [false, true]) {
+          for (const [projector, hiddens] of views) {
             if (projector) layout = await changed(() => page.keyboard.press('p'), []);
-            for (const hidden of hiddenAt.includes(size) ? [false, true] : [false]) {
+            for (const hidden of hiddens) {
               if (hidden) layout = await changed(() => click(page, 'lesson.hide', 0), ['lesson.show']);
               const [key, by, last] = step === 1 ? ['n', 1, steps] : ['b', -1, 1];
               for (;;) {
-                checkStep(layout, `${name} ${size}${projector ? ' projector' : ''}${hidden ? ' hidden' : ''} step ${step}`, width, height, projector);
+                const where = `${name} ${size}${projector ? ' projector' : ''}${hidden ? ' hidden' : ''} step ${step}`;
+                checkStep(layout, where, width, height, projector);
+                if (sizeIndex === 0 && !projector && !hidden) {
+                  const shown = (await page.textContent('#readout')) || '';
+                  if (!shown.startsWith(`Ω = ${omegas[step - 1]} rad/s`)) unset.push(`${where}: ${shown.split('\n')[0]}`);
+                  if (name === 'tn3849' && step === 1) await page.screenshot({ path: join(out, 'lesson-step-1.png') });
+                }
                 if (projector && width === 1024 && step === 3 && !hidden) await page.screenshot({ path: join(out, `lesson-${name}-projector-1024x768.png`) });
-                if (!projector && width === 1366 && step === 3) await page.screenshot({ path: join(out, `lesson-${name}-1366x768.png`) });
+                if (!projector && width === 1024 && step === 3) await page.screenshot({ path: join(out, `lesson-${name}-1024x768.png`) });
                 if (step === last) break;
                 step += by;
                 layout = await changed(() => page.keyboard.press(key), []);
@@ -532,13 +555,16 @@ try {
             }
             if (projector) layout = await changed(() => page.keyboard.press('p'), []);
           }
+          bySize[size] = (bySize[size] ?? 0) + (Date.now() - sizeStarted) / 1000;
         }
       }
     };
     await walk(lessonPage, shipped);
     const bandSeconds = (Date.now() - bandStarted) / 1000;
     record('lesson_plots', { seconds: bandSeconds, checks: checked });
-    check(`the lesson's band covers no highlighted panel and each one's plot is readable (${shipped.map((l) => `${l.name} ${l.steps}`).join(', ')} steps; ${bandSizes.length} sizes, both views, hidden at ${hiddenAt.join(' and ')}; ${checked} checks in ${bandSeconds.toFixed(0)} s)`, covered.length === 0 && shipped.length >= 4, covered.slice(0, 4).join(' | '));
+    console.log(`lesson plots, seconds by size: ${JSON.stringify(bySize)}`);
+    check(`every step of every lesson sets its rotor speed, walked with N (${shipped.reduce((n, l) => n + l.steps, 0)} steps)`, unset.length === 0 && lessonErrors.length === 0, [...unset, ...lessonErrors].slice(0, 4).join(' | '));
+    check(`the lesson's band covers no highlighted panel and each one's plot is readable (${shipped.map((l) => `${l.name} ${l.steps}`).join(', ')} steps; 1024×768 both views, the projector's hidden too, 390×844 shown and hidden; ${checked} checks in ${bandSeconds.toFixed(0)} s)`, covered.length === 0 && shipped.length >= 4, covered.slice(0, 4).join(' | '));
     part('lesson in a link');
     // A lecturer's own lesson in a link (its file deflated, base64url): it opens at its step.
     {
