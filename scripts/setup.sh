@@ -5,10 +5,11 @@
 # from npm (web/package-lock.json); Debian's chromium, chromium-driver, xvfb and xauth.
 # A second run only compares versions and takes about a second. Each install says how long it
 # took. trunk and wasm-bindgen-cli are build tools: they are built without LTO and without TLS
-# (trunk never downloads here: Trunk.toml's offline = true), trunk at opt-level 0 (it only
-# starts cargo, wasm-bindgen and wasm-opt: the same bundle, as fast) and wasm-bindgen-cli at 1
-# (it rewrites the 4.5 MB module), which takes a fraction of their own release profiles' time
-# (trunk's is fat LTO with one codegen unit).
+# (trunk never downloads here: Trunk.toml's offline = true) at opt-level 0, which takes a
+# fraction of their own release profiles' time (trunk's is fat LTO with one codegen unit):
+# trunk only starts cargo, wasm-bindgen and wasm-opt (the same bundle, as fast), and
+# wasm-bindgen at opt-level 0 rewrites the 6.3 MB module in about 2.3 s instead of 0.6 (the
+# same bytes), for an install of about 2 minutes instead of 6 (docs/PERFORMANCE.md).
 #   bash scripts/setup.sh              everything
 #   bash scripts/setup.sh --build      only what building the web bundle needs (no browser)
 #   bash scripts/setup.sh --toolchain  only the Rust toolchain, its components and target
@@ -61,7 +62,7 @@ if [ "$("$cargo_bin/wasm-bindgen" --version 2>/dev/null)" != "wasm-bindgen $wasm
   # Not --locked: its own lock file pins a crate version the registry no longer has. No TLS:
   # its test runner talks plain HTTP to chromedriver on this machine.
   timed wasm-bindgen-cli cargo install wasm-bindgen-cli --version "$wasm_bindgen_version" \
-    --no-default-features "${quick_build[@]}" --config profile.release.opt-level=1
+    --no-default-features "${quick_build[@]}" --config profile.release.opt-level=0
 fi
 
 if [ ! -x web/node_modules/.bin/wasm-opt ] || [ ! -d web/node_modules/playwright-core ]; then
