@@ -261,10 +261,15 @@ try {
   const sizes = [[1024, 768], [1280, 800], [1366, 768], [1920, 1080], [2560, 1440], [390, 844], [820, 1180]];
   const panelNames = ['tabs', 'controls', 'campbell', 'mode_shape', 'response', 'lower'];
   const overlap = (a, b) => a[0] < b[0] + b[2] - 0.5 && b[0] < a[0] + a[2] - 0.5 && a[1] < b[1] + b[3] - 0.5 && b[1] < a[1] + a[3] - 0.5;
+  // Each size and view is checked once the layout has changed and settled, not after a
+  // fixed time.
+  const settledAfter = async (act) => {
+    const before = JSON.stringify(JSON.parse((await page.textContent('#layout')) || '{}'));
+    await act();
+    return publishedLayout(page, [], before);
+  };
   for (const [width, height] of sizes) {
-    await page.setViewportSize({ width, height });
-    await sleep(1500);
-    const layout = JSON.parse((await page.textContent('#layout')) || '{}');
+    const layout = await settledAfter(() => page.setViewportSize({ width, height }));
     const shown = panelNames.filter((n) => layout[n]).map((n) => [n, layout[n]]);
     const expected = width >= 900 ? 5 : 2; // the controls and four panels, or the tabs and one
     const inside = shown.every(([, r]) => r[0] >= -0.5 && r[1] >= -0.5 && r[0] + r[2] <= width + 0.5 && r[1] + r[3] <= height + 0.5);
@@ -277,23 +282,19 @@ try {
     check(`at ${width}×${height} the panels fit the window without overlapping, each plot in its panel`, shown.length === expected && inside && disjoint && plotsWithin, JSON.stringify(shown.concat(plots.map((n) => [`${n}.plot`, layout[`${n}.plot`]]))));
   }
   // The projector view (key P) at 1024×768: two plots and the sliders, nothing overlapping.
-  await page.setViewportSize({ width: 1024, height: 768 });
-  await sleep(800);
+  await settledAfter(() => page.setViewportSize({ width: 1024, height: 768 }));
   await page.focus('#tandem_canvas'); // the keys go to the app, no widget has focus
-  await page.keyboard.press('p');
-  await sleep(1500);
   {
-    const layout = JSON.parse((await page.textContent('#layout')) || '{}');
+    const layout = await settledAfter(() => page.keyboard.press('p'));
     const shown = ['tabs', 'controls', 'campbell', 'mode_shape'].filter((n) => layout[n]).map((n) => [n, layout[n]]);
     const inside = shown.every(([, r]) => r[0] >= -0.5 && r[1] >= -0.5 && r[0] + r[2] <= 1024.5 && r[1] + r[3] <= 768.5);
     const disjoint = shown.every(([a, ra], i) => shown.every(([b, rb], j) => i === j || !overlap(ra, rb)));
     await page.screenshot({ path: join(out, 'projector-1024x768.png') });
     check('the projector view shows two plots and the sliders at 1024×768', shown.length === 4 && inside && disjoint && !layout.response, JSON.stringify(shown));
-    await page.keyboard.press('p');
-    await sleep(800);
+    await settledAfter(() => page.keyboard.press('p'));
   }
-  await page.setViewportSize({ width: 1280, height: 800 });
-  await sleep(1000);
+  await settledAfter(() => page.setViewportSize({ width: 1280, height: 800 }));
+  await sleep(500);
 
   // Drag the rotor-speed slider's handle to the left along its rail.
   const before = recomputes.length;
