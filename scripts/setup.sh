@@ -9,7 +9,7 @@
 # fraction of their own release profiles' time (trunk's is fat LTO with one codegen unit):
 # trunk only starts cargo, wasm-bindgen and wasm-opt (the same bundle, as fast), and
 # wasm-bindgen at opt-level 0 rewrites the 6.3 MB module in about 2.3 s instead of 0.6 (the
-# same bytes), for an install of about 2 minutes instead of 6 (docs/PERFORMANCE.md).
+# same bytes) and installs in a third of the CPU time of opt-level 1 (docs/PERFORMANCE.md).
 #   bash scripts/setup.sh              everything
 #   bash scripts/setup.sh --build      only what building the web bundle needs (no browser)
 #   bash scripts/setup.sh --toolchain  only the Rust toolchain, its components and target
