@@ -31,7 +31,7 @@ pub use self::flow::actions::{Action, Export, LessonAction, Motion, PlatformActi
 use self::flow::apply::Desk;
 use self::flow::compute::Compute;
 use self::flow::document::{self, Document};
-use self::flow::map::{Advanced, CellWorkers, MapWork};
+use self::flow::map::MapWork;
 pub use self::flow::state::{AppState, Panel, Theme};
 use self::io::{export, persistence, platform};
 use self::panels::campbell::CampbellView;
@@ -374,7 +374,7 @@ impl TandemApp {
         self.apply(actions, &ctx);
         let shown = arrangement.shown(&self.views);
         if shown.contains(&Panel::Lower) && self.views.lower.tab == LowerTab::DesignMap {
-            self.advance_map(&ctx);
+            io::workers::advance_map(&mut self.compute, &ctx);
         }
         let actions = self.panels_ui(ui, &shown);
         if !actions.is_empty() {
@@ -473,25 +473,6 @@ impl TandemApp {
                 screen::panels_ui(ui, shown, inputs, views, campbell)
             })
             .inner
-    }
-
-    /// More of the design map shown, computed in the frame or taken in from the page's
-    /// workers; the next frame asked for until it is done.
-    fn advance_map(&mut self, ctx: &egui::Context) {
-        let workers = io::workers::shared(ctx);
-        let workers = workers.as_deref().map(|w| w as &dyn CellWorkers);
-        match self.compute.advance_map(workers) {
-            Advanced::Idle => {}
-            // Until a worker's last cells ask for a frame at once, about three a second: where
-            // frames are drawn in software (a headless browser) each takes a core from the
-            // workers for ~150 ms, and a 200 × 200 map is done before the first of them.
-            Advanced::Waiting => ctx.request_repaint_after(std::time::Duration::from_millis(300)),
-            Advanced::Computing => ctx.request_repaint(),
-            Advanced::Done(line) => {
-                platform::log(&line);
-                ctx.request_repaint();
-            }
-        }
     }
 
     /// The controls, from the state and what the app knows of it.

@@ -5,7 +5,8 @@
 //!
 //! [`MapJob::share`]: crate::solver::design::MapJob::share
 
-use crate::app::flow::map::CellWorkers;
+use crate::app::flow::compute::Compute;
+use crate::app::flow::map::{Advanced, CellWorkers};
 use crate::model::ModelFile;
 use crate::solver::design::{MapJob, MapRequest};
 
@@ -202,6 +203,25 @@ mod imp {
 }
 
 pub use imp::MapWorkers;
+
+/// More of the design map shown, computed in the frame or taken in from the page's workers;
+/// the next frame asked for until it is done.
+pub fn advance_map(compute: &mut Compute, ctx: &egui::Context) {
+    let workers = shared(ctx);
+    let workers = workers.as_deref().map(|w| w as &dyn CellWorkers);
+    match compute.advance_map(workers) {
+        Advanced::Idle => {}
+        // Until a worker's last cells ask for a frame at once, about three a second: where
+        // frames are drawn in software (a headless browser) each takes a core from the workers
+        // for ~150 ms, and a 200 × 200 map is done before the first of them.
+        Advanced::Waiting => ctx.request_repaint_after(std::time::Duration::from_millis(300)),
+        Advanced::Computing => ctx.request_repaint(),
+        Advanced::Done(line) => {
+            super::platform::log(&line);
+            ctx.request_repaint();
+        }
+    }
+}
 
 impl CellWorkers for MapWorkers {
     fn submit(&self, request: &MapRequest) -> bool {
